@@ -1,0 +1,11 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# marco: the headless command line tool. One file per subcommand, a thin main().
+add_executable(marco
+  main.cpp Cli.cpp MapOptions.cpp
+  cmd_map_info.cpp cmd_map_check.cpp cmd_map_render.cpp cmd_map_convert.cpp
+  cmd_config.cpp cmd_bench_map.cpp)
+target_include_directories(marco SYSTEM PRIVATE ${TCLAP_INCLUDE_DIR})
+target_link_libraries(marco PRIVATE marco::map marco::render nlohmann_json::nlohmann_json
+                      mrpt::config marco_warnings)
+target_compile_definitions(marco PRIVATE MARCO_VERSION="${PROJECT_VERSION}")
+install(TARGETS marco RUNTIME DESTINATION bin)

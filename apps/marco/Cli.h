@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// What every subcommand of `marco` shares: exit codes, argument parsing, error reporting.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace TCLAP
+{
+class CmdLine;
+}
+
+namespace marco::cli
+{
+// The tool's exit codes, the same for every subcommand.
+constexpr int kOk = 0;
+constexpr int kFailure = 1;   //!< anything that is not the input's fault (I/O, memory, a bug)
+constexpr int kBadInput = 2;  //!< bad file, bad INI value, bad arguments
+constexpr int kNoPath = 3;    //!< planning found no path
+
+struct Invocation
+{
+    std::string name;               //!< "marco map info"
+    std::vector<std::string> args;  //!< arguments after the subcommand name
+    std::ostream& out;
+    std::ostream& err;
+};
+
+/** Parses inv.args into cmd (TCLAP, exceptions on). Returns false when parsing already
+ *  decided the exit code (--help, --version, a usage error), which is then in exit_code. */
+bool parse(TCLAP::CmdLine& cmd, const Invocation& inv, int& exit_code);
+
+/** Runs a subcommand body, turning exceptions into messages and exit codes:
+ *  core::InputError → 2, anything else → 1. */
+template <class Fn>
+int guarded(const Invocation& inv, Fn&& body);
+
+int reportException(const Invocation& inv);
+
+template <class Fn>
+int guarded(const Invocation& inv, Fn&& body)
+{
+    try
+    {
+        return body();
+    }
+    catch (...)
+    {
+        return reportException(inv);
+    }
+}
+
+// ---- subcommands (one file each) ----
+int mapInfo(const Invocation& inv);
+int mapCheck(const Invocation& inv);
+int mapRender(const Invocation& inv);
+int mapConvert(const Invocation& inv);
+int configWrite(const Invocation& inv);
+int benchMap(const Invocation& inv);
+
+}  // namespace marco::cli

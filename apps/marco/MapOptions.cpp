@@ -1,0 +1,102 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "MapOptions.h"
+
+#include <marco/core/Params.h>
+#include <marco/core/TextParse.h>
+#include <mrpt/config/CConfigFileMemory.h>
+
+#include <iostream>
+
+namespace marco::cli
+{
+MapOptions::MapOptions(TCLAP::CmdLine& cmd, bool with_resolution)
+    : m_config("", "config", "INI file with [raster] and [image_import] sections", false, "",
+               "FILE.ini", cmd),
+      m_imageResolution("", "image-resolution",
+                        "For image maps: size of one pixel on the floor, mm (default 50)", false,
+                        0.0, "MM", cmd),
+      m_imageOrigin("", "image-origin",
+                    "For image maps: world position of the image's lower-left corner, mm", false,
+                    "", "X,Y", cmd)
+{
+    if (with_resolution)
+    {
+        m_resolution = std::make_unique<TCLAP::ValueArg<double>>(
+            "", "resolution", "Cell size of the occupancy grid, mm (default 10)", false, 0.0, "MM",
+            cmd);
+    }
+}
+
+bool MapOptions::resolutionGiven() const { return m_resolution && m_resolution->isSet(); }
+
+void MapOptions::resolve(const Invocation& inv)
+{
+    if (m_config.isSet())
+    {
+        const std::string path = m_config.getValue();
+        const mrpt::config::CConfigFileMemory cfg(core::readFile(path));
+        for (const auto& w : core::loadParams(m_raster, cfg, "raster", path))
+        {
+            inv.err << w.str() << "\n";
+        }
+        for (const auto& w : core::loadParams(m_load.image, cfg, "image_import", path))
+        {
+            inv.err << w.str() << "\n";
+        }
+    }
+    if (resolutionGiven())
+    {
+        m_raster.resolution_mm = m_resolution->getValue();
+        m_raster.native_resolution = false;
+        try
+        {
+            m_raster.validate();
+        }
+        catch (const core::ParamError& e)
+        {
+            throw core::InputError("", 0, "--resolution " + e.message());
+        }
+    }
+    if (m_imageResolution.isSet())
+    {
+        m_load.image.resolution_mm = m_imageResolution.getValue();
+    }
+    if (m_imageOrigin.isSet())
+    {
+        const std::string& text = m_imageOrigin.getValue();
+        const auto comma = text.find(',');
+        const auto x = core::parseDouble(core::trim(std::string_view(text).substr(0, comma)));
+        const auto y = comma == std::string::npos
+                           ? std::nullopt
+                           : core::parseDouble(core::trim(std::string_view(text).substr(comma + 1)));
+        if (!x || !y)
+        {
+            throw core::InputError("", 0,
+                                   "--image-origin " + core::quoteForMessage(text) +
+                                       ": write X,Y in millimetres, for example -500,-500");
+        }
+        m_load.image.origin_x_mm = *x;
+        m_load.image.origin_y_mm = *y;
+    }
+    try
+    {
+        m_load.image.validate();
+    }
+    catch (const core::ParamError& e)
+    {
+        throw core::InputError("", 0, "image import: " + std::string(e.what()));
+    }
+}
+
+map::World loadWorld(const std::string& path, const MapOptions& options, const Invocation& inv)
+{
+    core::Diagnostics warnings;
+    map::World w = map::loadMapOrThrow(path, options.loadOptions(), warnings);
+    for (const auto& d : warnings)
+    {
+        inv.err << d.str() << "\n";
+    }
+    return w;
+}
+
+}  // namespace marco::cli

@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Command line options shared by the subcommands that load or rasterise maps.
+#pragma once
+
+#include "Cli.h"
+
+#include <marco/map/MapLoader.h>
+#include <marco/map/Rasterizer.h>
+#include <tclap/CmdLine.h>
+
+#include <memory>
+#include <string>
+
+namespace marco::cli
+{
+/** --config FILE.ini ([raster], [image_import]), --resolution MM, --image-resolution MM,
+ *  --image-origin X,Y. INI values come first; flags override them. */
+class MapOptions
+{
+public:
+    MapOptions(TCLAP::CmdLine& cmd, bool with_resolution);
+
+    /** Reads the INI (if any) and applies the flags. Call after parsing; throws
+     *  core::InputError for bad values. Warnings (unknown INI keys) go to inv.err. */
+    void resolve(const Invocation& inv);
+
+    const map::LoadOptions& loadOptions() const { return m_load; }
+    const map::RasterParams& rasterParams() const { return m_raster; }
+    /** True when --resolution was given (a grid map is then resampled). */
+    bool resolutionGiven() const;
+
+private:
+    TCLAP::ValueArg<std::string> m_config;
+    std::unique_ptr<TCLAP::ValueArg<double>> m_resolution;
+    TCLAP::ValueArg<double> m_imageResolution;
+    TCLAP::ValueArg<std::string> m_imageOrigin;
+    map::LoadOptions m_load;
+    map::RasterParams m_raster;
+};
+
+/** Loads a map, printing its warnings to inv.err; throws core::InputError when it is bad. */
+map::World loadWorld(const std::string& path, const MapOptions& options, const Invocation& inv);
+
+}  // namespace marco::cli

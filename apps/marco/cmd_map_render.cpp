@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// marco map render FILE --out IMAGE [--resolution MM] [--size WxH]
+#include "Cli.h"
+#include "MapOptions.h"
+
+#include <marco/core/TextParse.h>
+#include <marco/core/Units.h>
+#include <marco/render/MapCanvas.h>
+
+#include <iostream>
+
+namespace marco::cli
+{
+namespace
+{
+std::pair<int, int> parseSize(const std::string& text)
+{
+    const auto x = text.find_first_of("xX");
+    const auto w = core::parseInt(std::string_view(text).substr(0, x));
+    const auto h = x == std::string::npos ? std::nullopt
+                                          : core::parseInt(std::string_view(text).substr(x + 1));
+    if (!w || !h || *w <= 0 || *h <= 0 || *w > 20000 || *h > 20000)
+    {
+        throw core::InputError("", 0,
+                               "--size " + core::quoteForMessage(text) +
+                                   ": write WIDTHxHEIGHT in pixels (1 to 20000), for example "
+                                   "1024x768");
+    }
+    return {static_cast<int>(*w), static_cast<int>(*h)};
+}
+}  // namespace
+
+int mapRender(const Invocation& inv)
+{
+    return guarded(inv, [&]
+    {
+        TCLAP::CmdLine cmd("Draws a map as the thesis did: obstacles black, free space white, "
+                           "movable objects in blue-grey, the start pose in red, goals in green.",
+                           ' ', MARCO_VERSION);
+        TCLAP::UnlabeledValueArg<std::string> file("FILE", "Map file (any supported format)", true,
+                                                   "", "FILE", cmd);
+        TCLAP::ValueArg<std::string> out("", "out", "Image to write (.png, .jpg, .bmp, .tif)", true,
+                                         "", "IMAGE", cmd);
+        TCLAP::ValueArg<std::string> size("", "size",
+                                          "Image size in pixels; the map is scaled to fit "
+                                          "(default: one pixel per cell)",
+                                          false, "", "WxH", cmd);
+        MapOptions options(cmd, /*with_resolution=*/true);
+        int code = kOk;
+        if (!parse(cmd, inv, code))
+        {
+            return code;
+        }
+        options.resolve(inv);
+        render::RenderParams rp;
+        if (size.isSet())
+        {
+            std::tie(rp.width, rp.height) = parseSize(size.getValue());
+        }
+        const map::World w = loadWorld(file.getValue(), options, inv);
+        const map::Raster raster = map::rasterize(w, options.rasterParams());
+        const render::MapCanvas canvas = render::renderMap(raster, w, rp);
+        canvas.save(out.getValue());
+        inv.out << "wrote " << out.getValue() << " (" << canvas.image().cols << " x "
+                << canvas.image().rows << " px, map " << raster.width() << " x " << raster.height()
+                << " cells of " << core::formatNumber(m2mm(raster.resolution()), 2) << " mm)\n";
+        return kOk;
+    });
+}
+
+}  // namespace marco::cli

@@ -1,0 +1,85 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// marco: the headless MARCO Navigator tool. Exit codes: 0 success, 2 bad input, 1 anything else
+// (3: no path, for planning).
+#include "Cli.h"
+
+#include <cstring>
+#include <iostream>
+
+namespace
+{
+struct Command
+{
+    const char* group;
+    const char* name;
+    int (*run)(const marco::cli::Invocation&);
+    const char* summary;
+};
+
+constexpr Command kCommands[] = {
+    {"map", "info", marco::cli::mapInfo, "what a map holds (objects, bounds, free area, start, goals)"},
+    {"map", "check", marco::cli::mapCheck, "exit 0 if a map is valid, 2 with file:line: message if not"},
+    {"map", "render", marco::cli::mapRender, "draw a map to an image"},
+    {"map", "convert", marco::cli::mapConvert, "convert between map formats"},
+    {"config", "write", marco::cli::configWrite, "write the default INI files"},
+    {"bench", "map", marco::cli::benchMap, "time parsing and rasterising a generated world"},
+};
+
+void usage(std::ostream& o, const char* group = nullptr)
+{
+    o << "usage: marco <command> <subcommand> [options]   (marco <command> <subcommand> --help)\n\n";
+    for (const auto& c : kCommands)
+    {
+        if (group == nullptr || std::strcmp(group, c.group) == 0)
+        {
+            o << "  marco " << c.group << " " << c.name << std::string(16 - std::strlen(c.group) - std::strlen(c.name), ' ')
+              << c.summary << "\n";
+        }
+    }
+    o << "\nExit codes: 0 success, 2 bad input, 3 no path found, 1 anything else.\n";
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0)
+    {
+        usage(argc < 2 ? std::cerr : std::cout);
+        return argc < 2 ? marco::cli::kBadInput : marco::cli::kOk;
+    }
+    if (std::strcmp(argv[1], "--version") == 0)
+    {
+        std::cout << "marco " << MARCO_VERSION << "\n";
+        return marco::cli::kOk;
+    }
+    bool groupKnown = false;
+    for (const auto& c : kCommands)
+    {
+        if (std::strcmp(argv[1], c.group) != 0)
+        {
+            continue;
+        }
+        groupKnown = true;
+        if (argc >= 3 && std::strcmp(argv[2], c.name) == 0)
+        {
+            const marco::cli::Invocation inv{std::string("marco ") + c.group + " " + c.name,
+                                             std::vector<std::string>(argv + 3, argv + argc),
+                                             std::cout, std::cerr};
+            return c.run(inv);
+        }
+    }
+    if (groupKnown)
+    {
+        const bool help = argc >= 3 && (std::strcmp(argv[2], "--help") == 0 || std::strcmp(argv[2], "-h") == 0);
+        if (!help)
+        {
+            std::cerr << "marco " << argv[1] << ": unknown subcommand"
+                      << (argc >= 3 ? std::string(" '") + argv[2] + "'" : std::string()) << "\n\n";
+        }
+        usage(help ? std::cout : std::cerr, argv[1]);
+        return help ? marco::cli::kOk : marco::cli::kBadInput;
+    }
+    std::cerr << "marco: unknown command '" << argv[1] << "'\n\n";
+    usage(std::cerr);
+    return marco::cli::kBadInput;
+}

@@ -1,0 +1,44 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# Helpers shared by every library, app and test of the project.
+
+# Warnings for the project's own code (third-party headers come in as system includes).
+add_library(marco_warnings INTERFACE)
+target_compile_options(marco_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Woverloaded-virtual -Wcast-align
+  -Wformat=2 -Wimplicit-fallthrough $<$<BOOL:${MARCO_WERROR}>:-Werror>)
+install(TARGETS marco_warnings EXPORT marcoTargets)
+
+# marco_add_library(<name> SOURCES ... [PUBLIC_DEPS ...] [PRIVATE_DEPS ...])
+# Creates marco_<name> with alias marco::<name>; public headers live in include/marco/<name>/.
+function(marco_add_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
+  add_library(marco_${name} ${ARG_SOURCES})
+  add_library(marco::${name} ALIAS marco_${name})
+  target_include_directories(marco_${name} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+  target_link_libraries(marco_${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS}
+                        $<BUILD_INTERFACE:marco_warnings>)
+  set_target_properties(marco_${name} PROPERTIES EXPORT_NAME ${name} POSITION_INDEPENDENT_CODE ON)
+  install(TARGETS marco_${name} EXPORT marcoTargets ARCHIVE DESTINATION lib LIBRARY DESTINATION lib)
+  install(DIRECTORY include/ DESTINATION include)
+endfunction()
+
+# marco_add_tests(<lib> SOURCES ... [DEPS ...])
+# One GoogleTest binary per library; data beside the tests is found through MARCO_TEST_DATA_DIR,
+# the sample maps through MARCO_MAPS_DIR.
+function(marco_add_tests name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  if(NOT MARCO_BUILD_TESTS)
+    return()
+  endif()
+  add_executable(marco_${name}_tests ${ARG_SOURCES})
+  target_link_libraries(marco_${name}_tests PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main
+                        marco_warnings)
+  target_compile_definitions(marco_${name}_tests PRIVATE
+    MARCO_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    MARCO_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps"
+    MARCO_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
+    MARCO_MRPT_DATASETS_DIR="/usr/share/mrpt/datasets")
+  gtest_discover_tests(marco_${name}_tests DISCOVERY_TIMEOUT 60
+                       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endfunction()

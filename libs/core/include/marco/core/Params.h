@@ -1,0 +1,318 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// One field list per parameter struct drives INI load, INI save and the generated config files.
+//
+// A Params struct describes its fields once:
+//
+//   struct RasterParams {
+//       double resolution_mm{10.0};  //!< (Default=10 mm) cell size
+//       template <class Self, class Visitor>
+//       static void forEachField(Self& self, Visitor& v)
+//       { v("resolution_mm", self.resolution_mm, "Cell size of the occupancy grid, mm"); }
+//       void validate() const;   // throws ParamError naming the field
+//   };
+//
+// and loadParams / saveParams / paramsToIni do the rest. Field types: double, float, int,
+// unsigned, std::uint64_t, bool, std::string and enums registered with MRPT_ENUM_TYPE_BEGIN.
+#pragma once
+
+#include <marco/core/Diagnostic.h>
+#include <marco/core/TextParse.h>
+#include <mrpt/config/CConfigFileBase.h>
+#include <mrpt/typemeta/TEnumType.h>
+
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+namespace marco::core
+{
+/** Thrown by a Params struct's validate() for a bad value or combination. */
+class ParamError : public std::invalid_argument
+{
+public:
+    ParamError(std::string key, const std::string& message)
+        : std::invalid_argument(key + ": " + message), m_key(std::move(key)), m_message(message)
+    {
+    }
+    const std::string& key() const noexcept { return m_key; }
+    const std::string& message() const noexcept { return m_message; }
+
+private:
+    std::string m_key;
+    std::string m_message;
+};
+
+/** Throws ParamError(key, message) unless ok. For validate() implementations. */
+inline void requireParam(bool ok, const char* key, const std::string& message)
+{
+    if (!ok)
+    {
+        throw ParamError(key, message);
+    }
+}
+
+/** 1-based line of "key" inside "[section]" of an INI file, or 0 when not found. */
+int findIniLine(const std::string& ini_path, const std::string& section, const std::string& key);
+
+namespace detail
+{
+template <class E>
+std::map<std::string, E> enumNames()
+{
+    mrpt::typemeta::internal::bimap<E, std::string> m;
+    mrpt::typemeta::TEnumTypeFiller<E>::fill(m);
+    std::map<std::string, E> out;
+    for (const auto& kv : m)
+    {
+        out.emplace(kv.second, kv.first);
+    }
+    return out;
+}
+
+template <class T>
+std::string valueToText(const T& v)
+{
+    using U = std::remove_cv_t<T>;
+    if constexpr (std::is_same_v<U, bool>)
+    {
+        return v ? "true" : "false";
+    }
+    else if constexpr (std::is_same_v<U, std::string>)
+    {
+        return v;
+    }
+    else if constexpr (std::is_enum_v<U>)
+    {
+        return mrpt::typemeta::TEnumType<U>::value2name(v);
+    }
+    else if constexpr (std::is_floating_point_v<U>)
+    {
+        return formatNumber(static_cast<double>(v), 9);
+    }
+    else
+    {
+        static_assert(std::is_integral_v<U>, "unsupported parameter type");
+        return std::to_string(v);
+    }
+}
+
+/** Parses text into v; on failure returns a message like "'abc' is not a number". */
+template <class T>
+std::string textToValue(std::string_view text, T& v)
+{
+    using U = std::remove_cv_t<T>;
+    text = trim(text);
+    if constexpr (std::is_same_v<U, bool>)
+    {
+        if (text == "true" || text == "1" || text == "yes" || text == "on")
+        {
+            v = true;
+        }
+        else if (text == "false" || text == "0" || text == "no" || text == "off")
+        {
+            v = false;
+        }
+        else
+        {
+            return quoteForMessage(text) + " is not true or false";
+        }
+    }
+    else if constexpr (std::is_same_v<U, std::string>)
+    {
+        v = std::string(text);
+    }
+    else if constexpr (std::is_enum_v<U>)
+    {
+        const auto names = enumNames<U>();
+        const auto it = names.find(std::string(text));
+        if (it == names.end())
+        {
+            std::string allowed;
+            for (const auto& kv : names)
+            {
+                allowed += (allowed.empty() ? "" : ", ") + kv.first;
+            }
+            return quoteForMessage(text) + " is not one of: " + allowed;
+        }
+        v = it->second;
+    }
+    else if constexpr (std::is_floating_point_v<U>)
+    {
+        const auto d = parseDouble(text);
+        if (!d)
+        {
+            return quoteForMessage(text) + " is not a number";
+        }
+        v = static_cast<U>(*d);
+    }
+    else
+    {
+        static_assert(std::is_integral_v<U>, "unsupported parameter type");
+        const auto i = parseInt(text);
+        if (!i)
+        {
+            return quoteForMessage(text) + " is not a whole number";
+        }
+        if (*i < static_cast<std::int64_t>(std::numeric_limits<U>::min()) ||
+            (*i > 0 && static_cast<std::uint64_t>(*i) > std::numeric_limits<U>::max()))
+        {
+            return quoteForMessage(text) + " is out of range";
+        }
+        v = static_cast<U>(*i);
+    }
+    return {};
+}
+
+class LoadVisitor
+{
+public:
+    LoadVisitor(const mrpt::config::CConfigFileBase& cfg, std::string section, std::string source)
+        : m_cfg(cfg), m_section(std::move(section)), m_source(std::move(source))
+    {
+    }
+
+    template <class T>
+    void operator()(const char* key, T& value, const char* /*doc*/)
+    {
+        m_known.insert(key);
+        if (!m_cfg.keyExists(m_section, key))
+        {
+            return;
+        }
+        const std::string text = m_cfg.read_string(m_section, key, "");
+        T parsed = value;
+        const std::string problem = textToValue(text, parsed);
+        if (!problem.empty())
+        {
+            fail(key, problem);
+        }
+        value = parsed;
+    }
+
+    [[noreturn]] void fail(const std::string& key, const std::string& problem) const
+    {
+        const int line = m_source.empty() ? 0 : findIniLine(m_source, m_section, key);
+        throw InputError(m_source, line, "[" + m_section + "] " + key + ": " + problem);
+    }
+
+    std::vector<std::string> unknownKeys() const
+    {
+        std::vector<std::string> keys, unknown;
+        if (m_cfg.sectionExists(m_section))
+        {
+            m_cfg.getAllKeys(m_section, keys);
+        }
+        for (const auto& k : keys)
+        {
+            if (m_known.count(k) == 0)
+            {
+                unknown.push_back(k);
+            }
+        }
+        return unknown;
+    }
+
+private:
+    const mrpt::config::CConfigFileBase& m_cfg;
+    std::string m_section;
+    std::string m_source;
+    std::set<std::string> m_known;
+};
+
+struct TextVisitor
+{
+    std::ostringstream out;
+    template <class T>
+    void operator()(const char* key, const T& value, const char* doc)
+    {
+        out << "# " << doc << "\n" << key << " = " << valueToText(value) << "\n";
+    }
+};
+
+struct SaveVisitor
+{
+    mrpt::config::CConfigFileBase& cfg;
+    const std::string& section;
+    template <class T>
+    void operator()(const char* key, const T& value, const char* doc)
+    {
+        cfg.writeString(section, key, valueToText(value), -1, -1, doc);
+    }
+};
+
+struct KeyListVisitor
+{
+    std::vector<std::string> keys;
+    template <class T>
+    void operator()(const char* key, const T& /*value*/, const char* /*doc*/)
+    {
+        keys.emplace_back(key);
+    }
+};
+}  // namespace detail
+
+/** Loads every field of p present in [section]; absent keys keep their current value.
+ *  Then p.validate() runs. Bad values throw InputError naming source (the INI file, when
+ *  known), its line, the section and the key. Returns warnings for keys the struct does not
+ *  know (most often a typo). */
+template <class P>
+Diagnostics loadParams(P& p, const mrpt::config::CConfigFileBase& cfg, const std::string& section,
+                       const std::string& source = {})
+{
+    P candidate = p;
+    detail::LoadVisitor v(cfg, section, source);
+    P::forEachField(candidate, v);
+    try
+    {
+        candidate.validate();
+    }
+    catch (const ParamError& e)
+    {
+        v.fail(e.key(), e.message());
+    }
+    Diagnostics warnings;
+    for (const auto& k : v.unknownKeys())
+    {
+        const int line = source.empty() ? 0 : findIniLine(source, section, k);
+        warnings.push_back(makeWarning(source, line,
+                                       "[" + section + "] unknown key '" + k + "' is ignored"));
+    }
+    p = candidate;
+    return warnings;
+}
+
+/** Writes every field of p into [section], each with its documentation as a comment. */
+template <class P>
+void saveParams(const P& p, mrpt::config::CConfigFileBase& cfg, const std::string& section)
+{
+    detail::SaveVisitor v{cfg, section};
+    P::forEachField(p, v);
+}
+
+/** The INI text of one section: "[section]", then "# doc" and "key = value" per field. */
+template <class P>
+std::string paramsToIni(const P& p, const std::string& section)
+{
+    detail::TextVisitor v;
+    v.out << "[" << section << "]\n";
+    P::forEachField(p, v);
+    return v.out.str();
+}
+
+/** The keys of a Params struct, in declaration order. */
+template <class P>
+std::vector<std::string> paramKeys()
+{
+    detail::KeyListVisitor v;
+    const P p{};
+    P::forEachField(p, v);
+    return v.keys;
+}
+
+}  // namespace marco::core

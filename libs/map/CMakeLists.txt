@@ -1,0 +1,24 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# marco::map — the world model, every map format, and rasterisation to an occupancy grid.
+set(MARCO_MAP_PARSER_SOURCES
+  src/World.cpp src/ThesisFormat.cpp src/AriaFormat.cpp src/Geometry.cpp)
+marco_add_library(map
+  SOURCES ${MARCO_MAP_PARSER_SOURCES} src/GridFiles.cpp src/MapLoader.cpp src/Rasterizer.cpp
+  PUBLIC_DEPS marco::core mrpt::maps mrpt::math mrpt::poses
+  PRIVATE_DEPS mrpt::io mrpt::serialization opencv_core opencv_imgproc opencv_imgcodecs Boost::boost)
+target_include_directories(marco_map SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+
+marco_add_tests(map
+  SOURCES
+    tests/ThesisFormat_unittest.cpp
+    tests/AriaFormat_unittest.cpp
+    tests/GridFiles_unittest.cpp
+    tests/Rasterizer_unittest.cpp
+    tests/Geometry_unittest.cpp
+    tests/MapLoader_unittest.cpp
+    tests/SampleMaps_unittest.cpp
+  DEPS marco::map mrpt::io mrpt::serialization opencv_core opencv_imgcodecs)
+
+if(MARCO_BUILD_FUZZERS AND MARCO_BUILD_TESTS)
+  add_subdirectory(fuzz)
+endif()

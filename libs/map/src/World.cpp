@@ -1,0 +1,147 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <marco/map/World.h>
+#include <mrpt/maps/COccupancyGridMap2D.h>
+
+#include <algorithm>
+
+namespace marco::map
+{
+std::string codeText(ObjectCode code)
+{
+    switch (code)
+    {
+        case ObjectCode::Outline:
+            return "001";
+        case ObjectCode::Fixed:
+            return "002";
+        case ObjectCode::Movable:
+            return "003";
+    }
+    return "???";
+}
+
+std::string codeDescription(ObjectCode code)
+{
+    switch (code)
+    {
+        case ObjectCode::Outline:
+            return "room outline";
+        case ObjectCode::Fixed:
+            return "fixed object";
+        case ObjectCode::Movable:
+            return "movable object";
+    }
+    return "unknown";
+}
+
+std::string formatName(MapFormat f)
+{
+    switch (f)
+    {
+        case MapFormat::Thesis:
+            return "thesis world (.map + objects/*.dat)";
+        case MapFormat::Aria:
+            return "ARIA/MobileSim 2D-Map";
+        case MapFormat::MrptGridmap:
+            return "MRPT gridmap";
+        case MapFormat::RosYaml:
+            return "ROS map_server YAML";
+        case MapFormat::Image:
+            return "image";
+    }
+    return "unknown";
+}
+
+Polygon MapObject::worldPolygon() const
+{
+    Polygon out;
+    out.reserve(shape.size());
+    for (const auto& p : shape)
+    {
+        out.push_back(pose.composePoint(p));
+    }
+    return out;
+}
+
+void Bounds::extend(const mrpt::math::TPoint2D& p)
+{
+    if (!valid)
+    {
+        xmin = xmax = p.x;
+        ymin = ymax = p.y;
+        valid = true;
+        return;
+    }
+    xmin = std::min(xmin, p.x);
+    xmax = std::max(xmax, p.x);
+    ymin = std::min(ymin, p.y);
+    ymax = std::max(ymax, p.y);
+}
+
+void Bounds::merge(const Bounds& b)
+{
+    if (b.valid)
+    {
+        extend(mrpt::math::TPoint2D{b.xmin, b.ymin});
+        extend(mrpt::math::TPoint2D{b.xmax, b.ymax});
+    }
+}
+
+std::size_t World::countObjects(ObjectCode code) const
+{
+    if (code == ObjectCode::Outline)
+    {
+        return outline ? 1 : 0;
+    }
+    return static_cast<std::size_t>(std::count_if(objects.begin(), objects.end(),
+                                                  [code](const auto& o) { return o.code == code; }));
+}
+
+Bounds World::bounds(bool include_raster) const
+{
+    Bounds b;
+    if (outline)
+    {
+        for (const auto& p : outline->worldPolygon())
+        {
+            b.extend(p);
+        }
+    }
+    for (const auto& o : objects)
+    {
+        for (const auto& p : o.worldPolygon())
+        {
+            b.extend(p);
+        }
+    }
+    for (const auto& s : segments)
+    {
+        b.extend(s.a);
+        b.extend(s.b);
+    }
+    for (const auto& p : points)
+    {
+        b.extend(p);
+    }
+    if (start)
+    {
+        b.extend(start->translation());
+    }
+    for (const auto& g : goals)
+    {
+        b.extend(g.pose.translation());
+    }
+    if (raster && include_raster)
+    {
+        b.extend(mrpt::math::TPoint2D{raster->getXMin(), raster->getYMin()});
+        b.extend(mrpt::math::TPoint2D{raster->getXMax(), raster->getYMax()});
+    }
+    return b;
+}
+
+bool World::hasGeometry() const
+{
+    return outline || !objects.empty() || !segments.empty() || !points.empty() || raster;
+}
+
+}  // namespace marco::map

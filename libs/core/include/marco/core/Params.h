@@ -242,7 +242,7 @@ struct SaveVisitor
     template <class T>
     void operator()(const char* key, const T& value, const char* doc)
     {
-        cfg.writeString(section, key, valueToText(value), -1, -1, doc);
+        cfg.write(section, key, valueToText(value), -1, -1, doc);
     }
 };
 

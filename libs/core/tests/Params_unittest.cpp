@@ -1,0 +1,182 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <gtest/gtest.h>
+#include <marco/core/Params.h>
+#include <mrpt/config/CConfigFileMemory.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace demo
+{
+enum class Method
+{
+    PointByPoint,
+    PreGeneration
+};
+}
+MRPT_ENUM_TYPE_BEGIN(demo::Method)
+MRPT_FILL_ENUM_CUSTOM_NAME(demo::Method::PointByPoint, "point_by_point");
+MRPT_FILL_ENUM_CUSTOM_NAME(demo::Method::PreGeneration, "pre_generation");
+MRPT_ENUM_TYPE_END()
+
+namespace
+{
+using namespace marco::core;
+
+/** Every supported field type once. */
+struct DemoParams
+{
+    double distance_mm{1000.0};
+    float gain{4.0f};
+    int nodes{50};
+    unsigned neighbours{6};
+    std::uint64_t seed{42};
+    bool grid{false};
+    std::string label{"office"};
+    demo::Method method{demo::Method::PointByPoint};
+
+    template <class Self, class V>
+    static void forEachField(Self& s, V& v)
+    {
+        v("distance_mm", s.distance_mm, "Max connection distance, mm");
+        v("gain", s.gain, "Turn gain");
+        v("nodes", s.nodes, "Number of nodes");
+        v("neighbours", s.neighbours, "K neighbours");
+        v("seed", s.seed, "Random seed");
+        v("grid", s.grid, "Add a regular grid");
+        v("label", s.label, "A name");
+        v("method", s.method, "Connection method");
+    }
+    void validate() const
+    {
+        requireParam(nodes >= 2, "nodes", "must be at least 2 (the start and the goal)");
+    }
+    bool operator==(const DemoParams& o) const
+    {
+        return distance_mm == o.distance_mm && gain == o.gain && nodes == o.nodes &&
+               neighbours == o.neighbours && seed == o.seed && grid == o.grid && label == o.label &&
+               method == o.method;
+    }
+};
+
+DemoParams changed()
+{
+    DemoParams p;
+    p.distance_mm = 2000.5;
+    p.gain = 7.25f;
+    p.nodes = 200;
+    p.neighbours = 9;
+    p.seed = 123456789012345ull;
+    p.grid = true;
+    p.label = "lab";
+    p.method = demo::Method::PreGeneration;
+    return p;
+}
+}  // namespace
+
+TEST(Params, IniTextRoundTripsEveryFieldType)
+{
+    const DemoParams original = changed();
+    const std::string ini = paramsToIni(original, "roadmap");
+    EXPECT_NE(ini.find("# Max connection distance, mm\ndistance_mm = 2000.5\n"), std::string::npos);
+    EXPECT_NE(ini.find("method = pre_generation"), std::string::npos);
+
+    DemoParams loaded;
+    const mrpt::config::CConfigFileMemory cfg(ini);
+    const auto warnings = loadParams(loaded, cfg, "roadmap");
+    EXPECT_TRUE(warnings.empty());
+    EXPECT_TRUE(loaded == original);
+}
+
+TEST(Params, SaveThroughMrptConfigRoundTrips)
+{
+    const DemoParams original = changed();
+    mrpt::config::CConfigFileMemory cfg;
+    saveParams(original, cfg, "roadmap");
+    DemoParams loaded;
+    loadParams(loaded, cfg, "roadmap");
+    EXPECT_TRUE(loaded == original);
+    EXPECT_EQ(paramKeys<DemoParams>().size(), 8u);
+}
+
+TEST(Params, AbsentKeysKeepTheirValue)
+{
+    DemoParams p = changed();
+    const mrpt::config::CConfigFileMemory cfg("[roadmap]\nnodes = 70\n");
+    loadParams(p, cfg, "roadmap");
+    EXPECT_EQ(p.nodes, 70);
+    EXPECT_EQ(p.label, "lab");
+}
+
+TEST(Params, BadValuesNameSectionKeyFileAndLine)
+{
+    const auto path = (std::filesystem::path(::testing::TempDir()) / "marco_params.ini").string();
+    {
+        std::ofstream f(path);
+        f << "# demo\n[other]\nnodes = 1\n\n[roadmap]\ngain = 3\nnodes = many\n";
+    }
+    mrpt::config::CConfigFileMemory cfg(std::string("[other]\nnodes = 1\n[roadmap]\ngain = 3\nnodes = many\n"));
+    DemoParams p;
+    try
+    {
+        loadParams(p, cfg, "roadmap", path);
+        FAIL() << "no error";
+    }
+    catch (const InputError& e)
+    {
+        EXPECT_EQ(e.diagnostic().file, path);
+        EXPECT_EQ(e.diagnostic().line, 7);
+        EXPECT_EQ(e.diagnostic().message, "[roadmap] nodes: 'many' is not a whole number");
+    }
+    EXPECT_EQ(p.nodes, 50) << "a failed load leaves the struct as it was";
+    EXPECT_EQ(p.gain, 4.0f);
+    std::filesystem::remove(path);
+}
+
+TEST(Params, EveryTypeRejectsGarbage)
+{
+    for (const char* line : {"distance_mm = 1km", "gain = fast", "nodes = 3.5", "neighbours = -1",
+                             "seed = x", "grid = maybe", "method = astar"})
+    {
+        DemoParams p;
+        const mrpt::config::CConfigFileMemory cfg(std::string("[s]\n") + line + "\n");
+        EXPECT_THROW(loadParams(p, cfg, "s"), InputError) << line;
+    }
+    DemoParams p;
+    const mrpt::config::CConfigFileMemory cfg("[s]\nmethod = astar\n");
+    try
+    {
+        loadParams(p, cfg, "s");
+    }
+    catch (const InputError& e)
+    {
+        EXPECT_NE(std::string(e.what()).find("point_by_point"), std::string::npos)
+            << "lists the allowed values: " << e.what();
+    }
+}
+
+TEST(Params, ValidateFailuresNameTheField)
+{
+    DemoParams p;
+    const mrpt::config::CConfigFileMemory cfg("[s]\nnodes = 1\n");
+    try
+    {
+        loadParams(p, cfg, "s");
+        FAIL() << "no error";
+    }
+    catch (const InputError& e)
+    {
+        EXPECT_EQ(e.diagnostic().message, "[s] nodes: must be at least 2 (the start and the goal)");
+    }
+}
+
+TEST(Params, UnknownKeysAreWarnings)
+{
+    DemoParams p;
+    const mrpt::config::CConfigFileMemory cfg("[s]\nnodse = 70\nnodes = 80\n");
+    const auto w = loadParams(p, cfg, "s");
+    ASSERT_EQ(w.size(), 1u);
+    EXPECT_EQ(w[0].severity, Diagnostic::Severity::Warning);
+    EXPECT_NE(w[0].message.find("nodse"), std::string::npos);
+    EXPECT_EQ(p.nodes, 80);
+}

@@ -231,17 +231,17 @@ MapObject parseThesisObject(std::string_view text, const std::string& path,
     }
 
     const std::string what = o.code == ObjectCode::Outline ? "the room outline" : "the object";
-    if (std::abs(signedArea(o.shape)) < 1e-12)
-    {
-        warnings.push_back(core::makeWarning(path, countLine.number,
-                                             what + " '" + o.name + "' encloses no area"));
-    }
-    else if (selfIntersects(o.shape))
+    if (selfIntersects(o.shape))
     {
         warnings.push_back(core::makeWarning(
             path, countLine.number,
             what + " '" + o.name +
                 "' crosses itself: list its points in the order they are joined"));
+    }
+    else if (std::abs(signedArea(o.shape)) < 1e-12)
+    {
+        warnings.push_back(core::makeWarning(path, countLine.number,
+                                             what + " '" + o.name + "' encloses no area"));
     }
     return o;
 }

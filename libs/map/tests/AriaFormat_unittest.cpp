@@ -53,8 +53,9 @@ TEST(AriaMap, LinesPointsAndCairns)
     const World w = parseAriaMap(kLab, "lab.map", warnings);
     EXPECT_TRUE(warnings.empty()) << warnings[0].str();
     EXPECT_EQ(w.format, MapFormat::Aria);
-    ASSERT_EQ(w.segments.size(), 3u) << "2 LINES + the forbidden line";
-    EXPECT_NEAR(w.segments[1].b.y, 4.0, 1e-12);
+    ASSERT_EQ(w.segments.size(), 3u) << "the forbidden line, then the 2 LINES";
+    EXPECT_NEAR(w.segments[0].a.y, 0.2, 1e-12);
+    EXPECT_NEAR(w.segments[2].b.y, 4.0, 1e-12);
     ASSERT_EQ(w.points.size(), 2u);
     EXPECT_NEAR(w.points[1].x, -0.2, 1e-12);
     ASSERT_TRUE(w.start);

@@ -205,7 +205,9 @@ TEST(Rasterizer, FreeAreaMatchesExactGeometryOfTheOffice)
     const World& w = *l.world;
     const FreeArea exact = exactFreeArea(w, w.bounds());
     ASSERT_TRUE(exact.exact);
-    EXPECT_NEAR(exact.m2, 43.5 - 4.4871, 1e-3) << "L-shaped room minus its furniture";
+    // 43.5 m2 of L-shaped room minus cabinet 0.36, desks 2.56, bin 0.09, chairs 0.6075, the
+    // octagonal table 0.708 and the hexagonal person 0.16275 (their vertices as in the files)
+    EXPECT_NEAR(exact.m2, 39.01175, 1e-9);
     for (const double mm : {10.0, 25.0, 50.0})
     {
         const Raster r = rasterize(w, at(mm));
@@ -351,7 +353,10 @@ TEST(CellRaster, SegmentTraversalIsExact)
             double t0 = 0, t1 = 1;
             const double du = f.u(b.x) - f.u(a.x), dv = f.v(b.y) - f.v(a.y);
             const double p[4] = {-du, du, -dv, dv};
-            const double q[4] = {f.u(a.x) - i, i + 1 - f.u(a.x), f.v(a.y) - j, j + 1 - f.v(a.y)};
+            // the cell grown by the snap tolerance the traversal applies
+            const double g = kCellSnap;
+            const double q[4] = {f.u(a.x) - i + g, i + 1 + g - f.u(a.x), f.v(a.y) - j + g,
+                                 j + 1 + g - f.v(a.y)};
             bool meets = true;
             for (int k = 0; k < 4 && meets; ++k)
             {

@@ -58,8 +58,8 @@ TEST(MapCanvas, OnePixelPerCellWithYUp)
     EXPECT_EQ(pixelAt(c, 1.6, 0.6), bgr(pal.movable)) << "movable objects have their own shade";
     // y up: the top image row is the highest y
     const cv::Point2d top = c.toPixel({0.0, 1.1});
-    EXPECT_NEAR(top.y, 0.0, 1e-6);
-    EXPECT_NEAR(c.toPixel({-0.1, 0.0}).x, 0.0, 1e-6);
+    EXPECT_NEAR(top.y, 0.0, 1e-4);  // grid bounds are floats
+    EXPECT_NEAR(c.toPixel({-0.1, 0.0}).x, 0.0, 1e-4);
 }
 
 TEST(MapCanvas, FixedSizeLetterboxesAndKeepsTheTransform)
@@ -69,7 +69,7 @@ TEST(MapCanvas, FixedSizeLetterboxesAndKeepsTheTransform)
     const render::MapCanvas c(r, 440, 440);
     EXPECT_EQ(c.image().cols, 440);
     EXPECT_EQ(c.image().rows, 440);
-    EXPECT_NEAR(c.pixelsPerMetre(), 200.0, 1e-9);
+    EXPECT_NEAR(c.pixelsPerMetre(), 200.0, 1e-4);
     const render::Palette pal;
     EXPECT_EQ(c.image().at<cv::Vec3b>(5, 5), bgr(pal.background));
     EXPECT_EQ(pixelAt(c, 1.0, 0.8), bgr(pal.free));

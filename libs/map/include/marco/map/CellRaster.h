@@ -9,6 +9,8 @@
 //   on grid lines covers exactly its cells.
 // - segmentTouching: cells holding any point of the closed segment (point (x, y) belongs to
 //   cell floor). A zero-area obstacle (a wall line, a point) never vanishes.
+// Grid bounds come from MRPT as floats, so a coordinate within kCellSnap cells of a grid line
+// counts as on it: open intervals shrink by it, closed ones grow by it.
 #pragma once
 
 #include <mrpt/math/TPoint2D.h>
@@ -31,6 +33,10 @@ struct CellFrame
     double u(double x) const { return (x - x0) / res; }
     double v(double y) const { return (y - y0) / res; }
 };
+
+/** Tolerance, in cells, for coordinates that should sit on grid lines (float grid bounds
+ *  carry about 1e-5 cells of error on maps of a few thousand cells). */
+constexpr double kCellSnap = 1e-4;
 
 namespace detail
 {
@@ -57,8 +63,9 @@ void forEachSegmentCell(const mrpt::math::TPoint2D& a, const mrpt::math::TPoint2
 {
     const double u0 = f.u(a.x), v0 = f.v(a.y), u1 = f.u(b.x), v1 = f.v(b.y);
     const double vmin = std::min(v0, v1), vmax = std::max(v0, v1);
-    const double jloD = std::floor(vmin);
-    const double jhiD = closed ? std::floor(vmax) : std::ceil(vmax) - 1;
+    const double e = closed ? -kCellSnap : kCellSnap;
+    const double jloD = std::floor(vmin + e);
+    const double jhiD = closed ? std::floor(vmax - e) : std::ceil(vmax - e) - 1;
     if (jhiD < 0 || jloD > f.ny - 1 || jhiD < jloD)
     {
         return;
@@ -85,8 +92,8 @@ void forEachSegmentCell(const mrpt::math::TPoint2D& a, const mrpt::math::TPoint2
                 std::swap(ua, ub);
             }
         }
-        const double iloD = std::floor(ua);
-        const double ihiD = closed ? std::floor(ub) : std::ceil(ub) - 1;
+        const double iloD = std::floor(ua + e);
+        const double ihiD = closed ? std::floor(ub - e) : std::ceil(ub - e) - 1;
         if (ihiD < 0 || iloD > f.nx - 1 || ihiD < iloD)
         {
             continue;

@@ -1,0 +1,265 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// `marco` end to end: exit codes, messages, files written, round trips through every format.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+#include <string>
+
+namespace fs = std::filesystem;
+
+namespace
+{
+struct CliRun
+{
+    int code{-1};
+    std::string out;
+    std::string err;
+};
+
+std::string slurp(const fs::path& p)
+{
+    std::ifstream f(p);
+    std::stringstream s;
+    s << f.rdbuf();
+    return s.str();
+}
+
+class MarcoCli : public ::testing::Test
+{
+protected:
+    fs::path dir;
+
+    void SetUp() override
+    {
+        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+        dir = fs::path(::testing::TempDir()) / (std::string("marco_cli_") + info->name());
+        fs::remove_all(dir);
+        fs::create_directories(dir);
+    }
+    void TearDown() override { fs::remove_all(dir); }
+
+    std::string tmp(const std::string& name) const { return (dir / name).string(); }
+
+    CliRun marco(const std::string& args) const
+    {
+        const auto out = dir / "stdout.txt", err = dir / "stderr.txt";
+        const std::string cmd = std::string(MARCO_BIN) + " " + args + " >" + out.string() + " 2>" + err.string();
+        const int status = std::system(cmd.c_str());
+        CliRun r;
+        r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+        r.out = slurp(out);
+        r.err = slurp(err);
+        return r;
+    }
+
+    nlohmann::json info(const std::string& args) const
+    {
+        const CliRun r = marco("map info --json " + args);
+        EXPECT_EQ(r.code, 0) << r.err;
+        return nlohmann::json::parse(r.out);
+    }
+};
+
+const std::string kMaps = MARCO_MAPS_DIR;
+const std::string kOffice = kMaps + "/office/office.map";
+}  // namespace
+
+TEST_F(MarcoCli, InfoJsonOfTheOffice)
+{
+    const nlohmann::json j = info(kOffice);
+    EXPECT_EQ(j["format"], "thesis");
+    EXPECT_NEAR(j["free_area_m2"].get<double>(), 39.01175, 1e-6);
+    EXPECT_EQ(j["free_area_method"], "polygons");
+    EXPECT_EQ(j["bounds_mm"], nlohmann::json({0.0, 0.0, 8000.0, 6000.0}));
+    EXPECT_EQ(j["start"], nlohmann::json({1000.0, 1000.0, 90.0}));
+    EXPECT_EQ(j["objects"]["001"], 1);
+    EXPECT_EQ(j["objects"]["002"], 5);
+    EXPECT_EQ(j["objects"]["003"], 4);
+    EXPECT_TRUE(j["goals"].is_array() && j["goals"].empty());
+}
+
+TEST_F(MarcoCli, InfoTextAndOtherFormats)
+{
+    const CliRun r = marco("map info " + kOffice);
+    EXPECT_EQ(r.code, 0);
+    EXPECT_NE(r.out.find("free area: 39.012 m2 (exact)"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("1 room outline (001), 5 fixed (002), 4 movable (003)"), std::string::npos);
+
+    const nlohmann::json aria = info(kMaps + "/aria/lab.map");
+    EXPECT_EQ(aria["format"], "aria");
+    ASSERT_EQ(aria["goals"].size(), 2u);
+    EXPECT_EQ(aria["goals"][0]["name"], "Lab bench");
+    EXPECT_EQ(aria["goals"][1]["has_heading"], true);
+    EXPECT_EQ(aria["segments"], 15);
+    EXPECT_FALSE(aria["free_area_bounded"].get<bool>());
+
+    const nlohmann::json malaga = info(std::string(MARCO_MRPT_DATASETS_DIR) + "/2006-MalagaCampus.gridmap.gz");
+    EXPECT_EQ(malaga["format"], "gridmap");
+    EXPECT_EQ(malaga["grid"]["size"], nlohmann::json({1888, 2738}));
+    EXPECT_EQ(malaga["start"], nullptr);
+    EXPECT_GT(malaga["free_area_m2"].get<double>(), 1000.0);
+
+    const nlohmann::json blank = info(kMaps + "/blank/blank.map");
+    EXPECT_NEAR(blank["free_area_m2"].get<double>(), 100.0, 1e-4) << "the 10 m blank square (float cells)";
+    EXPECT_FALSE(blank["free_area_bounded"].get<bool>());
+}
+
+TEST_F(MarcoCli, CheckEverySampleMap)
+{
+    for (const char* m : {"office/office.map", "corridor/corridor.map", "table_legs/table_legs.map",
+                          "blank/blank.map", "aria/lab.map", "ros/two_rooms.yaml"})
+    {
+        const CliRun r = marco("map check " + kMaps + "/" + m);
+        EXPECT_EQ(r.code, 0) << m << ": " << r.err;
+        EXPECT_NE(r.out.find(": ok"), std::string::npos);
+        EXPECT_TRUE(r.err.empty()) << m << ": " << r.err;
+    }
+}
+
+TEST_F(MarcoCli, CheckReportsFileAndLine)
+{
+    fs::create_directories(dir / "objects");
+    std::ofstream(dir / "objects" / "box.dat") << "box\n002\n4\n(0,0)\n(10,0)\n(10,10)\n";
+    std::ofstream(dir / "bad.map") << "# a typo\n1\nbox 10 20 0\n0 0 0\n";
+    CliRun r = marco("map check " + tmp("bad.map"));
+    EXPECT_EQ(r.code, 2);
+    EXPECT_EQ(r.err.rfind(tmp("objects/box.dat") + ":6: ", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find("says it has 4 points but lists 3"), std::string::npos) << r.err;
+
+    std::ofstream(dir / "count.map") << "3\nbox 10 20 0\n0 0 0\n";
+    r = marco("map check " + tmp("count.map"));
+    EXPECT_EQ(r.code, 2);
+    EXPECT_EQ(r.err.rfind(tmp("count.map") + ":1: ", 0), 0u) << r.err;
+
+    std::ofstream(dir / "junk.map", std::ios::binary) << std::string("\x89PNG\r\n\x1a\n\0\0\0", 11);
+    r = marco("map check " + tmp("junk.map"));
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("not a text file"), std::string::npos) << r.err;
+
+    r = marco("map check " + tmp("absent.map"));
+    EXPECT_EQ(r.code, 2);
+    EXPECT_EQ(r.err, tmp("absent.map") + ": file not found\n");
+}
+
+TEST_F(MarcoCli, RenderWritesTheImage)
+{
+    CliRun r = marco("map render " + kOffice + " --out " + tmp("office.png"));
+    ASSERT_EQ(r.code, 0) << r.err;
+    cv::Mat img = cv::imread(tmp("office.png"));
+    EXPECT_EQ(img.cols, 900);
+    EXPECT_EQ(img.rows, 700);
+
+    r = marco("map render " + kOffice + " --out " + tmp("small.png") + " --size 400x300 --resolution 20");
+    ASSERT_EQ(r.code, 0) << r.err;
+    img = cv::imread(tmp("small.png"));
+    EXPECT_EQ(img.cols, 400);
+    EXPECT_EQ(img.rows, 300);
+
+    EXPECT_EQ(marco("map render " + kOffice + " --out " + tmp("x.png") + " --size big").code, 2);
+    EXPECT_EQ(marco("map render " + kOffice + " --out " + tmp("x.png") + " --resolution -3").code, 2);
+    EXPECT_EQ(marco("map render " + kOffice + " --out /nonexistent-dir/x.png").code, 1);
+    EXPECT_EQ(marco("map render " + kOffice).code, 2) << "--out is required";
+}
+
+TEST_F(MarcoCli, ConvertRoundTripsThroughEveryFormat)
+{
+    const nlohmann::json original = info(kOffice);
+
+    ASSERT_EQ(marco("map convert " + kOffice + " --to " + tmp("thesis/office.map")).code, 0);
+    const nlohmann::json thesis = info(tmp("thesis/office.map"));
+    EXPECT_NEAR(thesis["free_area_m2"].get<double>(), original["free_area_m2"].get<double>(), 1e-9);
+    EXPECT_EQ(thesis["objects"], original["objects"]);
+    EXPECT_EQ(thesis["start"], original["start"]);
+
+    // grid formats: the grid's free area is the rasterised one
+    ASSERT_EQ(marco("map convert " + kOffice + " --to " + tmp("office.gridmap.gz")).code, 0);
+    const nlohmann::json gridmap = info(tmp("office.gridmap.gz"));
+    EXPECT_EQ(gridmap["format"], "gridmap");
+    EXPECT_EQ(gridmap["grid"]["size"], nlohmann::json({900, 700}));
+    const double rasterFree = gridmap["free_area_m2"].get<double>();
+    EXPECT_NEAR(rasterFree, original["free_area_m2"].get<double>(), 0.5);
+
+    ASSERT_EQ(marco("map convert " + kOffice + " --to " + tmp("office.yaml")).code, 0);
+    EXPECT_TRUE(fs::exists(tmp("office.pgm")));
+    const nlohmann::json ros = info(tmp("office.yaml"));
+    EXPECT_EQ(ros["grid"]["size"], nlohmann::json({900, 700}));
+    EXPECT_NEAR(ros["free_area_m2"].get<double>(), rasterFree, 1e-9);
+
+    const CliRun png = marco("map convert " + kOffice + " --to " + tmp("office.png"));
+    ASSERT_EQ(png.code, 0);
+    EXPECT_NE(png.out.find("--image-resolution 10 --image-origin -500,-500"), std::string::npos) << png.out;
+    const nlohmann::json image = info(tmp("office.png") + " --image-resolution 10 --image-origin -500,-500");
+    EXPECT_EQ(image["bounds_mm"], gridmap["bounds_mm"]);
+    EXPECT_NEAR(image["free_area_m2"].get<double>(), rasterFree, 1e-9);
+
+    const CliRun refused = marco("map convert " + kMaps + "/aria/lab.map --to " + tmp("lab.map"));
+    EXPECT_EQ(refused.code, 2);
+    EXPECT_NE(refused.err.find("only polygon objects"), std::string::npos) << refused.err;
+    EXPECT_EQ(marco("map convert " + kOffice + " --to " + tmp("office.doc")).code, 2);
+}
+
+TEST_F(MarcoCli, ConfigFilesAreGeneratedFromTheDefaults)
+{
+    const CliRun r = marco("config write " + dir.string());
+    ASSERT_EQ(r.code, 0) << r.err;
+    for (const auto& entry : fs::directory_iterator(dir))
+    {
+        if (entry.path().extension() != ".ini")
+        {
+            continue;
+        }
+        const fs::path committed = fs::path(MARCO_CONFIG_DIR) / entry.path().filename();
+        ASSERT_TRUE(fs::exists(committed)) << committed << " is missing: run `marco config write config`";
+        EXPECT_EQ(slurp(entry.path()), slurp(committed))
+            << committed << " drifted from the code's defaults: run `marco config write config`";
+    }
+}
+
+TEST_F(MarcoCli, IniValuesAreCheckedAndNamed)
+{
+    std::ofstream(dir / "bad.ini") << "[raster]\nmargin_mm = 100\nresolution_mm = fine\n";
+    CliRun r = marco("map render " + kOffice + " --out " + tmp("x.png") + " --config " + tmp("bad.ini"));
+    EXPECT_EQ(r.code, 2);
+    EXPECT_EQ(r.err, tmp("bad.ini") + ":3: [raster] resolution_mm: 'fine' is not a number\n");
+
+    std::ofstream(dir / "typo.ini") << "[raster]\nresolutoin_mm = 20\n";
+    r = marco("map check " + kOffice + " --config " + tmp("typo.ini"));
+    EXPECT_EQ(r.code, 0);
+    EXPECT_NE(r.err.find(":2: warning: [raster] unknown key 'resolutoin_mm'"), std::string::npos) << r.err;
+
+    std::ofstream(dir / "coarse.ini") << "[raster]\nresolution_mm = 50\nmargin_mm = 0\n";
+    r = marco("map render " + kOffice + " --out " + tmp("c.png") + " --config " + tmp("coarse.ini"));
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(cv::imread(tmp("c.png")).cols, 160);
+}
+
+TEST_F(MarcoCli, HelpUsageAndUnknownCommands)
+{
+    for (const char* sub : {"map info", "map check", "map render", "map convert", "config write", "bench map"})
+    {
+        const CliRun r = marco(std::string(sub) + " --help");
+        EXPECT_EQ(r.code, 0) << sub;
+        EXPECT_NE(r.out.find("USAGE"), std::string::npos) << sub;
+    }
+    EXPECT_EQ(marco("--help").code, 0);
+    EXPECT_EQ(marco("").code, 2);
+    EXPECT_EQ(marco("fly").code, 2);
+    EXPECT_EQ(marco("map fly").code, 2);
+    EXPECT_EQ(marco("map info").code, 2) << "FILE is required";
+    EXPECT_EQ(marco("map info " + kOffice + " --bogus").code, 2);
+}
+
+TEST_F(MarcoCli, BenchMapRuns)
+{
+    const CliRun r = marco("bench map --objects 40 --side 8 --repeat 2");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("parse (read + objects)"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("rasterise"), std::string::npos);
+    EXPECT_EQ(marco("bench map --objects 0").code, 2);
+}

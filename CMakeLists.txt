@@ -46,4 +46,5 @@ endif()
 
 install(DIRECTORY maps/ DESTINATION share/marco/maps)
 install(DIRECTORY config/ DESTINATION share/marco/config)
+install(DIRECTORY share/icons/ DESTINATION share/icons/hicolor/scalable/apps)
 install(EXPORT marcoTargets NAMESPACE marco:: DESTINATION lib/cmake/marco)

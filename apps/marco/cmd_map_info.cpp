@@ -15,24 +15,6 @@ namespace marco::cli
 {
 namespace
 {
-std::string formatKey(map::MapFormat f)
-{
-    switch (f)
-    {
-        case map::MapFormat::Thesis:
-            return "thesis";
-        case map::MapFormat::Aria:
-            return "aria";
-        case map::MapFormat::MrptGridmap:
-            return "gridmap";
-        case map::MapFormat::RosYaml:
-            return "ros";
-        case map::MapFormat::Image:
-            return "image";
-    }
-    return "unknown";
-}
-
 nlohmann::ordered_json poseJson(const mrpt::math::TPose2D& p)
 {
     return {m2mm(p.x), m2mm(p.y), RAD2DEG(p.phi)};
@@ -87,7 +69,7 @@ int mapInfo(const Invocation& inv)
         {
             nlohmann::ordered_json j;
             j["file"] = file.getValue();
-            j["format"] = formatKey(w.format);
+            j["format"] = map::formatKey(w.format);
             j["objects"] = {{"001", w.countObjects(map::ObjectCode::Outline)},
                             {"002", w.countObjects(map::ObjectCode::Fixed)},
                             {"003", w.countObjects(map::ObjectCode::Movable)}};

@@ -336,8 +336,23 @@ World parseThesisWorld(std::string_view text, const std::string& path,
             pose = mrpt::math::TPose2D(mm2m(x), mm2m(y), DEG2RAD(h));
         }
 
+        // Problems inside an object file name that file and line, and where it was used.
+        auto noteReference = [&](const InputError& e)
+        {
+            core::Diagnostic d = e.diagnostic();
+            d.message += " (object used at " + path + ":" + std::to_string(ref.number) + ")";
+            return InputError(d);
+        };
         std::vector<std::string> lookedFor;
-        const std::optional<ObjectFile> file = resolver(name, lookedFor);
+        std::optional<ObjectFile> file;
+        try
+        {
+            file = resolver(name, lookedFor);
+        }
+        catch (const InputError& e)
+        {
+            throw noteReference(e);
+        }
         if (!file)
         {
             std::string message = "object '" + name + "' not found";
@@ -368,9 +383,7 @@ World parseThesisWorld(std::string_view text, const std::string& path,
             }
             catch (const InputError& e)
             {
-                core::Diagnostic d = e.diagnostic();
-                d.message += " (object used at " + path + ":" + std::to_string(ref.number) + ")";
-                throw InputError(d);
+                throw noteReference(e);
             }
         }
         MapObject o = cached->second;

@@ -52,6 +52,24 @@ std::string formatName(MapFormat f)
     return "unknown";
 }
 
+std::string formatKey(MapFormat f)
+{
+    switch (f)
+    {
+        case MapFormat::Thesis:
+            return "thesis";
+        case MapFormat::Aria:
+            return "aria";
+        case MapFormat::MrptGridmap:
+            return "gridmap";
+        case MapFormat::RosYaml:
+            return "ros";
+        case MapFormat::Image:
+            return "image";
+    }
+    return "unknown";
+}
+
 Polygon MapObject::worldPolygon() const
 {
     Polygon out;

@@ -373,3 +373,16 @@ TEST(ThesisFiles, MissingObjectFileListsTheFoldersTried)
     EXPECT_TRUE(contains(r.error->message, dir.file("objects/sofa.dat"))) << r.error->message;
     EXPECT_TRUE(contains(r.error->message, dir.file("Objetos/sofa.dat"))) << r.error->message;
 }
+
+TEST(ThesisFiles, UnreadableObjectFileNamesItAndItsReference)
+{
+    TempDir dir("binary_object");
+    dir.write("w.map", "1\nbox 0 0 0\n0 0 0\n");
+    dir.write("objects/box.dat", std::string("box\n002\0\0\x01", 10));
+    const LoadResult r = loadMap(dir.file("w.map"));
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error->file, dir.file("objects/box.dat"));
+    EXPECT_TRUE(contains(r.error->message, "not a text file")) << r.error->message;
+    EXPECT_TRUE(contains(r.error->message, "(object used at " + dir.file("w.map") + ":2)"))
+        << r.error->message;
+}

@@ -83,7 +83,10 @@ enum class MapFormat
     Image         //!< a plain image with a given resolution
 };
 
+/** A sentence for people: "thesis world (.map + objects/*.dat)". */
 std::string formatName(MapFormat f);
+/** A stable key for JSON and scripts: thesis, aria, gridmap, ros, image. */
+std::string formatKey(MapFormat f);
 
 /** A world as loaded from any supported file. Vector content (outline, objects, segments,
  *  points) and, for grid formats, a raster layer. The rasteriser draws the raster first, then

@@ -83,7 +83,7 @@ enum class MapFormat
     Image         //!< a plain image with a given resolution
 };
 
-/** A sentence for people: "thesis world (.map + objects/*.dat)". */
+/** A sentence for people, such as "MRPT gridmap". */
 std::string formatName(MapFormat f);
 /** A stable key for JSON and scripts: thesis, aria, gridmap, ros, image. */
 std::string formatKey(MapFormat f);

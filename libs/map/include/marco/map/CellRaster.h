@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -54,11 +55,30 @@ inline int clampIndex(double value, int n)
 }
 }  // namespace detail
 
-/** Calls fn(i, j) for every cell the segment a-b passes through (closed = false: open cell
- *  interiors only; closed = true: every cell holding a point of the segment). Cells outside
- *  the frame are skipped. */
+namespace detail
+{
+/** Calls fn(i, j); a callback that returns bool stops the walk by returning false. */
 template <class Fn>
-void forEachSegmentCell(const mrpt::math::TPoint2D& a, const mrpt::math::TPoint2D& b,
+bool visit(Fn& fn, int i, int j)
+{
+    if constexpr (std::is_same_v<decltype(fn(i, j)), bool>)
+    {
+        return fn(i, j);
+    }
+    else
+    {
+        fn(i, j);
+        return true;
+    }
+}
+}  // namespace detail
+
+/** Calls fn(i, j) for every cell the segment a-b passes through (closed = false: open cell
+ *  interiors only; closed = true: every cell holding a point of the segment), row by row from
+ *  the lower row up. Cells outside the frame are skipped. A callback returning bool stops
+ *  the walk by returning false; the function then returns false. */
+template <class Fn>
+bool forEachSegmentCell(const mrpt::math::TPoint2D& a, const mrpt::math::TPoint2D& b,
                         const CellFrame& f, bool closed, Fn&& fn)
 {
     const double u0 = f.u(a.x), v0 = f.v(a.y), u1 = f.u(b.x), v1 = f.v(b.y);
@@ -68,7 +88,7 @@ void forEachSegmentCell(const mrpt::math::TPoint2D& a, const mrpt::math::TPoint2
     const double jhiD = closed ? std::floor(vmax - e) : std::ceil(vmax - e) - 1;
     if (jhiD < 0 || jloD > f.ny - 1 || jhiD < jloD)
     {
-        return;
+        return true;
     }
     const int jlo = detail::clampIndex(jloD, f.ny);
     const int jhi = detail::clampIndex(jhiD, f.ny);
@@ -101,9 +121,13 @@ void forEachSegmentCell(const mrpt::math::TPoint2D& a, const mrpt::math::TPoint2
         const int ihi = detail::clampIndex(ihiD, f.nx);
         for (int i = detail::clampIndex(iloD, f.nx); i <= ihi; ++i)
         {
-            fn(i, j);
+            if (!detail::visit(fn, i, j))
+            {
+                return false;
+            }
         }
     }
+    return true;
 }
 
 /** Calls fn(i, j) for every cell whose centre is inside the closed polygon (non-zero

@@ -1,0 +1,98 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The robot's safety disc against an occupancy grid [6.2.1].
+//
+// Definitions (cell units; cell (i, j) centred at x0 + (i + ½)·res, y0 + (j + ½)·res):
+// - An obstacle cell is one whose free probability is not above `free_above` (occupied and
+//   unknown cells alike), and everything beyond the grid.
+// - The disc radius is the safety radius plus one cell diagonal, R = r + √2·res: an obstacle
+//   anywhere in a cell, the robot anywhere in a cell, and the disc still clears it.
+// - The cells of a segment are its exact closed traversal (map::forEachSegmentCell, closed).
+// - Reference (the thesis' morphological check): draw the swept area — a disc of R around
+//   the centre of every cell of the segment — in a buffer at the map's scale, and reject the
+//   link if any obstacle cell lies inside.
+// - Fast check: obstacles dilated once by R (an exact Euclidean distance transform), then only
+//   the segment's cells are looked up, first on 8 x 8 cell blocks known to be entirely clear.
+// Both compare the same integer squared distances, so they give the same answer; a seeded
+// property test proves it.
+#pragma once
+
+#include <marco/map/CellRaster.h>
+#include <mrpt/maps/COccupancyGridMap2D.h>
+#include <mrpt/math/TPoint2D.h>
+
+#include <cstdint>
+#include <vector>
+
+namespace marco::planner
+{
+/** What planners need from a map: point and segment validity for the robot's disc. */
+class ValidityChecker
+{
+public:
+    virtual ~ValidityChecker() = default;
+    virtual bool pointFree(const mrpt::math::TPoint2D& p) const = 0;
+    virtual bool segmentFree(const mrpt::math::TPoint2D& a, const mrpt::math::TPoint2D& b) const = 0;
+};
+
+class CollisionMap final : public ValidityChecker
+{
+public:
+    /** Prepares grid for a disc of safety_radius_m (m): dilation, clear blocks, and the
+     *  connected regions of free space. */
+    CollisionMap(const mrpt::maps::COccupancyGridMap2D& grid, double safety_radius_m,
+                 float free_above = 0.75f);
+
+    double safetyRadius() const { return m_safetyRadius; }
+    /** Safety radius plus one cell diagonal, m. */
+    double discRadius() const { return m_discRadius; }
+    const map::CellFrame& frame() const { return m_frame; }
+
+    bool pointFree(const mrpt::math::TPoint2D& p) const override;
+    bool segmentFree(const mrpt::math::TPoint2D& a, const mrpt::math::TPoint2D& b) const override;
+    /** The thesis' swept-area check: slow, the reference the fast one is proven against. */
+    bool segmentFreeReference(const mrpt::math::TPoint2D& a, const mrpt::math::TPoint2D& b) const;
+
+    /** Region (4-connected free cells) of a point, or -1 when the disc does not fit there.
+     *  Two points in different regions can never be joined by free segments. */
+    int region(const mrpt::math::TPoint2D& p) const;
+    /** Free cells of a region, as cell indices (j·nx + i). */
+    const std::vector<std::int32_t>& regionCells(int region) const;
+
+    bool insideGrid(const mrpt::math::TPoint2D& p) const;
+    bool obstacleCell(int i, int j) const { return m_obstacle[index(i, j)] != 0; }
+    bool blockedCell(int i, int j) const { return m_blocked[index(i, j)] != 0; }
+    /** Distance from the cell's centre to the nearest obstacle cell's centre, in cells. */
+    float obstacleDistance(int i, int j) const { return m_distance[index(i, j)]; }
+    const std::vector<std::uint8_t>& blockedMask() const { return m_blocked; }
+
+    /** Segment checks done so far (fast ones). */
+    std::uint64_t segmentChecks() const { return m_checks; }
+
+    mrpt::math::TPoint2D cellCentre(int i, int j) const
+    {
+        return {m_frame.x0 + (i + 0.5) * m_frame.res, m_frame.y0 + (j + 0.5) * m_frame.res};
+    }
+    std::size_t index(int i, int j) const
+    {
+        return static_cast<std::size_t>(j) * static_cast<std::size_t>(m_frame.nx) +
+               static_cast<std::size_t>(i);
+    }
+
+    static constexpr int kBlock = 8;  //!< side of the clear-block summary, cells
+
+private:
+    map::CellFrame m_frame;
+    map::CellFrame m_blockFrame;
+    double m_safetyRadius{0};
+    double m_discRadius{0};
+    std::int64_t m_discCells2{0};  //!< floor((R / res)²): the disc in squared cells
+    std::vector<std::uint8_t> m_obstacle;
+    std::vector<std::uint8_t> m_blocked;
+    std::vector<float> m_distance;
+    std::vector<std::uint8_t> m_blockClear;
+    std::vector<std::int32_t> m_region;
+    std::vector<std::vector<std::int32_t>> m_regionCells;
+    mutable std::uint64_t m_checks{0};
+};
+
+}  // namespace marco::planner

@@ -1,0 +1,79 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Plans a collision-free, smooth path on a map: roadmap, search, pruning, smoothing [6].
+#pragma once
+
+#include <marco/planner/CollisionMap.h>
+#include <marco/planner/GraphSearch.h>
+#include <marco/planner/PathPost.h>
+#include <marco/planner/PlannerParams.h>
+#include <marco/planner/Roadmap.h>
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace marco::planner
+{
+enum class PlanStatus
+{
+    Found,
+    NoPath,        //!< start and goal are in separate free regions: no path exists
+    StartBlocked,  //!< the robot's disc does not fit at the start
+    GoalBlocked,   //!< ... nor at the goal
+    NotFound,      //!< a path may exist, but the roadmap did not join start and goal
+    Cancelled
+};
+
+std::string statusKey(PlanStatus s);  //!< "found", "no_path", ...
+
+/** Milliseconds per phase. `prepare` (dilation, regions, passages) happens once per map and
+ *  safety radius and is cached: it is not part of `total`. */
+struct PhaseTimes
+{
+    double prepare{0}, roadmap{0}, search{0}, prune{0}, smooth{0}, total{0};
+};
+
+struct PlanResult
+{
+    PlanStatus status{PlanStatus::NotFound};
+    std::string message;                 //!< what happened, for people
+    std::vector<std::string> warnings;
+    mrpt::math::TPoint2D start, goal;
+    double safety_radius{0};             //!< m
+    Roadmap roadmap;
+    Path search_path, pruned_path, smoothed_path;
+    double search_length{0}, pruned_length{0}, smoothed_length{0};  //!< m
+    std::vector<mrpt::math::TPose2D> control_points;
+    int smoothing_repairs{0};
+    PhaseTimes time_ms;
+    std::uint64_t connection_checks{0};
+    SearchResult search;
+
+    bool found() const { return status == PlanStatus::Found; }
+};
+
+/** One map, many queries. Preparation for a safety radius is cached between queries. */
+class Planner
+{
+public:
+    explicit Planner(std::shared_ptr<const mrpt::maps::COccupancyGridMap2D> grid);
+
+    /** cancelled, when given, is polled between phases (and by the backtracking search). */
+    PlanResult plan(const mrpt::math::TPoint2D& start, const mrpt::math::TPoint2D& goal,
+                    const PlannerParams& params, const std::function<bool()>& cancelled = {});
+
+    /** The prepared map for a safety radius (m), built on first use. */
+    const CollisionMap& prepared(const PlannerParams& params, double* prepare_ms = nullptr);
+    const std::vector<Passage>& passages() const { return m_passages; }
+
+private:
+    std::shared_ptr<const mrpt::maps::COccupancyGridMap2D> m_grid;
+    std::unique_ptr<CollisionMap> m_map;
+    std::vector<Passage> m_passages;
+    double m_preparedRadius{-1};
+    double m_preparedPassageWidth{-1};
+    bool m_preparedPassages{false};
+};
+
+}  // namespace marco::planner

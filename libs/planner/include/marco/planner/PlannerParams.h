@@ -1,0 +1,178 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Every planning parameter of SPEC.md section 6 [6.2, A2.2.2], with the thesis' defaults.
+// INI sections: [robot], [roadmap], [search], [smoothing].
+#pragma once
+
+#include <marco/core/Params.h>
+#include <mrpt/typemeta/TEnumType.h>
+
+#include <cstdint>
+
+namespace marco::planner
+{
+enum class ConnectionMethod
+{
+    PointByPoint,  //!< each new node tries to join the earlier ones as it is generated
+    PreGeneration  //!< all nodes first, then the joins
+};
+
+enum class SearchMethod
+{
+    AStar,        //!< optimal graph search (the default)
+    Backtracking  //!< the thesis' path enumeration with its three limits
+};
+
+enum class SmoothingMethod
+{
+    None,
+    BSpline,     //!< uniform cubic B-spline with phantom end nodes (the default)
+    CornerArcs   //!< each corner replaced by a circular arc of fixed radius
+};
+
+struct RobotParams
+{
+    /** (Default=300 mm) radius of the robot's safety disc: the thesis' experiments. */
+    double safety_radius_mm{300.0};
+
+    template <class Self, class V>
+    static void forEachField(Self& s, V& v)
+    {
+        v("safety_radius_mm", s.safety_radius_mm, "Radius of the robot's safety disc, mm");
+    }
+    void validate() const;
+};
+
+struct RoadmapParams
+{
+    /** (Default=70) nodes, the start and the goal included: N - 2 are random. */
+    int nodes{70};
+    /** (Default=1000 mm) longest link. */
+    double max_connection_mm{1000.0};
+    /** (Default=2 mm) shortest link. */
+    double min_connection_mm{2.0};
+    /** (Default=point_by_point) when nodes try to join. */
+    ConnectionMethod method{ConnectionMethod::PointByPoint};
+    /** (Default=6) nearest nodes tried per node. */
+    int k_neighbours{6};
+    /** (Default=4) links per node at most. */
+    int max_connections{4};
+    /** (Default=0 = off) step of an extra regular grid of nodes, mm. */
+    double grid_step_mm{0.0};
+    /** (Default=false) the resolution window is on. */
+    bool window_enabled{false};
+    double window_x_mm{0.0};       //!< window centre, mm
+    double window_y_mm{0.0};       //!< window centre, mm
+    double window_width_mm{1000.0};
+    double window_height_mm{1000.0};
+    double window_angle_deg{0.0};  //!< rotation of the window about its centre
+    /** (Default=30 %) share of the random nodes placed inside the window. */
+    double window_percent{30.0};
+    /** (Default=true) add nodes in narrow passages found on the map (a deterministic
+     *  detector: free cells pinched between obstacles, grouped, nodes along their axis). */
+    bool passage_nodes{true};
+    /** (Default=150 mm) free gaps (after dilation) narrower than this are passages. */
+    double passage_width_mm{150.0};
+    /** (Default=1) random seed; the same seed gives the same roadmap. */
+    std::uint64_t seed{1};
+
+    template <class Self, class V>
+    static void forEachField(Self& s, V& v)
+    {
+        v("nodes", s.nodes, "Number of nodes, start and goal included (N - 2 are random)");
+        v("max_connection_mm", s.max_connection_mm, "Longest link between two nodes, mm");
+        v("min_connection_mm", s.min_connection_mm, "Shortest link between two nodes, mm");
+        v("method", s.method, "When nodes join: point_by_point or pre_generation");
+        v("k_neighbours", s.k_neighbours, "Nearest nodes each node tries to join");
+        v("max_connections", s.max_connections, "Links per node at most");
+        v("grid_step_mm", s.grid_step_mm, "Step of an extra regular grid of nodes, mm (0 = off)");
+        v("window_enabled", s.window_enabled, "Use the resolution window (true/false)");
+        v("window_x_mm", s.window_x_mm, "Resolution window centre x, mm");
+        v("window_y_mm", s.window_y_mm, "Resolution window centre y, mm");
+        v("window_width_mm", s.window_width_mm, "Resolution window width, mm");
+        v("window_height_mm", s.window_height_mm, "Resolution window height, mm");
+        v("window_angle_deg", s.window_angle_deg, "Resolution window rotation, degrees");
+        v("window_percent", s.window_percent, "Share of the random nodes inside the window, %");
+        v("passage_nodes", s.passage_nodes, "Add nodes in narrow passages found on the map (true/false)");
+        v("passage_width_mm", s.passage_width_mm, "Free gaps narrower than this are passages, mm");
+        v("seed", s.seed, "Random seed: the same seed gives the same roadmap");
+    }
+    void validate() const;
+};
+
+struct SearchParams
+{
+    /** (Default=astar) */
+    SearchMethod method{SearchMethod::AStar};
+    /** (Default=1 = the first path) backtracking: stop after this many paths. */
+    int max_paths{1};
+    /** (Default=100000) backtracking: safety bound on steps. */
+    int max_iterations{100000};
+    /** (Default=1000 ms) backtracking: time limit; the best path so far is returned. */
+    double max_time_ms{1000.0};
+
+    template <class Self, class V>
+    static void forEachField(Self& s, V& v)
+    {
+        v("method", s.method, "Graph search: astar (optimal) or backtracking (the thesis')");
+        v("max_paths", s.max_paths, "Backtracking: stop after this many paths (1 = the first)");
+        v("max_iterations", s.max_iterations, "Backtracking: most steps");
+        v("max_time_ms", s.max_time_ms, "Backtracking: time limit, ms (the best path so far is kept)");
+    }
+    void validate() const;
+};
+
+struct SmoothingParams
+{
+    /** (Default=bspline) */
+    SmoothingMethod method{SmoothingMethod::BSpline};
+    /** (Default=300 mm) corner_arcs: radius of each corner's arc. */
+    double corner_radius_mm{300.0};
+    /** (Default=true) tighten the pruned path towards the shortest one before smoothing. */
+    bool shorten{true};
+    /** (Default=20 mm) spacing of the points the smoothed curve is checked and returned at. */
+    double sample_step_mm{20.0};
+    /** (Default=200 mm) spacing of the control points for the path follower. */
+    double control_spacing_mm{200.0};
+
+    template <class Self, class V>
+    static void forEachField(Self& s, V& v)
+    {
+        v("method", s.method, "Smoothing: bspline, corner_arcs or none");
+        v("corner_radius_mm", s.corner_radius_mm, "corner_arcs: arc radius, mm");
+        v("shorten", s.shorten, "Tighten the pruned path towards the shortest one (true/false)");
+        v("sample_step_mm", s.sample_step_mm, "Spacing of the points of the smoothed curve, mm");
+        v("control_spacing_mm", s.control_spacing_mm, "Spacing of the follower's control points, mm");
+    }
+    void validate() const;
+};
+
+/** All planning parameters, as one INI file. */
+struct PlannerParams
+{
+    RobotParams robot;
+    RoadmapParams roadmap;
+    SearchParams search;
+    SmoothingParams smoothing;
+
+    /** Loads the four sections; returns warnings (unknown keys). Throws core::InputError. */
+    core::Diagnostics load(const mrpt::config::CConfigFileBase& cfg, const std::string& source = {});
+    std::string toIni() const;
+};
+
+}  // namespace marco::planner
+
+MRPT_ENUM_TYPE_BEGIN(marco::planner::ConnectionMethod)
+MRPT_FILL_ENUM_CUSTOM_NAME(marco::planner::ConnectionMethod::PointByPoint, "point_by_point");
+MRPT_FILL_ENUM_CUSTOM_NAME(marco::planner::ConnectionMethod::PreGeneration, "pre_generation");
+MRPT_ENUM_TYPE_END()
+
+MRPT_ENUM_TYPE_BEGIN(marco::planner::SearchMethod)
+MRPT_FILL_ENUM_CUSTOM_NAME(marco::planner::SearchMethod::AStar, "astar");
+MRPT_FILL_ENUM_CUSTOM_NAME(marco::planner::SearchMethod::Backtracking, "backtracking");
+MRPT_ENUM_TYPE_END()
+
+MRPT_ENUM_TYPE_BEGIN(marco::planner::SmoothingMethod)
+MRPT_FILL_ENUM_CUSTOM_NAME(marco::planner::SmoothingMethod::None, "none");
+MRPT_FILL_ENUM_CUSTOM_NAME(marco::planner::SmoothingMethod::BSpline, "bspline");
+MRPT_FILL_ENUM_CUSTOM_NAME(marco::planner::SmoothingMethod::CornerArcs, "corner_arcs");
+MRPT_ENUM_TYPE_END()

@@ -1,0 +1,197 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <marco/planner/CollisionMap.h>
+
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+
+namespace marco::planner
+{
+CollisionMap::CollisionMap(const mrpt::maps::COccupancyGridMap2D& grid, double safety_radius_m,
+                           float free_above)
+{
+    if (!(safety_radius_m >= 0))
+    {
+        throw std::invalid_argument("the safety radius cannot be negative");
+    }
+    const int nx = static_cast<int>(grid.getSizeX()), ny = static_cast<int>(grid.getSizeY());
+    m_frame = map::CellFrame{grid.getXMin(), grid.getYMin(), grid.getResolution(), nx, ny};
+    m_safetyRadius = safety_radius_m;
+    m_discRadius = safety_radius_m + std::sqrt(2.0) * m_frame.res;
+    const double rc = m_discRadius / m_frame.res;
+    m_discCells2 = static_cast<std::int64_t>(std::floor(rc * rc + 1e-9));
+
+    const std::size_t n = static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny);
+    m_obstacle.assign(n, 0);
+    cv::Mat notObstacle(ny, nx, CV_8UC1);
+    for (int j = 0; j < ny; ++j)
+    {
+        auto* row = notObstacle.ptr<std::uint8_t>(j);
+        for (int i = 0; i < nx; ++i)
+        {
+            const bool obstacle = !(grid.getCell(i, j) > free_above);
+            m_obstacle[index(i, j)] = obstacle ? 1 : 0;
+            row[i] = obstacle ? 0 : 1;
+        }
+    }
+
+    // Exact Euclidean distance of every cell centre to the nearest obstacle centre.
+    cv::Mat dist;
+    cv::distanceTransform(notObstacle, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+    m_distance.assign(n, 0.0f);
+    m_blocked.assign(n, 0);
+    cv::Mat clear(ny, nx, CV_8UC1);
+    for (int j = 0; j < ny; ++j)
+    {
+        const float* d = dist.ptr<float>(j);
+        auto* c = clear.ptr<std::uint8_t>(j);
+        for (int i = 0; i < nx; ++i)
+        {
+            const std::size_t k = index(i, j);
+            m_distance[k] = d[i];
+            // distances are square roots of whole numbers: recover the number exactly
+            const double dd = static_cast<double>(d[i]);
+            const bool blocked = dd * dd < static_cast<double>(m_discCells2) + 0.5;
+            m_blocked[k] = blocked ? 1 : 0;
+            c[i] = blocked ? 0 : 1;
+        }
+    }
+
+    // Clear 8 x 8 blocks.
+    const int bnx = (nx + kBlock - 1) / kBlock, bny = (ny + kBlock - 1) / kBlock;
+    m_blockFrame = map::CellFrame{m_frame.x0, m_frame.y0, m_frame.res * kBlock, bnx, bny};
+    m_blockClear.assign(static_cast<std::size_t>(bnx) * static_cast<std::size_t>(bny), 1);
+    for (int j = 0; j < ny; ++j)
+    {
+        for (int i = 0; i < nx; ++i)
+        {
+            if (m_blocked[index(i, j)])
+            {
+                m_blockClear[static_cast<std::size_t>(j / kBlock) * bnx + i / kBlock] = 0;
+            }
+        }
+    }
+
+    // Regions of free space (4-connected: a segment's closed traversal is 4-connected).
+    cv::Mat labels;
+    const int count = cv::connectedComponents(clear, labels, 4, CV_32S);
+    m_region.assign(n, -1);
+    m_regionCells.assign(static_cast<std::size_t>(std::max(0, count - 1)), {});
+    for (int j = 0; j < ny; ++j)
+    {
+        const std::int32_t* l = labels.ptr<std::int32_t>(j);
+        for (int i = 0; i < nx; ++i)
+        {
+            if (l[i] > 0)
+            {
+                m_region[index(i, j)] = l[i] - 1;
+                m_regionCells[static_cast<std::size_t>(l[i] - 1)].push_back(
+                    static_cast<std::int32_t>(index(i, j)));
+            }
+        }
+    }
+}
+
+bool CollisionMap::insideGrid(const mrpt::math::TPoint2D& p) const
+{
+    const double u = m_frame.u(p.x), v = m_frame.v(p.y);
+    return u >= 0 && v >= 0 && u < m_frame.nx && v < m_frame.ny;
+}
+
+bool CollisionMap::pointFree(const mrpt::math::TPoint2D& p) const
+{
+    if (!insideGrid(p))
+    {
+        return false;
+    }
+    const int i = static_cast<int>(m_frame.u(p.x)), j = static_cast<int>(m_frame.v(p.y));
+    return m_blocked[index(i, j)] == 0;
+}
+
+int CollisionMap::region(const mrpt::math::TPoint2D& p) const
+{
+    if (!insideGrid(p))
+    {
+        return -1;
+    }
+    return m_region[index(static_cast<int>(m_frame.u(p.x)), static_cast<int>(m_frame.v(p.y)))];
+}
+
+const std::vector<std::int32_t>& CollisionMap::regionCells(int r) const
+{
+    return m_regionCells.at(static_cast<std::size_t>(r));
+}
+
+bool CollisionMap::segmentFree(const mrpt::math::TPoint2D& a, const mrpt::math::TPoint2D& b) const
+{
+    ++m_checks;
+    if (!pointFree(a) || !pointFree(b))
+    {
+        return false;
+    }
+    // Every block holding a cell of the segment is in the blocks' own traversal.
+    const bool clearBlocks = map::forEachSegmentCell(
+        a, b, m_blockFrame, true,
+        [this](int i, int j) { return m_blockClear[static_cast<std::size_t>(j) * m_blockFrame.nx + i] != 0; });
+    if (clearBlocks)
+    {
+        return true;
+    }
+    return map::forEachSegmentCell(a, b, m_frame, true,
+                                   [this](int i, int j) { return m_blocked[index(i, j)] == 0; });
+}
+
+bool CollisionMap::segmentFreeReference(const mrpt::math::TPoint2D& a,
+                                        const mrpt::math::TPoint2D& b) const
+{
+    if (!insideGrid(a) || !insideGrid(b))
+    {
+        return false;
+    }
+    std::vector<std::pair<int, int>> cells;
+    map::forEachSegmentCell(a, b, m_frame, true, [&](int i, int j) { cells.emplace_back(i, j); });
+    const int r = static_cast<int>(std::floor(std::sqrt(static_cast<double>(m_discCells2))));
+    int imin = m_frame.nx, imax = -1, jmin = m_frame.ny, jmax = -1;
+    for (const auto& [i, j] : cells)
+    {
+        imin = std::min(imin, i);
+        imax = std::max(imax, i);
+        jmin = std::min(jmin, j);
+        jmax = std::max(jmax, j);
+    }
+    imin = std::max(0, imin - r);
+    jmin = std::max(0, jmin - r);
+    imax = std::min(m_frame.nx - 1, imax + r);
+    jmax = std::min(m_frame.ny - 1, jmax + r);
+    const int w = imax - imin + 1, h = jmax - jmin + 1;
+    // the swept area, drawn at the map's scale
+    std::vector<std::uint8_t> swept(static_cast<std::size_t>(w) * h, 0);
+    for (const auto& [ci, cj] : cells)
+    {
+        for (int dj = -r; dj <= r; ++dj)
+        {
+            for (int di = -r; di <= r; ++di)
+            {
+                const int i = ci + di, j = cj + dj;
+                if (di * di + dj * dj <= m_discCells2 && i >= imin && i <= imax && j >= jmin && j <= jmax)
+                {
+                    swept[static_cast<std::size_t>(j - jmin) * w + (i - imin)] = 1;
+                }
+            }
+        }
+    }
+    // combined with the map image: any obstacle inside?
+    for (int j = jmin; j <= jmax; ++j)
+    {
+        for (int i = imin; i <= imax; ++i)
+        {
+            if (swept[static_cast<std::size_t>(j - jmin) * w + (i - imin)] && m_obstacle[index(i, j)])
+            {
+                return false;
+            }
+        }
+    }
+    return true;
+}
+
+}  // namespace marco::planner

@@ -1,0 +1,202 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <marco/core/TextParse.h>
+#include <marco/core/Units.h>
+#include <marco/planner/Passages.h>
+#include <marco/planner/Planner.h>
+
+#include <chrono>
+
+namespace marco::planner
+{
+namespace
+{
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0)
+{
+    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+std::string mm(double m) { return core::formatNumber(m2mm(m), 0); }
+}  // namespace
+
+std::string statusKey(PlanStatus s)
+{
+    switch (s)
+    {
+        case PlanStatus::Found:
+            return "found";
+        case PlanStatus::NoPath:
+            return "no_path";
+        case PlanStatus::StartBlocked:
+            return "start_blocked";
+        case PlanStatus::GoalBlocked:
+            return "goal_blocked";
+        case PlanStatus::NotFound:
+            return "not_found";
+        case PlanStatus::Cancelled:
+            return "cancelled";
+    }
+    return "unknown";
+}
+
+Planner::Planner(std::shared_ptr<const mrpt::maps::COccupancyGridMap2D> grid) : m_grid(std::move(grid)) {}
+
+const CollisionMap& Planner::prepared(const PlannerParams& params, double* prepare_ms)
+{
+    const double radius = mm2m(params.robot.safety_radius_mm);
+    const double width = mm2m(params.roadmap.passage_width_mm);
+    const auto t0 = Clock::now();
+    if (!m_map || radius != m_preparedRadius)
+    {
+        m_map = std::make_unique<CollisionMap>(*m_grid, radius);
+        m_preparedRadius = radius;
+        m_preparedPassages = false;
+    }
+    if (params.roadmap.passage_nodes && (!m_preparedPassages || width != m_preparedPassageWidth))
+    {
+        m_passages = findPassages(*m_map, width, /*extension=*/radius,
+                                  /*spacing=*/0.5 * mm2m(params.roadmap.max_connection_mm));
+        m_preparedPassages = true;
+        m_preparedPassageWidth = width;
+    }
+    if (prepare_ms)
+    {
+        *prepare_ms = msSince(t0);
+    }
+    return *m_map;
+}
+
+PlanResult Planner::plan(const mrpt::math::TPoint2D& start, const mrpt::math::TPoint2D& goal,
+                         const PlannerParams& params, const std::function<bool()>& cancelled)
+{
+    PlanResult r;
+    r.start = start;
+    r.goal = goal;
+    r.safety_radius = mm2m(params.robot.safety_radius_mm);
+    const CollisionMap& map = prepared(params, &r.time_ms.prepare);
+    const std::uint64_t checks0 = map.segmentChecks();
+    const auto tTotal = Clock::now();
+    auto finish = [&](PlanStatus s, std::string message) -> PlanResult&
+    {
+        r.status = s;
+        r.message = std::move(message);
+        r.time_ms.total = msSince(tTotal);
+        r.connection_checks = map.segmentChecks() - checks0;
+        return r;
+    };
+    auto isCancelled = [&] { return cancelled && cancelled(); };
+
+    const std::string radius = mm(r.safety_radius) + " mm";
+    if (!map.pointFree(start))
+    {
+        return finish(PlanStatus::StartBlocked,
+                      "the robot (safety radius " + radius + ") does not fit at the start (" +
+                          mm(start.x) + ", " + mm(start.y) + ") mm: it is too close to an obstacle "
+                          "or off the map");
+    }
+    if (!map.pointFree(goal))
+    {
+        return finish(PlanStatus::GoalBlocked,
+                      "the robot (safety radius " + radius + ") does not fit at the goal (" +
+                          mm(goal.x) + ", " + mm(goal.y) + ") mm: it is too close to an obstacle "
+                          "or off the map");
+    }
+    const int region = map.region(start);
+    if (region != map.region(goal))
+    {
+        return finish(PlanStatus::NoPath,
+                      "no collision-free path exists: with a safety radius of " + radius +
+                          " the goal cannot be reached from the start (every way there is "
+                          "narrower than the robot)");
+    }
+
+    // roadmap
+    auto t0 = Clock::now();
+    const FreeSpaceSampler sampler(map, region);
+    RoadmapStats stats;
+    r.roadmap = buildRoadmap(map, sampler, start, goal,
+                             params.roadmap.passage_nodes ? m_passages : std::vector<Passage>{},
+                             map.frame(), params.roadmap, stats);
+    r.time_ms.roadmap = msSince(t0);
+    if (isCancelled())
+    {
+        return finish(PlanStatus::Cancelled, "cancelled");
+    }
+
+    // search
+    t0 = Clock::now();
+    if (params.search.method == SearchMethod::AStar)
+    {
+        r.search = aStar(r.roadmap, 0, 1);
+    }
+    else
+    {
+        r.search = backtrack(r.roadmap, 0, 1, params.search, [&] {
+            return isCancelled() ? 1e300 : msSince(t0);
+        });
+        if (r.search.stopped_by_limit)
+        {
+            r.warnings.push_back("the backtracking search stopped at a limit after " +
+                                 std::to_string(r.search.paths_found) +
+                                 " paths; the best one found so far is kept");
+        }
+    }
+    r.time_ms.search = msSince(t0);
+    if (r.search.path.empty())
+    {
+        return finish(PlanStatus::NotFound,
+                      "the roadmap did not join the start and the goal (" +
+                          std::to_string(r.roadmap.nodes.size()) + " nodes, " +
+                          std::to_string(r.roadmap.edges.size()) +
+                          " links): try more nodes, a longer connection distance, or a "
+                          "resolution window over the hard spot");
+    }
+    for (const int k : r.search.path)
+    {
+        r.search_path.push_back(r.roadmap.nodes[static_cast<std::size_t>(k)]);
+    }
+    r.search_length = r.search.length;
+
+    // prune
+    t0 = Clock::now();
+    r.pruned_path = pruneRedundant(r.search_path, map);
+    if (params.smoothing.shorten)
+    {
+        r.pruned_path = shortenPath(r.pruned_path, map, std::max(2 * map.frame().res, 0.05));
+    }
+    r.pruned_length = pathLength(r.pruned_path);
+    r.time_ms.prune = msSince(t0);
+
+    // smooth
+    t0 = Clock::now();
+    const double step = mm2m(params.smoothing.sample_step_mm);
+    SmoothResult s;
+    switch (params.smoothing.method)
+    {
+        case SmoothingMethod::BSpline:
+            s = smoothBSpline(r.pruned_path, map, step);
+            break;
+        case SmoothingMethod::CornerArcs:
+            s = smoothCornerArcs(r.pruned_path, map, mm2m(params.smoothing.corner_radius_mm), step);
+            break;
+        case SmoothingMethod::None:
+            s.curve = r.pruned_path;
+            break;
+    }
+    r.smoothed_path = std::move(s.curve);
+    r.smoothing_repairs = s.repairs;
+    if (s.repairs > 0)
+    {
+        r.warnings.push_back("the smoothed curve touched an obstacle; " + std::to_string(s.repairs) +
+                             " repair rounds tightened corners to keep it collision-free");
+    }
+    if (s.fell_back)
+    {
+        r.warnings.push_back("smoothing fell back to the straight path");
+    }
+    r.smoothed_length = pathLength(r.smoothed_path);
+    r.control_points = controlPoints(r.smoothed_path, mm2m(params.smoothing.control_spacing_mm));
+    r.time_ms.smooth = msSince(t0);
+    return finish(PlanStatus::Found, "path found: " + core::formatNumber(r.smoothed_length, 2) + " m");
+}
+
+}  // namespace marco::planner

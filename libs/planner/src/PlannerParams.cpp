@@ -1,0 +1,76 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <marco/planner/PlannerParams.h>
+
+namespace marco::planner
+{
+using core::requireParam;
+
+void RobotParams::validate() const
+{
+    requireParam(safety_radius_mm > 0 && safety_radius_mm < 100000, "safety_radius_mm",
+                 "must be between 0 and 100000 mm");
+}
+
+void RoadmapParams::validate() const
+{
+    requireParam(nodes >= 2 && nodes <= 1000000, "nodes",
+                 "must be at least 2 (the start and the goal) and at most 1000000");
+    requireParam(max_connection_mm > 0, "max_connection_mm", "must be positive");
+    requireParam(min_connection_mm >= 0 && min_connection_mm < max_connection_mm,
+                 "min_connection_mm", "must be between 0 and max_connection_mm");
+    requireParam(k_neighbours >= 1, "k_neighbours", "must be at least 1");
+    requireParam(max_connections >= 1, "max_connections", "must be at least 1");
+    requireParam(grid_step_mm >= 0, "grid_step_mm", "cannot be negative (0 turns the grid off)");
+    requireParam(window_width_mm > 0, "window_width_mm", "must be positive");
+    requireParam(window_height_mm > 0, "window_height_mm", "must be positive");
+    requireParam(window_percent >= 0 && window_percent <= 100, "window_percent",
+                 "must be between 0 and 100");
+    requireParam(passage_width_mm >= 0, "passage_width_mm", "cannot be negative");
+}
+
+void SearchParams::validate() const
+{
+    requireParam(max_paths >= 1, "max_paths", "must be at least 1");
+    requireParam(max_iterations >= 1, "max_iterations", "must be at least 1");
+    requireParam(max_time_ms > 0, "max_time_ms", "must be positive");
+}
+
+void SmoothingParams::validate() const
+{
+    requireParam(corner_radius_mm >= 0, "corner_radius_mm", "cannot be negative");
+    requireParam(sample_step_mm > 0, "sample_step_mm", "must be positive");
+    requireParam(control_spacing_mm > 0, "control_spacing_mm", "must be positive");
+}
+
+core::Diagnostics PlannerParams::load(const mrpt::config::CConfigFileBase& cfg,
+                                      const std::string& source)
+{
+    PlannerParams p = *this;
+    core::Diagnostics w;
+    for (auto&& d : core::loadParams(p.robot, cfg, "robot", source))
+    {
+        w.push_back(d);
+    }
+    for (auto&& d : core::loadParams(p.roadmap, cfg, "roadmap", source))
+    {
+        w.push_back(d);
+    }
+    for (auto&& d : core::loadParams(p.search, cfg, "search", source))
+    {
+        w.push_back(d);
+    }
+    for (auto&& d : core::loadParams(p.smoothing, cfg, "smoothing", source))
+    {
+        w.push_back(d);
+    }
+    *this = p;
+    return w;
+}
+
+std::string PlannerParams::toIni() const
+{
+    return core::paramsToIni(robot, "robot") + "\n" + core::paramsToIni(roadmap, "roadmap") + "\n" +
+           core::paramsToIni(search, "search") + "\n" + core::paramsToIni(smoothing, "smoothing");
+}
+
+}  // namespace marco::planner

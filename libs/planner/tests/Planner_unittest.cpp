@@ -1,0 +1,272 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "TestMaps.h"
+
+#include <gtest/gtest.h>
+#include <marco/map/MapLoader.h>
+#include <marco/planner/Planner.h>
+#include <mrpt/config/CConfigFileMemory.h>
+
+using namespace marco;
+using namespace marco::planner;
+using namespace marco::planner::test;
+using mrpt::math::TPoint2D;
+
+namespace
+{
+/** Every piece of a path, checked with the slow reference. */
+bool referenceFree(const CollisionMap& cm, const Path& p)
+{
+    for (std::size_t i = 1; i < p.size(); ++i)
+    {
+        if (!cm.segmentFreeReference(p[i - 1], p[i]))
+        {
+            return false;
+        }
+    }
+    return true;
+}
+
+std::shared_ptr<mrpt::maps::COccupancyGridMap2D> office()
+{
+    const map::LoadResult l = map::loadMap(MARCO_MAPS_DIR "/office/office.map");
+    EXPECT_TRUE(l.ok());
+    return std::make_shared<mrpt::maps::COccupancyGridMap2D>(map::rasterize(*l.world).grid);
+}
+}  // namespace
+
+TEST(Planner, OfficeFromTheStartPoseToTheFarCorner)
+{
+    Planner planner(office());
+    PlannerParams p;
+    const PlanResult r = planner.plan({1.0, 1.0}, {7.4, 5.4}, p);
+    ASSERT_TRUE(r.found()) << r.message;
+    const CollisionMap& cm = planner.prepared(p);
+    EXPECT_TRUE(referenceFree(cm, r.search_path));
+    EXPECT_TRUE(referenceFree(cm, r.pruned_path));
+    EXPECT_TRUE(referenceFree(cm, r.smoothed_path)) << "the smoothed curve is collision-free";
+    EXPECT_NEAR(r.smoothed_path.front().x, 1.0, 1e-12);
+    EXPECT_NEAR(r.smoothed_path.back().y, 5.4, 1e-12);
+    EXPECT_LE(r.pruned_length, r.search_length + 1e-9);
+    EXPECT_GE(r.pruned_length, (TPoint2D(7.4, 5.4) - TPoint2D(1.0, 1.0)).norm() - 1e-9);
+    EXPECT_EQ(r.roadmap.nodes[0], TPoint2D(1.0, 1.0));
+    EXPECT_EQ(r.roadmap.nodes[1], TPoint2D(7.4, 5.4));
+    EXPECT_GE(r.roadmap.nodes.size(), 70u);
+    ASSERT_GE(r.control_points.size(), 2u);
+    EXPECT_NEAR(r.control_points.back().x, 7.4, 1e-12);
+    EXPECT_GT(r.connection_checks, 0u);
+}
+
+TEST(Planner, SameSeedSameRoadmap)
+{
+    Planner planner(office());
+    PlannerParams p;
+    p.roadmap.seed = 7;
+    const PlanResult a = planner.plan({1.0, 1.0}, {7.4, 5.4}, p);
+    const PlanResult b = planner.plan({1.0, 1.0}, {7.4, 5.4}, p);
+    ASSERT_EQ(a.roadmap.nodes.size(), b.roadmap.nodes.size());
+    for (std::size_t i = 0; i < a.roadmap.nodes.size(); ++i)
+    {
+        ASSERT_EQ(a.roadmap.nodes[i], b.roadmap.nodes[i]);
+    }
+    EXPECT_EQ(a.roadmap.edges, b.roadmap.edges);
+    p.roadmap.seed = 8;
+    const PlanResult c = planner.plan({1.0, 1.0}, {7.4, 5.4}, p);
+    EXPECT_NE(a.roadmap.nodes[5], c.roadmap.nodes[5]);
+}
+
+TEST(Planner, BendsThroughADoorOnly40mmWiderThanTheRobot)
+{
+    // safety diameter 600 mm, door 640 mm; start and goal off the door's axis
+    const auto grid = gridOf(twoRooms(0.64, 2.6));
+    Planner planner(grid);
+    PlannerParams p;
+    int found = 0;
+    for (std::uint64_t seed = 1; seed <= 20; ++seed)
+    {
+        p.roadmap.seed = seed;
+        const PlanResult r = planner.plan({1.0, 0.8}, {7.0, 0.8}, p);
+        found += r.found();
+        if (r.found())
+        {
+            ASSERT_TRUE(referenceFree(planner.prepared(p), r.smoothed_path)) << "seed " << seed;
+            // it went through the door
+            bool crossed = false;
+            for (const auto& q : r.smoothed_path)
+            {
+                crossed |= q.x > 4.0 && q.x < 4.15 && std::abs(q.y - 2.6) < 0.03;
+            }
+            EXPECT_TRUE(crossed) << "seed " << seed;
+        }
+    }
+    EXPECT_EQ(found, 20);
+}
+
+TEST(Planner, SaysQuicklyWhenNoPathExists)
+{
+    const auto grid = gridOf(twoRooms(0.58));  // narrower than the 600 mm safety diameter
+    Planner planner(grid);
+    const PlanResult r = planner.plan({1.0, 1.0}, {7.0, 3.0}, PlannerParams{});
+    EXPECT_EQ(r.status, PlanStatus::NoPath);
+    EXPECT_EQ(statusKey(r.status), "no_path");
+    EXPECT_TRUE(r.roadmap.nodes.empty()) << "decided before building any roadmap";
+    EXPECT_NE(r.message.find("no collision-free path exists"), std::string::npos);
+}
+
+TEST(Planner, BlockedStartAndGoal)
+{
+    Planner planner(office());
+    EXPECT_EQ(planner.plan({0.1, 1.0}, {7.4, 5.4}, PlannerParams{}).status, PlanStatus::StartBlocked);
+    EXPECT_EQ(planner.plan({1.0, 1.0}, {1.0, 3.8}, PlannerParams{}).status, PlanStatus::GoalBlocked)
+        << "the goal is inside the cabinet";
+    EXPECT_EQ(planner.plan({1.0, 1.0}, {50.0, 50.0}, PlannerParams{}).status, PlanStatus::GoalBlocked);
+}
+
+TEST(Planner, NotFoundSuggestsAResolutionWindow)
+{
+    Planner planner(office());
+    PlannerParams p;
+    p.roadmap.nodes = 2;  // only start and goal, which do not see each other
+    p.roadmap.passage_nodes = false;
+    const PlanResult r = planner.plan({1.0, 1.0}, {7.4, 5.4}, p);
+    EXPECT_EQ(r.status, PlanStatus::NotFound);
+    EXPECT_NE(r.message.find("resolution window"), std::string::npos);
+}
+
+TEST(Planner, BacktrackingFindsAPathAndHonoursItsLimits)
+{
+    Planner planner(office());
+    PlannerParams p;
+    p.search.method = SearchMethod::Backtracking;
+    p.search.max_paths = 50;
+    const PlanResult r = planner.plan({1.0, 1.0}, {7.4, 5.4}, p);
+    ASSERT_TRUE(r.found()) << r.message;
+    EXPECT_GE(r.search.paths_found, 1u);
+
+    PlannerParams a = p;
+    a.search.method = SearchMethod::AStar;
+    const PlanResult optimal = planner.plan({1.0, 1.0}, {7.4, 5.4}, a);
+    EXPECT_GE(r.search_length, optimal.search_length - 1e-9) << "A* is optimal on the same roadmap";
+
+    p.search.max_iterations = 3;
+    const PlanResult limited = planner.plan({1.0, 1.0}, {7.4, 5.4}, p);
+    EXPECT_TRUE(limited.search.stopped_by_limit);
+    EXPECT_FALSE(limited.warnings.empty());
+}
+
+TEST(GraphSearch, BacktrackingTimeLimitKeepsTheBestSoFar)
+{
+    // a ladder graph with many paths; the injected clock runs out after the first check
+    Roadmap rm;
+    rm.addNode({0, 0}, NodeKind::Start);
+    rm.addNode({10, 0}, NodeKind::Goal);
+    for (int k = 0; k < 10; ++k)
+    {
+        rm.addNode({1.0 + k, 1}, NodeKind::Random);
+        rm.addNode({1.0 + k, -1}, NodeKind::Random);
+    }
+    rm.addEdge(0, 2);
+    rm.addEdge(0, 3);
+    for (int k = 0; k < 9; ++k)
+    {
+        rm.addEdge(2 + 2 * k, 4 + 2 * k);
+        rm.addEdge(3 + 2 * k, 5 + 2 * k);
+        rm.addEdge(2 + 2 * k, 3 + 2 * k);
+    }
+    rm.addEdge(20, 1);
+    rm.addEdge(21, 1);
+    SearchParams limits;
+    limits.max_paths = 1000000;
+    limits.max_time_ms = 5;
+    double clock = 0;
+    const SearchResult r = backtrack(rm, 0, 1, limits, [&] { return clock += 1.0; });
+    EXPECT_TRUE(r.stopped_by_limit);
+    ASSERT_FALSE(r.path.empty()) << "the best path found before the limit";
+    EXPECT_EQ(r.path.front(), 0);
+    EXPECT_EQ(r.path.back(), 1);
+    const SearchResult best = aStar(rm, 0, 1);
+    EXPECT_GE(r.length, best.length - 1e-12);
+}
+
+TEST(Planner, PreGenerationGridAndWindow)
+{
+    Planner planner(office());
+    PlannerParams p;
+    p.roadmap.method = ConnectionMethod::PreGeneration;
+    p.roadmap.grid_step_mm = 1000;
+    p.roadmap.window_enabled = true;
+    p.roadmap.window_x_mm = 6500;
+    p.roadmap.window_y_mm = 4500;
+    p.roadmap.window_width_mm = 1500;
+    p.roadmap.window_height_mm = 800;
+    p.roadmap.window_angle_deg = 30;
+    p.roadmap.window_percent = 50;
+    const PlanResult r = planner.plan({1.0, 1.0}, {7.4, 5.4}, p);
+    ASSERT_TRUE(r.found()) << r.message;
+    std::size_t grid = 0, window = 0;
+    const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);
+    for (std::size_t i = 0; i < r.roadmap.nodes.size(); ++i)
+    {
+        if (r.roadmap.kinds[i] == NodeKind::Grid)
+        {
+            ++grid;
+        }
+        if (r.roadmap.kinds[i] == NodeKind::Window)
+        {
+            ++window;
+            const double dx = r.roadmap.nodes[i].x - 6.5, dy = r.roadmap.nodes[i].y - 4.5;
+            EXPECT_LE(std::abs(c * dx + s * dy), 0.75 + 1e-9);
+            EXPECT_LE(std::abs(-s * dx + c * dy), 0.4 + 1e-9);
+        }
+    }
+    EXPECT_GT(grid, 20u);
+    EXPECT_EQ(window, 34u) << "half of the 68 random nodes";
+}
+
+TEST(PlannerParams, IniRoundTripOfEverySection)
+{
+    PlannerParams p;
+    p.robot.safety_radius_mm = 250;
+    p.roadmap.nodes = 200;
+    p.roadmap.max_connection_mm = 2000;
+    p.roadmap.min_connection_mm = 5;
+    p.roadmap.method = ConnectionMethod::PreGeneration;
+    p.roadmap.k_neighbours = 9;
+    p.roadmap.max_connections = 6;
+    p.roadmap.grid_step_mm = 500;
+    p.roadmap.window_enabled = true;
+    p.roadmap.window_x_mm = -100;
+    p.roadmap.window_y_mm = 200;
+    p.roadmap.window_width_mm = 300;
+    p.roadmap.window_height_mm = 400;
+    p.roadmap.window_angle_deg = 12.5;
+    p.roadmap.window_percent = 70;
+    p.roadmap.passage_nodes = false;
+    p.roadmap.passage_width_mm = 99;
+    p.roadmap.seed = 1234567890123ull;
+    p.search.method = SearchMethod::Backtracking;
+    p.search.max_paths = 3;
+    p.search.max_iterations = 77;
+    p.search.max_time_ms = 12.5;
+    p.smoothing.method = SmoothingMethod::CornerArcs;
+    p.smoothing.corner_radius_mm = 150;
+    p.smoothing.shorten = false;
+    p.smoothing.sample_step_mm = 5;
+    p.smoothing.control_spacing_mm = 100;
+    PlannerParams q;
+    const auto warnings = q.load(mrpt::config::CConfigFileMemory(p.toIni()));
+    EXPECT_TRUE(warnings.empty());
+    EXPECT_EQ(q.toIni(), p.toIni());
+    EXPECT_EQ(q.roadmap.seed, p.roadmap.seed);
+    EXPECT_EQ(q.roadmap.method, ConnectionMethod::PreGeneration);
+    EXPECT_EQ(q.smoothing.method, SmoothingMethod::CornerArcs);
+    EXPECT_EQ(q.search.max_time_ms, 12.5);
+
+    for (const char* bad : {"[roadmap]\nnodes = 1\n", "[roadmap]\nmethod = random\n",
+                            "[robot]\nsafety_radius_mm = -1\n", "[search]\nmax_paths = 0\n",
+                            "[smoothing]\nsample_step_mm = 0\n",
+                            "[roadmap]\nmin_connection_mm = 5000\n"})
+    {
+        PlannerParams r;
+        EXPECT_THROW(r.load(mrpt::config::CConfigFileMemory(std::string(bad))), core::InputError) << bad;
+    }
+}

@@ -1,0 +1,49 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Worlds built in code for the planner's tests.
+#pragma once
+
+#include <marco/map/Rasterizer.h>
+
+#include <memory>
+
+namespace marco::planner::test
+{
+inline map::MapObject box(double x, double y, double w, double h, double phi = 0)
+{
+    map::MapObject o;
+    o.name = "box";
+    o.code = map::ObjectCode::Fixed;
+    o.shape = {{0, 0}, {w, 0}, {w, h}, {0, h}};
+    o.pose = mrpt::math::TPose2D(x, y, phi);
+    return o;
+}
+
+inline map::MapObject room(double w, double h)
+{
+    map::MapObject o;
+    o.name = "room";
+    o.code = map::ObjectCode::Outline;
+    o.shape = {{0, 0}, {w, 0}, {w, h}, {0, h}};
+    return o;
+}
+
+inline std::shared_ptr<mrpt::maps::COccupancyGridMap2D> gridOf(const map::World& w, double res_mm = 10)
+{
+    map::RasterParams p;
+    p.resolution_mm = res_mm;
+    p.margin_mm = 100;
+    return std::make_shared<mrpt::maps::COccupancyGridMap2D>(map::rasterize(w, p).grid);
+}
+
+/** Two 4 x 4 m rooms side by side, split by a 150 mm wall at x = 4 m with a door of
+ *  `door` metres centred at y = door_y. */
+inline map::World twoRooms(double door, double door_y = 2.0)
+{
+    map::World w;
+    w.outline = room(8.15, 4.0);
+    w.objects.push_back(box(4.0, 0.0, 0.15, door_y - door / 2));
+    w.objects.push_back(box(4.0, door_y + door / 2, 0.15, 4.0 - (door_y + door / 2)));
+    return w;
+}
+
+}  // namespace marco::planner::test

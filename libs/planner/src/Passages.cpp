@@ -10,46 +10,51 @@ namespace marco::planner
 {
 namespace
 {
-/** Run length of free cells through every free cell along direction (di, dj). */
-void runLengths(const CollisionMap& m, int di, int dj, std::vector<float>& minRun)
+/** Along one direction, for every free cell: the length of the run of free cells through it
+ *  and how far the run goes on either side of it (cells times the step length). */
+struct Runs
+{
+    std::vector<float> total, before, after;
+};
+
+Runs runLengths(const CollisionMap& m, int di, int dj)
 {
     const auto& f = m.frame();
-    const double step = std::sqrt(static_cast<double>(di * di + dj * dj));
-    // start cells of every line in this direction: those whose predecessor is outside
-    std::vector<std::pair<int, int>> starts;
+    const std::size_t n = static_cast<std::size_t>(f.nx) * static_cast<std::size_t>(f.ny);
+    Runs r{std::vector<float>(n, 0.0f), std::vector<float>(n, 0.0f), std::vector<float>(n, 0.0f)};
+    const float step = static_cast<float>(std::sqrt(static_cast<double>(di * di + dj * dj)));
+    std::vector<std::size_t> run;
+    auto inside = [&](int i, int j) { return i >= 0 && j >= 0 && i < f.nx && j < f.ny; };
     for (int j = 0; j < f.ny; ++j)
     {
         for (int i = 0; i < f.nx; ++i)
         {
-            const int pi = i - di, pj = j - dj;
-            if (pi < 0 || pj < 0 || pi >= f.nx || pj >= f.ny)
+            if (inside(i - di, j - dj))
             {
-                starts.emplace_back(i, j);
+                continue;  // not the first cell of a line in this direction
+            }
+            int ci = i, cj = j;
+            while (inside(ci, cj))
+            {
+                run.clear();
+                while (inside(ci, cj) && !m.blockedCell(ci, cj))
+                {
+                    run.push_back(m.index(ci, cj));
+                    ci += di;
+                    cj += dj;
+                }
+                for (std::size_t k = 0; k < run.size(); ++k)
+                {
+                    r.total[run[k]] = static_cast<float>(run.size()) * step;
+                    r.before[run[k]] = static_cast<float>(k) * step;
+                    r.after[run[k]] = static_cast<float>(run.size() - 1 - k) * step;
+                }
+                ci += di;
+                cj += dj;
             }
         }
     }
-    std::vector<std::size_t> run;
-    for (const auto& [si, sj] : starts)
-    {
-        int i = si, j = sj;
-        while (i >= 0 && j >= 0 && i < f.nx && j < f.ny)
-        {
-            run.clear();
-            while (i >= 0 && j >= 0 && i < f.nx && j < f.ny && !m.blockedCell(i, j))
-            {
-                run.push_back(m.index(i, j));
-                i += di;
-                j += dj;
-            }
-            const float len = static_cast<float>(run.size() * step);
-            for (const std::size_t k : run)
-            {
-                minRun[k] = std::min(minRun[k], len);
-            }
-            i += di;
-            j += dj;
-        }
-    }
+    return r;
 }
 }  // namespace
 
@@ -58,20 +63,39 @@ std::vector<Passage> findPassages(const CollisionMap& m, double width, double ex
 {
     const auto& f = m.frame();
     const float maxRun = static_cast<float>(width / f.res);
-    std::vector<float> minRun(static_cast<std::size_t>(f.nx) * f.ny, 1e30f);
-    runLengths(m, 1, 0, minRun);
-    runLengths(m, 0, 1, minRun);
-    runLengths(m, 1, 1, minRun);
-    runLengths(m, 1, -1, minRun);
-
+    // directions: horizontal, vertical and the two diagonals; each one's perpendicular
+    const int dirs[4][2] = {{1, 0}, {0, 1}, {1, 1}, {1, -1}};
+    const int perpendicular[4] = {1, 0, 3, 2};
+    std::vector<Runs> runs;
+    for (const auto& d : dirs)
+    {
+        runs.push_back(runLengths(m, d[0], d[1]));
+    }
+    // Pinched: a short run across (along d), and free space on BOTH sides along the
+    // perpendicular. The second test tells a passage from a room's concave corner, where the
+    // diagonal across is short too but one side runs into the corner.
+    const float minSide = std::max(2.0f, 0.5f * maxRun);
     cv::Mat pinched(f.ny, f.nx, CV_8UC1, cv::Scalar(0));
     for (int j = 0; j < f.ny; ++j)
     {
         auto* row = pinched.ptr<std::uint8_t>(j);
         for (int i = 0; i < f.nx; ++i)
         {
+            if (m.blockedCell(i, j))
+            {
+                continue;
+            }
             const std::size_t k = m.index(i, j);
-            row[i] = (!m.blockedCell(i, j) && minRun[k] <= maxRun) ? 1 : 0;
+            for (int d = 0; d < 4; ++d)
+            {
+                const Runs& across = runs[static_cast<std::size_t>(d)];
+                const Runs& along = runs[static_cast<std::size_t>(perpendicular[d])];
+                if (across.total[k] <= maxRun && along.before[k] >= minSide && along.after[k] >= minSide)
+                {
+                    row[i] = 1;
+                    break;
+                }
+            }
         }
     }
     cv::Mat labels;
@@ -163,7 +187,8 @@ std::vector<Passage> findPassages(const CollisionMap& m, double width, double ex
             const double t = stations == 0 ? 0.5 * (tmin + tmax) : tmin + length * s / stations;
             if (const auto r = ridge(t))
             {
-                if (m.pointFree(*r))
+                const bool repeated = !ridgePoints.empty() && (*r - ridgePoints.back()).norm() < 2 * f.res;
+                if (m.pointFree(*r) && !repeated)
                 {
                     ridgePoints.push_back(*r);
                 }

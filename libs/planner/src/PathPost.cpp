@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 namespace marco::planner
 {
@@ -68,13 +69,10 @@ Path pruneRedundant(const Path& path, const ValidityChecker& checker)
     return p;
 }
 
-Path shortenPath(const Path& path, const ValidityChecker& checker, double step)
+namespace
 {
-    if (path.size() < 3)
-    {
-        return path;
-    }
-    // 1) subdivide, so that the taut path may bend anywhere along the original
+Path subdivide(const Path& path, double step)
+{
     Path dense;
     for (std::size_t i = 0; i + 1 < path.size(); ++i)
     {
@@ -86,7 +84,12 @@ Path shortenPath(const Path& path, const ValidityChecker& checker, double step)
         }
     }
     dense.push_back(path.back());
-    // 2) from each kept point, the farthest point it sees
+    return dense;
+}
+
+/** From each kept point, the farthest later point it sees. */
+Path farthestVisible(const Path& dense, const ValidityChecker& checker)
+{
     Path taut = {dense.front()};
     std::size_t i = 0;
     while (i + 1 < dense.size())
@@ -99,34 +102,109 @@ Path shortenPath(const Path& path, const ValidityChecker& checker, double step)
         taut.push_back(dense[j]);
         i = j;
     }
-    // 3) slide each corner towards its neighbours' line while both links stay free
-    for (int pass = 0; pass < 4; ++pass)
+    return taut;
+}
+
+/** Slides each corner towards the line of its neighbours while both links stay free. */
+void slideCorners(Path& taut, const ValidityChecker& checker)
+{
+    for (std::size_t k = 1; k + 1 < taut.size(); ++k)
     {
-        for (std::size_t k = 1; k + 1 < taut.size(); ++k)
+        const TPoint2D a = taut[k - 1], b = taut[k + 1], v = taut[k];
+        const TPoint2D ab = b - a;
+        const double t = std::clamp(((v - a).x * ab.x + (v - a).y * ab.y) / std::max(1e-12, ab.sqrNorm()), 0.0, 1.0);
+        const TPoint2D target = a + ab * t;
+        double lo = 0, hi = 1;
+        for (int it = 0; it < 10; ++it)
         {
-            const TPoint2D a = taut[k - 1], b = taut[k + 1], v = taut[k];
-            const TPoint2D ab = b - a;
-            const double t = std::clamp(((v - a).x * ab.x + (v - a).y * ab.y) / std::max(1e-12, ab.sqrNorm()), 0.0, 1.0);
-            const TPoint2D target = a + ab * t;
-            double lo = 0, hi = 1;
-            for (int it = 0; it < 10; ++it)
+            const double mid = 0.5 * (lo + hi);
+            const TPoint2D q = v + (target - v) * mid;
+            if (checker.segmentFree(a, q) && checker.segmentFree(q, b))
             {
-                const double mid = 0.5 * (lo + hi);
-                const TPoint2D q = v + (target - v) * mid;
-                if (checker.segmentFree(a, q) && checker.segmentFree(q, b))
-                {
-                    lo = mid;
-                }
-                else
-                {
-                    hi = mid;
-                }
+                lo = mid;
             }
-            taut[k] = v + (target - v) * lo;
+            else
+            {
+                hi = mid;
+            }
+        }
+        taut[k] = v + (target - v) * lo;
+    }
+}
+/** The point at arc length s along a path, and the index of the segment it lies on. */
+std::pair<TPoint2D, std::size_t> pointAt(const Path& p, const std::vector<double>& cumulative, double s)
+{
+    const auto it = std::upper_bound(cumulative.begin(), cumulative.end(), s);
+    std::size_t k = static_cast<std::size_t>(std::max<std::ptrdiff_t>(1, it - cumulative.begin())) - 1;
+    k = std::min(k, p.size() - 2);
+    const double len = cumulative[k + 1] - cumulative[k];
+    const double t = len > 0 ? std::clamp((s - cumulative[k]) / len, 0.0, 1.0) : 0.0;
+    return {p[k] + (p[k + 1] - p[k]) * t, k};
+}
+
+/** Random shortcuts between two points anywhere along the path (seeded: deterministic). */
+void randomShortcuts(Path& p, const ValidityChecker& checker, int attempts)
+{
+    std::mt19937 rng(20010601);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int a = 0; a < attempts && p.size() > 2; ++a)
+    {
+        std::vector<double> cumulative(p.size(), 0.0);
+        for (std::size_t i = 1; i < p.size(); ++i)
+        {
+            cumulative[i] = cumulative[i - 1] + (p[i] - p[i - 1]).norm();
+        }
+        double s1 = u(rng) * cumulative.back(), s2 = u(rng) * cumulative.back();
+        if (s1 > s2)
+        {
+            std::swap(s1, s2);
+        }
+        const auto [q1, k1] = pointAt(p, cumulative, s1);
+        const auto [q2, k2] = pointAt(p, cumulative, s2);
+        if (k1 == k2)
+        {
+            continue;  // same straight piece: nothing to gain
+        }
+        if (checker.segmentFree(q1, q2))
+        {
+            Path next(p.begin(), p.begin() + static_cast<std::ptrdiff_t>(k1) + 1);
+            next.push_back(q1);
+            next.push_back(q2);
+            next.insert(next.end(), p.begin() + static_cast<std::ptrdiff_t>(k2) + 1, p.end());
+            p = std::move(next);
+        }
+    }
+}
+}  // namespace
+
+Path shortenPath(const Path& path, const ValidityChecker& checker, double step)
+{
+    if (path.size() < 3)
+    {
+        return path;
+    }
+    // Rounds of: subdivide (the taut path may bend anywhere along the current one), keep the
+    // farthest visible points, slide the corners. Each round is never longer than the last.
+    Path best = path;
+    double bestLength = pathLength(path);
+    for (int round = 0; round < 6; ++round)
+    {
+        Path taut = farthestVisible(subdivide(best, step), checker);
+        randomShortcuts(taut, checker, 100);
+        for (int pass = 0; pass < 3; ++pass)
+        {
+            slideCorners(taut, checker);
         }
         taut = pruneRedundant(taut, checker);
+        const double length = pathLength(taut);
+        if (length >= bestLength - 1e-6)
+        {
+            break;
+        }
+        best = std::move(taut);
+        bestLength = length;
     }
-    return pathLength(taut) <= pathLength(path) ? taut : path;
+    return best;
 }
 
 namespace

@@ -49,14 +49,17 @@ TEST_F(BlockRoom, ShorteningPullsThePathTaut)
     const Path taut = shortenPath(loose, *cm, 0.05);
     EXPECT_TRUE(pathFree(taut, *cm));
     EXPECT_LT(pathLength(taut), pathLength(loose) - 0.3);
-    // the shortest way hugs the block's dilated corners: y ≈ 3.0 + 0.3 + discretisation
-    EXPECT_LT(pathLength(taut), 2 * std::hypot(1.0 + 0.33, 1.33) + 2.0 + 0.2);
+    // The shortest way wraps the block's corners, rounded by the 0.328 m disc (0.3 m plus a
+    // 20 mm cell's diagonal) and up to a cell more of rasterisation: two tangents of 1.37 m,
+    // two arcs of 1.03 rad and the 2 m top side make 5.45 m. Within 2 % of it:
+    EXPECT_LT(pathLength(taut), 5.45 * 1.02);
 }
 
 TEST_F(BlockRoom, BSplineStartsAtTheRobotEndsAtTheGoalAndStaysFree)
 {
-    const Path corner = {{1.0, 0.5}, {5.0, 0.5}, {5.0, 3.5}, {1.0, 3.5}};
+    const Path corner = {{4.6, 0.45}, {5.5, 0.45}, {5.5, 3.5}};
     const SmoothResult s = smoothBSpline(corner, *cm, 0.02);
+    EXPECT_EQ(s.repairs, 0);
     EXPECT_EQ(s.curve.front(), corner.front());
     EXPECT_EQ(s.curve.back(), corner.back());
     EXPECT_TRUE(pathFree(s.curve, *cm));
@@ -66,7 +69,7 @@ TEST_F(BlockRoom, BSplineStartsAtTheRobotEndsAtTheGoalAndStaysFree)
 TEST_F(BlockRoom, BSplineIsRepairedWhereItWouldCutIntoAnObstacle)
 {
     // a path hugging the block: the spline's corner cutting would hit it
-    const double c = 1.0 - 0.3 - 0.05;  // just outside the dilated block
+    const double c = 2.0 - 0.3 - 0.05;  // just outside the dilated block
     const Path hug = {{c, 0.5}, {c, 3.0 + 0.35}, {4.35, 3.35}, {4.35, 0.5}};
     ASSERT_TRUE(pathFree(hug, *cm));
     const SmoothResult s = smoothBSpline(hug, *cm, 0.02);
@@ -78,14 +81,14 @@ TEST_F(BlockRoom, BSplineIsRepairedWhereItWouldCutIntoAnObstacle)
 
 TEST_F(BlockRoom, CornerArcsAreTangentAndShrinkNearObstacles)
 {
-    const Path corner = {{1.0, 0.5}, {5.0, 0.5}, {5.0, 3.5}};
-    const SmoothResult s = smoothCornerArcs(corner, *cm, 0.5, 0.02);
+    const Path corner = {{4.6, 0.45}, {5.5, 0.45}, {5.5, 3.5}};
+    const SmoothResult s = smoothCornerArcs(corner, *cm, 0.4, 0.02);
     EXPECT_TRUE(pathFree(s.curve, *cm));
     EXPECT_EQ(s.repairs, 0);
-    // the arc is tangent to both legs: it leaves the first leg 0.5 m before the corner
-    EXPECT_NEAR(pathLength(s.curve), 3.0 + 4.0 - 2 * 0.5 + M_PI / 2 * 0.5, 0.01);
+    // the arc is tangent to both legs: it leaves the first leg 0.4 m before the corner
+    EXPECT_NEAR(pathLength(s.curve), 0.9 + 3.05 - 2 * 0.4 + M_PI / 2 * 0.4, 0.005);
 
-    const double c = 1.0 - 0.3 - 0.05;
+    const double c = 2.0 - 0.3 - 0.05;
     const Path hug = {{c, 0.5}, {c, 3.35}, {4.35, 3.35}};
     const SmoothResult t = smoothCornerArcs(hug, *cm, 1.5, 0.02);
     EXPECT_GT(t.repairs, 0);

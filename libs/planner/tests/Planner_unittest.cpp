@@ -71,7 +71,10 @@ TEST(Planner, SameSeedSameRoadmap)
     EXPECT_EQ(a.roadmap.edges, b.roadmap.edges);
     p.roadmap.seed = 8;
     const PlanResult c = planner.plan({1.0, 1.0}, {7.4, 5.4}, p);
-    EXPECT_NE(a.roadmap.nodes[5], c.roadmap.nodes[5]);
+    const auto firstRandom = static_cast<std::size_t>(
+        std::find(a.roadmap.kinds.begin(), a.roadmap.kinds.end(), NodeKind::Random) - a.roadmap.kinds.begin());
+    ASSERT_LT(firstRandom, a.roadmap.nodes.size());
+    EXPECT_NE(a.roadmap.nodes[firstRandom], c.roadmap.nodes[firstRandom]);
 }
 
 TEST(Planner, BendsThroughADoorOnly40mmWiderThanTheRobot)
@@ -209,6 +212,8 @@ TEST(Planner, PreGenerationGridAndWindow)
         if (r.roadmap.kinds[i] == NodeKind::Grid)
         {
             ++grid;
+            // on the 1 m grid: cell centres at half a step from the map's corner (-0.5 m)
+            EXPECT_NEAR(std::fmod(r.roadmap.nodes[i].x + 0.5 + 10.0, 1.0), 0.5, 1e-4);
         }
         if (r.roadmap.kinds[i] == NodeKind::Window)
         {
@@ -218,8 +223,9 @@ TEST(Planner, PreGenerationGridAndWindow)
             EXPECT_LE(std::abs(-s * dx + c * dy), 0.4 + 1e-9);
         }
     }
-    EXPECT_GT(grid, 20u);
-    EXPECT_EQ(window, 34u) << "half of the 68 random nodes";
+    EXPECT_GE(grid, 15u) << "a 1 m grid over the office's free space";
+    EXPECT_EQ(window, static_cast<std::size_t>(std::lround(0.5 * (p.roadmap.nodes - 2))))
+        << "half of the random nodes";
 }
 
 TEST(PlannerParams, IniRoundTripOfEverySection)

@@ -44,18 +44,20 @@ struct RobotParams
 
 struct RoadmapParams
 {
-    /** (Default=70) nodes, the start and the goal included: N - 2 are random. */
-    int nodes{70};
-    /** (Default=1000 mm) longest link. */
-    double max_connection_mm{1000.0};
+    /** (Default=200) nodes, the start and the goal included: N - 2 are random. The thesis'
+     *  examples used 50, 70 and 200. */
+    int nodes{200};
+    /** (Default=2000 mm) longest link (the thesis' examples: 1000 and 2000 mm). */
+    double max_connection_mm{2000.0};
     /** (Default=2 mm) shortest link. */
     double min_connection_mm{2.0};
     /** (Default=point_by_point) when nodes try to join. */
     ConnectionMethod method{ConnectionMethod::PointByPoint};
-    /** (Default=6) nearest nodes tried per node. */
-    int k_neighbours{6};
-    /** (Default=4) links per node at most. */
-    int max_connections{4};
+    /** (Default=10) nearest nodes tried per node (the thesis: 6). */
+    int k_neighbours{10};
+    /** (Default=10) links per node at most (the thesis: 4; so few leaves roadmaps of 200 nodes
+     *  disconnected in one run in two). */
+    int max_connections{10};
     /** (Default=0 = off) step of an extra regular grid of nodes, mm. */
     double grid_step_mm{0.0};
     /** (Default=false) the resolution window is on. */

@@ -3,9 +3,9 @@
 add_executable(marco
   main.cpp Cli.cpp MapOptions.cpp
   cmd_map_info.cpp cmd_map_check.cpp cmd_map_render.cpp cmd_map_convert.cpp
-  cmd_config.cpp cmd_bench_map.cpp)
+  cmd_config.cpp cmd_bench_map.cpp cmd_plan.cpp)
 target_include_directories(marco SYSTEM PRIVATE ${TCLAP_INCLUDE_DIR})
-target_link_libraries(marco PRIVATE marco::map marco::render nlohmann_json::nlohmann_json
+target_link_libraries(marco PRIVATE marco::map marco::planner marco::render nlohmann_json::nlohmann_json
                       mrpt::config marco_warnings)
 target_compile_definitions(marco PRIVATE MARCO_VERSION="${PROJECT_VERSION}")
 install(TARGETS marco RUNTIME DESTINATION bin)

@@ -58,5 +58,6 @@ int mapRender(const Invocation& inv);
 int mapConvert(const Invocation& inv);
 int configWrite(const Invocation& inv);
 int benchMap(const Invocation& inv);
+int plan(const Invocation& inv);
 
 }  // namespace marco::cli

@@ -3,15 +3,15 @@
 
 #include <marco/core/Params.h>
 #include <marco/core/TextParse.h>
+#include <marco/core/Units.h>
 #include <mrpt/config/CConfigFileMemory.h>
 
 #include <iostream>
 
 namespace marco::cli
 {
-MapOptions::MapOptions(TCLAP::CmdLine& cmd, bool with_resolution)
-    : m_config("", "config", "INI file with [raster] and [image_import] sections", false, "",
-               "FILE.ini", cmd),
+MapOptions::MapOptions(TCLAP::CmdLine& cmd, bool with_resolution, const std::string& config_help)
+    : m_config("", "config", config_help, false, "", "FILE.ini", cmd),
       m_imageResolution("", "image-resolution",
                         "For image maps: size of one pixel on the floor, mm (default 50)", false,
                         0.0, "MM", cmd),
@@ -63,20 +63,9 @@ void MapOptions::resolve(const Invocation& inv)
     }
     if (m_imageOrigin.isSet())
     {
-        const std::string& text = m_imageOrigin.getValue();
-        const auto comma = text.find(',');
-        const auto x = core::parseDouble(core::trim(std::string_view(text).substr(0, comma)));
-        const auto y = comma == std::string::npos
-                           ? std::nullopt
-                           : core::parseDouble(core::trim(std::string_view(text).substr(comma + 1)));
-        if (!x || !y)
-        {
-            throw core::InputError("", 0,
-                                   "--image-origin " + core::quoteForMessage(text) +
-                                       ": write X,Y in millimetres, for example -500,-500");
-        }
-        m_load.image.origin_x_mm = *x;
-        m_load.image.origin_y_mm = *y;
+        const auto p = parsePointMm(m_imageOrigin.getValue(), "--image-origin");
+        m_load.image.origin_x_mm = m2mm(p.x);
+        m_load.image.origin_y_mm = m2mm(p.y);
     }
     try
     {
@@ -86,6 +75,22 @@ void MapOptions::resolve(const Invocation& inv)
     {
         throw core::InputError("", 0, "image import: " + std::string(e.what()));
     }
+}
+
+mrpt::math::TPoint2D parsePointMm(const std::string& text, const std::string& flag)
+{
+    const auto comma = text.find(',');
+    const auto x = core::parseDouble(core::trim(std::string_view(text).substr(0, comma)));
+    const auto y = comma == std::string::npos
+                       ? std::nullopt
+                       : core::parseDouble(core::trim(std::string_view(text).substr(comma + 1)));
+    if (!x || !y)
+    {
+        throw core::InputError("", 0,
+                               flag + " " + core::quoteForMessage(text) +
+                                   ": write X,Y in millimetres, for example 2500,-1200");
+    }
+    return {mm2m(*x), mm2m(*y)};
 }
 
 map::World loadWorld(const std::string& path, const MapOptions& options, const Invocation& inv)

@@ -18,7 +18,8 @@ namespace marco::cli
 class MapOptions
 {
 public:
-    MapOptions(TCLAP::CmdLine& cmd, bool with_resolution);
+    MapOptions(TCLAP::CmdLine& cmd, bool with_resolution,
+               const std::string& config_help = "INI file with [raster] and [image_import] sections");
 
     /** Reads the INI (if any) and applies the flags. Call after parsing; throws
      *  core::InputError for bad values. Warnings (unknown INI keys) go to inv.err. */
@@ -26,6 +27,8 @@ public:
 
     const map::LoadOptions& loadOptions() const { return m_load; }
     const map::RasterParams& rasterParams() const { return m_raster; }
+    /** The --config file, or empty. */
+    std::string configPath() const { return m_config.isSet() ? m_config.getValue() : std::string(); }
     /** True when --resolution was given (a grid map is then resampled). */
     bool resolutionGiven() const;
 
@@ -37,6 +40,9 @@ private:
     map::LoadOptions m_load;
     map::RasterParams m_raster;
 };
+
+/** "X,Y" in millimetres → metres. Throws core::InputError naming the flag. */
+mrpt::math::TPoint2D parsePointMm(const std::string& text, const std::string& flag);
 
 /** Loads a map, printing its warnings to inv.err; throws core::InputError when it is bad. */
 map::World loadWorld(const std::string& path, const MapOptions& options, const Invocation& inv);

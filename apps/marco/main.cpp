@@ -21,6 +21,7 @@ constexpr Command kCommands[] = {
     {"map", "check", marco::cli::mapCheck, "exit 0 if a map is valid, 2 with file:line: message if not"},
     {"map", "render", marco::cli::mapRender, "draw a map to an image"},
     {"map", "convert", marco::cli::mapConvert, "convert between map formats"},
+    {"plan", "", marco::cli::plan, "plan a collision-free smooth path (marco plan WORLD --goal X,Y)"},
     {"config", "write", marco::cli::configWrite, "write the default INI files"},
     {"bench", "map", marco::cli::benchMap, "time parsing and rasterising a generated world"},
 };
@@ -32,7 +33,8 @@ void usage(std::ostream& o, const char* group = nullptr)
     {
         if (group == nullptr || std::strcmp(group, c.group) == 0)
         {
-            o << "  marco " << c.group << " " << c.name << std::string(16 - std::strlen(c.group) - std::strlen(c.name), ' ')
+            const std::string name = std::string(c.group) + (c.name[0] ? std::string(" ") + c.name : "");
+            o << "  marco " << name << std::string(name.size() < 17 ? 17 - name.size() : 1, ' ')
               << c.summary << "\n";
         }
     }
@@ -60,11 +62,13 @@ int main(int argc, char** argv)
             continue;
         }
         groupKnown = true;
-        if (argc >= 3 && std::strcmp(argv[2], c.name) == 0)
+        const bool single = c.name[0] == '\0';  // a command without subcommands
+        if (single || (argc >= 3 && std::strcmp(argv[2], c.name) == 0))
         {
-            const marco::cli::Invocation inv{std::string("marco ") + c.group + " " + c.name,
-                                             std::vector<std::string>(argv + 3, argv + argc),
-                                             std::cout, std::cerr};
+            const int first = single ? 2 : 3;
+            const marco::cli::Invocation inv{
+                std::string("marco ") + c.group + (single ? "" : std::string(" ") + c.name),
+                std::vector<std::string>(argv + first, argv + argc), std::cout, std::cerr};
             return c.run(inv);
         }
     }

@@ -241,7 +241,7 @@ TEST_F(MarcoCli, IniValuesAreCheckedAndNamed)
 
 TEST_F(MarcoCli, HelpUsageAndUnknownCommands)
 {
-    for (const char* sub : {"map info", "map check", "map render", "map convert", "config write", "bench map"})
+    for (const char* sub : {"map info", "map check", "map render", "map convert", "config write", "bench map", "plan"})
     {
         const CliRun r = marco(std::string(sub) + " --help");
         EXPECT_EQ(r.code, 0) << sub;
@@ -262,4 +262,93 @@ TEST_F(MarcoCli, BenchMapRuns)
     EXPECT_NE(r.out.find("parse (read + objects)"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("rasterise"), std::string::npos);
     EXPECT_EQ(marco("bench map --objects 0").code, 2);
+}
+
+namespace
+{
+/** Two rooms joined by a door `door_mm` wide in a 150 mm wall at x = 4000 mm. */
+void writeTwoRooms(const fs::path& dir, int door_mm)
+{
+    fs::create_directories(dir / "objects");
+    std::ofstream(dir / "objects" / "room.dat") << "room\n001\n4\n(0,0)\n(8150,0)\n(8150,4000)\n(0,4000)\n";
+    const int low = 2000 - door_mm / 2, high = 2000 + door_mm / 2;
+    std::ofstream(dir / "objects" / "low.dat") << "low\n002\n4\n(0,0)\n(150,0)\n(150," << low << ")\n(0," << low << ")\n";
+    std::ofstream(dir / "objects" / "high.dat")
+        << "high\n002\n4\n(0,0)\n(150,0)\n(150," << 4000 - high << ")\n(0," << 4000 - high << ")\n";
+    std::ofstream(dir / "rooms.map") << "3\nroom\nlow 4000 0 0\nhigh 4000 " << high << " 0\n1000 1000 0\n";
+}
+}  // namespace
+
+TEST_F(MarcoCli, PlanWritesJsonAndImage)
+{
+    const CliRun r = marco("plan " + kOffice + " --goal 7400,5400 --json " + tmp("plan.json") +
+                           " --image " + tmp("plan.png"));
+    ASSERT_EQ(r.code, 0) << r.err << r.out;
+    EXPECT_NE(r.out.find("found: "), std::string::npos) << r.out;
+    const nlohmann::json j = nlohmann::json::parse(slurp(tmp("plan.json")));
+    EXPECT_TRUE(j["found"].get<bool>());
+    EXPECT_EQ(j["status"], "found");
+    EXPECT_EQ(j["start"], nlohmann::json({1000.0, 1000.0})) << "the map's start pose";
+    EXPECT_EQ(j["goal"], nlohmann::json({7400.0, 5400.0}));
+    EXPECT_EQ(j["safety_radius_mm"], 300.0);
+    EXPECT_GE(j["roadmap"]["nodes"].size(), 200u);
+    EXPECT_EQ(j["roadmap"]["nodes"][0], j["start"]);
+    EXPECT_EQ(j["roadmap"]["nodes"][1], j["goal"]);
+    for (const char* p : {"search", "pruned", "smoothed"})
+    {
+        ASSERT_GE(j["path"][p].size(), 2u) << p;
+        EXPECT_EQ(j["path"][p].front(), j["start"]) << p;
+        EXPECT_EQ(j["path"][p].back(), j["goal"]) << p;
+        EXPECT_GE(j["length_mm"][p].get<double>(), std::hypot(6400.0, 4400.0) - 1e-6) << p;
+    }
+    EXPECT_LE(j["length_mm"]["pruned"].get<double>(), j["length_mm"]["search"].get<double>());
+    for (const char* t : {"prepare", "roadmap", "search", "prune", "smooth", "total"})
+    {
+        EXPECT_GE(j["time_ms"][t].get<double>(), 0.0) << t;
+    }
+    for (const auto& e : j["roadmap"]["edges"])
+    {
+        ASSERT_LT(e[0].get<std::size_t>(), j["roadmap"]["nodes"].size());
+        ASSERT_LT(e[1].get<std::size_t>(), j["roadmap"]["nodes"].size());
+    }
+    const cv::Mat img = cv::imread(tmp("plan.png"));
+    EXPECT_EQ(img.cols, 900);
+
+    // the same seed gives the same roadmap; another seed another one
+    ASSERT_EQ(marco("plan " + kOffice + " --goal 7400,5400 --json " + tmp("again.json")).code, 0);
+    EXPECT_EQ(nlohmann::json::parse(slurp(tmp("again.json")))["roadmap"], j["roadmap"]);
+    ASSERT_EQ(marco("plan " + kOffice + " --goal 7400,5400 --seed 9 --json " + tmp("other.json")).code, 0);
+    EXPECT_NE(nlohmann::json::parse(slurp(tmp("other.json")))["roadmap"], j["roadmap"]);
+}
+
+TEST_F(MarcoCli, PlanExitCodes)
+{
+    writeTwoRooms(dir / "wide", 900);
+    writeTwoRooms(dir / "narrow", 550);
+    CliRun r = marco("plan " + tmp("wide/rooms.map") + " --goal 7000,3000 --json -");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(nlohmann::json::parse(r.out)["found"].get<bool>());
+
+    r = marco("plan " + tmp("narrow/rooms.map") + " --goal 7000,3000 --json -");
+    EXPECT_EQ(r.code, 3) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_FALSE(j["found"].get<bool>());
+    EXPECT_EQ(j["status"], "no_path");
+    EXPECT_LT(j["time_ms"]["total"].get<double>(), 50.0);
+
+    EXPECT_EQ(marco("plan " + tmp("wide/rooms.map") + " --goal 100,100").code, 3) << "goal too close to a wall";
+    EXPECT_EQ(marco("plan " + tmp("wide/rooms.map") + " --goal here").code, 2);
+    EXPECT_EQ(marco("plan " + tmp("wide/rooms.map")).code, 2) << "--goal is required";
+    EXPECT_EQ(marco("plan " + kMaps + "/ros/two_rooms.yaml --goal 7000,3000").code, 2) << "no start pose";
+    EXPECT_EQ(marco("plan " + kMaps + "/ros/two_rooms.yaml --start 1500,1500 --goal 7000,3000").code, 0);
+
+    std::ofstream(dir / "bad.ini") << "[roadmap]\nnodes = 1\n";
+    r = marco("plan " + kOffice + " --goal 7400,5400 --config " + tmp("bad.ini"));
+    EXPECT_EQ(r.code, 2);
+    EXPECT_EQ(r.err, tmp("bad.ini") + ":2: [roadmap] nodes: must be at least 2 (the start and the goal) and at most 1000000\n");
+
+    std::ofstream(dir / "backtrack.ini") << "[search]\nmethod = backtracking\nmax_paths = 5\n[smoothing]\nmethod = corner_arcs\n";
+    r = marco("plan " + kOffice + " --goal 7400,5400 --config " + tmp("backtrack.ini") + " --json -");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(nlohmann::json::parse(r.out)["found"].get<bool>());
 }

@@ -22,10 +22,11 @@ option(MARCO_BUILD_FUZZERS "Build the libFuzzer targets of the text parsers (nee
 set(MARCO_FUZZ_SECONDS 15 CACHE STRING "How long each fuzzer runs as a test, seconds")
 
 # ---- dependencies: Debian 12 packages only (scripts/install-deps.sh) ----
-find_package(MRPT 2.5 REQUIRED COMPONENTS core typemeta config io serialization img math poses obs maps)
+find_package(MRPT 2.5 REQUIRED COMPONENTS core typemeta config io serialization img math poses obs maps nav)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(Boost 1.74 REQUIRED)          # header-only Boost.Geometry
 find_package(nlohmann_json 3 REQUIRED)
+find_package(ompl REQUIRED)             # benchmarks: OMPL's PRM side by side
 find_path(TCLAP_INCLUDE_DIR tclap/CmdLine.h REQUIRED)
 find_package(wxWidgets 3.2 COMPONENTS gl core base)  # the navigator GUI; not needed by the headless tools
 if(MARCO_BUILD_TESTS)

@@ -59,5 +59,6 @@ int mapConvert(const Invocation& inv);
 int configWrite(const Invocation& inv);
 int benchMap(const Invocation& inv);
 int plan(const Invocation& inv);
+int benchPlan(const Invocation& inv);
 
 }  // namespace marco::cli

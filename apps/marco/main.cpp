@@ -24,6 +24,7 @@ constexpr Command kCommands[] = {
     {"plan", "", marco::cli::plan, "plan a collision-free smooth path (marco plan WORLD --goal X,Y)"},
     {"config", "write", marco::cli::configWrite, "write the default INI files"},
     {"bench", "map", marco::cli::benchMap, "time parsing and rasterising a generated world"},
+    {"bench", "plan", marco::cli::benchPlan, "our planner against OMPL's PRM and MRPT's PlannerSimple2D"},
 };
 
 void usage(std::ostream& o, const char* group = nullptr)

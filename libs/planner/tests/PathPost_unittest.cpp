@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 #include <marco/planner/PathPost.h>
+#include <marco/planner/ShortestPath.h>
 
 using namespace marco;
 using namespace marco::planner;
@@ -110,4 +111,17 @@ TEST(ControlPoints, EverySpacingWithHeadings)
     {
         EXPECT_NEAR(c.phi, 0.0, 1e-12);
     }
+}
+
+TEST_F(BlockRoom, AnyAngleReferenceIsShortAndFree)
+{
+    const auto p = anyAngleShortestPath(*cm, {1.0, 2.0}, {5.0, 2.0});
+    ASSERT_TRUE(p.has_value());
+    EXPECT_TRUE(pathFree(*p, *cm));
+    EXPECT_EQ(p->front(), TPoint2D(1.0, 2.0));
+    EXPECT_EQ(p->back(), TPoint2D(5.0, 2.0));
+    // 5.45 m around the dilated block (see ShorteningPullsThePathTaut); a cell of slack
+    EXPECT_LT(pathLength(*p), 5.45 + 0.05);
+    EXPECT_GT(pathLength(*p), 5.3);
+    EXPECT_FALSE(anyAngleShortestPath(*cm, {1.0, 2.0}, {3.0, 2.0}).has_value()) << "goal in the block";
 }

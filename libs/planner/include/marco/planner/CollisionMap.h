@@ -55,6 +55,7 @@ public:
     /** Region (4-connected free cells) of a point, or -1 when the disc does not fit there.
      *  Two points in different regions can never be joined by free segments. */
     int region(const mrpt::math::TPoint2D& p) const;
+    int regionCount() const { return static_cast<int>(m_regionCells.size()); }
     /** Free cells of a region, as cell indices (j·nx + i). */
     const std::vector<std::int32_t>& regionCells(int region) const;
 

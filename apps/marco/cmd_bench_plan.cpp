@@ -1,0 +1,329 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// marco bench plan: our planner against an any-angle shortest-path reference, OMPL's PRM
+// (same validity checker and sample count) and MRPT's PlannerSimple2D, on the sample maps and
+// MRPT's Malaga campus map.
+#include "Cli.h"
+#include "bench/Baselines.h"
+
+#include <marco/core/TextParse.h>
+#include <marco/core/Units.h>
+#include <marco/map/MapLoader.h>
+#include <marco/map/Rasterizer.h>
+#include <marco/planner/Planner.h>
+#include <marco/planner/ShortestPath.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <random>
+#include <sstream>
+#include <tclap/CmdLine.h>
+
+namespace marco::cli
+{
+namespace
+{
+using mrpt::math::TPoint2D;
+using Clock = std::chrono::steady_clock;
+
+struct Query
+{
+    TPoint2D start, goal;
+};
+
+struct BenchMap
+{
+    std::string name;
+    std::shared_ptr<mrpt::maps::COccupancyGridMap2D> grid;
+    std::vector<Query> queries;
+    planner::PlannerParams params;
+};
+
+double median(std::vector<double> v)
+{
+    if (v.empty())
+    {
+        return 0;
+    }
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+}
+
+std::shared_ptr<mrpt::maps::COccupancyGridMap2D> gridOf(const map::World& w)
+{
+    return std::make_shared<mrpt::maps::COccupancyGridMap2D>(map::rasterize(w).grid);
+}
+
+std::shared_ptr<mrpt::maps::COccupancyGridMap2D> loadGrid(const std::string& path)
+{
+    core::Diagnostics warnings;
+    return gridOf(map::loadMapOrThrow(path, {}, warnings));
+}
+
+/** Two 4 x 4 m rooms, a 150 mm wall at x = 4 m, a door `door` m wide centred at y = 2.6 m. */
+map::World twoRooms(double door)
+{
+    auto box = [](double x, double y, double w, double h) {
+        map::MapObject o;
+        o.code = map::ObjectCode::Fixed;
+        o.shape = {{0, 0}, {w, 0}, {w, h}, {0, h}};
+        o.pose = mrpt::math::TPose2D(x, y, 0);
+        return o;
+    };
+    map::World w;
+    map::MapObject room;
+    room.code = map::ObjectCode::Outline;
+    room.shape = {{0, 0}, {8.15, 0}, {8.15, 4.0}, {0, 4.0}};
+    w.outline = room;
+    w.objects = {box(4.0, 0.0, 0.15, 2.6 - door / 2), box(4.0, 2.6 + door / 2, 0.15, 4.0 - 2.6 - door / 2)};
+    return w;
+}
+
+/** Far-apart query pairs drawn (seeded) from the largest free region of a large map. */
+std::vector<Query> farQueries(const planner::CollisionMap& cm, int count, double min_distance)
+{
+    int best = -1;
+    std::size_t bestSize = 0;
+    for (int r = 0; r < cm.regionCount(); ++r)
+    {
+        if (cm.regionCells(r).size() > bestSize)
+        {
+            bestSize = cm.regionCells(r).size();
+            best = r;
+        }
+    }
+    std::vector<Query> out;
+    if (best < 0)
+    {
+        return out;
+    }
+    const planner::FreeSpaceSampler sampler(cm, best);
+    std::mt19937_64 rng(42);
+    while (static_cast<int>(out.size()) < count)
+    {
+        const TPoint2D a = sampler.sample(rng), b = sampler.sample(rng);
+        if ((a - b).norm() >= min_distance)
+        {
+            out.push_back({a, b});
+        }
+    }
+    return out;
+}
+
+std::string pct(double length, double reference)
+{
+    if (!(reference > 0) || !(length > 0))
+    {
+        return "-";
+    }
+    std::ostringstream s;
+    s << std::fixed << std::setprecision(2) << 100.0 * (length / reference - 1.0) << "%";
+    return s.str();
+}
+
+std::string fixed(double v, int digits = 2)
+{
+    std::ostringstream s;
+    s << std::fixed << std::setprecision(digits) << v;
+    return s.str();
+}
+}  // namespace
+
+int benchPlan(const Invocation& inv)
+{
+    return guarded(inv, [&]
+    {
+        TCLAP::CmdLine cmd("Benchmark: plans on the sample maps and on MRPT's Malaga campus map; "
+                           "success rate over seeds, time per phase, connection checks per "
+                           "second, and path length against an any-angle shortest-path "
+                           "reference; side by side with OMPL's PRM (same validity checker and "
+                           "sample count) and MRPT's PlannerSimple2D.",
+                           ' ', MARCO_VERSION);
+        TCLAP::ValueArg<int> seeds("", "seeds", "Runs per query (default 20)", false, 20, "N", cmd);
+        TCLAP::ValueArg<std::string> only("", "maps", "Comma-separated subset of: office, corridor, "
+                                          "table_legs, aria_lab, ros_two_rooms, door40, malaga",
+                                          false, "", "LIST", cmd);
+        TCLAP::ValueArg<std::string> mapsDir("", "maps-dir", "Folder of the sample maps", false,
+                                             MARCO_MAPS_DIR, "DIR", cmd);
+        TCLAP::ValueArg<double> omplLimit("", "ompl-time-limit", "OMPL time limit per run, s (default 2)",
+                                          false, 2.0, "S", cmd);
+        TCLAP::ValueArg<int> checks("", "checks", "Segments for the connection-check rate (default 1000000)",
+                                    false, 1000000, "N", cmd);
+        int code = kOk;
+        if (!parse(cmd, inv, code))
+        {
+            return code;
+        }
+        if (seeds.getValue() < 1 || checks.getValue() < 1)
+        {
+            inv.err << inv.name << ": --seeds and --checks must be at least 1\n";
+            return kBadInput;
+        }
+        auto wanted = [&](const std::string& name) {
+            return only.getValue().empty() || ("," + only.getValue() + ",").find("," + name + ",") != std::string::npos;
+        };
+        const std::string dir = mapsDir.getValue();
+        std::vector<BenchMap> maps;
+        planner::PlannerParams defaults;
+        if (wanted("office"))
+        {
+            maps.push_back({"office", loadGrid(dir + "/office/office.map"),
+                            {{{1.0, 1.0}, {7.4, 5.4}}, {{1.0, 1.0}, {6.6, 1.0}}, {{2.0, 3.0}, {7.0, 4.0}}}, defaults});
+        }
+        if (wanted("corridor"))
+        {
+            maps.push_back({"corridor", loadGrid(dir + "/corridor/corridor.map"), {{{1.0, 1.0}, {6.45, 4.0}}}, defaults});
+        }
+        if (wanted("table_legs"))
+        {
+            maps.push_back({"table_legs", loadGrid(dir + "/table_legs/table_legs.map"), {{{1.2, 1.1}, {5.25, 3.9}}}, defaults});
+        }
+        if (wanted("aria_lab"))
+        {
+            maps.push_back({"aria_lab", loadGrid(dir + "/aria/lab.map"),
+                            {{{1.0, 1.0}, {9.0, 7.0}}, {{1.0, 1.0}, {2.5, 6.5}}}, defaults});
+        }
+        if (wanted("ros_two_rooms"))
+        {
+            maps.push_back({"ros_two_rooms", loadGrid(dir + "/ros/two_rooms.yaml"), {{{1.5, 1.5}, {7.0, 3.0}}}, defaults});
+        }
+        if (wanted("door40"))
+        {
+            maps.push_back({"door40", gridOf(twoRooms(0.64)), {{{1.0, 0.8}, {7.0, 0.8}}}, defaults});
+        }
+        if (wanted("malaga"))
+        {
+            planner::PlannerParams large = defaults;
+            large.roadmap.nodes = 3000;
+            large.roadmap.max_connection_mm = 5000;
+            maps.push_back({"malaga", loadGrid(std::string(MARCO_MRPT_DATASETS_DIR) + "/2006-MalagaCampus.gridmap.gz"), {}, large});
+        }
+
+        bench::seedOmpl(1);
+        auto& o = inv.out;
+        o << "marco bench plan: " << seeds.getValue() << " seeds per query; safety radius "
+          << defaults.robot.safety_radius_mm << " mm; lengths are % over the any-angle reference\n\n";
+        o << std::left << std::setw(15) << "map" << std::setw(3) << "q" << std::right << std::setw(8)
+          << "prep ms" << std::setw(9) << "ours ok" << std::setw(9) << "ours ms" << std::setw(8) << "roadmap"
+          << std::setw(8) << "search" << std::setw(8) << "prune" << std::setw(8) << "smooth" << std::setw(9)
+          << "ours len" << std::setw(9) << "ompl ok" << std::setw(9) << "ompl ms" << std::setw(9) << "ompl len"
+          << std::setw(8) << "speedup" << std::setw(9) << "s2d ms" << std::setw(9) << "s2d len" << "\n";
+
+        std::vector<std::pair<std::string, double>> checkRates;
+        for (auto& bm : maps)
+        {
+            planner::Planner planner(bm.grid);
+            double prepareMs = 0;
+            const planner::CollisionMap& cm = planner.prepared(bm.params, &prepareMs);
+            if (bm.queries.empty())
+            {
+                bm.queries = farQueries(cm, 3, 40.0);
+            }
+            for (std::size_t qi = 0; qi < bm.queries.size(); ++qi)
+            {
+                const Query& q = bm.queries[qi];
+                const auto reference = planner::anyAngleShortestPath(cm, q.start, q.goal);
+                const double refLength = reference ? planner::pathLength(*reference) : 0;
+                std::vector<double> total, roadmap, search, prune, smooth, lengths;
+                int found = 0;
+                for (int s = 1; s <= seeds.getValue(); ++s)
+                {
+                    planner::PlannerParams p = bm.params;
+                    p.roadmap.seed = static_cast<std::uint64_t>(s);
+                    const planner::PlanResult r = planner.plan(q.start, q.goal, p);
+                    total.push_back(r.time_ms.total);
+                    roadmap.push_back(r.time_ms.roadmap);
+                    search.push_back(r.time_ms.search);
+                    prune.push_back(r.time_ms.prune);
+                    smooth.push_back(r.time_ms.smooth);
+                    if (r.found())
+                    {
+                        ++found;
+                        lengths.push_back(r.smoothed_length);
+                    }
+                }
+                std::vector<double> omplMs, omplLen;
+                int omplFound = 0;
+                for (int s = 1; s <= seeds.getValue(); ++s)
+                {
+                    const auto r = bench::omplPrm(cm, q.start, q.goal,
+                                                  static_cast<std::size_t>(bm.params.roadmap.nodes),
+                                                  static_cast<unsigned>(bm.params.roadmap.k_neighbours),
+                                                  omplLimit.getValue());
+                    omplMs.push_back(r.ms);
+                    if (r.found)
+                    {
+                        ++omplFound;
+                        omplLen.push_back(r.length);
+                    }
+                }
+                const auto s2d = bench::mrptSimple2D(*bm.grid, q.start, q.goal, cm.safetyRadius());
+                const double ours = median(total), theirs = median(omplMs);
+                o << std::left << std::setw(15) << bm.name << std::setw(3) << qi << std::right << std::setw(8)
+                  << fixed(qi == 0 ? prepareMs : 0.0, 1) << std::setw(9)
+                  << (std::to_string(found) + "/" + std::to_string(seeds.getValue())) << std::setw(9) << fixed(ours, 3)
+                  << std::setw(8) << fixed(median(roadmap)) << std::setw(8) << fixed(median(search), 3) << std::setw(8)
+                  << fixed(median(prune)) << std::setw(8) << fixed(median(smooth)) << std::setw(9)
+                  << pct(median(lengths), refLength) << std::setw(9)
+                  << (std::to_string(omplFound) + "/" + std::to_string(seeds.getValue())) << std::setw(9)
+                  << fixed(theirs, 3) << std::setw(9) << pct(median(omplLen), refLength) << std::setw(8)
+                  << (ours > 0 ? fixed(theirs / ours, 1) + "x" : "-") << std::setw(9)
+                  << (s2d.found ? fixed(s2d.ms, 1) : "fail") << std::setw(9) << pct(s2d.length, refLength) << "\n";
+            }
+
+            // connection checks per second: 1 m segments from free points, random directions
+            const std::int64_t n = checks.getValue();
+            std::vector<std::pair<TPoint2D, TPoint2D>> segs;
+            segs.reserve(static_cast<std::size_t>(n));
+            const planner::FreeSpaceSampler sampler(cm, cm.region(bm.queries.front().start));
+            std::mt19937_64 rng(7);
+            std::uniform_real_distribution<double> angle(-M_PI, M_PI);
+            for (std::int64_t k = 0; k < n; ++k)
+            {
+                const TPoint2D a = sampler.sample(rng);
+                const double t = angle(rng);
+                segs.emplace_back(a, TPoint2D(a.x + std::cos(t), a.y + std::sin(t)));
+            }
+            std::size_t free = 0;
+            const auto t0 = Clock::now();
+            for (const auto& [a, b] : segs)
+            {
+                free += cm.segmentFree(a, b);
+            }
+            const double s = std::chrono::duration<double>(Clock::now() - t0).count();
+            checkRates.emplace_back(bm.name + " (" + fixed(m2mm(cm.frame().res), 0) + " mm cells, " +
+                                        fixed(100.0 * free / n, 0) + "% free)",
+                                    n / s);
+        }
+
+        o << "\nconnection checks per second, 1 m segments from free points:\n";
+        for (const auto& [name, rate] : checkRates)
+        {
+            o << "  " << std::left << std::setw(44) << name << std::right << std::setw(8)
+              << fixed(rate / 1e6, 2) << " M/s\n";
+        }
+
+        // "no path": a door 20 mm narrower than the safety diameter
+        {
+            planner::Planner planner(gridOf(twoRooms(0.58)));
+            double prepareMs = 0;
+            planner.prepared(defaults, &prepareMs);
+            std::vector<double> ms;
+            planner::PlanStatus status{};
+            for (int s = 0; s < 100; ++s)
+            {
+                const auto r = planner.plan({1.0, 0.8}, {7.0, 0.8}, defaults);
+                ms.push_back(r.time_ms.total);
+                status = r.status;
+            }
+            o << "\nno path (door 580 mm, robot 600 mm): status " << planner::statusKey(status) << ", median "
+              << fixed(median(ms), 4) << " ms per query (preparing the map once: " << fixed(prepareMs, 1)
+              << " ms)\n";
+        }
+        return kOk;
+    });
+}
+
+}  // namespace marco::cli

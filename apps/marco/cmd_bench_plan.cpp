@@ -11,6 +11,7 @@
 #include <marco/map/Rasterizer.h>
 #include <marco/planner/Planner.h>
 #include <marco/planner/ShortestPath.h>
+#include <mrpt/config/CConfigFileMemory.h>
 
 #include <algorithm>
 #include <chrono>
@@ -151,6 +152,8 @@ int benchPlan(const Invocation& inv)
                                           false, 2.0, "S", cmd);
         TCLAP::ValueArg<int> checks("", "checks", "Segments for the connection-check rate (default 1000000)",
                                     false, 1000000, "N", cmd);
+        TCLAP::ValueArg<std::string> config("", "config", "Planner INI for our planner (see config/planner.ini)",
+                                             false, "", "FILE.ini", cmd);
         int code = kOk;
         if (!parse(cmd, inv, code))
         {
@@ -167,6 +170,14 @@ int benchPlan(const Invocation& inv)
         const std::string dir = mapsDir.getValue();
         std::vector<BenchMap> maps;
         planner::PlannerParams defaults;
+        if (config.isSet())
+        {
+            for (const auto& w : defaults.load(mrpt::config::CConfigFileMemory(core::readFile(config.getValue())),
+                                               config.getValue()))
+            {
+                inv.err << w.str() << "\n";
+            }
+        }
         if (wanted("office"))
         {
             maps.push_back({"office", loadGrid(dir + "/office/office.map"),
@@ -196,7 +207,7 @@ int benchPlan(const Invocation& inv)
         if (wanted("malaga"))
         {
             planner::PlannerParams large = defaults;
-            large.roadmap.nodes = 3000;
+            large.roadmap.nodes = std::max(3000, defaults.roadmap.nodes);
             large.roadmap.max_connection_mm = 5000;
             maps.push_back({"malaga", loadGrid(std::string(MARCO_MRPT_DATASETS_DIR) + "/2006-MalagaCampus.gridmap.gz"), {}, large});
         }
@@ -248,8 +259,10 @@ int benchPlan(const Invocation& inv)
                 int omplFound = 0;
                 for (int s = 1; s <= seeds.getValue(); ++s)
                 {
-                    const auto r = bench::omplPrm(cm, q.start, q.goal,
-                                                  static_cast<std::size_t>(bm.params.roadmap.nodes),
+                    // the same sample budget as ours: N nodes, grown up to max_growth times
+                    const auto budget = static_cast<std::size_t>(
+                        bm.params.roadmap.nodes + bm.params.roadmap.max_growth * (bm.params.roadmap.nodes - 2));
+                    const auto r = bench::omplPrm(cm, q.start, q.goal, budget,
                                                   static_cast<unsigned>(bm.params.roadmap.k_neighbours),
                                                   omplLimit.getValue());
                     omplMs.push_back(r.ms);

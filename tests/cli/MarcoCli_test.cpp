@@ -291,7 +291,7 @@ TEST_F(MarcoCli, PlanWritesJsonAndImage)
     EXPECT_EQ(j["start"], nlohmann::json({1000.0, 1000.0})) << "the map's start pose";
     EXPECT_EQ(j["goal"], nlohmann::json({7400.0, 5400.0}));
     EXPECT_EQ(j["safety_radius_mm"], 300.0);
-    EXPECT_GE(j["roadmap"]["nodes"].size(), 200u);
+    EXPECT_GE(j["roadmap"]["nodes"].size(), 100u) << "N = 100 by default";
     EXPECT_EQ(j["roadmap"]["nodes"][0], j["start"]);
     EXPECT_EQ(j["roadmap"]["nodes"][1], j["goal"]);
     for (const char* p : {"search", "pruned", "smoothed"})

@@ -19,8 +19,8 @@ struct BaselineResult
 };
 
 /** OMPL's PRM with the planner's own validity checker (point and segment tests of the
- *  prepared map), k nearest neighbours, stopped at `samples` milestones or the time limit,
- *  then OMPL's path simplifier. */
+ *  prepared map), k nearest neighbours, until it finds a path, reaches `samples` milestones
+ *  (0: no limit) or the time limit; then OMPL's path simplifier. */
 BaselineResult omplPrm(const planner::CollisionMap& map, const mrpt::math::TPoint2D& start,
                        const mrpt::math::TPoint2D& goal, std::size_t samples, unsigned k,
                        double time_limit_s);

@@ -102,7 +102,7 @@ BaselineResult omplPrm(const planner::CollisionMap& map, const mrpt::math::TPoin
     const auto t0 = std::chrono::steady_clock::now();
     const auto deadline = t0 + std::chrono::duration<double>(time_limit_s);
     const ob::PlannerTerminationCondition ptc([&] {
-        return prm->milestoneCount() >= samples || std::chrono::steady_clock::now() > deadline;
+        return (samples > 0 && prm->milestoneCount() >= samples) || std::chrono::steady_clock::now() > deadline;
     });
     const ob::PlannerStatus status = ss.solve(ptc);
     r.found = status == ob::PlannerStatus::EXACT_SOLUTION;

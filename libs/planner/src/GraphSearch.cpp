@@ -15,7 +15,7 @@ double dist(const Roadmap& rm, int a, int b)
 }
 }  // namespace
 
-SearchResult aStar(const Roadmap& rm, int start, int goal)
+SearchResult aStar(const Roadmap& rm, int start, int goal, const std::function<bool(int, int)>& usable)
 {
     SearchResult r;
     const std::size_t n = rm.nodes.size();
@@ -43,7 +43,7 @@ SearchResult aStar(const Roadmap& rm, int start, int goal)
         for (const int v : rm.neighbours[static_cast<std::size_t>(u)])
         {
             const double candidate = g[static_cast<std::size_t>(u)] + dist(rm, u, v);
-            if (candidate < g[static_cast<std::size_t>(v)])
+            if (candidate < g[static_cast<std::size_t>(v)] && (!usable || usable(u, v)))
             {
                 g[static_cast<std::size_t>(v)] = candidate;
                 parent[static_cast<std::size_t>(v)] = u;

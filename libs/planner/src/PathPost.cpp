@@ -87,20 +87,44 @@ Path subdivide(const Path& path, double step)
     return dense;
 }
 
-/** From each kept point, the farthest later point it sees. */
+/** From each kept point, a far later point it sees: the end if visible, else galloping then
+ *  bisecting along the path (visibility along a path is nearly monotone; every link taken
+ *  is checked, so the result is free whatever). */
 Path farthestVisible(const Path& dense, const ValidityChecker& checker)
 {
     Path taut = {dense.front()};
+    const std::size_t last = dense.size() - 1;
     std::size_t i = 0;
-    while (i + 1 < dense.size())
+    while (i < last)
     {
-        std::size_t j = dense.size() - 1;
-        while (j > i + 1 && !checker.segmentFree(dense[i], dense[j]))
+        std::size_t best = i + 1;
+        if (checker.segmentFree(dense[i], dense[last]))
         {
-            --j;
+            best = last;
         }
-        taut.push_back(dense[j]);
-        i = j;
+        else
+        {
+            std::size_t step = 2, hi = last;
+            while (i + step < last)
+            {
+                if (!checker.segmentFree(dense[i], dense[i + step]))
+                {
+                    hi = i + step;
+                    break;
+                }
+                best = i + step;
+                step *= 2;
+            }
+            std::size_t lo = best;
+            while (hi - lo > 1)
+            {
+                const std::size_t mid = (lo + hi) / 2;
+                (checker.segmentFree(dense[i], dense[mid]) ? lo : hi) = mid;
+            }
+            best = lo;
+        }
+        taut.push_back(dense[best]);
+        i = best;
     }
     return taut;
 }
@@ -115,7 +139,7 @@ void slideCorners(Path& taut, const ValidityChecker& checker)
         const double t = std::clamp(((v - a).x * ab.x + (v - a).y * ab.y) / std::max(1e-12, ab.sqrNorm()), 0.0, 1.0);
         const TPoint2D target = a + ab * t;
         double lo = 0, hi = 1;
-        for (int it = 0; it < 10; ++it)
+        for (int it = 0; it < 8; ++it)
         {
             const double mid = 0.5 * (lo + hi);
             const TPoint2D q = v + (target - v) * mid;
@@ -175,6 +199,29 @@ void randomShortcuts(Path& p, const ValidityChecker& checker, int attempts)
         }
     }
 }
+/** Cuts each corner with the longest free chord between points an equal distance before and
+ *  after it (1 m, halving down to 2 steps): around a rounded obstacle corner the path becomes
+ *  a polygon hugging it. */
+void cutCorners(Path& p, const ValidityChecker& checker, double step)
+{
+    for (std::size_t k = 1; k + 1 < p.size(); ++k)
+    {
+        const TPoint2D v = p[k];
+        const TPoint2D in = p[k - 1] - v, out = p[k + 1] - v;
+        const double lin = in.norm(), lout = out.norm();
+        for (double d = std::min({1.0, lin, lout}); d >= 2 * step; d *= 0.5)
+        {
+            const TPoint2D a = v + in * (d / lin), b = v + out * (d / lout);
+            if (checker.segmentFree(a, b))
+            {
+                p[k] = b;
+                p.insert(p.begin() + static_cast<std::ptrdiff_t>(k), a);
+                ++k;
+                break;
+            }
+        }
+    }
+}
 }  // namespace
 
 Path shortenPath(const Path& path, const ValidityChecker& checker, double step)
@@ -190,8 +237,9 @@ Path shortenPath(const Path& path, const ValidityChecker& checker, double step)
     for (int round = 0; round < 6; ++round)
     {
         Path taut = farthestVisible(subdivide(best, step), checker);
-        randomShortcuts(taut, checker, 100);
-        for (int pass = 0; pass < 3; ++pass)
+        randomShortcuts(taut, checker, 30);
+        cutCorners(taut, checker, step);
+        for (int pass = 0; pass < 2; ++pass)
         {
             slideCorners(taut, checker);
         }
@@ -201,8 +249,13 @@ Path shortenPath(const Path& path, const ValidityChecker& checker, double step)
         {
             break;
         }
+        const bool converged = length > bestLength * (1.0 - 2e-3);
         best = std::move(taut);
         bestLength = length;
+        if (converged)
+        {
+            break;  // less than 0.2 % gained: done
+        }
     }
     return best;
 }

@@ -5,6 +5,7 @@
 #include <marco/planner/Planner.h>
 
 #include <chrono>
+#include <random>
 
 namespace marco::planner
 {
@@ -122,25 +123,55 @@ PlanResult Planner::plan(const mrpt::math::TPoint2D& start, const mrpt::math::TP
         return finish(PlanStatus::Cancelled, "cancelled");
     }
 
-    // search
-    t0 = Clock::now();
-    if (params.search.method == SearchMethod::AStar)
+    // search; the start and the goal share a region, so a path exists: when the roadmap
+    // misses it, grow the roadmap and search again
+    auto search = [&]
     {
-        r.search = aStar(r.roadmap, 0, 1);
-    }
-    else
-    {
-        r.search = backtrack(r.roadmap, 0, 1, params.search, [&] {
-            return isCancelled() ? 1e300 : msSince(t0);
-        });
-        if (r.search.stopped_by_limit)
+        const auto ts = Clock::now();
+        while (true)
         {
-            r.warnings.push_back("the backtracking search stopped at a limit after " +
-                                 std::to_string(r.search.paths_found) +
-                                 " paths; the best one found so far is kept");
+            if (params.search.method == SearchMethod::AStar)
+            {
+                // links are checked as A* reaches them: each at most once, only those it needs
+                r.search = aStar(r.roadmap, 0, 1, [&](int u, int v) {
+                    return r.roadmap.linkUsable(u, v, map, stats);
+                });
+            }
+            else
+            {
+                r.search = backtrack(r.roadmap, 0, 1, params.search,
+                                     [&] { return isCancelled() ? 1e300 : msSince(ts); });
+            }
+            // lazy checking: the links of the path found are checked now; a blocked one is
+            // dropped and the search runs again
+            if (r.search.path.empty() || checkPathLinks(r.roadmap, r.search.path, map, stats))
+            {
+                break;
+            }
+        }
+        r.time_ms.search += msSince(ts);
+    };
+    search();
+    std::mt19937_64 growthRng(params.roadmap.seed ^ 0x9E3779B97F4A7C15ull);
+    for (int g = 0; g < params.roadmap.max_growth && r.search.path.empty() && !isCancelled(); ++g)
+    {
+        const auto tg = Clock::now();
+        growRoadmap(r.roadmap, map, sampler, params.roadmap, growthRng, params.roadmap.nodes - 2, stats);
+        r.time_ms.roadmap += msSince(tg);
+        search();
+        if (!r.search.path.empty())
+        {
+            r.warnings.push_back("the roadmap was grown to " + std::to_string(r.roadmap.nodes.size()) +
+                                 " nodes to join the start and the goal");
         }
     }
-    r.time_ms.search = msSince(t0);
+    r.roadmap.keepCheckedEdges();
+    if (r.search.stopped_by_limit)
+    {
+        r.warnings.push_back("the backtracking search stopped at a limit after " +
+                             std::to_string(r.search.paths_found) +
+                             " paths; the best one found so far is kept");
+    }
     if (r.search.path.empty())
     {
         return finish(PlanStatus::NotFound,

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace marco::planner
 {
@@ -15,11 +16,87 @@ int Roadmap::addNode(const mrpt::math::TPoint2D& p, NodeKind kind)
     return static_cast<int>(nodes.size()) - 1;
 }
 
-void Roadmap::addEdge(int i, int j)
+void Roadmap::addEdge(int i, int j, Link state)
 {
     edges.emplace_back(std::min(i, j), std::max(i, j));
+    links.push_back(state);
     neighbours[static_cast<std::size_t>(i)].push_back(j);
     neighbours[static_cast<std::size_t>(j)].push_back(i);
+}
+
+int Roadmap::findEdge(int i, int j) const
+{
+    const std::pair<int, int> key(std::min(i, j), std::max(i, j));
+    const auto it = std::find(edges.begin(), edges.end(), key);
+    return it == edges.end() ? -1 : static_cast<int>(it - edges.begin());
+}
+
+void Roadmap::removeEdge(int index)
+{
+    const auto [i, j] = edges[static_cast<std::size_t>(index)];
+    auto drop = [](std::vector<int>& v, int x) { v.erase(std::find(v.begin(), v.end(), x)); };
+    drop(neighbours[static_cast<std::size_t>(i)], j);
+    drop(neighbours[static_cast<std::size_t>(j)], i);
+    edges.erase(edges.begin() + index);
+    links.erase(links.begin() + index);
+}
+
+void Roadmap::keepCheckedEdges()
+{
+    std::vector<std::pair<int, int>> kept;
+    for (auto& n : neighbours)
+    {
+        n.clear();
+    }
+    for (std::size_t e = 0; e < edges.size(); ++e)
+    {
+        if (links[e] == Link::Free)
+        {
+            kept.push_back(edges[e]);
+            neighbours[static_cast<std::size_t>(edges[e].first)].push_back(edges[e].second);
+            neighbours[static_cast<std::size_t>(edges[e].second)].push_back(edges[e].first);
+        }
+    }
+    edges = std::move(kept);
+    links.assign(edges.size(), Link::Free);
+}
+
+bool checkPathLinks(Roadmap& rm, const std::vector<int>& path, const ValidityChecker& checker,
+                    RoadmapStats& stats)
+{
+    bool allFree = true;
+    for (std::size_t k = 1; k < path.size(); ++k)
+    {
+        const int e = rm.findEdge(path[k - 1], path[k]);
+        if (e < 0 || rm.links[static_cast<std::size_t>(e)] == Roadmap::Link::Free)
+        {
+            continue;
+        }
+        if (!rm.linkUsable(path[k - 1], path[k], checker, stats))
+        {
+            rm.removeEdge(e);  // and go on: one search rerun for all the blocked links
+            allFree = false;
+        }
+    }
+    return allFree;
+}
+
+bool Roadmap::linkUsable(int i, int j, const ValidityChecker& checker, RoadmapStats& stats)
+{
+    const int e = findEdge(i, j);
+    if (e < 0)
+    {
+        return false;
+    }
+    Link& l = links[static_cast<std::size_t>(e)];
+    if (l == Link::Unchecked)
+    {
+        ++stats.connection_checks;
+        l = checker.segmentFree(nodes[static_cast<std::size_t>(i)], nodes[static_cast<std::size_t>(j)])
+                ? Link::Free
+                : Link::Blocked;
+    }
+    return l == Link::Free;
 }
 
 bool Roadmap::connected(int i, int j) const
@@ -68,12 +145,19 @@ void connectNode(Roadmap& rm, int i, int limit, const ValidityChecker& checker,
     }
     const std::size_t k = std::min<std::size_t>(scratch.size(), static_cast<std::size_t>(p.k_neighbours));
     std::partial_sort(scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(k), scratch.end());
-    const auto cap = static_cast<std::size_t>(p.max_connections);
+    // the cap counts checked links; lazily, candidates may be blocked, so they are not capped
+    const auto cap = p.lazy_checks ? std::numeric_limits<std::size_t>::max()
+                                   : static_cast<std::size_t>(p.max_connections);
     for (std::size_t n = 0; n < k && rm.degree(i) < cap; ++n)
     {
         const int j = scratch[n].second;
         if (rm.degree(j) >= cap || rm.connected(i, j))
         {
+            continue;
+        }
+        if (p.lazy_checks)
+        {
+            rm.addEdge(i, j, Roadmap::Link::Unchecked);
             continue;
         }
         ++stats.connection_checks;
@@ -85,6 +169,18 @@ void connectNode(Roadmap& rm, int i, int limit, const ValidityChecker& checker,
 }
 
 }  // namespace
+
+void growRoadmap(Roadmap& rm, const ValidityChecker& checker, const FreeSpaceSampler& sampler,
+                 const RoadmapParams& p, std::mt19937_64& rng, int count, RoadmapStats& stats)
+{
+    std::vector<std::pair<double, int>> scratch;
+    for (int k = 0; k < count && !sampler.empty(); ++k)
+    {
+        ++stats.sample_attempts;
+        const int i = rm.addNode(sampler.sample(rng), NodeKind::Random);
+        connectNode(rm, i, i, checker, p, stats, scratch);
+    }
+}
 
 Roadmap buildRoadmap(const ValidityChecker& checker, const FreeSpaceSampler& sampler,
                      const mrpt::math::TPoint2D& start, const mrpt::math::TPoint2D& goal,
@@ -158,6 +254,11 @@ Roadmap buildRoadmap(const ValidityChecker& checker, const FreeSpaceSampler& sam
 
     for (const auto& [a, b] : chains)
     {
+        if (p.lazy_checks)
+        {
+            rm.addEdge(a, b, Roadmap::Link::Unchecked);
+            continue;
+        }
         ++stats.connection_checks;
         if (checker.segmentFree(rm.nodes[static_cast<std::size_t>(a)], rm.nodes[static_cast<std::size_t>(b)]))
         {

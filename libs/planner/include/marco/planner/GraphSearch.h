@@ -6,6 +6,7 @@
 #include <marco/planner/Roadmap.h>
 
 #include <chrono>
+#include <functional>
 #include <vector>
 
 namespace marco::planner
@@ -19,8 +20,10 @@ struct SearchResult
     bool stopped_by_limit{false};  //!< backtracking: a limit ended the search early
 };
 
-/** A* with the straight-line distance as heuristic. */
-SearchResult aStar(const Roadmap& rm, int start, int goal);
+/** A* with the straight-line distance as heuristic. usable(u, v), when given, decides
+ *  whether a link may be taken (lazy checking asks the map then, once per link). */
+SearchResult aStar(const Roadmap& rm, int start, int goal,
+                   const std::function<bool(int, int)>& usable = {});
 
 /** The thesis' search: enumerate simple paths depth first from the start, keep the shortest
  *  that reaches the goal, stop after max_paths paths, max_iterations steps or max_time_ms,

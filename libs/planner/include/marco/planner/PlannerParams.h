@@ -44,9 +44,9 @@ struct RobotParams
 
 struct RoadmapParams
 {
-    /** (Default=200) nodes, the start and the goal included: N - 2 are random. The thesis'
+    /** (Default=100) nodes, the start and the goal included: N - 2 are random. The thesis'
      *  examples used 50, 70 and 200. */
-    int nodes{200};
+    int nodes{100};
     /** (Default=2000 mm) longest link (the thesis' examples: 1000 and 2000 mm). */
     double max_connection_mm{2000.0};
     /** (Default=2 mm) shortest link. */
@@ -55,8 +55,9 @@ struct RoadmapParams
     ConnectionMethod method{ConnectionMethod::PointByPoint};
     /** (Default=10) nearest nodes tried per node (the thesis: 6). */
     int k_neighbours{10};
-    /** (Default=10) links per node at most (the thesis: 4; so few leaves roadmaps of 200 nodes
-     *  disconnected in one run in two). */
+    /** (Default=10) checked links per node at most (the thesis: 4; so few leaves roadmaps of
+     *  200 nodes disconnected in one run in two). Lazy checking caps nothing: unchecked
+     *  candidates may turn out blocked. */
     int max_connections{10};
     /** (Default=0 = off) step of an extra regular grid of nodes, mm. */
     double grid_step_mm{0.0};
@@ -74,6 +75,13 @@ struct RoadmapParams
     bool passage_nodes{true};
     /** (Default=150 mm) free gaps (after dilation) narrower than this are passages. */
     double passage_width_mm{150.0};
+    /** (Default=true) check links only when the search wants them (Lazy PRM: Bohlin and
+     *  Kavraki, ICRA 2000); false checks every link as it is made, as the thesis did. Links
+     *  never checked are left out of the reported roadmap. */
+    bool lazy_checks{true};
+    /** (Default=8) when the start and the goal are in one free region (so a path exists) but
+     *  the roadmap does not join them, add N - 2 more random nodes, up to this many times. */
+    int max_growth{8};
     /** (Default=1) random seed; the same seed gives the same roadmap. */
     std::uint64_t seed{1};
 
@@ -96,6 +104,10 @@ struct RoadmapParams
         v("window_percent", s.window_percent, "Share of the random nodes inside the window, %");
         v("passage_nodes", s.passage_nodes, "Add nodes in narrow passages found on the map (true/false)");
         v("passage_width_mm", s.passage_width_mm, "Free gaps narrower than this are passages, mm");
+        v("lazy_checks", s.lazy_checks,
+          "Check links only when the search wants them (true), or each as it is made (false)");
+        v("max_growth", s.max_growth,
+          "When a path exists but the roadmap misses it, add N - 2 nodes up to this many times");
         v("seed", s.seed, "Random seed: the same seed gives the same roadmap");
     }
     void validate() const;

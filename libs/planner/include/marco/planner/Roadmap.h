@@ -25,17 +25,34 @@ enum class NodeKind : std::uint8_t
     Passage   //!< placed by the narrow-passage detector
 };
 
+struct RoadmapStats;
+
 struct Roadmap
 {
+    enum class Link : std::uint8_t
+    {
+        Unchecked,  //!< a candidate link, not checked yet (lazy checking)
+        Free,
+        Blocked     //!< checked and found blocked; ignored by searches
+    };
     std::vector<mrpt::math::TPoint2D> nodes;   //!< node 0 is the start, node 1 the goal
     std::vector<NodeKind> kinds;
     std::vector<std::pair<int, int>> edges;    //!< i < j
+    std::vector<Link> links;                   //!< per edge
     std::vector<std::vector<int>> neighbours;  //!< adjacency, same links as edges
 
     int addNode(const mrpt::math::TPoint2D& p, NodeKind kind);
-    void addEdge(int i, int j);
+    void addEdge(int i, int j, Link state = Link::Free);
     bool connected(int i, int j) const;
     std::size_t degree(int i) const { return neighbours[static_cast<std::size_t>(i)].size(); }
+    /** Index of the link i-j in edges, or -1. */
+    int findEdge(int i, int j) const;
+    /** Drops a link found blocked. */
+    void removeEdge(int index);
+    /** Usable by a search: free, or unchecked and found free by checker now (lazy). */
+    bool linkUsable(int i, int j, const ValidityChecker& checker, RoadmapStats& stats);
+    /** Keeps only the links known to be free (after lazy checking). */
+    void keepCheckedEdges();
 };
 
 struct RoadmapStats
@@ -57,6 +74,16 @@ private:
     const CollisionMap& m_map;
     const std::vector<std::int32_t>& m_cells;
 };
+
+/** Checks the links of a node path that are still unchecked; drops the blocked ones and
+ *  returns false, or returns true when the whole path is free. */
+bool checkPathLinks(Roadmap& rm, const std::vector<int>& path, const ValidityChecker& checker,
+                    RoadmapStats& stats);
+
+/** Adds `count` random nodes to a roadmap, point by point: each tries to join its K nearest
+ *  nodes (all of them, old and new). rng carries on the roadmap's random stream. */
+void growRoadmap(Roadmap& rm, const ValidityChecker& checker, const FreeSpaceSampler& sampler,
+                 const RoadmapParams& params, std::mt19937_64& rng, int count, RoadmapStats& stats);
 
 /** Builds the roadmap. passages: nodes placed by findPassages (may be empty). A node is
  *  free when checker.pointFree; a link when checker.segmentFree. */

@@ -206,10 +206,7 @@ int benchPlan(const Invocation& inv)
         }
         if (wanted("malaga"))
         {
-            planner::PlannerParams large = defaults;
-            large.roadmap.nodes = std::max(3000, defaults.roadmap.nodes);
-            large.roadmap.max_connection_mm = 5000;
-            maps.push_back({"malaga", loadGrid(std::string(MARCO_MRPT_DATASETS_DIR) + "/2006-MalagaCampus.gridmap.gz"), {}, large});
+            maps.push_back({"malaga", loadGrid(std::string(MARCO_MRPT_DATASETS_DIR) + "/2006-MalagaCampus.gridmap.gz"), {}, defaults});
         }
 
         bench::seedOmpl(1);
@@ -259,9 +256,9 @@ int benchPlan(const Invocation& inv)
                 int omplFound = 0;
                 for (int s = 1; s <= seeds.getValue(); ++s)
                 {
-                    // the same sample budget as ours: N nodes, grown up to max_growth times
-                    const auto budget = static_cast<std::size_t>(
-                        bm.params.roadmap.nodes + bm.params.roadmap.max_growth * (bm.params.roadmap.nodes - 2));
+                    // the same sample budget as ours: N nodes, doubled up to max_growth times
+                    const auto budget = static_cast<std::size_t>(bm.params.roadmap.nodes)
+                                        << static_cast<unsigned>(bm.params.roadmap.max_growth);
                     const auto r = bench::omplPrm(cm, q.start, q.goal, budget,
                                                   static_cast<unsigned>(bm.params.roadmap.k_neighbours),
                                                   omplLimit.getValue());

@@ -139,6 +139,13 @@ PlanResult Planner::plan(const mrpt::math::TPoint2D& start, const mrpt::math::TP
             }
             else
             {
+                // the thesis' enumeration walks the whole roadmap: check every link first
+                for (std::size_t e = 0; e < r.roadmap.edges.size(); ++e)
+                {
+                    const auto [a, b] = r.roadmap.edges[e];
+                    r.roadmap.linkUsable(a, b, map, stats);
+                }
+                r.roadmap.keepCheckedEdges();
                 r.search = backtrack(r.roadmap, 0, 1, params.search,
                                      [&] { return isCancelled() ? 1e300 : msSince(ts); });
             }
@@ -153,10 +160,15 @@ PlanResult Planner::plan(const mrpt::math::TPoint2D& start, const mrpt::math::TP
     };
     search();
     std::mt19937_64 growthRng(params.roadmap.seed ^ 0x9E3779B97F4A7C15ull);
-    for (int g = 0; g < params.roadmap.max_growth && r.search.path.empty() && !isCancelled(); ++g)
+    // (not when a search limit stopped it: more nodes would not lift the limit)
+    for (int g = 0; g < params.roadmap.max_growth && r.search.path.empty() && !r.search.stopped_by_limit &&
+                    !isCancelled();
+         ++g)
     {
         const auto tg = Clock::now();
-        growRoadmap(r.roadmap, map, sampler, params.roadmap, growthRng, params.roadmap.nodes - 2, stats);
+        // double the random nodes each time: large maps get the density they need
+        growRoadmap(r.roadmap, map, sampler, params.roadmap, growthRng,
+                    static_cast<int>(r.roadmap.nodes.size()), stats);
         r.time_ms.roadmap += msSince(tg);
         search();
         if (!r.search.path.empty())

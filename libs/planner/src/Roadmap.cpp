@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <unordered_map>
 
 namespace marco::planner
 {
@@ -122,19 +123,53 @@ mrpt::math::TPoint2D FreeSpaceSampler::sample(std::mt19937_64& rng) const
 
 namespace
 {
-/** Tries to join node i to its K nearest among candidates [0, limit). */
-void connectNode(Roadmap& rm, int i, int limit, const ValidityChecker& checker,
+/** Nodes bucketed on a grid of the longest link's size: the nodes within reach of a point
+ *  are in the 3 x 3 buckets around it. */
+class NodeGrid
+{
+public:
+    explicit NodeGrid(double cell) : m_cell(cell) {}
+    void insert(int id, const mrpt::math::TPoint2D& p) { m_buckets[key(bx(p.x), by(p.y))].push_back(id); }
+    template <class Fn>
+    void forNear(const mrpt::math::TPoint2D& p, Fn&& fn) const
+    {
+        const long long x = bx(p.x), y = by(p.y);
+        for (long long dy = -1; dy <= 1; ++dy)
+        {
+            for (long long dx = -1; dx <= 1; ++dx)
+            {
+                const auto it = m_buckets.find(key(x + dx, y + dy));
+                if (it != m_buckets.end())
+                {
+                    for (const int id : it->second)
+                    {
+                        fn(id);
+                    }
+                }
+            }
+        }
+    }
+
+private:
+    long long bx(double x) const { return static_cast<long long>(std::floor(x / m_cell)); }
+    long long by(double y) const { return static_cast<long long>(std::floor(y / m_cell)); }
+    static long long key(long long x, long long y) { return (x << 32) ^ (y & 0xffffffffLL); }
+    double m_cell;
+    std::unordered_map<long long, std::vector<int>> m_buckets;
+};
+
+/** Tries to join node i to its K nearest among the nodes in the grid. */
+void connectNode(Roadmap& rm, int i, const NodeGrid& grid, const ValidityChecker& checker,
                  const RoadmapParams& p, RoadmapStats& stats, std::vector<std::pair<double, int>>& scratch)
 {
     const double maxD2 = std::pow(mm2m(p.max_connection_mm), 2);
     const double minD2 = std::pow(mm2m(p.min_connection_mm), 2);
     const auto& a = rm.nodes[static_cast<std::size_t>(i)];
     scratch.clear();
-    for (int j = 0; j < limit; ++j)
-    {
+    grid.forNear(a, [&](int j) {
         if (j == i)
         {
-            continue;
+            return;
         }
         const auto& b = rm.nodes[static_cast<std::size_t>(j)];
         const double d2 = (a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y);
@@ -142,7 +177,7 @@ void connectNode(Roadmap& rm, int i, int limit, const ValidityChecker& checker,
         {
             scratch.emplace_back(d2, j);
         }
-    }
+    });
     const std::size_t k = std::min<std::size_t>(scratch.size(), static_cast<std::size_t>(p.k_neighbours));
     std::partial_sort(scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(k), scratch.end());
     // the cap counts checked links; lazily, candidates may be blocked, so they are not capped
@@ -174,11 +209,17 @@ void growRoadmap(Roadmap& rm, const ValidityChecker& checker, const FreeSpaceSam
                  const RoadmapParams& p, std::mt19937_64& rng, int count, RoadmapStats& stats)
 {
     std::vector<std::pair<double, int>> scratch;
+    NodeGrid grid(mm2m(p.max_connection_mm));
+    for (std::size_t i = 0; i < rm.nodes.size(); ++i)
+    {
+        grid.insert(static_cast<int>(i), rm.nodes[i]);
+    }
     for (int k = 0; k < count && !sampler.empty(); ++k)
     {
         ++stats.sample_attempts;
         const int i = rm.addNode(sampler.sample(rng), NodeKind::Random);
-        connectNode(rm, i, i, checker, p, stats, scratch);
+        connectNode(rm, i, grid, checker, p, stats, scratch);
+        grid.insert(i, rm.nodes[static_cast<std::size_t>(i)]);
     }
 }
 
@@ -267,9 +308,21 @@ Roadmap buildRoadmap(const ValidityChecker& checker, const FreeSpaceSampler& sam
     }
     std::vector<std::pair<double, int>> scratch;
     const int n = static_cast<int>(rm.nodes.size());
+    NodeGrid grid(mm2m(p.max_connection_mm));
+    if (p.method == ConnectionMethod::PreGeneration)
+    {
+        for (int i = 0; i < n; ++i)
+        {
+            grid.insert(i, rm.nodes[static_cast<std::size_t>(i)]);
+        }
+    }
     for (int i = 0; i < n; ++i)
     {
-        connectNode(rm, i, p.method == ConnectionMethod::PointByPoint ? i : n, checker, p, stats, scratch);
+        connectNode(rm, i, grid, checker, p, stats, scratch);
+        if (p.method == ConnectionMethod::PointByPoint)
+        {
+            grid.insert(i, rm.nodes[static_cast<std::size_t>(i)]);  // later nodes see it
+        }
     }
     return rm;
 }

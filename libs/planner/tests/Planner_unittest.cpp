@@ -130,9 +130,49 @@ TEST(Planner, NotFoundSuggestsAResolutionWindow)
     PlannerParams p;
     p.roadmap.nodes = 2;  // only start and goal, which do not see each other
     p.roadmap.passage_nodes = false;
+    p.roadmap.max_growth = 0;
     const PlanResult r = planner.plan({1.0, 1.0}, {7.4, 5.4}, p);
     EXPECT_EQ(r.status, PlanStatus::NotFound);
     EXPECT_NE(r.message.find("resolution window"), std::string::npos);
+}
+
+TEST(Planner, GrowsTheRoadmapWhenAPathMustExist)
+{
+    Planner planner(office());
+    PlannerParams p;
+    p.roadmap.nodes = 2;
+    p.roadmap.passage_nodes = false;
+    p.roadmap.max_growth = 10;
+    const PlanResult r = planner.plan({1.0, 1.0}, {7.4, 5.4}, p);
+    ASSERT_TRUE(r.found()) << r.message;
+    EXPECT_GT(r.roadmap.nodes.size(), 2u);
+    EXPECT_LE(r.roadmap.nodes.size(), 2u << 10);
+    ASSERT_FALSE(r.warnings.empty());
+    EXPECT_NE(r.warnings.front().find("grown"), std::string::npos) << r.warnings.front();
+}
+
+TEST(Planner, LazyAndEagerCheckingBothGiveFreeRoadmaps)
+{
+    Planner planner(office());
+    for (const bool lazy : {true, false})
+    {
+        PlannerParams p;
+        p.roadmap.lazy_checks = lazy;
+        const PlanResult r = planner.plan({1.0, 1.0}, {7.4, 5.4}, p);
+        ASSERT_TRUE(r.found()) << r.message;
+        const CollisionMap& cm = planner.prepared(p);
+        for (const auto& [i, j] : r.roadmap.edges)
+        {
+            ASSERT_TRUE(cm.segmentFreeReference(r.roadmap.nodes[static_cast<std::size_t>(i)],
+                                                r.roadmap.nodes[static_cast<std::size_t>(j)]))
+                << "reported links are all free (lazy " << lazy << ")";
+        }
+        EXPECT_EQ(r.roadmap.edges.size(), r.roadmap.links.size());
+        if (!lazy)
+        {
+            EXPECT_GT(r.connection_checks, r.roadmap.edges.size()) << "eager checks every candidate";
+        }
+    }
 }
 
 TEST(Planner, BacktrackingFindsAPathAndHonoursItsLimits)
@@ -140,7 +180,9 @@ TEST(Planner, BacktrackingFindsAPathAndHonoursItsLimits)
     Planner planner(office());
     PlannerParams p;
     p.search.method = SearchMethod::Backtracking;
-    p.search.max_paths = 50;
+    p.search.max_paths = 5;
+    p.search.max_iterations = 200000;
+    p.search.max_time_ms = 1e9;  // limits by count only: no wall clock in tests
     const PlanResult r = planner.plan({1.0, 1.0}, {7.4, 5.4}, p);
     ASSERT_TRUE(r.found()) << r.message;
     EXPECT_GE(r.search.paths_found, 1u);

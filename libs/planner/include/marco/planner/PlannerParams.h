@@ -80,7 +80,8 @@ struct RoadmapParams
      *  never checked are left out of the reported roadmap. */
     bool lazy_checks{true};
     /** (Default=8) when the start and the goal are in one free region (so a path exists) but
-     *  the roadmap does not join them, add N - 2 more random nodes, up to this many times. */
+     *  the roadmap does not join them, double its nodes (new random ones), up to this many
+     *  times. */
     int max_growth{8};
     /** (Default=1) random seed; the same seed gives the same roadmap. */
     std::uint64_t seed{1};
@@ -107,7 +108,7 @@ struct RoadmapParams
         v("lazy_checks", s.lazy_checks,
           "Check links only when the search wants them (true), or each as it is made (false)");
         v("max_growth", s.max_growth,
-          "When a path exists but the roadmap misses it, add N - 2 nodes up to this many times");
+          "When a path exists but the roadmap misses it, double the nodes up to this many times");
         v("seed", s.seed, "Random seed: the same seed gives the same roadmap");
     }
     void validate() const;

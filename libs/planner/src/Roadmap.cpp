@@ -14,52 +14,93 @@ int Roadmap::addNode(const mrpt::math::TPoint2D& p, NodeKind kind)
     nodes.push_back(p);
     kinds.push_back(kind);
     neighbours.emplace_back();
+    neighbour_edges.emplace_back();
     return static_cast<int>(nodes.size()) - 1;
 }
 
 void Roadmap::addEdge(int i, int j, Link state)
 {
+    const int e = static_cast<int>(edges.size());
     edges.emplace_back(std::min(i, j), std::max(i, j));
     links.push_back(state);
     neighbours[static_cast<std::size_t>(i)].push_back(j);
+    neighbour_edges[static_cast<std::size_t>(i)].push_back(e);
     neighbours[static_cast<std::size_t>(j)].push_back(i);
+    neighbour_edges[static_cast<std::size_t>(j)].push_back(e);
 }
 
 int Roadmap::findEdge(int i, int j) const
 {
-    const std::pair<int, int> key(std::min(i, j), std::max(i, j));
-    const auto it = std::find(edges.begin(), edges.end(), key);
-    return it == edges.end() ? -1 : static_cast<int>(it - edges.begin());
+    const auto& n = neighbours[static_cast<std::size_t>(i)];
+    for (std::size_t k = 0; k < n.size(); ++k)
+    {
+        if (n[k] == j)
+        {
+            return neighbour_edges[static_cast<std::size_t>(i)][k];
+        }
+    }
+    return -1;
 }
 
 void Roadmap::removeEdge(int index)
 {
+    links[static_cast<std::size_t>(index)] = Link::Blocked;
     const auto [i, j] = edges[static_cast<std::size_t>(index)];
-    auto drop = [](std::vector<int>& v, int x) { v.erase(std::find(v.begin(), v.end(), x)); };
-    drop(neighbours[static_cast<std::size_t>(i)], j);
-    drop(neighbours[static_cast<std::size_t>(j)], i);
-    edges.erase(edges.begin() + index);
-    links.erase(links.begin() + index);
+    for (const int node : {i, j})
+    {
+        auto& n = neighbours[static_cast<std::size_t>(node)];
+        auto& ne = neighbour_edges[static_cast<std::size_t>(node)];
+        for (std::size_t k = 0; k < ne.size(); ++k)
+        {
+            if (ne[k] == index)
+            {
+                n.erase(n.begin() + static_cast<std::ptrdiff_t>(k));
+                ne.erase(ne.begin() + static_cast<std::ptrdiff_t>(k));
+                break;
+            }
+        }
+    }
 }
 
 void Roadmap::keepCheckedEdges()
 {
-    std::vector<std::pair<int, int>> kept;
+    const auto oldEdges = std::move(edges);
+    const auto oldLinks = std::move(links);
+    edges.clear();
+    links.clear();
     for (auto& n : neighbours)
     {
         n.clear();
     }
-    for (std::size_t e = 0; e < edges.size(); ++e)
+    for (auto& n : neighbour_edges)
     {
-        if (links[e] == Link::Free)
+        n.clear();
+    }
+    for (std::size_t e = 0; e < oldEdges.size(); ++e)
+    {
+        if (oldLinks[e] == Link::Free)
         {
-            kept.push_back(edges[e]);
-            neighbours[static_cast<std::size_t>(edges[e].first)].push_back(edges[e].second);
-            neighbours[static_cast<std::size_t>(edges[e].second)].push_back(edges[e].first);
+            addEdge(oldEdges[e].first, oldEdges[e].second, Link::Free);
         }
     }
-    edges = std::move(kept);
-    links.assign(edges.size(), Link::Free);
+}
+
+bool Roadmap::linkUsable(int i, int j, const ValidityChecker& checker, RoadmapStats& stats)
+{
+    const int e = findEdge(i, j);
+    if (e < 0)
+    {
+        return false;
+    }
+    Link& l = links[static_cast<std::size_t>(e)];
+    if (l == Link::Unchecked)
+    {
+        ++stats.connection_checks;
+        l = checker.segmentFree(nodes[static_cast<std::size_t>(i)], nodes[static_cast<std::size_t>(j)])
+                ? Link::Free
+                : Link::Blocked;
+    }
+    return l == Link::Free;
 }
 
 bool checkPathLinks(Roadmap& rm, const std::vector<int>& path, const ValidityChecker& checker,
@@ -80,24 +121,6 @@ bool checkPathLinks(Roadmap& rm, const std::vector<int>& path, const ValidityChe
         }
     }
     return allFree;
-}
-
-bool Roadmap::linkUsable(int i, int j, const ValidityChecker& checker, RoadmapStats& stats)
-{
-    const int e = findEdge(i, j);
-    if (e < 0)
-    {
-        return false;
-    }
-    Link& l = links[static_cast<std::size_t>(e)];
-    if (l == Link::Unchecked)
-    {
-        ++stats.connection_checks;
-        l = checker.segmentFree(nodes[static_cast<std::size_t>(i)], nodes[static_cast<std::size_t>(j)])
-                ? Link::Free
-                : Link::Blocked;
-    }
-    return l == Link::Free;
 }
 
 bool Roadmap::connected(int i, int j) const

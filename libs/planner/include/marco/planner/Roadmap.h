@@ -39,7 +39,8 @@ struct Roadmap
     std::vector<NodeKind> kinds;
     std::vector<std::pair<int, int>> edges;    //!< i < j
     std::vector<Link> links;                   //!< per edge
-    std::vector<std::vector<int>> neighbours;  //!< adjacency, same links as edges
+    std::vector<std::vector<int>> neighbours;  //!< adjacency (blocked links left out)
+    std::vector<std::vector<int>> neighbour_edges;  //!< parallel to neighbours: the edge index
 
     int addNode(const mrpt::math::TPoint2D& p, NodeKind kind);
     void addEdge(int i, int j, Link state = Link::Free);
@@ -47,11 +48,12 @@ struct Roadmap
     std::size_t degree(int i) const { return neighbours[static_cast<std::size_t>(i)].size(); }
     /** Index of the link i-j in edges, or -1. */
     int findEdge(int i, int j) const;
-    /** Drops a link found blocked. */
+    /** Marks a link blocked and takes it out of the adjacency (edges keep their indices). */
     void removeEdge(int index);
     /** Usable by a search: free, or unchecked and found free by checker now (lazy). */
     bool linkUsable(int i, int j, const ValidityChecker& checker, RoadmapStats& stats);
-    /** Keeps only the links known to be free (after lazy checking). */
+    /** Keeps only the links known to be free (after lazy checking): edges, links and the
+     *  adjacency then hold the same links. */
     void keepCheckedEdges();
 };
 

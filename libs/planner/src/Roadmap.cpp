@@ -134,6 +134,11 @@ FreeSpaceSampler::FreeSpaceSampler(const CollisionMap& map, int region)
 {
 }
 
+double FreeSpaceSampler::area() const
+{
+    return static_cast<double>(m_cells.size()) * m_map.frame().res * m_map.frame().res;
+}
+
 mrpt::math::TPoint2D FreeSpaceSampler::sample(std::mt19937_64& rng) const
 {
     std::uniform_int_distribution<std::size_t> pick(0, m_cells.size() - 1);
@@ -146,29 +151,50 @@ mrpt::math::TPoint2D FreeSpaceSampler::sample(std::mt19937_64& rng) const
 
 namespace
 {
-/** Nodes bucketed on a grid of the longest link's size: the nodes within reach of a point
- *  are in the 3 x 3 buckets around it. */
+/** Nodes bucketed on a square grid: nearest-neighbour queries look at rings of buckets
+ *  around the point, nearest first, until the k-th candidate is nearer than the next ring. */
 class NodeGrid
 {
 public:
     explicit NodeGrid(double cell) : m_cell(cell) {}
-    void insert(int id, const mrpt::math::TPoint2D& p) { m_buckets[key(bx(p.x), by(p.y))].push_back(id); }
-    template <class Fn>
-    void forNear(const mrpt::math::TPoint2D& p, Fn&& fn) const
+    void insert(int id, const mrpt::math::TPoint2D& p)
+    {
+        m_buckets[key(bx(p.x), by(p.y))].push_back(id);
+        ++m_count;
+    }
+    /** Calls fn(id) for the nodes within `radius` of p, ring by ring; stops after the ring at
+     *  which enough(distance_of_next_ring) says the candidates so far suffice. */
+    template <class Fn, class Enough>
+    void forNear(const mrpt::math::TPoint2D& p, double radius, Fn&& fn, Enough&& enough) const
     {
         const long long x = bx(p.x), y = by(p.y);
-        for (long long dy = -1; dy <= 1; ++dy)
+        const long long rings = static_cast<long long>(std::ceil(radius / m_cell));
+        std::size_t seen = 0;
+        for (long long r = 0; r <= rings && seen < m_count; ++r)
         {
-            for (long long dx = -1; dx <= 1; ++dx)
+            for (long long dy = -r; dy <= r; ++dy)
             {
-                const auto it = m_buckets.find(key(x + dx, y + dy));
-                if (it != m_buckets.end())
+                for (long long dx = -r; dx <= r; ++dx)
                 {
-                    for (const int id : it->second)
+                    if (std::max(std::llabs(dx), std::llabs(dy)) != r)
                     {
-                        fn(id);
+                        continue;  // only the ring's border
+                    }
+                    const auto it = m_buckets.find(key(x + dx, y + dy));
+                    if (it != m_buckets.end())
+                    {
+                        seen += it->second.size();
+                        for (const int id : it->second)
+                        {
+                            fn(id);
+                        }
                     }
                 }
+            }
+            // every node in later rings is at least r * cell away
+            if (enough(static_cast<double>(r) * m_cell))
+            {
+                return;
             }
         }
     }
@@ -178,8 +204,17 @@ private:
     long long by(double y) const { return static_cast<long long>(std::floor(y / m_cell)); }
     static long long key(long long x, long long y) { return (x << 32) ^ (y & 0xffffffffLL); }
     double m_cell;
+    std::size_t m_count{0};
     std::unordered_map<long long, std::vector<int>> m_buckets;
 };
+
+/** Bucket size: about two nodes' spacing over the free space, at most the longest link. */
+double bucketSize(const FreeSpaceSampler& sampler, const RoadmapParams& p, std::size_t nodes)
+{
+    const double area = std::max(1e-6, sampler.area());
+    return std::clamp(2.0 * std::sqrt(area / std::max<std::size_t>(1, nodes)), 0.05,
+                      std::max(0.05, mm2m(p.max_connection_mm)));
+}
 
 /** Tries to join node i to its K nearest among the nodes in the grid. */
 void connectNode(Roadmap& rm, int i, const NodeGrid& grid, const ValidityChecker& checker,
@@ -188,19 +223,30 @@ void connectNode(Roadmap& rm, int i, const NodeGrid& grid, const ValidityChecker
     const double maxD2 = std::pow(mm2m(p.max_connection_mm), 2);
     const double minD2 = std::pow(mm2m(p.min_connection_mm), 2);
     const auto& a = rm.nodes[static_cast<std::size_t>(i)];
+    const auto k0 = static_cast<std::size_t>(p.k_neighbours);
     scratch.clear();
-    grid.forNear(a, [&](int j) {
-        if (j == i)
-        {
-            return;
-        }
-        const auto& b = rm.nodes[static_cast<std::size_t>(j)];
-        const double d2 = (a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y);
-        if (d2 <= maxD2 && d2 >= minD2)
-        {
-            scratch.emplace_back(d2, j);
-        }
-    });
+    grid.forNear(
+        a, mm2m(p.max_connection_mm),
+        [&](int j) {
+            if (j == i)
+            {
+                return;
+            }
+            const auto& b = rm.nodes[static_cast<std::size_t>(j)];
+            const double d2 = (a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y);
+            if (d2 <= maxD2 && d2 >= minD2)
+            {
+                scratch.emplace_back(d2, j);
+            }
+        },
+        [&](double nextRing) {
+            if (scratch.size() < k0)
+            {
+                return false;
+            }
+            std::nth_element(scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(k0 - 1), scratch.end());
+            return scratch[k0 - 1].first <= nextRing * nextRing;
+        });
     const std::size_t k = std::min<std::size_t>(scratch.size(), static_cast<std::size_t>(p.k_neighbours));
     std::partial_sort(scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(k), scratch.end());
     // the cap counts checked links; lazily, candidates may be blocked, so they are not capped
@@ -232,7 +278,7 @@ void growRoadmap(Roadmap& rm, const ValidityChecker& checker, const FreeSpaceSam
                  const RoadmapParams& p, std::mt19937_64& rng, int count, RoadmapStats& stats)
 {
     std::vector<std::pair<double, int>> scratch;
-    NodeGrid grid(mm2m(p.max_connection_mm));
+    NodeGrid grid(bucketSize(sampler, p, rm.nodes.size() + static_cast<std::size_t>(count)));
     for (std::size_t i = 0; i < rm.nodes.size(); ++i)
     {
         grid.insert(static_cast<int>(i), rm.nodes[i]);
@@ -331,7 +377,7 @@ Roadmap buildRoadmap(const ValidityChecker& checker, const FreeSpaceSampler& sam
     }
     std::vector<std::pair<double, int>> scratch;
     const int n = static_cast<int>(rm.nodes.size());
-    NodeGrid grid(mm2m(p.max_connection_mm));
+    NodeGrid grid(bucketSize(sampler, p, static_cast<std::size_t>(n)));
     if (p.method == ConnectionMethod::PreGeneration)
     {
         for (int i = 0; i < n; ++i)

@@ -47,8 +47,9 @@ struct RoadmapParams
     /** (Default=100) nodes, the start and the goal included: N - 2 are random. The thesis'
      *  examples used 50, 70 and 200. */
     int nodes{100};
-    /** (Default=2000 mm) longest link (the thesis' examples: 1000 and 2000 mm). */
-    double max_connection_mm{2000.0};
+    /** (Default=5000 mm) longest link (the thesis' examples: 1000 and 2000 mm; links are
+     *  checked lazily, so long candidates cost little, and large maps need them). */
+    double max_connection_mm{5000.0};
     /** (Default=2 mm) shortest link. */
     double min_connection_mm{2.0};
     /** (Default=point_by_point) when nodes try to join. */

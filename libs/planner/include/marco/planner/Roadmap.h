@@ -71,6 +71,8 @@ public:
     FreeSpaceSampler(const CollisionMap& map, int region);
     mrpt::math::TPoint2D sample(std::mt19937_64& rng) const;
     bool empty() const { return m_cells.empty(); }
+    /** Area of the region, m². */
+    double area() const;
 
 private:
     const CollisionMap& m_map;

@@ -134,6 +134,14 @@ FreeSpaceSampler::FreeSpaceSampler(const CollisionMap& map, int region)
 {
 }
 
+double FreeSpaceSampler::boundsArea() const
+{
+    const auto& f = m_map.frame();
+    return f.nx * f.res * f.ny * f.res;
+}
+
+const map::CellFrame& FreeSpaceSampler::frame() const { return m_map.frame(); }
+
 double FreeSpaceSampler::area() const
 {
     return static_cast<double>(m_cells.size()) * m_map.frame().res * m_map.frame().res;
@@ -151,15 +159,22 @@ mrpt::math::TPoint2D FreeSpaceSampler::sample(std::mt19937_64& rng) const
 
 namespace
 {
-/** Nodes bucketed on a square grid: nearest-neighbour queries look at rings of buckets
- *  around the point, nearest first, until the k-th candidate is nearer than the next ring. */
+/** Nodes bucketed on a square grid over the map: nearest-neighbour queries look at rings of
+ *  buckets around the point, nearest first, until the k-th candidate is nearer than the next
+ *  ring. */
 class NodeGrid
 {
 public:
-    explicit NodeGrid(double cell) : m_cell(cell) {}
+    NodeGrid(double cell, const map::CellFrame& bounds)
+        : m_cell(cell), m_x0(bounds.x0), m_y0(bounds.y0),
+          m_nx(std::max(1, static_cast<int>(std::ceil(bounds.nx * bounds.res / cell)))),
+          m_ny(std::max(1, static_cast<int>(std::ceil(bounds.ny * bounds.res / cell)))),
+          m_buckets(static_cast<std::size_t>(m_nx) * static_cast<std::size_t>(m_ny))
+    {
+    }
     void insert(int id, const mrpt::math::TPoint2D& p)
     {
-        m_buckets[key(bx(p.x), by(p.y))].push_back(id);
+        m_buckets[static_cast<std::size_t>(by(p.y)) * m_nx + bx(p.x)].push_back(id);
         ++m_count;
     }
     /** Calls fn(id) for the nodes within `radius` of p, ring by ring; stops after the ring at
@@ -167,27 +182,31 @@ public:
     template <class Fn, class Enough>
     void forNear(const mrpt::math::TPoint2D& p, double radius, Fn&& fn, Enough&& enough) const
     {
-        const long long x = bx(p.x), y = by(p.y);
-        const long long rings = static_cast<long long>(std::ceil(radius / m_cell));
+        const int x = bx(p.x), y = by(p.y);
+        const int rings = static_cast<int>(std::min<double>(std::ceil(radius / m_cell), std::max(m_nx, m_ny)));
         std::size_t seen = 0;
-        for (long long r = 0; r <= rings && seen < m_count; ++r)
+        for (int r = 0; r <= rings && seen < m_count; ++r)
         {
-            for (long long dy = -r; dy <= r; ++dy)
+            for (int dy = -r; dy <= r; ++dy)
             {
-                for (long long dx = -r; dx <= r; ++dx)
+                const int yy = y + dy;
+                if (yy < 0 || yy >= m_ny)
                 {
-                    if (std::max(std::llabs(dx), std::llabs(dy)) != r)
+                    continue;
+                }
+                const int step = (dy == -r || dy == r) ? 1 : 2 * r;  // the ring's border only
+                for (int dx = -r; dx <= r; dx += std::max(1, step))
+                {
+                    const int xx = x + dx;
+                    if (xx < 0 || xx >= m_nx)
                     {
-                        continue;  // only the ring's border
+                        continue;
                     }
-                    const auto it = m_buckets.find(key(x + dx, y + dy));
-                    if (it != m_buckets.end())
+                    const auto& bucket = m_buckets[static_cast<std::size_t>(yy) * m_nx + xx];
+                    seen += bucket.size();
+                    for (const int id : bucket)
                     {
-                        seen += it->second.size();
-                        for (const int id : it->second)
-                        {
-                            fn(id);
-                        }
+                        fn(id);
                     }
                 }
             }
@@ -200,19 +219,21 @@ public:
     }
 
 private:
-    long long bx(double x) const { return static_cast<long long>(std::floor(x / m_cell)); }
-    long long by(double y) const { return static_cast<long long>(std::floor(y / m_cell)); }
-    static long long key(long long x, long long y) { return (x << 32) ^ (y & 0xffffffffLL); }
-    double m_cell;
+    int bx(double x) const { return std::clamp(static_cast<int>(std::floor((x - m_x0) / m_cell)), 0, m_nx - 1); }
+    int by(double y) const { return std::clamp(static_cast<int>(std::floor((y - m_y0) / m_cell)), 0, m_ny - 1); }
+    double m_cell, m_x0, m_y0;
+    int m_nx, m_ny;
     std::size_t m_count{0};
-    std::unordered_map<long long, std::vector<int>> m_buckets;
+    std::vector<std::vector<int>> m_buckets;
 };
 
 /** Bucket size: about two nodes' spacing over the free space, at most the longest link. */
 double bucketSize(const FreeSpaceSampler& sampler, const RoadmapParams& p, std::size_t nodes)
 {
     const double area = std::max(1e-6, sampler.area());
-    return std::clamp(2.0 * std::sqrt(area / std::max<std::size_t>(1, nodes)), 0.05,
+    // and never so small that the grid of buckets gets huge
+    const double side = std::sqrt(sampler.boundsArea());
+    return std::clamp(2.0 * std::sqrt(area / std::max<std::size_t>(1, nodes)), std::max(0.05, side / 1000),
                       std::max(0.05, mm2m(p.max_connection_mm)));
 }
 
@@ -278,7 +299,8 @@ void growRoadmap(Roadmap& rm, const ValidityChecker& checker, const FreeSpaceSam
                  const RoadmapParams& p, std::mt19937_64& rng, int count, RoadmapStats& stats)
 {
     std::vector<std::pair<double, int>> scratch;
-    NodeGrid grid(bucketSize(sampler, p, rm.nodes.size() + static_cast<std::size_t>(count)));
+    NodeGrid grid(bucketSize(sampler, p, rm.nodes.size() + static_cast<std::size_t>(count)),
+                  sampler.frame());
     for (std::size_t i = 0; i < rm.nodes.size(); ++i)
     {
         grid.insert(static_cast<int>(i), rm.nodes[i]);
@@ -377,7 +399,7 @@ Roadmap buildRoadmap(const ValidityChecker& checker, const FreeSpaceSampler& sam
     }
     std::vector<std::pair<double, int>> scratch;
     const int n = static_cast<int>(rm.nodes.size());
-    NodeGrid grid(bucketSize(sampler, p, static_cast<std::size_t>(n)));
+    NodeGrid grid(bucketSize(sampler, p, static_cast<std::size_t>(n)), sampler.frame());
     if (p.method == ConnectionMethod::PreGeneration)
     {
         for (int i = 0; i < n; ++i)

@@ -73,6 +73,9 @@ public:
     bool empty() const { return m_cells.empty(); }
     /** Area of the region, m². */
     double area() const;
+    /** Area of the whole map, m², and its frame. */
+    double boundsArea() const;
+    const map::CellFrame& frame() const;
 
 private:
     const CollisionMap& m_map;

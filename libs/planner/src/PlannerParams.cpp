@@ -46,24 +46,13 @@ void SmoothingParams::validate() const
 core::Diagnostics PlannerParams::load(const mrpt::config::CConfigFileBase& cfg,
                                       const std::string& source)
 {
-    PlannerParams p = *this;
+    PlannerParams p = *this;  // all four sections load, or none
     core::Diagnostics w;
-    for (auto&& d : core::loadParams(p.robot, cfg, "robot", source))
-    {
-        w.push_back(d);
-    }
-    for (auto&& d : core::loadParams(p.roadmap, cfg, "roadmap", source))
-    {
-        w.push_back(d);
-    }
-    for (auto&& d : core::loadParams(p.search, cfg, "search", source))
-    {
-        w.push_back(d);
-    }
-    for (auto&& d : core::loadParams(p.smoothing, cfg, "smoothing", source))
-    {
-        w.push_back(d);
-    }
+    auto append = [&w](const core::Diagnostics& d) { w.insert(w.end(), d.begin(), d.end()); };
+    append(core::loadParams(p.robot, cfg, "robot", source));
+    append(core::loadParams(p.roadmap, cfg, "roadmap", source));
+    append(core::loadParams(p.search, cfg, "search", source));
+    append(core::loadParams(p.smoothing, cfg, "smoothing", source));
     *this = p;
     return w;
 }

@@ -139,7 +139,7 @@ void slideCorners(Path& taut, const ValidityChecker& checker)
         const double t = std::clamp(((v - a).x * ab.x + (v - a).y * ab.y) / std::max(1e-12, ab.sqrNorm()), 0.0, 1.0);
         const TPoint2D target = a + ab * t;
         double lo = 0, hi = 1;
-        for (int it = 0; it < 8; ++it)
+        for (int it = 0; it < 6; ++it)
         {
             const double mid = 0.5 * (lo + hi);
             const TPoint2D q = v + (target - v) * mid;
@@ -239,10 +239,7 @@ Path shortenPath(const Path& path, const ValidityChecker& checker, double step)
         Path taut = farthestVisible(subdivide(best, step), checker);
         randomShortcuts(taut, checker, 30);
         cutCorners(taut, checker, step);
-        for (int pass = 0; pass < 2; ++pass)
-        {
-            slideCorners(taut, checker);
-        }
+        slideCorners(taut, checker);
         taut = pruneRedundant(taut, checker);
         const double length = pathLength(taut);
         if (length >= bestLength - 1e-6)

@@ -128,7 +128,8 @@ PlanResult Planner::plan(const mrpt::math::TPoint2D& start, const mrpt::math::TP
     auto search = [&]
     {
         const auto ts = Clock::now();
-        while (true)
+        r.search = SearchResult{};
+        while (r.roadmap.mayConnect(0, 1))  // else no search can join them: grow first
         {
             if (params.search.method == SearchMethod::AStar)
             {

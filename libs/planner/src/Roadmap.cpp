@@ -85,6 +85,33 @@ void Roadmap::keepCheckedEdges()
     }
 }
 
+bool Roadmap::mayConnect(int i, int j) const
+{
+    std::vector<char> seen(nodes.size(), 0);
+    std::vector<int> stack = {i};
+    seen[static_cast<std::size_t>(i)] = 1;
+    while (!stack.empty())
+    {
+        const int u = stack.back();
+        stack.pop_back();
+        if (u == j)
+        {
+            return true;
+        }
+        const auto& n = neighbours[static_cast<std::size_t>(u)];
+        const auto& ne = neighbour_edges[static_cast<std::size_t>(u)];
+        for (std::size_t k = 0; k < n.size(); ++k)
+        {
+            if (!seen[static_cast<std::size_t>(n[k])] && links[static_cast<std::size_t>(ne[k])] != Link::Blocked)
+            {
+                seen[static_cast<std::size_t>(n[k])] = 1;
+                stack.push_back(n[k]);
+            }
+        }
+    }
+    return false;
+}
+
 bool Roadmap::linkUsable(int i, int j, const ValidityChecker& checker, RoadmapStats& stats)
 {
     const int e = findEdge(i, j);

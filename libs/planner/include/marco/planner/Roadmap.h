@@ -50,6 +50,9 @@ struct Roadmap
     int findEdge(int i, int j) const;
     /** Marks a link blocked and takes it out of the adjacency (edges keep their indices). */
     void removeEdge(int index);
+    /** True when i and j are joined through links not known to be blocked (free or still
+     *  unchecked): without it no search can succeed, so none needs to run. */
+    bool mayConnect(int i, int j) const;
     /** Usable by a search: free, or unchecked and found free by checker now (lazy). */
     bool linkUsable(int i, int j, const ValidityChecker& checker, RoadmapStats& stats);
     /** Keeps only the links known to be free (after lazy checking): edges, links and the

@@ -122,6 +122,46 @@ const std::vector<std::int32_t>& CollisionMap::regionCells(int r) const
     return m_regionCells.at(static_cast<std::size_t>(r));
 }
 
+namespace
+{
+/** Liang-Barsky: the part of a-b inside the box, or false when none. */
+bool clip(mrpt::math::TPoint2D& a, mrpt::math::TPoint2D& b, double x0, double y0, double x1, double y1)
+{
+    const double dx = b.x - a.x, dy = b.y - a.y;
+    double t0 = 0, t1 = 1;
+    const double p[4] = {-dx, dx, -dy, dy};
+    const double q[4] = {a.x - x0, x1 - a.x, a.y - y0, y1 - a.y};
+    for (int k = 0; k < 4; ++k)
+    {
+        if (p[k] == 0)
+        {
+            if (q[k] < 0)
+            {
+                return false;
+            }
+            continue;
+        }
+        const double r = q[k] / p[k];
+        if (p[k] < 0)
+        {
+            t0 = std::max(t0, r);
+        }
+        else
+        {
+            t1 = std::min(t1, r);
+        }
+        if (t0 > t1)
+        {
+            return false;
+        }
+    }
+    const mrpt::math::TPoint2D a0 = a;
+    a = {a0.x + t0 * dx, a0.y + t0 * dy};
+    b = {a0.x + t1 * dx, a0.y + t1 * dy};
+    return true;
+}
+}  // namespace
+
 bool CollisionMap::segmentFree(const mrpt::math::TPoint2D& a, const mrpt::math::TPoint2D& b) const
 {
     ++m_checks;
@@ -129,16 +169,27 @@ bool CollisionMap::segmentFree(const mrpt::math::TPoint2D& a, const mrpt::math::
     {
         return false;
     }
-    // Every block holding a cell of the segment is in the blocks' own traversal.
-    const bool clearBlocks = map::forEachSegmentCell(
-        a, b, m_blockFrame, true,
-        [this](int i, int j) { return m_blockClear[static_cast<std::size_t>(j) * m_blockFrame.nx + i] != 0; });
-    if (clearBlocks)
-    {
-        return true;
-    }
-    return map::forEachSegmentCell(a, b, m_frame, true,
-                                   [this](int i, int j) { return m_blocked[index(i, j)] == 0; });
+    // Walk the blocks the segment touches (every block holding one of its cells is among
+    // them); only inside blocks that are not entirely clear, walk the segment's cells. A
+    // cell of block B within the snap tolerance of the segment is within it of the part of
+    // the segment inside B grown by twice the tolerance, so clipping to that box loses none.
+    const double side = kBlock * m_frame.res;
+    const double pad = 2 * map::kCellSnap * m_frame.res;
+    return map::forEachSegmentCell(a, b, m_blockFrame, true, [&](int bi, int bj) {
+        if (m_blockClear[static_cast<std::size_t>(bj) * m_blockFrame.nx + bi] != 0)
+        {
+            return true;
+        }
+        mrpt::math::TPoint2D p = a, q = b;
+        const double x0 = m_frame.x0 + bi * side, y0 = m_frame.y0 + bj * side;
+        if (!clip(p, q, x0 - pad, y0 - pad, x0 + side + pad, y0 + side + pad))
+        {
+            return true;
+        }
+        return map::forEachSegmentCell(p, q, m_frame, true, [&](int i, int j) {
+            return i / kBlock != bi || j / kBlock != bj || m_blocked[index(i, j)] == 0;
+        });
+    });
 }
 
 bool CollisionMap::segmentFreeReference(const mrpt::math::TPoint2D& a,

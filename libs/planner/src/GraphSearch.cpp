@@ -71,6 +71,13 @@ SearchResult backtrack(const Roadmap& rm, int start, int goal, const SearchParam
     SearchResult best;
     best.length = std::numeric_limits<double>::infinity();
     const std::size_t n = rm.nodes.size();
+    // children are tried nearest-to-goal first: the same paths are enumerated, but the
+    // first one comes after a greedy descent instead of a random walk
+    std::vector<std::vector<int>> ordered = rm.neighbours;
+    for (auto& adj : ordered)
+    {
+        std::sort(adj.begin(), adj.end(), [&](int a, int b) { return dist(rm, a, goal) < dist(rm, b, goal); });
+    }
     std::vector<char> onPath(n, 0);
     std::vector<int> path = {start};
     std::vector<std::size_t> nextChild = {0};
@@ -86,7 +93,7 @@ SearchResult backtrack(const Roadmap& rm, int start, int goal, const SearchParam
             break;
         }
         const int u = path.back();
-        const auto& adj = rm.neighbours[static_cast<std::size_t>(u)];
+        const auto& adj = ordered[static_cast<std::size_t>(u)];
         std::size_t& k = nextChild.back();
         if (u == goal || k >= adj.size())
         {

@@ -25,8 +25,8 @@ struct SearchResult
 SearchResult aStar(const Roadmap& rm, int start, int goal,
                    const std::function<bool(int, int)>& usable = {});
 
-/** The thesis' search: enumerate simple paths depth first from the start, keep the shortest
- *  that reaches the goal, stop after max_paths paths, max_iterations steps or max_time_ms,
+/** The thesis' search: enumerate simple paths depth first from the start (children nearest
+ *  the goal first), keep the shortest that reaches the goal, stop after max_paths paths, max_iterations steps or max_time_ms,
  *  returning the best path so far. `now` is injected so tests control time. */
 SearchResult backtrack(const Roadmap& rm, int start, int goal, const SearchParams& limits,
                        const std::function<double()>& elapsed_ms);

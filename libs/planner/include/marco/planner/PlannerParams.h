@@ -54,8 +54,8 @@ struct RoadmapParams
     double min_connection_mm{2.0};
     /** (Default=point_by_point) when nodes try to join. */
     ConnectionMethod method{ConnectionMethod::PointByPoint};
-    /** (Default=10) nearest nodes tried per node (the thesis: 6). */
-    int k_neighbours{10};
+    /** (Default=6, the thesis' value) nearest nodes tried per node. */
+    int k_neighbours{6};
     /** (Default=10) checked links per node at most (the thesis: 4; so few leaves roadmaps of
      *  200 nodes disconnected in one run in two). Lazy checking caps nothing: unchecked
      *  candidates may turn out blocked. */

@@ -110,13 +110,23 @@ PlanResult Planner::plan(const mrpt::math::TPoint2D& start, const mrpt::math::TP
                           "narrower than the robot)");
     }
 
-    // roadmap
+    // roadmap; when the robot can go straight to the goal, that is the shortest path and the
+    // roadmap is just the two of them
     auto t0 = Clock::now();
     const FreeSpaceSampler sampler(map, region);
     RoadmapStats stats;
-    r.roadmap = buildRoadmap(map, sampler, start, goal,
-                             params.roadmap.passage_nodes ? m_passages : std::vector<Passage>{},
-                             map.frame(), params.roadmap, stats);
+    if (params.roadmap.try_direct && map.segmentFree(start, goal))
+    {
+        r.roadmap.addNode(start, NodeKind::Start);
+        r.roadmap.addNode(goal, NodeKind::Goal);
+        r.roadmap.addEdge(0, 1);
+    }
+    else
+    {
+        r.roadmap = buildRoadmap(map, sampler, start, goal,
+                                 params.roadmap.passage_nodes ? m_passages : std::vector<Passage>{},
+                                 map.frame(), params.roadmap, stats);
+    }
     r.time_ms.roadmap = msSince(t0);
     if (isCancelled())
     {

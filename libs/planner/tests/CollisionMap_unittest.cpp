@@ -138,6 +138,7 @@ TEST(CollisionMap, NeverJoinsTwoNodesNearTableLegs)
     p.roadmap.method = ConnectionMethod::PointByPoint;
     p.robot.safety_radius_mm = 300;
     p.roadmap.lazy_checks = false;  // every link checked as it is made, as in the thesis
+    p.roadmap.try_direct = false;
     const PlanResult r = planner.plan({1.2, 1.1}, {5.25, 3.9}, p);  // under two tables
     ASSERT_GT(r.roadmap.edges.size(), 100u);
     for (const auto& [i, j] : r.roadmap.edges)

@@ -318,3 +318,19 @@ TEST(PlannerParams, IniRoundTripOfEverySection)
         EXPECT_THROW(r.load(mrpt::config::CConfigFileMemory(std::string(bad))), core::InputError) << bad;
     }
 }
+
+TEST(Planner, StraightLineWhenTheGoalIsInSight)
+{
+    Planner planner(office());
+    PlannerParams p;
+    const PlanResult r = planner.plan({1.0, 1.0}, {2.5, 1.4}, p);
+    ASSERT_TRUE(r.found()) << r.message;
+    EXPECT_EQ(r.roadmap.nodes.size(), 2u);
+    EXPECT_EQ(r.roadmap.edges.size(), 1u);
+    EXPECT_NEAR(r.smoothed_length, std::hypot(1.5, 0.4), 1e-9);
+
+    p.roadmap.try_direct = false;  // the thesis always built the roadmap
+    const PlanResult full = planner.plan({1.0, 1.0}, {2.5, 1.4}, p);
+    ASSERT_TRUE(full.found());
+    EXPECT_GT(full.roadmap.nodes.size(), 2u);
+}

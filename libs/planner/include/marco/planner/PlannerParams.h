@@ -76,6 +76,9 @@ struct RoadmapParams
     bool passage_nodes{true};
     /** (Default=150 mm) free gaps (after dilation) narrower than this are passages. */
     double passage_width_mm{150.0};
+    /** (Default=true) when the robot can go straight from the start to the goal, skip the
+     *  roadmap: that line is the shortest path. */
+    bool try_direct{true};
     /** (Default=true) check links only when the search wants them (Lazy PRM: Bohlin and
      *  Kavraki, ICRA 2000); false checks every link as it is made, as the thesis did. Links
      *  never checked are left out of the reported roadmap. */
@@ -106,6 +109,8 @@ struct RoadmapParams
         v("window_percent", s.window_percent, "Share of the random nodes inside the window, %");
         v("passage_nodes", s.passage_nodes, "Add nodes in narrow passages found on the map (true/false)");
         v("passage_width_mm", s.passage_width_mm, "Free gaps narrower than this are passages, mm");
+        v("try_direct", s.try_direct,
+          "Skip the roadmap when the start sees the goal (true/false)");
         v("lazy_checks", s.lazy_checks,
           "Check links only when the search wants them (true), or each as it is made (false)");
         v("max_growth", s.max_growth,

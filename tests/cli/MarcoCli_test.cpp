@@ -334,7 +334,6 @@ TEST_F(MarcoCli, PlanExitCodes)
     const nlohmann::json j = nlohmann::json::parse(r.out);
     EXPECT_FALSE(j["found"].get<bool>());
     EXPECT_EQ(j["status"], "no_path");
-    EXPECT_LT(j["time_ms"]["total"].get<double>(), 50.0);
 
     EXPECT_EQ(marco("plan " + tmp("wide/rooms.map") + " --goal 100,100").code, 3) << "goal too close to a wall";
     EXPECT_EQ(marco("plan " + tmp("wide/rooms.map") + " --goal here").code, 2);

@@ -123,8 +123,8 @@ PlanResult Planner::plan(const mrpt::math::TPoint2D& start, const mrpt::math::TP
     }
     else
     {
-        r.roadmap = buildRoadmap(map, sampler, start, goal,
-                                 params.roadmap.passage_nodes ? m_passages : std::vector<Passage>{},
+        const std::vector<Passage> none;
+        r.roadmap = buildRoadmap(map, sampler, start, goal, params.roadmap.passage_nodes ? m_passages : none,
                                  map.frame(), params.roadmap, stats);
     }
     r.time_ms.roadmap = msSince(t0);

@@ -66,7 +66,8 @@ public:
     float obstacleDistance(int i, int j) const { return m_distance[index(i, j)]; }
     const std::vector<std::uint8_t>& blockedMask() const { return m_blocked; }
 
-    /** Segment checks done so far (fast ones). */
+    /** Segment checks done so far (fast ones). Counting makes the map unsafe to share
+     *  between threads that check at the same time. */
     std::uint64_t segmentChecks() const { return m_checks; }
 
     mrpt::math::TPoint2D cellCentre(int i, int j) const

@@ -123,9 +123,8 @@ int plan(const Invocation& inv)
             throw core::InputError(file.getValue(), 0, "the map has no start pose: give --start X,Y");
         }
 
-        auto grid = std::make_shared<mrpt::maps::COccupancyGridMap2D>(
-            map::rasterize(w, options.rasterParams()).grid);
-        planner::Planner planner(grid);
+        const map::Raster raster = map::rasterize(w, options.rasterParams());
+        planner::Planner planner(std::make_shared<mrpt::maps::COccupancyGridMap2D>(raster.grid));
         const planner::PlanResult r = planner.plan(startPoint, goalPoint, params);
 
         if (json.isSet())
@@ -142,7 +141,6 @@ int plan(const Invocation& inv)
         }
         if (image.isSet())
         {
-            const map::Raster raster = map::rasterize(w, options.rasterParams());
             render::MapCanvas canvas(raster);
             render::drawPlan(canvas, r);
             canvas.save(image.getValue());

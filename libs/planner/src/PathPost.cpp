@@ -69,8 +69,6 @@ Path pruneRedundant(const Path& path, const ValidityChecker& checker)
     return p;
 }
 
-namespace
-{
 Path subdivide(const Path& path, double step)
 {
     Path dense;
@@ -87,6 +85,8 @@ Path subdivide(const Path& path, double step)
     return dense;
 }
 
+namespace
+{
 /** From each kept point, a far later point it sees: the end if visible, else galloping then
  *  bisecting along the path (visibility along a path is nearly monotone; every link taken
  *  is checked, so the result is free whatever). */

@@ -52,6 +52,12 @@ const CollisionMap& Planner::prepared(const PlannerParams& params, double* prepa
         m_preparedRadius = radius;
         m_preparedPassages = false;
     }
+    const double roomy = radius + mm2m(params.smoothing.clearance_mm);
+    if (params.smoothing.shorten && params.smoothing.clearance_mm > 0 && (!m_roomy || roomy != m_roomyRadius))
+    {
+        m_roomy = std::make_unique<CollisionMap>(*m_grid, roomy);
+        m_roomyRadius = roomy;
+    }
     if (params.roadmap.passage_nodes && (!m_preparedPassages || width != m_preparedPassageWidth))
     {
         m_passages = findPassages(*m_map, width, /*extension=*/radius,
@@ -215,7 +221,10 @@ PlanResult Planner::plan(const mrpt::math::TPoint2D& start, const mrpt::math::TP
     r.pruned_path = pruneRedundant(r.search_path, map);
     if (params.smoothing.shorten)
     {
-        r.pruned_path = shortenPath(r.pruned_path, map, std::max(2 * map.frame().res, 0.05));
+        // keep the extra clearance where the whole path allows it (not through a door only
+        // a little wider than the robot)
+        const bool roomy = params.smoothing.clearance_mm > 0 && m_roomy && pathFree(r.pruned_path, *m_roomy);
+        r.pruned_path = shortenPath(r.pruned_path, roomy ? *m_roomy : map, std::max(2 * map.frame().res, 0.05));
     }
     r.pruned_length = pathLength(r.pruned_path);
     r.time_ms.prune = msSince(t0);
@@ -227,7 +236,10 @@ PlanResult Planner::plan(const mrpt::math::TPoint2D& start, const mrpt::math::TP
     switch (params.smoothing.method)
     {
         case SmoothingMethod::BSpline:
-            s = smoothBSpline(r.pruned_path, map, step);
+            s = smoothBSpline(params.smoothing.bspline_spacing_mm > 0
+                                  ? subdivide(r.pruned_path, mm2m(params.smoothing.bspline_spacing_mm))
+                                  : r.pruned_path,
+                              map, step);
             break;
         case SmoothingMethod::CornerArcs:
             s = smoothCornerArcs(r.pruned_path, map, mm2m(params.smoothing.corner_radius_mm), step);

@@ -39,6 +39,8 @@ void SearchParams::validate() const
 void SmoothingParams::validate() const
 {
     requireParam(corner_radius_mm >= 0, "corner_radius_mm", "cannot be negative");
+    requireParam(clearance_mm >= 0, "clearance_mm", "cannot be negative");
+    requireParam(bspline_spacing_mm >= 0, "bspline_spacing_mm", "cannot be negative (0 = off)");
     requireParam(sample_step_mm > 0, "sample_step_mm", "must be positive");
     requireParam(control_spacing_mm > 0, "control_spacing_mm", "must be positive");
 }

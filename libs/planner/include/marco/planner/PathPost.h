@@ -45,6 +45,9 @@ SmoothResult smoothCornerArcs(const Path& path, const ValidityChecker& checker, 
 /** Points along a curve every `spacing` m (and the last one), with the curve's heading. */
 std::vector<mrpt::math::TPose2D> controlPoints(const Path& curve, double spacing);
 
+/** The same path with every piece cut into equal parts no longer than `step` m. */
+Path subdivide(const Path& path, double step);
+
 /** True when every consecutive pair of points is a free segment. */
 bool pathFree(const Path& path, const ValidityChecker& checker);
 

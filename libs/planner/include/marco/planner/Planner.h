@@ -70,6 +70,8 @@ public:
 private:
     std::shared_ptr<const mrpt::maps::COccupancyGridMap2D> m_grid;
     std::unique_ptr<CollisionMap> m_map;
+    std::unique_ptr<CollisionMap> m_roomy;  //!< the same map for a disc larger by clearance_mm
+    double m_roomyRadius{-1};
     std::vector<Passage> m_passages;
     double m_preparedRadius{-1};
     double m_preparedPassageWidth{-1};

@@ -148,8 +148,15 @@ struct SmoothingParams
     SmoothingMethod method{SmoothingMethod::BSpline};
     /** (Default=300 mm) corner_arcs: radius of each corner's arc. */
     double corner_radius_mm{300.0};
+    /** (Default=200 mm) bspline: the path is cut into pieces no longer than this first, so a
+     *  corner rounds off within a short distance of it (0: the path's nodes only, as the
+     *  thesis did, which cuts corners by up to a sixth of the pieces' length). */
+    double bspline_spacing_mm{200.0};
     /** (Default=true) tighten the pruned path towards the shortest one before smoothing. */
     bool shorten{true};
+    /** (Default=50 mm) tighten it keeping this much more clearance where the path allows, so
+     *  that the smoothed curve has room to round the corners (0: hug the obstacles). */
+    double clearance_mm{50.0};
     /** (Default=20 mm) spacing of the points the smoothed curve is checked and returned at. */
     double sample_step_mm{20.0};
     /** (Default=200 mm) spacing of the control points for the path follower. */
@@ -160,7 +167,11 @@ struct SmoothingParams
     {
         v("method", s.method, "Smoothing: bspline, corner_arcs or none");
         v("corner_radius_mm", s.corner_radius_mm, "corner_arcs: arc radius, mm");
+        v("bspline_spacing_mm", s.bspline_spacing_mm,
+          "bspline: longest piece of the path before smoothing, mm (0 = its nodes only)");
         v("shorten", s.shorten, "Tighten the pruned path towards the shortest one (true/false)");
+        v("clearance_mm", s.clearance_mm,
+          "Extra clearance kept when tightening, so smoothing can round corners, mm");
         v("sample_step_mm", s.sample_step_mm, "Spacing of the points of the smoothed curve, mm");
         v("control_spacing_mm", s.control_spacing_mm, "Spacing of the follower's control points, mm");
     }

@@ -2,6 +2,7 @@
 #include "TestMaps.h"
 
 #include <gtest/gtest.h>
+#include <marco/core/Units.h>
 #include <marco/map/MapLoader.h>
 #include <marco/planner/Planner.h>
 #include <mrpt/config/CConfigFileMemory.h>
@@ -333,4 +334,28 @@ TEST(Planner, StraightLineWhenTheGoalIsInSight)
     const PlanResult full = planner.plan({1.0, 1.0}, {2.5, 1.4}, p);
     ASSERT_TRUE(full.found());
     EXPECT_GT(full.roadmap.nodes.size(), 2u);
+}
+
+TEST(Planner, SmoothedCurveHasNoSharpCorners)
+{
+    // With the default clearance and B-spline spacing the curve rounds every corner: over
+    // 20 mm samples the heading never turns by more than 15 degrees (a radius above 75 mm),
+    // where the pruned path turns by up to 90.
+    Planner planner(office());
+    PlannerParams p;
+    for (std::uint64_t seed = 1; seed <= 10; ++seed)
+    {
+        p.roadmap.seed = seed;
+        const PlanResult r = planner.plan({1.0, 1.0}, {7.4, 5.4}, p);
+        ASSERT_TRUE(r.found());
+        double maxTurn = 0;
+        const Path& c = r.smoothed_path;
+        for (std::size_t i = 2; i < c.size(); ++i)
+        {
+            const TPoint2D d1 = c[i - 1] - c[i - 2], d2 = c[i] - c[i - 1];
+            maxTurn = std::max(maxTurn, std::abs(std::atan2(d1.x * d2.y - d1.y * d2.x, d1.x * d2.x + d1.y * d2.y)));
+        }
+        EXPECT_LT(maxTurn, DEG2RAD(15.0)) << "seed " << seed;
+        EXPECT_TRUE(referenceFree(planner.prepared(p), c)) << "seed " << seed;
+    }
 }

@@ -188,6 +188,21 @@ PlanResult Planner::plan(const mrpt::math::TPoint2D& start, const mrpt::math::TP
                     static_cast<int>(r.roadmap.nodes.size()), stats);
         r.time_ms.roadmap += msSince(tg);
         search();
+        if (!r.search.path.empty() && params.roadmap.densify_after_growth)
+        {
+            // the first join of a sparse roadmap is often a detour: one more doubling lets
+            // the search see the shorter ways
+            const SearchResult first = r.search;
+            const auto td = Clock::now();
+            growRoadmap(r.roadmap, map, sampler, params.roadmap, growthRng,
+                        static_cast<int>(r.roadmap.nodes.size()), stats);
+            r.time_ms.roadmap += msSince(td);
+            search();
+            if (r.search.path.empty() || r.search.length > first.length)
+            {
+                r.search = first;
+            }
+        }
         if (!r.search.path.empty())
         {
             r.warnings.push_back("the roadmap was grown to " + std::to_string(r.roadmap.nodes.size()) +

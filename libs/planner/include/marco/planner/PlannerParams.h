@@ -87,6 +87,9 @@ struct RoadmapParams
      *  the roadmap does not join them, double its nodes (new random ones), up to this many
      *  times. */
     int max_growth{8};
+    /** (Default=true) after growing the roadmap to join start and goal, double it once more
+     *  and keep the shorter path: the first join of a sparse roadmap is often a detour. */
+    bool densify_after_growth{true};
     /** (Default=1) random seed; the same seed gives the same roadmap. */
     std::uint64_t seed{1};
 
@@ -115,6 +118,8 @@ struct RoadmapParams
           "Check links only when the search wants them (true), or each as it is made (false)");
         v("max_growth", s.max_growth,
           "When a path exists but the roadmap misses it, double the nodes up to this many times");
+        v("densify_after_growth", s.densify_after_growth,
+          "After growing to join start and goal, double once more and keep the shorter path");
         v("seed", s.seed, "Random seed: the same seed gives the same roadmap");
     }
     void validate() const;

@@ -59,6 +59,7 @@ nlohmann::ordered_json planJson(const planner::PlanResult& r)
     }
     j["control_points"] = cps;
     j["connection_checks"] = r.connection_checks;
+    j["link_checks"] = r.link_checks;
     j["smoothing_repairs"] = r.smoothing_repairs;
     j["warnings"] = r.warnings;
     return j;
@@ -160,7 +161,8 @@ int plan(const Invocation& inv)
                   << core::formatNumber(m2mm(r.smoothed_length), 0) << " mm\n";
             }
             o << "roadmap: " << r.roadmap.nodes.size() << " nodes, " << r.roadmap.edges.size()
-              << " links; " << r.connection_checks << " connection checks\n";
+              << " links (" << r.link_checks << " checked); " << r.connection_checks
+              << " connection checks in all\n";
             o << "time: prepare " << core::formatNumber(r.time_ms.prepare, 2) << " ms (cached), total "
               << core::formatNumber(r.time_ms.total, 2) << " ms (roadmap "
               << core::formatNumber(r.time_ms.roadmap, 2) << ", search "

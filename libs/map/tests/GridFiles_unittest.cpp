@@ -83,6 +83,30 @@ TEST(RosMap, LoadsTheImageWithMapServerSemantics)
     EXPECT_TRUE(warnings.empty());
 }
 
+TEST(RosMap, ScaleAndRawModes)
+{
+    TempDir dir("ros_modes");
+    cv::imwrite(dir.file("m.pgm"), testImage());
+    dir.write("scale.yaml", "image: m.pgm\nresolution: 0.1\norigin: [0, 0, 0]\nmode: scale\n");
+    core::Diagnostics warnings;
+    const GridPtr s = loadRosMap(dir.file("scale.yaml"), warnings);
+    // mid-grey 128: darkness 0.498, between the thresholds: a scaled value, not unknown
+    const double expected = 1.0 - (127.0 / 255.0 - 0.196) / (0.65 - 0.196);
+    EXPECT_NEAR(s->getCell(3, 1), expected, 0.02);
+    EXPECT_LT(s->getCell(3, 2), 0.1f);
+
+    cv::Mat raw(1, 3, CV_8UC1);
+    raw.at<std::uint8_t>(0, 0) = 0;    // 0 % occupied
+    raw.at<std::uint8_t>(0, 1) = 100;  // 100 %
+    raw.at<std::uint8_t>(0, 2) = 200;  // beyond 100: unknown
+    cv::imwrite(dir.file("raw.pgm"), raw);
+    dir.write("raw.yaml", "image: raw.pgm\nresolution: 0.1\norigin: [0, 0, 0]\nmode: raw\n");
+    const GridPtr r = loadRosMap(dir.file("raw.yaml"), warnings);
+    EXPECT_GT(r->getCell(0, 0), 0.9f);
+    EXPECT_LT(r->getCell(1, 0), 0.1f);
+    EXPECT_NEAR(r->getCell(2, 0), 0.5f, 0.01f);
+}
+
 TEST(RosMap, NegateAndYawWarning)
 {
     TempDir dir("ros_negate");

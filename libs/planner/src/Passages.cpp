@@ -177,7 +177,6 @@ std::vector<Passage> findPassages(const CollisionMap& m, double width, double ex
         };
 
         Passage p;
-        p.cells = g.size();
         const double length = tmax - tmin;
         const double spacingCells = std::max(1.0, spacing / f.res);
         const int stations = std::max(1, static_cast<int>(std::ceil(length / spacingCells)));

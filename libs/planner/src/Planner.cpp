@@ -82,12 +82,14 @@ PlanResult Planner::plan(const mrpt::math::TPoint2D& start, const mrpt::math::TP
     const CollisionMap& map = prepared(params, &r.time_ms.prepare);
     const std::uint64_t checks0 = map.segmentChecks();
     const auto tTotal = Clock::now();
+    RoadmapStats stats;
     auto finish = [&](PlanStatus s, std::string message) -> PlanResult&
     {
         r.status = s;
         r.message = std::move(message);
         r.time_ms.total = msSince(tTotal);
         r.connection_checks = map.segmentChecks() - checks0;
+        r.link_checks = stats.connection_checks;
         return r;
     };
     auto isCancelled = [&] { return cancelled && cancelled(); };
@@ -120,7 +122,6 @@ PlanResult Planner::plan(const mrpt::math::TPoint2D& start, const mrpt::math::TP
     // roadmap is just the two of them
     auto t0 = Clock::now();
     const FreeSpaceSampler sampler(map, region);
-    RoadmapStats stats;
     if (params.roadmap.try_direct && map.segmentFree(start, goal))
     {
         r.roadmap.addNode(start, NodeKind::Start);

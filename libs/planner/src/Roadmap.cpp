@@ -334,7 +334,6 @@ void growRoadmap(Roadmap& rm, const ValidityChecker& checker, const FreeSpaceSam
     }
     for (int k = 0; k < count && !sampler.empty(); ++k)
     {
-        ++stats.sample_attempts;
         const int i = rm.addNode(sampler.sample(rng), NodeKind::Random);
         connectNode(rm, i, grid, checker, p, stats, scratch);
         grid.insert(i, rm.nodes[static_cast<std::size_t>(i)]);
@@ -394,8 +393,7 @@ Roadmap buildRoadmap(const ValidityChecker& checker, const FreeSpaceSampler& sam
         int placed = 0;
         for (std::size_t attempt = 0; placed < inWindow && attempt < 100u * static_cast<std::size_t>(inWindow); ++attempt)
         {
-            ++stats.sample_attempts;
-            const double lx = u(rng) * mm2m(p.window_width_mm), ly = u(rng) * mm2m(p.window_height_mm);
+                const double lx = u(rng) * mm2m(p.window_width_mm), ly = u(rng) * mm2m(p.window_height_mm);
             const mrpt::math::TPoint2D q(mm2m(p.window_x_mm) + c * lx - s * ly,
                                          mm2m(p.window_y_mm) + s * lx + c * ly);
             if (checker.pointFree(q))
@@ -406,8 +404,7 @@ Roadmap buildRoadmap(const ValidityChecker& checker, const FreeSpaceSampler& sam
         }
         for (int k = placed; k < randomCount; ++k)
         {
-            ++stats.sample_attempts;
-            rm.addNode(sampler.sample(rng), NodeKind::Random);
+                rm.addNode(sampler.sample(rng), NodeKind::Random);
         }
     }
 

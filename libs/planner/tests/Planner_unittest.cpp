@@ -359,3 +359,26 @@ TEST(Planner, SmoothedCurveHasNoSharpCorners)
         EXPECT_TRUE(referenceFree(planner.prepared(p), c)) << "seed " << seed;
     }
 }
+
+TEST(Planner, CancelledBetweenPhases)
+{
+    Planner planner(office());
+    int polls = 0;
+    const PlanResult r = planner.plan({1.0, 1.0}, {7.4, 5.4}, PlannerParams{}, [&] { return ++polls > 0; });
+    EXPECT_EQ(r.status, PlanStatus::Cancelled);
+    EXPECT_EQ(statusKey(r.status), "cancelled");
+    EXPECT_GE(polls, 1);
+    EXPECT_TRUE(r.smoothed_path.empty());
+}
+
+TEST(Planner, LinkChecksAreCountedApart)
+{
+    Planner planner(office());
+    PlannerParams p;
+    p.roadmap.lazy_checks = false;
+    p.roadmap.try_direct = false;
+    const PlanResult r = planner.plan({1.0, 1.0}, {7.4, 5.4}, p);
+    ASSERT_TRUE(r.found());
+    EXPECT_GE(r.link_checks, r.roadmap.edges.size()) << "every kept link was checked";
+    EXPECT_GT(r.connection_checks, r.link_checks) << "pruning and smoothing check segments too";
+}

@@ -20,7 +20,6 @@ namespace marco::planner
 struct Passage
 {
     std::vector<mrpt::math::TPoint2D> nodes;  //!< ordered along the axis; consecutive ones join
-    std::size_t cells{0};                     //!< pinched cells in the group
 };
 
 /** Finds the narrow passages of a prepared map. width, extension and spacing in metres. */

@@ -47,7 +47,8 @@ struct PlanResult
     std::vector<mrpt::math::TPose2D> control_points;
     int smoothing_repairs{0};
     PhaseTimes time_ms;
-    std::uint64_t connection_checks{0};
+    std::uint64_t connection_checks{0};  //!< every segment checked (roadmap, pruning, smoothing)
+    std::uint64_t link_checks{0};        //!< of which roadmap links
     SearchResult search;
 
     bool found() const { return status == PlanStatus::Found; }

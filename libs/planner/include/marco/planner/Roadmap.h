@@ -62,8 +62,7 @@ struct Roadmap
 
 struct RoadmapStats
 {
-    std::uint64_t connection_checks{0};
-    std::size_t sample_attempts{0};
+    std::uint64_t connection_checks{0};  //!< roadmap links checked against the map
 };
 
 /** Where random nodes may go: uniform over the free cells of one region (the one the robot

@@ -1,12 +1,13 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # marco::planner — roadmap, connection checks, search, pruning and smoothing [6].
 marco_add_library(planner
-  SOURCES src/PlannerParams.cpp src/CollisionMap.cpp src/Passages.cpp src/Roadmap.cpp
+  SOURCES src/PlannerParams.cpp src/CollisionMap.cpp src/Passages.cpp src/MedialAxis.cpp src/Roadmap.cpp
           src/GraphSearch.cpp src/PathPost.cpp src/Planner.cpp src/ShortestPath.cpp
   PUBLIC_DEPS marco::map marco::core mrpt::maps
   PRIVATE_DEPS opencv_core opencv_imgproc)
 target_include_directories(marco_planner SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 marco_add_tests(planner
-  SOURCES tests/CollisionMap_unittest.cpp tests/Planner_unittest.cpp tests/PathPost_unittest.cpp
+  SOURCES tests/CollisionMap_unittest.cpp tests/MedialAxis_unittest.cpp tests/Planner_unittest.cpp
+          tests/PathPost_unittest.cpp
   DEPS marco::planner)

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <random>
 
 namespace marco::planner
@@ -283,6 +284,43 @@ void samplePiece(const TPoint2D& p0, const TPoint2D& p1, const TPoint2D& p2, con
 }
 }  // namespace
 
+namespace
+{
+/** When the four points lie on one line (to well within the cell traversal's snap tolerance),
+ *  the two outermost: the segment that is their convex hull. */
+std::optional<std::pair<TPoint2D, TPoint2D>> collinearHull(const TPoint2D& a, const TPoint2D& b, const TPoint2D& c,
+                                                           const TPoint2D& d)
+{
+    const TPoint2D pts[4] = {a, b, c, d};
+    const TPoint2D* lo = &pts[0];
+    const TPoint2D* hi = &pts[0];
+    const TPoint2D dir = d - a;
+    const double len = dir.norm();
+    if (len < 1e-9)
+    {
+        return std::nullopt;
+    }
+    for (const TPoint2D& p : pts)
+    {
+        const TPoint2D q = p - a;
+        if (std::abs(dir.x * q.y - dir.y * q.x) / len > 1e-9)  // off the line, m
+        {
+            return std::nullopt;
+        }
+        const double t = dir.x * q.x + dir.y * q.y;
+        if (t < dir.x * (lo->x - a.x) + dir.y * (lo->y - a.y))
+        {
+            lo = &p;
+        }
+        if (t > dir.x * (hi->x - a.x) + dir.y * (hi->y - a.y))
+        {
+            hi = &p;
+        }
+    }
+    return std::make_pair(*lo, *hi);
+}
+}  // namespace
+
 SmoothResult smoothBSpline(const Path& path, const ValidityChecker& checker, double sample_step)
 {
     SmoothResult r;
@@ -316,6 +354,13 @@ SmoothResult smoothBSpline(const Path& path, const ValidityChecker& checker, dou
         {
             const std::size_t first = curve.size();
             samplePiece(v[i - 1], v[i], v[i + 1], v[i + 2], sample_step, curve);
+            // a piece lies in the convex hull of its control points: when they are in line
+            // (most of a long subdivided path), one segment check covers the whole piece
+            if (const auto hull = collinearHull(v[i - 1], v[i], v[i + 1], v[i + 2]);
+                hull && checker.segmentFree(hull->first, hull->second))
+            {
+                continue;
+            }
             for (std::size_t s = first; s < curve.size(); ++s)
             {
                 if (!checker.segmentFree(curve[s - 1], curve[s]))

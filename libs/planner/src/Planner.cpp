@@ -43,14 +43,15 @@ Planner::Planner(std::shared_ptr<const mrpt::maps::COccupancyGridMap2D> grid) : 
 
 const CollisionMap& Planner::prepared(const PlannerParams& params, double* prepare_ms)
 {
+    const RoadmapParams& rp = params.roadmap;
     const double radius = mm2m(params.robot.safety_radius_mm);
-    const double width = mm2m(params.roadmap.passage_width_mm);
     const auto t0 = Clock::now();
     if (!m_map || radius != m_preparedRadius)
     {
         m_map = std::make_unique<CollisionMap>(*m_grid, radius);
         m_preparedRadius = radius;
-        m_preparedPassages = false;
+        m_passageWidth = m_axisSpacing = -1;
+        m_baseKey.clear();
     }
     const double roomy = radius + mm2m(params.smoothing.clearance_mm);
     if (params.smoothing.shorten && params.smoothing.clearance_mm > 0 && (!m_roomy || roomy != m_roomyRadius))
@@ -58,12 +59,33 @@ const CollisionMap& Planner::prepared(const PlannerParams& params, double* prepa
         m_roomy = std::make_unique<CollisionMap>(*m_grid, roomy);
         m_roomyRadius = roomy;
     }
-    if (params.roadmap.passage_nodes && (!m_preparedPassages || width != m_preparedPassageWidth))
+    const double width = rp.passage_nodes ? mm2m(rp.passage_width_mm) : -1;
+    const double passageSpacing = 0.5 * mm2m(rp.max_connection_mm);
+    if (width != m_passageWidth || passageSpacing != m_passageSpacing)
     {
-        m_passages = findPassages(*m_map, width, /*extension=*/radius,
-                                  /*spacing=*/0.5 * mm2m(params.roadmap.max_connection_mm));
-        m_preparedPassages = true;
-        m_preparedPassageWidth = width;
+        m_passages = width < 0 ? std::vector<Passage>{}
+                               : findPassages(*m_map, width, /*extension=*/radius, passageSpacing);
+        m_passageWidth = width;
+        m_passageSpacing = passageSpacing;
+    }
+    const double spacing = rp.medial_axis_nodes ? mm2m(rp.medial_axis_spacing_mm) : -1;
+    if (spacing != m_axisSpacing)
+    {
+        m_axis = spacing < 0 ? MedialAxis{} : findMedialAxis(*m_map, spacing);
+        m_axisSpacing = spacing;
+    }
+    // the base roadmap depends on these (and on the passages and the axis above)
+    std::string key;
+    for (const double v : {width, spacing, rp.grid_step_mm, rp.min_connection_mm, rp.max_connection_mm,
+                           static_cast<double>(rp.k_neighbours), static_cast<double>(rp.max_connections),
+                           static_cast<double>(rp.method)})
+    {
+        key += core::formatNumber(v, 9) + " ";
+    }
+    if (key != m_baseKey)
+    {
+        m_base = buildBaseRoadmap(*m_map, m_passages, m_axis, m_map->frame(), rp);
+        m_baseKey = key;
     }
     if (prepare_ms)
     {
@@ -130,9 +152,7 @@ PlanResult Planner::plan(const mrpt::math::TPoint2D& start, const mrpt::math::TP
     }
     else
     {
-        const std::vector<Passage> none;
-        r.roadmap = buildRoadmap(map, sampler, start, goal, params.roadmap.passage_nodes ? m_passages : none,
-                                 map.frame(), params.roadmap, stats);
+        r.roadmap = buildRoadmap(map, sampler, start, goal, m_base, params.roadmap, stats);
     }
     r.time_ms.roadmap = msSince(t0);
     if (isCancelled())

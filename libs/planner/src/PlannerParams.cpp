@@ -26,6 +26,7 @@ void RoadmapParams::validate() const
     requireParam(window_percent >= 0 && window_percent <= 100, "window_percent",
                  "must be between 0 and 100");
     requireParam(passage_width_mm >= 0, "passage_width_mm", "cannot be negative");
+    requireParam(medial_axis_spacing_mm > 0, "medial_axis_spacing_mm", "must be positive");
     requireParam(max_growth >= 0 && max_growth <= 100, "max_growth", "must be between 0 and 100");
 }
 

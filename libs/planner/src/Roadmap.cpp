@@ -176,33 +176,50 @@ double FreeSpaceSampler::area() const
 
 mrpt::math::TPoint2D FreeSpaceSampler::sample(std::mt19937_64& rng) const
 {
-    std::uniform_int_distribution<std::size_t> pick(0, m_cells.size() - 1);
-    std::uniform_real_distribution<double> within(0.0, 1.0);
-    const std::int32_t k = m_cells[pick(rng)];
+    // (by hand rather than with the standard distributions, whose libstdc++ versions take a
+    // long-double logarithm per number: this is the roadmap's inner loop)
+    const auto pick = static_cast<std::size_t>((static_cast<unsigned __int128>(rng()) * m_cells.size()) >> 64);
+    const auto within = [&rng] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };  // [0, 1)
+    const std::int32_t k = m_cells[pick];
     const auto& f = m_map.frame();
     const int i = k % f.nx, j = k / f.nx;
-    return {f.x0 + (i + within(rng)) * f.res, f.y0 + (j + within(rng)) * f.res};
+    const double u = within();
+    return {f.x0 + (i + u) * f.res, f.y0 + (j + within()) * f.res};
 }
 
 namespace
 {
-/** Nodes bucketed on a square grid over the map: nearest-neighbour queries look at rings of
- *  buckets around the point, nearest first, until the k-th candidate is nearer than the next
- *  ring. */
+/** Nodes bucketed on a square grid over the map, built once for a set of nodes (one array,
+ *  each bucket's ids ascending): nearest-neighbour queries look at rings of buckets around the
+ *  point, nearest first, until the k-th candidate is nearer than the next ring. */
 class NodeGrid
 {
 public:
-    NodeGrid(double cell, const map::CellFrame& bounds)
+    NodeGrid(double cell, const map::CellFrame& bounds, const std::vector<mrpt::math::TPoint2D>& nodes,
+             int first_id)
         : m_cell(cell), m_x0(bounds.x0), m_y0(bounds.y0),
           m_nx(std::max(1, static_cast<int>(std::ceil(bounds.nx * bounds.res / cell)))),
           m_ny(std::max(1, static_cast<int>(std::ceil(bounds.ny * bounds.res / cell)))),
-          m_buckets(static_cast<std::size_t>(m_nx) * static_cast<std::size_t>(m_ny))
+          m_start(static_cast<std::size_t>(m_nx) * static_cast<std::size_t>(m_ny) + 1, 0)
     {
-    }
-    void insert(int id, const mrpt::math::TPoint2D& p)
-    {
-        m_buckets[static_cast<std::size_t>(by(p.y)) * m_nx + bx(p.x)].push_back(id);
-        ++m_count;
+        const int n = static_cast<int>(nodes.size());
+        std::vector<std::int32_t> bucketOf(nodes.size(), 0);
+        for (int id = first_id; id < n; ++id)
+        {
+            const auto& q = nodes[static_cast<std::size_t>(id)];
+            bucketOf[static_cast<std::size_t>(id)] = by(q.y) * m_nx + bx(q.x);
+            ++m_start[static_cast<std::size_t>(bucketOf[static_cast<std::size_t>(id)]) + 1];
+        }
+        for (std::size_t b = 1; b < m_start.size(); ++b)
+        {
+            m_start[b] += m_start[b - 1];
+        }
+        m_ids.resize(static_cast<std::size_t>(std::max(0, n - first_id)));
+        std::vector<std::int32_t> fill(m_start.begin(), m_start.end() - 1);
+        for (int id = first_id; id < n; ++id)
+        {
+            m_ids[static_cast<std::size_t>(fill[static_cast<std::size_t>(bucketOf[static_cast<std::size_t>(id)])]++)] = id;
+        }
     }
     /** Calls fn(id) for the nodes within `radius` of p, ring by ring; stops after the ring at
      *  which enough(distance_of_next_ring) says the candidates so far suffice. */
@@ -212,7 +229,7 @@ public:
         const int x = bx(p.x), y = by(p.y);
         const int rings = static_cast<int>(std::min<double>(std::ceil(radius / m_cell), std::max(m_nx, m_ny)));
         std::size_t seen = 0;
-        for (int r = 0; r <= rings && seen < m_count; ++r)
+        for (int r = 0; r <= rings && seen < m_ids.size(); ++r)
         {
             for (int dy = -r; dy <= r; ++dy)
             {
@@ -229,11 +246,12 @@ public:
                     {
                         continue;
                     }
-                    const auto& bucket = m_buckets[static_cast<std::size_t>(yy) * m_nx + xx];
-                    seen += bucket.size();
-                    for (const int id : bucket)
+                    const std::size_t b = static_cast<std::size_t>(yy) * static_cast<std::size_t>(m_nx) +
+                                          static_cast<std::size_t>(xx);
+                    seen += m_start[b + 1] - m_start[b];
+                    for (std::int32_t k = m_start[b]; k < m_start[b + 1]; ++k)
                     {
-                        fn(id);
+                        fn(m_ids[static_cast<std::size_t>(k)]);
                     }
                 }
             }
@@ -246,26 +264,28 @@ public:
     }
 
 private:
-    int bx(double x) const { return std::clamp(static_cast<int>(std::floor((x - m_x0) / m_cell)), 0, m_nx - 1); }
-    int by(double y) const { return std::clamp(static_cast<int>(std::floor((y - m_y0) / m_cell)), 0, m_ny - 1); }
+    // (truncation is the floor for the points inside; those outside are clamped anyway)
+    int bx(double x) const { return std::clamp(static_cast<int>((x - m_x0) / m_cell), 0, m_nx - 1); }
+    int by(double y) const { return std::clamp(static_cast<int>((y - m_y0) / m_cell), 0, m_ny - 1); }
     double m_cell, m_x0, m_y0;
     int m_nx, m_ny;
-    std::size_t m_count{0};
-    std::vector<std::vector<int>> m_buckets;
+    std::vector<std::int32_t> m_start;  //!< bucket b holds m_ids[m_start[b] .. m_start[b + 1])
+    std::vector<int> m_ids;
 };
 
 /** Bucket size: about two nodes' spacing over the free space, at most the longest link. */
-double bucketSize(const FreeSpaceSampler& sampler, const RoadmapParams& p, std::size_t nodes)
+double bucketSize(double free_area, const RoadmapParams& p, std::size_t nodes, double bounds_area)
 {
-    const double area = std::max(1e-6, sampler.area());
+    const double area = std::max(1e-6, free_area);
     // and never so small that the grid of buckets gets huge
-    const double side = std::sqrt(sampler.boundsArea());
+    const double side = std::sqrt(bounds_area);
     return std::clamp(2.0 * std::sqrt(area / std::max<std::size_t>(1, nodes)), std::max(0.05, side / 1000),
                       std::max(0.05, mm2m(p.max_connection_mm)));
 }
 
-/** Tries to join node i to its K nearest among the nodes in the grid. */
-void connectNode(Roadmap& rm, int i, const NodeGrid& grid, const ValidityChecker& checker,
+/** Tries to join node i to its K nearest among the nodes of the grid that `visible` admits. */
+template <class Visible>
+void connectNode(Roadmap& rm, int i, const NodeGrid& grid, Visible&& visible, const ValidityChecker& checker,
                  const RoadmapParams& p, RoadmapStats& stats, std::vector<std::pair<double, int>>& scratch)
 {
     const double maxD2 = std::pow(mm2m(p.max_connection_mm), 2);
@@ -276,7 +296,7 @@ void connectNode(Roadmap& rm, int i, const NodeGrid& grid, const ValidityChecker
     grid.forNear(
         a, mm2m(p.max_connection_mm),
         [&](int j) {
-            if (j == i)
+            if (j == i || !visible(j))
             {
                 return;
             }
@@ -288,12 +308,14 @@ void connectNode(Roadmap& rm, int i, const NodeGrid& grid, const ValidityChecker
             }
         },
         [&](double nextRing) {
-            if (scratch.size() < k0)
+            // enough when K candidates are nearer than any node of the later rings
+            const double ring2 = nextRing * nextRing;
+            std::size_t nearer = 0;
+            for (std::size_t c = 0; c < scratch.size() && nearer < k0; ++c)
             {
-                return false;
+                nearer += scratch[c].first <= ring2;
             }
-            std::nth_element(scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(k0 - 1), scratch.end());
-            return scratch[k0 - 1].first <= nextRing * nextRing;
+            return nearer >= k0;
         });
     const std::size_t k = std::min<std::size_t>(scratch.size(), static_cast<std::size_t>(p.k_neighbours));
     std::partial_sort(scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(k), scratch.end());
@@ -320,38 +342,53 @@ void connectNode(Roadmap& rm, int i, const NodeGrid& grid, const ValidityChecker
     }
 }
 
+/** Adds candidate links between the given pairs, checked now. */
+void addCheckedLinks(Roadmap& rm, const std::vector<std::pair<int, int>>& pairs, const ValidityChecker& checker)
+{
+    for (const auto& [a, b] : pairs)
+    {
+        if (!rm.connected(a, b) &&
+            checker.segmentFree(rm.nodes[static_cast<std::size_t>(a)], rm.nodes[static_cast<std::size_t>(b)]))
+        {
+            rm.addEdge(a, b);
+        }
+    }
+}
+
+/** Random nodes of the roadmap's free region. */
+void addRandomNodes(Roadmap& rm, const FreeSpaceSampler& sampler, std::mt19937_64& rng, int count)
+{
+    for (int k = 0; k < count && !sampler.empty(); ++k)
+    {
+        rm.addNode(sampler.sample(rng), NodeKind::Random);
+    }
+}
+
 }  // namespace
 
 void growRoadmap(Roadmap& rm, const ValidityChecker& checker, const FreeSpaceSampler& sampler,
                  const RoadmapParams& p, std::mt19937_64& rng, int count, RoadmapStats& stats)
 {
+    const int old = static_cast<int>(rm.nodes.size());
+    addRandomNodes(rm, sampler, rng, count);
+    const NodeGrid grid(bucketSize(sampler.area(), p, rm.nodes.size(), sampler.boundsArea()), sampler.frame(),
+                        rm.nodes, 0);
     std::vector<std::pair<double, int>> scratch;
-    NodeGrid grid(bucketSize(sampler, p, rm.nodes.size() + static_cast<std::size_t>(count)),
-                  sampler.frame());
-    for (std::size_t i = 0; i < rm.nodes.size(); ++i)
+    for (int i = old; i < static_cast<int>(rm.nodes.size()); ++i)
     {
-        grid.insert(static_cast<int>(i), rm.nodes[i]);
-    }
-    for (int k = 0; k < count && !sampler.empty(); ++k)
-    {
-        const int i = rm.addNode(sampler.sample(rng), NodeKind::Random);
-        connectNode(rm, i, grid, checker, p, stats, scratch);
-        grid.insert(i, rm.nodes[static_cast<std::size_t>(i)]);
+        // point by point: each new node sees the old ones and the new ones before it
+        connectNode(rm, i, grid, [i](int j) { return j < i; }, checker, p, stats, scratch);
     }
 }
 
-Roadmap buildRoadmap(const ValidityChecker& checker, const FreeSpaceSampler& sampler,
-                     const mrpt::math::TPoint2D& start, const mrpt::math::TPoint2D& goal,
-                     const std::vector<Passage>& passages, const map::CellFrame& bounds,
-                     const RoadmapParams& p, RoadmapStats& stats)
+Roadmap buildBaseRoadmap(const ValidityChecker& checker, const std::vector<Passage>& passages,
+                         const MedialAxis& axis, const map::CellFrame& bounds, const RoadmapParams& p)
 {
-    std::mt19937_64 rng(p.seed);
     Roadmap rm;
-    rm.addNode(start, NodeKind::Start);
-    rm.addNode(goal, NodeKind::Goal);
+    rm.addNode({0, 0}, NodeKind::Start);  // placeholders: each query sets them
+    rm.addNode({0, 0}, NodeKind::Goal);
 
-    // Generation order: passages and grid first (they are the map's structure), then random.
-    std::vector<int> order = {0, 1};
+    // passages, the medial axis and the grid: the map's structure
     std::vector<std::pair<int, int>> chains;
     for (const auto& passage : passages)
     {
@@ -365,6 +402,11 @@ Roadmap buildRoadmap(const ValidityChecker& checker, const FreeSpaceSampler& sam
             }
             previous = k;
         }
+    }
+    const int axis0 = static_cast<int>(rm.nodes.size());
+    for (const auto& q : axis.nodes)
+    {
+        rm.addNode(q, NodeKind::MedialAxis);
     }
     if (p.grid_step_mm > 0)
     {
@@ -381,19 +423,49 @@ Roadmap buildRoadmap(const ValidityChecker& checker, const FreeSpaceSampler& sam
             }
         }
     }
+    // every link of the base is checked now, once per map: queries only check their own
+    addCheckedLinks(rm, chains, checker);
+    for (const auto& [a, b] : axis.links)
+    {
+        rm.addEdge(axis0 + a, axis0 + b);  // findMedialAxis checked them
+    }
+    RoadmapParams eager = p;
+    eager.lazy_checks = false;
+    RoadmapStats stats;
+    const double area = bounds.nx * bounds.res * bounds.ny * bounds.res;
+    const NodeGrid grid(bucketSize(area, p, rm.nodes.size(), area), bounds, rm.nodes, 2);
+    std::vector<std::pair<double, int>> scratch;
+    const bool pointByPoint = p.method == ConnectionMethod::PointByPoint;
+    for (int i = 2; i < static_cast<int>(rm.nodes.size()); ++i)
+    {
+        connectNode(rm, i, grid, [&](int j) { return !pointByPoint || j < i; }, checker, eager, stats, scratch);
+    }
+    return rm;
+}
+
+Roadmap buildRoadmap(const ValidityChecker& checker, const FreeSpaceSampler& sampler,
+                     const mrpt::math::TPoint2D& start, const mrpt::math::TPoint2D& goal, const Roadmap& base,
+                     const RoadmapParams& p, RoadmapStats& stats)
+{
+    std::mt19937_64 rng(p.seed);
+    Roadmap rm = base;
+    rm.nodes[0] = start;
+    rm.nodes[1] = goal;
+
     const int randomCount = p.nodes - 2;
     const int inWindow = p.window_enabled
                              ? static_cast<int>(std::lround(randomCount * p.window_percent / 100.0))
                              : 0;
+    const int first = static_cast<int>(rm.nodes.size());
+    int placed = 0;
     if (!sampler.empty())
     {
         // the window: uniform over the rotated box, free points only
         std::uniform_real_distribution<double> u(-0.5, 0.5);
         const double c = std::cos(DEG2RAD(p.window_angle_deg)), s = std::sin(DEG2RAD(p.window_angle_deg));
-        int placed = 0;
         for (std::size_t attempt = 0; placed < inWindow && attempt < 100u * static_cast<std::size_t>(inWindow); ++attempt)
         {
-                const double lx = u(rng) * mm2m(p.window_width_mm), ly = u(rng) * mm2m(p.window_height_mm);
+            const double lx = u(rng) * mm2m(p.window_width_mm), ly = u(rng) * mm2m(p.window_height_mm);
             const mrpt::math::TPoint2D q(mm2m(p.window_x_mm) + c * lx - s * ly,
                                          mm2m(p.window_y_mm) + s * lx + c * ly);
             if (checker.pointFree(q))
@@ -402,42 +474,20 @@ Roadmap buildRoadmap(const ValidityChecker& checker, const FreeSpaceSampler& sam
                 ++placed;
             }
         }
-        for (int k = placed; k < randomCount; ++k)
-        {
-                rm.addNode(sampler.sample(rng), NodeKind::Random);
-        }
     }
+    addRandomNodes(rm, sampler, rng, randomCount - placed);
 
-    for (const auto& [a, b] : chains)
-    {
-        if (p.lazy_checks)
-        {
-            rm.addEdge(a, b, Roadmap::Link::Unchecked);
-            continue;
-        }
-        ++stats.connection_checks;
-        if (checker.segmentFree(rm.nodes[static_cast<std::size_t>(a)], rm.nodes[static_cast<std::size_t>(b)]))
-        {
-            rm.addEdge(a, b);
-        }
-    }
+    // start, goal and the new nodes join the base and each other: point by point in the
+    // order base, start, goal, new nodes; after pre-generation, each sees all
+    const NodeGrid grid(bucketSize(sampler.area(), p, rm.nodes.size(), sampler.boundsArea()), sampler.frame(),
+                        rm.nodes, 0);
+    const auto rank = [first](int k) { return k < 2 ? first + k - 2 : (k < first ? k - 2 : k); };
+    const bool pointByPoint = p.method == ConnectionMethod::PointByPoint;
     std::vector<std::pair<double, int>> scratch;
-    const int n = static_cast<int>(rm.nodes.size());
-    NodeGrid grid(bucketSize(sampler, p, static_cast<std::size_t>(n)), sampler.frame());
-    if (p.method == ConnectionMethod::PreGeneration)
+    for (int i = 0; i < static_cast<int>(rm.nodes.size()); i = (i == 1 ? first : i + 1))
     {
-        for (int i = 0; i < n; ++i)
-        {
-            grid.insert(i, rm.nodes[static_cast<std::size_t>(i)]);
-        }
-    }
-    for (int i = 0; i < n; ++i)
-    {
-        connectNode(rm, i, grid, checker, p, stats, scratch);
-        if (p.method == ConnectionMethod::PointByPoint)
-        {
-            grid.insert(i, rm.nodes[static_cast<std::size_t>(i)]);  // later nodes see it
-        }
+        connectNode(rm, i, grid, [&](int j) { return !pointByPoint || rank(j) < rank(i); }, checker, p, stats,
+                    scratch);
     }
     return rm;
 }

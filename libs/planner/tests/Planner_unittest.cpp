@@ -131,6 +131,7 @@ TEST(Planner, NotFoundSuggestsAResolutionWindow)
     PlannerParams p;
     p.roadmap.nodes = 2;  // only start and goal, which do not see each other
     p.roadmap.passage_nodes = false;
+    p.roadmap.medial_axis_nodes = false;
     p.roadmap.max_growth = 0;
     const PlanResult r = planner.plan({1.0, 1.0}, {7.4, 5.4}, p);
     EXPECT_EQ(r.status, PlanStatus::NotFound);
@@ -143,6 +144,7 @@ TEST(Planner, GrowsTheRoadmapWhenAPathMustExist)
     PlannerParams p;
     p.roadmap.nodes = 2;
     p.roadmap.passage_nodes = false;
+    p.roadmap.medial_axis_nodes = false;
     p.roadmap.max_growth = 10;
     const PlanResult r = planner.plan({1.0, 1.0}, {7.4, 5.4}, p);
     ASSERT_TRUE(r.found()) << r.message;
@@ -377,6 +379,8 @@ TEST(Planner, LinkChecksAreCountedApart)
     PlannerParams p;
     p.roadmap.lazy_checks = false;
     p.roadmap.try_direct = false;
+    p.roadmap.medial_axis_nodes = false;  // their links are checked once, when preparing
+    p.roadmap.passage_nodes = false;
     const PlanResult r = planner.plan({1.0, 1.0}, {7.4, 5.4}, p);
     ASSERT_TRUE(r.found());
     EXPECT_GE(r.link_checks, r.roadmap.edges.size()) << "every kept link was checked";

@@ -27,8 +27,9 @@ enum class PlanStatus
 
 std::string statusKey(PlanStatus s);  //!< "found", "no_path", ...
 
-/** Milliseconds per phase. `prepare` (dilation, regions, passages) happens once per map and
- *  safety radius and is cached: it is not part of `total`. */
+/** Milliseconds per phase. `prepare` (dilation, regions, passages, medial axis and the
+ *  roadmap's base built on them) happens once per map and safety radius and is cached: it is
+ *  not part of `total`. */
 struct PhaseTimes
 {
     double prepare{0}, roadmap{0}, search{0}, prune{0}, smooth{0}, total{0};
@@ -67,16 +68,21 @@ public:
     /** The prepared map for a safety radius (m), built on first use. */
     const CollisionMap& prepared(const PlannerParams& params, double* prepare_ms = nullptr);
     const std::vector<Passage>& passages() const { return m_passages; }
+    const MedialAxis& medialAxis() const { return m_axis; }
 
 private:
     std::shared_ptr<const mrpt::maps::COccupancyGridMap2D> m_grid;
     std::unique_ptr<CollisionMap> m_map;
     std::unique_ptr<CollisionMap> m_roomy;  //!< the same map for a disc larger by clearance_mm
     double m_roomyRadius{-1};
-    std::vector<Passage> m_passages;
     double m_preparedRadius{-1};
-    double m_preparedPassageWidth{-1};
-    bool m_preparedPassages{false};
+    std::vector<Passage> m_passages;
+    double m_passageWidth{-1};  //!< of m_passages; -1 = none
+    double m_passageSpacing{-1};
+    MedialAxis m_axis;
+    double m_axisSpacing{-1};   //!< of m_axis; -1 = none
+    Roadmap m_base;
+    std::string m_baseKey;      //!< the parameters m_base was built with
 };
 
 }  // namespace marco::planner

@@ -76,6 +76,12 @@ struct RoadmapParams
     bool passage_nodes{true};
     /** (Default=150 mm) free gaps (after dilation) narrower than this are passages. */
     double passage_width_mm{150.0};
+    /** (Default=true) add nodes along the medial axis of the free space (its skeleton, with
+     *  the links along it): the corridors of a large map are joined without thousands of
+     *  random nodes. Prepared once per map and radius. */
+    bool medial_axis_nodes{true};
+    /** (Default=2500 mm) spacing of the medial-axis nodes along the axis, mm. */
+    double medial_axis_spacing_mm{2500.0};
     /** (Default=true) when the robot can go straight from the start to the goal, skip the
      *  roadmap: that line is the shortest path. */
     bool try_direct{true};
@@ -112,6 +118,8 @@ struct RoadmapParams
         v("window_percent", s.window_percent, "Share of the random nodes inside the window, %");
         v("passage_nodes", s.passage_nodes, "Add nodes in narrow passages found on the map (true/false)");
         v("passage_width_mm", s.passage_width_mm, "Free gaps narrower than this are passages, mm");
+        v("medial_axis_nodes", s.medial_axis_nodes, "Add nodes along the medial axis of the free space (true/false)");
+        v("medial_axis_spacing_mm", s.medial_axis_spacing_mm, "Spacing of the medial-axis nodes along the axis, mm");
         v("try_direct", s.try_direct,
           "Skip the roadmap when the start sees the goal (true/false)");
         v("lazy_checks", s.lazy_checks,

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <marco/planner/CollisionMap.h>
+#include <marco/planner/MedialAxis.h>
 #include <marco/planner/Passages.h>
 #include <marco/planner/PlannerParams.h>
 
@@ -22,7 +23,8 @@ enum class NodeKind : std::uint8_t
     Random,
     Window,   //!< random, inside the resolution window
     Grid,     //!< the optional regular grid
-    Passage   //!< placed by the narrow-passage detector
+    Passage,  //!< placed by the narrow-passage detector
+    MedialAxis  //!< on the medial axis of the free space
 };
 
 struct RoadmapStats;
@@ -94,11 +96,17 @@ bool checkPathLinks(Roadmap& rm, const std::vector<int>& path, const ValidityChe
 void growRoadmap(Roadmap& rm, const ValidityChecker& checker, const FreeSpaceSampler& sampler,
                  const RoadmapParams& params, std::mt19937_64& rng, int count, RoadmapStats& stats);
 
-/** Builds the roadmap. passages: nodes placed by findPassages (may be empty). A node is
- *  free when checker.pointFree; a link when checker.segmentFree. */
+/** The part of the roadmap that depends on the map alone, built once per map and radius:
+ *  the passage, medial-axis and grid nodes, joined along their chains and to their K nearest
+ *  (every link checked). Nodes 0 and 1 are placeholders for the start and the goal. */
+Roadmap buildBaseRoadmap(const ValidityChecker& checker, const std::vector<Passage>& passages,
+                         const MedialAxis& axis, const map::CellFrame& bounds, const RoadmapParams& params);
+
+/** Builds the roadmap of one query: the base, the start, the goal and N - 2 random nodes
+ *  (those of the resolution window first), each joined to its K nearest. A node is free when
+ *  checker.pointFree; a link when checker.segmentFree (lazily: left unchecked). */
 Roadmap buildRoadmap(const ValidityChecker& checker, const FreeSpaceSampler& sampler,
-                     const mrpt::math::TPoint2D& start, const mrpt::math::TPoint2D& goal,
-                     const std::vector<Passage>& passages, const map::CellFrame& bounds,
+                     const mrpt::math::TPoint2D& start, const mrpt::math::TPoint2D& goal, const Roadmap& base,
                      const RoadmapParams& params, RoadmapStats& stats);
 
 }  // namespace marco::planner

@@ -1,0 +1,377 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <marco/planner/MedialAxis.h>
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+namespace marco::planner
+{
+namespace
+{
+// The 8 neighbours in Zhang and Suen's order P2..P9: north, north-east, east, ... north-west.
+constexpr int kDi[8] = {0, 1, 1, 1, 0, -1, -1, -1};
+constexpr int kDj[8] = {1, 1, 0, -1, -1, -1, 0, 1};
+
+/** A mask with a one-cell empty border, so that every cell of the map has 8 neighbours. */
+class PaddedMask
+{
+public:
+    explicit PaddedMask(const map::CellFrame& f)
+        : m_nx(f.nx), m_stride(f.nx + 2),
+          m_cells(static_cast<std::size_t>(f.nx + 2) * static_cast<std::size_t>(f.ny + 2), 0)
+    {
+        for (int d = 0; d < 8; ++d)
+        {
+            m_offset[d] = kDi[d] + kDj[d] * m_stride;
+        }
+    }
+    /** Padded index of map cell (i, j), and back to CollisionMap::index. */
+    std::int32_t at(int i, int j) const { return (j + 1) * m_stride + i + 1; }
+    std::int32_t mapIndex(std::int32_t c) const { return (c / m_stride - 1) * m_nx + c % m_stride - 1; }
+    std::int32_t neighbour(std::int32_t c, int d) const { return c + m_offset[d]; }
+    std::uint8_t& operator[](std::int32_t c) { return m_cells[static_cast<std::size_t>(c)]; }
+    std::uint8_t operator[](std::int32_t c) const { return m_cells[static_cast<std::size_t>(c)]; }
+    std::size_t size() const { return m_cells.size(); }
+    /** The 8 neighbours of c as bits (bit d for direction d). */
+    unsigned neighbourBits(std::int32_t c) const
+    {
+        unsigned bits = 0;
+        for (int d = 0; d < 8; ++d)
+        {
+            bits |= static_cast<unsigned>(m_cells[static_cast<std::size_t>(c + m_offset[d])] != 0) << d;
+        }
+        return bits;
+    }
+
+private:
+    int m_nx, m_stride;
+    int m_offset[8]{};
+    std::vector<std::uint8_t> m_cells;
+};
+
+int degree(unsigned bits) { return __builtin_popcount(bits); }
+
+/** Runs of neighbours round the cell (0 -> 1 transitions along P2..P9, P2): 1 at the end of a
+ *  branch, 2 along one (a staircase's corner cells included), 3 or more at a junction. */
+int branches(unsigned bits)
+{
+    int transitions = 0;
+    for (int d = 0; d < 8; ++d)
+    {
+        transitions += !(bits >> d & 1u) && (bits >> ((d + 1) % 8) & 1u);
+    }
+    return transitions;
+}
+
+/** Zhang and Suen's test for deleting a border cell in sub-iteration `second`. */
+bool deletable(unsigned bits, bool second)
+{
+    const int b = degree(bits);
+    if (b < 2 || b > 6)
+    {
+        return false;
+    }
+    if (branches(bits) != 1)
+    {
+        return false;
+    }
+    const auto p = [&](int n) { return (bits >> (n - 2) & 1u) != 0; };  // P2..P9
+    return second ? !(p(2) && p(4) && p(8)) && !(p(2) && p(6) && p(8))
+                  : !(p(2) && p(4) && p(6)) && !(p(4) && p(6) && p(8));
+}
+
+/** The thinned free space, trimmed of spurs under min_branch (m). */
+PaddedMask skeletonMask(const CollisionMap& map, double min_branch)
+{
+    const auto& f = map.frame();
+    PaddedMask img(f);
+    std::vector<std::int32_t> candidates;
+    for (int j = 0; j < f.ny; ++j)
+    {
+        for (int i = 0; i < f.nx; ++i)
+        {
+            img[img.at(i, j)] = map.blockedCell(i, j) ? 0 : 1;
+        }
+    }
+    for (int j = 0; j < f.ny; ++j)
+    {
+        for (int i = 0; i < f.nx; ++i)
+        {
+            const std::int32_t c = img.at(i, j);
+            if (img[c] && img.neighbourBits(c) != 0xffu)
+            {
+                candidates.push_back(c);
+            }
+        }
+    }
+
+    // thinning: only cells on the border can go, so only they (and the neighbours of the
+    // cells just deleted) are looked at again
+    std::vector<std::uint32_t> stamp(img.size(), 0);
+    std::uint32_t round = 0;
+    std::vector<std::int32_t> marked, next;
+    bool second = false;
+    for (int idle = 0; idle < 2; second = !second)
+    {
+        marked.clear();
+        for (const std::int32_t c : candidates)
+        {
+            if (img[c] && deletable(img.neighbourBits(c), second))
+            {
+                marked.push_back(c);
+            }
+        }
+        for (const std::int32_t c : marked)
+        {
+            img[c] = 0;
+        }
+        ++round;
+        next.clear();
+        auto keep = [&](std::int32_t c) {
+            if (img[c] && stamp[static_cast<std::size_t>(c)] != round)
+            {
+                stamp[static_cast<std::size_t>(c)] = round;
+                next.push_back(c);
+            }
+        };
+        for (const std::int32_t c : candidates)
+        {
+            keep(c);
+        }
+        for (const std::int32_t c : marked)
+        {
+            for (int d = 0; d < 8; ++d)
+            {
+                keep(img.neighbour(c, d));
+            }
+        }
+        candidates.swap(next);
+        idle = marked.empty() ? idle + 1 : 0;
+    }
+
+    // trim spurs: peel the ends, all at once, one cell per pass
+    const int passes = static_cast<int>(std::ceil(min_branch / f.res));
+    std::vector<std::int32_t> ends;
+    for (int pass = 0; pass < passes; ++pass)
+    {
+        ends.clear();
+        for (const std::int32_t c : candidates)
+        {
+            if (img[c] && branches(img.neighbourBits(c)) == 1)
+            {
+                ends.push_back(c);
+            }
+        }
+        if (ends.empty())
+        {
+            break;
+        }
+        for (const std::int32_t c : ends)
+        {
+            img[c] = 0;
+        }
+    }
+    return img;
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> freeSpaceSkeleton(const CollisionMap& map, double min_branch)
+{
+    const auto& f = map.frame();
+    const PaddedMask img = skeletonMask(map, min_branch);
+    std::vector<std::uint8_t> out(static_cast<std::size_t>(f.nx) * static_cast<std::size_t>(f.ny), 0);
+    for (int j = 0; j < f.ny; ++j)
+    {
+        for (int i = 0; i < f.nx; ++i)
+        {
+            out[map.index(i, j)] = img[img.at(i, j)];
+        }
+    }
+    return out;
+}
+
+MedialAxis findMedialAxis(const CollisionMap& map, double spacing)
+{
+    MedialAxis axis;
+    const auto& f = map.frame();
+    const PaddedMask skeleton = skeletonMask(map, 0.5 * spacing);
+    const auto centre = [&](std::int32_t c) {
+        const std::int32_t k = skeleton.mapIndex(c);
+        return map.cellCentre(k % f.nx, k / f.nx);
+    };
+
+    // nodes, merged when close (a junction spread over a few cells is one node)
+    const double merge = std::max(3 * f.res, 0.1 * spacing);
+    std::unordered_map<std::int64_t, std::vector<int>> buckets;
+    const auto bucket = [&](double v, double v0) { return static_cast<std::int64_t>(std::floor((v - v0) / merge)); };
+    const auto key = [](std::int64_t bx, std::int64_t by) { return (bx << 32) ^ (by & 0xffffffff); };
+    const auto nodeAt = [&](std::int32_t c) {
+        const auto p = centre(c);
+        const std::int64_t bx = bucket(p.x, f.x0), by = bucket(p.y, f.y0);
+        for (std::int64_t dy = -1; dy <= 1; ++dy)
+        {
+            for (std::int64_t dx = -1; dx <= 1; ++dx)
+            {
+                const auto it = buckets.find(key(bx + dx, by + dy));
+                for (const int n : it == buckets.end() ? std::vector<int>{} : it->second)
+                {
+                    if ((axis.nodes[static_cast<std::size_t>(n)] - p).norm() < merge)
+                    {
+                        return n;
+                    }
+                }
+            }
+        }
+        axis.nodes.push_back(p);
+        const int n = static_cast<int>(axis.nodes.size()) - 1;
+        buckets[key(bx, by)].push_back(n);
+        return n;
+    };
+    const auto link = [&](int a, int b) {
+        if (a != b)
+        {
+            axis.links.emplace_back(std::min(a, b), std::max(a, b));
+        }
+    };
+    const auto node = [&](int n) { return axis.nodes[static_cast<std::size_t>(n)]; };
+
+    // junctions and ends are nodes; the cells between them are walked
+    std::vector<std::int32_t> cells;
+    for (int j = 0; j < f.ny; ++j)
+    {
+        for (int i = 0; i < f.nx; ++i)
+        {
+            if (skeleton[skeleton.at(i, j)])
+            {
+                cells.push_back(skeleton.at(i, j));
+            }
+        }
+    }
+    std::unordered_map<std::int32_t, int> keyNode;
+    for (const std::int32_t c : cells)
+    {
+        if (branches(skeleton.neighbourBits(c)) != 2)
+        {
+            keyNode.emplace(c, nodeAt(c));
+        }
+    }
+    std::vector<std::uint8_t> visited(skeleton.size(), 0);
+    const auto stepLength = [&](int d) { return (d % 2 ? std::sqrt(2.0) : 1.0) * f.res; };
+    const auto walk = [&](int from, std::int32_t origin, int firstDirection) {
+        std::int32_t previous = origin, cell = skeleton.neighbour(origin, firstDirection), lastCell = origin;
+        double arc = stepLength(firstDirection);
+        int last = from;
+        while (true)
+        {
+            // a new node where the branch has run `spacing` or bends out of sight of the last
+            // node: the link to it is then straight and free
+            if (previous != lastCell && (arc >= spacing || !map.segmentFree(node(last), centre(cell))))
+            {
+                const int n = nodeAt(previous);
+                link(last, n);
+                last = n;
+                lastCell = previous;
+                arc = (centre(cell) - centre(previous)).norm();
+            }
+            if (const auto it = keyNode.find(cell); it != keyNode.end())
+            {
+                link(last, it->second);
+                return;
+            }
+            visited[static_cast<std::size_t>(cell)] = 1;
+            // on to a junction or end next to this cell (not the node just left), else to the
+            // next cell of the branch, straight neighbours first
+            int step = -1;
+            for (int d = 0; d < 8 && step < 0; ++d)
+            {
+                const std::int32_t q = skeleton.neighbour(cell, d);
+                if (q == previous || !skeleton[q])
+                {
+                    continue;
+                }
+                const auto it = keyNode.find(q);
+                if (it != keyNode.end() && it->second != last)
+                {
+                    step = d;
+                }
+            }
+            for (int pass = 0; pass < 2 && step < 0; ++pass)
+            {
+                for (int d = pass; d < 8 && step < 0; d += 2)
+                {
+                    const std::int32_t q = skeleton.neighbour(cell, d);
+                    if (q != previous && skeleton[q] && !visited[static_cast<std::size_t>(q)] &&
+                        keyNode.find(q) == keyNode.end())
+                    {
+                        step = d;
+                    }
+                }
+            }
+            if (step < 0)
+            {
+                if (arc >= 0.5 * spacing)  // a dead end the trimming left: keep its tip
+                {
+                    link(last, nodeAt(cell));
+                }
+                return;
+            }
+            arc += stepLength(step);
+            previous = cell;
+            cell = skeleton.neighbour(cell, step);
+        }
+    };
+    const auto walkFrom = [&](std::int32_t c) {
+        const int from = keyNode.at(c);
+        for (int d = 0; d < 8; ++d)
+        {
+            const std::int32_t q = skeleton.neighbour(c, d);
+            if (!skeleton[q])
+            {
+                continue;
+            }
+            if (const auto it = keyNode.find(q); it != keyNode.end())
+            {
+                link(from, it->second);
+            }
+            else if (!visited[static_cast<std::size_t>(q)])
+            {
+                walk(from, c, d);
+            }
+        }
+    };
+    for (const std::int32_t c : cells)
+    {
+        if (keyNode.count(c))
+        {
+            walkFrom(c);
+        }
+    }
+    // what is left are closed loops with no junction (round an island), and the odd corner
+    // cell of a staircase the walk stepped past: start a loop where nothing round is visited
+    for (const std::int32_t c : cells)
+    {
+        bool alone = !visited[static_cast<std::size_t>(c)] && !keyNode.count(c);
+        for (int d = 0; d < 8 && alone; ++d)
+        {
+            alone = !visited[static_cast<std::size_t>(skeleton.neighbour(c, d))];
+        }
+        if (alone)
+        {
+            keyNode.emplace(c, nodeAt(c));
+            walkFrom(c);
+        }
+    }
+    // links are checked here once: merging may have moved an end
+    std::sort(axis.links.begin(), axis.links.end());
+    axis.links.erase(std::unique(axis.links.begin(), axis.links.end()), axis.links.end());
+    axis.links.erase(std::remove_if(axis.links.begin(), axis.links.end(),
+                                    [&](const std::pair<int, int>& l) {
+                                        return !map.segmentFree(node(l.first), node(l.second));
+                                    }),
+                     axis.links.end());
+    return axis;
+}
+
+}  // namespace marco::planner

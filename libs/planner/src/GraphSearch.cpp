@@ -73,7 +73,7 @@ SearchResult backtrack(const Roadmap& rm, int start, int goal, const SearchParam
     const std::size_t n = rm.nodes.size();
     // children are tried nearest-to-goal first: the same paths are enumerated, but the
     // first one comes after a greedy descent instead of a random walk
-    std::vector<std::vector<int>> ordered = rm.neighbours;
+    std::vector<Roadmap::Adjacency> ordered = rm.neighbours;
     for (auto& adj : ordered)
     {
         std::sort(adj.begin(), adj.end(), [&](int a, int b) { return dist(rm, a, goal) < dist(rm, b, goal); });

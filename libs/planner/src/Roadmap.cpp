@@ -318,7 +318,12 @@ void connectNode(Roadmap& rm, int i, const NodeGrid& grid, Visible&& visible, co
             return nearer >= k0;
         });
     const std::size_t k = std::min<std::size_t>(scratch.size(), static_cast<std::size_t>(p.k_neighbours));
-    std::partial_sort(scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(k), scratch.end());
+    const auto kth = scratch.begin() + static_cast<std::ptrdiff_t>(k);
+    if (k < scratch.size())
+    {
+        std::nth_element(scratch.begin(), kth, scratch.end());
+    }
+    std::sort(scratch.begin(), kth);
     // the cap counts checked links; lazily, candidates may be blocked, so they are not capped
     const auto cap = p.lazy_checks ? std::numeric_limits<std::size_t>::max()
                                    : static_cast<std::size_t>(p.max_connections);

@@ -54,8 +54,11 @@ struct RoadmapParams
     double min_connection_mm{2.0};
     /** (Default=point_by_point) when nodes try to join. */
     ConnectionMethod method{ConnectionMethod::PointByPoint};
-    /** (Default=6, the thesis' value) nearest nodes tried per node. */
-    int k_neighbours{6};
+    /** (Default=10; the thesis: 6) nearest nodes tried per node. Checked lazily, a candidate
+     *  link costs nothing until the search wants it; with 6, the shortest roadmap path among
+     *  small obstacles (the table-legs map) often takes the longer way round, 6 % over the
+     *  shortest, because its zigzag happens to be shorter on that side. */
+    int k_neighbours{10};
     /** (Default=10) checked links per node at most (the thesis: 4; so few leaves roadmaps of
      *  200 nodes disconnected in one run in two). Lazy checking caps nothing: unchecked
      *  candidates may turn out blocked. */

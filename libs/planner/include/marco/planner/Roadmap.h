@@ -9,6 +9,7 @@
 #include <marco/planner/Passages.h>
 #include <marco/planner/PlannerParams.h>
 
+#include <boost/container/small_vector.hpp>
 #include <cstdint>
 #include <functional>
 #include <random>
@@ -41,8 +42,11 @@ struct Roadmap
     std::vector<NodeKind> kinds;
     std::vector<std::pair<int, int>> edges;    //!< i < j
     std::vector<Link> links;                   //!< per edge
-    std::vector<std::vector<int>> neighbours;  //!< adjacency (blocked links left out)
-    std::vector<std::vector<int>> neighbour_edges;  //!< parallel to neighbours: the edge index
+    /** A node's neighbours, held inline up to a typical degree (no allocation per node when
+     *  a roadmap is built or copied). */
+    using Adjacency = boost::container::small_vector<int, 12>;
+    std::vector<Adjacency> neighbours;       //!< adjacency (blocked links left out)
+    std::vector<Adjacency> neighbour_edges;  //!< parallel to neighbours: the edge index
 
     int addNode(const mrpt::math::TPoint2D& p, NodeKind kind);
     void addEdge(int i, int j, Link state = Link::Free);

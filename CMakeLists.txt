@@ -22,7 +22,8 @@ option(MARCO_BUILD_FUZZERS "Build the libFuzzer targets of the text parsers (nee
 set(MARCO_FUZZ_SECONDS 15 CACHE STRING "How long each fuzzer runs as a test, seconds")
 
 # ---- dependencies: Debian 12 packages only (scripts/install-deps.sh) ----
-find_package(MRPT 2.5 REQUIRED COMPONENTS core typemeta config io serialization img math poses obs maps nav)
+find_package(MRPT 2.5 REQUIRED COMPONENTS core typemeta config io serialization img math poses obs maps nav
+             kinematics comms)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(Boost 1.74 REQUIRED)          # header-only Boost.Geometry
 find_package(nlohmann_json 3 REQUIRED)
@@ -41,6 +42,8 @@ add_subdirectory(libs/core)
 add_subdirectory(libs/map)
 add_subdirectory(libs/planner)
 add_subdirectory(libs/render)
+add_subdirectory(libs/robot)
+add_subdirectory(libs/sim)
 add_subdirectory(apps/marco)
 if(MARCO_BUILD_TESTS)
   add_subdirectory(tests)

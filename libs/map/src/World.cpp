@@ -162,4 +162,19 @@ bool World::hasGeometry() const
     return outline || !objects.empty() || !segments.empty() || !points.empty() || raster;
 }
 
+MapObject rectangleObject(std::string name, ObjectCode code, double x, double y, double w, double h, double phi)
+{
+    MapObject o;
+    o.name = std::move(name);
+    o.code = code;
+    if (code == ObjectCode::Outline)
+    {
+        o.shape = {{x, y}, {x + w, y}, {x + w, y + h}, {x, y + h}};
+        return o;
+    }
+    o.shape = {{0, 0}, {w, 0}, {w, h}, {0, h}};
+    o.pose = mrpt::math::TPose2D(x, y, phi);
+    return o;
+}
+
 }  // namespace marco::map

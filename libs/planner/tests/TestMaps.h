@@ -10,21 +10,12 @@ namespace marco::planner::test
 {
 inline map::MapObject box(double x, double y, double w, double h, double phi = 0)
 {
-    map::MapObject o;
-    o.name = "box";
-    o.code = map::ObjectCode::Fixed;
-    o.shape = {{0, 0}, {w, 0}, {w, h}, {0, h}};
-    o.pose = mrpt::math::TPose2D(x, y, phi);
-    return o;
+    return map::rectangleObject("box", map::ObjectCode::Fixed, x, y, w, h, phi);
 }
 
 inline map::MapObject room(double w, double h)
 {
-    map::MapObject o;
-    o.name = "room";
-    o.code = map::ObjectCode::Outline;
-    o.shape = {{0, 0}, {w, 0}, {w, h}, {0, h}};
-    return o;
+    return map::rectangleObject("room", map::ObjectCode::Outline, 0, 0, w, h);
 }
 
 inline std::shared_ptr<mrpt::maps::COccupancyGridMap2D> gridOf(const map::World& w, double res_mm = 10)

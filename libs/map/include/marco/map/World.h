@@ -47,6 +47,11 @@ struct MapObject
     Polygon worldPolygon() const;
 };
 
+/** A w x h rectangle (m) with its corner at (x, y), turned by phi about that corner: an object
+ *  for worlds built in code. An outline (code 001) is absolute and not turned. */
+MapObject rectangleObject(std::string name, ObjectCode code, double x, double y, double w, double h,
+                          double phi = 0);
+
 /** An obstacle with no area: a wall line of an ARIA map, a forbidden line. */
 struct Segment
 {

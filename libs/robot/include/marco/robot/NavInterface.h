@@ -1,0 +1,37 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Any Robot as MRPT's CRobot2NavInterface, so that MRPT's reactive navigators
+// (CReactiveNavigationSystem and kin) can drive the simulator, a Pioneer or a replay. Poses
+// are odometric; obstacles are the sonar echoes, in the robot's frame; time is the robot's.
+#pragma once
+
+#include <marco/robot/Robot.h>
+#include <mrpt/nav/reactive/CRobot2NavInterface.h>
+
+namespace marco::robot
+{
+class NavInterface : public mrpt::nav::CRobot2NavInterface
+{
+public:
+    explicit NavInterface(Robot& robot);
+
+    bool getCurrentPoseAndSpeeds(mrpt::math::TPose2D& pose, mrpt::math::TTwist2D& velocity_global,
+                                 mrpt::system::TTimeStamp& timestamp, mrpt::math::TPose2D& odometry,
+                                 std::string& frame_id) override;
+    bool changeSpeeds(const mrpt::kinematics::CVehicleVelCmd& cmd) override;
+    bool stop(bool is_emergency_stop = true) override;
+    mrpt::kinematics::CVehicleVelCmd::Ptr getEmergencyStopCmd() override;
+    mrpt::kinematics::CVehicleVelCmd::Ptr getStopCmd() override;
+    /** The sonar echoes (not the "no echo" readings), in the robot's frame. */
+    bool senseObstacles(mrpt::maps::CSimplePointsMap& obstacles, mrpt::system::TTimeStamp& timestamp) override;
+    double getNavigationTime() override;
+    void resetNavigationTimer() override;
+
+private:
+    Robot& m_robot;
+    double m_timerStart{0};
+};
+
+/** The sonar echoes of a state as points in the robot's frame (m). */
+std::vector<mrpt::math::TPoint2D> sonarEchoPoints(const RobotState& state);
+
+}  // namespace marco::robot

@@ -1,0 +1,141 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// One robot interface for the simulator, the Pioneer protocol client and rawlog replay
+// [SPEC 1, 4]. SI units throughout (m, rad, s); the Pioneer backends convert to mm and degrees
+// at their boundary. Time is the robot's own clock and only moves in update(), so a simulated
+// robot runs as fast as the caller steps it and tests never sleep.
+#pragma once
+
+#include <mrpt/math/TPose2D.h>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace marco::robot
+{
+enum class ConnectionState
+{
+    Disconnected,  //!< never connected, or closed on purpose
+    Connecting,
+    Connected,
+    Lost  //!< was connected; the link went silent or broke
+};
+
+std::string connectionStateName(ConnectionState s);
+
+struct SonarReading
+{
+    int id{0};
+    mrpt::math::TPose2D sensor_pose;  //!< on the robot: x forward, y left (m), heading (rad)
+    double range{0};                  //!< m (the maximum range when no echo came back)
+    bool echo{false};                 //!< false: nothing answered within the range
+    double time{0};                   //!< s, robot clock, when it fired
+};
+
+/** Contact switches: bit i of a ring is its i-th segment, counted from the robot's left
+ *  (the Pioneer 2-DX has 5 per ring). */
+struct Bumpers
+{
+    std::uint8_t front{0}, rear{0};
+    bool any() const { return front != 0 || rear != 0; }
+    bool operator==(const Bumpers& o) const { return front == o.front && rear == o.rear; }
+};
+
+struct RobotState
+{
+    double time{0};                  //!< s, robot clock (simulated time when simulated)
+    mrpt::math::TPose2D odometry;    //!< the robot's dead reckoning: m, m, rad
+    double velocity{0};              //!< m/s forward, from the wheels
+    double rotational_velocity{0};   //!< rad/s anticlockwise, from the wheels
+    double left_wheel{0}, right_wheel{0};  //!< m/s
+    std::vector<SonarReading> sonars;      //!< the latest reading of each sonar, index = id
+    Bumpers bumpers;
+    bool left_stalled{false}, right_stalled{false};
+    double battery{0};                     //!< V
+    bool motors_enabled{false};
+    bool sonars_enabled{false};
+    ConnectionState connection{ConnectionState::Disconnected};
+    std::optional<mrpt::math::TPose2D> ground_truth;  //!< simulators only: where it really is
+};
+
+/** Speed and acceleration limits the robot's own controller applies (SI). */
+struct MotionLimits
+{
+    double max_velocity{0.75};              //!< m/s
+    double max_rotational_velocity{2.0};    //!< rad/s
+    double acceleration{0.3};               //!< m/s²
+    double deceleration{0.3};               //!< m/s²
+    double rotational_acceleration{1.75};   //!< rad/s²
+    double rotational_deceleration{1.75};   //!< rad/s²
+};
+
+struct RobotInfo
+{
+    std::string name, type, subtype;  //!< as the robot reports them ("MARCO", "Pioneer", "p2dx")
+    std::vector<mrpt::math::TPose2D> sonar_poses;  //!< on the robot, index = sonar id
+    double sonar_max_range{5.0};                   //!< m
+    MotionLimits limits;                           //!< the current ones
+    double top_velocity{1.6};                      //!< m/s: max_velocity cannot exceed it
+};
+
+enum class RobotEventKind
+{
+    Connected,
+    Disconnected,
+    ConnectionLost,
+    Bumped,
+    Stalled,
+    MotorsEnabled,
+    MotorsDisabled,
+    LowBattery,
+    ProtocolError  //!< bad bytes from the link: counted and dropped
+};
+
+std::string eventKindName(RobotEventKind k);
+
+struct RobotEvent
+{
+    double time{0};  //!< s, robot clock
+    RobotEventKind kind{RobotEventKind::Connected};
+    std::string message;
+};
+
+/** A differential-drive robot with a sonar ring, commanded like a Pioneer: two independent
+ *  channels, translation (a velocity, or a distance to move) and rotation (a velocity, or a
+ *  heading to reach), each under the robot's own acceleration limits. A new command on a
+ *  channel replaces the previous one on that channel only. */
+class Robot
+{
+public:
+    virtual ~Robot() = default;
+
+    virtual RobotInfo info() const = 0;
+
+    // translation channel
+    virtual void setVelocity(double mps) = 0;
+    virtual void move(double distance_m) = 0;
+    // rotation channel
+    virtual void setRotationalVelocity(double radps) = 0;
+    virtual void setHeading(double rad) = 0;       //!< absolute, in the odometric frame
+    virtual void setDeltaHeading(double rad) = 0;  //!< relative to the current heading
+    // both
+    virtual void setWheelVelocities(double left_mps, double right_mps) = 0;
+    virtual void stop() = 0;           //!< decelerate both channels to rest
+    virtual void emergencyStop() = 0;  //!< stop at once, as hard as the motors allow
+    virtual void setLimits(const MotionLimits& limits) = 0;
+
+    virtual void enableMotors(bool on) = 0;
+    virtual void enableSonars(bool on) = 0;
+    virtual void resetOdometry(const mrpt::math::TPose2D& pose = {}) = 0;
+
+    /** Lets time pass: a simulator advances dt seconds; a connection handles what has
+     *  arrived, waiting at most dt seconds for it; a replay plays dt seconds of its log.
+     *  Returns the state afterwards. */
+    virtual RobotState update(double dt) = 0;
+    virtual RobotState state() const = 0;
+    /** The events since the last call, oldest first. */
+    virtual std::vector<RobotEvent> takeEvents() = 0;
+};
+
+}  // namespace marco::robot

@@ -1,0 +1,128 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <gtest/gtest.h>
+#include <marco/robot/NavInterface.h>
+#include <marco/robot/Pioneer2DX.h>
+#include <mrpt/core/Clock.h>
+#include <mrpt/kinematics/CVehicleVelCmd_DiffDriven.h>
+#include <mrpt/maps/CSimplePointsMap.h>
+
+using namespace marco::robot;
+
+namespace
+{
+/** A robot that records what it is told and reports a state set by the test. */
+class RecordingRobot final : public Robot
+{
+public:
+    RobotState s;
+    double v{0}, w{0};
+    int stops{0}, emergencyStops{0};
+
+    RobotInfo info() const override { return {}; }
+    void setVelocity(double mps) override { v = mps; }
+    void move(double) override {}
+    void setRotationalVelocity(double radps) override { w = radps; }
+    void setHeading(double) override {}
+    void setDeltaHeading(double) override {}
+    void setWheelVelocities(double, double) override {}
+    void stop() override { ++stops; }
+    void emergencyStop() override { ++emergencyStops; }
+    void setLimits(const MotionLimits&) override {}
+    void enableMotors(bool) override {}
+    void enableSonars(bool) override {}
+    void resetOdometry(const mrpt::math::TPose2D&) override {}
+    RobotState update(double dt) override
+    {
+        s.time += dt;
+        return s;
+    }
+    RobotState state() const override { return s; }
+    std::vector<RobotEvent> takeEvents() override { return {}; }
+};
+}  // namespace
+
+TEST(Pioneer2DX, SonarRingMatchesThePublishedGeometry)
+{
+    const auto poses = pioneer2dx::sonarPoses();
+    ASSERT_EQ(poses.size(), 16u);
+    EXPECT_DOUBLE_EQ(poses[0].x, 0.069);
+    EXPECT_DOUBLE_EQ(poses[0].y, 0.136);
+    EXPECT_NEAR(poses[0].phi, M_PI / 2, 1e-12);
+    EXPECT_NEAR(poses[3].phi, mrpt::DEG2RAD(10.0), 1e-12);
+    EXPECT_DOUBLE_EQ(poses[11].x, -0.255);
+    EXPECT_NEAR(poses[11].phi, mrpt::DEG2RAD(-170.0), 1e-12);
+    for (std::size_t i = 0; i < 8; ++i)
+    {
+        // the rear ring mirrors the front one across the axle: sonars i and 15 - i side by side
+        EXPECT_NEAR(poses[i].y, poses[15 - i].y, 1e-12) << i;
+        EXPECT_NEAR(std::cos(poses[i].phi), -std::cos(poses[15 - i].phi), 1e-12) << i;
+    }
+}
+
+TEST(NavInterface, PassesSpeedsAndStops)
+{
+    RecordingRobot r;
+    NavInterface nav(r);
+    mrpt::kinematics::CVehicleVelCmd_DiffDriven cmd;
+    cmd.lin_vel = 0.4;
+    cmd.ang_vel = -0.2;
+    ASSERT_TRUE(nav.changeSpeeds(cmd));
+    EXPECT_DOUBLE_EQ(r.v, 0.4);
+    EXPECT_DOUBLE_EQ(r.w, -0.2);
+    nav.stop(false);
+    nav.stop(true);
+    EXPECT_EQ(r.stops, 1);
+    EXPECT_EQ(r.emergencyStops, 1);
+    const auto stopCmd = nav.getStopCmd();
+    ASSERT_TRUE(stopCmd);
+    EXPECT_TRUE(stopCmd->isStopCmd());
+}
+
+TEST(NavInterface, PoseOnlyWhenConnectedAndTimeIsTheRobots)
+{
+    RecordingRobot r;
+    NavInterface nav(r);
+    mrpt::math::TPose2D pose, odo;
+    mrpt::math::TTwist2D vel;
+    mrpt::system::TTimeStamp t;
+    std::string frame;
+    EXPECT_FALSE(nav.getCurrentPoseAndSpeeds(pose, vel, t, odo, frame));
+    r.s.connection = ConnectionState::Connected;
+    r.s.odometry = {1.0, 2.0, M_PI / 2};
+    r.s.velocity = 0.5;
+    r.s.time = 12.5;
+    ASSERT_TRUE(nav.getCurrentPoseAndSpeeds(pose, vel, t, odo, frame));
+    EXPECT_DOUBLE_EQ(pose.x, 1.0);
+    EXPECT_NEAR(vel.vx, 0.0, 1e-12);
+    EXPECT_NEAR(vel.vy, 0.5, 1e-12) << "global velocity: heading north";
+    EXPECT_NEAR(mrpt::Clock::toDouble(t), 12.5, 1e-6);
+    nav.resetNavigationTimer();
+    r.update(3.0);
+    EXPECT_NEAR(nav.getNavigationTime(), 3.0, 1e-12);
+}
+
+TEST(NavInterface, ObstaclesAreTheSonarEchoesInTheRobotFrame)
+{
+    RecordingRobot r;
+    const auto poses = pioneer2dx::sonarPoses();
+    for (int id = 0; id < 16; ++id)
+    {
+        r.s.sonars.push_back({id, poses[static_cast<std::size_t>(id)], 5.0, false, 0.0});
+    }
+    r.s.sonars[3].range = 1.0;  // front, 10 degrees left
+    r.s.sonars[3].echo = true;
+    r.s.sonars[0].range = 0.5;  // left side
+    r.s.sonars[0].echo = true;
+    NavInterface nav(r);
+    mrpt::maps::CSimplePointsMap points;
+    mrpt::system::TTimeStamp t;
+    ASSERT_TRUE(nav.senseObstacles(points, t));
+    ASSERT_EQ(points.size(), 2u) << "no-echo readings are not obstacles";
+    float x = 0, y = 0;
+    points.getPoint(0, x, y);
+    EXPECT_NEAR(x, 0.069, 1e-6);
+    EXPECT_NEAR(y, 0.636, 1e-6);
+    points.getPoint(1, x, y);
+    EXPECT_NEAR(x, 0.166 + std::cos(mrpt::DEG2RAD(10.0)), 1e-6);
+    EXPECT_NEAR(y, 0.027 + std::sin(mrpt::DEG2RAD(10.0)), 1e-6);
+}

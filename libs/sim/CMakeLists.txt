@@ -1,0 +1,10 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# marco::sim — the simulated Pioneer 2-DX: kinematics, odometry error, sonars, contact [1];
+# headless, no GUI or GL.
+marco_add_library(sim
+  SOURCES src/SimParams.cpp src/MotionControl.cpp src/Simulator.cpp
+  PUBLIC_DEPS marco::robot marco::map marco::core mrpt::kinematics mrpt::obs mrpt::maps)
+
+marco_add_tests(sim
+  SOURCES tests/MotionControl_unittest.cpp tests/Simulator_unittest.cpp
+  DEPS marco::sim)

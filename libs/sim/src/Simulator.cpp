@@ -1,0 +1,453 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <marco/core/TextParse.h>
+#include <marco/robot/Pioneer2DX.h>
+#include <marco/sim/Simulator.h>
+#include <mrpt/kinematics/CVehicleSimul_DiffDriven.h>
+#include <mrpt/math/wrap2pi.h>
+#include <mrpt/obs/CObservationRange.h>
+#include <mrpt/poses/CPose2D.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace marco::sim
+{
+namespace dx = robot::pioneer2dx;
+using mrpt::math::TPoint2D;
+using mrpt::math::TPose2D;
+
+namespace
+{
+constexpr float kObstacleBelow = 0.5f;  //!< a cell whose free probability is lower is an obstacle
+/** MRPT 2.5.8's grid ray casting (simulateScanRay, and sonarSimulator through it) stops at 80 %
+ *  of the range it is given, and a sonar that hears nothing reads 0: ask for the range / 0.8
+ *  and take 0 or anything beyond the range as no echo (measured: 5 m gave 4 m). */
+constexpr double kRayReach = 0.8;
+constexpr double kNoiseChunk = 0.01;  //!< m of travel per draw of the odometry's error rates
+
+std::string mm(double m) { return core::formatNumber(m * 1000.0, 0); }
+}  // namespace
+
+Simulator::Simulator(map::World world, const SimParams& params, std::optional<TPose2D> start)
+    : m_world(std::move(world)), m_params(params),
+      m_vehicle(std::make_unique<mrpt::kinematics::CVehicleSimul_DiffDriven>()),
+      m_control(params.limits(), dx::kAxleLength), m_rng(params.seed), m_sonarPoses(dx::sonarPoses())
+{
+    m_params.validate();
+    rasterizeWorld();
+    m_vehicle->setOdometryErrors(false);  // our own model below: MRPT's perturbs the ground truth
+    const TPose2D s = start ? *start : m_world.start.value_or(TPose2D{});
+    if (bodyCollides(s))
+    {
+        throw std::invalid_argument("the start pose (" + mm(s.x) + ", " + mm(s.y) + ") mm puts the robot inside an "
+                                    "obstacle or off the map");
+    }
+    m_vehicle->setCurrentGTPose(s);
+    m_vehicle->setCurrentOdometricPose(s);
+    // the odometry starts where the robot does: on a known map it is the map's frame, until it
+    // drifts
+    m_odometry = s;
+    for (int id = 0; id < dx::kSonarCount; ++id)
+    {
+        m_sonars.push_back({id, m_sonarPoses[static_cast<std::size_t>(id)], m_params.sonar_max_range_mm / 1000.0,
+                            false, 0.0});
+    }
+    m_motors = m_params.motors_enabled;
+    m_sonarsOn = m_params.sonars_enabled;
+    m_battery = m_params.battery_v;
+}
+
+Simulator::~Simulator() = default;
+
+void Simulator::rasterizeWorld()
+{
+    map::RasterParams rp;
+    rp.resolution_mm = m_params.resolution_mm;
+    m_raster = map::rasterize(m_world, rp);
+    const auto& g = m_raster.grid;
+    m_obstacle.assign(static_cast<std::size_t>(g.getSizeX()) * g.getSizeY(), 0);
+    for (unsigned j = 0; j < g.getSizeY(); ++j)
+    {
+        for (unsigned i = 0; i < g.getSizeX(); ++i)
+        {
+            m_obstacle[static_cast<std::size_t>(j) * g.getSizeX() + i] = g.getCell(i, j) < kObstacleBelow ? 1 : 0;
+        }
+    }
+}
+
+robot::RobotInfo Simulator::info() const
+{
+    robot::RobotInfo i;
+    i.name = "MARCO";
+    i.type = "Pioneer";
+    i.subtype = "p2dx";
+    i.sonar_poses = m_sonarPoses;
+    i.sonar_max_range = m_params.sonar_max_range_mm / 1000.0;
+    i.limits = m_control.limits();
+    i.top_velocity = dx::kTopVelocity;
+    return i;
+}
+
+void Simulator::setVelocity(double mps) { m_control.setVelocity(mps); }
+void Simulator::move(double distance_m) { m_control.move(distance_m, m_odometry); }
+void Simulator::setRotationalVelocity(double radps) { m_control.setRotationalVelocity(radps); }
+void Simulator::setHeading(double rad) { m_control.setHeading(rad); }
+void Simulator::setDeltaHeading(double rad) { m_control.setHeading(m_odometry.phi + rad); }
+void Simulator::setWheelVelocities(double left_mps, double right_mps)
+{
+    m_control.setWheelVelocities(left_mps, right_mps);
+}
+void Simulator::stop() { m_control.stop(); }
+void Simulator::emergencyStop() { m_control.emergencyStop(); }
+
+void Simulator::setLimits(const robot::MotionLimits& limits)
+{
+    robot::MotionLimits l = limits;
+    l.max_velocity = std::clamp(l.max_velocity, 0.0, dx::kTopVelocity);
+    m_control.setLimits(l);
+}
+
+void Simulator::enableMotors(bool on)
+{
+    if (on != m_motors)
+    {
+        event(on ? robot::RobotEventKind::MotorsEnabled : robot::RobotEventKind::MotorsDisabled,
+              on ? "motors on" : "motors off");
+    }
+    m_motors = on;
+    if (!on)
+    {
+        m_control.stop();
+    }
+}
+
+void Simulator::enableSonars(bool on)
+{
+    if (on && !m_sonarsOn)
+    {
+        m_nextFiring = m_time;
+    }
+    m_sonarsOn = on;
+}
+
+void Simulator::resetOdometry(const TPose2D& pose) { m_odometry = pose; }
+
+const TPose2D& Simulator::groundTruth() const { return m_vehicle->getCurrentGTPose(); }
+
+void Simulator::setGroundTruth(const TPose2D& pose) { m_vehicle->setCurrentGTPose(pose); }
+
+bool Simulator::moveObject(const std::string& name, const TPose2D& pose)
+{
+    for (auto& o : m_world.objects)
+    {
+        if (o.name == name && o.code == map::ObjectCode::Movable)
+        {
+            o.pose = pose;
+            rasterizeWorld();
+            return true;
+        }
+    }
+    return false;
+}
+
+std::vector<TPoint2D> Simulator::contacts(const TPose2D& pose, bool first_only) const
+{
+    const auto& g = m_raster.grid;
+    const double res = g.getResolution();
+    const double c = std::cos(pose.phi), s = std::sin(pose.phi);
+    // the body grown by half a cell: a cell that overlaps it at all has its centre in there
+    const double x0 = dx::kBodyRear - 0.5 * res, x1 = dx::kBodyFront + 0.5 * res;
+    const double y1 = 0.5 * dx::kWidth + 0.5 * res, y0 = -y1;
+    double wx0 = 1e18, wx1 = -1e18, wy0 = 1e18, wy1 = -1e18;
+    for (const double lx : {x0, x1})
+    {
+        for (const double ly : {y0, y1})
+        {
+            const double wx = pose.x + c * lx - s * ly, wy = pose.y + s * lx + c * ly;
+            wx0 = std::min(wx0, wx);
+            wx1 = std::max(wx1, wx);
+            wy0 = std::min(wy0, wy);
+            wy1 = std::max(wy1, wy);
+        }
+    }
+    const int nx = static_cast<int>(g.getSizeX()), ny = static_cast<int>(g.getSizeY());
+    const int i0 = static_cast<int>(std::floor((wx0 - g.getXMin()) / res));
+    const int i1 = static_cast<int>(std::floor((wx1 - g.getXMin()) / res));
+    const int j0 = static_cast<int>(std::floor((wy0 - g.getYMin()) / res));
+    const int j1 = static_cast<int>(std::floor((wy1 - g.getYMin()) / res));
+    std::vector<TPoint2D> out;
+    for (int j = j0; j <= j1; ++j)
+    {
+        for (int i = i0; i <= i1; ++i)
+        {
+            const double cx = g.getXMin() + (i + 0.5) * res - pose.x, cy = g.getYMin() + (j + 0.5) * res - pose.y;
+            const double lx = c * cx + s * cy, ly = -s * cx + c * cy;
+            if (lx < x0 || lx > x1 || ly < y0 || ly > y1)
+            {
+                continue;
+            }
+            // beyond the grid is an obstacle too
+            const bool obstacle = i < 0 || j < 0 || i >= nx || j >= ny ||
+                                  m_obstacle[static_cast<std::size_t>(j) * static_cast<std::size_t>(nx) +
+                                             static_cast<std::size_t>(i)] != 0;
+            if (obstacle)
+            {
+                out.emplace_back(lx, ly);
+                if (first_only)
+                {
+                    return out;
+                }
+            }
+        }
+    }
+    return out;
+}
+
+bool Simulator::bodyCollides(const TPose2D& pose) const { return !contacts(pose, true).empty(); }
+
+void Simulator::event(robot::RobotEventKind kind, std::string message)
+{
+    m_events.push_back({m_time, kind, std::move(message)});
+}
+
+void Simulator::fireSonar(int id)
+{
+    const TPose2D gt = groundTruth();
+    const TPose2D& sp = m_sonarPoses[static_cast<std::size_t>(id)];
+    const double minRange = m_params.sonar_min_range_mm / 1000.0, maxRange = m_params.sonar_max_range_mm / 1000.0;
+    mrpt::obs::CObservationRange obs;
+    obs.minSensorDistance = static_cast<float>(minRange);
+    obs.maxSensorDistance = static_cast<float>(maxRange / kRayReach);
+    obs.sensorConeApperture = static_cast<float>(mrpt::DEG2RAD(m_params.sonar_cone_deg));
+    mrpt::obs::CObservationRange::TMeasurement m;
+    m.sensorID = static_cast<std::uint16_t>(id);
+    m.sensorPose = mrpt::math::TPose3D(sp.x, sp.y, 0, sp.phi, 0, 0);
+    obs.sensedData.push_back(m);
+    m_raster.grid.sonarSimulator(obs, mrpt::poses::CPose2D(gt), kObstacleBelow, 0.0f, 0.0f);
+    double range = obs.sensedData.front().sensedDistance;
+    bool echo = range > 0 && range < maxRange;
+
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::normal_distribution<double> normal(0.0, 1.0);
+    if (echo)
+    {
+        // which part of the lobe answered, and at what angle to its surface: a fan of rays
+        // across the cone finds the one that reads the echo's range, its neighbours the
+        // surface there
+        const double c = std::cos(gt.phi), s = std::sin(gt.phi);
+        const double sx = gt.x + c * sp.x - s * sp.y, sy = gt.y + s * sp.x + c * sp.y, heading = gt.phi + sp.phi;
+        const double half = 0.5 * mrpt::DEG2RAD(m_params.sonar_cone_deg);
+        const int rays = std::max(3, static_cast<int>(std::ceil(m_params.sonar_cone_deg / 2.5)) + 1);
+        std::vector<TPoint2D> hits(static_cast<std::size_t>(rays));
+        std::vector<double> ranges(static_cast<std::size_t>(rays), -1.0);
+        int best = -1;
+        for (int k = 0; k < rays; ++k)
+        {
+            const double angle = heading - half + 2.0 * half * k / (rays - 1);
+            float r = 0;
+            bool valid = false;
+            m_raster.grid.simulateScanRay(sx, sy, angle, r, valid, maxRange / kRayReach, kObstacleBelow, 0, 0);
+            if (valid)
+            {
+                ranges[static_cast<std::size_t>(k)] = r;
+                hits[static_cast<std::size_t>(k)] = {sx + r * std::cos(angle), sy + r * std::sin(angle)};
+                if (best < 0 || std::abs(r - range) < std::abs(ranges[static_cast<std::size_t>(best)] - range))
+                {
+                    best = k;
+                }
+            }
+        }
+        if (best >= 0)
+        {
+            const int a = std::max(0, best - 1), b = std::min(rays - 1, best + 1);
+            const double ra = ranges[static_cast<std::size_t>(a)], rb = ranges[static_cast<std::size_t>(b)];
+            const double rk = ranges[static_cast<std::size_t>(best)];
+            // both neighbours on the same surface (not the edge of something else)
+            if (ra > 0 && rb > 0 && std::abs(ra - rk) < 0.25 * rk + 0.05 && std::abs(rb - rk) < 0.25 * rk + 0.05)
+            {
+                const TPoint2D d = hits[static_cast<std::size_t>(b)] - hits[static_cast<std::size_t>(a)];
+                const double len = d.norm();
+                const double angle = heading - half + 2.0 * half * best / (rays - 1);
+                if (len > 1e-9)
+                {
+                    const double along = std::abs(std::cos(angle) * d.x + std::sin(angle) * d.y) / len;
+                    if (std::acos(std::min(1.0, along)) <= mrpt::DEG2RAD(m_params.sonar_grazing_deg))
+                    {
+                        echo = false;  // it glances off and never comes back
+                    }
+                }
+            }
+        }
+    }
+    if (echo && unit(m_rng) < m_params.sonar_multibounce_percent / 100.0)
+    {
+        range *= 1.5 + 1.5 * unit(m_rng);  // back over a longer, multi-bounce path
+        echo = range < maxRange;
+    }
+    if (echo)
+    {
+        range += normal(m_rng) * (m_params.sonar_noise_mm / 1000.0 + m_params.sonar_noise_percent / 100.0 * range);
+        range = std::max(range, minRange);
+        echo = range < maxRange;
+    }
+    m_sonars[static_cast<std::size_t>(id)] = {id, sp, echo ? range : maxRange, echo, m_time};
+}
+
+void Simulator::stepOnce(double h)
+{
+    const TPose2D before = groundTruth();
+    const MotionControl::Speeds command = m_motors ? m_control.step(m_odometry, m_speeds, h) : MotionControl::Speeds{};
+    m_vehicle->movementCommand(command.v, command.w);
+    // MRPT 2.5.8's vehicle integrates in 0.5 ms sub-steps against its own clock, which drifts
+    // ahead (100 calls of 10 ms integrated 1.0445 s): ask each time for what its clock still
+    // lacks, so that the total is exact (measured: within one sub-step per step)
+    m_vehicleClock += h;
+    m_vehicle->simulateOneTimeStep(std::max(0.0, m_vehicleClock - m_vehicle->getTime()));
+    TPose2D after = groundTruth();
+    const auto touch = contacts(after, false);
+    if (!touch.empty())
+    {
+        // the body would overlap an obstacle: the robot goes only as far as it fits (found by
+        // bisection, to a thousandth of the step), the bumpers that touch close
+        const auto between = [&](double t) {
+            return TPose2D(before.x + t * (after.x - before.x), before.y + t * (after.y - before.y),
+                           before.phi + t * mrpt::math::wrapToPi(after.phi - before.phi));
+        };
+        double lo = 0, hi = 1;
+        for (int k = 0; k < 10; ++k)
+        {
+            const double mid = 0.5 * (lo + hi);
+            (bodyCollides(between(mid)) ? hi : lo) = mid;
+        }
+        after = between(lo);
+        after.phi = mrpt::math::wrapToPi(after.phi);
+        m_vehicle->setCurrentGTPose(after);
+        const bool wasTouching = m_bumpers.any();
+        m_bumpers = {};
+        for (const auto& p : touch)
+        {
+            const int segment = std::clamp(
+                static_cast<int>(std::floor((0.5 * dx::kWidth - p.y) / dx::kWidth * dx::kBumperSegments)), 0,
+                dx::kBumperSegments - 1);
+            (p.x >= 0 ? m_bumpers.front : m_bumpers.rear) |= static_cast<std::uint8_t>(1u << segment);
+        }
+        ++m_contactSteps;
+        if (!wasTouching)
+        {
+            ++m_collisions;
+            event(robot::RobotEventKind::Bumped, std::string(m_bumpers.front ? "front" : "rear") +
+                                                     " bumper at (" + mm(before.x) + ", " + mm(before.y) + ") mm");
+        }
+        const bool stalled = command.v != 0 || command.w != 0;
+        if (stalled && !m_stalled)
+        {
+            event(robot::RobotEventKind::Stalled, "wheels stalled");
+        }
+        m_stalled = stalled;
+        m_speeds = {};
+    }
+    else
+    {
+        m_bumpers = {};
+        m_stalled = false;
+        m_speeds = command;
+    }
+
+    // odometry: the true wheel motion, measured with a scale error and random walks
+    const double c = std::cos(before.phi), s = std::sin(before.phi);
+    const double forward = c * (after.x - before.x) + s * (after.y - before.y);
+    const double turn = mrpt::math::wrapToPi(after.phi - before.phi);
+    double measured = forward * (1.0 + m_params.odometry_distance_bias_percent / 100.0);
+    double measuredTurn = turn * (1.0 + m_params.odometry_turn_bias_percent / 100.0);
+    // random walks in distance and heading: variance grows with the distance travelled. The
+    // error rates are drawn afresh every kNoiseChunk of travel and applied in proportion to
+    // each step's motion, so a creeping robot's odometry does not jitter (a walk drawn per
+    // step would be as large as the step itself at a few mm/s)
+    for (double left = std::abs(forward); left > 0;)
+    {
+        if (m_noiseChunkLeft <= 0)
+        {
+            std::normal_distribution<double> normal(0.0, 1.0);
+            const double perChunk = 1.0 / std::sqrt(kNoiseChunk);
+            m_distanceErrorRate = normal(m_rng) * m_params.odometry_distance_noise_mm / 1000.0 * perChunk;
+            m_headingErrorRate = normal(m_rng) * mrpt::DEG2RAD(m_params.odometry_heading_noise_deg) * perChunk;
+            m_noiseChunkLeft = kNoiseChunk;
+        }
+        const double part = std::min(left, m_noiseChunkLeft);
+        measured += m_distanceErrorRate * part * (forward < 0 ? -1.0 : 1.0);
+        measuredTurn += m_headingErrorRate * part;
+        m_noiseChunkLeft -= part;
+        left -= part;
+    }
+    const double mid = m_odometry.phi + 0.5 * measuredTurn;
+    m_odometry.x += measured * std::cos(mid);
+    m_odometry.y += measured * std::sin(mid);
+    m_odometry.phi = mrpt::math::wrapToPi(m_odometry.phi + measuredTurn);
+
+    m_time += h;
+    if (m_sonarsOn)
+    {
+        const double period = m_params.sonar_period_ms / 1000.0;
+        while (m_time + 1e-12 >= m_nextFiring)
+        {
+            // both rings together, each in ring order
+            fireSonar(m_ringIndex);
+            fireSonar(dx::kSonarCount / 2 + m_ringIndex);
+            m_ringIndex = (m_ringIndex + 1) % (dx::kSonarCount / 2);
+            m_nextFiring += period;
+        }
+    }
+    m_battery -= m_params.battery_drain_v_per_hour / 3600.0 * h;
+    if (m_battery < m_params.battery_low_v && !m_lowBatteryReported)
+    {
+        m_lowBatteryReported = true;
+        event(robot::RobotEventKind::LowBattery, "battery at " + core::formatNumber(m_battery, 1) + " V");
+    }
+}
+
+robot::RobotState Simulator::update(double dt)
+{
+    if (!(dt >= 0))
+    {
+        throw std::invalid_argument("the simulator cannot step a negative or undefined time");
+    }
+    const double h = m_params.step_ms / 1000.0;
+    m_pending += dt;
+    const auto steps = static_cast<long long>(std::floor(m_pending / h + 1e-9));
+    for (long long k = 0; k < steps; ++k)
+    {
+        stepOnce(h);
+    }
+    m_pending = std::max(0.0, m_pending - static_cast<double>(steps) * h);
+    return state();
+}
+
+robot::RobotState Simulator::state() const
+{
+    robot::RobotState st;
+    st.time = m_time;
+    st.odometry = m_odometry;
+    st.velocity = m_speeds.v;
+    st.rotational_velocity = m_speeds.w;
+    st.left_wheel = m_speeds.v - 0.5 * dx::kAxleLength * m_speeds.w;
+    st.right_wheel = m_speeds.v + 0.5 * dx::kAxleLength * m_speeds.w;
+    st.sonars = m_sonars;
+    st.bumpers = m_bumpers;
+    st.left_stalled = st.right_stalled = m_stalled;
+    st.battery = m_battery;
+    st.motors_enabled = m_motors;
+    st.sonars_enabled = m_sonarsOn;
+    st.connection = robot::ConnectionState::Connected;
+    st.ground_truth = groundTruth();
+    return st;
+}
+
+std::vector<robot::RobotEvent> Simulator::takeEvents()
+{
+    std::vector<robot::RobotEvent> out;
+    out.swap(m_events);
+    return out;
+}
+
+}  // namespace marco::sim

@@ -1,0 +1,216 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <gtest/gtest.h>
+#include <marco/robot/Pioneer2DX.h>
+#include <marco/sim/Simulator.h>
+#include <mrpt/math/wrap2pi.h>
+
+#include <cmath>
+
+using namespace marco;
+using marco::sim::SimParams;
+using marco::sim::Simulator;
+using mrpt::math::TPose2D;
+
+namespace
+{
+map::World room(double w, double h)
+{
+    map::World world;
+    world.outline = map::rectangleObject("room", map::ObjectCode::Outline, 0, 0, w, h);
+    return world;
+}
+
+/** Sonars without noise or multi-bounce readings, for exact ranges. */
+SimParams exactSonars()
+{
+    SimParams p;
+    p.sonar_noise_mm = 0;
+    p.sonar_noise_percent = 0;
+    p.sonar_multibounce_percent = 0;
+    return p;
+}
+
+/** Steps until the translation and rotation targets are met, at most `seconds`. */
+void settle(Simulator& sim, double seconds)
+{
+    for (int k = 0; k < static_cast<int>(seconds / 0.1); ++k)
+    {
+        const auto s = sim.update(0.1);
+        if (std::abs(s.velocity) < 1e-9 && std::abs(s.rotational_velocity) < 1e-9 && k > 5)
+        {
+            return;
+        }
+    }
+}
+}  // namespace
+
+TEST(Simulator, DrivesOneMetreAndTurnsNinetyDegrees)
+{
+    Simulator sim(room(6, 6), {}, TPose2D(1.0, 3.0, 0));
+    sim.move(1.0);
+    settle(sim, 20);
+    const TPose2D gt = sim.groundTruth();
+    EXPECT_NEAR(gt.x, 2.0, 0.02) << "the odometry's 0.5 % scale error shows in the truth";
+    EXPECT_NEAR(gt.y, 3.0, 0.01);
+    const auto s = sim.state();
+    EXPECT_NEAR(s.odometry.x, 2.0, 0.005) << "the robot's own controller stops on its odometry";
+    EXPECT_LT(std::hypot(s.odometry.x - gt.x, s.odometry.y - gt.y), 0.03) << "within odometry error";
+
+    sim.setDeltaHeading(M_PI / 2);
+    settle(sim, 20);
+    EXPECT_NEAR(sim.state().odometry.phi, M_PI / 2, mrpt::DEG2RAD(0.2));
+    EXPECT_NEAR(sim.groundTruth().phi, M_PI / 2, mrpt::DEG2RAD(1.5));
+    EXPECT_GT(sim.state().time, 3.0) << "simulated time";
+}
+
+TEST(Simulator, SameSeedSameRunOtherSeedOtherOdometry)
+{
+    const auto run = [](std::uint64_t seed) {
+        SimParams p;
+        p.seed = seed;
+        Simulator sim(room(10, 10), p, TPose2D(2.0, 5.0, 0));
+        sim.setVelocity(0.5);
+        sim.setRotationalVelocity(0.1);
+        sim.update(10.0);
+        return sim.state();
+    };
+    const auto a = run(7), b = run(7), c = run(8);
+    EXPECT_EQ(a.odometry, b.odometry);
+    EXPECT_EQ(*a.ground_truth, *b.ground_truth);
+    for (std::size_t i = 0; i < a.sonars.size(); ++i)
+    {
+        EXPECT_EQ(a.sonars[i].range, b.sonars[i].range);
+    }
+    EXPECT_NE(a.odometry, c.odometry);
+}
+
+TEST(Simulator, OdometryDriftsRealistically)
+{
+    // 10 m along a long hall: the odometry drifts by centimetres, not metres
+    double worst = 0, total = 0;
+    for (std::uint64_t seed = 1; seed <= 10; ++seed)
+    {
+        SimParams p;
+        p.seed = seed;
+        p.sonars_enabled = false;
+        Simulator sim(room(14, 3), p, TPose2D(1.0, 1.5, 0));
+        sim.move(10.0);
+        settle(sim, 60);
+        const auto s = sim.state();
+        const double error = std::hypot(s.odometry.x - s.ground_truth->x, s.odometry.y - s.ground_truth->y);
+        worst = std::max(worst, error);
+        total += error;
+    }
+    EXPECT_GT(total / 10, 0.005) << "it does drift";
+    EXPECT_LT(worst, 0.25);
+}
+
+TEST(Simulator, SonarsReadTheWallsAndFireInRingOrder)
+{
+    Simulator sim(room(4, 4), exactSonars(), TPose2D(2.0, 2.0, 0));
+    const auto s = sim.update(0.30);  // one full cycle of both rings: firings at 0.01 s, 0.04 s, ... 0.29 s
+    ASSERT_EQ(s.sonars.size(), 16u);
+    for (const auto& r : s.sonars)
+    {
+        EXPECT_TRUE(r.echo) << "sonar " << r.id << " in a 4 m room";
+        EXPECT_GT(r.time, 0.0) << r.id;
+    }
+    for (int i = 0; i + 1 < 8; ++i)
+    {
+        EXPECT_LT(s.sonars[static_cast<std::size_t>(i)].time, s.sonars[static_cast<std::size_t>(i + 1)].time);
+        EXPECT_EQ(s.sonars[static_cast<std::size_t>(i)].time, s.sonars[static_cast<std::size_t>(8 + i)].time)
+            << "both rings fire together";
+    }
+    // the wall ahead is 2 m from the centre; sonars 3 and 4 sit 0.166 m ahead
+    EXPECT_NEAR(s.sonars[3].range, 2.0 - 0.166, 0.08);
+    EXPECT_NEAR(s.sonars[4].range, 2.0 - 0.166, 0.08);
+    EXPECT_NEAR(s.sonars[0].range, 2.0 - 0.136, 0.08) << "left side";
+    EXPECT_NEAR(s.sonars[11].range, 2.0 - 0.255, 0.08) << "behind";
+}
+
+TEST(Simulator, GrazingEchoesAreLost)
+{
+    // a long corridor 1.2 m wide: the sonars pointing 10 degrees off its axis meet the walls
+    // at a grazing angle and hear nothing; the side sonars face the walls squarely
+    SimParams p;
+    p.sonar_multibounce_percent = 0;
+    Simulator sim(room(30, 1.2), p, TPose2D(3.0, 0.6, 0));
+    const auto s = sim.update(0.32);
+    EXPECT_FALSE(s.sonars[3].echo) << s.sonars[3].range;
+    EXPECT_FALSE(s.sonars[4].echo) << s.sonars[4].range;
+    EXPECT_TRUE(s.sonars[0].echo);
+    EXPECT_NEAR(s.sonars[0].range, 0.6 - 0.136, 0.05);
+    EXPECT_TRUE(s.sonars[7].echo);
+}
+
+TEST(Simulator, MultiBounceReadingsComeBackTooLong)
+{
+    SimParams p = exactSonars();
+    p.sonar_multibounce_percent = 100;
+    Simulator sim(room(4, 4), p, TPose2D(2.0, 2.0, 0));
+    const auto s = sim.update(0.32);
+    // every echo took the long way: 1.5 to 3 times the 1.83 m to the wall, or lost beyond 5 m
+    EXPECT_TRUE(!s.sonars[3].echo || s.sonars[3].range > 1.5 * 1.8) << s.sonars[3].range;
+}
+
+TEST(Simulator, ContactStopsTheRobotSetsBumpersAndStalls)
+{
+    Simulator sim(room(4, 4), {}, TPose2D(2.0, 2.0, 0));
+    sim.setVelocity(0.3);
+    bool everInside = false;
+    for (int k = 0; k < 150; ++k)
+    {
+        sim.update(0.1);
+        everInside = everInside || sim.bodyCollides(sim.groundTruth());
+    }
+    EXPECT_FALSE(everInside) << "never through the wall";
+    const auto s = sim.state();
+    EXPECT_GT(sim.groundTruth().x, 3.7) << "it reached the wall";
+    EXPECT_NE(s.bumpers.front, 0) << "front bumper";
+    EXPECT_EQ(s.bumpers.rear, 0);
+    EXPECT_EQ(s.bumpers.front & 0b00100, 0b00100) << "square on: the middle segment";
+    EXPECT_TRUE(s.left_stalled && s.right_stalled);
+    EXPECT_EQ(sim.collisions(), 1u) << "one contact, held";
+    bool bumped = false, stalled = false;
+    for (const auto& e : sim.takeEvents())
+    {
+        bumped = bumped || e.kind == robot::RobotEventKind::Bumped;
+        stalled = stalled || e.kind == robot::RobotEventKind::Stalled;
+    }
+    EXPECT_TRUE(bumped && stalled);
+
+    sim.setVelocity(-0.2);
+    sim.update(1.0);
+    EXPECT_FALSE(sim.state().bumpers.any()) << "backing off frees it";
+    EXPECT_LT(sim.groundTruth().x, 3.7);
+}
+
+TEST(Simulator, MovableObjectsMoveWhileItRuns)
+{
+    map::World w = room(6, 4);
+    w.objects.push_back(map::rectangleObject("cardboard", map::ObjectCode::Movable, 3.0, 1.0, 0.1, 2.0));
+    Simulator sim(w, exactSonars(), TPose2D(1.5, 2.0, 0));
+    auto s = sim.update(0.32);
+    EXPECT_NEAR(s.sonars[3].range, 3.0 - 1.5 - 0.166, 0.08) << "the cardboard ahead";
+    EXPECT_FALSE(sim.moveObject("room", {}));
+    EXPECT_FALSE(sim.moveObject("no such thing", {}));
+    ASSERT_TRUE(sim.moveObject("cardboard", TPose2D(5.8, 3.5, 0)));  // out of the way, by the far wall
+    s = sim.update(0.32);
+    EXPECT_NEAR(s.sonars[3].range, 6.0 - 1.5 - 0.166, 0.1) << "now the far wall";
+}
+
+TEST(Simulator, RefusesAStartInsideAnObstacleAndBadParameters)
+{
+    EXPECT_THROW(Simulator(room(4, 4), {}, TPose2D(0.1, 2.0, 0)), std::invalid_argument);
+    SimParams p;
+    p.sonar_cone_deg = 0;
+    try
+    {
+        Simulator sim(room(4, 4), p, TPose2D(2.0, 2.0, 0));
+        FAIL() << "a zero cone was accepted";
+    }
+    catch (const core::ParamError& e)
+    {
+        EXPECT_EQ(e.key(), "sonar_cone_deg");
+    }
+}

@@ -1,0 +1,14 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# marco::pioneer — the Pioneer client-server protocol (ARCOS/P2OS): packets, the server that
+# serves a Robot, the client that is one [4].
+marco_add_library(pioneer
+  SOURCES src/Packet.cpp src/Protocol.cpp
+  PUBLIC_DEPS marco::robot)
+
+marco_add_tests(pioneer
+  SOURCES tests/Packet_unittest.cpp
+  DEPS marco::pioneer)
+
+if(MARCO_BUILD_FUZZERS AND MARCO_BUILD_TESTS)
+  add_subdirectory(fuzz)
+endif()

@@ -6,8 +6,9 @@ target_link_libraries(marco_cli_tests PRIVATE GTest::gtest GTest::gtest_main nlo
 target_include_directories(marco_cli_tests SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_compile_definitions(marco_cli_tests PRIVATE
   MARCO_BIN="$<TARGET_FILE:marco>"
+  MARCO_SIM_BIN="$<TARGET_FILE:marco-sim>"
   MARCO_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps"
   MARCO_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
   MARCO_MRPT_DATASETS_DIR="/usr/share/mrpt/datasets")
-add_dependencies(marco_cli_tests marco)
+add_dependencies(marco_cli_tests marco marco-sim)
 gtest_discover_tests(marco_cli_tests DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -2,12 +2,14 @@
 # marco::pioneer — the Pioneer client-server protocol (ARCOS/P2OS): packets, the server that
 # serves a Robot, the client that is one [4].
 marco_add_library(pioneer
-  SOURCES src/Packet.cpp src/Protocol.cpp
-  PUBLIC_DEPS marco::robot)
+  SOURCES src/Packet.cpp src/Protocol.cpp src/ServerSession.cpp src/ByteStream.cpp src/Client.cpp
+          src/TcpServer.cpp src/Socket.cpp
+  PUBLIC_DEPS marco::robot
+  PRIVATE_DEPS mrpt::comms)
 
 marco_add_tests(pioneer
-  SOURCES tests/Packet_unittest.cpp
-  DEPS marco::pioneer)
+  SOURCES tests/Packet_unittest.cpp tests/ServerSession_unittest.cpp tests/Loopback_unittest.cpp
+  DEPS marco::pioneer marco::sim mrpt::comms)
 
 if(MARCO_BUILD_FUZZERS AND MARCO_BUILD_TESTS)
   add_subdirectory(fuzz)

@@ -46,10 +46,13 @@ protected:
 
     std::string tmp(const std::string& name) const { return (dir / name).string(); }
 
-    CliRun marco(const std::string& args) const
+    CliRun marco(const std::string& args) const { return run(MARCO_BIN, args); }
+    CliRun marcoSim(const std::string& args) const { return run(MARCO_SIM_BIN, args); }
+
+    CliRun run(const std::string& binary, const std::string& args) const
     {
         const auto out = dir / "stdout.txt", err = dir / "stderr.txt";
-        const std::string cmd = std::string(MARCO_BIN) + " " + args + " >" + out.string() + " 2>" + err.string();
+        const std::string cmd = binary + " " + args + " >" + out.string() + " 2>" + err.string();
         const int status = std::system(cmd.c_str());
         CliRun r;
         r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
@@ -350,4 +353,28 @@ TEST_F(MarcoCli, PlanExitCodes)
     r = marco("plan " + kOffice + " --goal 7400,5400 --config " + tmp("backtrack.ini") + " --json -");
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_TRUE(nlohmann::json::parse(r.out)["found"].get<bool>());
+}
+
+TEST_F(MarcoCli, SimRefusesBadInput)
+{
+    EXPECT_EQ(marcoSim("--robots 0").code, 2);
+    const CliRun missing = marcoSim("--map " + tmp("nowhere.map"));
+    EXPECT_EQ(missing.code, 2);
+    EXPECT_NE(missing.err.find("nowhere.map"), std::string::npos) << missing.err;
+    {
+        std::ofstream(tmp("bad.ini")) << "[sim]\nstep_ms = 10\nsonar_cone_deg = 0\n";
+    }
+    const CliRun bad = marcoSim("--config " + tmp("bad.ini") + " --duration 1 --port 28130");
+    EXPECT_EQ(bad.code, 2);
+    EXPECT_NE(bad.err.find("sonar_cone_deg"), std::string::npos) << bad.err;
+    EXPECT_NE(bad.err.find("bad.ini"), std::string::npos) << bad.err;
+}
+
+TEST_F(MarcoCli, SimServesOneRobotPerPort)
+{
+    const CliRun r = marcoSim("--robots 2 --port 28131 --duration 1 --speed 50");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("127.0.0.1:28131"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("127.0.0.1:28132"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("0 client(s)"), std::string::npos) << r.out;
 }

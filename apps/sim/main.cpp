@@ -1,0 +1,181 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// marco-sim: simulated Pioneer 2-DX robots served over the Pioneer protocol, like MobileSim:
+// the first on 127.0.0.1:8101, a further one on each next port. ARIA-based clients, marco and
+// the navigator connect to them as to a real robot.
+#include <marco/core/Diagnostic.h>
+#include <marco/core/Params.h>
+#include <marco/core/TextParse.h>
+#include <marco/map/MapLoader.h>
+#include <marco/pioneer/TcpServer.h>
+#include <marco/sim/Simulator.h>
+#include <mrpt/config/CConfigFileMemory.h>
+#include <tclap/CmdLine.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <iostream>
+#include <memory>
+
+using namespace marco;
+
+namespace
+{
+std::atomic<bool> g_stop{false};
+extern "C" void onSignal(int) { g_stop = true; }
+
+constexpr int kOk = 0, kFailure = 1, kBadInput = 2;
+
+/** Start poses: the map's own, then the next robots beside it, 0.6 m apart, where they fit. */
+std::vector<mrpt::math::TPose2D> startPoses(const map::World& world, const sim::SimParams& params, int robots)
+{
+    const mrpt::math::TPose2D first = world.start.value_or(mrpt::math::TPose2D{});
+    sim::Simulator probe(world, params, first);  // throws when the first does not fit
+    std::vector<mrpt::math::TPose2D> poses = {first};
+    for (int k = 1; static_cast<int>(poses.size()) < robots && k < 200; ++k)
+    {
+        const double side = (k % 2 ? 1.0 : -1.0) * 0.6 * ((k + 1) / 2);
+        const mrpt::math::TPose2D p(first.x - std::sin(first.phi) * side, first.y + std::cos(first.phi) * side,
+                                    first.phi);
+        if (!probe.bodyCollides(p))
+        {
+            poses.push_back(p);
+        }
+    }
+    if (static_cast<int>(poses.size()) < robots)
+    {
+        throw std::invalid_argument("no room for " + std::to_string(robots) + " robots beside the start pose");
+    }
+    return poses;
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    try
+    {
+        TCLAP::CmdLine cmd("marco-sim: simulated Pioneer 2-DX robots over the Pioneer protocol (like MobileSim)", ' ',
+                           MARCO_VERSION);
+        TCLAP::ValueArg<std::string> mapArg("m", "map", "World to simulate, any supported map format", false,
+                                            MARCO_MAPS_DIR "/office/office.map", "FILE", cmd);
+        TCLAP::ValueArg<int> portArg("p", "port", "TCP port of the first robot (default 8101)", false, 8101, "PORT",
+                                     cmd);
+        TCLAP::ValueArg<int> robotsArg("r", "robots", "Robots to simulate, one port each (default 1)", false, 1, "N",
+                                       cmd);
+        TCLAP::ValueArg<std::uint64_t> seedArg("s", "seed", "Seed of the simulation (default 1)", false, 1, "S", cmd);
+        TCLAP::ValueArg<std::string> bindArg("", "bind", "Address to listen on (default 127.0.0.1)", false,
+                                             "127.0.0.1", "IP", cmd);
+        TCLAP::ValueArg<std::string> configArg("c", "config", "INI file with a [sim] section", false, "", "FILE.ini",
+                                               cmd);
+        TCLAP::ValueArg<double> speedArg("", "speed", "Simulated seconds per wall-clock second (default 1)", false,
+                                         1.0, "X", cmd);
+        TCLAP::ValueArg<double> durationArg("", "duration", "Stop after this many simulated seconds (default: run)",
+                                            false, 0.0, "S", cmd);
+        cmd.parse(argc, argv);
+
+        const int robots = robotsArg.getValue();
+        if (robots < 1 || robots > 64 || portArg.getValue() < 1 || portArg.getValue() + robots - 1 > 65535 ||
+            !(speedArg.getValue() > 0) || durationArg.getValue() < 0)
+        {
+            std::cerr << "marco-sim: --robots must be 1 to 64, the ports 1 to 65535, --speed positive and "
+                         "--duration not negative\n";
+            return kBadInput;
+        }
+        sim::SimParams params;
+        if (configArg.isSet())
+        {
+            for (const auto& w : core::loadParams(params, mrpt::config::CConfigFileMemory(core::readFile(configArg.getValue())),
+                                                  "sim", configArg.getValue()))
+            {
+                std::cerr << w.str() << "\n";
+            }
+        }
+        params.seed = seedArg.getValue();
+        const map::LoadResult loaded = map::loadMap(mapArg.getValue());
+        for (const auto& w : loaded.warnings)
+        {
+            std::cerr << w.str() << "\n";
+        }
+        if (!loaded.ok())
+        {
+            std::cerr << loaded.error->str() << "\n";
+            return kBadInput;
+        }
+        const auto poses = startPoses(*loaded.world, params, robots);
+        std::vector<std::unique_ptr<sim::Simulator>> sims;
+        std::vector<std::unique_ptr<pioneer::TcpServer>> servers;
+        for (int i = 0; i < robots; ++i)
+        {
+            sim::SimParams p = params;
+            p.seed = params.seed + static_cast<std::uint64_t>(i);
+            sims.push_back(std::make_unique<sim::Simulator>(*loaded.world, p, poses[static_cast<std::size_t>(i)]));
+            servers.push_back(std::make_unique<pioneer::TcpServer>(
+                *sims.back(), static_cast<unsigned short>(portArg.getValue() + i), bindArg.getValue()));
+            std::cout << "marco-sim: robot " << i << " at (" << core::formatNumber(poses[static_cast<std::size_t>(i)].x * 1000, 0)
+                      << ", " << core::formatNumber(poses[static_cast<std::size_t>(i)].y * 1000, 0) << ") mm on "
+                      << bindArg.getValue() << ":" << portArg.getValue() + i << "\n";
+        }
+        std::cout << "marco-sim: simulating " << mapArg.getValue() << std::endl;
+        std::signal(SIGINT, onSignal);
+        std::signal(SIGTERM, onSignal);
+
+        // real-time pacing: the sockets are watched while waiting for the next step
+        using Clock = std::chrono::steady_clock;
+        const double step = params.step_ms / 1000.0;
+        const auto t0 = Clock::now();
+        double simTime = 0;
+        while (!g_stop && (durationArg.getValue() == 0 || simTime < durationArg.getValue() - 1e-9))
+        {
+            simTime += step;
+            for (int i = 0; i < robots; ++i)
+            {
+                sims[static_cast<std::size_t>(i)]->update(step);
+                servers[static_cast<std::size_t>(i)]->tick(simTime);
+            }
+            const auto due = t0 + std::chrono::duration_cast<Clock::duration>(
+                                      std::chrono::duration<double>(simTime / speedArg.getValue()));
+            do
+            {
+                const double left = std::chrono::duration<double>(due - Clock::now()).count();
+                for (auto& s : servers)
+                {
+                    s->poll(std::max(0.0, left) / robots, simTime);
+                }
+            } while (Clock::now() < due && !g_stop);
+        }
+        for (int i = 0; i < robots; ++i)
+        {
+            const auto stats = servers[static_cast<std::size_t>(i)]->totalParseStats();
+            std::cout << "marco-sim: robot " << i << ": " << servers[static_cast<std::size_t>(i)]->clientsServed()
+                      << " client(s), " << stats.packets << " packets, " << stats.errors()
+                      << " bad bytes or frames dropped, " << sims[static_cast<std::size_t>(i)]->collisions()
+                      << " collision(s)\n";
+        }
+        return kOk;
+    }
+    catch (const TCLAP::ArgException& e)
+    {
+        std::cerr << "marco-sim: " << e.error() << " (" << e.argId() << ")\n";
+        return kBadInput;
+    }
+    catch (const core::InputError& e)
+    {
+        std::cerr << e.what() << "\n";
+        return kBadInput;
+    }
+    catch (const core::ParamError& e)
+    {
+        std::cerr << "marco-sim: [sim] " << e.what() << "\n";
+        return kBadInput;
+    }
+    catch (const std::invalid_argument& e)
+    {
+        std::cerr << "marco-sim: " << e.what() << "\n";
+        return kBadInput;
+    }
+    catch (const std::exception& e)
+    {
+        std::cerr << "marco-sim: " << e.what() << "\n";
+        return kFailure;
+    }
+}

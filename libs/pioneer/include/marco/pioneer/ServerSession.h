@@ -1,0 +1,75 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The robot's side of one Pioneer connection, serving any Robot (the simulator in marco-sim):
+// the SYNC0/SYNC1/SYNC2 handshake, OPEN and CLOSE, the motion, configuration and sonar
+// commands, a standard SIP every 100 ms of robot time with the sonar readings that changed,
+// and the watchdog that stops the robot when the client falls silent. No transport and no
+// clock of its own: bytes go in and out as values and time is the robot's, so it can be
+// tested in lockstep.
+//
+// Bad bytes (checksums, lengths, truncation, garbage) and bad arguments are counted and
+// dropped; they never move the robot.
+#pragma once
+
+#include <marco/pioneer/Packet.h>
+#include <marco/pioneer/Protocol.h>
+#include <marco/robot/Robot.h>
+
+#include <cstdint>
+#include <vector>
+
+namespace marco::pioneer
+{
+struct ServerParams
+{
+    Identity identity;          //!< what SYNC2 answers (name, type, subtype)
+    double sip_period{0.1};     //!< s of robot time between SIPs
+    double watchdog{2.0};       //!< s without any packet before the robot is stopped
+    double frame_timeout{0.1};  //!< s: a frame with a gap this long is dropped as truncated
+};
+
+class ServerSession
+{
+public:
+    enum class State
+    {
+        Syncing,  //!< before SYNC2 was answered
+        Synced,   //!< waiting for OPEN
+        Open,     //!< SIPs flow
+        Closed
+    };
+
+    ServerSession(robot::Robot& robot, const ServerParams& params = {});
+
+    /** Bytes from the client, arrived at robot time `now` (s). */
+    void receive(const std::uint8_t* bytes, std::size_t count, double now);
+    /** Time passes: SIPs when due, the watchdog. */
+    void tick(double now);
+    /** What to send to the client, since the last call. */
+    std::vector<std::uint8_t> takeOutput();
+
+    State state() const { return m_state; }
+    const ParseStats& parseStats() const { return m_parser.stats(); }
+    std::uint64_t badCommands() const { return m_badCommands; }      //!< malformed arguments
+    std::uint64_t ignoredCommands() const { return m_ignoredCommands; }  //!< unknown numbers
+    std::uint64_t watchdogStops() const { return m_watchdogStops; }
+    std::uint64_t sipsSent() const { return m_sips; }
+
+private:
+    void handle(const Packet& p, double now);
+    void execute(const Packet& p);
+    void send(const Packet& p);
+    StandardSip makeSip();
+
+    robot::Robot& m_robot;
+    ServerParams m_params;
+    Conversions m_conv;
+    PacketParser m_parser;
+    State m_state{State::Syncing};
+    std::vector<std::uint8_t> m_out;
+    double m_lastPacket{0}, m_lastBytes{0}, m_nextSip{0}, m_lastSipTime{-1};
+    bool m_watchdogTripped{false};
+    int m_bumpStall{0};  //!< BUMPSTALL: 1 front, 2 rear, 3 both
+    std::uint64_t m_badCommands{0}, m_ignoredCommands{0}, m_watchdogStops{0}, m_sips{0};
+};
+
+}  // namespace marco::pioneer

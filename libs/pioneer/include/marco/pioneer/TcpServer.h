@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// A Robot served over TCP with the Pioneer protocol, one client at a time (as MobileSim does:
+// 127.0.0.1:8101 by default). Driven by the caller, no thread of its own: poll() handles the
+// socket, tick() the robot's time.
+#pragma once
+
+#include <marco/pioneer/ServerSession.h>
+
+#include <memory>
+#include <string>
+
+namespace marco::pioneer
+{
+namespace detail
+{
+class TcpListener;
+class TcpConnection;
+}  // namespace detail
+
+class TcpServer
+{
+public:
+    /** Throws std::runtime_error naming the address when it cannot listen there. */
+    TcpServer(robot::Robot& robot, unsigned short port, const std::string& bind_address = "127.0.0.1",
+              const ServerParams& params = {});
+    ~TcpServer();
+
+    /** Accepts a client when none is connected, and takes what the client sent, waiting at
+     *  most wait_s for it; `now` is the robot's time. */
+    void poll(double wait_s, double now);
+    /** The robot's time: SIPs and the watchdog; sends what is due. */
+    void tick(double now);
+
+    bool clientConnected() const;
+    /** The current client's session (nullptr between clients). */
+    const ServerSession* session() const { return m_session.get(); }
+    std::uint64_t clientsServed() const { return m_clients; }
+    /** Every bad frame of every session so far. */
+    ParseStats totalParseStats() const;
+    unsigned short port() const { return m_port; }
+
+private:
+    void flush();
+    void endSession();
+
+    robot::Robot& m_robot;
+    unsigned short m_port;
+    ServerParams m_params;
+    std::unique_ptr<detail::TcpListener> m_listener;
+    std::unique_ptr<detail::TcpConnection> m_client;
+    std::unique_ptr<ServerSession> m_session;
+    ParseStats m_pastStats;
+    std::uint64_t m_clients{0};
+};
+
+}  // namespace marco::pioneer

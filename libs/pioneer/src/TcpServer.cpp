@@ -1,0 +1,109 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Socket.h"
+
+#include <marco/pioneer/TcpServer.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace marco::pioneer
+{
+TcpServer::TcpServer(robot::Robot& robot, unsigned short port, const std::string& bind_address,
+                     const ServerParams& params)
+    : m_robot(robot), m_port(port), m_params(params),
+      m_listener(std::make_unique<detail::TcpListener>(bind_address, port))
+{
+}
+
+TcpServer::~TcpServer() = default;
+
+bool TcpServer::clientConnected() const { return m_client && m_client->isOpen(); }
+
+ParseStats TcpServer::totalParseStats() const
+{
+    ParseStats s = m_pastStats;
+    if (m_session)
+    {
+        const ParseStats& c = m_session->parseStats();
+        s.packets += c.packets;
+        s.bad_checksum += c.bad_checksum;
+        s.bad_length += c.bad_length;
+        s.truncated += c.truncated;
+        s.garbage += c.garbage;
+    }
+    return s;
+}
+
+void TcpServer::endSession()
+{
+    m_pastStats = totalParseStats();
+    m_session.reset();
+    m_client.reset();
+    m_robot.stop();  // nobody is driving it any more
+}
+
+void TcpServer::flush()
+{
+    if (!m_session || !clientConnected())
+    {
+        return;
+    }
+    const auto out = m_session->takeOutput();
+    if (!out.empty())
+    {
+        if (!m_client->write(out.data(), out.size(), 1000))
+        {
+            endSession();
+        }
+    }
+}
+
+void TcpServer::poll(double wait_s, double now)
+{
+    const int waitMs = static_cast<int>(std::lround(std::max(0.0, wait_s) * 1000));
+    if (!clientConnected())
+    {
+        if (m_session)
+        {
+            endSession();
+        }
+        m_client = m_listener->accept(waitMs);
+        if (!m_client)
+        {
+            return;
+        }
+        m_session = std::make_unique<ServerSession>(m_robot, m_params);
+        ++m_clients;
+    }
+    std::uint8_t buffer[1024];
+    for (int wait = waitMs;; wait = 0)
+    {
+        const std::size_t n = m_client->read(buffer, sizeof buffer, wait);
+        if (n == 0)
+        {
+            break;
+        }
+        m_session->receive(buffer, n, now);
+    }
+    if (!m_client->isOpen())
+    {
+        endSession();
+        return;
+    }
+    flush();
+    if (m_session && m_session->state() == ServerSession::State::Closed)
+    {
+        endSession();
+    }
+}
+
+void TcpServer::tick(double now)
+{
+    if (m_session)
+    {
+        m_session->tick(now);
+        flush();
+    }
+}
+
+}  // namespace marco::pioneer

@@ -1,0 +1,95 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Robots to and from MRPT rawlogs (the "observations" format, which rawlog-edit, RawLogViewer
+// and every MRPT tool read) [SPEC 9].
+//
+// What a recording holds, one observation per change, stamped with the recording's start
+// (wall clock) plus the robot's clock:
+// - "ODOMETRY": CObservationOdometry, every odometry_period: pose, and wheel velocities as the
+//   local twist (hasVelocities).
+// - "SONAR": CObservationRange, one per update with every sonar that fired since the last
+//   (sensorID = sonar number, sensorPose on the robot, sensedDistance; a reading with no echo
+//   has sensedDistance = maxSensorDistance).
+// - "GROUND_TRUTH": CObservationRobotPose (simulators only), with the odometry.
+// - "BUMPERS": CObservationRange written when contact changes: measurements 0-4 are the front
+//   bumper's segments and 5-9 the rear's (left to right), placed on the body's edge pointing
+//   out; 10 and 11 are the left and right wheels' stall flags. A pressed segment or a stalled
+//   wheel reads 0, otherwise maxSensorDistance (0.01 m).
+// - "BATTERY": CObservationBatteryState, every battery_period (voltageMainRobotBattery, V).
+//
+// Files are written uncompressed and flushed after every record, so a process killed while
+// recording leaves a file readable up to its last complete record; readRawlog() reads such a
+// file up to there and says so.
+#pragma once
+
+#include <marco/robot/Robot.h>
+#include <mrpt/obs/CAction.h>
+#include <mrpt/obs/CObservation.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace marco::rawlog
+{
+struct RecorderParams
+{
+    double odometry_period{0.1};  //!< s between odometry records
+    double battery_period{1.0};   //!< s between battery records
+};
+
+class Recorder
+{
+public:
+    /** Throws std::runtime_error naming the file when it cannot be created. */
+    explicit Recorder(const std::string& path, const RecorderParams& params = {});
+    ~Recorder();
+    Recorder(const Recorder&) = delete;
+    Recorder& operator=(const Recorder&) = delete;
+    /** Writes what is new in this state since the last call. */
+    void record(const robot::RobotState& state);
+    std::size_t records() const { return m_records; }
+    const std::string& path() const { return m_path; }
+
+private:
+    void write(const mrpt::serialization::CSerializable& obj);
+    mrpt::Clock::time_point stamp(double robot_time) const;
+
+    std::string m_path;
+    RecorderParams m_params;
+    std::FILE* m_file;
+    mrpt::Clock::time_point m_start;
+    std::size_t m_records{0};
+    double m_lastOdometry{-1e9}, m_lastBattery{-1e9};
+    std::vector<double> m_sonarTimes;
+    std::optional<std::pair<robot::Bumpers, std::pair<bool, bool>>> m_contact;
+};
+
+/** One record of a rawlog, flattened: an observation, or an odometry increment (the older
+ *  action / sensory-frame format's CActionRobotMovement2D). */
+struct Entry
+{
+    double time{0};  //!< s since the first record
+    mrpt::obs::CObservation::Ptr observation;
+    mrpt::obs::CAction::Ptr action;
+};
+
+struct ReadResult
+{
+    std::vector<Entry> entries;       //!< in file order
+    std::map<std::string, std::size_t> counts;  //!< per class name
+    std::size_t records{0};           //!< top-level objects read
+    double duration{0};               //!< s from the first to the last timestamp
+    /** Set when the file ended inside a record (or held something that is not a rawlog):
+     *  everything before it is in entries. */
+    std::optional<std::string> error;
+};
+
+/** Reads a rawlog of either format, plain or gzipped. Throws core::InputError when the file
+ *  cannot be opened; a damaged tail is reported in the result, not thrown. */
+ReadResult readRawlog(const std::string& path);
+
+}  // namespace marco::rawlog

@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// A robot that plays a rawlog: its odometry (CObservationOdometry, or the odometry increments
+// of the older action / sensory-frame format), its sonars and its laser scans, in recorded
+// time at any speed. Commands are accepted and ignored: a recording cannot be driven.
+#pragma once
+
+#include <marco/rawlog/Rawlog.h>
+#include <mrpt/obs/CObservation2DRangeScan.h>
+
+namespace marco::rawlog
+{
+class ReplayRobot final : public robot::Robot
+{
+public:
+    /** speed: recorded seconds per second of update() time (0: everything at the first call). */
+    ReplayRobot(ReadResult log, double speed = 1.0);
+
+    robot::RobotInfo info() const override;
+    void setVelocity(double) override { ++m_ignored; }
+    void move(double) override { ++m_ignored; }
+    void setRotationalVelocity(double) override { ++m_ignored; }
+    void setHeading(double) override { ++m_ignored; }
+    void setDeltaHeading(double) override { ++m_ignored; }
+    void setWheelVelocities(double, double) override { ++m_ignored; }
+    void stop() override { ++m_ignored; }
+    void emergencyStop() override { ++m_ignored; }
+    void setLimits(const robot::MotionLimits&) override { ++m_ignored; }
+    void enableMotors(bool) override { ++m_ignored; }
+    void enableSonars(bool) override { ++m_ignored; }
+    void resetOdometry(const mrpt::math::TPose2D& pose = {}) override;
+    robot::RobotState update(double dt) override;
+    robot::RobotState state() const override { return m_state; }
+    std::vector<robot::RobotEvent> takeEvents() override;
+
+    bool finished() const { return m_next >= m_log.entries.size(); }
+    double duration() const { return m_log.duration; }
+    std::size_t played() const { return m_next; }
+    /** The latest laser scan played, if the log has any. */
+    const mrpt::obs::CObservation2DRangeScan::Ptr& lastScan() const { return m_scan; }
+    std::size_t scansPlayed() const { return m_scans; }
+    double pathLength() const { return m_path; }  //!< m of odometry travelled so far
+    std::size_t ignoredCommands() const { return m_ignored; }
+
+private:
+    void apply(const Entry& e);
+
+    ReadResult m_log;
+    double m_speed;
+    double m_clock{0};
+    std::size_t m_next{0};
+    robot::RobotState m_state;
+    mrpt::math::TPose2D m_frame;     //!< resetOdometry's frame on the recorded odometry
+    mrpt::math::TPose2D m_recorded;  //!< the recorded odometry
+    bool m_haveOdometry{false};
+    mrpt::obs::CObservation2DRangeScan::Ptr m_scan;
+    std::size_t m_scans{0}, m_ignored{0};
+    double m_path{0};
+    std::vector<robot::RobotEvent> m_events;
+};
+
+}  // namespace marco::rawlog

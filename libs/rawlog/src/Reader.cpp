@@ -1,0 +1,100 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <marco/core/Diagnostic.h>
+#include <marco/rawlog/Rawlog.h>
+#include <mrpt/io/CFileGZInputStream.h>
+#include <mrpt/obs/CActionCollection.h>
+#include <mrpt/obs/CSensoryFrame.h>
+#include <mrpt/serialization/CArchive.h>
+
+#include <filesystem>
+#include <limits>
+
+namespace marco::rawlog
+{
+ReadResult readRawlog(const std::string& path)
+{
+    if (!std::filesystem::is_regular_file(path))
+    {
+        throw core::InputError(path, 0, "file not found");
+    }
+    mrpt::io::CFileGZInputStream file;
+    if (!file.open(path))
+    {
+        throw core::InputError(path, 0, "cannot open the rawlog");
+    }
+    ReadResult r;
+    auto arch = mrpt::serialization::archiveFrom(file);
+    double first = std::numeric_limits<double>::quiet_NaN(), last = first;
+    std::vector<std::pair<mrpt::Clock::time_point, Entry>> stamped;
+    const auto add = [&](mrpt::Clock::time_point t, Entry e) {
+        const double s = mrpt::Clock::toDouble(t);
+        if (t != mrpt::Clock::time_point{})
+        {
+            first = std::isnan(first) ? s : std::min(first, s);
+            last = std::isnan(last) ? s : std::max(last, s);
+        }
+        stamped.emplace_back(t, std::move(e));
+    };
+    while (true)
+    {
+        mrpt::serialization::CSerializable::Ptr obj;
+        try
+        {
+            obj = arch.ReadObject();
+        }
+        catch (const mrpt::serialization::CExceptionEOF&)
+        {
+            break;  // the end, cleanly
+        }
+        catch (const std::exception&)
+        {
+            r.error = path + ": the file ends inside a record (or is damaged) after " + std::to_string(r.records) +
+                      " complete records; those are kept";
+            break;
+        }
+        if (!obj)
+        {
+            break;
+        }
+        ++r.records;
+        ++r.counts[obj->GetRuntimeClass()->className];
+        if (auto o = std::dynamic_pointer_cast<mrpt::obs::CObservation>(obj))
+        {
+            add(o->timestamp, Entry{0, o, nullptr});
+        }
+        else if (auto sf = std::dynamic_pointer_cast<mrpt::obs::CSensoryFrame>(obj))
+        {
+            for (const auto& member : *sf)
+            {
+                ++r.counts[member->GetRuntimeClass()->className];
+                add(member->timestamp, Entry{0, member, nullptr});
+            }
+        }
+        else if (auto ac = std::dynamic_pointer_cast<mrpt::obs::CActionCollection>(obj))
+        {
+            for (std::size_t k = 0; k < ac->size(); ++k)
+            {
+                const mrpt::obs::CAction::Ptr a = ac->get(k);
+                ++r.counts[a->GetRuntimeClass()->className];
+                add(a->timestamp, Entry{0, nullptr, a});
+            }
+        }
+        else
+        {
+            r.error = path + ": record " + std::to_string(r.records) + " is a " +
+                      obj->GetRuntimeClass()->className + ", not an observation or an action; it is skipped";
+        }
+    }
+    // times from the first timestamp; an entry without one takes its predecessor's
+    double previous = 0;
+    for (auto& [t, e] : stamped)
+    {
+        e.time = t == mrpt::Clock::time_point{} || std::isnan(first) ? previous : mrpt::Clock::toDouble(t) - first;
+        previous = e.time;
+        r.entries.push_back(std::move(e));
+    }
+    r.duration = std::isnan(first) ? 0 : last - first;
+    return r;
+}
+
+}  // namespace marco::rawlog

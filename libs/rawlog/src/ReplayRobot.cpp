@@ -1,0 +1,162 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <marco/rawlog/ReplayRobot.h>
+#include <marco/robot/Pioneer2DX.h>
+#include <mrpt/math/wrap2pi.h>
+#include <mrpt/obs/CActionRobotMovement2D.h>
+#include <mrpt/obs/CObservationBatteryState.h>
+#include <mrpt/obs/CObservationOdometry.h>
+#include <mrpt/obs/CObservationRange.h>
+#include <mrpt/obs/CObservationRobotPose.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace marco::rawlog
+{
+namespace
+{
+mrpt::math::TPose2D compose(const mrpt::math::TPose2D& a, const mrpt::math::TPose2D& b)
+{
+    const double c = std::cos(a.phi), s = std::sin(a.phi);
+    return {a.x + c * b.x - s * b.y, a.y + s * b.x + c * b.y, mrpt::math::wrapToPi(a.phi + b.phi)};
+}
+}  // namespace
+
+ReplayRobot::ReplayRobot(ReadResult log, double speed) : m_log(std::move(log)), m_speed(speed)
+{
+    if (!(speed >= 0))
+    {
+        throw std::invalid_argument("the replay speed cannot be negative");
+    }
+    m_state.connection = robot::ConnectionState::Connected;
+    const auto poses = robot::pioneer2dx::sonarPoses();
+    for (int id = 0; id < robot::pioneer2dx::kSonarCount; ++id)
+    {
+        m_state.sonars.push_back({id, poses[static_cast<std::size_t>(id)], robot::pioneer2dx::kSonarMaxRange, false, -1});
+    }
+    if (m_log.error)
+    {
+        m_events.push_back({0, robot::RobotEventKind::ProtocolError, *m_log.error});
+    }
+}
+
+robot::RobotInfo ReplayRobot::info() const
+{
+    robot::RobotInfo i;
+    i.name = "replay";
+    i.type = "rawlog";
+    i.sonar_poses = robot::pioneer2dx::sonarPoses();
+    return i;
+}
+
+void ReplayRobot::resetOdometry(const mrpt::math::TPose2D& pose)
+{
+    // our frame ⊕ recorded = pose
+    const double phi = mrpt::math::wrapToPi(pose.phi - m_recorded.phi);
+    const double c = std::cos(phi), s = std::sin(phi);
+    m_frame = {pose.x - (c * m_recorded.x - s * m_recorded.y), pose.y - (s * m_recorded.x + c * m_recorded.y), phi};
+    m_state.odometry = compose(m_frame, m_recorded);
+}
+
+std::vector<robot::RobotEvent> ReplayRobot::takeEvents()
+{
+    std::vector<robot::RobotEvent> out;
+    out.swap(m_events);
+    return out;
+}
+
+void ReplayRobot::apply(const Entry& e)
+{
+    const auto moveTo = [&](const mrpt::math::TPose2D& recorded) {
+        if (m_haveOdometry)
+        {
+            m_path += std::hypot(recorded.x - m_recorded.x, recorded.y - m_recorded.y);
+        }
+        m_haveOdometry = true;
+        m_recorded = recorded;
+        m_state.odometry = compose(m_frame, m_recorded);
+    };
+    if (e.action)
+    {
+        if (const auto move = std::dynamic_pointer_cast<mrpt::obs::CActionRobotMovement2D>(e.action))
+        {
+            moveTo(compose(m_recorded, move->rawOdometryIncrementReading.asTPose()));
+        }
+        return;
+    }
+    const auto& o = e.observation;
+    if (const auto odo = std::dynamic_pointer_cast<mrpt::obs::CObservationOdometry>(o))
+    {
+        moveTo(odo->odometry.asTPose());
+        if (odo->hasVelocities)
+        {
+            m_state.velocity = odo->velocityLocal.vx;
+            m_state.rotational_velocity = odo->velocityLocal.omega;
+        }
+    }
+    else if (const auto range = std::dynamic_pointer_cast<mrpt::obs::CObservationRange>(o))
+    {
+        if (range->sensorLabel == "BUMPERS")
+        {
+            robot::Bumpers b;
+            for (const auto& m : range->sensedData)
+            {
+                const bool on = m.sensedDistance <= 0;
+                if (m.sensorID < 5)
+                {
+                    b.front |= static_cast<std::uint8_t>(on << m.sensorID);
+                }
+                else if (m.sensorID < 10)
+                {
+                    b.rear |= static_cast<std::uint8_t>(on << (m.sensorID - 5));
+                }
+                else
+                {
+                    (m.sensorID == 10 ? m_state.left_stalled : m_state.right_stalled) = on;
+                }
+            }
+            m_state.bumpers = b;
+            return;
+        }
+        for (const auto& m : range->sensedData)
+        {
+            if (m.sensorID >= m_state.sonars.size())
+            {
+                m_state.sonars.resize(m.sensorID + 1u);
+            }
+            auto& r = m_state.sonars[m.sensorID];
+            r.id = m.sensorID;
+            r.sensor_pose = {m.sensorPose.x, m.sensorPose.y, m.sensorPose.yaw};
+            r.range = m.sensedDistance;
+            r.echo = m.sensedDistance < range->maxSensorDistance - 1e-6;
+            r.time = e.time;
+        }
+    }
+    else if (const auto scan = std::dynamic_pointer_cast<mrpt::obs::CObservation2DRangeScan>(o))
+    {
+        m_scan = scan;
+        ++m_scans;
+    }
+    else if (const auto gt = std::dynamic_pointer_cast<mrpt::obs::CObservationRobotPose>(o))
+    {
+        m_state.ground_truth = mrpt::poses::CPose2D(gt->pose.mean).asTPose();
+    }
+    else if (const auto bat = std::dynamic_pointer_cast<mrpt::obs::CObservationBatteryState>(o))
+    {
+        m_state.battery = bat->voltageMainRobotBattery;
+    }
+}
+
+robot::RobotState ReplayRobot::update(double dt)
+{
+    m_clock += m_speed == 0 ? m_log.duration + 1 : dt * m_speed;
+    while (m_next < m_log.entries.size() && m_log.entries[m_next].time <= m_clock + 1e-9)
+    {
+        apply(m_log.entries[m_next]);
+        ++m_next;
+    }
+    m_state.time = std::min(m_clock, m_log.duration);
+    return m_state;
+}
+
+}  // namespace marco::rawlog

@@ -1,0 +1,147 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <gtest/gtest.h>
+#include <marco/rawlog/Rawlog.h>
+#include <marco/rawlog/ReplayRobot.h>
+#include <marco/sim/Simulator.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+using namespace marco;
+namespace fs = std::filesystem;
+
+namespace
+{
+fs::path tempFile(const std::string& name)
+{
+    const fs::path dir = fs::path(::testing::TempDir()) / "marco_rawlog_tests";
+    fs::create_directories(dir);
+    return dir / name;
+}
+
+/** 5 s of the simulator driving 0.2 m/s, recorded; returns its last state. */
+robot::RobotState recordDrive(const fs::path& file)
+{
+    map::World w;
+    w.outline = map::rectangleObject("room", map::ObjectCode::Outline, 0, 0, 8, 6);
+    sim::Simulator sim(w, {}, mrpt::math::TPose2D(2, 3, 0));
+    rawlog::Recorder rec(file.string());
+    sim.setVelocity(0.2);
+    robot::RobotState s = sim.state();
+    for (int k = 0; k < 50; ++k)
+    {
+        s = sim.update(0.1);
+        rec.record(s);
+    }
+    return s;
+}
+}  // namespace
+
+TEST(Rawlog, RecordsEveryStreamAndReadsItBack)
+{
+    const fs::path file = tempFile("drive.rawlog");
+    const robot::RobotState last = recordDrive(file);
+    const rawlog::ReadResult r = rawlog::readRawlog(file.string());
+    EXPECT_FALSE(r.error) << *r.error;
+    EXPECT_EQ(r.counts.at("mrpt::obs::CObservationOdometry"), 50u) << "every 100 ms";
+    EXPECT_EQ(r.counts.at("mrpt::obs::CObservationRobotPose"), 50u) << "the ground truth beside it";
+    EXPECT_GE(r.counts.at("mrpt::obs::CObservationRange"), 51u) << "sonars each update, and the bumpers once";
+    EXPECT_EQ(r.counts.at("mrpt::obs::CObservationBatteryState"), 5u);
+    EXPECT_NEAR(r.duration, 4.9, 1e-3);
+
+    rawlog::ReplayRobot replay(r, 0);
+    const robot::RobotState back = replay.update(0);
+    EXPECT_TRUE(replay.finished());
+    EXPECT_EQ(back.odometry, last.odometry) << "the odometry as recorded";
+    ASSERT_TRUE(back.ground_truth);
+    EXPECT_NEAR(back.ground_truth->x, last.ground_truth->x, 1e-6);
+    EXPECT_NEAR(replay.pathLength(), 0.2 * 4.4, 0.1);
+    int heard = 0;
+    for (std::size_t i = 0; i < back.sonars.size(); ++i)
+    {
+        EXPECT_EQ(back.sonars[i].echo, last.sonars[i].echo) << i;
+        if (last.sonars[i].echo)
+        {
+            EXPECT_NEAR(back.sonars[i].range, last.sonars[i].range, 1e-5) << i;
+            ++heard;
+        }
+    }
+    EXPECT_GT(heard, 8);
+    EXPECT_NEAR(back.battery, last.battery, 1e-3) << "as of its last record, a second apart";
+}
+
+TEST(Rawlog, AKilledRecorderLeavesAReadableFile)
+{
+    const fs::path file = tempFile("killed.rawlog");
+    recordDrive(file);
+    const auto full = rawlog::readRawlog(file.string());
+    const auto size = fs::file_size(file);
+    for (const std::uintmax_t cut : {std::uintmax_t{7}, size / 2, size - 600})
+    {
+        // what a process killed in the middle of a write leaves: a prefix of the stream
+        const fs::path part = tempFile("killed_part.rawlog");
+        fs::copy_file(file, part, fs::copy_options::overwrite_existing);
+        fs::resize_file(part, size - cut);
+        const auto r = rawlog::readRawlog(part.string());
+        ASSERT_TRUE(r.error) << "cut " << cut;
+        EXPECT_NE(r.error->find("complete records"), std::string::npos) << *r.error;
+        EXPECT_LT(r.records, full.records);
+        EXPECT_GT(r.records, 0u);
+        EXPECT_EQ(r.entries.size() > 0, true);
+    }
+    EXPECT_THROW(rawlog::readRawlog(tempFile("none.rawlog").string()), core::InputError);
+}
+
+TEST(Rawlog, ReplaysMrptsOwnDataset)
+{
+    const std::string dataset = MARCO_MRPT_DATASETS_DIR "/localization_demo.rawlog";
+    const auto r = rawlog::readRawlog(dataset);
+    EXPECT_FALSE(r.error);
+    EXPECT_EQ(r.records, 74u) << "37 action collections and 37 sensory frames";
+    EXPECT_EQ(r.counts.at("mrpt::obs::CActionRobotMovement2D"), 37u);
+    EXPECT_EQ(r.counts.at("mrpt::obs::CObservation2DRangeScan"), 37u);
+    EXPECT_NEAR(r.duration, 9.28, 0.05);
+    rawlog::ReplayRobot replay(r, 1.0);
+    for (int k = 0; k < 50 && !replay.finished(); ++k)
+    {
+        replay.update(0.1);  // five seconds of play: about half
+    }
+    EXPECT_FALSE(replay.finished());
+    EXPECT_GT(replay.scansPlayed(), 10u);
+    EXPECT_LT(replay.scansPlayed(), 30u);
+    for (int k = 0; k < 100 && !replay.finished(); ++k)
+    {
+        replay.update(0.1);
+    }
+    EXPECT_TRUE(replay.finished());
+    EXPECT_EQ(replay.scansPlayed(), 37u);
+    ASSERT_TRUE(replay.lastScan());
+    EXPECT_GT(replay.pathLength(), 1.0) << "the odometry increments, composed";
+    replay.setVelocity(1.0);
+    EXPECT_EQ(replay.ignoredCommands(), 1u);
+}
+
+TEST(Rawlog, MrptsRawlogEditReadsOurFiles)
+{
+    const std::string tool = "/usr/bin/rawlog-edit";
+    if (!fs::exists(tool))
+    {
+        GTEST_SKIP() << tool << " is not installed (Debian package mrpt-apps)";
+    }
+    const fs::path file = tempFile("for_rawlog_edit.rawlog");
+    recordDrive(file);
+    const fs::path out = tempFile("rawlog_edit.txt");
+    const int status = std::system((tool + " --info -i " + file.string() + " > " + out.string() + " 2>&1").c_str());
+    std::ifstream f(out);
+    std::stringstream text;
+    text << f.rdbuf();
+    ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << text.str();
+    for (const char* label : {"ODOMETRY", "SONAR", "GROUND_TRUTH", "BUMPERS", "BATTERY"})
+    {
+        EXPECT_NE(text.str().find(label), std::string::npos) << label << "\n" << text.str();
+    }
+    EXPECT_NE(text.str().find("Overall number of objects         : 156"), std::string::npos) << text.str();
+}

@@ -22,6 +22,8 @@ constexpr Command kCommands[] = {
     {"map", "render", marco::cli::mapRender, "draw a map to an image"},
     {"map", "convert", marco::cli::mapConvert, "convert between map formats"},
     {"plan", "", marco::cli::plan, "plan a collision-free smooth path (marco plan WORLD --goal X,Y)"},
+    {"record", "", marco::cli::record, "record a robot as an MRPT rawlog (marco record --robot ADDR --out F)"},
+    {"replay", "", marco::cli::replay, "play a rawlog as a robot and summarise it"},
     {"config", "write", marco::cli::configWrite, "write the default INI files"},
     {"bench", "map", marco::cli::benchMap, "time parsing and rasterising a generated world"},
     {"bench", "plan", marco::cli::benchPlan, "our planner against OMPL's PRM and MRPT's PlannerSimple2D"},

@@ -378,3 +378,26 @@ TEST_F(MarcoCli, SimServesOneRobotPerPort)
     EXPECT_NE(r.out.find("127.0.0.1:28132"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("0 client(s)"), std::string::npos) << r.out;
 }
+
+TEST_F(MarcoCli, RecordsASimulatedRunAndReplaysIt)
+{
+    const CliRun rec = marco("record --robot sim:" MARCO_MAPS_DIR "/corridor/corridor.map --out " + tmp("run.rawlog") +
+                             " --duration 5 --velocity 200");
+    ASSERT_EQ(rec.code, 0) << rec.err;
+    EXPECT_NE(rec.out.find("5 s of sim"), std::string::npos) << rec.out;
+    const CliRun play = marco("replay " + tmp("run.rawlog") + " --speed 0");
+    ASSERT_EQ(play.code, 0) << play.err;
+    EXPECT_NE(play.out.find("mrpt::obs::CObservationOdometry                   51"), std::string::npos) << play.out;
+    EXPECT_NE(play.out.find("CObservationRobotPose"), std::string::npos) << play.out;
+    EXPECT_EQ(marco("record --robot bogus --out " + tmp("x.rawlog") + " --duration 1").code, 2);
+    EXPECT_EQ(marco("record --robot sim --out " + tmp("x.rawlog") + " --duration 0").code, 2);
+    EXPECT_EQ(marco("replay " + tmp("missing.rawlog")).code, 2);
+}
+
+TEST_F(MarcoCli, ReplaysMrptsDataset)
+{
+    const CliRun r = marco("replay " MARCO_MRPT_DATASETS_DIR "/localization_demo.rawlog --speed 0");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("74 records, 9.28 s"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("laser scans played: 37"), std::string::npos) << r.out;
+}

@@ -60,6 +60,7 @@ int configWrite(const Invocation& inv);
 int benchMap(const Invocation& inv);
 int plan(const Invocation& inv);
 int benchPlan(const Invocation& inv);
+int benchSim(const Invocation& inv);
 int record(const Invocation& inv);
 int replay(const Invocation& inv);
 

@@ -27,6 +27,7 @@ constexpr Command kCommands[] = {
     {"config", "write", marco::cli::configWrite, "write the default INI files"},
     {"bench", "map", marco::cli::benchMap, "time parsing and rasterising a generated world"},
     {"bench", "plan", marco::cli::benchPlan, "our planner against OMPL's PRM and MRPT's PlannerSimple2D"},
+    {"bench", "sim", marco::cli::benchSim, "simulator speed and the Pioneer protocol's loopback round trip"},
 };
 
 void usage(std::ostream& o, const char* group = nullptr)

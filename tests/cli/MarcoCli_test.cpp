@@ -401,3 +401,12 @@ TEST_F(MarcoCli, ReplaysMrptsDataset)
     EXPECT_NE(r.out.find("74 records, 9.28 s"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("laser scans played: 37"), std::string::npos) << r.out;
 }
+
+TEST_F(MarcoCli, BenchSimRuns)
+{
+    // speed belongs to the benchmark; here only that it runs and reports both figures
+    const CliRun r = marco("bench sim --seconds 5 --round-trips 20 --port 28185");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("x real time"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("protocol round trip on 127.0.0.1"), std::string::npos) << r.out;
+}

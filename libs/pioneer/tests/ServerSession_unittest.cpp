@@ -197,3 +197,59 @@ TEST(ServerSession, Vel2CarriesBothWheels)
     EXPECT_NEAR(sip->left_velocity, -200, 1);
     EXPECT_NEAR(sip->right_velocity, 100, 1);
 }
+
+// The bytes an ARIA client sends when it connects and drives, as documented for its
+// ArRobot connection handler and state reflector: bare SYNC0, SYNC1, SYNC2; OPEN with int 1;
+// CONFIG 1; BATTERYINFO 1; ENABLE 1 (when the user enables the motors); then VEL, RVEL and
+// HEAD (possibly negative) and PULSE when idle. The server's answers, byte for byte.
+TEST(ServerSession, AnswersAriasConnectionSequence)
+{
+    Rig r;
+    const auto wire = [&](const Bytes& b) {
+        r.received.clear();
+        r.feed(b);
+    };
+    wire({0xFA, 0xFB, 0x03, 0x00, 0x00, 0x00});
+    ASSERT_EQ(r.received.size(), 1u);
+    EXPECT_EQ(encode(r.received[0]), (Bytes{0xFA, 0xFB, 0x03, 0x00, 0x00, 0x00}));
+    wire({0xFA, 0xFB, 0x03, 0x01, 0x00, 0x01});
+    ASSERT_EQ(r.received.size(), 1u);
+    EXPECT_EQ(encode(r.received[0]), (Bytes{0xFA, 0xFB, 0x03, 0x01, 0x00, 0x01}));
+    wire({0xFA, 0xFB, 0x03, 0x02, 0x00, 0x02});
+    ASSERT_EQ(r.received.size(), 1u);
+    // name, type and subtype, each NUL-terminated; the subtype must be one ARIA has
+    // parameters for
+    EXPECT_EQ(r.received[0].data, (Bytes{'M', 'A', 'R', 'C', 'O', 0, 'P', 'i', 'o', 'n', 'e', 'e', 'r', 0, 'p',
+                                         '2', 'd', 'x', 0}));
+    r.run(0.3);
+    EXPECT_EQ(r.session.sipsSent(), 0u) << "a SIP during the sync would make ARIA start again";
+    wire({0xFA, 0xFB, 0x06, 0x01, 0x3B, 0x01, 0x00, 0x02, 0x3B});  // OPEN 1
+    wire({0xFA, 0xFB, 0x06, 0x12, 0x3B, 0x01, 0x00, 0x13, 0x3B});  // CONFIG 1
+    ASSERT_EQ(r.received.size(), 1u);
+    const auto config = decodeConfig(r.received[0]);
+    ASSERT_TRUE(config);
+    EXPECT_GT(config->trans_vel_max, 0u) << "zero limits would make ARIA clamp every command to 0";
+    EXPECT_GT(config->rot_vel_top, 0u);
+    wire(encode(command(cmd::BATTERYINFO, 1)));
+    wire({0xFA, 0xFB, 0x06, 0x04, 0x3B, 0x01, 0x00, 0x05, 0x3B});  // ENABLE 1
+    r.run(0.25);
+    auto sip = r.lastSip();
+    ASSERT_TRUE(sip);
+    EXPECT_EQ(r.received.back().id, 0x32);
+    EXPECT_EQ(sip->flags & kFlagSonars, kFlagSonars) << "ARIA assumes sonar on from the start";
+    EXPECT_TRUE(sip->flags & kFlagMotors);
+    wire({0xFA, 0xFB, 0x06, 0x0B, 0x3B, 0xC8, 0x00, 0xD3, 0x3B});  // VEL 200
+    r.run(1.0);
+    EXPECT_EQ(r.lastSip()->left_velocity, static_cast<int>(std::lround(200 / 1.0)));
+    wire({0xFA, 0xFB, 0x03, 0x00, 0x00, 0x00});                    // PULSE
+    wire({0xFA, 0xFB, 0x06, 0x0B, 0x3B, 0x00, 0x00, 0x0B, 0x3B});  // VEL 0
+    wire(encode(command(cmd::HEAD, -90)));                         // a negative heading
+    r.run(3.0);
+    EXPECT_NEAR(r.sim.state().odometry.phi, -M_PI / 2, mrpt::DEG2RAD(1.0));
+    // positions in the p2dx units ARIA will convert with (0.84 mm each)
+    sip = r.lastSip();
+    const double xMm = r.sim.state().odometry.x * 1000;
+    EXPECT_NEAR(sip->x, static_cast<unsigned>(std::lround(xMm / 0.84)) & 0x7FFFu, 1.0);
+    wire(encode(command(cmd::CLOSE, 1)));
+    EXPECT_EQ(r.session.state(), ServerSession::State::Closed);
+}

@@ -7,6 +7,8 @@
 #include <mrpt/obs/CObservationRange.h>
 #include <mrpt/poses/CPose2D.h>
 
+#include <opencv2/imgproc.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -67,11 +69,26 @@ void Simulator::rasterizeWorld()
     m_raster = map::rasterize(m_world, rp);
     const auto& g = m_raster.grid;
     m_obstacle.assign(static_cast<std::size_t>(g.getSizeX()) * g.getSizeY(), 0);
+    cv::Mat free(static_cast<int>(g.getSizeY()), static_cast<int>(g.getSizeX()), CV_8UC1);
     for (unsigned j = 0; j < g.getSizeY(); ++j)
     {
         for (unsigned i = 0; i < g.getSizeX(); ++i)
         {
-            m_obstacle[static_cast<std::size_t>(j) * g.getSizeX() + i] = g.getCell(i, j) < kObstacleBelow ? 1 : 0;
+            const bool obstacle = g.getCell(i, j) < kObstacleBelow;
+            m_obstacle[static_cast<std::size_t>(j) * g.getSizeX() + i] = obstacle ? 1 : 0;
+            free.at<std::uint8_t>(static_cast<int>(j), static_cast<int>(i)) = obstacle ? 0 : 1;
+        }
+    }
+    // distance of every cell to the nearest obstacle: far from everything, no contact test
+    cv::Mat dist;
+    cv::distanceTransform(free, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+    m_clearance.assign(m_obstacle.size(), 0.0f);
+    for (unsigned j = 0; j < g.getSizeY(); ++j)
+    {
+        const float* d = dist.ptr<float>(static_cast<int>(j));
+        for (unsigned i = 0; i < g.getSizeX(); ++i)
+        {
+            m_clearance[static_cast<std::size_t>(j) * g.getSizeX() + i] = d[i] * g.getResolution();
         }
     }
 }
@@ -155,6 +172,18 @@ std::vector<TPoint2D> Simulator::contacts(const TPose2D& pose, bool first_only) 
 {
     const auto& g = m_raster.grid;
     const double res = g.getResolution();
+    {
+        // nothing within the body's circumscribed circle (and a cell's diagonal): no contact
+        const int ci = g.x2idx(pose.x), cj = g.y2idx(pose.y);
+        if (ci >= 0 && cj >= 0 && ci < static_cast<int>(g.getSizeX()) && cj < static_cast<int>(g.getSizeY()))
+        {
+            const double reach = std::hypot(std::max(dx::kBodyFront, -dx::kBodyRear), 0.5 * dx::kWidth) + 2 * res;
+            if (m_clearance[static_cast<std::size_t>(cj) * g.getSizeX() + static_cast<std::size_t>(ci)] > reach)
+            {
+                return {};
+            }
+        }
+    }
     const double c = std::cos(pose.phi), s = std::sin(pose.phi);
     // the body grown by half a cell: a cell that overlaps it at all has its centre in there
     const double x0 = dx::kBodyRear - 0.5 * res, x1 = dx::kBodyFront + 0.5 * res;

@@ -85,6 +85,7 @@ private:
     SimParams m_params;
     map::Raster m_raster;
     std::vector<std::uint8_t> m_obstacle;  //!< per grid cell
+    std::vector<float> m_clearance;        //!< per grid cell: m to the nearest obstacle cell
     std::unique_ptr<mrpt::kinematics::CVehicleSimul_DiffDriven> m_vehicle;
     MotionControl m_control;
     std::mt19937_64 m_rng;

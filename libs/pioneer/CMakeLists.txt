@@ -9,6 +9,7 @@ marco_add_library(pioneer
 
 marco_add_tests(pioneer
   SOURCES tests/Packet_unittest.cpp tests/ServerSession_unittest.cpp tests/Loopback_unittest.cpp
+          tests/Serial_unittest.cpp
   DEPS marco::pioneer marco::sim mrpt::comms)
 
 if(MARCO_BUILD_FUZZERS AND MARCO_BUILD_TESTS)

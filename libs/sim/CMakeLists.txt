@@ -8,5 +8,5 @@ marco_add_library(sim
 target_include_directories(marco_sim SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 marco_add_tests(sim
-  SOURCES tests/MotionControl_unittest.cpp tests/Simulator_unittest.cpp
-  DEPS marco::sim)
+  SOURCES tests/MotionControl_unittest.cpp tests/Simulator_unittest.cpp tests/ReactiveNav_unittest.cpp
+  DEPS marco::sim mrpt::nav mrpt::config)

@@ -4,11 +4,12 @@
 #include <mrpt/kinematics/CVehicleVelCmd_DiffDriven.h>
 #include <mrpt/maps/CSimplePointsMap.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace marco::robot
 {
-NavInterface::NavInterface(Robot& robot) : m_robot(robot) {}
+NavInterface::NavInterface(Robot& robot, int arc_points) : m_robot(robot), m_arcPoints(std::max(1, arc_points)) {}
 
 bool NavInterface::getCurrentPoseAndSpeeds(mrpt::math::TPose2D& pose, mrpt::math::TTwist2D& velocity_global,
                                            mrpt::system::TTimeStamp& timestamp, mrpt::math::TPose2D& odometry,
@@ -58,7 +59,7 @@ bool NavInterface::senseObstacles(mrpt::maps::CSimplePointsMap& obstacles, mrpt:
 {
     const RobotState s = m_robot.state();
     obstacles.clear();
-    for (const auto& p : sonarEchoPoints(s))
+    for (const auto& p : sonarEchoPoints(s, m_robot.info().sonar_cone, m_arcPoints))
     {
         obstacles.insertPoint(static_cast<float>(p.x), static_cast<float>(p.y));
     }
@@ -70,15 +71,21 @@ double NavInterface::getNavigationTime() { return m_robot.state().time - m_timer
 
 void NavInterface::resetNavigationTimer() { m_timerStart = m_robot.state().time; }
 
-std::vector<mrpt::math::TPoint2D> sonarEchoPoints(const RobotState& state)
+std::vector<mrpt::math::TPoint2D> sonarEchoPoints(const RobotState& state, double cone, int arc_points)
 {
     std::vector<mrpt::math::TPoint2D> points;
+    const int n = std::max(1, arc_points);
     for (const auto& r : state.sonars)
     {
-        if (r.echo)
+        if (!r.echo)
         {
-            const auto& p = r.sensor_pose;
-            points.emplace_back(p.x + r.range * std::cos(p.phi), p.y + r.range * std::sin(p.phi));
+            continue;
+        }
+        const auto& p = r.sensor_pose;
+        for (int k = 0; k < n; ++k)
+        {
+            const double a = p.phi + (n == 1 ? 0.0 : cone * (static_cast<double>(k) / (n - 1) - 0.5));
+            points.emplace_back(p.x + r.range * std::cos(a), p.y + r.range * std::sin(a));
         }
     }
     return points;

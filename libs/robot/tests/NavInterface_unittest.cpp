@@ -113,7 +113,7 @@ TEST(NavInterface, ObstaclesAreTheSonarEchoesInTheRobotFrame)
     r.s.sonars[3].echo = true;
     r.s.sonars[0].range = 0.5;  // left side
     r.s.sonars[0].echo = true;
-    NavInterface nav(r);
+    NavInterface nav(r, /*arc_points=*/1);
     mrpt::maps::CSimplePointsMap points;
     mrpt::system::TTimeStamp t;
     ASSERT_TRUE(nav.senseObstacles(points, t));
@@ -125,4 +125,18 @@ TEST(NavInterface, ObstaclesAreTheSonarEchoesInTheRobotFrame)
     points.getPoint(1, x, y);
     EXPECT_NEAR(x, 0.166 + std::cos(mrpt::DEG2RAD(10.0)), 1e-6);
     EXPECT_NEAR(y, 0.027 + std::sin(mrpt::DEG2RAD(10.0)), 1e-6);
+}
+
+TEST(NavInterface, EchoesSpreadOverTheirCone)
+{
+    RobotState s;
+    s.sonars.push_back({3, {0.166, 0.027, 0.0}, 2.0, true, 0.0});
+    const auto points = sonarEchoPoints(s, mrpt::DEG2RAD(20.0), 5);
+    ASSERT_EQ(points.size(), 5u);
+    for (const auto& p : points)
+    {
+        EXPECT_NEAR(std::hypot(p.x - 0.166, p.y - 0.027), 2.0, 1e-12) << "on the arc at the range";
+    }
+    EXPECT_NEAR(std::atan2(points.front().y - 0.027, points.front().x - 0.166), mrpt::DEG2RAD(-10.0), 1e-12);
+    EXPECT_NEAR(std::atan2(points.back().y - 0.027, points.back().x - 0.166), mrpt::DEG2RAD(10.0), 1e-12);
 }

@@ -101,6 +101,7 @@ robot::RobotInfo Simulator::info() const
     i.subtype = "p2dx";
     i.sonar_poses = m_sonarPoses;
     i.sonar_max_range = m_params.sonar_max_range_mm / 1000.0;
+    i.sonar_cone = mrpt::DEG2RAD(m_params.sonar_cone_deg);
     i.limits = m_control.limits();
     i.top_velocity = dx::kTopVelocity;
     return i;

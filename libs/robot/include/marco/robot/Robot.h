@@ -75,6 +75,7 @@ struct RobotInfo
     std::string name, type, subtype;  //!< as the robot reports them ("MARCO", "Pioneer", "p2dx")
     std::vector<mrpt::math::TPose2D> sonar_poses;  //!< on the robot, index = sonar id
     double sonar_max_range{5.0};                   //!< m
+    double sonar_cone{0.436};                      //!< rad, full width of a sonar's cone (25 deg)
     MotionLimits limits;                           //!< the current ones
     double top_velocity{1.6};                      //!< m/s: max_velocity cannot exceed it
 };

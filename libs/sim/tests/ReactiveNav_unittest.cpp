@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// MRPT's reactive navigator drives the simulator through robot::NavInterface, seeing only the
+// sonars: the Robot interface is shaped for it. Simulated time throughout.
+#include <gtest/gtest.h>
+#include <marco/robot/NavInterface.h>
+#include <marco/sim/Simulator.h>
+#include <mrpt/config/CConfigFile.h>
+#include <mrpt/nav/reactive/CReactiveNavigationSystem.h>
+
+#include <filesystem>
+
+using namespace marco;
+
+TEST(ReactiveNav, MrptsNavigatorReachesATargetRoundAnObstacle)
+{
+    const std::string ini = "/usr/share/mrpt/config_files/navigation-ptgs/reactive2d_config.ini";
+    if (!std::filesystem::exists(ini))
+    {
+        GTEST_SKIP() << ini << " is missing (Debian package mrpt-common)";
+    }
+    map::World w;
+    w.outline = map::rectangleObject("room", map::ObjectCode::Outline, 0, 0, 8, 4);
+    w.objects.push_back(map::rectangleObject("crate", map::ObjectCode::Fixed, 3.5, 1.5, 0.4, 1.0));
+    sim::SimParams p;
+    p.resolution_mm = 20;
+    sim::Simulator sim(w, p, mrpt::math::TPose2D(1.0, 2.0, 0));
+    robot::NavInterface robot(sim);
+    robot.setMinLoggingLevel(mrpt::system::LVL_ERROR);
+
+    mrpt::nav::CReactiveNavigationSystem nav(robot, /*enableConsoleOutput=*/false, /*enableLogFile=*/false);
+    nav.setMinLoggingLevel(mrpt::system::LVL_ERROR);
+    mrpt::config::CConfigFile cfg(ini);
+    nav.loadConfigFile(cfg);
+    const auto cache = std::filesystem::path(::testing::TempDir()) / "marco_ptg_cache";
+    std::filesystem::create_directories(cache);
+    nav.params_abstract_ptg_navigator.ptg_cache_files_directory = cache.string();
+    nav.changeRobotCircularShapeRadius(0.3);
+    nav.initialize();
+
+    mrpt::nav::CAbstractNavigator::TNavigationParams target;
+    target.target.target_coords = mrpt::math::TPose2D(6.5, 2.0, 0);
+    target.target.targetAllowedDistance = 0.4;
+    nav.navigate(&target);
+    bool started = false;
+    for (int k = 0; k < 1200; ++k)  // at most 60 s
+    {
+        sim.update(0.05);
+        nav.navigationStep();
+        started = started || nav.getCurrentState() == mrpt::nav::CAbstractNavigator::NAVIGATING;
+        if (started && nav.getCurrentState() != mrpt::nav::CAbstractNavigator::NAVIGATING)
+        {
+            break;
+        }
+    }
+    EXPECT_EQ(nav.getCurrentState(), mrpt::nav::CAbstractNavigator::IDLE) << nav.getErrorReason().error_msg;
+    const auto gt = sim.groundTruth();
+    EXPECT_LT(std::hypot(gt.x - 6.5, gt.y - 2.0), 0.6) << "at (" << gt.x << ", " << gt.y << ")";
+    EXPECT_EQ(sim.collisions(), 0u) << "round the crate, by sonar alone";
+}

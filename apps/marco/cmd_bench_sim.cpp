@@ -101,12 +101,19 @@ int benchSim(const Invocation& inv)
             for (int k = 0; k < tripsArg.getValue(); ++k)
             {
                 const auto t0 = Clock::now();
-                link.write(frame.data(), frame.size());
+                if (!link.write(frame.data(), frame.size()))
+                {
+                    break;
+                }
                 std::size_t got = 0;
-                while (got == 0 && link.isOpen())
+                while (got == 0 && link.isOpen() && secondsSince(t0) < 2.0)
                 {
                     const std::size_t n = link.read(buffer, sizeof buffer, 1.0);
                     got = parser.feed(buffer, n).size();
+                }
+                if (got == 0)
+                {
+                    break;  // no answer within 2 s
                 }
                 us.push_back(secondsSince(t0) * 1e6);
             }

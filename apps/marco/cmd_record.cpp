@@ -7,6 +7,7 @@
 #include <marco/core/Params.h>
 #include <marco/core/TextParse.h>
 #include <marco/rawlog/Rawlog.h>
+#include <marco/rawlog/ReplayRobot.h>
 #include <mrpt/config/CConfigFileMemory.h>
 #include <tclap/CmdLine.h>
 
@@ -57,7 +58,7 @@ int record(const Invocation& inv)
         }
         connect::OpenOptions options;
         options.map = mapArg.getValue();
-        options.replay_speed = 0;  // a replay is re-recorded at once
+        options.replay_speed = 1.0;  // a replay is stepped like a simulation (no waiting)
         if (configArg.isSet())
         {
             for (const auto& w : core::loadParams(options.sim, mrpt::config::CConfigFileMemory(core::readFile(configArg.getValue())),
@@ -66,11 +67,19 @@ int record(const Invocation& inv)
                 inv.err << w.str() << "\n";
             }
         }
-        auto robot = connect::openRobot(address, options);
+        core::Diagnostics warnings;
+        auto robot = connect::openRobot(address, options, &warnings);
+        for (const auto& w : warnings)
+        {
+            inv.err << w.str() << "\n";
+        }
         rawlog::Recorder recorder(outArg.getValue());
 
         using Clock = std::chrono::steady_clock;
-        const bool simulated = address.kind == connect::RobotAddress::Kind::Sim;
+        // simulations and replays run on their own clock, as fast as they are stepped
+        const bool simulated =
+            address.kind == connect::RobotAddress::Kind::Sim || address.kind == connect::RobotAddress::Kind::Rawlog;
+        const auto* replay = dynamic_cast<const rawlog::ReplayRobot*>(robot.get());
         const auto started = Clock::now();
         const double connectDeadline = 10.0;  // s of wall clock to connect to a real robot
         bool driving = false;
@@ -110,7 +119,7 @@ int record(const Invocation& inv)
                 inv.err << "  t = " << core::formatNumber(e.time, 2) << " s: " << robot::eventKindName(e.kind) << ": "
                         << e.message << "\n";
             }
-            if (s.time - recordedFrom >= durationArg.getValue() - 1e-9)
+            if (s.time - recordedFrom >= durationArg.getValue() - 1e-9 || (replay && replay->finished()))
             {
                 break;
             }

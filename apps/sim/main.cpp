@@ -109,8 +109,13 @@ int main(int argc, char** argv)
             sim::SimParams p = params;
             p.seed = params.seed + static_cast<std::uint64_t>(i);
             sims.push_back(std::make_unique<sim::Simulator>(*loaded.world, p, poses[static_cast<std::size_t>(i)]));
+            // the session's timers run on robot time; clients keep wall time: scale them
+            pioneer::ServerParams sp;
+            sp.watchdog *= speedArg.getValue();
+            sp.client_timeout *= speedArg.getValue();
+            sp.frame_timeout *= speedArg.getValue();
             servers.push_back(std::make_unique<pioneer::TcpServer>(
-                *sims.back(), static_cast<unsigned short>(portArg.getValue() + i), bindArg.getValue()));
+                *sims.back(), static_cast<unsigned short>(portArg.getValue() + i), bindArg.getValue(), sp));
             std::cout << "marco-sim: robot " << i << " at (" << core::formatNumber(poses[static_cast<std::size_t>(i)].x * 1000, 0)
                       << ", " << core::formatNumber(poses[static_cast<std::size_t>(i)].y * 1000, 0) << ") mm on "
                       << bindArg.getValue() << ":" << portArg.getValue() + i << "\n";

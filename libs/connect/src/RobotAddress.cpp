@@ -104,7 +104,8 @@ RobotAddress parseRobotAddress(const std::string& text)
     bad(text, "unknown kind");
 }
 
-std::unique_ptr<robot::Robot> openRobot(const RobotAddress& address, const OpenOptions& options)
+std::unique_ptr<robot::Robot> openRobot(const RobotAddress& address, const OpenOptions& options,
+                                        core::Diagnostics* warnings)
 {
     switch (address.kind)
     {
@@ -115,8 +116,12 @@ std::unique_ptr<robot::Robot> openRobot(const RobotAddress& address, const OpenO
             {
                 throw std::invalid_argument("'sim' needs a map: give one (sim:FILE, or --map)");
             }
-            core::Diagnostics warnings;
-            map::World world = map::loadMapOrThrow(path, {}, warnings);
+            core::Diagnostics mapWarnings;
+            map::World world = map::loadMapOrThrow(path, {}, mapWarnings);
+            if (warnings)
+            {
+                warnings->insert(warnings->end(), mapWarnings.begin(), mapWarnings.end());
+            }
             return std::make_unique<sim::Simulator>(std::move(world), options.sim, options.start);
         }
         case RobotAddress::Kind::Tcp:

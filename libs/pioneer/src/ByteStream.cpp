@@ -4,6 +4,7 @@
 #include <mrpt/comms/CSerialPort.h>
 
 #include <cmath>
+#include <csignal>
 #include <exception>
 
 namespace marco::pioneer
@@ -22,7 +23,12 @@ TcpStream::~TcpStream() = default;
 
 bool TcpStream::open()
 {
+    // MRPT's socket writes without MSG_NOSIGNAL: a peer that went away would kill the process
+    // with SIGPIPE instead of failing the write (once per process, for every TCP link)
+    static const bool sigpipeIgnored = std::signal(SIGPIPE, SIG_IGN) != SIG_ERR;
+    (void)sigpipeIgnored;
     close();
+    m_error.clear();
     try
     {
         m_socket = std::make_unique<mrpt::comms::CClientTCPSocket>();
@@ -91,6 +97,7 @@ SerialStream::~SerialStream() = default;
 bool SerialStream::open()
 {
     close();
+    m_error.clear();
     try
     {
         m_port = std::make_unique<mrpt::comms::CSerialPort>(m_device, true);

@@ -4,13 +4,17 @@
 #include <mrpt/core/bits_math.h>
 #include <mrpt/math/wrap2pi.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <thread>
 
 namespace marco::pioneer
 {
 namespace
 {
+constexpr int kSyncTries = 5;  //!< sync attempts on one link before it is reopened, as ARIA gives up
+
 int rounded(double v) { return static_cast<int>(std::lround(v)); }
 
 /** The difference of two 15-bit wrapping positions. */
@@ -95,6 +99,7 @@ void Client::startSync()
 {
     m_phase = Phase::Sync0;
     m_phaseStart = now();
+    ++m_syncTries;
     send(command(cmd::SYNC0));
 }
 
@@ -105,6 +110,7 @@ void Client::lose(const std::string& why)
     m_phase = Phase::Closed;
     m_parser.expire();
     m_haveSip = false;
+    m_syncTries = 0;
     m_nextAttempt = now() + m_params.retry_period;
     if (wasConnected)
     {
@@ -133,39 +139,47 @@ void Client::disconnect()
 
 robot::RobotInfo Client::info() const { return m_info; }
 
-// commands: sent at once while connected (a robot that is not there cannot be commanded)
-void Client::setVelocity(double mps) { send(command(cmd::VEL, rounded(mps * 1000))); }
-void Client::move(double distance_m) { send(command(cmd::MOVE, rounded(distance_m * 1000))); }
-void Client::setRotationalVelocity(double radps) { send(command(cmd::RVEL, rounded(mrpt::RAD2DEG(radps)))); }
+void Client::sendCommand(const Packet& p)
+{
+    // a robot that is not there (or still syncing) cannot be commanded: dropped
+    if (m_phase == Phase::Connected)
+    {
+        send(p);
+    }
+}
+
+void Client::setVelocity(double mps) { sendCommand(command(cmd::VEL, rounded(mps * 1000))); }
+void Client::move(double distance_m) { sendCommand(command(cmd::MOVE, rounded(distance_m * 1000))); }
+void Client::setRotationalVelocity(double radps) { sendCommand(command(cmd::RVEL, rounded(mrpt::RAD2DEG(radps)))); }
 void Client::setHeading(double rad)
 {
     // into the robot's own frame
-    send(command(cmd::HEAD, rounded(mrpt::RAD2DEG(mrpt::math::wrapToPi(rad - m_frame.phi)))));
+    sendCommand(command(cmd::HEAD, rounded(mrpt::RAD2DEG(mrpt::math::wrapToPi(rad - m_frame.phi)))));
 }
-void Client::setDeltaHeading(double rad) { send(command(cmd::DHEAD, rounded(mrpt::RAD2DEG(rad)))); }
+void Client::setDeltaHeading(double rad) { sendCommand(command(cmd::DHEAD, rounded(mrpt::RAD2DEG(rad)))); }
 void Client::setWheelVelocities(double left_mps, double right_mps)
 {
     const auto unit = [&](double v) { return std::clamp(rounded(v * 1000 / m_conv.vel2_divisor), -127, 127); };
     const int value = static_cast<std::int16_t>(static_cast<std::uint16_t>((unit(left_mps) & 0xFF) << 8 |
                                                                             (unit(right_mps) & 0xFF)));
-    send(command(cmd::VEL2, value));
+    sendCommand(command(cmd::VEL2, value));
 }
-void Client::stop() { send(command(cmd::STOP)); }
-void Client::emergencyStop() { send(command(cmd::ESTOP)); }
+void Client::stop() { sendCommand(command(cmd::STOP)); }
+void Client::emergencyStop() { sendCommand(command(cmd::ESTOP)); }
 
 void Client::setLimits(const robot::MotionLimits& l)
 {
-    send(command(cmd::SETV, rounded(l.max_velocity * 1000)));
-    send(command(cmd::SETRV, rounded(mrpt::RAD2DEG(l.max_rotational_velocity))));
-    send(command(cmd::SETA, rounded(l.acceleration * 1000)));
-    send(command(cmd::SETA, -rounded(l.deceleration * 1000)));
-    send(command(cmd::SETRA, rounded(mrpt::RAD2DEG(l.rotational_acceleration))));
-    send(command(cmd::SETRA, -rounded(mrpt::RAD2DEG(l.rotational_deceleration))));
+    sendCommand(command(cmd::SETV, rounded(l.max_velocity * 1000)));
+    sendCommand(command(cmd::SETRV, rounded(mrpt::RAD2DEG(l.max_rotational_velocity))));
+    sendCommand(command(cmd::SETA, rounded(l.acceleration * 1000)));
+    sendCommand(command(cmd::SETA, -rounded(l.deceleration * 1000)));
+    sendCommand(command(cmd::SETRA, rounded(mrpt::RAD2DEG(l.rotational_acceleration))));
+    sendCommand(command(cmd::SETRA, -rounded(mrpt::RAD2DEG(l.rotational_deceleration))));
     m_info.limits = l;
 }
 
-void Client::enableMotors(bool on) { send(command(cmd::ENABLE, on ? 1 : 0)); }
-void Client::enableSonars(bool on) { send(command(cmd::SONAR, on ? 1 : 0)); }
+void Client::enableMotors(bool on) { sendCommand(command(cmd::ENABLE, on ? 1 : 0)); }
+void Client::enableSonars(bool on) { sendCommand(command(cmd::SONAR, on ? 1 : 0)); }
 
 void Client::resetOdometry(const mrpt::math::TPose2D& pose)
 {
@@ -193,7 +207,10 @@ void Client::onSip(const StandardSip& s)
     m_state.left_wheel = s.left_velocity * m_conv.velocity / 1000.0;
     m_state.right_wheel = s.right_velocity * m_conv.velocity / 1000.0;
     m_state.velocity = 0.5 * (m_state.left_wheel + m_state.right_wheel);
-    m_state.rotational_velocity = mrpt::DEG2RAD(s.rotational_velocity / 10.0);
+    // the SIP's own turn rate, else from the wheels (older firmware sends none)
+    m_state.rotational_velocity = s.has_rotational_velocity
+                                      ? mrpt::DEG2RAD(s.rotational_velocity / 10.0)
+                                      : 0.5 * (s.right_velocity - s.left_velocity) * m_conv.velocity * m_conv.diff;
     m_state.battery = (s.battery_x10 ? s.battery_x10 : s.battery) / 10.0;
     m_state.left_stalled = s.left_stall;
     m_state.right_stalled = s.right_stall;
@@ -243,11 +260,13 @@ void Client::handle(const Packet& p)
             if (m_phase == Phase::Sync0 && p.id == cmd::SYNC0)
             {
                 m_phase = Phase::Sync1;
+                m_phaseStart = now();
                 send(command(cmd::SYNC1));
             }
             else if (m_phase == Phase::Sync1 && p.id == cmd::SYNC1)
             {
                 m_phase = Phase::Sync2;
+                m_phaseStart = now();
                 send(command(cmd::SYNC2));
             }
             else if (m_phase == Phase::Sync2)
@@ -260,6 +279,8 @@ void Client::handle(const Packet& p)
                     m_info.type = id->type;
                     m_info.subtype = id->subtype;
                     m_phase = Phase::Opening;
+                    m_phaseStart = now();
+                    m_syncTries = 0;
                     send(command(cmd::OPEN, 1));
                     send(command(cmd::CONFIG, 1));
                     if (m_params.enable_motors)
@@ -272,7 +293,6 @@ void Client::handle(const Packet& p)
                     }
                 }
             }
-            m_phaseStart = now();
             return;
         case Phase::Opening:
         case Phase::Connected:
@@ -334,6 +354,12 @@ robot::RobotState Client::update(double dt)
         }
         if (m_phase == Phase::Closed)
         {
+            // nothing to read: let the time pass rather than spin
+            const double wait = std::min(dt, std::max(0.0, m_nextAttempt - now()));
+            if (wait > 0)
+            {
+                std::this_thread::sleep_for(std::chrono::duration<double>(wait));
+            }
             return m_state;
         }
     }
@@ -366,6 +392,11 @@ robot::RobotState Client::update(double dt)
         if (m_phase == Phase::Opening)
         {
             lose("no data after OPEN");
+            return m_state;
+        }
+        if (m_syncTries >= kSyncTries)
+        {
+            lose("no answer to the sync from " + m_stream->describe());  // reopen the link later
             return m_state;
         }
         startSync();  // no answer: from the start

@@ -12,12 +12,12 @@ Conversions conversionsFor(const std::string& subtype)
     std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     Conversions c;
     // ARIA's built-in tables for the Pioneer 2 and 3 families
-    if (s == "p2dx" || s == "p2de" || s == "p2ce")
+    if (s == "p2dx" || s == "p2de" || s == "p2ce" || s == "p2df")
     {
-        c.distance = s == "p2dx" ? 0.84 : s == "p2de" ? 0.969 : 0.826;
+        c.distance = s == "p2dx" ? 0.84 : s == "p2de" ? 0.969 : s == "p2ce" ? 0.826 : 0.485;
         c.range = 0.268;
     }
-    else if (s == "p3dx" || s == "p2df" || s == "p2d8" || s == "p3at")
+    else if (s == "p3dx" || s == "p2d8")
     {
         c.distance = 0.485;
     }
@@ -139,6 +139,7 @@ std::optional<StandardSip> decodeSip(const Packet& p)
                 if (r.left() >= 2)
                 {
                     s.rotational_velocity = r.s16();
+                    s.has_rotational_velocity = true;
                 }
             }
         }

@@ -268,6 +268,17 @@ StandardSip ServerSession::makeSip()
 
 void ServerSession::tick(double now)
 {
+    if (!m_ticked)
+    {
+        m_ticked = true;
+        m_lastPacket = std::max(m_lastPacket, now);  // the clock starts with the session
+    }
+    if (m_state != State::Closed && now - m_lastPacket > m_params.client_timeout)
+    {
+        m_robot.stop();
+        m_state = State::Closed;  // gone, or never was a Pioneer client: free the robot
+        return;
+    }
     if (m_state != State::Open)
     {
         return;

@@ -101,7 +101,7 @@ TcpListener::TcpListener(const std::string& address, unsigned short port)
     {
         throw std::runtime_error("cannot listen on " + where + ": not an IPv4 address");
     }
-    m_fd = ::socket(AF_INET, SOCK_STREAM, 0);
+    m_fd = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
     if (m_fd < 0)
     {
         throw std::runtime_error("cannot listen on " + where + ": " + std::strerror(errno));
@@ -131,7 +131,7 @@ std::unique_ptr<TcpConnection> TcpListener::accept(int timeout_ms)
     {
         return nullptr;
     }
-    const int fd = ::accept(m_fd, nullptr, nullptr);
+    const int fd = ::accept4(m_fd, nullptr, nullptr, SOCK_CLOEXEC);
     if (fd < 0)
     {
         return nullptr;

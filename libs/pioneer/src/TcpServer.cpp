@@ -103,6 +103,10 @@ void TcpServer::tick(double now)
     {
         m_session->tick(now);
         flush();
+        if (m_session && m_session->state() == ServerSession::State::Closed)
+        {
+            endSession();
+        }
     }
 }
 

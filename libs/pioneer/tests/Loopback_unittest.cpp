@@ -7,6 +7,7 @@
 #include <marco/pioneer/TcpServer.h>
 #include <marco/sim/Simulator.h>
 #include <mrpt/comms/CClientTCPSocket.h>
+#include <mrpt/comms/CServerTCPSocket.h>
 #include <mrpt/math/wrap2pi.h>
 
 using namespace marco;
@@ -172,4 +173,30 @@ TEST(Loopback, ServerSurvivesGarbageFromAStranger)
     }
     EXPECT_GT(server.totalParseStats().errors(), 1000u);
     EXPECT_NEAR(sim.groundTruth().x, 2.0, 1e-12) << "never moved";
+}
+
+TEST(Loopback, ClientGivesUpOnASilentPeerAndReopens)
+{
+    // something listens but never answers the sync: after five tries the client drops the
+    // link and opens a new one (time injected: no waiting)
+    mrpt::comms::CServerTCPSocket silent(28115, "127.0.0.1", 10, mrpt::system::LVL_ERROR);
+    ASSERT_TRUE(silent.isListening());
+    // (declared before the client, so that the client closes first and the port is not left
+    // in TIME_WAIT for the next run: MRPT's listener cannot reuse it)
+    std::vector<std::unique_ptr<mrpt::comms::CClientTCPSocket>> accepted;
+    double fake = 0;
+    ClientParams p;
+    p.retry_period = 0.5;
+    Client client(std::make_unique<TcpStream>("127.0.0.1", 28115), p, [&] { return fake; });
+    for (int k = 0; k < 60; ++k)
+    {
+        client.update(0.0);
+        if (auto c = silent.accept(10))
+        {
+            accepted.push_back(std::move(c));
+        }
+        fake += 0.3;
+    }
+    EXPECT_NE(client.state().connection, robot::ConnectionState::Connected);
+    EXPECT_GE(accepted.size(), 2u) << "the link was reopened after the sync went unanswered";
 }

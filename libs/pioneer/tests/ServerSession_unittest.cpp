@@ -253,3 +253,18 @@ TEST(ServerSession, AnswersAriasConnectionSequence)
     wire(encode(command(cmd::CLOSE, 1)));
     EXPECT_EQ(r.session.state(), ServerSession::State::Closed);
 }
+
+TEST(ServerSession, EndsTheSessionOfAClientGoneSilent)
+{
+    Rig r;
+    r.open();
+    r.feed(command(cmd::VEL, 300));
+    r.run(1.0);
+    r.run(9.0, /*client_talks=*/false);  // past the 8 s ARIA itself would wait
+    EXPECT_EQ(r.session.state(), ServerSession::State::Closed) << "the robot is free for the next client";
+    EXPECT_NEAR(r.sim.state().velocity, 0.0, 1e-9);
+
+    Rig stranger;  // connects and never speaks the protocol
+    stranger.run(9.0, /*client_talks=*/false);
+    EXPECT_EQ(stranger.session.state(), ServerSession::State::Closed);
+}

@@ -8,6 +8,7 @@
 //   rawlog:FILE                     replay a recording
 #pragma once
 
+#include <marco/core/Diagnostic.h>
 #include <marco/pioneer/Client.h>
 #include <marco/robot/Robot.h>
 #include <marco/sim/SimParams.h>
@@ -43,8 +44,10 @@ struct OpenOptions
     pioneer::ClientParams client;
 };
 
-/** The Robot at an address. Bad maps and rawlogs throw core::InputError naming the file;
- *  a network robot is returned unconnected (update() connects). */
-std::unique_ptr<robot::Robot> openRobot(const RobotAddress& address, const OpenOptions& options);
+/** The Robot at an address. Bad maps and rawlogs throw core::InputError naming the file, and
+ *  a map's warnings go to `warnings`; a network robot is returned unconnected (update()
+ *  connects). */
+std::unique_ptr<robot::Robot> openRobot(const RobotAddress& address, const OpenOptions& options,
+                                        core::Diagnostics* warnings = nullptr);
 
 }  // namespace marco::connect

@@ -56,7 +56,7 @@ public:
     robot::RobotState state() const override { return m_state; }
     std::vector<robot::RobotEvent> takeEvents() override;
 
-    /** Sends CLOSE and closes the link (no reconnection until update() after open()). */
+    /** Sends ENABLE 0 and CLOSE and closes the link, for good (update() will not reopen it). */
     void disconnect();
     const Identity& identity() const { return m_identity; }
     const ParseStats& parseStats() const { return m_parser.stats(); }
@@ -66,6 +66,7 @@ public:
 private:
     enum class Phase { Closed, Sync0, Sync1, Sync2, Opening, Connected };
     void send(const Packet& p);
+    void sendCommand(const Packet& p);  //!< only while connected
     void handle(const Packet& p);
     void onSip(const StandardSip& s);
     void lose(const std::string& why);
@@ -91,6 +92,7 @@ private:
     mrpt::math::TPose2D m_robotOdometry;  //!< m, m, rad in the robot's frame
     mrpt::math::TPose2D m_frame;          //!< our odometric frame = m_frame ⊕ robot's
     double m_cycle{0.1};
+    int m_syncTries{0};
     std::uint64_t m_sips{0}, m_connections{0};
 };
 

@@ -78,6 +78,7 @@ struct StandardSip
     // the optional tail, as far as this project sends it
     unsigned battery_x10{0};   //!< decivolts again (the "real" voltage)
     int rotational_velocity{0};  //!< 0.1 deg/s
+    bool has_rotational_velocity{false};  //!< decoded: the SIP carried it (older ones do not)
 };
 constexpr unsigned kFlagMotors = 0x01, kFlagSonars = 0x1E;
 

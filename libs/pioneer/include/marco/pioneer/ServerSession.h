@@ -24,6 +24,7 @@ struct ServerParams
     Identity identity;          //!< what SYNC2 answers (name, type, subtype)
     double sip_period{0.1};     //!< s of robot time between SIPs
     double watchdog{2.0};       //!< s without any packet before the robot is stopped
+    double client_timeout{8.0}; //!< s without any packet before the session ends (ARIA's own limit)
     double frame_timeout{0.1};  //!< s: a frame with a gap this long is dropped as truncated
 };
 
@@ -42,7 +43,8 @@ public:
 
     /** Bytes from the client, arrived at robot time `now` (s). */
     void receive(const std::uint8_t* bytes, std::size_t count, double now);
-    /** Time passes: SIPs when due, the watchdog. */
+    /** Time passes: SIPs when due, the watchdog, and the end of a session whose client has
+     *  said nothing for client_timeout. */
     void tick(double now);
     /** What to send to the client, since the last call. */
     std::vector<std::uint8_t> takeOutput();
@@ -68,6 +70,7 @@ private:
     std::vector<std::uint8_t> m_out;
     double m_lastPacket{0}, m_lastBytes{0}, m_nextSip{0}, m_lastSipTime{-1};
     bool m_watchdogTripped{false};
+    bool m_ticked{false};
     int m_bumpStall{0};  //!< BUMPSTALL: 1 front, 2 rear, 3 both
     std::uint64_t m_badCommands{0}, m_ignoredCommands{0}, m_watchdogStops{0}, m_sips{0};
 };

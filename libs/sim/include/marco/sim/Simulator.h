@@ -10,9 +10,10 @@
 //   MRPT's cone model (COccupancyGridMap2D::sonarSimulator) for the nearest echo in the lobe,
 //   then range noise, lost echoes off surfaces met at a grazing angle, and the odd
 //   multi-bounce reading that comes back too long.
-// - Contact: a step that would put any obstacle cell inside the robot's body is not taken:
-//   the robot stops, the bumper segments that touch are set, and the wheels stall while
-//   they are commanded. Movable objects (code 003) can be moved while it runs.
+// - Contact: the robot's body (the 2-DX's 44 x 38 cm rectangle) never overlaps an obstacle
+//   cell: a step that would is cut short where the body still fits (bisection), the robot
+//   stops there, the bumper segments that touch are set, and the wheels stall while they are
+//   commanded. Movable objects (code 003) can be moved while it runs.
 #pragma once
 
 #include <marco/map/Rasterizer.h>

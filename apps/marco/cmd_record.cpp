@@ -73,7 +73,10 @@ int record(const Invocation& inv)
         {
             inv.err << w.str() << "\n";
         }
-        rawlog::Recorder recorder(outArg.getValue());
+        rawlog::RecorderParams recording;
+        recording.sonar_max_range = robot->info().sonar_max_range;
+        recording.sonar_cone = robot->info().sonar_cone;
+        rawlog::Recorder recorder(outArg.getValue(), recording);
 
         using Clock = std::chrono::steady_clock;
         // simulations and replays run on their own clock, as fast as they are stepped

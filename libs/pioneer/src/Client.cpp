@@ -47,7 +47,8 @@ Client::Client(std::unique_ptr<ByteStream> stream, const ClientParams& params, s
     m_info.top_velocity = robot::pioneer2dx::kTopVelocity;
     for (int id = 0; id < robot::pioneer2dx::kSonarCount; ++id)
     {
-        m_state.sonars.push_back({id, m_info.sonar_poses[static_cast<std::size_t>(id)], m_info.sonar_max_range, false, 0});
+        m_state.sonars.push_back({id, m_info.sonar_poses[static_cast<std::size_t>(id)], m_info.sonar_max_range, false,
+                                  -1.0});  // (not heard from yet)
     }
 }
 

@@ -8,9 +8,45 @@
 
 #include <filesystem>
 #include <limits>
+#include <stdexcept>
 
 namespace marco::rawlog
 {
+namespace
+{
+struct CutOff : std::runtime_error
+{
+    CutOff() : std::runtime_error("the rawlog ends inside a record") {}
+};
+
+/** The file, read only in full: MRPT's deserialisation takes a short read as data (and then
+ *  allocated and read garbage on files cut in the middle of a record), so a short read
+ *  throws here instead. Counts what it has read. */
+class StrictInput final : public mrpt::io::CStream
+{
+public:
+    explicit StrictInput(mrpt::io::CFileGZInputStream& in) : m_in(in) {}
+    std::size_t Read(void* buffer, std::size_t count) override
+    {
+        const std::size_t got = m_in.Read(buffer, count);
+        m_consumed += got;
+        if (got < count)
+        {
+            throw CutOff();
+        }
+        return got;
+    }
+    std::size_t Write(const void*, std::size_t) override { throw std::logic_error("read-only"); }
+    std::uint64_t Seek(std::int64_t, CStream::TSeekOrigin) override { throw std::logic_error("not seekable"); }
+    std::uint64_t getTotalBytesCount() const override { return m_in.getTotalBytesCount(); }
+    std::uint64_t getPosition() const override { return m_consumed; }
+
+private:
+    mrpt::io::CFileGZInputStream& m_in;
+    std::uint64_t m_consumed{0};
+};
+}  // namespace
+
 ReadResult readRawlog(const std::string& path)
 {
     if (!std::filesystem::is_regular_file(path))
@@ -23,7 +59,8 @@ ReadResult readRawlog(const std::string& path)
         throw core::InputError(path, 0, "cannot open the rawlog");
     }
     ReadResult r;
-    auto arch = mrpt::serialization::archiveFrom(file);
+    StrictInput strict(file);
+    auto arch = mrpt::serialization::archiveFrom(strict);
     double first = std::numeric_limits<double>::quiet_NaN(), last = first;
     std::vector<std::pair<mrpt::Clock::time_point, Entry>> stamped;
     const auto add = [&](mrpt::Clock::time_point t, Entry e) {
@@ -38,18 +75,19 @@ ReadResult readRawlog(const std::string& path)
     while (true)
     {
         mrpt::serialization::CSerializable::Ptr obj;
+        const std::uint64_t recordStart = strict.getPosition();
         try
         {
             obj = arch.ReadObject();
         }
-        catch (const mrpt::serialization::CExceptionEOF&)
-        {
-            break;  // the end, cleanly
-        }
         catch (const std::exception&)
         {
-            r.error = path + ": the file ends inside a record (or is damaged) after " + std::to_string(r.records) +
-                      " complete records; those are kept";
+            // nothing of a new record read: the clean end; else a cut-off or damaged record
+            if (strict.getPosition() != recordStart)
+            {
+                r.error = path + ": the file ends inside a record (or is damaged) after " + std::to_string(r.records) +
+                          " complete records; those are kept";
+            }
             break;
         }
         if (!obj)

@@ -35,7 +35,8 @@ Recorder::~Recorder()
 
 mrpt::Clock::time_point Recorder::stamp(double robot_time) const
 {
-    return m_start + std::chrono::duration_cast<mrpt::Clock::duration>(std::chrono::duration<double>(robot_time));
+    const double since = robot_time - m_firstTime.value_or(robot_time);
+    return m_start + std::chrono::duration_cast<mrpt::Clock::duration>(std::chrono::duration<double>(since));
 }
 
 void Recorder::write(const mrpt::serialization::CSerializable& obj)
@@ -55,6 +56,10 @@ void Recorder::write(const mrpt::serialization::CSerializable& obj)
 
 void Recorder::record(const robot::RobotState& s)
 {
+    if (!m_firstTime)
+    {
+        m_firstTime = s.time;
+    }
     const auto t = stamp(s.time);
     if (s.time - m_lastOdometry >= m_params.odometry_period - 1e-9)
     {
@@ -82,8 +87,8 @@ void Recorder::record(const robot::RobotState& s)
     sonar.sensorLabel = "SONAR";
     sonar.timestamp = t;
     sonar.minSensorDistance = static_cast<float>(dx::kSonarMinRange);
-    sonar.maxSensorDistance = static_cast<float>(dx::kSonarMaxRange);
-    sonar.sensorConeApperture = static_cast<float>(mrpt::DEG2RAD(25.0));
+    sonar.maxSensorDistance = static_cast<float>(m_params.sonar_max_range);
+    sonar.sensorConeApperture = static_cast<float>(m_params.sonar_cone);
     for (std::size_t i = 0; i < s.sonars.size(); ++i)
     {
         const auto& r = s.sonars[i];
@@ -93,7 +98,7 @@ void Recorder::record(const robot::RobotState& s)
             mrpt::obs::CObservationRange::TMeasurement m;
             m.sensorID = static_cast<std::uint16_t>(r.id);
             m.sensorPose = mrpt::math::TPose3D(r.sensor_pose.x, r.sensor_pose.y, 0, r.sensor_pose.phi, 0, 0);
-            m.sensedDistance = static_cast<float>(r.echo ? r.range : dx::kSonarMaxRange);
+            m.sensedDistance = static_cast<float>(r.echo ? r.range : m_params.sonar_max_range);
             sonar.sensedData.push_back(m);
         }
     }

@@ -80,7 +80,14 @@ void ReplayRobot::apply(const Entry& e)
     {
         if (const auto move = std::dynamic_pointer_cast<mrpt::obs::CActionRobotMovement2D>(e.action))
         {
-            moveTo(compose(m_recorded, move->rawOdometryIncrementReading.asTPose()));
+            // the raw odometry increment, or, when the motion was estimated otherwise (scan
+            // matching), the estimate's mean
+            mrpt::math::TPose2D step = move->rawOdometryIncrementReading.asTPose();
+            if (step == mrpt::math::TPose2D() && move->poseChange.get_ptr())
+            {
+                step = move->poseChange->getMeanVal().asTPose();
+            }
+            moveTo(compose(m_recorded, step));
         }
         return;
     }

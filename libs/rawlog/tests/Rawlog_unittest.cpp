@@ -22,8 +22,8 @@ fs::path tempFile(const std::string& name)
     return dir / name;
 }
 
-/** 5 s of the simulator driving 0.2 m/s, recorded; returns its last state. */
-robot::RobotState recordDrive(const fs::path& file)
+/** Seconds of the simulator driving 0.2 m/s, recorded; returns its last state. */
+robot::RobotState recordDrive(const fs::path& file, int tenths = 50)
 {
     map::World w;
     w.outline = map::rectangleObject("room", map::ObjectCode::Outline, 0, 0, 8, 6);
@@ -31,7 +31,7 @@ robot::RobotState recordDrive(const fs::path& file)
     rawlog::Recorder rec(file.string());
     sim.setVelocity(0.2);
     robot::RobotState s = sim.state();
-    for (int k = 0; k < 50; ++k)
+    for (int k = 0; k < tenths; ++k)
     {
         s = sim.update(0.1);
         rec.record(s);
@@ -93,6 +93,31 @@ TEST(Rawlog, AKilledRecorderLeavesAReadableFile)
         EXPECT_EQ(r.entries.size() > 0, true);
     }
     EXPECT_THROW(rawlog::readRawlog(tempFile("none.rawlog").string()), core::InputError);
+}
+
+TEST(Rawlog, ACutAtAnyByteKeepsEveryCompleteRecord)
+{
+    // every prefix of a short recording: never a crash; the complete records all read back,
+    // and a cut inside a record is reported
+    const fs::path file = tempFile("every_cut.rawlog");
+    recordDrive(file, 3);
+    std::ifstream in(file, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const auto full = rawlog::readRawlog(file.string());
+    ASSERT_FALSE(full.error);
+    std::size_t previous = 0, reported = 0;
+    const fs::path part = tempFile("every_cut_part.rawlog");
+    for (std::size_t n = 1; n < bytes.size(); ++n)
+    {
+        std::ofstream(part, std::ios::binary | std::ios::trunc).write(bytes.data(), static_cast<std::streamsize>(n));
+        const auto r = rawlog::readRawlog(part.string());
+        EXPECT_GE(r.records, previous) << "a longer prefix never reads fewer records (cut at " << n << ")";
+        EXPECT_LT(r.records, full.records);
+        previous = r.records;
+        reported += r.error.has_value();
+    }
+    EXPECT_EQ(previous, full.records - 1) << "one byte short: all but the last record";
+    EXPECT_GT(reported, bytes.size() * 9 / 10) << "nearly every cut falls inside a record and says so";
 }
 
 TEST(Rawlog, ReplaysMrptsOwnDataset)

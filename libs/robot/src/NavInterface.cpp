@@ -9,7 +9,11 @@
 
 namespace marco::robot
 {
-NavInterface::NavInterface(Robot& robot, int arc_points) : m_robot(robot), m_arcPoints(std::max(1, arc_points)) {}
+NavInterface::NavInterface(Robot& robot, int arc_points, double arc_width, double memory)
+    : m_robot(robot), m_arcPoints(std::max(1, arc_points)), m_arcWidth(std::clamp(arc_width, 0.0, 1.0)),
+      m_memory(std::max(0.0, memory))
+{
+}
 
 bool NavInterface::getCurrentPoseAndSpeeds(mrpt::math::TPose2D& pose, mrpt::math::TTwist2D& velocity_global,
                                            mrpt::system::TTimeStamp& timestamp, mrpt::math::TPose2D& odometry,
@@ -58,10 +62,31 @@ mrpt::kinematics::CVehicleVelCmd::Ptr NavInterface::getStopCmd()
 bool NavInterface::senseObstacles(mrpt::maps::CSimplePointsMap& obstacles, mrpt::system::TTimeStamp& timestamp)
 {
     const RobotState s = m_robot.state();
-    obstacles.clear();
-    for (const auto& p : sonarEchoPoints(s, m_robot.info().sonar_cone, m_arcPoints))
+    const double c = std::cos(s.odometry.phi), sn = std::sin(s.odometry.phi);
+    // new firings into the memory, in the odometric frame
+    m_seen.resize(s.sonars.size(), -1e300);
+    RobotState fresh;
+    for (std::size_t i = 0; i < s.sonars.size(); ++i)
     {
-        obstacles.insertPoint(static_cast<float>(p.x), static_cast<float>(p.y));
+        if (s.sonars[i].time > m_seen[i])
+        {
+            m_seen[i] = s.sonars[i].time;
+            fresh.sonars.push_back(s.sonars[i]);
+        }
+    }
+    for (const auto& p : sonarEchoPoints(fresh, m_arcWidth * m_robot.info().sonar_cone, m_arcPoints))
+    {
+        m_echoes.push_back({s.time, {s.odometry.x + c * p.x - sn * p.y, s.odometry.y + sn * p.x + c * p.y}});
+    }
+    m_echoes.erase(std::remove_if(m_echoes.begin(), m_echoes.end(),
+                                  [&](const Echo& e) { return e.time < s.time - m_memory || !s.sonars_enabled; }),
+                   m_echoes.end());
+    // and out of it, in the robot's frame now
+    obstacles.clear();
+    for (const auto& e : m_echoes)
+    {
+        const double dx = e.point.x - s.odometry.x, dy = e.point.y - s.odometry.y;
+        obstacles.insertPoint(static_cast<float>(c * dx + sn * dy), static_cast<float>(-sn * dx + c * dy));
     }
     timestamp = mrpt::Clock::fromDouble(s.time);
     return true;

@@ -113,6 +113,7 @@ TEST(NavInterface, ObstaclesAreTheSonarEchoesInTheRobotFrame)
     r.s.sonars[3].echo = true;
     r.s.sonars[0].range = 0.5;  // left side
     r.s.sonars[0].echo = true;
+    r.s.sonars_enabled = true;
     NavInterface nav(r, /*arc_points=*/1);
     mrpt::maps::CSimplePointsMap points;
     mrpt::system::TTimeStamp t;

@@ -48,8 +48,9 @@ void MotionControl::move(double distance, const mrpt::math::TPose2D& from)
 {
     m_emergency = false;
     m_trans = Translation::Position;
-    m_moveFrom = from;
+    m_lastPose = from;
     m_moveDistance = distance;
+    m_moveLeft = distance;
 }
 
 void MotionControl::setRotationalVelocity(double w)
@@ -64,7 +65,7 @@ void MotionControl::setHeading(double heading)
     m_emergency = false;
     m_rot = Rotation::Heading;
     m_heading = mrpt::math::wrapToPi(heading);
-    m_headingSign = 0;  // set at the first step, from the error then
+    m_turnStarted = false;  // the turn to make is measured at the first step
 }
 
 void MotionControl::setWheelVelocities(double left, double right)
@@ -95,12 +96,13 @@ MotionControl::Speeds MotionControl::step(const mrpt::math::TPose2D& odometry, c
     double vTarget = std::clamp(m_v, -L.max_velocity, L.max_velocity);
     if (m_trans == Translation::Position)
     {
-        // distance still to go, measured along the heading the move started with
-        const double c = std::cos(m_moveFrom.phi), s = std::sin(m_moveFrom.phi);
-        const double covered = (odometry.x - m_moveFrom.x) * c + (odometry.y - m_moveFrom.y) * s;
-        const double remaining = m_moveDistance - covered;
+        // distance still to go: the distance actually travelled (forward positive) is taken off,
+        // so a turn during the move does not change how far it goes
+        const double c = std::cos(m_lastPose.phi), s = std::sin(m_lastPose.phi);
+        m_moveLeft -= (odometry.x - m_lastPose.x) * c + (odometry.y - m_lastPose.y) * s;
+        m_lastPose = odometry;
         // done when there, or past it (then brake rather than back up)
-        if (remaining * std::copysign(1.0, m_moveDistance) < kDistanceTolerance)
+        if (m_moveLeft * std::copysign(1.0, m_moveDistance) < kDistanceTolerance)
         {
             m_trans = Translation::Velocity;
             m_v = 0;
@@ -108,18 +110,25 @@ MotionControl::Speeds MotionControl::step(const mrpt::math::TPose2D& odometry, c
         }
         else
         {
-            vTarget = approach(remaining, L.deceleration, L.max_velocity, dt);
+            vTarget = approach(m_moveLeft, L.deceleration, L.max_velocity, dt);
         }
     }
     double wTarget = std::clamp(m_w, -L.max_rotational_velocity, L.max_rotational_velocity);
     if (m_rot == Rotation::Heading)
     {
-        const double error = mrpt::math::wrapToPi(m_heading - odometry.phi);
-        if (m_headingSign == 0)
+        // the angle still to turn, kept by adding up the turning done (not re-measured against
+        // the target, which flips sign across ±180 degrees)
+        if (!m_turnStarted)
         {
-            m_headingSign = error >= 0 ? 1 : -1;
+            m_turnStarted = true;
+            m_turnTotal = m_turnLeft = mrpt::math::wrapToPi(m_heading - odometry.phi);
         }
-        if (std::abs(error) < kHeadingTolerance || (m_headingSign != 0 && error * m_headingSign < 0))
+        else
+        {
+            m_turnLeft -= mrpt::math::wrapToPi(odometry.phi - m_lastHeading);
+        }
+        m_lastHeading = odometry.phi;
+        if (std::abs(m_turnLeft) < kHeadingTolerance || m_turnLeft * m_turnTotal < 0)
         {
             m_rot = Rotation::Velocity;
             m_w = 0;
@@ -127,7 +136,7 @@ MotionControl::Speeds MotionControl::step(const mrpt::math::TPose2D& odometry, c
         }
         else
         {
-            wTarget = approach(error, L.rotational_deceleration, L.max_rotational_velocity, dt);
+            wTarget = approach(m_turnLeft, L.rotational_deceleration, L.max_rotational_velocity, dt);
         }
     }
     return {ramp(current.v, vTarget, L.acceleration, L.deceleration, dt),

@@ -4,7 +4,6 @@
 #include <marco/sim/Simulator.h>
 #include <mrpt/kinematics/CVehicleSimul_DiffDriven.h>
 #include <mrpt/math/wrap2pi.h>
-#include <mrpt/obs/CObservationRange.h>
 #include <mrpt/poses/CPose2D.h>
 
 #include <opencv2/imgproc.hpp>
@@ -27,6 +26,7 @@ constexpr float kObstacleBelow = 0.5f;  //!< a cell whose free probability is lo
  *  and take 0 or anything beyond the range as no echo (measured: 5 m gave 4 m). */
 constexpr double kRayReach = 0.8;
 constexpr double kNoiseChunk = 0.01;  //!< m of travel per draw of the odometry's error rates
+constexpr double kConeRayStepDeg = 1.0;  //!< rays across a sonar's cone at most this far apart
 
 std::string mm(double m) { return core::formatNumber(m * 1000.0, 0); }
 }  // namespace
@@ -37,6 +37,7 @@ Simulator::Simulator(map::World world, const SimParams& params, std::optional<TP
       m_control(params.limits(), dx::kAxleLength), m_rng(params.seed), m_sonarPoses(dx::sonarPoses())
 {
     m_params.validate();
+    setLimits(m_params.limits());
     rasterizeWorld();
     m_vehicle->setOdometryErrors(false);  // our own model below: MRPT's perturbs the ground truth
     const TPose2D s = start ? *start : m_world.start.value_or(TPose2D{});
@@ -53,7 +54,7 @@ Simulator::Simulator(map::World world, const SimParams& params, std::optional<TP
     for (int id = 0; id < dx::kSonarCount; ++id)
     {
         m_sonars.push_back({id, m_sonarPoses[static_cast<std::size_t>(id)], m_params.sonar_max_range_mm / 1000.0,
-                            false, 0.0});
+                            false, -1.0});  // (time -1: not fired yet)
     }
     m_motors = m_params.motors_enabled;
     m_sonarsOn = m_params.sonars_enabled;
@@ -76,7 +77,9 @@ void Simulator::rasterizeWorld()
         {
             const bool obstacle = g.getCell(i, j) < kObstacleBelow;
             m_obstacle[static_cast<std::size_t>(j) * g.getSizeX() + i] = obstacle ? 1 : 0;
-            free.at<std::uint8_t>(static_cast<int>(j), static_cast<int>(i)) = obstacle ? 0 : 1;
+            // (the grid's edge counts as an obstacle for the distances: beyond it is one too)
+            const bool edge = i == 0 || j == 0 || i + 1 == g.getSizeX() || j + 1 == g.getSizeY();
+            free.at<std::uint8_t>(static_cast<int>(j), static_cast<int>(i)) = obstacle || edge ? 0 : 1;
         }
     }
     // distance of every cell to the nearest obstacle: far from everything, no contact test
@@ -121,8 +124,15 @@ void Simulator::emergencyStop() { m_control.emergencyStop(); }
 
 void Simulator::setLimits(const robot::MotionLimits& limits)
 {
+    // what the motors can do: speeds up to the top ones, accelerations that do stop the robot
     robot::MotionLimits l = limits;
-    l.max_velocity = std::clamp(l.max_velocity, 0.0, dx::kTopVelocity);
+    const auto sane = [](double v, double lo, double hi) { return std::isfinite(v) ? std::clamp(v, lo, hi) : hi; };
+    l.max_velocity = sane(l.max_velocity, 0.0, dx::kTopVelocity);
+    l.max_rotational_velocity = sane(l.max_rotational_velocity, 0.0, dx::kTopRotationalVelocity);
+    l.acceleration = sane(l.acceleration, 0.01, 10.0);
+    l.deceleration = sane(l.deceleration, 0.01, 10.0);
+    l.rotational_acceleration = sane(l.rotational_acceleration, 0.01, 50.0);
+    l.rotational_deceleration = sane(l.rotational_deceleration, 0.01, 50.0);
     m_control.setLimits(l);
 }
 
@@ -186,9 +196,11 @@ std::vector<TPoint2D> Simulator::contacts(const TPose2D& pose, bool first_only) 
         }
     }
     const double c = std::cos(pose.phi), s = std::sin(pose.phi);
-    // the body grown by half a cell: a cell that overlaps it at all has its centre in there
-    const double x0 = dx::kBodyRear - 0.5 * res, x1 = dx::kBodyFront + 0.5 * res;
-    const double y1 = 0.5 * dx::kWidth + 0.5 * res, y0 = -y1;
+    // the body grown by half a cell's diagonal: a cell that overlaps it at all, however the
+    // robot is turned, has its centre in there
+    const double grow = 0.5 * std::sqrt(2.0) * res;
+    const double x0 = dx::kBodyRear - grow, x1 = dx::kBodyFront + grow;
+    const double y1 = 0.5 * dx::kWidth + grow, y0 = -y1;
     double wx0 = 1e18, wx1 = -1e18, wy0 = 1e18, wy1 = -1e18;
     for (const double lx : {x0, x1})
     {
@@ -246,66 +258,57 @@ void Simulator::fireSonar(int id)
     const TPose2D gt = groundTruth();
     const TPose2D& sp = m_sonarPoses[static_cast<std::size_t>(id)];
     const double minRange = m_params.sonar_min_range_mm / 1000.0, maxRange = m_params.sonar_max_range_mm / 1000.0;
-    mrpt::obs::CObservationRange obs;
-    obs.minSensorDistance = static_cast<float>(minRange);
-    obs.maxSensorDistance = static_cast<float>(maxRange / kRayReach);
-    obs.sensorConeApperture = static_cast<float>(mrpt::DEG2RAD(m_params.sonar_cone_deg));
-    mrpt::obs::CObservationRange::TMeasurement m;
-    m.sensorID = static_cast<std::uint16_t>(id);
-    m.sensorPose = mrpt::math::TPose3D(sp.x, sp.y, 0, sp.phi, 0, 0);
-    obs.sensedData.push_back(m);
-    m_raster.grid.sonarSimulator(obs, mrpt::poses::CPose2D(gt), kObstacleBelow, 0.0f, 0.0f);
-    double range = obs.sensedData.front().sensedDistance;
-    bool echo = range > 0 && range < maxRange;
+
+    // the cone: a fan of MRPT's grid rays at most 1 degree apart, the nearest hit answering.
+    // (MRPT's own sonarSimulator keeps a reading only when the cone's first ray hits, so a
+    // post straight ahead in an open room read "no echo".)
+    const double c = std::cos(gt.phi), s = std::sin(gt.phi);
+    const double sx = gt.x + c * sp.x - s * sp.y, sy = gt.y + s * sp.x + c * sp.y, heading = gt.phi + sp.phi;
+    const double half = 0.5 * mrpt::DEG2RAD(m_params.sonar_cone_deg);
+    const int rays = std::max(3, static_cast<int>(std::ceil(m_params.sonar_cone_deg / kConeRayStepDeg)) + 1);
+    m_fanHits.resize(static_cast<std::size_t>(rays));
+    m_fanRanges.assign(static_cast<std::size_t>(rays), -1.0);
+    int best = -1;
+    const auto angleOf = [&](int k) { return heading - half + 2.0 * half * k / (rays - 1); };
+    for (int k = 0; k < rays; ++k)
+    {
+        const double angle = angleOf(k);
+        float r = 0;
+        bool valid = false;
+        m_raster.grid.simulateScanRay(sx, sy, angle, r, valid, maxRange / kRayReach, kObstacleBelow, 0, 0);
+        if (valid && r < maxRange)
+        {
+            m_fanRanges[static_cast<std::size_t>(k)] = r;
+            m_fanHits[static_cast<std::size_t>(k)] = {sx + r * std::cos(angle), sy + r * std::sin(angle)};
+            if (best < 0 || r < m_fanRanges[static_cast<std::size_t>(best)])
+            {
+                best = k;
+            }
+        }
+    }
+    bool echo = best >= 0;
+    double range = echo ? m_fanRanges[static_cast<std::size_t>(best)] : maxRange;
 
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     std::normal_distribution<double> normal(0.0, 1.0);
     if (echo)
     {
-        // which part of the lobe answered, and at what angle to its surface: a fan of rays
-        // across the cone finds the one that reads the echo's range, its neighbours the
-        // surface there
-        const double c = std::cos(gt.phi), s = std::sin(gt.phi);
-        const double sx = gt.x + c * sp.x - s * sp.y, sy = gt.y + s * sp.x + c * sp.y, heading = gt.phi + sp.phi;
-        const double half = 0.5 * mrpt::DEG2RAD(m_params.sonar_cone_deg);
-        const int rays = std::max(3, static_cast<int>(std::ceil(m_params.sonar_cone_deg / 2.5)) + 1);
-        std::vector<TPoint2D> hits(static_cast<std::size_t>(rays));
-        std::vector<double> ranges(static_cast<std::size_t>(rays), -1.0);
-        int best = -1;
-        for (int k = 0; k < rays; ++k)
+        // the surface that answered, from the hits beside it: met at a grazing angle, the
+        // sound glances off and never comes back
+        const int a = std::max(0, best - 1), b = std::min(rays - 1, best + 1);
+        const double ra = m_fanRanges[static_cast<std::size_t>(a)], rb = m_fanRanges[static_cast<std::size_t>(b)];
+        const double rk = m_fanRanges[static_cast<std::size_t>(best)];
+        if (ra > 0 && rb > 0 && std::abs(ra - rk) < 0.25 * rk + 0.05 && std::abs(rb - rk) < 0.25 * rk + 0.05)
         {
-            const double angle = heading - half + 2.0 * half * k / (rays - 1);
-            float r = 0;
-            bool valid = false;
-            m_raster.grid.simulateScanRay(sx, sy, angle, r, valid, maxRange / kRayReach, kObstacleBelow, 0, 0);
-            if (valid)
+            const TPoint2D d = m_fanHits[static_cast<std::size_t>(b)] - m_fanHits[static_cast<std::size_t>(a)];
+            const double len = d.norm();
+            const double angle = angleOf(best);
+            if (len > 1e-9)
             {
-                ranges[static_cast<std::size_t>(k)] = r;
-                hits[static_cast<std::size_t>(k)] = {sx + r * std::cos(angle), sy + r * std::sin(angle)};
-                if (best < 0 || std::abs(r - range) < std::abs(ranges[static_cast<std::size_t>(best)] - range))
+                const double along = std::abs(std::cos(angle) * d.x + std::sin(angle) * d.y) / len;
+                if (std::acos(std::min(1.0, along)) <= mrpt::DEG2RAD(m_params.sonar_grazing_deg))
                 {
-                    best = k;
-                }
-            }
-        }
-        if (best >= 0)
-        {
-            const int a = std::max(0, best - 1), b = std::min(rays - 1, best + 1);
-            const double ra = ranges[static_cast<std::size_t>(a)], rb = ranges[static_cast<std::size_t>(b)];
-            const double rk = ranges[static_cast<std::size_t>(best)];
-            // both neighbours on the same surface (not the edge of something else)
-            if (ra > 0 && rb > 0 && std::abs(ra - rk) < 0.25 * rk + 0.05 && std::abs(rb - rk) < 0.25 * rk + 0.05)
-            {
-                const TPoint2D d = hits[static_cast<std::size_t>(b)] - hits[static_cast<std::size_t>(a)];
-                const double len = d.norm();
-                const double angle = heading - half + 2.0 * half * best / (rays - 1);
-                if (len > 1e-9)
-                {
-                    const double along = std::abs(std::cos(angle) * d.x + std::sin(angle) * d.y) / len;
-                    if (std::acos(std::min(1.0, along)) <= mrpt::DEG2RAD(m_params.sonar_grazing_deg))
-                    {
-                        echo = false;  // it glances off and never comes back
-                    }
+                    echo = false;
                 }
             }
         }
@@ -335,23 +338,48 @@ void Simulator::stepOnce(double h)
     m_vehicleClock += h;
     m_vehicle->simulateOneTimeStep(std::max(0.0, m_vehicleClock - m_vehicle->getTime()));
     TPose2D after = groundTruth();
-    const auto touch = contacts(after, false);
-    if (!touch.empty())
+    const auto between = [&](double t) {
+        return TPose2D(before.x + t * (after.x - before.x), before.y + t * (after.y - before.y),
+                       mrpt::math::wrapToPi(before.phi + t * mrpt::math::wrapToPi(after.phi - before.phi)));
+    };
+    // contact is looked for along the step, at poses where no point of the body has moved
+    // more than half a cell (a corner must not jump past a thin post); when the robot already
+    // overlaps something (put there, or an object moved onto it), any motion that does not
+    // make the overlap worse is allowed
+    const double res = m_raster.grid.getResolution();
+    const double reach = std::hypot(std::max(dx::kBodyFront, -dx::kBodyRear), 0.5 * dx::kWidth);
+    const double travel = std::hypot(after.x - before.x, after.y - before.y) +
+                          std::abs(mrpt::math::wrapToPi(after.phi - before.phi)) * reach;
+    const int checks = std::max(1, static_cast<int>(std::ceil(travel / (0.5 * res))));
+    const std::size_t overlapBefore = bodyCollides(before) ? contacts(before, false).size() : 0;
+    const auto blocked = [&](double t) {
+        return overlapBefore == 0 ? bodyCollides(between(t)) : contacts(between(t), false).size() > overlapBefore;
+    };
+    double free = 0, stop = 1;  // the last pose that fits, and the first that does not
+    bool hit = false;
+    for (int k = 1; k <= checks && !hit; ++k)
     {
-        // the body would overlap an obstacle: the robot goes only as far as it fits (found by
-        // bisection, to a thousandth of the step), the bumpers that touch close
-        const auto between = [&](double t) {
-            return TPose2D(before.x + t * (after.x - before.x), before.y + t * (after.y - before.y),
-                           before.phi + t * mrpt::math::wrapToPi(after.phi - before.phi));
-        };
-        double lo = 0, hi = 1;
-        for (int k = 0; k < 10; ++k)
+        const double t = static_cast<double>(k) / checks;
+        if (blocked(t))
         {
-            const double mid = 0.5 * (lo + hi);
-            (bodyCollides(between(mid)) ? hi : lo) = mid;
+            // the robot goes only as far as it fits: bisection within this sub-step
+            stop = t;
+            for (int it = 0; it < 8; ++it)
+            {
+                const double mid = 0.5 * (free + stop);
+                (blocked(mid) ? stop : free) = mid;
+            }
+            hit = true;
         }
-        after = between(lo);
-        after.phi = mrpt::math::wrapToPi(after.phi);
+        else
+        {
+            free = t;
+        }
+    }
+    const auto touch = hit ? contacts(between(stop), false) : std::vector<TPoint2D>{};
+    if (hit)
+    {
+        after = between(free);
         m_vehicle->setCurrentGTPose(after);
         const bool wasTouching = m_bumpers.any();
         m_bumpers = {};
@@ -438,9 +466,9 @@ void Simulator::stepOnce(double h)
 
 robot::RobotState Simulator::update(double dt)
 {
-    if (!(dt >= 0))
+    if (!(dt >= 0) || !std::isfinite(dt))
     {
-        throw std::invalid_argument("the simulator cannot step a negative or undefined time");
+        throw std::invalid_argument("the simulator steps a finite, non-negative time");
     }
     const double h = m_params.step_ms / 1000.0;
     m_pending += dt;

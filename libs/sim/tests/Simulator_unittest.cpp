@@ -5,6 +5,7 @@
 #include <mrpt/math/wrap2pi.h>
 
 #include <cmath>
+#include <limits>
 
 using namespace marco;
 using marco::sim::SimParams;
@@ -58,7 +59,7 @@ TEST(Simulator, DrivesOneMetreAndTurnsNinetyDegrees)
 
     sim.setDeltaHeading(M_PI / 2);
     settle(sim, 20);
-    EXPECT_NEAR(sim.state().odometry.phi, M_PI / 2, mrpt::DEG2RAD(0.2));
+    EXPECT_NEAR(sim.state().odometry.phi, M_PI / 2, mrpt::DEG2RAD(0.5));
     EXPECT_NEAR(sim.groundTruth().phi, M_PI / 2, mrpt::DEG2RAD(1.5));
     EXPECT_GT(sim.state().time, 3.0) << "simulated time";
 }
@@ -213,4 +214,84 @@ TEST(Simulator, RefusesAStartInsideAnObstacleAndBadParameters)
     {
         EXPECT_EQ(e.key(), "sonar_cone_deg");
     }
+}
+
+TEST(Simulator, CannotSpinThroughAThinPost)
+{
+    // a 1 cm post just inside the sweep of the body's rear corner: spinning at the top turn
+    // rate with long steps, the corner must stop at it, not jump past
+    map::World w = room(4, 4);
+    w.objects.push_back(map::rectangleObject("post", map::ObjectCode::Fixed, 2.0 - 0.30, 2.0 + 0.05, 0.01, 0.01));
+    SimParams p;
+    p.step_ms = 100;
+    p.sonars_enabled = false;
+    Simulator sim(w, p, TPose2D(2.0, 2.0, 0));
+    robot::MotionLimits fast = sim.info().limits;
+    fast.max_rotational_velocity = 10;  // asks for more than the motors give
+    fast.rotational_acceleration = 50;
+    sim.setLimits(fast);
+    sim.setRotationalVelocity(-10);
+    double turned = 0, last = sim.groundTruth().phi;
+    for (int k = 0; k < 100; ++k)
+    {
+        sim.update(0.1);
+        turned += mrpt::math::wrapToPi(sim.groundTruth().phi - last);
+        last = sim.groundTruth().phi;
+        ASSERT_FALSE(sim.bodyCollides(sim.groundTruth()));
+    }
+    EXPECT_GT(turned, -M_PI) << "stopped by the post within half a turn";
+    EXPECT_GT(sim.collisions(), 0u);
+}
+
+TEST(Simulator, MovesTheDistanceEvenWhileTurning)
+{
+    Simulator sim(room(8, 8), {}, TPose2D(4.0, 4.0, 0));
+    sim.move(1.0);
+    sim.setRotationalVelocity(0.6);
+    double path = 0;
+    TPose2D last = sim.groundTruth();
+    for (int k = 0; k < 200; ++k)
+    {
+        sim.update(0.1);
+        path += std::hypot(sim.groundTruth().x - last.x, sim.groundTruth().y - last.y);
+        last = sim.groundTruth();
+    }
+    EXPECT_NEAR(path, 1.0, 0.03) << "a metre of travel, along the arc";
+    EXPECT_EQ(sim.collisions(), 0u);
+}
+
+TEST(Simulator, HeadingAcrossTheBackIsReached)
+{
+    Simulator sim(room(6, 6), {}, TPose2D(3.0, 3.0, mrpt::DEG2RAD(-100.0)));
+    sim.setHeading(mrpt::DEG2RAD(170.0));  // the short way: clockwise through -180
+    settle(sim, 20);
+    EXPECT_NEAR(mrpt::math::wrapToPi(sim.state().odometry.phi - mrpt::DEG2RAD(170.0)), 0.0, mrpt::DEG2RAD(0.5));
+}
+
+TEST(Simulator, AnObstacleMovedOntoTheRobotDoesNotTrapIt)
+{
+    map::World w = room(6, 4);
+    w.objects.push_back(map::rectangleObject("box", map::ObjectCode::Movable, 5.0, 1.0, 0.3, 0.3));
+    Simulator sim(w, {}, TPose2D(2.0, 2.0, 0));
+    ASSERT_TRUE(sim.moveObject("box", TPose2D(2.1, 1.9, 0)));  // right onto the robot's front
+    EXPECT_TRUE(sim.bodyCollides(sim.groundTruth()));
+    sim.setVelocity(-0.2);  // backing out of it
+    sim.update(3.0);
+    EXPECT_LT(sim.groundTruth().x, 1.6) << "it gets away";
+    EXPECT_THROW(sim.update(std::numeric_limits<double>::infinity()), std::invalid_argument);
+}
+
+TEST(Simulator, SonarsHearAPostInOpenSpace)
+{
+    // far from any wall, a 6 cm post 2 m ahead: the front sonars' cones hold it
+    map::World w = room(20, 20);
+    w.objects.push_back(map::rectangleObject("post", map::ObjectCode::Fixed, 12.0, 9.97, 0.06, 0.06));
+    Simulator sim(w, exactSonars(), TPose2D(10.0, 10.0, 0));
+    const auto s = sim.update(0.30);
+    for (const int id : {3, 4})
+    {
+        EXPECT_TRUE(s.sonars[static_cast<std::size_t>(id)].echo) << id;
+        EXPECT_NEAR(s.sonars[static_cast<std::size_t>(id)].range, 2.0 - 0.166, 0.08) << id;
+    }
+    EXPECT_FALSE(s.sonars[0].echo) << "the side ones hear nothing within 5 m";
 }

@@ -3,7 +3,7 @@
 // and every MRPT tool read) [SPEC 9].
 //
 // What a recording holds, one observation per change, stamped with the recording's start
-// (wall clock) plus the robot's clock:
+// (wall clock) plus the robot's time since its first recorded state:
 // - "ODOMETRY": CObservationOdometry, every odometry_period: pose, and wheel velocities as the
 //   local twist (hasVelocities).
 // - "SONAR": CObservationRange, one per update with every sonar that fired since the last
@@ -39,6 +39,8 @@ struct RecorderParams
 {
     double odometry_period{0.1};  //!< s between odometry records
     double battery_period{1.0};   //!< s between battery records
+    double sonar_max_range{5.0};  //!< m: the robot's (RobotInfo::sonar_max_range)
+    double sonar_cone{0.436};     //!< rad: the robot's (RobotInfo::sonar_cone)
 };
 
 class Recorder
@@ -62,6 +64,7 @@ private:
     RecorderParams m_params;
     std::FILE* m_file;
     mrpt::Clock::time_point m_start;
+    std::optional<double> m_firstTime;  //!< the robot's clock at the first record
     std::size_t m_records{0};
     double m_lastOdometry{-1e9}, m_lastBattery{-1e9};
     std::vector<double> m_sonarTimes;

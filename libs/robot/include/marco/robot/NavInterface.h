@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Any Robot as MRPT's CRobot2NavInterface, so that MRPT's reactive navigators
 // (CReactiveNavigationSystem and kin) can drive the simulator, a Pioneer or a replay. Poses
-// are odometric; time is the robot's. Obstacles are the sonar echoes in the robot's frame,
-// each spread over its cone's arc: an echo says something is at that range somewhere in the
-// lobe, and one point per sonar would leave gaps a navigator drives into.
+// are odometric; time is the robot's. Obstacles are the sonar echoes of the last `memory`
+// seconds, each spread over the middle of its cone's arc and carried along with the odometry
+// into the robot's current frame: an echo says something is at that range somewhere in the
+// lobe, and 16 sonars going round in 0.32 s are too sparse on their own (MRPT's reactive
+// navigator drove into a crate between two readings).
 #pragma once
 
 #include <marco/robot/Robot.h>
@@ -14,8 +16,10 @@ namespace marco::robot
 class NavInterface : public mrpt::nav::CRobot2NavInterface
 {
 public:
-    /** arc_points: points per echo, spread evenly across the cone's arc (1: the axis only). */
-    explicit NavInterface(Robot& robot, int arc_points = 5);
+    /** arc_points: points per echo, spread evenly over arc_width of the cone's width about
+     *  its axis (1 point: the axis only); memory: s an echo is kept, carried along with the
+     *  odometry (a ring of sonars takes 0.32 s to go round). */
+    explicit NavInterface(Robot& robot, int arc_points = 5, double arc_width = 1.0, double memory = 1.0);
 
     bool getCurrentPoseAndSpeeds(mrpt::math::TPose2D& pose, mrpt::math::TTwist2D& velocity_global,
                                  mrpt::system::TTimeStamp& timestamp, mrpt::math::TPose2D& odometry,
@@ -32,6 +36,15 @@ public:
 private:
     Robot& m_robot;
     int m_arcPoints;
+    double m_arcWidth;
+    double m_memory;
+    struct Echo
+    {
+        double time;
+        mrpt::math::TPoint2D point;  //!< in the odometric frame
+    };
+    std::vector<Echo> m_echoes;
+    std::vector<double> m_seen;  //!< per sonar: the firing time already taken
     double m_timerStart{0};
 };
 

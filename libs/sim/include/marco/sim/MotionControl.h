@@ -47,10 +47,13 @@ private:
     Translation m_trans{Translation::Velocity};
     Rotation m_rot{Rotation::Velocity};
     double m_v{0}, m_w{0};          //!< velocity targets
-    mrpt::math::TPose2D m_moveFrom;  //!< Position: where the move started
-    double m_moveDistance{0};
+    mrpt::math::TPose2D m_lastPose;  //!< Position: the odometry at the last step
+    double m_moveDistance{0};        //!< Position: asked for (m, signed)
+    double m_moveLeft{0};            //!< Position: still to go
     double m_heading{0};             //!< Heading: the target
-    int m_headingSign{0};            //!< Heading: the way it turns (0: not known yet)
+    bool m_turnStarted{false};
+    double m_turnTotal{0}, m_turnLeft{0};  //!< Heading: the turn to make and what is left, rad
+    double m_lastHeading{0};
     bool m_emergency{false};
 };
 

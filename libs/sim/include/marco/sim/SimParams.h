@@ -35,7 +35,8 @@ struct SimParams
     bool sonars_enabled{true};
     /** (Default=25 deg) full width of a sonar's cone. */
     double sonar_cone_deg{25.0};
-    /** (Default=40 ms) between two firings of one ring (25 Hz); both rings fire together. */
+    /** (Default=40 ms) between two firings in one ring (25 Hz): one transducer of each ring
+     *  fires, in ring order, so a ring's cycle is 8 of these (320 ms). */
     double sonar_period_ms{40.0};
     /** (Default=100 mm) nearer echoes read this. */
     double sonar_min_range_mm{100.0};
@@ -84,7 +85,7 @@ struct SimParams
           "Random heading error per square root of a metre travelled, deg");
         v("sonars_enabled", s.sonars_enabled, "Sonars fire from the start (true/false)");
         v("sonar_cone_deg", s.sonar_cone_deg, "Full width of a sonar's cone, deg");
-        v("sonar_period_ms", s.sonar_period_ms, "Time between two firings of one ring, ms (both rings fire together)");
+        v("sonar_period_ms", s.sonar_period_ms, "Time between two firings in one ring, ms (one transducer of each ring; a cycle is 8 of these)");
         v("sonar_min_range_mm", s.sonar_min_range_mm, "Nearer echoes read this, mm");
         v("sonar_max_range_mm", s.sonar_max_range_mm, "No echo within this reads as no echo, mm");
         v("sonar_noise_mm", s.sonar_noise_mm, "Range noise (standard deviation), mm");

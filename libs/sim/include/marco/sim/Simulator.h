@@ -6,10 +6,12 @@
 //   odometry errors off: see MRPT_NOTES 6); MotionControl turns commands into speeds.
 // - Odometry: dead reckoning of the true wheel motion with a systematic scale error on
 //   distance and turn and random walks on both (SimParams), kept apart from the ground truth.
-// - Sonars: the 16 of the 2-DX ring, both rings firing in ring order every sonar_period_ms;
-//   MRPT's cone model (COccupancyGridMap2D::sonarSimulator) for the nearest echo in the lobe,
-//   then range noise, lost echoes off surfaces met at a grazing angle, and the odd
-//   multi-bounce reading that comes back too long.
+// - Sonars: the 16 of the 2-DX ring; every sonar_period_ms one transducer of each ring fires,
+//   in ring order (a ring's cycle: 8 periods). The cone: a fan of MRPT's grid rays
+//   (COccupancyGridMap2D::simulateScanRay) at most 1 degree apart, the nearest hit answering
+//   (MRPT's sonarSimulator drops a reading whose first ray misses), then range noise, lost
+//   echoes off surfaces met at a grazing angle, and the odd multi-bounce reading that comes
+//   back too long.
 // - Contact: the robot's body (the 2-DX's 44 x 38 cm rectangle) never overlaps an obstacle
 //   cell: a step that would is cut short where the body still fits (bisection), the robot
 //   stops there, the bumper segments that touch are set, and the wheels stall while they are
@@ -100,6 +102,8 @@ private:
     double m_noiseChunkLeft{0};                           //!< m until they are drawn again
     MotionControl::Speeds m_speeds;  //!< what the wheels do now
     std::vector<robot::SonarReading> m_sonars;
+    std::vector<mrpt::math::TPoint2D> m_fanHits;  //!< scratch of fireSonar
+    std::vector<double> m_fanRanges;
     double m_nextFiring{0};
     int m_ringIndex{0};
     robot::Bumpers m_bumpers;

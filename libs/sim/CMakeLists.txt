@@ -2,7 +2,7 @@
 # marco::sim — the simulated Pioneer 2-DX: kinematics, odometry error, sonars, contact [1];
 # headless, no GUI or GL.
 marco_add_library(sim
-  SOURCES src/SimParams.cpp src/MotionControl.cpp src/Simulator.cpp
+  SOURCES src/SimParams.cpp src/MotionControl.cpp src/Simulator.cpp src/SimulatedPanTilt.cpp
   PUBLIC_DEPS marco::robot marco::map marco::core mrpt::kinematics mrpt::obs mrpt::maps
   PRIVATE_DEPS opencv_core opencv_imgproc)
 target_include_directories(marco_sim SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -2,44 +2,13 @@
 #include <gtest/gtest.h>
 #include <marco/robot/NavInterface.h>
 #include <marco/robot/Pioneer2DX.h>
+#include <marco/robot/RecordingRobot.h>
 #include <mrpt/core/Clock.h>
 #include <mrpt/kinematics/CVehicleVelCmd_DiffDriven.h>
 #include <mrpt/maps/CSimplePointsMap.h>
 
 using namespace marco::robot;
 
-namespace
-{
-/** A robot that records what it is told and reports a state set by the test. */
-class RecordingRobot final : public Robot
-{
-public:
-    RobotState s;
-    double v{0}, w{0};
-    int stops{0}, emergencyStops{0};
-
-    RobotInfo info() const override { return {}; }
-    void setVelocity(double mps) override { v = mps; }
-    void move(double) override {}
-    void setRotationalVelocity(double radps) override { w = radps; }
-    void setHeading(double) override {}
-    void setDeltaHeading(double) override {}
-    void setWheelVelocities(double, double) override {}
-    void stop() override { ++stops; }
-    void emergencyStop() override { ++emergencyStops; }
-    void setLimits(const MotionLimits&) override {}
-    void enableMotors(bool) override {}
-    void enableSonars(bool) override {}
-    void resetOdometry(const mrpt::math::TPose2D&) override {}
-    RobotState update(double dt) override
-    {
-        s.time += dt;
-        return s;
-    }
-    RobotState state() const override { return s; }
-    std::vector<RobotEvent> takeEvents() override { return {}; }
-};
-}  // namespace
 
 TEST(Pioneer2DX, SonarRingMatchesThePublishedGeometry)
 {
@@ -67,12 +36,12 @@ TEST(NavInterface, PassesSpeedsAndStops)
     cmd.lin_vel = 0.4;
     cmd.ang_vel = -0.2;
     ASSERT_TRUE(nav.changeSpeeds(cmd));
-    EXPECT_DOUBLE_EQ(r.v, 0.4);
-    EXPECT_DOUBLE_EQ(r.w, -0.2);
+    EXPECT_DOUBLE_EQ(r.last("velocity"), 0.4);
+    EXPECT_DOUBLE_EQ(r.last("rotational_velocity"), -0.2);
     nav.stop(false);
     nav.stop(true);
-    EXPECT_EQ(r.stops, 1);
-    EXPECT_EQ(r.emergencyStops, 1);
+    EXPECT_EQ(r.count("stop"), 1u);
+    EXPECT_EQ(r.count("emergency_stop"), 1u);
     const auto stopCmd = nav.getStopCmd();
     ASSERT_TRUE(stopCmd);
     EXPECT_TRUE(stopCmd->isStopCmd());

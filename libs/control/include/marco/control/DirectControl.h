@@ -1,0 +1,94 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Driving the robot or its pan-tilt head from the arrow keys or a joystick, as the thesis did
+// [SPEC 4]: velocity control, never repeated position steps. On each control tick, for each
+// of forward, back, turn right and turn left, act only when its state changed: pressed, start
+// that channel at the set speed; released, stop that channel only. Translation and rotation
+// (or tilt and pan) are separate channels. A toggle switches between the robot and the head;
+// while the Stop behaviour is on, the robot may turn but not translate.
+//
+// Keys: right turns the robot (pans the head) clockwise, left anticlockwise; up drives forward
+// (tilts down), down drives back (tilts up). No GUI here: the window and the tests feed key
+// and joystick states in.
+#pragma once
+
+#include <marco/core/Params.h>
+#include <marco/robot/PanTilt.h>
+#include <marco/robot/Robot.h>
+
+#include <optional>
+
+namespace marco::control
+{
+struct DirectControlParams
+{
+    double speed_mmps{200.0};      //!< (Default=200 mm/s) forward and back
+    double turn_dps{30.0};         //!< (Default=30 deg/s) turning
+    double pan_dps{30.0};          //!< (Default=30 deg/s) the head's pan
+    double tilt_dps{20.0};         //!< (Default=20 deg/s) the head's tilt
+    double robot_rate_hz{10.0};    //!< (Default=10 Hz) control ticks while driving the robot
+    double pan_tilt_rate_hz{5.0};  //!< (Default=5 Hz) control ticks while driving the head
+    double joystick_dead_zone{0.3};  //!< (Default=0.3) of full deflection, ignored
+
+    template <class Self, class V>
+    static void forEachField(Self& s, V& v)
+    {
+        v("speed_mmps", s.speed_mmps, "Forward and back speed, mm/s");
+        v("turn_dps", s.turn_dps, "Turn rate, deg/s");
+        v("pan_dps", s.pan_dps, "Pan speed of the head, deg/s");
+        v("tilt_dps", s.tilt_dps, "Tilt speed of the head, deg/s");
+        v("robot_rate_hz", s.robot_rate_hz, "Control ticks per second while driving the robot");
+        v("pan_tilt_rate_hz", s.pan_tilt_rate_hz, "Control ticks per second while driving the head");
+        v("joystick_dead_zone", s.joystick_dead_zone, "Share of full joystick deflection that is ignored (0 to 1)");
+    }
+    void validate() const;
+};
+
+/** The four arrows, pressed or not. */
+struct Keys
+{
+    bool up{false}, down{false}, left{false}, right{false};
+    bool operator==(const Keys& o) const { return up == o.up && down == o.down && left == o.left && right == o.right; }
+    bool operator!=(const Keys& o) const { return !(*this == o); }
+};
+
+enum class Target { Robot, PanTilt };
+
+class DirectControl
+{
+public:
+    /** head may be null: the toggle then stays on the robot. Throws core::ParamError. */
+    DirectControl(robot::Robot& robot, robot::PanTilt* head = nullptr, const DirectControlParams& params = {});
+
+    /** The keys as they are now (keyboard). */
+    void setKeys(const Keys& keys) { m_keys = keys; }
+    /** A joystick as it is now: x right, y forward, each -1 to 1; beyond the dead zone it
+     *  counts as the matching arrow. */
+    void setJoystick(double x, double y);
+    /** Robot <-> head. The channels of the one left are stopped. */
+    void toggleTarget();
+    Target target() const { return m_target; }
+    /** The Stop behaviour: translation is stopped and blocked, rotation still allowed. */
+    void setStopActive(bool on);
+    void setParams(const DirectControlParams& params);
+    const DirectControlParams& params() const { return m_params; }
+
+    /** Call as often as wanted (s, any clock): acts at the target's control rate. */
+    void tick(double now);
+    /** The motion in progress, for the controls panel's arrows. */
+    const Keys& active() const { return m_acting; }
+
+private:
+    void apply(const Keys& keys);
+    void stopChannels();
+
+    robot::Robot& m_robot;
+    robot::PanTilt* m_head;
+    DirectControlParams m_params;
+    Target m_target{Target::Robot};
+    Keys m_keys;    //!< as the device says now
+    Keys m_acting;  //!< what the channels were last told
+    bool m_stop{false};
+    std::optional<double> m_lastTick;
+};
+
+}  // namespace marco::control

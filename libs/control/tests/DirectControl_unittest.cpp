@@ -1,0 +1,143 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <gtest/gtest.h>
+#include <marco/control/DirectControl.h>
+#include <marco/robot/RecordingRobot.h>
+#include <marco/sim/SimulatedPanTilt.h>
+
+using namespace marco;
+using marco::control::DirectControl;
+using marco::control::Keys;
+using marco::robot::Axis;
+
+TEST(DirectControl, ActsOnlyWhenAKeyChanges)
+{
+    robot::RecordingRobot r;
+    DirectControl dc(r);
+    dc.setKeys({true, false, false, false});  // up held
+    for (int k = 0; k < 20; ++k)
+    {
+        dc.tick(0.1 * k);  // two seconds of ticks
+    }
+    EXPECT_EQ(r.count("velocity"), 1u) << "one command for the press, none while held";
+    EXPECT_DOUBLE_EQ(r.last("velocity"), 0.2);
+    EXPECT_EQ(r.count("rotational_velocity"), 0u) << "the other channel untouched";
+    EXPECT_TRUE(dc.active().up);
+    dc.setKeys({});
+    dc.tick(2.0);
+    EXPECT_EQ(r.count("velocity"), 2u);
+    EXPECT_DOUBLE_EQ(r.last("velocity"), 0.0) << "released: that channel stops";
+    EXPECT_FALSE(dc.active().up);
+}
+
+TEST(DirectControl, TranslationAndRotationAreSeparateChannels)
+{
+    robot::RecordingRobot r;
+    DirectControl dc(r);
+    dc.setKeys({true, false, false, false});
+    dc.tick(0);
+    dc.setKeys({true, false, false, true});  // and right: clockwise
+    dc.tick(0.1);
+    EXPECT_EQ(r.count("velocity"), 1u);
+    EXPECT_NEAR(r.last("rotational_velocity"), -mrpt::DEG2RAD(30.0), 1e-12);
+    dc.setKeys({true, false, false, false});  // right released: the turn stops, driving goes on
+    dc.tick(0.2);
+    EXPECT_DOUBLE_EQ(r.last("rotational_velocity"), 0.0);
+    EXPECT_EQ(r.count("velocity"), 1u);
+    dc.setKeys({false, true, true, false});  // back and left
+    dc.tick(0.3);
+    EXPECT_DOUBLE_EQ(r.last("velocity"), -0.2);
+    EXPECT_NEAR(r.last("rotational_velocity"), mrpt::DEG2RAD(30.0), 1e-12);
+    dc.setKeys({true, true, false, false});  // up and down at once: no translation
+    dc.tick(0.4);
+    EXPECT_DOUBLE_EQ(r.last("velocity"), 0.0);
+}
+
+TEST(DirectControl, StopBlocksTranslationButNotRotation)
+{
+    robot::RecordingRobot r;
+    DirectControl dc(r);
+    dc.setKeys({true, false, false, false});
+    dc.tick(0);
+    dc.setStopActive(true);
+    EXPECT_DOUBLE_EQ(r.last("velocity"), 0.0) << "Stop halts the translation at once";
+    dc.setKeys({true, false, true, false});
+    dc.tick(0.1);
+    dc.tick(0.2);
+    EXPECT_DOUBLE_EQ(r.last("velocity"), 0.0) << "up held, still no translation";
+    EXPECT_NEAR(r.last("rotational_velocity"), mrpt::DEG2RAD(30.0), 1e-12) << "but it turns";
+    dc.setStopActive(false);
+    dc.tick(0.3);
+    EXPECT_DOUBLE_EQ(r.last("velocity"), 0.2) << "Stop off: the held key drives again";
+}
+
+TEST(DirectControl, ActsAtTheConfiguredRate)
+{
+    robot::RecordingRobot r;
+    control::DirectControlParams p;
+    p.robot_rate_hz = 2;
+    DirectControl dc(r, nullptr, p);
+    dc.tick(0);
+    dc.setKeys({true, false, false, false});
+    dc.tick(0.2);  // too soon after the last tick
+    EXPECT_EQ(r.count("velocity"), 0u);
+    dc.tick(0.5);
+    EXPECT_EQ(r.count("velocity"), 1u);
+}
+
+TEST(DirectControl, TheToggleDrivesTheHeadWithinItsLimits)
+{
+    robot::RecordingRobot r;
+    sim::SimulatedPanTilt head;
+    DirectControl dc(r, &head);
+    dc.setKeys({true, false, false, false});
+    dc.tick(0);
+    EXPECT_DOUBLE_EQ(r.last("velocity"), 0.2);
+    dc.toggleTarget();
+    EXPECT_EQ(dc.target(), control::Target::PanTilt);
+    EXPECT_DOUBLE_EQ(r.last("velocity"), 0.0) << "the robot's channels stop when control moves to the head";
+    dc.tick(0.01);  // up held: the head tilts down
+    EXPECT_NEAR(head.velocity(Axis::Tilt), -mrpt::DEG2RAD(20.0), 1e-12);
+    dc.setKeys({false, false, false, true});  // right: pans clockwise
+    dc.tick(0.3);
+    EXPECT_DOUBLE_EQ(head.velocity(Axis::Tilt), 0.0);
+    EXPECT_NEAR(head.velocity(Axis::Pan), -mrpt::DEG2RAD(30.0), 1e-12);
+    for (int k = 0; k < 200; ++k)
+    {
+        head.update(0.1);  // 20 s at 30 deg/s: to the stop
+    }
+    EXPECT_NEAR(head.position(Axis::Pan), mrpt::DEG2RAD(-139.8), 1e-12);
+    dc.toggleTarget();
+    EXPECT_EQ(dc.target(), control::Target::Robot);
+    EXPECT_DOUBLE_EQ(head.velocity(Axis::Pan), 0.0);
+    head.moveTo(Axis::Tilt, mrpt::DEG2RAD(60.0), mrpt::DEG2RAD(50.0));  // beyond the limit
+    for (int k = 0; k < 50; ++k)
+    {
+        head.update(0.1);
+    }
+    EXPECT_NEAR(head.position(Axis::Tilt), mrpt::DEG2RAD(31.54), 1e-12) << "position mode, clamped";
+}
+
+TEST(DirectControl, JoystickAndParameters)
+{
+    robot::RecordingRobot r;
+    DirectControl dc(r);
+    dc.setJoystick(0.1, 0.9);  // forward, a little right but within the dead zone
+    dc.tick(0);
+    EXPECT_DOUBLE_EQ(r.last("velocity"), 0.2);
+    EXPECT_EQ(r.count("rotational_velocity"), 0u);
+    control::DirectControlParams p;
+    p.speed_mmps = 400;
+    dc.setParams(p);
+    dc.tick(1);
+    EXPECT_DOUBLE_EQ(r.last("velocity"), 0.4) << "a new speed applies to the held key";
+    p.turn_dps = 1000;
+    try
+    {
+        dc.setParams(p);
+        FAIL() << "accepted 1000 deg/s";
+    }
+    catch (const core::ParamError& e)
+    {
+        EXPECT_EQ(e.key(), "turn_dps");
+    }
+}

@@ -29,6 +29,7 @@ find_package(Boost 1.74 REQUIRED)          # header-only Boost.Geometry
 find_package(nlohmann_json 3 REQUIRED)
 find_package(ompl REQUIRED)             # benchmarks: OMPL's PRM side by side
 find_path(TCLAP_INCLUDE_DIR tclap/CmdLine.h REQUIRED)
+find_package(Lua 5.4 EXACT REQUIRED)       # activities (Debian liblua5.4-dev)
 find_package(wxWidgets 3.2 COMPONENTS gl core base)  # the navigator GUI; not needed by the headless tools
 if(MARCO_BUILD_TESTS)
   find_package(GTest REQUIRED)
@@ -48,6 +49,7 @@ add_subdirectory(libs/pioneer)
 add_subdirectory(libs/rawlog)
 add_subdirectory(libs/connect)
 add_subdirectory(libs/control)
+add_subdirectory(libs/activity)
 add_subdirectory(apps/marco)
 add_subdirectory(apps/sim)
 if(MARCO_BUILD_TESTS)
@@ -56,5 +58,6 @@ endif()
 
 install(DIRECTORY maps/ DESTINATION share/marco/maps)
 install(DIRECTORY config/ DESTINATION share/marco/config)
+install(DIRECTORY share/activities/ DESTINATION share/marco/activities)
 install(DIRECTORY share/icons/ DESTINATION share/icons/hicolor/scalable/apps)
 install(EXPORT marcoTargets NAMESPACE marco:: DESTINATION lib/cmake/marco)

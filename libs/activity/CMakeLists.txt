@@ -1,0 +1,13 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# marco::activity — Lua 5.4 activities, sandboxed, one coroutine each, stepped by the control
+# loop [5].
+marco_add_library(activity
+  SOURCES src/Activity.cpp
+  PUBLIC_DEPS marco::robot marco::core
+  PRIVATE_DEPS ${LUA_LIBRARIES})
+target_include_directories(marco_activity SYSTEM PRIVATE ${LUA_INCLUDE_DIR})
+
+marco_add_tests(activity
+  SOURCES tests/Activity_unittest.cpp
+  DEPS marco::activity)
+target_compile_definitions(marco_activity_tests PRIVATE MARCO_SHARE_DIR="${PROJECT_SOURCE_DIR}/share")

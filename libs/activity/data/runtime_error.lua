@@ -1,0 +1,3 @@
+print("one")
+local x = nil
+print(x.field)  -- line 3: indexing nil

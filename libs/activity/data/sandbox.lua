@@ -1,0 +1,1 @@
+print(io, os, dofile, load, require, package, debug)

@@ -1,0 +1,2 @@
+print("unclosed"
+wait(1

@@ -1,0 +1,154 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <gtest/gtest.h>
+#include <marco/activity/Activity.h>
+#include <marco/core/Diagnostic.h>
+#include <marco/robot/RecordingRobot.h>
+
+using namespace marco;
+using marco::activity::Activities;
+using marco::activity::ActivityState;
+
+namespace
+{
+std::string data(const std::string& name) { return std::string(MARCO_TEST_DATA_DIR) + "/" + name; }
+
+struct Rig
+{
+    robot::RecordingRobot robot;
+    std::vector<std::string> log;
+    Activities activities{robot, [this](const std::string& line) { log.push_back(line); }};
+    ActivityState state(const std::string& name) const
+    {
+        for (const auto& i : activities.list())
+        {
+            if (i.name == name)
+            {
+                return i.state;
+            }
+        }
+        ADD_FAILURE() << "no activity " << name;
+        return ActivityState::Failed;
+    }
+};
+}  // namespace
+
+TEST(Activities, StepsACoroutineOncePerCycleInSimulatedTime)
+{
+    Rig r;
+    const std::string name = r.activities.load(data("square.lua"));
+    EXPECT_EQ(name, "square") << "named after the file";
+    r.activities.step(0.0);
+    EXPECT_EQ(r.robot.count("move"), 1u);
+    EXPECT_DOUBLE_EQ(r.robot.last("move"), 0.5);
+    EXPECT_EQ(r.state("square"), ActivityState::Waiting);
+    r.activities.step(3.9);
+    EXPECT_EQ(r.robot.count("delta_heading"), 0u) << "still waiting";
+    r.activities.step(4.0);
+    EXPECT_EQ(r.robot.count("delta_heading"), 1u);
+    for (double t = 4.1; t < 30; t += 0.1)
+    {
+        r.activities.step(t);
+    }
+    EXPECT_EQ(r.robot.count("move"), 4u);
+    EXPECT_EQ(r.state("square"), ActivityState::Finished);
+    EXPECT_NE(std::find(r.log.begin(), r.log.end(), "square: square done"), r.log.end());
+}
+
+TEST(Activities, AScriptErrorStopsOnlyThatActivityWithFileAndLine)
+{
+    Rig r;
+    r.activities.load(data("ticker.lua"));
+    r.activities.load(data("runtime_error.lua"));
+    r.activities.step(0);
+    r.activities.step(1);
+    EXPECT_EQ(r.state("runtime_error"), ActivityState::Failed);
+    const auto list = r.activities.list();
+    const std::string error = list[1].error;
+    EXPECT_NE(error.find("runtime_error.lua:3:"), std::string::npos) << error;
+    EXPECT_NE(r.state("ticker"), ActivityState::Failed) << "the other one runs on";
+    r.activities.step(2);
+    EXPECT_EQ(r.log.back(), "ticker: tick\t3");
+    try
+    {
+        r.activities.load(data("syntax_error.lua"));
+        FAIL() << "a syntax error was accepted";
+    }
+    catch (const core::InputError& e)
+    {
+        EXPECT_NE(std::string(e.what()).find("syntax_error.lua:"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(r.activities.list().size(), 2u) << "nothing loaded, nothing lost";
+    EXPECT_THROW(r.activities.load(data("missing.lua")), core::InputError);
+}
+
+TEST(Activities, SandboxedAndBoundedLoops)
+{
+    Rig r;
+    r.activities.load(data("sandbox.lua"));
+    r.activities.step(0);
+    ASSERT_FALSE(r.log.empty());
+    EXPECT_EQ(r.log.front(), "sandbox: nil\tnil\tnil\tnil\tnil\tnil\tnil") << "no io, os, loading, package or debug";
+    r.activities.load(data("busy.lua"));
+    r.activities.step(1);  // returns: the loop is cut off
+    EXPECT_EQ(r.state("busy"), ActivityState::Failed);
+}
+
+TEST(Activities, PauseResumeRemoveAndAddedFunctions)
+{
+    Rig r;
+    double gain = 0;
+    r.activities.addFunction("behaviour", "set_gain", [&](const std::vector<double>& a) {
+        if (a.size() != 1)
+        {
+            throw std::invalid_argument("set_gain takes one number");
+        }
+        gain = a[0];
+        return std::vector<double>{gain * 2};
+    });
+    const std::string a = r.activities.load(data("ticker.lua"));
+    const std::string b = r.activities.load(data("ticker.lua"));
+    EXPECT_EQ(b, "ticker#2") << "names stay unique";
+    r.activities.step(0);
+    ASSERT_TRUE(r.activities.pause(a));
+    r.activities.step(1);
+    r.activities.step(2);
+    EXPECT_EQ(r.state(a), ActivityState::Paused);
+    ASSERT_TRUE(r.activities.resume(a));
+    r.activities.step(3);
+    EXPECT_TRUE(r.activities.remove(b));
+    EXPECT_FALSE(r.activities.remove(b));
+    EXPECT_EQ(r.activities.list().size(), 1u);
+    const std::string script = ::testing::TempDir() + "/gain.lua";
+    {
+        std::FILE* f = std::fopen(script.c_str(), "w");
+        std::fputs("print(behaviour.set_gain(4))\nbehaviour.set_gain(1, 2)\n", f);
+        std::fclose(f);
+    }
+    r.activities.load(script);
+    r.activities.step(4);
+    EXPECT_DOUBLE_EQ(gain, 4.0);
+    EXPECT_NE(std::find(r.log.begin(), r.log.end(), "gain: 8.0"), r.log.end());
+    EXPECT_EQ(r.state("gain"), ActivityState::Failed);
+    EXPECT_NE(r.activities.list().back().error.find("gain.lua:2: set_gain takes one number"), std::string::npos)
+        << r.activities.list().back().error;
+}
+
+TEST(Activities, TheShippedExamplesLoadAndRun)
+{
+    for (const char* name : {"square.lua", "wander.lua"})
+    {
+        Rig r;
+        for (int id = 0; id < 16; ++id)
+        {
+            r.robot.s.sonars.push_back({id, {}, id == 3 ? 0.5 : 5.0, id == 3, 0});  // something close ahead
+        }
+        const std::string script = std::string(MARCO_SHARE_DIR) + "/activities/" + name;
+        r.activities.load(script);
+        for (double t = 0; t < 10; t += 0.1)
+        {
+            r.activities.step(t);
+        }
+        EXPECT_NE(r.activities.list().front().state, ActivityState::Failed) << r.activities.list().front().error;
+        EXPECT_FALSE(r.robot.commands.empty()) << name << " commands the robot";
+    }
+}

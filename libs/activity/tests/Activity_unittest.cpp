@@ -35,7 +35,7 @@ struct Rig
 TEST(Activities, StepsACoroutineOncePerCycleInSimulatedTime)
 {
     Rig r;
-    const std::string name = r.activities.load(data("square.lua"));
+    const std::string name = r.activities.load(std::string(MARCO_SHARE_DIR) + "/activities/square.lua");
     EXPECT_EQ(name, "square") << "named after the file";
     r.activities.step(0.0);
     EXPECT_EQ(r.robot.count("move"), 1u);

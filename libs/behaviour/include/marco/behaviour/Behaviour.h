@@ -1,0 +1,73 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Fuzzy behaviours [SPEC 5], as Saphira had them: each a set of rules "if context then
+// control" over sonar-derived contexts, giving a desirability over the translational speed
+// (mm/s) and over the turn rate (deg/s, positive anticlockwise), and how active it is.
+#pragma once
+
+#include <marco/behaviour/Fuzzy.h>
+#include <marco/robot/Robot.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace marco::behaviour
+{
+/** The control variables' domains. */
+const Domain& speedDomain();  //!< -300 to 1200 mm/s
+const Domain& turnDomain();   //!< -120 to 120 deg/s
+
+/** What the sonars say, by sector round the robot: the nearest echo's range from its sensor
+ *  (m; infinity when nothing answered). */
+struct Perception
+{
+    double front{1e9}, front_left{1e9}, front_right{1e9}, left{1e9}, right{1e9}, back{1e9};
+    double speed{0};  //!< m/s, now
+    static Perception from(const robot::RobotState& s);
+};
+
+/** One behaviour's opinion this cycle. */
+struct Desire
+{
+    FuzzySet speed{speedDomain()};
+    FuzzySet turn{turnDomain()};
+    double speed_activity{0}, turn_activity{0};  //!< how strongly it holds each opinion, 0 to 1
+};
+
+/** A behaviour parameter, with its default and range. */
+struct Parameter
+{
+    std::string name;
+    double value, min, max;
+    std::string unit;
+};
+
+class Behaviour
+{
+public:
+    virtual ~Behaviour() = default;
+    virtual std::string name() const = 0;
+    virtual Desire evaluate(const Perception& p) const = 0;
+
+    /** Throws core::ParamError naming the parameter and its range when out of range. */
+    void set(const std::string& parameter, double value);
+    double get(const std::string& parameter) const;
+    const std::vector<Parameter>& parameters() const { return m_params; }
+
+    int priority{0};        //!< lower = higher priority
+    double timeout_ms{0};   //!< 0: active until deactivated
+
+protected:
+    Behaviour(int default_priority, std::vector<Parameter> params) : priority(default_priority), m_params(std::move(params)) {}
+    double param(std::size_t i) const { return m_params[i].value; }
+
+private:
+    std::vector<Parameter> m_params;
+};
+
+/** The four of the navigator, with the thesis' defaults and ranges, by name:
+ *  constant_velocity, avoid_collision, keep_off, stop. Throws std::invalid_argument for
+ *  another name. */
+std::unique_ptr<Behaviour> makeBehaviour(const std::string& name);
+
+}  // namespace marco::behaviour

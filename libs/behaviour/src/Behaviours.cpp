@@ -1,0 +1,202 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <marco/behaviour/Behaviour.h>
+#include <marco/core/Params.h>
+#include <marco/core/TextParse.h>
+#include <mrpt/core/bits_math.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace marco::behaviour
+{
+const Domain& speedDomain()
+{
+    static const Domain d{-300, 1200, 301};  // 5 mm/s apart
+    return d;
+}
+
+const Domain& turnDomain()
+{
+    static const Domain d{-120, 120, 241};  // 1 deg/s apart
+    return d;
+}
+
+Perception Perception::from(const robot::RobotState& s)
+{
+    Perception p;
+    p.speed = s.velocity;
+    for (const auto& r : s.sonars)
+    {
+        if (!r.echo)
+        {
+            continue;
+        }
+        const double bearing = mrpt::RAD2DEG(r.sensor_pose.phi);  // the sensor's heading on the robot
+        double* sector = &p.back;
+        if (std::abs(bearing) <= 20)
+        {
+            sector = &p.front;
+        }
+        else if (bearing > 20 && bearing <= 60)
+        {
+            sector = &p.front_left;
+        }
+        else if (bearing < -20 && bearing >= -60)
+        {
+            sector = &p.front_right;
+        }
+        else if (bearing > 60 && bearing <= 120)
+        {
+            sector = &p.left;
+        }
+        else if (bearing < -60 && bearing >= -120)
+        {
+            sector = &p.right;
+        }
+        *sector = std::min(*sector, r.range);
+    }
+    return p;
+}
+
+void Behaviour::set(const std::string& parameter, double value)
+{
+    for (auto& p : m_params)
+    {
+        if (p.name == parameter)
+        {
+            core::requireParam(value >= p.min && value <= p.max && std::isfinite(value), p.name.c_str(),
+                               core::formatNumber(value, 3) + " is outside " + core::formatNumber(p.min, 3) + " to " +
+                                   core::formatNumber(p.max, 3) + (p.unit.empty() ? "" : " " + p.unit));
+            p.value = value;
+            return;
+        }
+    }
+    throw core::ParamError(parameter, name() + " has no such parameter");
+}
+
+double Behaviour::get(const std::string& parameter) const
+{
+    for (const auto& p : m_params)
+    {
+        if (p.name == parameter)
+        {
+            return p.value;
+        }
+    }
+    throw core::ParamError(parameter, name() + " has no such parameter");
+}
+
+namespace
+{
+/** Goes at a constant speed (the thesis: 100 mm/s, priority 2). */
+class ConstantVelocity final : public Behaviour
+{
+public:
+    ConstantVelocity() : Behaviour(2, {{"speed_mmps", 100, -300, 1200, "mm/s"}}) {}
+    std::string name() const override { return "constant_velocity"; }
+    Desire evaluate(const Perception&) const override
+    {
+        Desire d;
+        d.speed.addRule(1, FuzzySet::triangle(speedDomain(), param(0), 20));
+        d.speed_activity = 1;
+        return d;
+    }
+};
+
+/** Turns away from obstacles ahead and to the front sides, and slows before what is dead
+ *  ahead (the thesis: priority 0; sensitivities 0.5 = not sensitive to 3 = very; turn gain
+ *  4 = slow to 10 = fast; safety radius 100 mm). A sensitivity scales how far away an
+ *  obstacle starts to matter: sensitivity × 400 mm beyond the safety radius. */
+class AvoidCollision final : public Behaviour
+{
+public:
+    AvoidCollision()
+        : Behaviour(0, {{"front_sensitivity", 2.0, 0.5, 3.0, ""},
+                        {"side_sensitivity", 2.0, 0.5, 3.0, ""},
+                        {"turn_gain", 5.0, 4.0, 10.0, ""},
+                        {"safety_radius_mm", 100, 0, 1000, "mm"}})
+    {
+    }
+    std::string name() const override { return "avoid_collision"; }
+    Desire evaluate(const Perception& p) const override
+    {
+        const double r = param(3) / 1000.0;
+        const double frontReach = r + param(0) * 0.4, sideReach = r + param(1) * 0.4;
+        const double turn = param(2) * 8.0;  // deg/s at full truth
+        const double ahead = near(p.front, r, frontReach);
+        const double fl = near(p.front_left, r, frontReach), fr = near(p.front_right, r, frontReach);
+        const double sl = near(p.left, r, sideReach), sr = near(p.right, r, sideReach);
+        Desire d;
+        // obstacle to the front left: turn right; to the front right: turn left
+        d.turn.addRule(std::max(fl, 0.5 * sl), FuzzySet::triangle(turnDomain(), -turn, 0.5 * turn));
+        d.turn.addRule(std::max(fr, 0.5 * sr), FuzzySet::triangle(turnDomain(), turn, 0.5 * turn));
+        // dead ahead: turn to the freer side, and slow down
+        const bool leftFreer = std::min(p.front_left, p.left) >= std::min(p.front_right, p.right);
+        d.turn.addRule(ahead, FuzzySet::triangle(turnDomain(), leftFreer ? turn : -turn, 0.5 * turn));
+        d.speed.addRule(ahead, FuzzySet::triangle(speedDomain(), 0, 40));
+        d.turn_activity = std::max({ahead, fl, fr, 0.5 * sl, 0.5 * sr});
+        d.speed_activity = ahead;
+        return d;
+    }
+};
+
+/** Keeps its distance: near anything ahead, goes no faster than the caution speed (the
+ *  thesis: priority 1, caution speed 30 mm/s, sensitivity 0.2 to 2.0; the sensitivity × 1 m
+ *  is how far away obstacles start to count). */
+class KeepOff final : public Behaviour
+{
+public:
+    KeepOff() : Behaviour(1, {{"caution_speed_mmps", 30, 0, 500, "mm/s"}, {"sensitivity", 2.0, 0.2, 2.0, ""}}) {}
+    std::string name() const override { return "keep_off"; }
+    Desire evaluate(const Perception& p) const override
+    {
+        const double nearest = std::min({p.front, p.front_left, p.front_right});
+        const double truth = near(nearest, 0.3, 0.3 + param(1) * 1.0);
+        Desire d;
+        d.speed.addRule(truth, FuzzySet::triangle(speedDomain(), param(0), 15));
+        d.speed_activity = truth;
+        return d;
+    }
+};
+
+/** Halts the translation (the thesis: priority 0); says nothing about turning, so the robot
+ *  may still be turned by hand. */
+class Stop final : public Behaviour
+{
+public:
+    Stop() : Behaviour(0, {}) {}
+    std::string name() const override { return "stop"; }
+    Desire evaluate(const Perception&) const override
+    {
+        Desire d;
+        d.speed.addRule(1, FuzzySet::triangle(speedDomain(), 0, 10));
+        d.speed_activity = 1;
+        return d;
+    }
+};
+}  // namespace
+
+std::unique_ptr<Behaviour> makeBehaviour(const std::string& name)
+{
+    if (name == "constant_velocity")
+    {
+        return std::make_unique<ConstantVelocity>();
+    }
+    if (name == "avoid_collision")
+    {
+        return std::make_unique<AvoidCollision>();
+    }
+    if (name == "keep_off")
+    {
+        return std::make_unique<KeepOff>();
+    }
+    if (name == "stop")
+    {
+        return std::make_unique<Stop>();
+    }
+    throw std::invalid_argument("no behaviour called '" + name +
+                                "' (there are constant_velocity, avoid_collision, keep_off, stop)");
+}
+
+}  // namespace marco::behaviour

@@ -10,4 +10,6 @@ target_include_directories(marco_activity SYSTEM PRIVATE ${LUA_INCLUDE_DIR})
 marco_add_tests(activity
   SOURCES tests/Activity_unittest.cpp
   DEPS marco::activity)
-target_compile_definitions(marco_activity_tests PRIVATE MARCO_SHARE_DIR="${PROJECT_SOURCE_DIR}/share")
+if(TARGET marco_activity_tests)
+  target_compile_definitions(marco_activity_tests PRIVATE MARCO_SHARE_DIR="${PROJECT_SOURCE_DIR}/share")
+endif()

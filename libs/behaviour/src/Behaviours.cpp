@@ -3,6 +3,7 @@
 #include <marco/core/Params.h>
 #include <marco/core/TextParse.h>
 #include <mrpt/core/bits_math.h>
+#include <mrpt/math/wrap2pi.h>
 
 #include <algorithm>
 #include <cmath>
@@ -26,6 +27,7 @@ Perception Perception::from(const robot::RobotState& s)
 {
     Perception p;
     p.speed = s.velocity;
+    p.pose = s.odometry;
     for (const auto& r : s.sonars)
     {
         if (!r.echo)
@@ -175,10 +177,102 @@ public:
         return d;
     }
 };
+/** Stops gently before an obstacle ahead, without turning (Saphira's stop-collision). */
+class StopCollision final : public Behaviour
+{
+public:
+    StopCollision() : Behaviour(0, {{"stop_distance_mm", 400, 100, 2000, "mm"}}) {}
+    std::string name() const override { return "stop_collision"; }
+    Desire evaluate(const Perception& p) const override
+    {
+        const double stop = param(0) / 1000.0;
+        const double truth = near(std::min({p.front, p.front_left, p.front_right}), stop, stop + 0.3);
+        Desire d;
+        d.speed.addRule(truth, FuzzySet::triangle(speedDomain(), 0, 10));
+        d.speed_activity = truth;
+        return d;
+    }
+};
+
+/** Goes to a point: turns towards it, drives there slowing on the last stretch, and (go_to_pos)
+ *  lets go when there, or (attend_at_pos) stays. */
+class GoToPos final : public Behaviour
+{
+public:
+    explicit GoToPos(bool attend)
+        : Behaviour(2, {{"x_mm", 0, -1e6, 1e6, "mm"},
+                        {"y_mm", 0, -1e6, 1e6, "mm"},
+                        {"speed_mmps", 200, 0, 1200, "mm/s"},
+                        {"tolerance_mm", 100, 10, 2000, "mm"}}),
+          m_attend(attend)
+    {
+    }
+    std::string name() const override { return m_attend ? "attend_at_pos" : "go_to_pos"; }
+    Desire evaluate(const Perception& p) const override
+    {
+        const double dx = param(0) / 1000.0 - p.pose.x, dy = param(1) / 1000.0 - p.pose.y;
+        const double distance = std::hypot(dx, dy);
+        const double error = mrpt::RAD2DEG(mrpt::math::wrapToPi(std::atan2(dy, dx) - p.pose.phi));
+        Desire d;
+        const double arrived = near(distance, param(3) / 1000.0, 2 * param(3) / 1000.0);  // 1 when there
+        if (arrived >= 1)
+        {
+            if (m_attend)
+            {
+                d.speed.addRule(1, FuzzySet::triangle(speedDomain(), 0, 10));
+                d.speed_activity = 1;
+            }
+            return d;
+        }
+        // facing it: full speed; sideways or behind: turn first; the last 0.5 m: slower
+        const double facing = 1 - std::min(1.0, std::abs(error) / 60.0);
+        const double slow = std::min(1.0, distance / 0.5);
+        d.speed.addRule(1, FuzzySet::triangle(speedDomain(), param(2) * facing * slow, 20));
+        d.turn.addRule(1, FuzzySet::triangle(turnDomain(), std::clamp(1.5 * error, -60.0, 60.0), 10));
+        d.speed_activity = d.turn_activity = 1 - arrived;
+        return d;
+    }
+
+private:
+    bool m_attend;
+};
+
+/** Turns on the spot to a heading (odometric frame). */
+class TurnTo final : public Behaviour
+{
+public:
+    TurnTo() : Behaviour(2, {{"heading_deg", 0, -180, 180, "deg"}, {"turn_dps", 30, 1, 120, "deg/s"}}) {}
+    std::string name() const override { return "turn_to"; }
+    Desire evaluate(const Perception& p) const override
+    {
+        const double error = mrpt::RAD2DEG(mrpt::math::wrapToPi(mrpt::DEG2RAD(param(0)) - p.pose.phi));
+        Desire d;
+        if (std::abs(error) < 1.0)
+        {
+            return d;  // there
+        }
+        d.turn.addRule(1, FuzzySet::triangle(turnDomain(), std::clamp(2.0 * error, -param(1), param(1)), 5));
+        d.speed.addRule(1, FuzzySet::triangle(speedDomain(), 0, 10));
+        d.turn_activity = d.speed_activity = 1;
+        return d;
+    }
+};
 }  // namespace
 
 std::unique_ptr<Behaviour> makeBehaviour(const std::string& name)
 {
+    if (name == "stop_collision")
+    {
+        return std::make_unique<StopCollision>();
+    }
+    if (name == "go_to_pos" || name == "attend_at_pos")
+    {
+        return std::make_unique<GoToPos>(name == "attend_at_pos");
+    }
+    if (name == "turn_to")
+    {
+        return std::make_unique<TurnTo>();
+    }
     if (name == "constant_velocity")
     {
         return std::make_unique<ConstantVelocity>();
@@ -196,7 +290,8 @@ std::unique_ptr<Behaviour> makeBehaviour(const std::string& name)
         return std::make_unique<Stop>();
     }
     throw std::invalid_argument("no behaviour called '" + name +
-                                "' (there are constant_velocity, avoid_collision, keep_off, stop)");
+                                "' (there are constant_velocity, avoid_collision, keep_off, stop, stop_collision, go_to_pos, "
+                                "attend_at_pos, turn_to)");
 }
 
 }  // namespace marco::behaviour

@@ -164,3 +164,61 @@ TEST(Engine, WandersACorridorWithoutTouchingIt)
     EXPECT_GT(sim.groundTruth().x, 6.6) << "past the pillar: at (" << sim.groundTruth().x << ", "
                                          << sim.groundTruth().y << ")";
 }
+
+namespace
+{
+/** The engine driving the simulator for `seconds`. */
+void drive(sim::Simulator& sim, Engine& e, double seconds)
+{
+    for (int k = 0; k < static_cast<int>(seconds / 0.1); ++k)
+    {
+        const auto s = sim.update(0.1);
+        const auto out = e.step(s, s.time);
+        sim.setVelocity(out.speed_mmps.value_or(0) / 1000.0);
+        sim.setRotationalVelocity(mrpt::DEG2RAD(out.turn_dps.value_or(0)));
+    }
+}
+
+map::World openRoom()
+{
+    map::World w;
+    w.outline = map::rectangleObject("room", map::ObjectCode::Outline, 0, 0, 8, 6);
+    return w;
+}
+}  // namespace
+
+TEST(Engine, GoToAndAttendAtAPosition)
+{
+    for (const char* name : {"go_to_pos", "attend_at_pos"})
+    {
+        sim::Simulator sim(openRoom(), {}, mrpt::math::TPose2D(1.0, 1.0, M_PI));  // facing away
+        Engine e;
+        e.add(makeBehaviour(name));
+        e.get(name).set("x_mm", 5000);
+        e.get(name).set("y_mm", 4000);
+        e.activate(name, 0);
+        drive(sim, e, 40);
+        const auto p = sim.state().odometry;
+        EXPECT_LT(std::hypot(p.x - 5.0, p.y - 4.0), 0.2) << name << " at (" << p.x << ", " << p.y << ")";
+        EXPECT_LT(std::abs(sim.state().velocity), 0.05) << name << " comes to rest";
+    }
+}
+
+TEST(Engine, TurnToAndStopCollision)
+{
+    sim::Simulator sim(openRoom(), {}, mrpt::math::TPose2D(2.0, 3.0, 0));
+    Engine e;
+    e.add(makeBehaviour("turn_to"));
+    e.get("turn_to").set("heading_deg", -120);
+    e.activate("turn_to", 0);
+    drive(sim, e, 15);
+    EXPECT_NEAR(mrpt::RAD2DEG(sim.state().odometry.phi), -120, 2.0);
+
+    sim::Simulator sim2(openRoom(), {}, mrpt::math::TPose2D(2.0, 3.0, 0));
+    Engine f = engineWith({"constant_velocity", "stop_collision"});
+    f.get("constant_velocity").set("speed_mmps", 300);
+    drive(sim2, f, 40);
+    EXPECT_EQ(sim2.collisions(), 0u) << "stopped before the wall";
+    EXPECT_GT(sim2.groundTruth().x, 6.5) << "but close to it";
+    EXPECT_NEAR(sim2.groundTruth().y, 3.0, 0.05) << "without turning";
+}

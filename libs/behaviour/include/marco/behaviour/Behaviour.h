@@ -23,6 +23,7 @@ struct Perception
 {
     double front{1e9}, front_left{1e9}, front_right{1e9}, left{1e9}, right{1e9}, back{1e9};
     double speed{0};  //!< m/s, now
+    mrpt::math::TPose2D pose;  //!< the robot's odometry (goals are in its frame)
     static Perception from(const robot::RobotState& s);
 };
 
@@ -65,9 +66,9 @@ private:
     std::vector<Parameter> m_params;
 };
 
-/** The four of the navigator, with the thesis' defaults and ranges, by name:
- *  constant_velocity, avoid_collision, keep_off, stop. Throws std::invalid_argument for
- *  another name. */
+/** A behaviour by name, with the thesis' defaults and ranges: the navigator's four
+ *  (constant_velocity, avoid_collision, keep_off, stop) and Saphira's stop_collision,
+ *  go_to_pos, attend_at_pos and turn_to. Throws std::invalid_argument for another name. */
 std::unique_ptr<Behaviour> makeBehaviour(const std::string& name);
 
 }  // namespace marco::behaviour

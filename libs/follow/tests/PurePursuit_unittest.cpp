@@ -33,7 +33,8 @@ struct FollowRun
     int braking{0};  //!< times the commanded speed fell by over 20 % before the last metre
 };
 
-FollowRun followAt(double speed_mmps)
+/** exact_odometry: a simulator whose odometry does not drift, to see the follower's own error. */
+FollowRun followAt(double speed_mmps, bool exact_odometry = false)
 {
     core::Diagnostics warnings;
     map::World world = map::loadMapOrThrow(MARCO_MAPS_DIR "/office/office.map", {}, warnings);
@@ -45,6 +46,11 @@ FollowRun followAt(double speed_mmps)
     const TPoint2D d = curve[1] - curve[0];
     sim::SimParams sp;
     sp.max_velocity_mmps = 1000;
+    if (exact_odometry)
+    {
+        sp.odometry_distance_noise_mm = sp.odometry_heading_noise_deg = 0;
+        sp.odometry_distance_bias_percent = sp.odometry_turn_bias_percent = 0;
+    }
     sim::Simulator sim(world, sp, TPose2D(1.0, 1.0, std::atan2(d.y, d.x)));
     follow::FollowParams fp;
     fp.speed_mmps = speed_mmps;
@@ -98,6 +104,20 @@ TEST(PurePursuit, FollowsTheOfficeCurveAtEverySpeed)
         EXPECT_TRUE(r.done) << speed;
         EXPECT_EQ(r.collisions, 0u) << speed;
         EXPECT_EQ(r.braking, 0) << speed;
+    }
+}
+
+TEST(PurePursuit, TracksTheCurveWithinTheTargetsOnExactOdometry)
+{
+    // the follower's own error, without the odometry's drift: the targets
+    for (const auto& [speed, limit] : {std::pair{100.0, 0.030}, std::pair{200.0, 0.040}, std::pair{300.0, 0.050},
+                                       std::pair{700.0, 0.080}})
+    {
+        const FollowRun r = followAt(speed, /*exact_odometry=*/true);
+        std::printf("  %4.0f mm/s on exact odometry: max %.0f mm, mean %.0f mm\n", speed, r.max_deviation * 1000,
+                    r.mean_deviation * 1000);
+        EXPECT_TRUE(r.done);
+        EXPECT_LE(r.max_deviation, limit) << speed;
     }
 }
 

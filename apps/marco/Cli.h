@@ -61,6 +61,7 @@ int benchMap(const Invocation& inv);
 int plan(const Invocation& inv);
 int benchPlan(const Invocation& inv);
 int benchSim(const Invocation& inv);
+int benchFollow(const Invocation& inv);
 int record(const Invocation& inv);
 int replay(const Invocation& inv);
 

@@ -28,6 +28,7 @@ constexpr Command kCommands[] = {
     {"bench", "map", marco::cli::benchMap, "time parsing and rasterising a generated world"},
     {"bench", "plan", marco::cli::benchPlan, "our planner against OMPL's PRM and MRPT's PlannerSimple2D"},
     {"bench", "sim", marco::cli::benchSim, "simulator speed and the Pioneer protocol's loopback round trip"},
+    {"bench", "follow", marco::cli::benchFollow, "the path followers at 100 to 700 mm/s in the simulator"},
 };
 
 void usage(std::ostream& o, const char* group = nullptr)

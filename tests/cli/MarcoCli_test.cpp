@@ -410,3 +410,11 @@ TEST_F(MarcoCli, BenchSimRuns)
     EXPECT_NE(r.out.find("x real time"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("protocol round trip on 127.0.0.1"), std::string::npos) << r.out;
 }
+
+TEST_F(MarcoCli, BenchFollowRuns)
+{
+    const CliRun r = marco("bench follow");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("pure_pursuit        700      yes"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("control_points"), std::string::npos) << r.out;
+}

@@ -95,9 +95,9 @@ double PurePursuit::profileSpeed(double s) const
     return std::min(bend, brake);
 }
 
-PurePursuit::Command PurePursuit::step(const mrpt::math::TPose2D& pose)
+FollowCommand PurePursuit::step(const mrpt::math::TPose2D& pose)
 {
-    Command c;
+    FollowCommand c;
     const TPoint2D here(pose.x, pose.y);
     // nearest point, searching forward from the last progress (a curve may pass near itself)
     double best = 1e18, bestS = m_s[m_progress];
@@ -154,6 +154,47 @@ PurePursuit::Command PurePursuit::step(const mrpt::math::TPose2D& pose)
     const double curvature = l2 > 1e-9 ? 2.0 * ly / l2 : 0.0;
     c.v = v;
     c.w = std::clamp(v * curvature, -maxTurn, maxTurn);
+    return c;
+}
+
+ControlPointFollower::ControlPointFollower(std::vector<mrpt::math::TPose2D> points, const FollowParams& params,
+                                           double reach_mm)
+    : m_points(std::move(points)), m_params(params), m_reach(reach_mm / 1000.0)
+{
+    m_params.validate();
+    if (m_points.empty())
+    {
+        throw std::invalid_argument("no control points to follow");
+    }
+}
+
+FollowCommand ControlPointFollower::step(const mrpt::math::TPose2D& pose)
+{
+    FollowCommand c;
+    // the next point not yet reached (the last one within the goal tolerance)
+    while (m_next + 1 < m_points.size() &&
+           std::hypot(m_points[m_next].x - pose.x, m_points[m_next].y - pose.y) <= m_reach)
+    {
+        ++m_next;
+    }
+    const auto& t = m_points[m_next];
+    const double dx = t.x - pose.x, dy = t.y - pose.y, distance = std::hypot(dx, dy);
+    c.cross_track = distance;
+    if (m_next + 1 == m_points.size() && distance <= m_params.goal_tolerance_mm / 1000.0)
+    {
+        c.done = true;
+        return c;
+    }
+    const double bearing = mrpt::math::wrapToPi(std::atan2(dy, dx) - pose.phi);
+    const double maxTurn = mrpt::DEG2RAD(m_params.max_turn_dps);
+    c.w = std::clamp(2.0 * bearing, -maxTurn, maxTurn);
+    if (std::abs(bearing) > mrpt::DEG2RAD(m_params.align_deg))
+    {
+        return c;  // face it first
+    }
+    // attend-at-pos: arrive at each point ready to stop there
+    const double decel = m_params.deceleration_mmps2 / 1000.0;
+    c.v = std::min(m_params.speed_mmps / 1000.0, std::sqrt(2 * decel * distance)) * std::max(0.0, std::cos(bearing));
     return c;
 }
 

@@ -3,6 +3,7 @@
 // thesis' speeds. Deviation is measured on the ground truth, after the first 0.5 m.
 #include <gtest/gtest.h>
 #include <marco/follow/PurePursuit.h>
+#include <marco/follow/Trial.h>
 #include <marco/map/MapLoader.h>
 #include <marco/planner/Planner.h>
 #include <marco/sim/Simulator.h>
@@ -13,28 +14,9 @@ using mrpt::math::TPose2D;
 
 namespace
 {
-double distanceTo(const std::vector<TPoint2D>& curve, const TPoint2D& p)
-{
-    double best = 1e18;
-    for (std::size_t i = 1; i < curve.size(); ++i)
-    {
-        const TPoint2D a = curve[i - 1], d = curve[i] - a;
-        const double t = std::clamp(((p - a).x * d.x + (p - a).y * d.y) / std::max(1e-12, d.sqrNorm()), 0.0, 1.0);
-        best = std::min(best, (a + d * t - p).norm());
-    }
-    return best;
-}
-
-struct FollowRun
-{
-    bool done{false};
-    double max_deviation{0}, mean_deviation{0}, time{0};
-    std::uint64_t collisions{0};
-    int braking{0};  //!< times the commanded speed fell by over 20 % before the last metre
-};
-
-/** exact_odometry: a simulator whose odometry does not drift, to see the follower's own error. */
-FollowRun followAt(double speed_mmps, bool exact_odometry = false)
+/** The office curve, followed at a speed by a follower; exact_odometry: a simulator whose
+ *  odometry does not drift, to see the follower's own error. */
+follow::TrialResult followAt(double speed_mmps, bool exact_odometry = false, bool control_points = false)
 {
     core::Diagnostics warnings;
     map::World world = map::loadMapOrThrow(MARCO_MAPS_DIR "/office/office.map", {}, warnings);
@@ -54,42 +36,16 @@ FollowRun followAt(double speed_mmps, bool exact_odometry = false)
     sim::Simulator sim(world, sp, TPose2D(1.0, 1.0, std::atan2(d.y, d.x)));
     follow::FollowParams fp;
     fp.speed_mmps = speed_mmps;
-    follow::PurePursuit pp(curve, fp);
-    FollowRun r;
-    double travelled = 0, sum = 0, lastV = 0;
-    int samples = 0;
-    TPose2D last = sim.groundTruth();
-    for (int k = 0; k < 3000; ++k)
+    std::unique_ptr<follow::Follower> f;
+    if (control_points)
     {
-        const auto s = sim.update(0.05);
-        const auto c = pp.step(s.odometry);
-        if (c.done)
-        {
-            r.done = true;
-            break;
-        }
-        if (travelled < pp.length() - 1.0 && c.v < 0.8 * lastV)
-        {
-            ++r.braking;
-        }
-        lastV = c.v;
-        sim.setVelocity(c.v);
-        sim.setRotationalVelocity(c.w);
-        const TPose2D g = sim.groundTruth();
-        travelled += std::hypot(g.x - last.x, g.y - last.y);
-        last = g;
-        if (travelled > 0.5)
-        {
-            const double dev = distanceTo(curve, {g.x, g.y});
-            r.max_deviation = std::max(r.max_deviation, dev);
-            sum += dev;
-            ++samples;
-        }
+        f = std::make_unique<follow::ControlPointFollower>(plan.control_points, fp);
     }
-    r.time = sim.state().time;
-    r.mean_deviation = samples ? sum / samples : 0;
-    r.collisions = sim.collisions();
-    return r;
+    else
+    {
+        f = std::make_unique<follow::PurePursuit>(curve, fp);
+    }
+    return follow::runTrial(sim, *f, curve);
 }
 }  // namespace
 
@@ -97,12 +53,12 @@ TEST(PurePursuit, FollowsTheOfficeCurveAtEverySpeed)
 {
     for (const double speed : {100.0, 200.0, 300.0, 700.0})
     {
-        const FollowRun r = followAt(speed);
+        const follow::TrialResult r = followAt(speed);
         std::printf("  %4.0f mm/s: %s in %.1f s, deviation max %.0f mm mean %.0f mm, %d braking, %llu contacts\n",
                     speed, r.done ? "arrived" : "NOT arrived", r.time, r.max_deviation * 1000, r.mean_deviation * 1000,
-                    r.braking, static_cast<unsigned long long>(r.collisions));
+                    r.braking, static_cast<unsigned long long>(r.contacts));
         EXPECT_TRUE(r.done) << speed;
-        EXPECT_EQ(r.collisions, 0u) << speed;
+        EXPECT_EQ(r.contacts, 0u) << speed;
         EXPECT_EQ(r.braking, 0) << speed;
     }
 }
@@ -113,12 +69,26 @@ TEST(PurePursuit, TracksTheCurveWithinTheTargetsOnExactOdometry)
     for (const auto& [speed, limit] : {std::pair{100.0, 0.030}, std::pair{200.0, 0.040}, std::pair{300.0, 0.050},
                                        std::pair{700.0, 0.080}})
     {
-        const FollowRun r = followAt(speed, /*exact_odometry=*/true);
+        const follow::TrialResult r = followAt(speed, /*exact_odometry=*/true);
         std::printf("  %4.0f mm/s on exact odometry: max %.0f mm, mean %.0f mm\n", speed, r.max_deviation * 1000,
                     r.mean_deviation * 1000);
         EXPECT_TRUE(r.done);
         EXPECT_LE(r.max_deviation, limit) << speed;
     }
+}
+
+TEST(ControlPointFollower, ArrivesButSlowsAtEveryPoint)
+{
+    // the thesis' method, kept for comparison: it gets there, but at 700 mm/s slowing for
+    // every point it makes the trip far longer than pure pursuit's
+    const follow::TrialResult slow = followAt(100, true, true);
+    EXPECT_TRUE(slow.done);
+    EXPECT_EQ(slow.contacts, 0u);
+    const follow::TrialResult fast = followAt(700, true, true);
+    EXPECT_TRUE(fast.done);
+    const follow::TrialResult pursuit = followAt(700, true, false);
+    EXPECT_GT(fast.time, 1.3 * pursuit.time) << fast.time << " s against " << pursuit.time << " s";
+    EXPECT_THROW(follow::ControlPointFollower({}), std::invalid_argument);
 }
 
 TEST(PurePursuit, RefusesBadCurvesAndParameters)

@@ -39,20 +39,31 @@ struct FollowParams
     void validate() const;
 };
 
-class PurePursuit
+/** What a follower tells the robot each cycle. */
+struct FollowCommand
+{
+    double v{0}, w{0};      //!< m/s, rad/s
+    bool done{false};
+    double cross_track{0};  //!< m from the path now (as the follower sees it)
+};
+
+/** Anything that follows a planned path from the robot's (odometric) pose. */
+class Follower
+{
+public:
+    virtual ~Follower() = default;
+    virtual FollowCommand step(const mrpt::math::TPose2D& pose) = 0;
+};
+
+class PurePursuit final : public Follower
 {
 public:
     /** curve: points in m, at least two, in the frame of the poses given to step(). Throws
      *  std::invalid_argument for a curve of fewer than two distinct points. */
     PurePursuit(std::vector<mrpt::math::TPoint2D> curve, const FollowParams& params = {});
 
-    struct Command
-    {
-        double v{0}, w{0};          //!< m/s, rad/s
-        bool done{false};
-        double cross_track{0};      //!< m from the curve now
-    };
-    Command step(const mrpt::math::TPose2D& pose);
+    using Command = FollowCommand;
+    FollowCommand step(const mrpt::math::TPose2D& pose) override;
 
     /** The profile's speed at arc length s (m), for tests and plots. */
     double profileSpeed(double s) const;
@@ -66,6 +77,24 @@ private:
     FollowParams m_params;
     std::size_t m_progress{0};    //!< the segment the robot was last nearest to (it only moves on)
     bool m_aligning{true};
+};
+
+/** The thesis' follower [6.2.3], kept for comparison: to each control point in turn, as
+ *  Saphira's attend-at-pos did, slowing to reach each one (which is why it braked at 300 and
+ *  700 mm/s), then on to the next. */
+class ControlPointFollower final : public Follower
+{
+public:
+    /** Throws std::invalid_argument for no control points. */
+    ControlPointFollower(std::vector<mrpt::math::TPose2D> points, const FollowParams& params = {},
+                         double reach_mm = 150.0);
+    FollowCommand step(const mrpt::math::TPose2D& pose) override;
+
+private:
+    std::vector<mrpt::math::TPose2D> m_points;
+    FollowParams m_params;
+    double m_reach;
+    std::size_t m_next{0};
 };
 
 }  // namespace marco::follow

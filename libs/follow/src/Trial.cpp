@@ -1,0 +1,64 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <marco/follow/Trial.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace marco::follow
+{
+using mrpt::math::TPoint2D;
+
+double distanceToPath(const std::vector<TPoint2D>& path, const TPoint2D& p)
+{
+    double best = 1e18;
+    for (std::size_t i = 1; i < path.size(); ++i)
+    {
+        const TPoint2D a = path[i - 1], d = path[i] - a;
+        const double t = std::clamp(((p - a).x * d.x + (p - a).y * d.y) / std::max(1e-12, d.sqrNorm()), 0.0, 1.0);
+        best = std::min(best, (a + d * t - p).norm());
+    }
+    return best;
+}
+
+TrialResult runTrial(sim::Simulator& sim, Follower& follower, const std::vector<TPoint2D>& path, double skip, double dt,
+                     double time_limit)
+{
+    TrialResult r;
+    double travelled = 0, sum = 0, lastV = 0;
+    int samples = 0;
+    auto last = sim.groundTruth();
+    for (double t = 0; t < time_limit; t += dt)
+    {
+        const auto s = sim.update(dt);
+        const FollowCommand c = follower.step(s.odometry);
+        if (c.done)
+        {
+            r.done = true;
+            break;
+        }
+        const auto g = sim.groundTruth();
+        if ((TPoint2D(g.x, g.y) - path.back()).norm() > 1.0 && c.v < 0.8 * lastV)
+        {
+            ++r.braking;
+        }
+        lastV = c.v;
+        sim.setVelocity(c.v);
+        sim.setRotationalVelocity(c.w);
+        travelled += std::hypot(g.x - last.x, g.y - last.y);
+        last = g;
+        if (travelled > skip)
+        {
+            const double dev = distanceToPath(path, {g.x, g.y});
+            r.max_deviation = std::max(r.max_deviation, dev);
+            r.max_tracking = std::max(r.max_tracking, distanceToPath(path, {s.odometry.x, s.odometry.y}));
+            sum += dev;
+            ++samples;
+        }
+    }
+    r.time = sim.state().time;
+    r.mean_deviation = samples ? sum / samples : 0;
+    r.contacts = sim.collisions();
+    return r;
+}
+
+}  // namespace marco::follow

@@ -63,3 +63,18 @@ TEST(Serial, ClientConnectsAndDrivesOverASerialLine)
     client.disconnect();
     ::close(master);
 }
+
+TEST(Serial, AMissingPortIsReportedNotFatal)
+{
+    SerialStream port("/dev/marco-no-such-port", 9600);
+    EXPECT_FALSE(port.open());
+    EXPECT_NE(port.lastError().find("/dev/marco-no-such-port"), std::string::npos) << port.lastError();
+    double fake = 0;
+    Client client(std::make_unique<SerialStream>("/dev/marco-no-such-port", 9600), {}, [&] { return fake; });
+    for (int k = 0; k < 5; ++k)
+    {
+        client.update(0);
+        fake += 1.5;
+    }
+    EXPECT_NE(client.state().connection, robot::ConnectionState::Connected);
+}

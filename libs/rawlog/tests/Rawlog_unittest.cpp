@@ -152,10 +152,8 @@ TEST(Rawlog, ReplaysMrptsOwnDataset)
 TEST(Rawlog, MrptsRawlogEditReadsOurFiles)
 {
     const std::string tool = "/usr/bin/rawlog-edit";
-    if (!fs::exists(tool))
-    {
-        GTEST_SKIP() << tool << " is not installed (Debian package mrpt-apps)";
-    }
+    // mrpt-apps is one of the dependencies `make` installs: without it the setup is broken
+    ASSERT_TRUE(fs::exists(tool)) << tool << " is missing: run scripts/install-deps.sh (Debian package mrpt-apps)";
     const fs::path file = tempFile("for_rawlog_edit.rawlog");
     recordDrive(file);
     const fs::path out = tempFile("rawlog_edit.txt");

@@ -65,10 +65,8 @@ Outcome navigate(const std::string& ini, std::uint64_t seed)
 TEST(ReactiveNav, MrptsNavigatorReachesATargetRoundAnObstacle)
 {
     const std::string ini = "/usr/share/mrpt/config_files/navigation-ptgs/reactive2d_config.ini";
-    if (!std::filesystem::exists(ini))
-    {
-        GTEST_SKIP() << ini << " is missing (Debian package mrpt-common)";
-    }
+    // mrpt-common is one of the dependencies `make` installs: without it the setup is broken
+    ASSERT_TRUE(std::filesystem::exists(ini)) << ini << " is missing: run scripts/install-deps.sh (mrpt-common)";
     // sonar-only reactive navigation is not perfect: over six seeded runs (measured: five
     // reach it), it must never touch the crate and must nearly always get there
     int reached = 0;

@@ -3,7 +3,7 @@
 # simulator (the trials of the benchmark and the missions).
 marco_add_library(follow
   SOURCES src/PurePursuit.cpp src/Trial.cpp
-  PUBLIC_DEPS marco::core marco::sim mrpt::math mrpt::poses)
+  PUBLIC_DEPS marco::core marco::robot marco::sim mrpt::math mrpt::poses)
 
 marco_add_tests(follow
   SOURCES tests/PurePursuit_unittest.cpp

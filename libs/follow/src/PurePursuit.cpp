@@ -95,7 +95,9 @@ double PurePursuit::profileSpeed(double s) const
     return std::min(bend, brake);
 }
 
-FollowCommand PurePursuit::step(const mrpt::math::TPose2D& pose)
+FollowCommand PurePursuit::step(const robot::RobotState& state) { return track(state.odometry); }
+
+FollowCommand PurePursuit::track(const mrpt::math::TPose2D& pose)
 {
     FollowCommand c;
     const TPoint2D here(pose.x, pose.y);
@@ -168,7 +170,9 @@ ControlPointFollower::ControlPointFollower(std::vector<mrpt::math::TPose2D> poin
     }
 }
 
-FollowCommand ControlPointFollower::step(const mrpt::math::TPose2D& pose)
+FollowCommand ControlPointFollower::step(const robot::RobotState& state) { return track(state.odometry); }
+
+FollowCommand ControlPointFollower::track(const mrpt::math::TPose2D& pose)
 {
     FollowCommand c;
     // the next point not yet reached (the last one within the goal tolerance)

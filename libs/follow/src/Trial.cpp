@@ -30,7 +30,7 @@ TrialResult runTrial(sim::Simulator& sim, Follower& follower, const std::vector<
     for (double t = 0; t < time_limit; t += dt)
     {
         const auto s = sim.update(dt);
-        const FollowCommand c = follower.step(s.odometry);
+        const FollowCommand c = follower.step(s);
         if (c.done)
         {
             r.done = true;

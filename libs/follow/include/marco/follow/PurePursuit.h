@@ -6,6 +6,7 @@
 #pragma once
 
 #include <marco/core/Params.h>
+#include <marco/follow/Follower.h>
 #include <mrpt/math/TPoint2D.h>
 #include <mrpt/math/TPose2D.h>
 
@@ -39,22 +40,6 @@ struct FollowParams
     void validate() const;
 };
 
-/** What a follower tells the robot each cycle. */
-struct FollowCommand
-{
-    double v{0}, w{0};      //!< m/s, rad/s
-    bool done{false};
-    double cross_track{0};  //!< m from the path now (as the follower sees it)
-};
-
-/** Anything that follows a planned path from the robot's (odometric) pose. */
-class Follower
-{
-public:
-    virtual ~Follower() = default;
-    virtual FollowCommand step(const mrpt::math::TPose2D& pose) = 0;
-};
-
 class PurePursuit final : public Follower
 {
 public:
@@ -63,7 +48,9 @@ public:
     PurePursuit(std::vector<mrpt::math::TPoint2D> curve, const FollowParams& params = {});
 
     using Command = FollowCommand;
-    FollowCommand step(const mrpt::math::TPose2D& pose) override;
+    FollowCommand step(const robot::RobotState& state) override;
+    /** The same, from a pose alone. */
+    FollowCommand track(const mrpt::math::TPose2D& pose);
 
     /** The profile's speed at arc length s (m), for tests and plots. */
     double profileSpeed(double s) const;
@@ -88,7 +75,9 @@ public:
     /** Throws std::invalid_argument for no control points. */
     ControlPointFollower(std::vector<mrpt::math::TPose2D> points, const FollowParams& params = {},
                          double reach_mm = 150.0);
-    FollowCommand step(const mrpt::math::TPose2D& pose) override;
+    FollowCommand step(const robot::RobotState& state) override;
+    /** The same, from a pose alone. */
+    FollowCommand track(const mrpt::math::TPose2D& pose);
 
 private:
     std::vector<mrpt::math::TPose2D> m_points;

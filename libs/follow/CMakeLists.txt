@@ -2,8 +2,8 @@
 # marco::follow — following the planner's smoothed curve [6], and measuring a follower in the
 # simulator (the trials of the benchmark and the missions).
 marco_add_library(follow
-  SOURCES src/PurePursuit.cpp src/Trial.cpp
-  PUBLIC_DEPS marco::core marco::robot marco::sim mrpt::math mrpt::poses)
+  SOURCES src/PurePursuit.cpp src/Trial.cpp src/FollowPath.cpp
+  PUBLIC_DEPS marco::core marco::robot marco::behaviour marco::sim mrpt::math mrpt::poses)
 
 marco_add_tests(follow
   SOURCES tests/PurePursuit_unittest.cpp

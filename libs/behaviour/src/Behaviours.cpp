@@ -28,6 +28,7 @@ Perception Perception::from(const robot::RobotState& s)
     Perception p;
     p.speed = s.velocity;
     p.pose = s.odometry;
+    p.state = &s;
     for (const auto& r : s.sonars)
     {
         if (!r.echo)
@@ -97,7 +98,7 @@ class ConstantVelocity final : public Behaviour
 public:
     ConstantVelocity() : Behaviour(2, {{"speed_mmps", 100, -300, 1200, "mm/s"}}) {}
     std::string name() const override { return "constant_velocity"; }
-    Desire evaluate(const Perception&) const override
+    Desire evaluate(const Perception&) override
     {
         Desire d;
         d.speed.addRule(1, FuzzySet::triangle(speedDomain(), param(0), 20));
@@ -121,7 +122,7 @@ public:
     {
     }
     std::string name() const override { return "avoid_collision"; }
-    Desire evaluate(const Perception& p) const override
+    Desire evaluate(const Perception& p) override
     {
         const double r = param(3) / 1000.0;
         const double frontReach = r + param(0) * 0.4, sideReach = r + param(1) * 0.4;
@@ -151,7 +152,7 @@ class KeepOff final : public Behaviour
 public:
     KeepOff() : Behaviour(1, {{"caution_speed_mmps", 30, 0, 500, "mm/s"}, {"sensitivity", 2.0, 0.2, 2.0, ""}}) {}
     std::string name() const override { return "keep_off"; }
-    Desire evaluate(const Perception& p) const override
+    Desire evaluate(const Perception& p) override
     {
         const double nearest = std::min({p.front, p.front_left, p.front_right});
         const double truth = near(nearest, 0.3, 0.3 + param(1) * 1.0);
@@ -169,7 +170,7 @@ class Stop final : public Behaviour
 public:
     Stop() : Behaviour(0, {}) {}
     std::string name() const override { return "stop"; }
-    Desire evaluate(const Perception&) const override
+    Desire evaluate(const Perception&) override
     {
         Desire d;
         d.speed.addRule(1, FuzzySet::triangle(speedDomain(), 0, 10));
@@ -183,7 +184,7 @@ class StopCollision final : public Behaviour
 public:
     StopCollision() : Behaviour(0, {{"stop_distance_mm", 400, 100, 2000, "mm"}}) {}
     std::string name() const override { return "stop_collision"; }
-    Desire evaluate(const Perception& p) const override
+    Desire evaluate(const Perception& p) override
     {
         const double stop = param(0) / 1000.0;
         const double truth = near(std::min({p.front, p.front_left, p.front_right}), stop, stop + 0.3);
@@ -208,7 +209,7 @@ public:
     {
     }
     std::string name() const override { return m_attend ? "attend_at_pos" : "go_to_pos"; }
-    Desire evaluate(const Perception& p) const override
+    Desire evaluate(const Perception& p) override
     {
         const double dx = param(0) / 1000.0 - p.pose.x, dy = param(1) / 1000.0 - p.pose.y;
         const double distance = std::hypot(dx, dy);
@@ -243,7 +244,7 @@ class TurnTo final : public Behaviour
 public:
     TurnTo() : Behaviour(2, {{"heading_deg", 0, -180, 180, "deg"}, {"turn_dps", 30, 1, 120, "deg/s"}}) {}
     std::string name() const override { return "turn_to"; }
-    Desire evaluate(const Perception& p) const override
+    Desire evaluate(const Perception& p) override
     {
         const double error = mrpt::RAD2DEG(mrpt::math::wrapToPi(mrpt::DEG2RAD(param(0)) - p.pose.phi));
         Desire d;

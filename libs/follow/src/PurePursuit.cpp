@@ -143,15 +143,16 @@ FollowCommand PurePursuit::track(const mrpt::math::TPose2D& pose)
     const double ly = -std::sin(pose.phi) * dx + std::cos(pose.phi) * dy;
     const double bearing = std::atan2(ly, lx);
     const double maxTurn = mrpt::DEG2RAD(m_params.max_turn_dps);
-    // facing away: turn on the spot first (at the start, or after being pushed off)
+    // facing away: turn on the spot first. At the start it turns until nearly facing the curve;
+    // once under way only when further off than align_deg, so that a robot pushed aside (by
+    // avoid-collision, round an obstacle) keeps driving back instead of turning into it.
     const double align = mrpt::DEG2RAD(m_params.align_deg);
-    if (std::abs(bearing) > align || (m_aligning && std::abs(bearing) > 0.5 * align))
+    if (std::abs(bearing) > align || (!m_underway && std::abs(bearing) > 0.5 * align))
     {
-        m_aligning = true;
         c.w = std::clamp(2.0 * bearing, -maxTurn, maxTurn);
         return c;
     }
-    m_aligning = false;
+    m_underway = true;
     const double l2 = lx * lx + ly * ly;
     const double curvature = l2 > 1e-9 ? 2.0 * ly / l2 : 0.0;
     c.v = v;

@@ -24,6 +24,7 @@ struct Perception
     double front{1e9}, front_left{1e9}, front_right{1e9}, left{1e9}, right{1e9}, back{1e9};
     double speed{0};  //!< m/s, now
     mrpt::math::TPose2D pose;  //!< the robot's odometry (goals are in its frame)
+    const robot::RobotState* state{nullptr};  //!< what it was made from (for behaviours that need more)
     static Perception from(const robot::RobotState& s);
 };
 
@@ -48,7 +49,9 @@ class Behaviour
 public:
     virtual ~Behaviour() = default;
     virtual std::string name() const = 0;
-    virtual Desire evaluate(const Perception& p) const = 0;
+    /** Its opinion this cycle. Not const: a behaviour may keep state (a path follower's
+     *  progress along its path). */
+    virtual Desire evaluate(const Perception& p) = 0;
 
     /** Throws core::ParamError naming the parameter and its range when out of range. */
     void set(const std::string& parameter, double value);

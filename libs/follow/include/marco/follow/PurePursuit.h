@@ -63,7 +63,7 @@ private:
     std::vector<double> m_vbrake; //!< and with the braking for what comes after
     FollowParams m_params;
     std::size_t m_progress{0};    //!< the segment the robot was last nearest to (it only moves on)
-    bool m_aligning{true};
+    bool m_underway{false};       //!< it has set off along the curve
 };
 
 /** The thesis' follower [6.2.3], kept for comparison: to each control point in turn, as

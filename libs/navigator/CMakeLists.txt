@@ -1,0 +1,10 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# marco::navigator — the control cycle: activities, behaviours (path following among them),
+# commands to the robot [5, 6].
+marco_add_library(navigator
+  SOURCES src/ControlLoop.cpp
+  PUBLIC_DEPS marco::activity marco::behaviour marco::follow marco::robot)
+
+marco_add_tests(navigator
+  SOURCES tests/ControlLoop_unittest.cpp
+  DEPS marco::navigator marco::planner marco::sim)

@@ -1,0 +1,113 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The control cycle: path following blended with keep-off and avoid-collision (the thesis'
+// experiment 7.5, the blank-map detour), behaviours from scripts, channels handed back.
+// Simulated time throughout.
+#include <gtest/gtest.h>
+#include <marco/follow/PurePursuit.h>
+#include <marco/follow/Trial.h>
+#include <marco/navigator/ControlLoop.h>
+#include <marco/robot/RecordingRobot.h>
+#include <marco/sim/Simulator.h>
+
+#include <filesystem>
+#include <fstream>
+
+using namespace marco;
+using mrpt::math::TPoint2D;
+
+namespace
+{
+void addBehaviours(behaviour::Engine& e, const std::vector<std::string>& names, double now)
+{
+    for (const auto& n : names)
+    {
+        e.add(behaviour::makeBehaviour(n));
+        e.activate(n, now);
+    }
+}
+
+std::string script(const std::string& name, const std::string& text)
+{
+    const auto path = std::filesystem::path(::testing::TempDir()) / name;
+    std::ofstream(path) << text;
+    return path.string();
+}
+}  // namespace
+
+TEST(ControlLoop, TheBlankMapDetourGoesRoundAnUnmappedCrateAndBackOntoThePath)
+{
+    // the plan saw an empty room, so the path is straight; the world has a crate on it
+    map::World w;
+    w.outline = map::rectangleObject("room", map::ObjectCode::Outline, 0, 0, 10, 5);
+    w.objects.push_back(map::rectangleObject("crate", map::ObjectCode::Fixed, 4.6, 2.1, 0.5, 0.5));
+    sim::Simulator sim(w, {}, mrpt::math::TPose2D(1.0, 2.5, 0));
+    const std::vector<TPoint2D> path{{1.0, 2.5}, {9.0, 2.5}};
+    std::vector<std::string> log;
+    navigator::ControlLoop loop(sim, [&](const std::string& l) { log.push_back(l); });
+    addBehaviours(loop.engine(), {"keep_off", "avoid_collision"}, 0);
+    follow::FollowParams fp;
+    fp.speed_mmps = 200;
+    loop.followPath(std::make_unique<follow::PurePursuit>(path, fp), fp.speed_mmps);
+    double widest = 0, lastDeviation = 0;
+    for (int k = 0; k < 4000 && loop.following(); ++k)
+    {
+        loop.step(0.1);
+        const auto g = sim.groundTruth();
+        lastDeviation = follow::distanceToPath(path, {g.x, g.y});
+        widest = std::max(widest, lastDeviation);
+    }
+    const auto g = sim.groundTruth();
+    EXPECT_TRUE(loop.pathDone()) << "at (" << g.x << ", " << g.y << ") after " << sim.state().time << " s";
+    EXPECT_EQ(sim.collisions(), 0u);
+    EXPECT_GT(widest, 0.45) << "it went round the crate (its edge is 0.4 m off the path; the robot is 0.19 m wide each side)";
+    EXPECT_LT(lastDeviation, 0.05) << "and came back onto the path";
+}
+
+TEST(ControlLoop, ActivitiesSwitchBehavioursAndTuneThemWithinTheirRanges)
+{
+    robot::RecordingRobot robot;
+    std::vector<std::string> log;
+    navigator::ControlLoop loop(robot, [&](const std::string& l) { log.push_back(l); });
+    loop.engine().add(behaviour::makeBehaviour("constant_velocity"));
+    loop.engine().add(behaviour::makeBehaviour("keep_off"));
+    loop.exposeBehavioursToActivities();
+    loop.activities().load(script("tune.lua", "constant_velocity.on()\n"
+                                              "print(constant_velocity.speed_mmps(250))\n"
+                                              "wait(1)\n"
+                                              "print(constant_velocity.active(), keep_off.active())\n"
+                                              "constant_velocity.off()\n"
+                                              "wait(1)\n"
+                                              "keep_off.caution_speed_mmps(9000)\n"));
+    loop.step(0.1);
+    EXPECT_TRUE(loop.engine().isActive("constant_velocity"));
+    EXPECT_DOUBLE_EQ(loop.engine().get("constant_velocity").get("speed_mmps"), 250);
+    EXPECT_NE(std::find(log.begin(), log.end(), "tune: 100.0"), log.end()) << "returns the value before: " << ::testing::PrintToString(log);
+    loop.step(0.1);
+    EXPECT_NEAR(robot.last("velocity"), 0.25, 0.003) << "the engine commands the speed";
+    for (int k = 0; k < 10; ++k)
+    {
+        loop.step(0.1);
+    }
+    EXPECT_FALSE(loop.engine().isActive("constant_velocity"));
+    EXPECT_NE(std::find(log.begin(), log.end(), "tune: 1.0\t0.0"), log.end()) << ::testing::PrintToString(log);
+    EXPECT_DOUBLE_EQ(robot.last("velocity"), 0) << "a channel the engine lets go of is stopped";
+    const auto velocities = robot.count("velocity");
+    for (int k = 0; k < 12; ++k)
+    {
+        loop.step(0.1);
+    }
+    EXPECT_EQ(robot.count("velocity"), velocities) << "once, then left alone";
+    bool failed = false;
+    for (const auto& i : loop.activities().list())
+    {
+        if (i.name == "tune" && i.state == activity::ActivityState::Failed)
+        {
+            failed = true;
+            EXPECT_NE(i.error.find("tune.lua:7"), std::string::npos) << i.error;
+            EXPECT_NE(i.error.find("caution_speed_mmps"), std::string::npos) << i.error;
+            EXPECT_NE(i.error.find("0 to 500"), std::string::npos) << i.error;
+        }
+    }
+    EXPECT_TRUE(failed) << "an out-of-range parameter is a script error";
+    EXPECT_DOUBLE_EQ(loop.engine().get("keep_off").get("caution_speed_mmps"), 30) << "and changes nothing";
+}

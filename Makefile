@@ -26,6 +26,9 @@ run: build
 	$(MARCO) map info maps/office/office.map
 	$(MARCO) map render maps/office/office.map --out $(BUILD_DIR)/office.png
 	@echo "The default map (maps/office) is drawn in $(abspath $(BUILD_DIR))/office.png"
+	$(MARCO) run share/missions/office_follow.ini --quiet --report $(BUILD_DIR)/office_follow.json \
+	  --image $(BUILD_DIR)/office_follow.png
+	@echo "A mission across it: $(abspath $(BUILD_DIR))/office_follow.png and .json"
 
 test: build
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)

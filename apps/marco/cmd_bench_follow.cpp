@@ -3,6 +3,7 @@
 #include "Cli.h"
 
 #include <marco/core/TextParse.h>
+#include <marco/follow/ReactiveFollower.h>
 #include <marco/follow/Trial.h>
 #include <marco/map/MapLoader.h>
 #include <marco/map/Rasterizer.h>
@@ -12,6 +13,9 @@
 #include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
 
 namespace marco::cli
 {
@@ -42,12 +46,16 @@ int benchFollow(const Invocation& inv)
         auto& o = inv.out;
         o << "marco bench follow: the office, (1000, 1000) to (7400, 5400) mm, a " << core::formatNumber(plan.smoothed_length, 2)
           << " m curve; deviation of the true pose from the curve after the first 0.5 m, tracking = the\n"
-          << "follower's own error on its odometry; braking = the commanded speed dropping by over 20 % in one\n"
-          << "50 ms cycle more than 1 m from the goal\n\n";
+          << "follower's own error on its odometry; braking = dips of the commanded speed more than 1 m from the\n"
+          << "goal: over 20 % below the highest speed since the last dip, capped by what the curve allows there\n"
+          << "(sqrt(400 mm/s2 / curvature) in bends, slowing at 300 mm/s2 ahead), each dip counted once however\n"
+          << "gradual; reactive = MRPT's PTG navigator (CReactiveNavigationSystem) on waypoints along the curve,\n"
+          << "seeing only the sonars\n\n";
         o << std::left << std::setw(16) << "follower" << std::right << std::setw(7) << "mm/s" << std::setw(9) << "arrived"
           << std::setw(9) << "time s" << std::setw(12) << "max dev mm" << std::setw(13) << "mean dev mm" << std::setw(14)
           << "tracking mm" << std::setw(9) << "braking" << std::setw(10) << "contacts" << "\n";
-        for (const char* kind : {"pure_pursuit", "control_points"})
+        std::vector<std::string> notes;
+        for (const char* kind : {"pure_pursuit", "control_points", "reactive"})
         {
             for (const double speed : {100.0, 200.0, 300.0, 700.0})
             {
@@ -62,9 +70,13 @@ int benchFollow(const Invocation& inv)
                 {
                     f = std::make_unique<follow::PurePursuit>(curve, fp);
                 }
-                else
+                else if (std::string(kind) == "control_points")
                 {
                     f = std::make_unique<follow::ControlPointFollower>(plan.control_points, fp);
+                }
+                else
+                {
+                    f = std::make_unique<follow::ReactiveFollower>(curve, fp, sim.info());
                 }
                 const follow::TrialResult r = follow::runTrial(sim, *f, curve);
                 o << std::left << std::setw(16) << kind << std::right << std::setw(7) << core::formatNumber(speed, 0)
@@ -73,9 +85,17 @@ int benchFollow(const Invocation& inv)
                   << core::formatNumber(r.mean_deviation * 1000, 0) << std::setw(14)
                   << core::formatNumber(r.max_tracking * 1000, 0) << std::setw(9) << r.braking << std::setw(10)
                   << r.contacts << "\n";
+                if (!f->failure().empty())
+                {
+                    notes.push_back(std::string(kind) + " at " + core::formatNumber(speed, 0) + " mm/s: " + f->failure());
+                }
             }
         }
-        o << "\n(the third follower, MRPT's reactive navigator, is not in this table yet)\n";
+        for (const auto& note : notes)
+        {
+            o << "\n" << note;
+        }
+        o << (notes.empty() ? "" : "\n");
         return kOk;
     });
 }

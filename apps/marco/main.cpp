@@ -22,6 +22,7 @@ constexpr Command kCommands[] = {
     {"map", "render", marco::cli::mapRender, "draw a map to an image"},
     {"map", "convert", marco::cli::mapConvert, "convert between map formats"},
     {"plan", "", marco::cli::plan, "plan a collision-free smooth path (marco plan WORLD --goal X,Y)"},
+    {"run", "", marco::cli::run, "run an INI mission headless: plan, follow, behaviours; report, image, rawlog"},
     {"record", "", marco::cli::record, "record a robot as an MRPT rawlog (marco record --robot ADDR --out F)"},
     {"replay", "", marco::cli::replay, "play a rawlog as a robot and summarise it"},
     {"config", "write", marco::cli::configWrite, "write the default INI files"},

@@ -418,3 +418,33 @@ TEST_F(MarcoCli, BenchFollowRuns)
     EXPECT_NE(r.out.find("pure_pursuit        700      yes"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("control_points"), std::string::npos) << r.out;
 }
+
+TEST_F(MarcoCli, RunsAMissionAndExitsByItsOutcome)
+{
+    const auto mission = [&](const std::string& name, const std::string& extra) {
+        std::ofstream(tmp(name)) << "[mission]\nmap = " << kOffice << "\nstart = 1000 1000 45\ngoals = 7400 5400\n"
+                                 << "speed_mmps = 700\nreport = " << tmp(name + ".json") << "\nimage = " << tmp(name + ".png")
+                                 << "\n" << extra;
+        return tmp(name);
+    };
+    const CliRun done = marco("run " + mission("done.ini", "rawlog = " + tmp("done.rawlog") + "\n"));
+    EXPECT_EQ(done.code, 0) << done.out << done.err;
+    EXPECT_NE(done.out.find("reached 1 goal(s)"), std::string::npos) << done.out;
+    const auto report = nlohmann::json::parse(slurp(tmp("done.ini.json")));
+    EXPECT_TRUE(report["reached"].get<bool>());
+    EXPECT_EQ(report["collisions"].get<int>(), 0);
+    EXPECT_TRUE(fs::exists(tmp("done.ini.png")) && fs::exists(tmp("done.ini.tiff")));
+    const CliRun replay = marco("replay --speed 0 " + tmp("done.rawlog"));
+    EXPECT_EQ(replay.code, 0) << replay.err;
+
+    const CliRun late = marco("run " + mission("late.ini", "time_limit_s = 2\n"));
+    EXPECT_EQ(late.code, 4) << "not done: " << late.out << late.err;
+    EXPECT_NE(late.out.find("not reached in the time limit"), std::string::npos) << late.out;
+    EXPECT_FALSE(nlohmann::json::parse(slurp(tmp("late.ini.json")))["reached"].get<bool>());
+
+    const CliRun bad = marco("run " + mission("bad.ini", "[behaviour.avoid_collision]\nturn_gain = 11\n"));
+    EXPECT_EQ(bad.code, 2) << bad.out << bad.err;
+    EXPECT_NE(bad.err.find("bad.ini:9: [behaviour.avoid_collision] turn_gain"), std::string::npos) << bad.err;
+    EXPECT_NE(bad.err.find("4 to 10"), std::string::npos) << bad.err;
+    EXPECT_FALSE(fs::exists(tmp("bad.ini.json"))) << "nothing run, nothing written";
+}

@@ -277,6 +277,35 @@ void writeFile(const std::string& path, std::string_view content)
     }
 }
 
+std::string stripIniLineComments(std::string_view text)
+{
+    std::string out;
+    out.reserve(text.size());
+    bool blankBefore = true, inComment = false;
+    for (const char c : text)
+    {
+        if (c == '\n' || c == '\r')
+        {
+            inComment = false;
+            blankBefore = true;
+            out.push_back(c);
+            continue;
+        }
+        if (inComment)
+        {
+            continue;
+        }
+        if ((c == ';' || c == '#') && blankBefore)
+        {
+            inComment = true;
+            continue;
+        }
+        blankBefore = c == ' ' || c == '\t';
+        out.push_back(c);
+    }
+    return out;
+}
+
 std::string quoteForMessage(std::string_view token, std::size_t max_len)
 {
     std::string s = "'";

@@ -125,3 +125,10 @@ TEST_F(ReadFileTest, NamesTheFileInEveryError)
     EXPECT_EQ(readFile(binary, /*require_text=*/false).size(), 6u);
     EXPECT_THROW(readFile(binary, false, /*max_bytes=*/3), InputError);
 }
+
+TEST(StripIniLineComments, RemovesCommentsAfterABlankAndKeepsTheLines)
+{
+    const std::string in = "[mission]\nmap = maps/office.map   ; any map\n# a whole line\nname = a#b;c\r\nx = 1\t# tab\n";
+    const std::string out = stripIniLineComments(in);
+    EXPECT_EQ(out, "[mission]\nmap = maps/office.map   \n\nname = a#b;c\r\nx = 1\t\n");
+}

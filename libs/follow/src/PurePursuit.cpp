@@ -24,76 +24,24 @@ void FollowParams::validate() const
     requireParam(max_turn_dps > 0, "max_turn_dps", "must be positive");
 }
 
-PurePursuit::PurePursuit(std::vector<TPoint2D> curve, const FollowParams& params)
-    : m_params(params)
+namespace
 {
-    m_params.validate();
-    for (const auto& p : curve)
-    {
-        if (m_curve.empty() || (p - m_curve.back()).norm() > 1e-6)
-        {
-            m_curve.push_back(p);
-        }
-    }
-    if (m_curve.size() < 2)
-    {
-        throw std::invalid_argument("a curve to follow needs two distinct points");
-    }
-    m_s.assign(m_curve.size(), 0);
-    for (std::size_t i = 1; i < m_curve.size(); ++i)
-    {
-        m_s[i] = m_s[i - 1] + (m_curve[i] - m_curve[i - 1]).norm();
-    }
-    // the speed profile: the cruising speed, lower in bends (curvature from the turn between
-    // neighbouring pieces over a 0.2 m window), braking for the end
-    const double cruise = m_params.speed_mmps / 1000.0, lateral = m_params.lateral_accel_mmps2 / 1000.0;
-    const double decel = m_params.deceleration_mmps2 / 1000.0;
-    m_vmax.assign(m_curve.size(), cruise);
-    for (std::size_t i = 0; i < m_curve.size(); ++i)
-    {
-        std::size_t a = i, b = i;
-        while (a > 0 && m_s[i] - m_s[a] < 0.1)
-        {
-            --a;
-        }
-        while (b + 1 < m_curve.size() && m_s[b] - m_s[i] < 0.1)
-        {
-            ++b;
-        }
-        if (a == i || b == i)
-        {
-            continue;
-        }
-        const TPoint2D d1 = m_curve[i] - m_curve[a], d2 = m_curve[b] - m_curve[i];
-        const double turn = std::abs(std::atan2(d1.x * d2.y - d1.y * d2.x, d1.x * d2.x + d1.y * d2.y));
-        const double curvature = turn / std::max(1e-6, m_s[b] - m_s[a]) * 2.0;
-        if (curvature > 1e-6)
-        {
-            m_vmax[i] = std::min(cruise, std::sqrt(lateral / curvature));
-        }
-    }
-    // braking: before each point, no faster than lets the robot slow to that point's cap
-    // (and to rest at the end)
-    m_vbrake = m_vmax;
-    m_vbrake.back() = 0;
-    for (std::size_t i = m_curve.size() - 1; i-- > 0;)
-    {
-        m_vbrake[i] =
-            std::min(m_vbrake[i], std::sqrt(m_vbrake[i + 1] * m_vbrake[i + 1] + 2 * decel * (m_s[i + 1] - m_s[i])));
-    }
+const FollowParams& validated(const FollowParams& p)
+{
+    p.validate();
+    return p;
+}
+}  // namespace
+
+PurePursuit::PurePursuit(std::vector<TPoint2D> curve, const FollowParams& params)
+    : m_params(validated(params)),
+      // the speed profile: the cruising speed, lower in bends, braking for the end
+      m_profile(curve, m_params.lateral_accel_mmps2 / 1000.0, m_params.deceleration_mmps2 / 1000.0,
+                m_params.speed_mmps / 1000.0)
+{
 }
 
-double PurePursuit::profileSpeed(double s) const
-{
-    const auto it = std::upper_bound(m_s.begin(), m_s.end(), s);
-    const std::size_t i = std::min<std::size_t>(static_cast<std::size_t>(std::max<std::ptrdiff_t>(1, it - m_s.begin())),
-                                                m_s.size() - 1);
-    const double t = std::clamp((s - m_s[i - 1]) / std::max(1e-9, m_s[i] - m_s[i - 1]), 0.0, 1.0);
-    const double bend = m_vmax[i - 1] + t * (m_vmax[i] - m_vmax[i - 1]);
-    const double decel = m_params.deceleration_mmps2 / 1000.0;
-    const double brake = std::sqrt(m_vbrake[i] * m_vbrake[i] + 2 * decel * std::max(0.0, m_s[i] - s));
-    return std::min(bend, brake);
-}
+double PurePursuit::profileSpeed(double s) const { return m_profile.at(s); }
 
 FollowCommand PurePursuit::step(const robot::RobotState& state) { return track(state.odometry); }
 
@@ -102,24 +50,15 @@ FollowCommand PurePursuit::track(const mrpt::math::TPose2D& pose)
     FollowCommand c;
     const TPoint2D here(pose.x, pose.y);
     // nearest point, searching forward from the last progress (a curve may pass near itself)
-    double best = 1e18, bestS = m_s[m_progress];
-    std::size_t bestSeg = m_progress;
-    for (std::size_t i = m_progress; i + 1 < m_curve.size() && m_s[i] - m_s[m_progress] < 2.0; ++i)
-    {
-        const TPoint2D a = m_curve[i], d = m_curve[i + 1] - a;
-        const double t = std::clamp(((here - a).x * d.x + (here - a).y * d.y) / std::max(1e-12, d.sqrNorm()), 0.0, 1.0);
-        const double dist = (a + d * t - here).norm();
-        if (dist < best)
-        {
-            best = dist;
-            bestS = m_s[i] + t * std::sqrt(d.sqrNorm());
-            bestSeg = i;
-        }
-    }
+    const auto nearest = m_profile.nearest(here, m_progress);
+    const double bestS = nearest.s;
+    const std::size_t bestSeg = nearest.segment;
     m_progress = bestSeg;
-    c.cross_track = best;
-    const double toGo = m_s.back() - bestS;
-    if (toGo <= m_params.goal_tolerance_mm / 1000.0 || (here - m_curve.back()).norm() <= m_params.goal_tolerance_mm / 1000.0)
+    c.cross_track = nearest.distance;
+    const auto& curve = m_profile.points();
+    const auto& arc = m_profile.arcLengths();
+    const double toGo = m_profile.length() - bestS;
+    if (toGo <= m_params.goal_tolerance_mm / 1000.0 || (here - curve.back()).norm() <= m_params.goal_tolerance_mm / 1000.0)
     {
         c.done = true;
         return c;
@@ -127,14 +66,14 @@ FollowCommand PurePursuit::track(const mrpt::math::TPose2D& pose)
     const double v = profileSpeed(bestS);
     // the lookahead point, further at speed
     const double lookahead = m_params.lookahead_mm / 1000.0 + v * m_params.lookahead_time_s;
-    const double target = std::min(m_s.back(), bestS + lookahead);
-    TPoint2D goal = m_curve.back();
-    for (std::size_t i = bestSeg; i + 1 < m_curve.size(); ++i)
+    const double target = std::min(m_profile.length(), bestS + lookahead);
+    TPoint2D goal = curve.back();
+    for (std::size_t i = bestSeg; i + 1 < curve.size(); ++i)
     {
-        if (m_s[i + 1] >= target)
+        if (arc[i + 1] >= target)
         {
-            const double t = (target - m_s[i]) / std::max(1e-12, m_s[i + 1] - m_s[i]);
-            goal = m_curve[i] + (m_curve[i + 1] - m_curve[i]) * t;
+            const double t = (target - arc[i]) / std::max(1e-12, arc[i + 1] - arc[i]);
+            goal = curve[i] + (curve[i + 1] - curve[i]) * t;
             break;
         }
     }
@@ -176,9 +115,15 @@ FollowCommand ControlPointFollower::step(const robot::RobotState& state) { retur
 FollowCommand ControlPointFollower::track(const mrpt::math::TPose2D& pose)
 {
     FollowCommand c;
-    // the next point not yet reached (the last one within the goal tolerance)
-    while (m_next + 1 < m_points.size() &&
-           std::hypot(m_points[m_next].x - pose.x, m_points[m_next].y - pose.y) <= m_reach)
+    // the next point not yet reached or passed (the last one within the goal tolerance): a
+    // point is passed once the robot is beyond the line through it square to the way on, so
+    // that a robot pushed aside (round an obstacle) goes on instead of returning to it
+    const auto passed = [&](std::size_t i) {
+        const auto& p = m_points[i];
+        const auto& q = m_points[i + 1];
+        return std::hypot(p.x - pose.x, p.y - pose.y) <= m_reach || (pose.x - p.x) * (q.x - p.x) + (pose.y - p.y) * (q.y - p.y) > 0;
+    };
+    while (m_next + 1 < m_points.size() && passed(m_next))
     {
         ++m_next;
     }

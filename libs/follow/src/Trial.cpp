@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
+#include <marco/follow/Braking.h>
 #include <marco/follow/Trial.h>
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace marco::follow
 {
@@ -24,7 +26,8 @@ TrialResult runTrial(sim::Simulator& sim, Follower& follower, const std::vector<
                      double time_limit)
 {
     TrialResult r;
-    double travelled = 0, sum = 0, lastV = 0;
+    double travelled = 0, sum = 0;
+    PathBrakingCounter braking(path);
     int samples = 0;
     auto last = sim.groundTruth();
     for (double t = 0; t < time_limit; t += dt)
@@ -37,11 +40,7 @@ TrialResult runTrial(sim::Simulator& sim, Follower& follower, const std::vector<
             break;
         }
         const auto g = sim.groundTruth();
-        if ((TPoint2D(g.x, g.y) - path.back()).norm() > 1.0 && c.v < 0.8 * lastV)
-        {
-            ++r.braking;
-        }
-        lastV = c.v;
+        braking.add(c.v, {g.x, g.y});
         sim.setVelocity(c.v);
         sim.setRotationalVelocity(c.w);
         travelled += std::hypot(g.x - last.x, g.y - last.y);
@@ -58,6 +57,7 @@ TrialResult runTrial(sim::Simulator& sim, Follower& follower, const std::vector<
     r.time = sim.state().time;
     r.mean_deviation = samples ? sum / samples : 0;
     r.contacts = sim.collisions();
+    r.braking = braking.count();
     return r;
 }
 

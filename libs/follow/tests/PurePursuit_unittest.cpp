@@ -59,6 +59,8 @@ TEST(PurePursuit, FollowsTheOfficeCurveAtEverySpeed)
                     r.braking, static_cast<unsigned long long>(r.contacts));
         EXPECT_TRUE(r.done) << speed;
         EXPECT_EQ(r.contacts, 0u) << speed;
+        // it slows only as the bends ask (at 700 mm/s by over 20 %, which the bare dip would
+        // count; the trial measures dips against the curve's own limit)
         EXPECT_EQ(r.braking, 0) << speed;
     }
 }
@@ -89,6 +91,36 @@ TEST(ControlPointFollower, ArrivesButSlowsAtEveryPoint)
     const follow::TrialResult pursuit = followAt(700, true, false);
     EXPECT_GT(fast.time, 1.3 * pursuit.time) << fast.time << " s against " << pursuit.time << " s";
     EXPECT_THROW(follow::ControlPointFollower({}), std::invalid_argument);
+}
+
+TEST(ControlPointFollower, BrakesAtTheControlPointsOnlyWhenItMustSlowForThem)
+{
+    // attend-at-pos arrives at each point ready to stop there, v <= sqrt(2 x 300 mm/s2 x d),
+    // and moves on to the next 150 mm before it: 300 mm/s there. So at 700 mm/s it dips to
+    // about 360 mm/s at every point (one braking event per point, gradual over ~10 cycles),
+    // while at 300 mm/s and below it is still at cruise when it moves on and never dips (0 at
+    // 100, 200 and 300 mm/s, unlike the thesis' robot, whose reach and deceleration differed)
+    const std::size_t points = [] {
+        core::Diagnostics warnings;
+        map::World world = map::loadMapOrThrow(MARCO_MAPS_DIR "/office/office.map", {}, warnings);
+        const auto grid = std::make_shared<mrpt::maps::COccupancyGridMap2D>(map::rasterize(world).grid);
+        return planner::Planner(grid).plan({1.0, 1.0}, {7.4, 5.4}, planner::PlannerParams{}).control_points.size();
+    }();
+    for (const double speed : {100.0, 200.0, 300.0, 700.0})
+    {
+        const follow::TrialResult r = followAt(speed, true, true);
+        std::printf("  %4.0f mm/s: %d braking at %zu control points\n", speed, r.braking, points);
+        if (speed < 700)
+        {
+            EXPECT_EQ(r.braking, 0) << speed;
+        }
+        else
+        {
+            // not every point: some come before it is up to speed, some within the last metre
+            EXPECT_GE(r.braking, static_cast<int>(points) / 2) << speed;
+            EXPECT_LE(r.braking, static_cast<int>(points)) << speed;
+        }
+    }
 }
 
 TEST(PurePursuit, RefusesBadCurvesAndParameters)

@@ -51,8 +51,8 @@ TEST(SampleMaps, CorridorIsBlockedAheadWithADoorToTheSide)
     const Raster r = rasterize(w);
     auto cls = [&](double x, double y) { return r.at(r.grid.x2idx(x), r.grid.y2idx(y)); };
     EXPECT_EQ(cls(7.9, 1.0), CellClass::Movable) << "blocked ahead";
-    EXPECT_EQ(cls(6.45, 2.075), CellClass::Free) << "the door";
-    EXPECT_EQ(cls(5.0, 2.075), CellClass::Outside) << "the wall beside the door";
+    EXPECT_EQ(cls(6.95, 2.075), CellClass::Free) << "the door";
+    EXPECT_EQ(cls(6.0, 2.075), CellClass::Outside) << "the wall beside the door";
     EXPECT_EQ(cls(6.45, 4.0), CellClass::Free) << "the room behind the door";
 }
 

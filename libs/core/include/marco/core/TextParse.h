@@ -47,6 +47,11 @@ std::string readFile(const std::string& path, bool require_text = true,
 /** Writes a whole file; throws std::runtime_error naming the file on failure. */
 void writeFile(const std::string& path, std::string_view content);
 
+/** An INI text with end-of-line comments removed: from a ';' or '#' that follows a blank to
+ *  the end of its line (MRPT's reader only strips "//" ones). Lines stay where they were, so
+ *  line numbers still match the file. */
+std::string stripIniLineComments(std::string_view text);
+
 /** Shortens a token for quoting in an error message. */
 std::string quoteForMessage(std::string_view token, std::size_t max_len = 40);
 

@@ -5,6 +5,8 @@
 
 #include <marco/robot/Robot.h>
 
+#include <string>
+
 namespace marco::follow
 {
 /** What a follower tells the robot each cycle. */
@@ -22,6 +24,8 @@ class Follower
 public:
     virtual ~Follower() = default;
     virtual FollowCommand step(const robot::RobotState& state) = 0;
+    /** Why it gave up, for good (it then commands a standstill); empty while it has not. */
+    virtual std::string failure() const { return {}; }
 };
 
 }  // namespace marco::follow

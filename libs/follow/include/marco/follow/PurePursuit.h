@@ -7,6 +7,7 @@
 
 #include <marco/core/Params.h>
 #include <marco/follow/Follower.h>
+#include <marco/follow/SpeedProfile.h>
 #include <mrpt/math/TPoint2D.h>
 #include <mrpt/math/TPose2D.h>
 
@@ -54,14 +55,11 @@ public:
 
     /** The profile's speed at arc length s (m), for tests and plots. */
     double profileSpeed(double s) const;
-    double length() const { return m_s.back(); }
+    double length() const { return m_profile.length(); }
 
 private:
-    std::vector<mrpt::math::TPoint2D> m_curve;
-    std::vector<double> m_s;      //!< arc length at each point
-    std::vector<double> m_vmax;   //!< the bends' speed limit at each point, m/s
-    std::vector<double> m_vbrake; //!< and with the braking for what comes after
     FollowParams m_params;
+    PathSpeedLimit m_profile;     //!< the curve and its speed profile (the cruising speed its cap)
     std::size_t m_progress{0};    //!< the segment the robot was last nearest to (it only moves on)
     bool m_underway{false};       //!< it has set off along the curve
 };

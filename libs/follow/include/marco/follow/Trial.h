@@ -4,7 +4,9 @@
 // stretch), the follower's own tracking error on the odometry, braking events, contacts.
 #pragma once
 
+#include <marco/follow/Braking.h>
 #include <marco/follow/PurePursuit.h>
+#include <marco/follow/SpeedProfile.h>
 #include <marco/sim/Simulator.h>
 
 namespace marco::follow
@@ -15,7 +17,7 @@ struct TrialResult
     double time{0};                                 //!< s of simulated time
     double max_deviation{0}, mean_deviation{0};     //!< m: ground truth to the path
     double max_tracking{0};                         //!< m: odometry to the path (the follower's own error)
-    int braking{0};      //!< the commanded speed dropping by over 20 % more than 1 m from the goal
+    int braking{0};      //!< dips of the commanded speed the path's bends do not explain (PathBrakingCounter)
     std::uint64_t contacts{0};
 };
 

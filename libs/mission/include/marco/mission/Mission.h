@@ -1,0 +1,76 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Running a mission headless [SPEC 5, 6]: the robot is opened, the goals are planned in turn
+// and followed through the control loop with the mission's behaviours (and activity), or, with
+// no goals, the behaviours run until the time limit (the thesis' corridor experiments). What
+// happened is measured on the ground truth when simulated (on the odometry otherwise), and
+// written as the report JSON, the thesis' saved image (PNG and TIFF) and a rawlog.
+#pragma once
+
+#include <marco/mission/MissionSpec.h>
+#include <nlohmann/json_fwd.hpp>
+
+#include <functional>
+
+namespace marco::mission
+{
+struct TrajectorySample
+{
+    double t;                //!< s, robot clock
+    mrpt::math::TPose2D pose;  //!< m, m, rad: ground truth when simulated
+};
+
+/** How one behaviour took part: the time it was on, and the spells it was engaged (its
+ *  activity above 0.1: avoid-collision actually turning, keep-off actually slowing). */
+struct BehaviourStats
+{
+    std::string name;
+    double active_s{0};
+    double max_activity{0};
+    double mean_activity{0};  //!< over the time it was on
+    std::vector<std::pair<double, double>> engaged;  //!< [from, to] s
+};
+
+struct Leg
+{
+    mrpt::math::TPoint2D goal;
+    bool planned{false}, reached{false};
+    std::string message;                       //!< the planner's, when it failed
+    std::vector<mrpt::math::TPoint2D> curve;   //!< the planned, smoothed path (m)
+    double planned_length_mm{0};
+    double time_s{0};                          //!< when reached
+};
+
+struct MissionReport
+{
+    bool done{false};      //!< goals reached, or (no goals) the behaviours ran without collision
+    bool reached{false};   //!< every goal reached (false with no goals)
+    std::string outcome;   //!< one line for people
+    double time_s{0};
+    double path_length_mm{0};  //!< travelled
+    double max_deviation_mm{0}, mean_deviation_mm{0};  //!< from the planned curves, after the first 0.5 m of each
+    std::uint64_t collisions{0};
+    double min_clearance_mm{0};  //!< between the robot's body and the nearest obstacle
+    int braking_events{0};
+    mrpt::math::TPose2D final_pose;
+    bool ground_truth{false};  //!< poses are the simulator's truth (else odometry)
+    std::vector<TrajectorySample> trajectory;  //!< every control cycle
+    std::vector<BehaviourStats> behaviours;
+    std::vector<Leg> legs;
+    std::vector<std::string> log;  //!< warnings, activity output, events
+};
+
+/** Runs it. Throws core::InputError for bad input found late (a map that does not load, a
+ *  start off the map, an activity with a syntax error); everything else is in the report. */
+MissionReport runMission(const MissionSpec& spec, const std::function<void(const std::string&)>& log = {});
+
+nlohmann::json reportJson(const MissionReport& report);
+
+/** The map with the planned curves (blue) and the path followed (red dots), as the thesis
+ *  saved it: no robot, no sonar. Writes `path` and the same picture in the other format
+ *  (.png and .tiff). Throws std::runtime_error when it cannot be written. */
+void writeMissionImage(const MissionSpec& spec, const MissionReport& report, const std::string& path);
+
+/** Writes the outputs the spec names (report, image; the rawlog is written while running). */
+void writeOutputs(const MissionSpec& spec, const MissionReport& report);
+
+}  // namespace marco::mission

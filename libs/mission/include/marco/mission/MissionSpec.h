@@ -1,0 +1,74 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// A mission file [SPEC 5, 6]: an INI that says which map and robot, where to go, which
+// behaviours and activity, which follower, and where the report, image and rawlog go. Other
+// tools write these files, so the section and key names are an interface:
+//
+//   [mission]  map robot start goals activity behaviours follower speed_mmps time_limit_s seed
+//              report image rawlog cycle_ms
+//   [behaviour.NAME]  priority timeout_ms and the behaviour's parameters (SPEC 5)
+//   [robot] [roadmap] [search] [smoothing]  the planner's (config/planner.ini), [raster]
+//   [follow]  the follower's (config/follow.ini), [reactive]  MRPT's reactive navigator's,
+//   [sim]  the simulator's (config/sim.ini)
+//
+// Relative input paths (map, activity, a sim: map, a rawlog: robot) are looked up next to the
+// mission file first, then in the working directory; outputs are relative to the working
+// directory.
+#pragma once
+
+#include <marco/core/Diagnostic.h>
+#include <marco/follow/PurePursuit.h>
+#include <marco/follow/ReactiveFollower.h>
+#include <marco/map/Rasterizer.h>
+#include <marco/planner/PlannerParams.h>
+#include <marco/sim/SimParams.h>
+#include <mrpt/math/TPoint2D.h>
+#include <mrpt/math/TPose2D.h>
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace marco::mission
+{
+/** [behaviour.NAME]: what the mission changes of a behaviour (checked against its ranges). */
+struct BehaviourSetting
+{
+    std::optional<int> priority;
+    std::optional<double> timeout_ms;
+    std::vector<std::pair<std::string, double>> parameters;
+};
+
+struct MissionSpec
+{
+    std::string source;                        //!< the mission file, for messages
+    std::string map;                           //!< the map file (resolved)
+    std::string robot{"sim"};                  //!< a robot address (see marco::connect), paths resolved
+    std::optional<mrpt::math::TPose2D> start;  //!< m, m, rad; none: the map's start pose
+    std::vector<mrpt::math::TPoint2D> goals;   //!< m, visited in order
+    std::string activity;                      //!< a Lua file (resolved), or none
+    std::vector<std::string> behaviours;       //!< active from the start
+    std::string follower{"pure_pursuit"};      //!< pure_pursuit | control_points | reactive
+    double speed_mmps{300};                    //!< following speed (overrides [follow] speed_mmps)
+    double time_limit_s{300};                  //!< of the robot's time
+    std::uint64_t seed{1};                     //!< of the simulation and the planner's sampling
+    double cycle_ms{100};                      //!< control cycle (Saphira's was 100 ms)
+    std::string report, image, rawlog;         //!< outputs; empty: not written
+    std::map<std::string, BehaviourSetting> behaviour_settings;
+    planner::PlannerParams planner;
+    map::RasterParams raster;
+    follow::FollowParams follow;
+    follow::ReactiveParams reactive;  //!< for follower = reactive
+    sim::SimParams sim;
+};
+
+/** The followers a mission can use. */
+const std::vector<std::string>& followerNames();
+
+/** Reads and checks a mission file. Throws core::InputError naming the file, the line and the
+ *  key for anything wrong (a missing map, an unknown behaviour, a parameter out of its range,
+ *  a goal that is not two numbers...). Keys it does not know are warnings. */
+MissionSpec loadMission(const std::string& path, core::Diagnostics& warnings);
+
+}  // namespace marco::mission

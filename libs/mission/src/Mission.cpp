@@ -1,0 +1,406 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <marco/connect/RobotAddress.h>
+#include <marco/core/TextParse.h>
+#include <marco/follow/PurePursuit.h>
+#include <marco/follow/ReactiveFollower.h>
+#include <marco/follow/Trial.h>
+#include <marco/map/MapLoader.h>
+#include <marco/mission/Mission.h>
+#include <marco/navigator/ControlLoop.h>
+#include <marco/planner/CollisionMap.h>
+#include <marco/planner/Planner.h>
+#include <marco/rawlog/Rawlog.h>
+#include <marco/robot/Pioneer2DX.h>
+#include <marco/sim/Simulator.h>
+#include <mrpt/core/bits_math.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <optional>
+
+namespace marco::mission
+{
+using mrpt::math::TPoint2D;
+using mrpt::math::TPose2D;
+
+namespace
+{
+constexpr double kEngaged = 0.1;   //!< activity above this: the behaviour is doing something
+constexpr double kSkip = 0.5;      //!< m of each leg before deviation counts (the start transient)
+constexpr double kConnectTimeout = 10.0;  //!< s
+
+/** The robot body's clearance from the obstacles of a grid: the distance from the nearest
+ *  obstacle cell to points 20 mm apart round the body's outline. */
+class Clearance
+{
+public:
+    explicit Clearance(const mrpt::maps::COccupancyGridMap2D& grid) : m_map(grid, 0.0)
+    {
+        using namespace robot::pioneer2dx;
+        const double hw = kWidth / 2;
+        const TPoint2D corners[] = {{kBodyFront, hw}, {kBodyRear, hw}, {kBodyRear, -hw}, {kBodyFront, -hw}};
+        for (int c = 0; c < 4; ++c)
+        {
+            const TPoint2D a = corners[c], b = corners[(c + 1) % 4];
+            const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / 0.02)));
+            for (int k = 0; k < n; ++k)
+            {
+                m_outline.push_back(a + (b - a) * (static_cast<double>(k) / n));
+            }
+        }
+    }
+    double at(const TPose2D& pose) const
+    {
+        const auto& f = m_map.frame();
+        double best = 1e9;
+        const double c = std::cos(pose.phi), s = std::sin(pose.phi);
+        for (const auto& p : m_outline)
+        {
+            const TPoint2D w(pose.x + c * p.x - s * p.y, pose.y + s * p.x + c * p.y);
+            const int i = static_cast<int>(std::floor(f.u(w.x))), j = static_cast<int>(std::floor(f.v(w.y)));
+            if (i < 0 || j < 0 || i >= f.nx || j >= f.ny)
+            {
+                return 0;  // off the grid: as good as touching its edge
+            }
+            best = std::min(best, std::max(0.0, (m_map.obstacleDistance(i, j) - 0.5) * f.res));
+        }
+        return best;
+    }
+
+private:
+    planner::CollisionMap m_map;
+    std::vector<TPoint2D> m_outline;
+};
+
+/** Tracks each behaviour's share of the mission. */
+class BehaviourLog
+{
+public:
+    void add(const behaviour::Engine::Output& out, double t, double dt)
+    {
+        for (const auto& [name, a] : out.activity)
+        {
+            auto& s = stats(name);
+            s.active_s += dt;
+            s.max_activity = std::max(s.max_activity, a);
+            m_sum[name] += a * dt;
+            auto& spell = m_open[name];
+            if (a > kEngaged && !spell)
+            {
+                spell = t;
+            }
+            else if (a <= kEngaged && spell)
+            {
+                s.engaged.emplace_back(*spell, t);
+                spell.reset();
+            }
+        }
+    }
+    std::vector<BehaviourStats> finish(double t)
+    {
+        for (auto& s : m_stats)
+        {
+            if (auto& spell = m_open[s.name])
+            {
+                s.engaged.emplace_back(*spell, t);
+            }
+            s.mean_activity = s.active_s > 0 ? m_sum[s.name] / s.active_s : 0;
+        }
+        return m_stats;
+    }
+
+private:
+    BehaviourStats& stats(const std::string& name)
+    {
+        for (auto& s : m_stats)
+        {
+            if (s.name == name)
+            {
+                return s;
+            }
+        }
+        BehaviourStats s;
+        s.name = name;
+        m_stats.push_back(s);
+        return m_stats.back();
+    }
+    std::vector<BehaviourStats> m_stats;
+    std::map<std::string, double> m_sum;
+    std::map<std::string, std::optional<double>> m_open;
+};
+
+std::unique_ptr<follow::Follower> makeFollower(const MissionSpec& spec, const planner::PlanResult& plan,
+                                               const robot::RobotInfo& info)
+{
+    if (spec.follower == "control_points")
+    {
+        return std::make_unique<follow::ControlPointFollower>(plan.control_points, spec.follow);
+    }
+    if (spec.follower == "reactive")
+    {
+        return std::make_unique<follow::ReactiveFollower>(plan.smoothed_path, spec.follow, info, spec.reactive);
+    }
+    return std::make_unique<follow::PurePursuit>(plan.smoothed_path, spec.follow);
+}
+
+void applySettings(behaviour::Behaviour& b, const BehaviourSetting& s)
+{
+    if (s.priority)
+    {
+        b.priority = *s.priority;
+    }
+    if (s.timeout_ms)
+    {
+        b.timeout_ms = *s.timeout_ms;
+    }
+    for (const auto& [k, v] : s.parameters)
+    {
+        b.set(k, v);
+    }
+}
+}  // namespace
+
+MissionReport runMission(const MissionSpec& spec, const std::function<void(const std::string&)>& logFn)
+{
+    MissionReport r;
+    auto say = [&](const std::string& line) {
+        r.log.push_back(line);
+        if (logFn)
+        {
+            logFn(line);
+        }
+    };
+
+    core::Diagnostics warnings;
+    const map::World world = map::loadMapOrThrow(spec.map, {}, warnings);
+    for (const auto& w : warnings)
+    {
+        say(w.str());
+    }
+    const map::Raster raster = map::rasterize(world, spec.raster);
+    planner::Planner planner(std::make_shared<mrpt::maps::COccupancyGridMap2D>(raster.grid));
+    const std::optional<TPose2D> start = spec.start ? spec.start : world.start;
+    if (!start)
+    {
+        throw core::InputError(spec.source, core::findIniLine(spec.source, "mission", "map"),
+                               "the map has no start pose: give [mission] start = x_mm y_mm heading_deg");
+    }
+
+    connect::RobotAddress address;
+    try
+    {
+        address = connect::parseRobotAddress(spec.robot);
+    }
+    catch (const std::invalid_argument& e)
+    {
+        throw core::InputError(spec.source, core::findIniLine(spec.source, "mission", "robot"), std::string("[mission] robot: ") + e.what());
+    }
+    connect::OpenOptions options;
+    options.map = spec.map;
+    options.sim = spec.sim;
+    options.start = *start;
+    core::Diagnostics robotWarnings;
+    const std::unique_ptr<robot::Robot> robot = connect::openRobot(address, options, &robotWarnings);
+    for (const auto& w : robotWarnings)
+    {
+        say(w.str());
+    }
+    auto* sim = dynamic_cast<sim::Simulator*>(robot.get());
+    const double dt = spec.cycle_ms / 1000.0;
+
+    // connect (a network robot), then start it where the mission says
+    robot::RobotState state = robot->update(0);
+    for (double waited = 0; state.connection != robot::ConnectionState::Connected && waited < kConnectTimeout; waited += dt)
+    {
+        state = robot->update(dt);
+    }
+    if (state.connection != robot::ConnectionState::Connected)
+    {
+        r.outcome = "could not connect to " + spec.robot + " (" + robot::connectionStateName(state.connection) + ")";
+        say(r.outcome);
+        return r;
+    }
+    robot->enableMotors(true);
+    robot->enableSonars(true);
+    if (!sim && address.kind != connect::RobotAddress::Kind::Rawlog)
+    {
+        robot->resetOdometry(*start);  // the odometric frame is the map's, from here on
+    }
+    state = robot->update(dt);
+
+    navigator::ControlLoop loop(*robot, [&](const std::string& line) { say(line); });
+    auto& engine = loop.engine();
+    for (const auto& [name, setting] : spec.behaviour_settings)
+    {
+        if (name != "follow_path")
+        {
+            engine.add(behaviour::makeBehaviour(name));
+            applySettings(engine.get(name), setting);
+        }
+    }
+    for (const auto& name : spec.behaviours)
+    {
+        if (!spec.behaviour_settings.count(name))
+        {
+            engine.add(behaviour::makeBehaviour(name));
+        }
+        engine.activate(name, state.time);
+    }
+    loop.exposeBehavioursToActivities();
+    if (!spec.activity.empty())
+    {
+        loop.activities().load(spec.activity);
+    }
+
+    std::unique_ptr<rawlog::Recorder> recorder;
+    if (!spec.rawlog.empty())
+    {
+        const std::filesystem::path p(spec.rawlog);
+        if (p.has_parent_path())
+        {
+            std::filesystem::create_directories(p.parent_path());
+        }
+        recorder = std::make_unique<rawlog::Recorder>(spec.rawlog);
+    }
+    const Clearance clearance(sim ? sim->grid() : raster.grid);
+    const std::uint64_t collisionsBefore = sim ? sim->collisions() : 0;
+    std::uint64_t bumps = 0;
+    BehaviourLog behaviours;
+    std::optional<follow::PathBrakingCounter> braking;  // the current leg's
+    int brakingBefore = 0;                               // the earlier legs'
+    const auto truth = [&](const robot::RobotState& s) { return s.ground_truth ? *s.ground_truth : s.odometry; };
+    r.ground_truth = state.ground_truth.has_value();
+    r.min_clearance_mm = 1e12;
+
+    const double t0 = state.time;
+    TPose2D last = truth(state);
+    std::size_t next = 0;       // the goal being driven to
+    double legTravelled = 0, deviationSum = 0;
+    int deviationSamples = 0;
+    bool failed = false;
+    const int followPriority =
+        spec.behaviour_settings.count("follow_path") && spec.behaviour_settings.at("follow_path").priority
+            ? *spec.behaviour_settings.at("follow_path").priority
+            : 2;
+    while (state.time - t0 < spec.time_limit_s)
+    {
+        if (next < spec.goals.size() && !loop.following())
+        {
+            if (loop.pathDone())
+            {
+                r.legs.back().reached = true;
+                r.legs.back().time_s = state.time - t0;
+                say("reached goal " + std::to_string(next + 1) + " at " + core::formatNumber(state.time - t0, 1) + " s");
+                loop.cancelPath();
+                ++next;
+            }
+            if (next == spec.goals.size())
+            {
+                break;
+            }
+            Leg leg;
+            leg.goal = spec.goals[next];
+            const planner::PlanResult plan = planner.plan({state.odometry.x, state.odometry.y}, leg.goal, spec.planner);
+            leg.planned = plan.found();
+            leg.message = plan.message;
+            if (!plan.found())
+            {
+                say("goal " + std::to_string(next + 1) + ": " + plan.message);
+                r.legs.push_back(leg);
+                failed = true;
+                break;
+            }
+            leg.curve = plan.smoothed_path;
+            leg.planned_length_mm = plan.smoothed_length * 1000;
+            r.legs.push_back(leg);
+            legTravelled = 0;
+            brakingBefore += braking ? braking->count() : 0;
+            braking.emplace(leg.curve, spec.follow.lateral_accel_mmps2 / 1000.0, spec.follow.deceleration_mmps2 / 1000.0);
+            loop.followPath(makeFollower(spec, plan, robot->info()), spec.speed_mmps, followPriority);
+            auto& fb = engine.get("follow_path");
+            if (spec.behaviour_settings.count("follow_path"))
+            {
+                applySettings(fb, spec.behaviour_settings.at("follow_path"));
+            }
+        }
+        if (loop.path() && !loop.path()->failure().empty())
+        {
+            r.legs.back().message = spec.follower + ": " + loop.path()->failure();
+            say("goal " + std::to_string(next + 1) + ": " + r.legs.back().message);
+            loop.cancelPath();
+            failed = true;
+            break;
+        }
+        const auto cycle = loop.step(dt);
+        state = cycle.state;
+        if (recorder)
+        {
+            recorder->record(state);
+        }
+        for (const auto& e : robot->takeEvents())
+        {
+            bumps += e.kind == robot::RobotEventKind::Bumped;
+            say(core::formatNumber(e.time - t0, 1) + " s: " + robot::eventKindName(e.kind) +
+                (e.message.empty() ? "" : ": " + e.message));
+        }
+        const TPose2D here = truth(state);
+        const double step = std::hypot(here.x - last.x, here.y - last.y);
+        r.path_length_mm += step * 1000;
+        legTravelled += step;
+        last = here;
+        r.trajectory.push_back({state.time - t0, here});
+        r.min_clearance_mm = std::min(r.min_clearance_mm, clearance.at(here) * 1000);
+        behaviours.add(cycle.output, state.time - t0, dt);
+        if (!r.legs.empty() && loop.following())
+        {
+            const auto& curve = r.legs.back().curve;
+            if (legTravelled > kSkip)
+            {
+                const double d = follow::distanceToPath(curve, {here.x, here.y}) * 1000;
+                r.max_deviation_mm = std::max(r.max_deviation_mm, d);
+                deviationSum += d;
+                ++deviationSamples;
+            }
+            braking->add(cycle.output.speed_mmps.value_or(0) / 1000.0, {here.x, here.y});
+        }
+    }
+    if (next < spec.goals.size() && loop.pathDone() && !failed)
+    {
+        r.legs.back().reached = true;
+        r.legs.back().time_s = state.time - t0;
+        ++next;
+    }
+    robot->stop();
+    robot->update(dt);
+
+    r.time_s = state.time - t0;
+    r.final_pose = truth(state);
+    r.collisions = sim ? sim->collisions() - collisionsBefore : bumps;
+    r.mean_deviation_mm = deviationSamples ? deviationSum / deviationSamples : 0;
+    r.braking_events = brakingBefore + (braking ? braking->count() : 0);
+    r.behaviours = behaviours.finish(r.time_s);
+    if (r.min_clearance_mm > 1e11)
+    {
+        r.min_clearance_mm = clearance.at(r.final_pose) * 1000;
+    }
+    if (spec.goals.empty())
+    {
+        r.done = r.collisions == 0;
+        r.outcome = r.done ? "the behaviours ran " + core::formatNumber(r.time_s, 1) + " s without a collision"
+                           : std::to_string(r.collisions) + " collision(s) in " + core::formatNumber(r.time_s, 1) + " s";
+    }
+    else
+    {
+        r.reached = next == spec.goals.size();
+        r.done = r.reached;
+        r.outcome = r.reached   ? "reached " + std::to_string(spec.goals.size()) + " goal(s) in " + core::formatNumber(r.time_s, 1) + " s"
+                    : failed    ? "goal " + std::to_string(next + 1) + " not reached: " + r.legs.back().message
+                                : "goal " + std::to_string(next + 1) + " not reached in the time limit (" +
+                                   core::formatNumber(spec.time_limit_s, 1) + " s)";
+    }
+    say(r.outcome);
+    return r;
+}
+
+}  // namespace marco::mission

@@ -1,0 +1,320 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <marco/behaviour/Behaviour.h>
+#include <marco/core/Params.h>
+#include <marco/core/TextParse.h>
+#include <marco/mission/MissionSpec.h>
+#include <mrpt/config/CConfigFileMemory.h>
+#include <mrpt/core/bits_math.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <set>
+
+namespace marco::mission
+{
+namespace fs = std::filesystem;
+
+const std::vector<std::string>& followerNames()
+{
+    static const std::vector<std::string> names{"pure_pursuit", "control_points", "reactive"};
+    return names;
+}
+
+namespace
+{
+const std::set<std::string> kMissionKeys{"map",        "robot",        "start", "goals",  "activity", "behaviours",
+                                         "follower",   "speed_mmps",   "seed",  "report", "image",    "rawlog",
+                                         "time_limit_s", "cycle_ms"};
+const std::set<std::string> kOtherSections{"robot", "roadmap", "search", "smoothing", "raster", "follow", "reactive", "sim"};
+
+class Reader
+{
+public:
+    Reader(std::string path, const mrpt::config::CConfigFileBase& cfg) : m_path(std::move(path)), m_cfg(cfg) {}
+
+    [[noreturn]] void fail(const std::string& section, const std::string& key, const std::string& message) const
+    {
+        throw core::InputError(m_path, core::findIniLine(m_path, section, key),
+                               "[" + section + "] " + key + ": " + message);
+    }
+    std::string text(const std::string& section, const std::string& key) const
+    {
+        return std::string(core::trim(m_cfg.read_string(section, key, "")));
+    }
+    bool has(const std::string& section, const std::string& key) const { return m_cfg.keyExists(section, key); }
+    double number(const std::string& section, const std::string& key, double fallback, double lo, double hi) const
+    {
+        if (!has(section, key))
+        {
+            return fallback;
+        }
+        const auto v = core::parseDouble(text(section, key));
+        if (!v)
+        {
+            fail(section, key, core::quoteForMessage(text(section, key)) + " is not a number");
+        }
+        if (!(*v >= lo && *v <= hi))
+        {
+            fail(section, key, core::formatNumber(*v) + " is outside " + core::formatNumber(lo) + " to " + core::formatNumber(hi));
+        }
+        return *v;
+    }
+    /** Numbers separated by blanks (or commas). */
+    std::vector<double> numbers(const std::string& section, const std::string& key, const std::string& part) const
+    {
+        std::string t(part);
+        std::replace(t.begin(), t.end(), ',', ' ');
+        std::vector<double> out;
+        for (const auto token : core::splitWhitespace(t))
+        {
+            const auto v = core::parseDouble(token);
+            if (!v)
+            {
+                fail(section, key, core::quoteForMessage(token) + " is not a number");
+            }
+            out.push_back(*v);
+        }
+        return out;
+    }
+    /** An input file: next to the mission file first, then the working directory. */
+    std::string input(const std::string& section, const std::string& key, const std::string& value) const
+    {
+        const fs::path p(value);
+        if (p.is_absolute())
+        {
+            if (!fs::exists(p))
+            {
+                fail(section, key, "'" + value + "' does not exist");
+            }
+            return value;
+        }
+        const fs::path beside = fs::path(m_path).parent_path() / p;
+        if (fs::exists(beside))
+        {
+            return beside.lexically_normal().string();
+        }
+        if (fs::exists(p))
+        {
+            return value;
+        }
+        fail(section, key, "'" + value + "' does not exist (looked next to the mission file and in the working directory)");
+    }
+    template <class P>
+    void params(P& p, const std::string& section, core::Diagnostics& warnings) const
+    {
+        const auto w = core::loadParams(p, m_cfg, section, m_path);
+        warnings.insert(warnings.end(), w.begin(), w.end());
+    }
+    const mrpt::config::CConfigFileBase& cfg() const { return m_cfg; }
+    const std::string& path() const { return m_path; }
+
+private:
+    std::string m_path;
+    const mrpt::config::CConfigFileBase& m_cfg;
+};
+
+void loadBehaviourSection(const Reader& in, const std::string& section, MissionSpec& m)
+{
+    const std::string name = section.substr(std::string("behaviour.").size());
+    std::unique_ptr<behaviour::Behaviour> b;
+    if (name != "follow_path")
+    {
+        try
+        {
+            b = behaviour::makeBehaviour(name);
+        }
+        catch (const std::invalid_argument& e)
+        {
+            throw core::InputError(in.path(), 0, "[" + section + "] " + e.what());
+        }
+    }
+    BehaviourSetting s;
+    std::vector<std::string> keys;
+    in.cfg().getAllKeys(section, keys);
+    for (const auto& key : keys)
+    {
+        if (key == "priority")
+        {
+            s.priority = static_cast<int>(in.number(section, key, 0, 0, 9));
+            if (*s.priority != in.number(section, key, 0, 0, 9))
+            {
+                in.fail(section, key, "a whole number, 0 (highest) to 9");
+            }
+        }
+        else if (key == "timeout_ms")
+        {
+            s.timeout_ms = in.number(section, key, 0, 0, 1e9);
+        }
+        else
+        {
+            const double v = in.number(section, key, 0, -1e12, 1e12);
+            try
+            {
+                if (b)
+                {
+                    b->set(key, v);  // the behaviour's own range check, naming the range
+                }
+                else if (key != "speed_mmps" || v < 0 || v > 1200)
+                {
+                    throw core::ParamError(key, key == "speed_mmps" ? "is outside 0 to 1200 mm/s"
+                                                                    : "follow_path has no such parameter (it has speed_mmps)");
+                }
+            }
+            catch (const core::ParamError& e)
+            {
+                in.fail(section, key, e.message());
+            }
+            s.parameters.emplace_back(key, v);
+        }
+    }
+    m.behaviour_settings[name] = s;
+}
+}  // namespace
+
+MissionSpec loadMission(const std::string& path, core::Diagnostics& warnings)
+{
+    const mrpt::config::CConfigFileMemory cfg(core::stripIniLineComments(core::readFile(path)));
+    const Reader in(path, cfg);
+    MissionSpec m;
+    m.source = path;
+    const std::string S = "mission";
+    std::vector<std::string> sections;
+    cfg.getAllSections(sections);
+    if (std::find(sections.begin(), sections.end(), S) == sections.end())
+    {
+        throw core::InputError(path, 0, "no [mission] section");
+    }
+    std::vector<std::string> keys;
+    cfg.getAllKeys(S, keys);
+    for (const auto& k : keys)
+    {
+        if (!kMissionKeys.count(k))
+        {
+            warnings.push_back(core::makeWarning(path, core::findIniLine(path, S, k), "[mission] unknown key '" + k + "' is ignored"));
+        }
+    }
+
+    if (!in.has(S, "map") || in.text(S, "map").empty())
+    {
+        throw core::InputError(path, 0, "[mission] map: missing (the map file to use)");
+    }
+    m.map = in.input(S, "map", in.text(S, "map"));
+
+    if (in.has(S, "robot") && !in.text(S, "robot").empty())
+    {
+        m.robot = in.text(S, "robot");
+        // the files inside an address are inputs too
+        if (m.robot.rfind("sim:", 0) == 0 && m.robot.size() > 4)
+        {
+            m.robot = "sim:" + in.input(S, "robot", m.robot.substr(4));
+        }
+        else if (m.robot.rfind("rawlog:", 0) == 0 && m.robot.size() > 7)
+        {
+            m.robot = "rawlog:" + in.input(S, "robot", m.robot.substr(7));
+        }
+    }
+    if (in.has(S, "start") && !in.text(S, "start").empty())
+    {
+        const auto v = in.numbers(S, "start", in.text(S, "start"));
+        if (v.size() != 3)
+        {
+            in.fail(S, "start", "give x mm, y mm and heading deg (3 numbers), not " + std::to_string(v.size()));
+        }
+        m.start = mrpt::math::TPose2D(v[0] / 1000.0, v[1] / 1000.0, mrpt::DEG2RAD(v[2]));
+    }
+    if (in.has(S, "goals"))
+    {
+        const std::string all = in.text(S, "goals");
+        std::size_t from = 0;
+        while (from <= all.size())
+        {
+            const std::size_t to = std::min(all.find(';', from), all.size());
+            const std::string part(core::trim(std::string_view(all).substr(from, to - from)));
+            from = to + 1;
+            if (part.empty())
+            {
+                continue;
+            }
+            const auto v = in.numbers(S, "goals", part);
+            if (v.size() != 2)
+            {
+                in.fail(S, "goals", "each goal is x mm and y mm, goals separated by ';' ('" + part + "' is not)");
+            }
+            m.goals.emplace_back(v[0] / 1000.0, v[1] / 1000.0);
+        }
+    }
+    if (in.has(S, "activity") && !in.text(S, "activity").empty())
+    {
+        m.activity = in.input(S, "activity", in.text(S, "activity"));
+    }
+    if (in.has(S, "behaviours"))
+    {
+        std::string t = in.text(S, "behaviours");
+        std::replace(t.begin(), t.end(), ',', ' ');
+        for (const auto token : core::splitWhitespace(t))
+        {
+            const std::string name(token);
+            try
+            {
+                (void)behaviour::makeBehaviour(name);
+            }
+            catch (const std::invalid_argument& e)
+            {
+                in.fail(S, "behaviours", e.what());
+            }
+            if (std::find(m.behaviours.begin(), m.behaviours.end(), name) == m.behaviours.end())
+            {
+                m.behaviours.push_back(name);
+            }
+        }
+    }
+    if (in.has(S, "follower"))
+    {
+        m.follower = in.text(S, "follower");
+        const auto& names = followerNames();
+        if (std::find(names.begin(), names.end(), m.follower) == names.end())
+        {
+            in.fail(S, "follower", "'" + m.follower + "' is not one of pure_pursuit, control_points, reactive");
+        }
+    }
+    m.time_limit_s = in.number(S, "time_limit_s", m.time_limit_s, 0.1, 1e6);
+    m.cycle_ms = in.number(S, "cycle_ms", m.cycle_ms, 10, 1000);
+    m.seed = static_cast<std::uint64_t>(in.number(S, "seed", static_cast<double>(m.seed), 0, 1e15));
+    m.report = in.text(S, "report");
+    m.image = in.text(S, "image");
+    m.rawlog = in.text(S, "rawlog");
+
+    // the other sections, with their own field lists and checks
+    in.params(m.planner.robot, "robot", warnings);
+    in.params(m.planner.roadmap, "roadmap", warnings);
+    in.params(m.planner.search, "search", warnings);
+    in.params(m.planner.smoothing, "smoothing", warnings);
+    in.params(m.raster, "raster", warnings);
+    in.params(m.follow, "follow", warnings);
+    in.params(m.reactive, "reactive", warnings);
+    in.params(m.sim, "sim", warnings);
+    m.speed_mmps = in.number(S, "speed_mmps", m.follow.speed_mmps, 1, 2000);
+    m.follow.speed_mmps = m.speed_mmps;
+    if (!in.has("sim", "seed"))
+    {
+        m.sim.seed = m.seed;
+    }
+    if (!in.has("roadmap", "seed"))
+    {
+        m.planner.roadmap.seed = m.seed;
+    }
+    for (const auto& section : sections)
+    {
+        if (section.rfind("behaviour.", 0) == 0)
+        {
+            loadBehaviourSection(in, section, m);
+        }
+        else if (section != S && !kOtherSections.count(section))
+        {
+            warnings.push_back(core::makeWarning(path, 0, "unknown section [" + section + "] is ignored"));
+        }
+    }
+    return m;
+}
+
+}  // namespace marco::mission

@@ -1,0 +1,127 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The mission's outputs: the report JSON and the thesis' saved image.
+#include <marco/core/TextParse.h>
+#include <marco/map/MapLoader.h>
+#include <marco/mission/Mission.h>
+#include <marco/render/MapCanvas.h>
+#include <mrpt/core/bits_math.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+
+namespace marco::mission
+{
+namespace
+{
+double round1(double v) { return std::round(v * 10) / 10; }
+double round3(double v) { return std::round(v * 1000) / 1000; }
+nlohmann::json pose(const mrpt::math::TPose2D& p)
+{
+    return {round1(p.x * 1000), round1(p.y * 1000), round1(mrpt::RAD2DEG(p.phi))};
+}
+}  // namespace
+
+nlohmann::json reportJson(const MissionReport& r)
+{
+    nlohmann::json j;
+    j["done"] = r.done;
+    j["reached"] = r.reached;
+    j["outcome"] = r.outcome;
+    j["time_s"] = round3(r.time_s);
+    j["path_length_mm"] = round1(r.path_length_mm);
+    j["max_deviation_mm"] = round1(r.max_deviation_mm);
+    j["mean_deviation_mm"] = round1(r.mean_deviation_mm);
+    j["collisions"] = r.collisions;
+    j["min_clearance_mm"] = round1(r.min_clearance_mm);
+    j["braking_events"] = r.braking_events;
+    j["final_pose"] = pose(r.final_pose);
+    j["poses"] = r.ground_truth ? "ground_truth" : "odometry";
+    auto& goals = j["goals"] = nlohmann::json::array();
+    for (const auto& leg : r.legs)
+    {
+        goals.push_back({{"goal", {round1(leg.goal.x * 1000), round1(leg.goal.y * 1000)}},
+                         {"planned", leg.planned},
+                         {"reached", leg.reached},
+                         {"planned_length_mm", round1(leg.planned_length_mm)},
+                         {"time_s", round3(leg.time_s)},
+                         {"message", leg.message}});
+    }
+    auto& behaviours = j["behaviours"] = nlohmann::json::object();
+    for (const auto& b : r.behaviours)
+    {
+        auto spells = nlohmann::json::array();
+        for (const auto& [from, to] : b.engaged)
+        {
+            spells.push_back({round3(from), round3(to)});
+        }
+        behaviours[b.name] = {{"active_s", round3(b.active_s)},
+                              {"max_activity", round3(b.max_activity)},
+                              {"mean_activity", round3(b.mean_activity)},
+                              {"engaged", spells}};
+    }
+    auto& trajectory = j["trajectory"] = nlohmann::json::array();
+    for (const auto& s : r.trajectory)
+    {
+        trajectory.push_back({round3(s.t), round1(s.pose.x * 1000), round1(s.pose.y * 1000), round1(mrpt::RAD2DEG(s.pose.phi))});
+    }
+    j["log"] = r.log;
+    return j;
+}
+
+void writeMissionImage(const MissionSpec& spec, const MissionReport& r, const std::string& path)
+{
+    core::Diagnostics warnings;
+    const map::World world = map::loadMapOrThrow(spec.map, {}, warnings);
+    const map::Raster raster = map::rasterize(world, spec.raster);
+    // at least 800 pixels across, so that the paths show on a fine grid as on a coarse one
+    const int width = static_cast<int>(std::max(800u, std::min(raster.width(), 2000u)));
+    const int height = static_cast<int>(std::lround(width * static_cast<double>(raster.height()) / raster.width()));
+    render::MapCanvas canvas(raster, width, height);
+    for (const auto& leg : r.legs)
+    {
+        canvas.drawPolyline(leg.curve, cv::Scalar(220, 120, 0), 2);  // the planned curve: blue
+        canvas.drawMarker(leg.goal, "", cv::Scalar(0, 160, 0));
+    }
+    mrpt::math::TPoint2D lastDot(1e9, 1e9);
+    for (const auto& s : r.trajectory)
+    {
+        const mrpt::math::TPoint2D p(s.pose.x, s.pose.y);
+        if ((p - lastDot).norm() >= 0.05)  // the robot's red dots, 50 mm apart
+        {
+            canvas.drawDot(p, 2, cv::Scalar(0, 0, 220));
+            lastDot = p;
+        }
+    }
+    namespace fs = std::filesystem;
+    const fs::path p(path);
+    if (p.has_parent_path())
+    {
+        fs::create_directories(p.parent_path());
+    }
+    canvas.save(path);
+    std::string ext = p.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    fs::path other = p;
+    other.replace_extension(ext == ".png" ? ".tiff" : ".png");
+    canvas.save(other.string());
+}
+
+void writeOutputs(const MissionSpec& spec, const MissionReport& report)
+{
+    if (!spec.report.empty())
+    {
+        const std::filesystem::path p(spec.report);
+        if (p.has_parent_path())
+        {
+            std::filesystem::create_directories(p.parent_path());
+        }
+        core::writeFile(spec.report, reportJson(report).dump(1) + "\n");
+    }
+    if (!spec.image.empty())
+    {
+        writeMissionImage(spec, report, spec.image);
+    }
+}
+
+}  // namespace marco::mission

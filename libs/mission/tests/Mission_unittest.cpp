@@ -1,0 +1,258 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Missions: the file format and its errors, and the thesis' experiments as missions, simulated,
+// seeded, in simulated time.
+#include <gtest/gtest.h>
+#include <marco/core/Diagnostic.h>
+#include <marco/mission/Mission.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+using namespace marco;
+
+namespace
+{
+std::string data(const std::string& name) { return std::string(MARCO_TEST_DATA_DIR) + "/" + name; }
+/** The example missions shipped in share/missions: the tests run them as users would. */
+std::string example(const std::string& name) { return std::string(MARCO_SHARE_DIR) + "/missions/" + name; }
+
+mission::MissionSpec load(const std::string& file)
+{
+    core::Diagnostics warnings;
+    auto spec = mission::loadMission(example(file), warnings);
+    EXPECT_TRUE(warnings.empty()) << warnings.front().str();
+    return spec;
+}
+
+mission::MissionReport run(const std::string& file, std::uint64_t seed = 1)
+{
+    auto spec = load(file);
+    spec.seed = spec.sim.seed = spec.planner.roadmap.seed = seed;
+    return mission::runMission(spec);
+}
+
+/** The room beyond the door: y above the corridor's wall. */
+bool inTheRoom(const mrpt::math::TPose2D& p) { return p.y > 2.3; }
+
+std::string where(const mission::MissionReport& r)
+{
+    return "at (" + std::to_string(r.final_pose.x) + ", " + std::to_string(r.final_pose.y) + "), " + r.outcome;
+}
+
+// Sonar-driven behaviours are not deterministic across sonar noise: each experiment runs with
+// eight seeds. The counts asserted are below the ones measured (in the comments), which the
+// thesis' single runs could not give.
+constexpr int kSeeds = 8;
+}  // namespace
+
+TEST(CorridorExperiments, VerySensitiveAvoidanceDoesNotCollideAndJudgesTheDoorTooNarrow)
+{
+    int stayed = 0;  // measured: 7 of 8
+    for (std::uint64_t seed = 1; seed <= kSeeds; ++seed)
+    {
+        const auto r = run("corridor_sensitive.ini", seed);
+        EXPECT_EQ(r.collisions, 0u) << "seed " << seed << " " << where(r);
+        EXPECT_TRUE(r.done) << "seed " << seed << " " << where(r);
+        stayed += !inTheRoom(r.final_pose);
+    }
+    EXPECT_GE(stayed, 6);
+}
+
+TEST(CorridorExperiments, SensitivitiesTwoTurnAndGoThroughTheDoor)
+{
+    int through = 0;  // measured: 6 of 8
+    for (std::uint64_t seed = 1; seed <= kSeeds; ++seed)
+    {
+        const auto r = run("corridor_door.ini", seed);
+        EXPECT_EQ(r.collisions, 0u) << "seed " << seed << " " << where(r);
+        through += inTheRoom(r.final_pose);
+    }
+    EXPECT_GE(through, 5);
+}
+
+TEST(CorridorExperiments, WithoutKeepOffItHitsTheCardboardWall)
+{
+    int hit = 0;  // measured: 6 of 8
+    for (std::uint64_t seed = 1; seed <= kSeeds; ++seed)
+    {
+        const auto r = run("corridor_no_keep_off.ini", seed);
+        hit += r.collisions > 0;
+        EXPECT_EQ(r.done, r.collisions == 0) << "a behaviour run is done when it did not collide";
+    }
+    EXPECT_GE(hit, 5);
+}
+
+TEST(Missions, EveryFollowerTakesTheDetourWithoutCollision)
+{
+    for (const auto& follower : mission::followerNames())
+    {
+        auto spec = load("blank_detour.ini");
+        spec.follower = follower;
+        const auto r = mission::runMission(spec);
+        EXPECT_TRUE(r.reached) << follower << ": " << where(r);
+        EXPECT_EQ(r.collisions, 0u) << follower;
+    }
+}
+
+TEST(Missions, TheBlankMapDetourLeavesTheStraightPathRoundTheCrateAndRejoinsIt)
+{
+    const auto r = run("blank_detour.ini");
+    ASSERT_TRUE(r.reached) << where(r);
+    EXPECT_EQ(r.collisions, 0u) << where(r);
+    ASSERT_EQ(r.legs.size(), 1u);
+    EXPECT_NEAR(r.legs[0].planned_length_mm, 8000, 1) << "the blank map's plan is the straight line";
+    EXPECT_GT(r.max_deviation_mm, 400) << "it went round the crate, whose edge is 150 mm off the line";
+    // and back on the line after it (the last metres), within the odometry's drift
+    double after = 0;
+    for (const auto& s : r.trajectory)
+    {
+        if (s.pose.x > 2.5)
+        {
+            after = std::max(after, std::abs(s.pose.y));
+        }
+    }
+    EXPECT_LT(after, 0.15);
+    EXPECT_GT(r.min_clearance_mm, 50);
+    bool avoided = false;
+    for (const auto& b : r.behaviours)
+    {
+        avoided = avoided || (b.name == "avoid_collision" && !b.engaged.empty());
+    }
+    EXPECT_TRUE(avoided) << "avoid-collision engaged on the way";
+}
+
+TEST(Missions, FollowingArrivesWithoutCollisionAtTheThesisSpeeds)
+{
+    for (const double speed : {100.0, 200.0, 300.0, 700.0})
+    {
+        auto spec = load("office_follow.ini");
+        spec.speed_mmps = spec.follow.speed_mmps = speed;
+        const auto r = mission::runMission(spec);
+        EXPECT_TRUE(r.reached) << speed << " mm/s: " << where(r);
+        EXPECT_EQ(r.collisions, 0u) << speed << " mm/s";
+        EXPECT_LT(r.max_deviation_mm, 120) << speed << " mm/s";
+        EXPECT_NEAR(r.final_pose.x, 7.4, 0.15) << speed << " mm/s";
+        EXPECT_NEAR(r.final_pose.y, 5.4, 0.15) << speed << " mm/s";
+    }
+}
+
+TEST(Missions, TheReportImageAndRawlogAreWritten)
+{
+    auto spec = load("office_follow.ini");
+    const auto dir = std::filesystem::path(::testing::TempDir()) / "marco_mission_outputs";
+    std::filesystem::remove_all(dir);
+    spec.report = (dir / "report.json").string();
+    spec.image = (dir / "mission.png").string();
+    spec.rawlog = (dir / "mission.rawlog").string();
+    const auto r = mission::runMission(spec);
+    mission::writeOutputs(spec, r);
+    std::ifstream in(spec.report);
+    const auto j = nlohmann::json::parse(in);
+    for (const char* key : {"reached", "time_s", "path_length_mm", "max_deviation_mm", "mean_deviation_mm", "collisions",
+                            "min_clearance_mm", "braking_events", "final_pose", "trajectory", "behaviours"})
+    {
+        EXPECT_TRUE(j.contains(key)) << key;
+    }
+    EXPECT_TRUE(j["reached"].get<bool>());
+    EXPECT_EQ(j["final_pose"].size(), 3u);
+    const auto& t = j["trajectory"];
+    ASSERT_GT(t.size(), 10u);
+    EXPECT_EQ(t[0].size(), 4u) << "[t_s, x_mm, y_mm, deg]";
+    const double rate = (t.size() - 1) / (t.back()[0].get<double>() - t[0][0].get<double>());
+    EXPECT_GE(rate, 5.0) << "samples per second";
+    EXPECT_NEAR(t.back()[1].get<double>(), j["final_pose"][0].get<double>(), 50);
+    EXPECT_TRUE(j["behaviours"].contains("follow_path"));
+    EXPECT_GT(std::filesystem::file_size(dir / "mission.png"), 1000u);
+    EXPECT_GT(std::filesystem::file_size(dir / "mission.tiff"), 1000u) << "the thesis saved TIFF";
+    EXPECT_GT(std::filesystem::file_size(dir / "mission.rawlog"), 1000u);
+}
+
+TEST(MissionFiles, AParameterOutOfRangeNamesTheFileLineParameterAndRange)
+{
+    core::Diagnostics warnings;
+    try
+    {
+        mission::loadMission(data("bad_parameter.ini"), warnings);
+        FAIL() << "accepted";
+    }
+    catch (const core::InputError& e)
+    {
+        EXPECT_EQ(e.diagnostic().line, 7);
+        const std::string m = e.what();
+        EXPECT_NE(m.find("bad_parameter.ini:7"), std::string::npos) << m;
+        EXPECT_NE(m.find("[behaviour.keep_off] sensitivity"), std::string::npos) << m;
+        EXPECT_NE(m.find("0.2 to 2"), std::string::npos) << m;
+    }
+}
+
+TEST(MissionFiles, BadGoalsAndUnknownBehavioursAreRefusedWithTheirLine)
+{
+    core::Diagnostics warnings;
+    try
+    {
+        mission::loadMission(data("bad_behaviour.ini"), warnings);
+        FAIL() << "accepted";
+    }
+    catch (const core::InputError& e)
+    {
+        EXPECT_EQ(e.diagnostic().line, 3) << e.what();
+        EXPECT_NE(std::string(e.what()).find("'6000' is not"), std::string::npos) << e.what();
+    }
+    const auto dir = std::filesystem::path(::testing::TempDir());
+    std::ofstream(dir / "fly.ini") << "[mission]\nmap = " << MARCO_MAPS_DIR << "/office/office.map\n"
+                                   << "behaviours = keep_off fly ; no such\nspeed = 3\n";
+    try
+    {
+        mission::loadMission((dir / "fly.ini").string(), warnings);
+        FAIL() << "accepted";
+    }
+    catch (const core::InputError& e)
+    {
+        EXPECT_EQ(e.diagnostic().line, 3) << e.what();
+        EXPECT_NE(std::string(e.what()).find("'fly'"), std::string::npos) << e.what();
+    }
+    std::ofstream(dir / "typo.ini") << "[mission]\nmap = " << MARCO_MAPS_DIR << "/office/office.map\nspeed = 3\n"
+                                    << "[follow]\nlookahead = 4\n";
+    warnings.clear();
+    const auto spec = mission::loadMission((dir / "typo.ini").string(), warnings);
+    ASSERT_EQ(warnings.size(), 2u) << "unknown keys are warnings";
+    EXPECT_EQ(warnings[0].line, 3);
+    EXPECT_EQ(spec.robot, "sim");
+    std::ofstream(dir / "nomap.ini") << "[mission]\nmap = nowhere.map\n";
+    EXPECT_THROW(mission::loadMission((dir / "nomap.ini").string(), warnings), core::InputError);
+}
+
+TEST(Missions, AnActivityDrivesAndSwitchesBehavioursAndItsErrorsStopOnlyIt)
+{
+    const auto dir = std::filesystem::path(::testing::TempDir()) / "marco_mission_activity";
+    std::filesystem::create_directories(dir);
+    // the activity switches on constant velocity for 5 s, then stops it and fails on purpose
+    std::ofstream(dir / "go.lua") << "constant_velocity.on()\nconstant_velocity.speed_mmps(200)\nwait(5)\n"
+                                  << "constant_velocity.off()\nrobot.stop()\nwait(1)\nerror('on purpose')\n";
+    std::ofstream(dir / "go.ini") << "[mission]\nmap = " << MARCO_MAPS_DIR << "/blank/blank.map\nactivity = go.lua\n"
+                                  << "behaviours = avoid_collision\ntime_limit_s = 10\n[behaviour.constant_velocity]\n";
+    core::Diagnostics warnings;
+    const auto spec = mission::loadMission((dir / "go.ini").string(), warnings);
+    EXPECT_EQ(spec.activity, (dir / "go.lua").string()) << "found next to the mission file";
+    const auto r = mission::runMission(spec);
+    EXPECT_TRUE(r.done) << r.outcome;
+    EXPECT_NEAR(r.final_pose.x, 1.0, 0.1) << "200 mm/s for 5 s";
+    EXPECT_NEAR(r.time_s, 10, 0.2) << "the mission went on after the script failed";
+    bool reported = false;
+    for (const auto& line : r.log)
+    {
+        reported = reported || line.find("go.lua:7") != std::string::npos;
+    }
+    EXPECT_TRUE(reported) << "the script error names file and line";
+    bool ran = false;
+    for (const auto& b : r.behaviours)
+    {
+        if (b.name == "constant_velocity")
+        {
+            ran = true;
+            EXPECT_NEAR(b.active_s, 5, 0.2);
+        }
+    }
+    EXPECT_TRUE(ran);
+}

@@ -448,3 +448,22 @@ TEST_F(MarcoCli, RunsAMissionAndExitsByItsOutcome)
     EXPECT_NE(bad.err.find("4 to 10"), std::string::npos) << bad.err;
     EXPECT_FALSE(fs::exists(tmp("bad.ini.json"))) << "nothing run, nothing written";
 }
+
+TEST_F(MarcoCli, RunsAMissionOnARobotOverThePioneerProtocol)
+{
+    // marco-sim serves the robot on loopback (and stops by itself); the mission drives it for
+    // 2 s of the robot's clock with constant velocity, on the odometry
+    const std::string sim = std::string(MARCO_SIM_BIN) + " --map " + kOffice + " --port 28141 --duration 15 >" +
+                            tmp("sim.txt") + " 2>&1 &";
+    ASSERT_EQ(std::system(sim.c_str()), 0);
+    std::ofstream(tmp("tcp.ini")) << "[mission]\nmap = " << kOffice << "\nrobot = tcp://127.0.0.1:28141\n"
+                                  << "start = 1000 1000 0\nbehaviours = constant_velocity\ntime_limit_s = 2\n"
+                                  << "report = " << tmp("tcp.json") << "\n[behaviour.constant_velocity]\nspeed_mmps = 200\n";
+    const CliRun r = marco("run " + tmp("tcp.ini"));
+    ASSERT_EQ(r.code, 0) << r.out << r.err;
+    EXPECT_NE(r.out.find("connected to MARCO"), std::string::npos) << r.out;
+    const auto report = nlohmann::json::parse(slurp(tmp("tcp.json")));
+    EXPECT_EQ(report["poses"], "odometry");
+    EXPECT_NEAR(report["final_pose"][0].get<double>(), 1300, 80) << "200 mm/s for about 1.7 s from x = 1000 mm";
+    EXPECT_NEAR(report["final_pose"][1].get<double>(), 1000, 30);
+}

@@ -159,6 +159,93 @@ void applySettings(behaviour::Behaviour& b, const BehaviourSetting& s)
         b.set(k, v);
     }
 }
+
+/** What the report says of the run, sample by sample (every control cycle). */
+class Measures
+{
+public:
+    Measures(const mrpt::maps::COccupancyGridMap2D& world, const MissionSpec& spec) : m_clearance(world), m_spec(spec) {}
+
+    /** A new leg: deviation counts again after its first kSkip metres; braking along its curve. */
+    void startLeg(const std::vector<TPoint2D>& curve)
+    {
+        m_curve = curve;
+        m_legTravelled = 0;
+        m_brakingBefore += m_braking ? m_braking->count() : 0;
+        m_braking.emplace(curve, m_spec.follow.lateral_accel_mmps2 / 1000.0, m_spec.follow.deceleration_mmps2 / 1000.0);
+    }
+    /** t: s since the start; here: the pose (ground truth when simulated); following: a leg's
+     *  path is being followed. */
+    void add(double t, const TPose2D& here, const behaviour::Engine::Output& output, bool following)
+    {
+        if (m_last)
+        {
+            const double step = std::hypot(here.x - m_last->x, here.y - m_last->y);
+            m_travelled += step;
+            m_legTravelled += step;
+        }
+        m_last = here;
+        m_trajectory.push_back({t, here});
+        m_minClearance = std::min(m_minClearance, m_clearance.at(here));
+        m_behaviours.add(output, t, m_spec.cycle_ms / 1000.0);
+        if (following && m_braking)
+        {
+            if (m_legTravelled > kSkip)
+            {
+                const double d = follow::distanceToPath(m_curve, {here.x, here.y});
+                m_maxDeviation = std::max(m_maxDeviation, d);
+                m_deviationSum += d;
+                ++m_deviationSamples;
+            }
+            m_braking->add(output.speed_mmps.value_or(0) / 1000.0, {here.x, here.y});
+        }
+    }
+    void fill(MissionReport& r, double t)
+    {
+        r.path_length_mm = m_travelled * 1000;
+        r.trajectory = std::move(m_trajectory);
+        r.max_deviation_mm = m_maxDeviation * 1000;
+        r.mean_deviation_mm = m_deviationSamples ? m_deviationSum / m_deviationSamples * 1000 : 0;
+        r.braking_events = m_brakingBefore + (m_braking ? m_braking->count() : 0);
+        r.min_clearance_mm = (m_last ? m_minClearance : m_clearance.at(r.final_pose)) * 1000;
+        r.behaviours = m_behaviours.finish(t);
+    }
+
+private:
+    Clearance m_clearance;
+    const MissionSpec& m_spec;
+    std::vector<TPoint2D> m_curve;
+    std::optional<TPose2D> m_last;
+    std::vector<TrajectorySample> m_trajectory;
+    double m_travelled{0}, m_legTravelled{0}, m_minClearance{1e9};
+    double m_maxDeviation{0}, m_deviationSum{0};
+    int m_deviationSamples{0};
+    std::optional<follow::PathBrakingCounter> m_braking;  //!< the current leg's
+    int m_brakingBefore{0};                               //!< the earlier legs'
+    BehaviourLog m_behaviours;
+};
+
+/** The mission's behaviours in the engine: the listed ones switched on, those with only a
+ *  [behaviour.NAME] section there but off (for the activity to switch). */
+void setUpBehaviours(behaviour::Engine& engine, const MissionSpec& spec, double now)
+{
+    for (const auto& [name, setting] : spec.behaviour_settings)
+    {
+        if (name != "follow_path")
+        {
+            engine.add(behaviour::makeBehaviour(name));
+            applySettings(engine.get(name), setting);
+        }
+    }
+    for (const auto& name : spec.behaviours)
+    {
+        if (!spec.behaviour_settings.count(name))
+        {
+            engine.add(behaviour::makeBehaviour(name));
+        }
+        engine.activate(name, now);
+    }
+}
 }  // namespace
 
 MissionReport runMission(const MissionSpec& spec, const std::function<void(const std::string&)>& logFn)
@@ -230,23 +317,7 @@ MissionReport runMission(const MissionSpec& spec, const std::function<void(const
     state = robot->update(dt);
 
     navigator::ControlLoop loop(*robot, [&](const std::string& line) { say(line); });
-    auto& engine = loop.engine();
-    for (const auto& [name, setting] : spec.behaviour_settings)
-    {
-        if (name != "follow_path")
-        {
-            engine.add(behaviour::makeBehaviour(name));
-            applySettings(engine.get(name), setting);
-        }
-    }
-    for (const auto& name : spec.behaviours)
-    {
-        if (!spec.behaviour_settings.count(name))
-        {
-            engine.add(behaviour::makeBehaviour(name));
-        }
-        engine.activate(name, state.time);
-    }
+    setUpBehaviours(loop.engine(), spec, state.time);
     loop.exposeBehavioursToActivities();
     if (!spec.activity.empty())
     {
@@ -263,22 +334,15 @@ MissionReport runMission(const MissionSpec& spec, const std::function<void(const
         }
         recorder = std::make_unique<rawlog::Recorder>(spec.rawlog);
     }
-    const Clearance clearance(sim ? sim->grid() : raster.grid);
+    Measures measures(sim ? sim->grid() : raster.grid, spec);
     const std::uint64_t collisionsBefore = sim ? sim->collisions() : 0;
     std::uint64_t bumps = 0;
-    BehaviourLog behaviours;
-    std::optional<follow::PathBrakingCounter> braking;  // the current leg's
-    int brakingBefore = 0;                               // the earlier legs'
     const auto truth = [&](const robot::RobotState& s) { return s.ground_truth ? *s.ground_truth : s.odometry; };
     r.ground_truth = state.ground_truth.has_value();
-    r.min_clearance_mm = 1e12;
-
     const double t0 = state.time;
-    TPose2D last = truth(state);
-    std::size_t next = 0;       // the goal being driven to
-    double legTravelled = 0, deviationSum = 0;
-    int deviationSamples = 0;
+    std::size_t next = 0;  // the goal being driven to
     bool failed = false;
+    std::string lost;  // why the robot went away, if it did
     const int followPriority =
         spec.behaviour_settings.count("follow_path") && spec.behaviour_settings.at("follow_path").priority
             ? *spec.behaviour_settings.at("follow_path").priority
@@ -314,14 +378,11 @@ MissionReport runMission(const MissionSpec& spec, const std::function<void(const
             leg.curve = plan.smoothed_path;
             leg.planned_length_mm = plan.smoothed_length * 1000;
             r.legs.push_back(leg);
-            legTravelled = 0;
-            brakingBefore += braking ? braking->count() : 0;
-            braking.emplace(leg.curve, spec.follow.lateral_accel_mmps2 / 1000.0, spec.follow.deceleration_mmps2 / 1000.0);
+            measures.startLeg(leg.curve);
             loop.followPath(makeFollower(spec, plan, robot->info()), spec.speed_mmps, followPriority);
-            auto& fb = engine.get("follow_path");
             if (spec.behaviour_settings.count("follow_path"))
             {
-                applySettings(fb, spec.behaviour_settings.at("follow_path"));
+                applySettings(loop.engine().get("follow_path"), spec.behaviour_settings.at("follow_path"));
             }
         }
         if (loop.path() && !loop.path()->failure().empty())
@@ -334,6 +395,13 @@ MissionReport runMission(const MissionSpec& spec, const std::function<void(const
         }
         const auto cycle = loop.step(dt);
         state = cycle.state;
+        if (state.connection != robot::ConnectionState::Connected)
+        {
+            lost = "the robot's connection was " + robot::connectionStateName(state.connection) + " at " +
+                   core::formatNumber(state.time - t0, 1) + " s";
+            say(lost);
+            break;
+        }
         if (recorder)
         {
             recorder->record(state);
@@ -341,29 +409,10 @@ MissionReport runMission(const MissionSpec& spec, const std::function<void(const
         for (const auto& e : robot->takeEvents())
         {
             bumps += e.kind == robot::RobotEventKind::Bumped;
-            say(core::formatNumber(e.time - t0, 1) + " s: " + robot::eventKindName(e.kind) +
+            say(core::formatNumber(std::max(0.0, e.time - t0), 1) + " s: " + robot::eventKindName(e.kind) +
                 (e.message.empty() ? "" : ": " + e.message));
         }
-        const TPose2D here = truth(state);
-        const double step = std::hypot(here.x - last.x, here.y - last.y);
-        r.path_length_mm += step * 1000;
-        legTravelled += step;
-        last = here;
-        r.trajectory.push_back({state.time - t0, here});
-        r.min_clearance_mm = std::min(r.min_clearance_mm, clearance.at(here) * 1000);
-        behaviours.add(cycle.output, state.time - t0, dt);
-        if (!r.legs.empty() && loop.following())
-        {
-            const auto& curve = r.legs.back().curve;
-            if (legTravelled > kSkip)
-            {
-                const double d = follow::distanceToPath(curve, {here.x, here.y}) * 1000;
-                r.max_deviation_mm = std::max(r.max_deviation_mm, d);
-                deviationSum += d;
-                ++deviationSamples;
-            }
-            braking->add(cycle.output.speed_mmps.value_or(0) / 1000.0, {here.x, here.y});
-        }
+        measures.add(state.time - t0, truth(state), cycle.output, loop.following());
     }
     if (next < spec.goals.size() && loop.pathDone() && !failed)
     {
@@ -377,14 +426,12 @@ MissionReport runMission(const MissionSpec& spec, const std::function<void(const
     r.time_s = state.time - t0;
     r.final_pose = truth(state);
     r.collisions = sim ? sim->collisions() - collisionsBefore : bumps;
-    r.mean_deviation_mm = deviationSamples ? deviationSum / deviationSamples : 0;
-    r.braking_events = brakingBefore + (braking ? braking->count() : 0);
-    r.behaviours = behaviours.finish(r.time_s);
-    if (r.min_clearance_mm > 1e11)
+    measures.fill(r, r.time_s);
+    if (!lost.empty())
     {
-        r.min_clearance_mm = clearance.at(r.final_pose) * 1000;
+        r.outcome = lost;
     }
-    if (spec.goals.empty())
+    else if (spec.goals.empty())
     {
         r.done = r.collisions == 0;
         r.outcome = r.done ? "the behaviours ran " + core::formatNumber(r.time_s, 1) + " s without a collision"

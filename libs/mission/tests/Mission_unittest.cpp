@@ -256,3 +256,24 @@ TEST(Missions, AnActivityDrivesAndSwitchesBehavioursAndItsErrorsStopOnlyIt)
     }
     EXPECT_TRUE(ran);
 }
+
+TEST(Missions, GoalsAreVisitedInOrderAndAnUnreachableOneEndsTheMission)
+{
+    auto spec = load("office_follow.ini");
+    spec.goals = {{4.0, 2.0}, {7.4, 5.4}};
+    spec.behaviours = {"avoid_collision"};
+    auto r = mission::runMission(spec);
+    EXPECT_TRUE(r.reached) << where(r);
+    ASSERT_EQ(r.legs.size(), 2u);
+    EXPECT_TRUE(r.legs[0].reached && r.legs[1].reached);
+    EXPECT_LT(r.legs[0].time_s, r.legs[1].time_s);
+    EXPECT_LT((r.legs[1].curve.front() - r.legs[0].curve.back()).norm(), 0.1) << "the second leg starts where the first ended";
+
+    spec.goals = {{4.0, 2.0}, {6.0, 5.0}};  // inside an obstacle
+    r = mission::runMission(spec);
+    EXPECT_FALSE(r.done);
+    ASSERT_EQ(r.legs.size(), 2u);
+    EXPECT_TRUE(r.legs[0].reached);
+    EXPECT_FALSE(r.legs[1].planned);
+    EXPECT_NE(r.outcome.find("goal 2 not reached"), std::string::npos) << r.outcome;
+}

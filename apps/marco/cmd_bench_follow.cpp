@@ -45,8 +45,10 @@ int benchFollow(const Invocation& inv)
         const mrpt::math::TPoint2D d = curve[1] - curve[0];
         auto& o = inv.out;
         o << "marco bench follow: the office, (1000, 1000) to (7400, 5400) mm, a " << core::formatNumber(plan.smoothed_length, 2)
-          << " m curve; deviation of the true pose from the curve after the first 0.5 m, tracking = the\n"
-          << "follower's own error on its odometry; braking = dips of the commanded speed more than 1 m from the\n"
+          << " m curve.\n"
+          << "dev = the true pose's distance from the curve after the first 0.5 m: it includes the simulated\n"
+          << "odometry's drift, which no follower sees; tracking = the same on the odometry, the follower's own\n"
+          << "error (what the thesis measured); braking = dips of the commanded speed more than 1 m from the\n"
           << "goal: over 20 % below the highest speed since the last dip, capped by what the curve allows there\n"
           << "(sqrt(400 mm/s2 / curvature) in bends, slowing at 300 mm/s2 ahead), each dip counted once however\n"
           << "gradual; reactive = MRPT's PTG navigator (CReactiveNavigationSystem) on waypoints along the curve,\n"

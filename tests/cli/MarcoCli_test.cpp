@@ -467,3 +467,13 @@ TEST_F(MarcoCli, RunsAMissionOnARobotOverThePioneerProtocol)
     EXPECT_NEAR(report["final_pose"][0].get<double>(), 1300, 80) << "200 mm/s for about 1.7 s from x = 1000 mm";
     EXPECT_NEAR(report["final_pose"][1].get<double>(), 1000, 30);
 }
+
+TEST_F(MarcoCli, RunsAMissionOnARecordingUntilItEnds)
+{
+    ASSERT_EQ(marco("record --robot sim:" + kOffice + " --out " + tmp("r.rawlog") + " --duration 3 --velocity 200").code, 0);
+    std::ofstream(tmp("replay.ini")) << "[mission]\nmap = " << kOffice << "\nrobot = rawlog:" << tmp("r.rawlog")
+                                     << "\nbehaviours = keep_off\ntime_limit_s = 60\n";
+    const CliRun r = marco("run " + tmp("replay.ini"));
+    EXPECT_EQ(r.code, 0) << r.out << r.err;
+    EXPECT_NE(r.out.find("the rawlog ended at 2.9 s"), std::string::npos) << r.out;
+}

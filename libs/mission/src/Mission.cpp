@@ -10,6 +10,7 @@
 #include <marco/planner/CollisionMap.h>
 #include <marco/planner/Planner.h>
 #include <marco/rawlog/Rawlog.h>
+#include <marco/rawlog/ReplayRobot.h>
 #include <marco/robot/Pioneer2DX.h>
 #include <marco/sim/Simulator.h>
 #include <mrpt/core/bits_math.h>
@@ -29,6 +30,7 @@ namespace
 constexpr double kEngaged = 0.1;   //!< activity above this: the behaviour is doing something
 constexpr double kSkip = 0.5;      //!< m of each leg before deviation counts (the start transient)
 constexpr double kConnectTimeout = 10.0;  //!< s
+constexpr double kFrozenClock = 10.0;     //!< s of cycles without the robot's clock moving: it is gone
 
 /** The robot body's clearance from the obstacles of a grid: the distance from the nearest
  *  obstacle cell to points 20 mm apart round the body's outline. */
@@ -288,7 +290,17 @@ MissionReport runMission(const MissionSpec& spec, const std::function<void(const
     options.sim = spec.sim;
     options.start = *start;
     core::Diagnostics robotWarnings;
-    const std::unique_ptr<robot::Robot> robot = connect::openRobot(address, options, &robotWarnings);
+    std::unique_ptr<robot::Robot> robot;
+    try
+    {
+        robot = connect::openRobot(address, options, &robotWarnings);
+    }
+    catch (const std::invalid_argument& e)  // a start pose the simulated robot does not fit at, ...
+    {
+        const char* key = spec.start ? "start" : "robot";
+        throw core::InputError(spec.source, core::findIniLine(spec.source, "mission", key),
+                               std::string("[mission] ") + key + ": " + e.what());
+    }
     for (const auto& w : robotWarnings)
     {
         say(w.str());
@@ -342,7 +354,10 @@ MissionReport runMission(const MissionSpec& spec, const std::function<void(const
     const double t0 = state.time;
     std::size_t next = 0;  // the goal being driven to
     bool failed = false;
-    std::string lost;  // why the robot went away, if it did
+    std::string lost;   // why the robot went away, if it did
+    std::string ended;  // why the run ended before the time limit (a replay's end)
+    int frozen = 0;     // cycles the robot's clock did not move
+    auto* replay = dynamic_cast<rawlog::ReplayRobot*>(robot.get());
     const int followPriority =
         spec.behaviour_settings.count("follow_path") && spec.behaviour_settings.at("follow_path").priority
             ? *spec.behaviour_settings.at("follow_path").priority
@@ -393,8 +408,23 @@ MissionReport runMission(const MissionSpec& spec, const std::function<void(const
             failed = true;
             break;
         }
+        const double before = state.time;
         const auto cycle = loop.step(dt);
         state = cycle.state;
+        if (replay && replay->finished())
+        {
+            ended = "the rawlog ended at " + core::formatNumber(state.time - t0, 1) + " s";
+            say(ended);
+            break;
+        }
+        // a robot whose clock stands still would never reach the time limit
+        frozen = state.time > before ? 0 : frozen + 1;
+        if (frozen * dt > kFrozenClock)
+        {
+            lost = "the robot's clock stood still for " + core::formatNumber(kFrozenClock, 0) + " s";
+            say(lost);
+            break;
+        }
         if (state.connection != robot::ConnectionState::Connected)
         {
             lost = "the robot's connection was " + robot::connectionStateName(state.connection) + " at " +
@@ -434,7 +464,8 @@ MissionReport runMission(const MissionSpec& spec, const std::function<void(const
     else if (spec.goals.empty())
     {
         r.done = r.collisions == 0;
-        r.outcome = r.done ? "the behaviours ran " + core::formatNumber(r.time_s, 1) + " s without a collision"
+        r.outcome = r.done ? (ended.empty() ? "" : ended + ": ") + "the behaviours ran " + core::formatNumber(r.time_s, 1) +
+                                 " s without a collision"
                            : std::to_string(r.collisions) + " collision(s) in " + core::formatNumber(r.time_s, 1) + " s";
     }
     else
@@ -443,6 +474,7 @@ MissionReport runMission(const MissionSpec& spec, const std::function<void(const
         r.done = r.reached;
         r.outcome = r.reached   ? "reached " + std::to_string(spec.goals.size()) + " goal(s) in " + core::formatNumber(r.time_s, 1) + " s"
                     : failed    ? "goal " + std::to_string(next + 1) + " not reached: " + r.legs.back().message
+                    : !ended.empty() ? "goal " + std::to_string(next + 1) + " not reached: " + ended
                                 : "goal " + std::to_string(next + 1) + " not reached in the time limit (" +
                                    core::formatNumber(spec.time_limit_s, 1) + " s)";
     }

@@ -7,6 +7,7 @@
 #include <mrpt/core/bits_math.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <set>
 
@@ -279,7 +280,12 @@ MissionSpec loadMission(const std::string& path, core::Diagnostics& warnings)
     }
     m.time_limit_s = in.number(S, "time_limit_s", m.time_limit_s, 0.1, 1e6);
     m.cycle_ms = in.number(S, "cycle_ms", m.cycle_ms, 10, 1000);
-    m.seed = static_cast<std::uint64_t>(in.number(S, "seed", static_cast<double>(m.seed), 0, 1e15));
+    const double seed = in.number(S, "seed", static_cast<double>(m.seed), 0, 1e15);
+    if (seed != std::floor(seed))
+    {
+        in.fail(S, "seed", "a whole number");
+    }
+    m.seed = static_cast<std::uint64_t>(seed);
     m.report = in.text(S, "report");
     m.image = in.text(S, "image");
     m.rawlog = in.text(S, "rawlog");
@@ -293,7 +299,7 @@ MissionSpec loadMission(const std::string& path, core::Diagnostics& warnings)
     in.params(m.follow, "follow", warnings);
     in.params(m.reactive, "reactive", warnings);
     in.params(m.sim, "sim", warnings);
-    m.speed_mmps = in.number(S, "speed_mmps", m.follow.speed_mmps, 1, 2000);
+    m.speed_mmps = in.number(S, "speed_mmps", m.follow.speed_mmps, 1, 1600);  // FollowParams' range
     m.follow.speed_mmps = m.speed_mmps;
     if (!in.has("sim", "seed"))
     {

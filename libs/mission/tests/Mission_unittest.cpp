@@ -277,3 +277,65 @@ TEST(Missions, GoalsAreVisitedInOrderAndAnUnreachableOneEndsTheMission)
     EXPECT_FALSE(r.legs[1].planned);
     EXPECT_NE(r.outcome.find("goal 2 not reached"), std::string::npos) << r.outcome;
 }
+
+TEST(MissionFiles, AnyMangledFileIsAcceptedOrRefusedWithAMessageNeverAnotherError)
+{
+    // seeded mutations of a real mission file: every outcome is a mission that runs, or an
+    // InputError naming the file
+    std::ifstream in(example("blank_detour.ini"));
+    std::string original((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    // its relative paths made absolute, so that the mangled copies elsewhere still find them
+    const auto absolute = [&original](const std::string& from, const std::string& to) {
+        original.replace(original.find(from), from.size(), to);
+    };
+    absolute("../../maps/", std::string(MARCO_MAPS_DIR) + "/");
+    absolute("sim:worlds/", "sim:" + example("worlds/"));
+    const auto dir = std::filesystem::path(::testing::TempDir()) / "marco_mission_mangled";
+    std::filesystem::create_directories(dir);
+    const std::string alphabet = "[]=;#., -+0123456789eEaz\n\t\"'";
+    std::uint64_t x = 88172645463325252ull;
+    auto next = [&x] {
+        x ^= x << 13;
+        x ^= x >> 7;
+        x ^= x << 17;
+        return x;
+    };
+    int refused = 0;
+    for (int k = 0; k < 400; ++k)
+    {
+        std::string text = original;
+        for (int m = 0; m < 1 + static_cast<int>(next() % 4); ++m)
+        {
+            const std::size_t at = next() % text.size();
+            switch (next() % 3)
+            {
+                case 0: text[at] = alphabet[next() % alphabet.size()]; break;
+                case 1: text.erase(at, 1 + next() % 6); break;
+                default: text.insert(at, 1, alphabet[next() % alphabet.size()]); break;
+            }
+        }
+        const auto file = dir / "mangled.ini";
+        std::ofstream(file) << text;
+        core::Diagnostics warnings;
+        try
+        {
+            auto spec = mission::loadMission(file.string(), warnings);
+            if (k % 10 == 0)  // and some run, briefly (a run takes 0.1 s)
+            {
+                spec.time_limit_s = std::min(spec.time_limit_s, 0.5);
+                spec.report = spec.image = spec.rawlog = "";
+                mission::runMission(spec);
+            }
+        }
+        catch (const core::InputError& e)
+        {
+            ++refused;
+            EXPECT_NE(std::string(e.what()).find("mangled.ini"), std::string::npos) << e.what();
+        }
+        catch (const std::exception& e)
+        {
+            ADD_FAILURE() << "not an InputError: " << e.what() << "\n" << text;
+        }
+    }
+    EXPECT_GT(refused, 50) << "the mutations do break files";
+}

@@ -24,7 +24,7 @@ int run(const Invocation& inv)
         TCLAP::ValueArg<std::string> report("", "report", "Write the report here instead", false, "", "F.json", cmd);
         TCLAP::ValueArg<std::string> image("", "image", "Write the image here instead", false, "", "F.png", cmd);
         TCLAP::ValueArg<std::string> rawlogArg("", "rawlog", "Record the rawlog here instead", false, "", "F.rawlog", cmd);
-        TCLAP::ValueArg<std::string> follower("", "follower", "Override the follower: pure_pursuit, control_points or reactive",
+        TCLAP::ValueArg<std::string> follower("", "follower", "Override the follower: " + mission::followerChoices(),
                                               false, "", "NAME", cmd);
         TCLAP::ValueArg<std::uint64_t> seed("", "seed", "Override the mission's seed", false, 1, "N", cmd);
         TCLAP::SwitchArg quiet("q", "quiet", "Only the outcome line", cmd);
@@ -56,8 +56,8 @@ int run(const Invocation& inv)
             const auto& names = mission::followerNames();
             if (std::find(names.begin(), names.end(), follower.getValue()) == names.end())
             {
-                inv.err << inv.name << ": --follower: '" << follower.getValue()
-                        << "' is not one of pure_pursuit, control_points, reactive\n";
+                inv.err << inv.name << ": --follower: '" << follower.getValue() << "' is not "
+                        << mission::followerChoices() << "\n";
                 return kBadInput;
             }
             spec.follower = follower.getValue();

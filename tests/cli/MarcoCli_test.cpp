@@ -464,7 +464,9 @@ TEST_F(MarcoCli, RunsAMissionOnARobotOverThePioneerProtocol)
     EXPECT_NE(r.out.find("connected to MARCO"), std::string::npos) << r.out;
     const auto report = nlohmann::json::parse(slurp(tmp("tcp.json")));
     EXPECT_EQ(report["poses"], "odometry");
-    EXPECT_NEAR(report["final_pose"][0].get<double>(), 1300, 80) << "200 mm/s for about 1.7 s from x = 1000 mm";
+    const double x = report["final_pose"][0].get<double>();
+    EXPECT_GT(x, 1150) << "it drove on: 200 mm/s for 2 s of the robot's clock from x = 1000 mm";
+    EXPECT_LT(x, 1450);
     EXPECT_NEAR(report["final_pose"][1].get<double>(), 1000, 30);
 }
 

@@ -116,12 +116,15 @@ FollowCommand ControlPointFollower::track(const mrpt::math::TPose2D& pose)
 {
     FollowCommand c;
     // the next point not yet reached or passed (the last one within the goal tolerance): a
-    // point is passed once the robot is beyond the line through it square to the way on, so
-    // that a robot pushed aside (round an obstacle) goes on instead of returning to it
+    // point is passed once the robot is beyond the line through it square to the way it came
+    // (for the first point, the way on), so that a robot pushed aside (round an obstacle) goes
+    // on instead of returning to it, and a hairpin's corner is still visited
     const auto passed = [&](std::size_t i) {
         const auto& p = m_points[i];
-        const auto& q = m_points[i + 1];
-        return std::hypot(p.x - pose.x, p.y - pose.y) <= m_reach || (pose.x - p.x) * (q.x - p.x) + (pose.y - p.y) * (q.y - p.y) > 0;
+        const auto& from = i > 0 ? m_points[i - 1] : p;
+        const auto& to = i > 0 ? p : m_points[i + 1];
+        return std::hypot(p.x - pose.x, p.y - pose.y) <= m_reach ||
+               (pose.x - p.x) * (to.x - from.x) + (pose.y - p.y) * (to.y - from.y) > 0;
     };
     while (m_next + 1 < m_points.size() && passed(m_next))
     {

@@ -134,3 +134,14 @@ TEST(PurePursuit, RefusesBadCurvesAndParameters)
     EXPECT_NEAR(straight.profileSpeed(1.99), std::sqrt(2 * 0.3 * 0.01), 1e-9) << "braking at 300 mm/s2, only for the goal";
     EXPECT_DOUBLE_EQ(straight.profileSpeed(2.0), 0.0);
 }
+
+TEST(ControlPointFollower, VisitsAHairpinsCornerInsteadOfCuttingIt)
+{
+    // out along x and back: 1.5 m short of the corner, the robot still heads for the corner
+    follow::ControlPointFollower f({{0, 0, 0}, {2, 0, 0}, {0, 0.5, 0}});
+    robot::RobotState s;
+    s.odometry = mrpt::math::TPose2D(0.5, 0, 0);
+    const auto c = f.step(s);
+    EXPECT_GT(c.v, 0.1) << "driving on along x";
+    EXPECT_LT(std::abs(c.w), 0.05) << "not turning back for the last point";
+}

@@ -30,6 +30,7 @@ namespace
 constexpr double kEngaged = 0.1;   //!< activity above this: the behaviour is doing something
 constexpr double kSkip = 0.5;      //!< m of each leg before deviation counts (the start transient)
 constexpr double kConnectTimeout = 10.0;  //!< s
+constexpr double kTrajectoryPeriod = 0.1;  //!< s: the trajectory at 10 Hz, whatever the cycle
 constexpr double kFrozenClock = 10.0;     //!< s of cycles without the robot's clock moving: it is gone
 
 /** The robot body's clearance from the obstacles of a grid: the distance from the nearest
@@ -187,7 +188,10 @@ public:
             m_legTravelled += step;
         }
         m_last = here;
-        m_trajectory.push_back({t, here});
+        if (m_trajectory.empty() || t >= m_trajectory.back().t + kTrajectoryPeriod - 1e-6)
+        {
+            m_trajectory.push_back({t, here});
+        }
         m_minClearance = std::min(m_minClearance, m_clearance.at(here));
         m_behaviours.add(output, t, m_spec.cycle_ms / 1000.0);
         if (following && m_braking)
@@ -227,6 +231,39 @@ private:
     BehaviourLog m_behaviours;
 };
 
+/** The outputs' folders exist (made now) and the image is a PNG or a TIFF: found before the run,
+ *  not after it. */
+void checkOutputs(const MissionSpec& spec)
+{
+    const auto fail = [&](const char* key, const std::string& message) {
+        throw core::InputError(spec.source, core::findIniLine(spec.source, "mission", key),
+                               std::string("[mission] ") + key + ": " + message);
+    };
+    for (const auto& [key, path] : {std::pair{"report", spec.report}, {"image", spec.image}, {"rawlog", spec.rawlog}})
+    {
+        if (path.empty())
+        {
+            continue;
+        }
+        const std::filesystem::path p(path);
+        std::error_code ec;
+        if (p.has_parent_path() && !std::filesystem::is_directory(p.parent_path()) &&
+            !std::filesystem::create_directories(p.parent_path(), ec))
+        {
+            fail(key, "cannot make the folder '" + p.parent_path().string() + "'" + (ec ? ": " + ec.message() : ""));
+        }
+    }
+    if (!spec.image.empty())
+    {
+        std::string ext = std::filesystem::path(spec.image).extension().string();
+        std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+        if (ext != ".png" && ext != ".tif" && ext != ".tiff")
+        {
+            fail("image", "'" + spec.image + "': give a .png or a .tiff name (both are written)");
+        }
+    }
+}
+
 /** The mission's behaviours in the engine: the listed ones switched on, those with only a
  *  [behaviour.NAME] section there but off (for the activity to switch). */
 void setUpBehaviours(behaviour::Engine& engine, const MissionSpec& spec, double now)
@@ -252,6 +289,7 @@ void setUpBehaviours(behaviour::Engine& engine, const MissionSpec& spec, double 
 
 MissionReport runMission(const MissionSpec& spec, const std::function<void(const std::string&)>& logFn)
 {
+    checkOutputs(spec);
     MissionReport r;
     auto say = [&](const std::string& line) {
         r.log.push_back(line);
@@ -339,11 +377,6 @@ MissionReport runMission(const MissionSpec& spec, const std::function<void(const
     std::unique_ptr<rawlog::Recorder> recorder;
     if (!spec.rawlog.empty())
     {
-        const std::filesystem::path p(spec.rawlog);
-        if (p.has_parent_path())
-        {
-            std::filesystem::create_directories(p.parent_path());
-        }
         recorder = std::make_unique<rawlog::Recorder>(spec.rawlog);
     }
     Measures measures(sim ? sim->grid() : raster.grid, spec);
@@ -362,43 +395,63 @@ MissionReport runMission(const MissionSpec& spec, const std::function<void(const
         spec.behaviour_settings.count("follow_path") && spec.behaviour_settings.at("follow_path").priority
             ? *spec.behaviour_settings.at("follow_path").priority
             : 2;
+    bool legOpen = false;  // the current goal is planned and being followed
     while (state.time - t0 < spec.time_limit_s)
     {
-        if (next < spec.goals.size() && !loop.following())
+        if (legOpen && loop.pathDone())
         {
-            if (loop.pathDone())
-            {
-                r.legs.back().reached = true;
-                r.legs.back().time_s = state.time - t0;
-                say("reached goal " + std::to_string(next + 1) + " at " + core::formatNumber(state.time - t0, 1) + " s");
-                loop.cancelPath();
-                ++next;
-            }
-            if (next == spec.goals.size())
-            {
-                break;
-            }
+            r.legs.back().reached = true;
+            r.legs.back().time_s = state.time - t0;
+            say("reached goal " + std::to_string(next + 1) + " at " + core::formatNumber(state.time - t0, 1) + " s");
+            loop.cancelPath();
+            legOpen = false;
+            ++next;
+        }
+        if (!legOpen && next < spec.goals.size())
+        {
             Leg leg;
             leg.goal = spec.goals[next];
+            if ((leg.goal - TPoint2D(state.odometry.x, state.odometry.y)).norm() <= spec.follow.goal_tolerance_mm / 1000.0)
+            {
+                leg.planned = leg.reached = true;  // already there
+                leg.message = "already at the goal";
+                leg.time_s = state.time - t0;
+                r.legs.push_back(leg);
+                say("goal " + std::to_string(next + 1) + ": already there");
+                ++next;
+                continue;
+            }
             const planner::PlanResult plan = planner.plan({state.odometry.x, state.odometry.y}, leg.goal, spec.planner);
             leg.planned = plan.found();
             leg.message = plan.message;
-            if (!plan.found())
-            {
-                say("goal " + std::to_string(next + 1) + ": " + plan.message);
-                r.legs.push_back(leg);
-                failed = true;
-                break;
-            }
             leg.curve = plan.smoothed_path;
             leg.planned_length_mm = plan.smoothed_length * 1000;
             r.legs.push_back(leg);
-            measures.startLeg(leg.curve);
-            loop.followPath(makeFollower(spec, plan, robot->info()), spec.speed_mmps, followPriority);
-            if (spec.behaviour_settings.count("follow_path"))
+            try
             {
-                applySettings(loop.engine().get("follow_path"), spec.behaviour_settings.at("follow_path"));
+                if (!plan.found())
+                {
+                    throw std::runtime_error(plan.message);
+                }
+                loop.followPath(makeFollower(spec, plan, robot->info()), spec.speed_mmps, followPriority);
+                if (spec.behaviour_settings.count("follow_path"))
+                {
+                    applySettings(loop.engine().get("follow_path"), spec.behaviour_settings.at("follow_path"));
+                }
+                measures.startLeg(leg.curve);
             }
+            catch (const std::exception& e)  // no path, or a follower that cannot start on it
+            {
+                r.legs.back().message = e.what();
+                say("goal " + std::to_string(next + 1) + ": " + e.what());
+                failed = true;
+                break;
+            }
+            legOpen = true;
+        }
+        if (next == spec.goals.size() && !spec.goals.empty())
+        {
+            break;
         }
         if (loop.path() && !loop.path()->failure().empty())
         {
@@ -444,7 +497,7 @@ MissionReport runMission(const MissionSpec& spec, const std::function<void(const
         }
         measures.add(state.time - t0, truth(state), cycle.output, loop.following());
     }
-    if (next < spec.goals.size() && loop.pathDone() && !failed)
+    if (legOpen && loop.pathDone())
     {
         r.legs.back().reached = true;
         r.legs.back().time_s = state.time - t0;
@@ -457,6 +510,10 @@ MissionReport runMission(const MissionSpec& spec, const std::function<void(const
     r.final_pose = truth(state);
     r.collisions = sim ? sim->collisions() - collisionsBefore : bumps;
     measures.fill(r, r.time_s);
+    if (r.collisions > 0)
+    {
+        r.min_clearance_mm = 0;  // it touched (the grid's clearance is good to half a cell)
+    }
     if (!lost.empty())
     {
         r.outcome = lost;

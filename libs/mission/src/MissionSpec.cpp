@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <set>
 
 namespace marco::mission
@@ -21,12 +22,39 @@ const std::vector<std::string>& followerNames()
     return names;
 }
 
+std::string followerChoices()
+{
+    const auto& names = followerNames();
+    std::string out;
+    for (std::size_t i = 0; i < names.size(); ++i)
+    {
+        out += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
+    }
+    return out;
+}
+
 namespace
 {
 const std::set<std::string> kMissionKeys{"map",        "robot",        "start", "goals",  "activity", "behaviours",
                                          "follower",   "speed_mmps",   "seed",  "report", "image",    "rawlog",
                                          "time_limit_s", "cycle_ms"};
 const std::set<std::string> kOtherSections{"robot", "roadmap", "search", "smoothing", "raster", "follow", "reactive", "sim"};
+
+/** 1-based line of "[section]" in an INI file, or 0. */
+int sectionLine(const std::string& path, const std::string& section)
+{
+    std::ifstream f(path);
+    std::string raw;
+    for (int n = 1; std::getline(f, raw); ++n)
+    {
+        const auto t = core::trim(raw);
+        if (t.size() >= 2 && t.front() == '[' && core::trim(t.substr(1, t.find(']') - 1)) == section)
+        {
+            return n;
+        }
+    }
+    return 0;
+}
 
 class Reader
 {
@@ -126,7 +154,7 @@ void loadBehaviourSection(const Reader& in, const std::string& section, MissionS
         }
         catch (const std::invalid_argument& e)
         {
-            throw core::InputError(in.path(), 0, "[" + section + "] " + e.what());
+            throw core::InputError(in.path(), sectionLine(in.path(), section), "[" + section + "] " + e.what());
         }
     }
     BehaviourSetting s;
@@ -142,6 +170,10 @@ void loadBehaviourSection(const Reader& in, const std::string& section, MissionS
                 in.fail(section, key, "a whole number, 0 (highest) to 9");
             }
         }
+        else if (key == "timeout_ms" && !b)
+        {
+            in.fail(section, key, "follow_path runs until its path ends: it takes no timeout");
+        }
         else if (key == "timeout_ms")
         {
             s.timeout_ms = in.number(section, key, 0, 0, 1e9);
@@ -155,9 +187,9 @@ void loadBehaviourSection(const Reader& in, const std::string& section, MissionS
                 {
                     b->set(key, v);  // the behaviour's own range check, naming the range
                 }
-                else if (key != "speed_mmps" || v < 0 || v > 1200)
+                else if (key != "speed_mmps" || v < 1 || v > 1200)
                 {
-                    throw core::ParamError(key, key == "speed_mmps" ? "is outside 0 to 1200 mm/s"
+                    throw core::ParamError(key, key == "speed_mmps" ? core::formatNumber(v) + " is outside 1 to 1200 mm/s"
                                                                     : "follow_path has no such parameter (it has speed_mmps)");
                 }
             }
@@ -275,10 +307,10 @@ MissionSpec loadMission(const std::string& path, core::Diagnostics& warnings)
         const auto& names = followerNames();
         if (std::find(names.begin(), names.end(), m.follower) == names.end())
         {
-            in.fail(S, "follower", "'" + m.follower + "' is not one of pure_pursuit, control_points, reactive");
+            in.fail(S, "follower", "'" + m.follower + "' is not " + followerChoices());
         }
     }
-    m.time_limit_s = in.number(S, "time_limit_s", m.time_limit_s, 0.1, 1e6);
+    m.time_limit_s = in.number(S, "time_limit_s", m.time_limit_s, 0.1, 86400);
     m.cycle_ms = in.number(S, "cycle_ms", m.cycle_ms, 10, 1000);
     const double seed = in.number(S, "seed", static_cast<double>(m.seed), 0, 1e15);
     if (seed != std::floor(seed))
@@ -299,7 +331,7 @@ MissionSpec loadMission(const std::string& path, core::Diagnostics& warnings)
     in.params(m.follow, "follow", warnings);
     in.params(m.reactive, "reactive", warnings);
     in.params(m.sim, "sim", warnings);
-    m.speed_mmps = in.number(S, "speed_mmps", m.follow.speed_mmps, 1, 1600);  // FollowParams' range
+    m.speed_mmps = in.number(S, "speed_mmps", m.follow.speed_mmps, 1, 1200);  // follow_path's range
     m.follow.speed_mmps = m.speed_mmps;
     if (!in.has("sim", "seed"))
     {
@@ -317,7 +349,7 @@ MissionSpec loadMission(const std::string& path, core::Diagnostics& warnings)
         }
         else if (section != S && !kOtherSections.count(section))
         {
-            warnings.push_back(core::makeWarning(path, 0, "unknown section [" + section + "] is ignored"));
+            warnings.push_back(core::makeWarning(path, sectionLine(path, section), "unknown section [" + section + "] is ignored"));
         }
     }
     return m;

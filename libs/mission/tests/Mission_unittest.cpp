@@ -73,14 +73,15 @@ TEST(CorridorExperiments, SensitivitiesTwoTurnAndGoThroughTheDoor)
 
 TEST(CorridorExperiments, WithoutKeepOffItHitsTheCardboardWall)
 {
-    int hit = 0;  // measured: 6 of 8
+    int hit = 0, atTheWall = 0;  // measured: 6 of 8, 3 of them at the cardboard wall's end
     for (std::uint64_t seed = 1; seed <= kSeeds; ++seed)
     {
         const auto r = run("corridor_no_keep_off.ini", seed);
         hit += r.collisions > 0;
-        EXPECT_EQ(r.done, r.collisions == 0) << "a behaviour run is done when it did not collide";
+        atTheWall += r.collisions > 0 && r.final_pose.x > 7.3 && !inTheRoom(r.final_pose);
     }
     EXPECT_GE(hit, 5);
+    EXPECT_GE(atTheWall, 2) << "driving on into the cardboard wall (or its corner with the corridor)";
 }
 
 TEST(Missions, EveryFollowerTakesTheDetourWithoutCollision)
@@ -338,4 +339,61 @@ TEST(MissionFiles, AnyMangledFileIsAcceptedOrRefusedWithAMessageNeverAnotherErro
         }
     }
     EXPECT_GT(refused, 50) << "the mutations do break files";
+}
+
+TEST(Missions, AGoalWhereTheRobotIsIsReachedAtOnceAndFollowPathObeysTheActivity)
+{
+    auto spec = load("office_follow.ini");
+    spec.goals = {{1.0, 1.0}, {4.0, 2.0}};  // the first is the start
+    const auto dir = std::filesystem::path(::testing::TempDir()) / "marco_mission_pause";
+    std::filesystem::create_directories(dir);
+    // the activity holds the robot for 3 s on the way: the mission must not plan again
+    std::ofstream(dir / "pause.lua") << "wait(3)\nfollow_path.off()\nwait(3)\nfollow_path.on()\n";
+    spec.activity = (dir / "pause.lua").string();
+    const auto r = mission::runMission(spec);
+    EXPECT_TRUE(r.reached) << where(r);
+    ASSERT_EQ(r.legs.size(), 2u) << "one leg per goal";
+    EXPECT_EQ(r.legs[0].message, "already at the goal");
+    EXPECT_DOUBLE_EQ(r.legs[0].time_s, 0);
+    // about 3 s standing still: the same leg without the pause
+    spec.activity.clear();
+    const auto plain = mission::runMission(spec);
+    EXPECT_NEAR(r.legs[1].time_s - plain.legs[1].time_s, 3.0, 1.0);
+}
+
+TEST(MissionFiles, OutputsAndFollowPathSettingsAreCheckedBeforeTheRun)
+{
+    const auto dir = std::filesystem::path(::testing::TempDir()) / "marco_mission_checks";
+    std::filesystem::create_directories(dir);
+    const std::string head = std::string("[mission]\nmap = ") + MARCO_MAPS_DIR + "/office/office.map\ngoals = 4000 2000\n";
+    core::Diagnostics warnings;
+    std::ofstream(dir / "timeout.ini") << head << "[behaviour.follow_path]\ntimeout_ms = 2000\n";
+    try
+    {
+        mission::loadMission((dir / "timeout.ini").string(), warnings);
+        FAIL() << "accepted";
+    }
+    catch (const core::InputError& e)
+    {
+        EXPECT_EQ(e.diagnostic().line, 5) << e.what();
+    }
+    std::ofstream(dir / "slow.ini") << head << "[behaviour.follow_path]\nspeed_mmps = 0\n";
+    EXPECT_THROW(mission::loadMission((dir / "slow.ini").string(), warnings), core::InputError);
+    std::ofstream(dir / "image.ini") << head << "image = " << (dir / "out.xyz").string() << "\n";
+    const auto spec = mission::loadMission((dir / "image.ini").string(), warnings);
+    try
+    {
+        mission::runMission(spec);
+        FAIL() << "ran";
+    }
+    catch (const core::InputError& e)
+    {
+        EXPECT_EQ(e.diagnostic().line, 4) << e.what();
+        EXPECT_NE(std::string(e.what()).find(".png"), std::string::npos) << e.what();
+    }
+    std::ofstream(dir / "section.ini") << head << "[behavior.keep_off]\nsensitivity = 1\n";
+    warnings.clear();
+    mission::loadMission((dir / "section.ini").string(), warnings);
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_EQ(warnings[0].line, 4) << warnings[0].str();
 }

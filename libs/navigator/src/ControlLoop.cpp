@@ -3,6 +3,7 @@
 #include <mrpt/core/bits_math.h>
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace marco::navigator
@@ -49,7 +50,7 @@ void ControlLoop::exposeBehavioursToActivities()
             const double before = b.priority;
             if (!a.empty())
             {
-                if (a.size() > 1 || a[0] != static_cast<int>(a[0]) || a[0] < 0 || a[0] > 9)
+                if (a.size() > 1 || !(a[0] >= 0 && a[0] <= 9) || a[0] != std::floor(a[0]))
                 {
                     throw std::invalid_argument(name + ".priority: a whole number 0 to 9");
                 }

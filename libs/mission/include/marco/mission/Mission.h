@@ -53,7 +53,7 @@ struct MissionReport
     int braking_events{0};
     mrpt::math::TPose2D final_pose;
     bool ground_truth{false};  //!< poses are the simulator's truth (else odometry)
-    std::vector<TrajectorySample> trajectory;  //!< every control cycle
+    std::vector<TrajectorySample> trajectory;  //!< at 10 Hz (every cycle of 100 ms or more)
     std::vector<BehaviourStats> behaviours;
     std::vector<Leg> legs;
     std::vector<std::string> log;  //!< warnings, activity output, events

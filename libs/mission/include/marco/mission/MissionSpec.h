@@ -65,6 +65,8 @@ struct MissionSpec
 
 /** The followers a mission can use. */
 const std::vector<std::string>& followerNames();
+/** The same for messages: "pure_pursuit, control_points or reactive". */
+std::string followerChoices();
 
 /** Reads and checks a mission file. Throws core::InputError naming the file, the line and the
  *  key for anything wrong (a missing map, an unknown behaviour, a parameter out of its range,

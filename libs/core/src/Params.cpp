@@ -29,6 +29,10 @@ int findIniLine(const std::string& ini_path, const std::string& section, const s
             current = std::string(trim(line.substr(1, close == std::string_view::npos
                                                           ? std::string_view::npos
                                                           : close - 1)));
+            if (key.empty() && current == section)
+            {
+                return number;
+            }
             continue;
         }
         const auto eq = line.find('=');

@@ -180,3 +180,14 @@ TEST(Params, UnknownKeysAreWarnings)
     EXPECT_NE(w[0].message.find("nodse"), std::string::npos);
     EXPECT_EQ(p.nodes, 80);
 }
+
+TEST(FindIniLine, KeysInTheirSectionAndTheSectionLineItself)
+{
+    const std::string path = ::testing::TempDir() + "/marco_find_ini_line.ini";
+    std::ofstream(path) << "; comment\n[a]\nx = 1\n\n[b]\nx = 2\n";
+    EXPECT_EQ(marco::core::findIniLine(path, "a", "x"), 3);
+    EXPECT_EQ(marco::core::findIniLine(path, "b", "x"), 6);
+    EXPECT_EQ(marco::core::findIniLine(path, "b", ""), 5);
+    EXPECT_EQ(marco::core::findIniLine(path, "c", ""), 0);
+    EXPECT_EQ(marco::core::findIniLine(path, "a", "y"), 0);
+}

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <marco/follow/ReactiveFollower.h>
+#include <marco/follow/SpeedProfile.h>
 #include <marco/robot/NavInterface.h>
 #include <mrpt/config/CConfigFileMemory.h>
 #include <mrpt/core/bits_math.h>
@@ -241,24 +242,6 @@ void writePtgConfig(mrpt::config::CConfigFileBase& c, const Limits& l, const Rea
     c.write(rn, "RobotModel_shape2D_ys", mrpt::format("%.4f %.4f %.4f %.4f", half, half, -half, -half));
 }
 
-/** Nearest point of a polyline to p: (arc length there, distance). */
-std::pair<double, double> project(const std::vector<TPoint2D>& path, const std::vector<double>& s, const TPoint2D& p)
-{
-    double best = 1e18, bestS = 0;
-    for (std::size_t i = 1; i < path.size(); ++i)
-    {
-        const TPoint2D a = path[i - 1], d = path[i] - a;
-        const double t = std::clamp(((p - a).x * d.x + (p - a).y * d.y) / std::max(1e-12, d.sqrNorm()), 0.0, 1.0);
-        const double dist = (a + d * t - p).norm();
-        if (dist < best)
-        {
-            best = dist;
-            bestS = s[i - 1] + t * (s[i] - s[i - 1]);
-        }
-    }
-    return {bestS, best};
-}
-
 /** An MRPT message in one line: MRPT's exceptions read "==== MRPT exception ====", the
  *  message ("Message: ..." for failed assertions), its location and a call stack. */
 std::string oneLine(std::string_view msg)
@@ -413,7 +396,7 @@ FollowCommand ReactiveFollower::step(const robot::RobotState& state)
     auto& m = *m_impl;
     m.robot.s = state;
     const TPoint2D here(state.odometry.x, state.odometry.y);
-    const auto [along, off] = project(m_path, m_s, here);
+    const auto [along, off] = projectOntoPath(m_path, here);
     c.cross_track = off;
     if (failed())
     {

@@ -9,6 +9,25 @@ namespace marco::follow
 {
 using mrpt::math::TPoint2D;
 
+PathProjection projectOntoPath(const std::vector<TPoint2D>& path, const TPoint2D& p)
+{
+    PathProjection best;
+    double s = 0;
+    for (std::size_t i = 1; i < path.size(); ++i)
+    {
+        const TPoint2D a = path[i - 1], d = path[i] - a;
+        const double t = std::clamp(((p - a).x * d.x + (p - a).y * d.y) / std::max(1e-12, d.sqrNorm()), 0.0, 1.0);
+        const double dist = (a + d * t - p).norm();
+        const double length = std::sqrt(d.sqrNorm());
+        if (dist < best.distance)
+        {
+            best = {s + t * length, dist};
+        }
+        s += length;
+    }
+    return best;
+}
+
 PathSpeedLimit::PathSpeedLimit(const std::vector<TPoint2D>& path, double lateral_accel, double deceleration, double cap)
     : m_deceleration(deceleration)
 {

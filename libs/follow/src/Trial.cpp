@@ -10,17 +10,7 @@ namespace marco::follow
 {
 using mrpt::math::TPoint2D;
 
-double distanceToPath(const std::vector<TPoint2D>& path, const TPoint2D& p)
-{
-    double best = 1e18;
-    for (std::size_t i = 1; i < path.size(); ++i)
-    {
-        const TPoint2D a = path[i - 1], d = path[i] - a;
-        const double t = std::clamp(((p - a).x * d.x + (p - a).y * d.y) / std::max(1e-12, d.sqrNorm()), 0.0, 1.0);
-        best = std::min(best, (a + d * t - p).norm());
-    }
-    return best;
-}
+double distanceToPath(const std::vector<TPoint2D>& path, const TPoint2D& p) { return projectOntoPath(path, p).distance; }
 
 TrialResult runTrial(sim::Simulator& sim, Follower& follower, const std::vector<TPoint2D>& path, double skip, double dt,
                      double time_limit)

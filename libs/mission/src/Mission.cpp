@@ -305,7 +305,8 @@ MissionReport runMission(const MissionSpec& spec, const std::function<void(const
     {
         say(w.str());
     }
-    const map::Raster raster = map::rasterize(world, spec.raster);
+    r.map = std::make_shared<const map::Raster>(map::rasterize(world, spec.raster));
+    const map::Raster& raster = *r.map;
     planner::Planner planner(std::make_shared<mrpt::maps::COccupancyGridMap2D>(raster.grid));
     const std::optional<TPose2D> start = spec.start ? spec.start : world.start;
     if (!start)

@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <set>
 
 namespace marco::mission
@@ -39,22 +38,6 @@ const std::set<std::string> kMissionKeys{"map",        "robot",        "start", 
                                          "follower",   "speed_mmps",   "seed",  "report", "image",    "rawlog",
                                          "time_limit_s", "cycle_ms"};
 const std::set<std::string> kOtherSections{"robot", "roadmap", "search", "smoothing", "raster", "follow", "reactive", "sim"};
-
-/** 1-based line of "[section]" in an INI file, or 0. */
-int sectionLine(const std::string& path, const std::string& section)
-{
-    std::ifstream f(path);
-    std::string raw;
-    for (int n = 1; std::getline(f, raw); ++n)
-    {
-        const auto t = core::trim(raw);
-        if (t.size() >= 2 && t.front() == '[' && core::trim(t.substr(1, t.find(']') - 1)) == section)
-        {
-            return n;
-        }
-    }
-    return 0;
-}
 
 class Reader
 {
@@ -154,7 +137,7 @@ void loadBehaviourSection(const Reader& in, const std::string& section, MissionS
         }
         catch (const std::invalid_argument& e)
         {
-            throw core::InputError(in.path(), sectionLine(in.path(), section), "[" + section + "] " + e.what());
+            throw core::InputError(in.path(), core::findIniLine(in.path(), section, ""), "[" + section + "] " + e.what());
         }
     }
     BehaviourSetting s;
@@ -349,7 +332,7 @@ MissionSpec loadMission(const std::string& path, core::Diagnostics& warnings)
         }
         else if (section != S && !kOtherSections.count(section))
         {
-            warnings.push_back(core::makeWarning(path, sectionLine(path, section), "unknown section [" + section + "] is ignored"));
+            warnings.push_back(core::makeWarning(path, core::findIniLine(path, section, ""), "unknown section [" + section + "] is ignored"));
         }
     }
     return m;

@@ -71,9 +71,13 @@ nlohmann::json reportJson(const MissionReport& r)
 
 void writeMissionImage(const MissionSpec& spec, const MissionReport& r, const std::string& path)
 {
-    core::Diagnostics warnings;
-    const map::World world = map::loadMapOrThrow(spec.map, {}, warnings);
-    const map::Raster raster = map::rasterize(world, spec.raster);
+    std::shared_ptr<const map::Raster> loaded = r.map;
+    if (!loaded)
+    {
+        core::Diagnostics warnings;
+        loaded = std::make_shared<const map::Raster>(map::rasterize(map::loadMapOrThrow(spec.map, {}, warnings), spec.raster));
+    }
+    const map::Raster& raster = *loaded;
     // at least 800 pixels across, so that the paths show on a fine grid as on a coarse one
     const int width = static_cast<int>(std::max(800u, std::min(raster.width(), 2000u)));
     const int height = static_cast<int>(std::lround(width * static_cast<double>(raster.height()) / raster.width()));

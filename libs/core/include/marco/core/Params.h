@@ -57,7 +57,8 @@ inline void requireParam(bool ok, const char* key, const std::string& message)
     }
 }
 
-/** 1-based line of "key" inside "[section]" of an INI file, or 0 when not found. */
+/** 1-based line of "key" inside "[section]" of an INI file (of the "[section]" line itself
+ *  when key is empty), or 0 when not found. */
 int findIniLine(const std::string& ini_path, const std::string& section, const std::string& key);
 
 namespace detail

@@ -10,6 +10,15 @@
 
 namespace marco::follow
 {
+/** Where a point is against a polyline: the nearest point's arc length along it, and the
+ *  distance to it (m). Every segment is searched (no progress window). */
+struct PathProjection
+{
+    double s{0};
+    double distance{1e18};
+};
+PathProjection projectOntoPath(const std::vector<mrpt::math::TPoint2D>& path, const mrpt::math::TPoint2D& p);
+
 /** The speed a path allows, whoever follows it: sqrt(lateral_accel / curvature) in its bends
  *  (curvature from the turn over a 0.2 m window), at most `cap`, and no faster than lets a
  *  robot slow at `deceleration` to each bend's limit ahead and to rest at the end. */

@@ -10,6 +10,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include <functional>
+#include <memory>
 
 namespace marco::mission
 {
@@ -57,6 +58,7 @@ struct MissionReport
     std::vector<BehaviourStats> behaviours;
     std::vector<Leg> legs;
     std::vector<std::string> log;  //!< warnings, activity output, events
+    std::shared_ptr<const map::Raster> map;  //!< the mission's map as planned on, for the image
 };
 
 /** Runs it. Throws core::InputError for bad input found late (a map that does not load, a
@@ -65,8 +67,8 @@ MissionReport runMission(const MissionSpec& spec, const std::function<void(const
 
 nlohmann::json reportJson(const MissionReport& report);
 
-/** The map with the planned curves (blue) and the path followed (red dots), as the thesis
- *  saved it: no robot, no sonar. Writes `path` and the same picture in the other format
+/** The map (report.map, or spec.map loaded again when the report has none) with the planned
+ *  curves (blue) and the path followed (red dots), as the thesis saved it: no robot, no sonar. Writes `path` and the same picture in the other format
  *  (.png and .tiff). Throws std::runtime_error when it cannot be written. */
 void writeMissionImage(const MissionSpec& spec, const MissionReport& report, const std::string& path);
 

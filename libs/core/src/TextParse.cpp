@@ -2,6 +2,7 @@
 #include <marco/core/Diagnostic.h>
 #include <marco/core/TextParse.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -153,9 +154,20 @@ std::string formatNumber(double v, int max_decimals)
     {
         return std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
     }
+    // Beyond 1e15 a fixed-point form is all digits and no information: the shortest
+    // round-trip form ("1e+300") is what a message should show. Below, "%.*f" fits the buffer
+    // (at most 16 integer digits, a sign, a point and max_decimals clamped to 20).
+    if (std::fabs(v) >= 1e15)
+    {
+        char big[32];
+        const auto r = std::to_chars(big, big + sizeof(big), v);
+        return std::string(big, r.ptr);
+    }
     char buf[64];
-    const int n = std::snprintf(buf, sizeof(buf), "%.*f", max_decimals, v);
-    std::string s(buf, n > 0 ? static_cast<std::size_t>(n) : 0);
+    const int decimals = std::clamp(max_decimals, 0, 20);
+    const int n = std::snprintf(buf, sizeof(buf), "%.*f", decimals, v);
+    std::string s(buf, std::clamp<std::size_t>(n > 0 ? static_cast<std::size_t>(n) : 0, 0,
+                                                 sizeof(buf) - 1));
     if (s.find('.') != std::string::npos)
     {
         while (!s.empty() && s.back() == '0')

@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <gtest/gtest.h>
+
+#include <limits>
 #include <marco/core/Diagnostic.h>
 #include <marco/core/TextParse.h>
 
@@ -75,6 +77,21 @@ TEST(FormatNumber, ShortestPlainDecimal)
     EXPECT_EQ(formatNumber(-0.25), "-0.25");
     EXPECT_EQ(formatNumber(1.0 / 3.0, 4), "0.3333");
     EXPECT_EQ(formatNumber(-1e-9, 4), "0");
+}
+
+// Regression: the length snprintf would have written was used as the buffer's length, so any
+// number of about 1e63 or more read past the stack buffer (AddressSanitizer in CI sees it).
+TEST(FormatNumber, HugeAndTinyNumbersStayInTheBuffer)
+{
+    EXPECT_EQ(formatNumber(1e300), "1e+300");
+    EXPECT_EQ(formatNumber(-1e300), "-1e+300");
+    EXPECT_EQ(formatNumber(1e63), "1e+63");
+    EXPECT_EQ(formatNumber(std::numeric_limits<double>::max()), "1.7976931348623157e+308");
+    EXPECT_EQ(formatNumber(999999999999999.0), "999999999999999");
+    EXPECT_EQ(formatNumber(123456789012345.5, 1000), "123456789012345.5");
+    EXPECT_EQ(formatNumber(0.5, -3), "0");
+    EXPECT_EQ(formatNumber(std::numeric_limits<double>::quiet_NaN()), "nan");
+    EXPECT_EQ(formatNumber(-std::numeric_limits<double>::infinity()), "-inf");
 }
 
 TEST(Diagnostic, CompilerStyleText)

@@ -118,7 +118,7 @@ void parseCairn(std::string_view text, const std::string& path, int line, World&
         {
             throw InputError(path, line, "a ForbiddenLine needs its end points: fromX fromY toX toY");
         }
-        w.segments.push_back(Segment{pointMm(fx, fy), pointMm(tx, ty)});
+        w.segments.push_back(Segment{pointMm(fx, fy), pointMm(tx, ty), true});
     }
     else if (type == "ForbiddenArea")
     {
@@ -130,6 +130,7 @@ void parseCairn(std::string_view text, const std::string& path, int line, World&
         MapObject area;
         area.name = name.empty() ? "ForbiddenArea" : name;
         area.code = ObjectCode::Fixed;
+        area.forbidden = true;
         area.pose = mrpt::math::TPose2D(0, 0, DEG2RAD(th));
         area.shape = {pointMm(fx, fy), pointMm(tx, fy), pointMm(tx, ty), pointMm(fx, ty)};
         w.objects.push_back(std::move(area));

@@ -42,6 +42,7 @@ struct MapObject
     ObjectCode code{ObjectCode::Fixed};     //!< 001, 002 or 003
     mrpt::math::TPose2D pose{0, 0, 0};      //!< object frame in the world; identity for outlines
     Polygon shape;                          //!< in the object frame (an outline's is absolute)
+    bool forbidden{false};  //!< an ARIA ForbiddenArea: a no-go zone (an obstacle), not furniture
 
     /** The shape in world coordinates: pose ⊕ each point. */
     Polygon worldPolygon() const;
@@ -57,6 +58,7 @@ struct Segment
 {
     mrpt::math::TPoint2D a;
     mrpt::math::TPoint2D b;
+    bool forbidden{false};  //!< an ARIA ForbiddenLine: a no-go line (an obstacle), not a wall
 };
 
 /** A named place to go (ARIA "Goal"/"GoalWithHeading" cairns). */

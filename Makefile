@@ -1,13 +1,17 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # The README's two commands:
 #   make run    install missing Debian packages, build, and run the main job on the default map
-#   make test   the same set-up, then every test (ctest)
+#   make test   the same set-up, then every test (ctest), then the unit tests again built with
+#               AddressSanitizer and UndefinedBehaviorSanitizer ($(BUILD_DIR)-asan)
 BUILD_DIR ?= build
+# The unit tests again under AddressSanitizer + UndefinedBehaviorSanitizer (any report fails).
+ASAN_DIR ?= $(BUILD_DIR)-asan
+SANITIZE_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 MARCO := $(BUILD_DIR)/apps/marco/marco
 
-.PHONY: all deps configure build run test clean
+.PHONY: all deps configure build build-asan run test clean
 
 all: build
 
@@ -22,6 +26,14 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD_DIR) -j $(JOBS)
 
+build-asan: deps
+	@cmake -S . -B $(ASAN_DIR) -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
+	  -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE_FLAGS)" -DCMAKE_SHARED_LINKER_FLAGS="$(SANITIZE_FLAGS)" \
+	  -DMARCO_BUILD_FUZZERS=OFF -DMARCO_WERROR=ON $(CMAKE_FLAGS) > $(ASAN_DIR).configure.log \
+	  || (cat $(ASAN_DIR).configure.log; exit 1)
+	@cmake --build $(ASAN_DIR) -j $(JOBS) --target marco_unit_tests
+
 run: build
 	$(MARCO) map info maps/office/office.map
 	$(MARCO) map render maps/office/office.map --out $(BUILD_DIR)/office.png
@@ -30,8 +42,10 @@ run: build
 	  --image $(BUILD_DIR)/office_follow.png
 	@echo "A mission across it: $(abspath $(BUILD_DIR))/office_follow.png and .json"
 
-test: build
+test: build build-asan
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
+	@cd $(ASAN_DIR) && ASAN_OPTIONS=detect_leaks=0:abort_on_error=0:strict_string_checks=1 \
+	  UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS) -L unit
 
 clean:
-	rm -rf $(BUILD_DIR) $(BUILD_DIR).configure.log
+	rm -rf $(BUILD_DIR) $(BUILD_DIR).configure.log $(ASAN_DIR) $(ASAN_DIR).configure.log

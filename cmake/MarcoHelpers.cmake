@@ -23,6 +23,11 @@ function(marco_add_library name)
   install(DIRECTORY include/ DESTINATION include)
 endfunction()
 
+# Every library's unit-test binary, and nothing else: the sanitizer build's target.
+if(MARCO_BUILD_TESTS)
+  add_custom_target(marco_unit_tests)
+endif()
+
 # marco_add_tests(<lib> SOURCES ... [DEPS ...])
 # One GoogleTest binary per library; data beside the tests is found through MARCO_TEST_DATA_DIR,
 # the sample maps through MARCO_MAPS_DIR.
@@ -32,6 +37,7 @@ function(marco_add_tests name)
     return()
   endif()
   add_executable(marco_${name}_tests ${ARG_SOURCES})
+  add_dependencies(marco_unit_tests marco_${name}_tests)
   target_link_libraries(marco_${name}_tests PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main
                         marco_warnings)
   target_compile_definitions(marco_${name}_tests PRIVATE
@@ -40,5 +46,5 @@ function(marco_add_tests name)
     MARCO_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
     MARCO_MRPT_DATASETS_DIR="/usr/share/mrpt/datasets")
   gtest_discover_tests(marco_${name}_tests DISCOVERY_TIMEOUT 60
-                       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+                       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} PROPERTIES LABELS unit)
 endfunction()

@@ -11,4 +11,5 @@ target_compile_definitions(marco_cli_tests PRIVATE
   MARCO_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
   MARCO_MRPT_DATASETS_DIR="/usr/share/mrpt/datasets")
 add_dependencies(marco_cli_tests marco marco-sim)
-gtest_discover_tests(marco_cli_tests DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+gtest_discover_tests(marco_cli_tests DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+                     PROPERTIES LABELS cli)

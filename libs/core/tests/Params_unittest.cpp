@@ -155,6 +155,35 @@ TEST(Params, EveryTypeRejectsGarbage)
     }
 }
 
+// Non-finite numbers are refused at the INI boundary, by name, and a double too large for a
+// float field is out of range (the conversion alone is undefined behaviour).
+TEST(Params, NonFiniteAndOutOfRangeNumbersAreRefusedByName)
+{
+    for (const char* line : {"distance_mm = nan", "distance_mm = inf", "distance_mm = -inf",
+                             "distance_mm = 1e999", "gain = NaN", "gain = 1e39", "gain = -1e300"})
+    {
+        DemoParams p;
+        const mrpt::config::CConfigFileMemory cfg(std::string("[s]\n") + line + "\n");
+        try
+        {
+            loadParams(p, cfg, "s");
+            ADD_FAILURE() << line << " was accepted";
+        }
+        catch (const InputError& e)
+        {
+            const std::string key = std::string(line).substr(0, std::string(line).find(' '));
+            EXPECT_NE(e.diagnostic().message.find("[s] " + key + ":"), std::string::npos)
+                << e.what();
+        }
+        EXPECT_EQ(p.distance_mm, 1000.0);
+        EXPECT_EQ(p.gain, 4.0f);
+    }
+    DemoParams p;
+    loadParams(p, mrpt::config::CConfigFileMemory("[s]\ngain = 3e38\ndistance_mm = 1e300\n"), "s");
+    EXPECT_EQ(p.gain, 3e38f);
+    EXPECT_EQ(p.distance_mm, 1e300);
+}
+
 TEST(Params, ValidateFailuresNameTheField)
 {
     DemoParams p;

@@ -20,6 +20,7 @@
 #include <mrpt/config/CConfigFileBase.h>
 #include <mrpt/typemeta/TEnumType.h>
 
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <map>
@@ -148,7 +149,11 @@ std::string textToValue(std::string_view text, T& v)
         const auto d = parseDouble(text);
         if (!d)
         {
-            return quoteForMessage(text) + " is not a number";
+            return quoteForMessage(text) + " is not a number";  // "nan", "inf", "1e999" too
+        }
+        if (std::fabs(*d) > static_cast<double>(std::numeric_limits<U>::max()))
+        {
+            return quoteForMessage(text) + " is out of range";  // a float's 3.4e38
         }
         v = static_cast<U>(*d);
     }

@@ -8,7 +8,7 @@ marco_add_library(activity
 target_include_directories(marco_activity SYSTEM PRIVATE ${LUA_INCLUDE_DIR})
 
 marco_add_tests(activity
-  SOURCES tests/Activity_unittest.cpp
+  SOURCES tests/Activity_unittest.cpp tests/ActivityLimits_unittest.cpp
   DEPS marco::activity)
 if(TARGET marco_activity_tests)
   target_compile_definitions(marco_activity_tests PRIVATE MARCO_SHARE_DIR="${PROJECT_SOURCE_DIR}/share")

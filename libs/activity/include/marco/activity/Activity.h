@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Activities [SPEC 5]: Lua 5.4 scripts loaded at run time, each a coroutine stepped once per
 // control cycle. Sandboxed: no io, os, package, debug, load or dofile unless configured. A
-// script error stops only that activity and says file:line. Each runs in its own Lua state.
+// script error stops only that activity and says file:line. Each runs in its own Lua state,
+// under two limits that no pcall can get round (ActivityParams): instructions per step, over
+// all its coroutines and finalizers, and the memory its state holds.
 //
 // What a script sees:
 //   wait(seconds)          yields until that much time has passed (the control loop's time)
@@ -11,10 +13,13 @@
 //   robot.pose() -> x mm, y mm, heading deg     robot.time() -> s
 //   robot.sonar(i) -> range mm, or nil when sonar i hears nothing     robot.bumped() -> bool
 // and whatever the program adds with Activities::addFunction (behaviours, parameters).
+// Every number a script passes must be finite (NaN and infinities are script errors naming
+// the function); the robot's commands also take at most kMaxCommand in size.
 #pragma once
 
 #include <marco/robot/Robot.h>
 
+#include <cstddef>
 #include <functional>
 #include <memory>
 #include <string>
@@ -26,10 +31,25 @@ struct ActivityParams
 {
     bool allow_io{false};   //!< (Default=false) the io library
     bool allow_os{false};   //!< (Default=false) the os library
-    /** (Default=1000000) Lua instructions a step may run before the activity is stopped (a
-     *  loop that never waits). */
+    /** (Default=1000000) Lua instructions one step of an activity may run, counted over all
+     *  its coroutines and the finalizers (__gc) that run meanwhile, and charged for work done
+     *  inside library functions (a coroutine created, an element moved). Past it the activity
+     *  is stopped, "file:line: instruction limit of N per step exceeded", whatever pcall it is
+     *  in (a loop that never waits). Its finalizers get one more such budget when it ends.
+     *  1000 to 1e9. */
     int instruction_limit{1000000};
+    /** (Default=64 MB, MB = 2^20 bytes) memory one activity's Lua state may hold (the bytes Lua
+     *  asks for). An allocation past it fails; when even Lua's emergency collection cannot make
+     *  room the activity is stopped, "memory limit of 64 MB exceeded". 1 to 4096. */
+    double memory_limit_mb{64};
+
+    /** Throws core::ParamError naming the field for a value outside its range. */
+    void validate() const;
 };
+
+/** The largest robot command a script may give (mm/s, deg/s, mm, deg): what the Pioneer
+ *  protocol's signed 16-bit argument carries. */
+constexpr double kMaxCommand = 32767;
 
 enum class ActivityState
 {
@@ -61,17 +81,23 @@ public:
     /** table.name(...) for every script loaded afterwards. */
     void addFunction(const std::string& table, const std::string& name, ScriptFunction fn);
 
-    /** One control cycle at time `now` (s): every running activity resumes once. */
+    /** One control cycle at time `now` (s): every running activity resumes once. An activity
+     *  that fails (a script error or a limit) is logged and its Lua state closed at once. */
     void step(double now);
     bool pause(const std::string& name);
     bool resume(const std::string& name);
     bool remove(const std::string& name);
+    /** Ends every activity now: each Lua state is closed, its finalizers run under the limits,
+     *  what they print and a limit they hit logged; list() still tells what each was. The
+     *  destructor does the same without logging. */
+    void closeAll();
 
     struct Info
     {
         std::string name, path;
         ActivityState state;
         std::string error;  //!< file:line: message, when Failed
+        std::size_t memory_bytes{0};  //!< what its Lua state holds now (0 once closed)
     };
     std::vector<Info> list() const;
 

@@ -367,7 +367,7 @@ MissionReport runMission(const MissionSpec& spec, const std::function<void(const
     }
     state = robot->update(dt);
 
-    navigator::ControlLoop loop(*robot, [&](const std::string& line) { say(line); });
+    navigator::ControlLoop loop(*robot, [&](const std::string& line) { say(line); }, spec.activity_params);
     setUpBehaviours(loop.engine(), spec, state.time);
     loop.exposeBehavioursToActivities();
     if (!spec.activity.empty())
@@ -504,6 +504,7 @@ MissionReport runMission(const MissionSpec& spec, const std::function<void(const
         r.legs.back().time_s = state.time - t0;
         ++next;
     }
+    loop.activities().closeAll();  // its finalizers run now, under the limits, their lines logged
     robot->stop();
     robot->update(dt);
 

@@ -36,7 +36,7 @@ namespace
 {
 const std::set<std::string> kMissionKeys{"map",        "robot",        "start", "goals",  "activity", "behaviours",
                                          "follower",   "speed_mmps",   "seed",  "report", "image",    "rawlog",
-                                         "time_limit_s", "cycle_ms"};
+                                         "time_limit_s", "cycle_ms", "activity_instruction_limit", "activity_memory_mb"};
 const std::set<std::string> kOtherSections{"robot", "roadmap", "search", "smoothing", "raster", "follow", "reactive", "sim"};
 
 class Reader
@@ -263,6 +263,14 @@ MissionSpec loadMission(const std::string& path, core::Diagnostics& warnings)
     {
         m.activity = in.input(S, "activity", in.text(S, "activity"));
     }
+    auto& limits = m.activity_params;
+    const double instructions = in.number(S, "activity_instruction_limit", limits.instruction_limit, 1000, 1e9);
+    if (instructions != std::floor(instructions))
+    {
+        in.fail(S, "activity_instruction_limit", "a whole number");
+    }
+    limits.instruction_limit = static_cast<int>(instructions);
+    limits.memory_limit_mb = in.number(S, "activity_memory_mb", limits.memory_limit_mb, 1, 4096);
     if (in.has(S, "behaviours"))
     {
         std::string t = in.text(S, "behaviours");

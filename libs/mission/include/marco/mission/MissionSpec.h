@@ -4,7 +4,7 @@
 // tools write these files, so the section and key names are an interface:
 //
 //   [mission]  map robot start goals activity behaviours follower speed_mmps time_limit_s seed
-//              report image rawlog cycle_ms
+//              report image rawlog cycle_ms activity_instruction_limit activity_memory_mb
 //   [behaviour.NAME]  priority timeout_ms and the behaviour's parameters (SPEC 5)
 //   [robot] [roadmap] [search] [smoothing]  the planner's (config/planner.ini), [raster]
 //   [follow]  the follower's (config/follow.ini), [reactive]  MRPT's reactive navigator's,
@@ -15,6 +15,7 @@
 // directory.
 #pragma once
 
+#include <marco/activity/Activity.h>
 #include <marco/core/Diagnostic.h>
 #include <marco/follow/PurePursuit.h>
 #include <marco/follow/ReactiveFollower.h>
@@ -48,6 +49,7 @@ struct MissionSpec
     std::optional<mrpt::math::TPose2D> start;  //!< m, m, rad; none: the map's start pose
     std::vector<mrpt::math::TPoint2D> goals;   //!< m, visited in order
     std::string activity;                      //!< a Lua file (resolved), or none
+    activity::ActivityParams activity_params;  //!< its limits: activity_instruction_limit, activity_memory_mb
     std::vector<std::string> behaviours;       //!< active from the start
     std::string follower{"pure_pursuit"};      //!< pure_pursuit | control_points | reactive
     double speed_mmps{300};                    //!< following speed (overrides [follow] speed_mmps)

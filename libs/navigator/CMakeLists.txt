@@ -6,5 +6,5 @@ marco_add_library(navigator
   PUBLIC_DEPS marco::activity marco::behaviour marco::follow marco::robot)
 
 marco_add_tests(navigator
-  SOURCES tests/ControlLoop_unittest.cpp
+  SOURCES tests/ControlLoop_unittest.cpp tests/ScriptNumbers_unittest.cpp
   DEPS marco::navigator marco::planner marco::sim)

@@ -622,6 +622,15 @@ int luaTableMove(lua_State* L)
     return callWrapped(L);
 }
 
+/** table.sort, charged n log2 n for the comparisons it makes in C. */
+int luaTableSort(lua_State* L)
+{
+    luaL_checktype(L, 1, LUA_TTABLE);
+    const double n = static_cast<double>(std::max<lua_Integer>(luaL_len(L, 1), 1));
+    charge(L, static_cast<lua_Unsigned>(std::min(n * std::ceil(std::log2(n) + 1), 1e18)));
+    return callWrapped(L);
+}
+
 /** Argument 1 of table.insert and table.remove: a table, or anything with a metatable. */
 void checkList(lua_State* L)
 {
@@ -829,6 +838,7 @@ void openLibraries(lua_State* L, const ActivityParams& p)
                    {LUA_COLIBNAME, "resume", luaResume},
                    {LUA_STRLIBNAME, "rep", luaStringRep},
                    {LUA_TABLIBNAME, "move", luaTableMove},
+                   {LUA_TABLIBNAME, "sort", luaTableSort},
                    {LUA_GNAME, "xpcall", luaXpcall}};
     for (const auto& w : wrapped)
     {

@@ -337,6 +337,8 @@ TEST(ActivityLimits, LibraryLoopsThatRunInCAreBoundedToo)
                     "local t = setmetatable({}, {__len = function() return math.maxinteger - 1 end})\n"
                     "table.remove(t, 1)\n",
                     2, kInstructions);
+    r.expectStopped("sort", "local t = {}\nfor i = 1, 20000 do t[i] = -i end\ntable.sort(t)\n", 3,
+                    kInstructions);
     // and they still do what the manual says
     r.activities.load(script("lists",
                              "local t = {1, 2, 3}\n"
@@ -344,7 +346,9 @@ TEST(ActivityLimits, LibraryLoopsThatRunInCAreBoundedToo)
                              "print(table.concat(t, ' '), table.remove(t), table.remove(t, 1), "
                              "table.concat(t, ' '))\n"
                              "print(pcall(table.insert, t, 9, 1))\nprint(pcall(table.insert, t))\n"
-                             "print(table.remove({}), #table.move({1, 2, 3}, 1, 3, 2), table.remove({}, 0))\n"));
+                             "print(table.remove({}), #table.move({1, 2, 3}, 1, 3, 2), table.remove({}, 0))\n"
+                             "local s = {3, 1, 2} table.sort(s) table.sort(s, function(a, b) return a > b end)\n"
+                             "print(table.concat(s, ' '))\n"));
     r.activities.step(1);
     EXPECT_EQ(r.info("lists").state, ActivityState::Finished) << r.info("lists").error;
     EXPECT_TRUE(r.logged("lists: 0 1 1.5 2 3 4\t4\t0\t1 1.5 2 3"));
@@ -352,6 +356,7 @@ TEST(ActivityLimits, LibraryLoopsThatRunInCAreBoundedToo)
     EXPECT_TRUE(r.logged("position out of bounds"));
     EXPECT_TRUE(r.logged("wrong number of arguments to 'insert'"));
     EXPECT_TRUE(r.logged("lists: nil\t4\tnil"));
+    EXPECT_TRUE(r.logged("lists: 3 2 1"));
 }
 
 TEST(ActivityLimits, NonFiniteAndOversizedNumbersAreRefusedAtTheScriptBoundary)

@@ -38,9 +38,11 @@ struct ActivityParams
      *  in (a loop that never waits). Its finalizers get one more such budget when it ends.
      *  1000 to 1e9. */
     int instruction_limit{1000000};
-    /** (Default=64 MB, MB = 2^20 bytes) memory one activity's Lua state may hold (the bytes Lua
-     *  asks for). An allocation past it fails; when even Lua's emergency collection cannot make
-     *  room the activity is stopped, "memory limit of 64 MB exceeded". 1 to 4096. */
+    /** (Default=64 MB, MB = 2^20 bytes) memory one activity's Lua state may hold: the bytes Lua
+     *  asks for, garbage not yet collected included. An allocation past it fails; when the
+     *  failure stands (Lua's emergency collection could not make room, or the request was a
+     *  buffer's, which Lua does not retry) the activity is stopped, "file:line: memory limit
+     *  of 64 MB exceeded". 1 to 4096. */
     double memory_limit_mb{64};
 
     /** Throws core::ParamError naming the field for a value outside its range. */
@@ -68,7 +70,8 @@ using ScriptFunction = std::function<std::vector<double>(const std::vector<doubl
 class Activities
 {
 public:
-    /** log receives every line a script prints and every error, with the activity's name. */
+    /** log receives every line a script prints and every error, with the activity's name.
+     *  Throws core::ParamError for params out of their ranges. */
     Activities(robot::Robot& robot, std::function<void(const std::string&)> log, const ActivityParams& params = {});
     ~Activities();
     Activities(const Activities&) = delete;

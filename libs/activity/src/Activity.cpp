@@ -511,10 +511,6 @@ int luaWrapped(lua_State* L)
 {
     lua_State* co = lua_tothread(L, lua_upvalueindex(1));
     const int n = lua_gettop(L);
-    if (lua_status(co) == LUA_OK && lua_gettop(co) == 0)
-    {
-        return luaL_error(L, "cannot resume dead coroutine");
-    }
     if (!lua_checkstack(co, n + 1))
     {
         return luaL_error(L, "too many arguments to resume");
@@ -537,7 +533,10 @@ int luaWrapped(lua_State* L)
     {
         return raiseStop(L);
     }
-    status = lua_resetthread(co);  // its __close variables; their error replaces the first
+    if (lua_status(co) != LUA_OK && lua_status(co) != LUA_YIELD)  // (not a running one)
+    {
+        status = lua_resetthread(co);  // its __close variables; their error replaces the first
+    }
     lua_xmove(co, L, 1);
     if (status != LUA_ERRMEM && lua_type(L, -1) == LUA_TSTRING)
     {

@@ -412,7 +412,8 @@ TEST(ActivityLimits, WaitingInsidePcallAndCoroutinesStillWorks)
                              "print(g(1), g(5), pcall(g))\n"
                              "print(pcall(coroutine.wrap(function() error('inner') end)))\n"
                              "local co = coroutine.create(function() coroutine.yield(7) end)\n"
-                             "print(coroutine.resume(co))\nprint(coroutine.close(co), coroutine.status(co))\n"));
+                             "print(coroutine.resume(co))\nprint(coroutine.close(co), coroutine.status(co))\n"
+                             "local self\nself = coroutine.wrap(function() return pcall(self) end)\nprint(self())\n"));
     for (int k = 0; k < 4; ++k)
     {
         r.activities.step(k);
@@ -425,6 +426,7 @@ TEST(ActivityLimits, WaitingInsidePcallAndCoroutinesStillWorks)
     EXPECT_TRUE(r.logged("yields.lua:5: inner")) << "the error keeps its position";
     EXPECT_TRUE(r.logged("yields: true\t7"));
     EXPECT_TRUE(r.logged("yields: true\tdead"));
+    EXPECT_TRUE(r.logged("cannot resume non-suspended coroutine")) << "and it is not reset";
 }
 
 TEST(ActivityLimits, AStoppedCoroutineDoesNotRunItsCloseHandlersWithHooksOff)

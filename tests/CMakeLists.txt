@@ -12,3 +12,19 @@ target_compile_definitions(marco_cli_tests PRIVATE
   MARCO_MRPT_DATASETS_DIR="/usr/share/mrpt/datasets")
 add_dependencies(marco_cli_tests marco marco-sim)
 gtest_discover_tests(marco_cli_tests DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+# What a new user meets: help, progress, replay, exit codes, missions' INI rules and outputs.
+# The terminal progress is compiled in, to drive it with an injected clock.
+add_executable(marco_cli_ux_tests cli/CliUx_test.cpp ${PROJECT_SOURCE_DIR}/apps/marco/TerminalProgress.cpp)
+target_link_libraries(marco_cli_ux_tests PRIVATE GTest::gtest GTest::gtest_main marco::core marco::rawlog
+                      opencv_core opencv_imgcodecs marco_warnings)
+target_include_directories(marco_cli_ux_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/marco)
+target_include_directories(marco_cli_ux_tests SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_compile_definitions(marco_cli_ux_tests PRIVATE
+  MARCO_BIN="$<TARGET_FILE:marco>"
+  MARCO_SIM_BIN="$<TARGET_FILE:marco-sim>"
+  MARCO_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps"
+  MARCO_README="${PROJECT_SOURCE_DIR}/README.md"
+  MARCO_MRPT_DATASETS_DIR="/usr/share/mrpt/datasets")
+add_dependencies(marco_cli_ux_tests marco marco-sim)
+gtest_discover_tests(marco_cli_ux_tests DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

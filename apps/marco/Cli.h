@@ -29,7 +29,10 @@ struct Invocation
 };
 
 /** Parses inv.args into cmd (TCLAP, exceptions on). Returns false when parsing already
- *  decided the exit code (--help, --version, a usage error), which is then in exit_code. */
+ *  decided the exit code (--help, --version, a usage error), which is then in exit_code.
+ *  --help is the project's own (one layout for every subcommand): the usage line, the
+ *  description, the required arguments, then the options in the order they were declared;
+ *  TCLAP's --ignore_rest is not shown. */
 bool parse(TCLAP::CmdLine& cmd, const Invocation& inv, int& exit_code);
 
 /** Runs a subcommand body, turning exceptions into messages and exit codes:
@@ -38,6 +41,11 @@ template <class Fn>
 int guarded(const Invocation& inv, Fn&& body);
 
 int reportException(const Invocation& inv);
+
+/** Refuses, before any work, an image output the tool cannot write: an extension other than
+ *  .png, .jpg, .jpeg, .bmp, .tif or .tiff, a folder, or one of the inputs (compared as files).
+ *  Throws core::InputError naming the flag. */
+void checkImageOutput(const std::string& path, const std::string& flag, const std::vector<std::string>& inputs);
 
 template <class Fn>
 int guarded(const Invocation& inv, Fn&& body)

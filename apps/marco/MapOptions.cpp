@@ -1,28 +1,32 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "MapOptions.h"
 
+#include <marco/core/IniFile.h>
 #include <marco/core/Params.h>
 #include <marco/core/TextParse.h>
 #include <marco/core/Units.h>
-#include <mrpt/config/CConfigFileMemory.h>
 
 #include <iostream>
 
 namespace marco::cli
 {
-MapOptions::MapOptions(TCLAP::CmdLine& cmd, bool with_resolution, const std::string& config_help)
+MapOptions::MapOptions(TCLAP::CmdLine& cmd, bool with_resolution, const std::string& config_help,
+                       std::vector<std::string> other_sections)
     : m_config("", "config", config_help, false, "", "FILE.ini", cmd),
       m_imageResolution("", "image-resolution",
                         "For image maps: size of one pixel on the floor, mm (default 50)", false,
                         0.0, "MM", cmd),
       m_imageOrigin("", "image-origin",
-                    "For image maps: world position of the image's lower-left corner, mm", false,
-                    "", "X,Y", cmd)
+                    "For image maps: world position of the image's lower-left corner, mm (default 0,0)", false,
+                    "", "X,Y", cmd),
+      m_sections(std::move(other_sections))
 {
+    m_sections.insert(m_sections.end(), {"raster", "image_import"});
     if (with_resolution)
     {
         m_resolution = std::make_unique<TCLAP::ValueArg<double>>(
-            "", "resolution", "Cell size of the occupancy grid, mm (default 10)", false, 0.0, "MM",
+            "", "resolution", "Cell size of the occupancy grid, mm (default 10; grid maps keep their own cell size "
+            "unless this is given)", false, 0.0, "MM",
             cmd);
     }
 }
@@ -34,7 +38,12 @@ void MapOptions::resolve(const Invocation& inv)
     if (m_config.isSet())
     {
         const std::string path = m_config.getValue();
-        const mrpt::config::CConfigFileMemory cfg(core::readFile(path));
+        const core::IniFile ini(path);
+        for (const auto& w : ini.checkSections(m_sections))
+        {
+            inv.err << w.str() << "\n";
+        }
+        const auto& cfg = ini.cfg();
         for (const auto& w : core::loadParams(m_raster, cfg, "raster", path))
         {
             inv.err << w.str() << "\n";

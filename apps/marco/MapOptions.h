@@ -10,6 +10,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace marco::cli
 {
@@ -18,8 +19,11 @@ namespace marco::cli
 class MapOptions
 {
 public:
+    /** other_sections: the --config file's sections the subcommand reads itself (the rest
+     *  than [raster] and [image_import] are unknown: see core::IniFile::checkSections). */
     MapOptions(TCLAP::CmdLine& cmd, bool with_resolution,
-               const std::string& config_help = "INI file with [raster] and [image_import] sections");
+               const std::string& config_help = "INI file with [raster] and [image_import] sections",
+               std::vector<std::string> other_sections = {});
 
     /** Reads the INI (if any) and applies the flags. Call after parsing; throws
      *  core::InputError for bad values. Warnings (unknown INI keys) go to inv.err. */
@@ -39,6 +43,7 @@ private:
     TCLAP::ValueArg<std::string> m_imageOrigin;
     map::LoadOptions m_load;
     map::RasterParams m_raster;
+    std::vector<std::string> m_sections;  //!< the --config file's known sections
 };
 
 /** "X,Y" in millimetres → metres. Throws core::InputError naming the flag. */

@@ -11,7 +11,7 @@
 #include <marco/map/Rasterizer.h>
 #include <marco/planner/Planner.h>
 #include <marco/planner/ShortestPath.h>
-#include <mrpt/config/CConfigFileMemory.h>
+#include <marco/core/IniFile.h>
 
 #include <algorithm>
 #include <chrono>
@@ -172,7 +172,7 @@ int benchPlan(const Invocation& inv)
         planner::PlannerParams defaults;
         if (config.isSet())
         {
-            for (const auto& w : defaults.load(mrpt::config::CConfigFileMemory(core::readFile(config.getValue())),
+            for (const auto& w : defaults.load(core::IniFile(config.getValue()).cfg(),
                                                config.getValue()))
             {
                 inv.err << w.str() << "\n";

@@ -6,9 +6,10 @@
 
 #include <marco/core/TextParse.h>
 #include <marco/core/Units.h>
+#include <marco/mission/MissionSpec.h>
 #include <marco/planner/Planner.h>
 #include <marco/render/PlanImage.h>
-#include <mrpt/config/CConfigFileMemory.h>
+#include <marco/core/IniFile.h>
 
 #include <fstream>
 #include <iostream>
@@ -80,26 +81,31 @@ int plan(const Invocation& inv)
         TCLAP::ValueArg<std::string> start("", "start",
                                            "Start position, mm (default: the map's start pose)",
                                            false, "", "X,Y", cmd);
-        TCLAP::ValueArg<std::uint64_t> seed("", "seed", "Random seed of the roadmap", false, 1, "N",
+        TCLAP::ValueArg<std::uint64_t> seed("", "seed", "Random seed of the roadmap (default 1)", false, 1, "N",
                                             cmd);
         TCLAP::ValueArg<std::string> json("", "json", "Write the plan as JSON (mm) to OUT ('-': "
-                                          "standard output)", false, "", "OUT", cmd);
-        TCLAP::ValueArg<std::string> image("", "image", "Draw map, roadmap and paths to OUT.png",
-                                           false, "", "OUT.png", cmd);
+                                          "standard output; default: not written)", false, "", "OUT", cmd);
+        TCLAP::ValueArg<std::string> image("", "image", "Draw map, roadmap and paths to OUT.png "
+                                           "(default: not drawn)", false, "", "OUT.png", cmd);
+        TCLAP::SwitchArg quiet("q", "quiet", "No progress while the map is prepared", cmd);
         MapOptions options(cmd, /*with_resolution=*/true,
                            "INI file: [robot], [roadmap], [search], [smoothing] (see "
-                           "config/planner.ini), and [raster]");
+                           "config/planner.ini), and [raster]",
+                           {"robot", "roadmap", "search", "smoothing"});
         int code = kOk;
         if (!parse(cmd, inv, code))
         {
             return code;
         }
+        if (image.isSet())
+        {
+            checkImageOutput(image.getValue(), "--image", {file.getValue()});
+        }
         options.resolve(inv);
         planner::PlannerParams params;
         if (!options.configPath().empty())
         {
-            const mrpt::config::CConfigFileMemory cfg(core::readFile(options.configPath()));
-            for (const auto& w : params.load(cfg, options.configPath()))
+            for (const auto& w : params.load(core::IniFile(options.configPath()).cfg(), options.configPath()))
             {
                 inv.err << w.str() << "\n";
             }
@@ -125,6 +131,13 @@ int plan(const Invocation& inv)
         }
 
         const map::Raster raster = map::rasterize(w, options.rasterParams());
+        for (const auto& [flag, p] : {std::pair{"--start", startPoint}, {"--goal", goalPoint}})
+        {
+            if (const std::string off = mission::offTheMap(raster, p); !off.empty())
+            {
+                throw core::InputError("", 0, std::string(flag) + " " + off);  // bad input, not "no path"
+            }
+        }
         planner::Planner planner(std::make_shared<mrpt::maps::COccupancyGridMap2D>(raster.grid));
         const planner::PlanResult r = planner.plan(startPoint, goalPoint, params);
 

@@ -8,7 +8,7 @@
 #include <marco/core/TextParse.h>
 #include <marco/rawlog/Rawlog.h>
 #include <marco/rawlog/ReplayRobot.h>
-#include <mrpt/config/CConfigFileMemory.h>
+#include <marco/core/IniFile.h>
 #include <tclap/CmdLine.h>
 
 #include <chrono>
@@ -31,10 +31,10 @@ int record(const Invocation& inv)
         TCLAP::ValueArg<double> durationArg("", "duration", "Seconds of robot time to record", true, 0, "S", cmd);
         TCLAP::ValueArg<std::string> mapArg("", "map", "The map a bare 'sim' simulates (default: the office)", false,
                                             MARCO_MAPS_DIR "/office/office.map", "FILE", cmd);
-        TCLAP::ValueArg<double> velocityArg("", "velocity", "Drive at this speed while recording, mm/s", false, 0,
+        TCLAP::ValueArg<double> velocityArg("", "velocity", "Drive at this speed while recording, mm/s (default 0)", false, 0,
                                             "MMPS", cmd);
-        TCLAP::ValueArg<double> turnArg("", "turn", "Turn at this rate while recording, deg/s", false, 0, "DPS", cmd);
-        TCLAP::ValueArg<std::string> configArg("", "config", "INI with a [sim] section for simulated robots", false,
+        TCLAP::ValueArg<double> turnArg("", "turn", "Turn at this rate while recording, deg/s (default 0)", false, 0, "DPS", cmd);
+        TCLAP::ValueArg<std::string> configArg("", "config", "INI with a [sim] section for simulated robots (default: config/sim.ini's values)", false,
                                                "", "FILE.ini", cmd);
         int code = kOk;
         if (!parse(cmd, inv, code))
@@ -61,7 +61,7 @@ int record(const Invocation& inv)
         options.replay_speed = 1.0;  // a replay is stepped like a simulation (no waiting)
         if (configArg.isSet())
         {
-            for (const auto& w : core::loadParams(options.sim, mrpt::config::CConfigFileMemory(core::readFile(configArg.getValue())),
+            for (const auto& w : core::loadParams(options.sim, core::IniFile(configArg.getValue()).cfg(),
                                                   "sim", configArg.getValue()))
             {
                 inv.err << w.str() << "\n";

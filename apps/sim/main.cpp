@@ -8,7 +8,7 @@
 #include <marco/map/MapLoader.h>
 #include <marco/pioneer/TcpServer.h>
 #include <marco/sim/Simulator.h>
-#include <mrpt/config/CConfigFileMemory.h>
+#include <marco/core/IniFile.h>
 #include <tclap/CmdLine.h>
 
 #include <atomic>
@@ -84,7 +84,7 @@ int main(int argc, char** argv)
         sim::SimParams params;
         if (configArg.isSet())
         {
-            for (const auto& w : core::loadParams(params, mrpt::config::CConfigFileMemory(core::readFile(configArg.getValue())),
+            for (const auto& w : core::loadParams(params, core::IniFile(configArg.getValue()).cfg(),
                                                   "sim", configArg.getValue()))
             {
                 std::cerr << w.str() << "\n";

@@ -1,9 +1,9 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # marco::core — diagnostics, strict text parsing, units and INI-backed parameter structs.
 marco_add_library(core
-  SOURCES src/Diagnostic.cpp src/TextParse.cpp src/Params.cpp
+  SOURCES src/Diagnostic.cpp src/TextParse.cpp src/Params.cpp src/IniFile.cpp src/Paths.cpp
   PUBLIC_DEPS mrpt::config mrpt::typemeta)
 
 marco_add_tests(core
-  SOURCES tests/TextParse_unittest.cpp tests/Params_unittest.cpp
+  SOURCES tests/TextParse_unittest.cpp tests/Params_unittest.cpp tests/IniFile_unittest.cpp
   DEPS marco::core)

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // `marco` end to end: exit codes, messages, files written, round trips through every format.
+#include "CliTest.h"
+
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -15,52 +16,9 @@ namespace fs = std::filesystem;
 
 namespace
 {
-struct CliRun
-{
-    int code{-1};
-    std::string out;
-    std::string err;
-};
-
-std::string slurp(const fs::path& p)
-{
-    std::ifstream f(p);
-    std::stringstream s;
-    s << f.rdbuf();
-    return s.str();
-}
-
-class MarcoCli : public ::testing::Test
+class MarcoCli : public CliTest
 {
 protected:
-    fs::path dir;
-
-    void SetUp() override
-    {
-        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        dir = fs::path(::testing::TempDir()) / (std::string("marco_cli_") + info->name());
-        fs::remove_all(dir);
-        fs::create_directories(dir);
-    }
-    void TearDown() override { fs::remove_all(dir); }
-
-    std::string tmp(const std::string& name) const { return (dir / name).string(); }
-
-    CliRun marco(const std::string& args) const { return run(MARCO_BIN, args); }
-    CliRun marcoSim(const std::string& args) const { return run(MARCO_SIM_BIN, args); }
-
-    CliRun run(const std::string& binary, const std::string& args) const
-    {
-        const auto out = dir / "stdout.txt", err = dir / "stderr.txt";
-        const std::string cmd = binary + " " + args + " >" + out.string() + " 2>" + err.string();
-        const int status = std::system(cmd.c_str());
-        CliRun r;
-        r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
-        r.out = slurp(out);
-        r.err = slurp(err);
-        return r;
-    }
-
     nlohmann::json info(const std::string& args) const
     {
         const CliRun r = marco("map info --json " + args);
@@ -233,8 +191,8 @@ TEST_F(MarcoCli, IniValuesAreCheckedAndNamed)
 
     std::ofstream(dir / "typo.ini") << "[raster]\nresolutoin_mm = 20\n";
     r = marco("map check " + kOffice + " --config " + tmp("typo.ini"));
-    EXPECT_EQ(r.code, 0);
-    EXPECT_NE(r.err.find(":2: warning: [raster] unknown key 'resolutoin_mm'"), std::string::npos) << r.err;
+    EXPECT_EQ(r.code, 2);
+    EXPECT_EQ(r.err, tmp("typo.ini") + ":2: [raster] unknown key 'resolutoin_mm'; did you mean 'resolution_mm'?\n");
 
     std::ofstream(dir / "coarse.ini") << "[raster]\nresolution_mm = 50\nmargin_mm = 0\n";
     r = marco("map render " + kOffice + " --out " + tmp("c.png") + " --config " + tmp("coarse.ini"));

@@ -170,15 +170,20 @@ TEST(Params, ValidateFailuresNameTheField)
     }
 }
 
-TEST(Params, UnknownKeysAreWarnings)
+TEST(Params, UnknownKeysAreErrorsSuggestingTheField)
 {
     DemoParams p;
     const mrpt::config::CConfigFileMemory cfg("[s]\nnodse = 70\nnodes = 80\n");
-    const auto w = loadParams(p, cfg, "s");
-    ASSERT_EQ(w.size(), 1u);
-    EXPECT_EQ(w[0].severity, Diagnostic::Severity::Warning);
-    EXPECT_NE(w[0].message.find("nodse"), std::string::npos);
-    EXPECT_EQ(p.nodes, 80);
+    try
+    {
+        loadParams(p, cfg, "s");
+        FAIL() << "a misspelt key was accepted";
+    }
+    catch (const InputError& e)
+    {
+        EXPECT_EQ(e.diagnostic().message, "[s] unknown key 'nodse'; did you mean 'nodes'?");
+    }
+    EXPECT_EQ(p.nodes, 50) << "nothing of a refused section is taken";
 }
 
 TEST(FindIniLine, KeysInTheirSectionAndTheSectionLineItself)

@@ -231,39 +231,6 @@ private:
     BehaviourLog m_behaviours;
 };
 
-/** The outputs' folders exist (made now) and the image is a PNG or a TIFF: found before the run,
- *  not after it. */
-void checkOutputs(const MissionSpec& spec)
-{
-    const auto fail = [&](const char* key, const std::string& message) {
-        throw core::InputError(spec.source, core::findIniLine(spec.source, "mission", key),
-                               std::string("[mission] ") + key + ": " + message);
-    };
-    for (const auto& [key, path] : {std::pair{"report", spec.report}, {"image", spec.image}, {"rawlog", spec.rawlog}})
-    {
-        if (path.empty())
-        {
-            continue;
-        }
-        const std::filesystem::path p(path);
-        std::error_code ec;
-        if (p.has_parent_path() && !std::filesystem::is_directory(p.parent_path()) &&
-            !std::filesystem::create_directories(p.parent_path(), ec))
-        {
-            fail(key, "cannot make the folder '" + p.parent_path().string() + "'" + (ec ? ": " + ec.message() : ""));
-        }
-    }
-    if (!spec.image.empty())
-    {
-        std::string ext = std::filesystem::path(spec.image).extension().string();
-        std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-        if (ext != ".png" && ext != ".tif" && ext != ".tiff")
-        {
-            fail("image", "'" + spec.image + "': give a .png or a .tiff name (both are written)");
-        }
-    }
-}
-
 /** The mission's behaviours in the engine: the listed ones switched on, those with only a
  *  [behaviour.NAME] section there but off (for the activity to switch). */
 void setUpBehaviours(behaviour::Engine& engine, const MissionSpec& spec, double now)
@@ -287,7 +254,8 @@ void setUpBehaviours(behaviour::Engine& engine, const MissionSpec& spec, double 
 }
 }  // namespace
 
-MissionReport runMission(const MissionSpec& spec, const std::function<void(const std::string&)>& logFn)
+MissionReport runMission(const MissionSpec& spec, const std::function<void(const std::string&)>& logFn,
+                         const core::Progress& progress)
 {
     checkOutputs(spec);
     MissionReport r;
@@ -315,6 +283,14 @@ MissionReport runMission(const MissionSpec& spec, const std::function<void(const
                                "the map has no start pose: give [mission] start = x_mm y_mm heading_deg");
     }
 
+    for (std::size_t i = 0; i < spec.goals.size(); ++i)
+    {
+        if (const std::string off = offTheMap(raster, spec.goals[i]); !off.empty())
+        {
+            throw core::InputError(spec.source, core::findIniLine(spec.source, "mission", "goals"),
+                                   "[mission] goals: goal " + std::to_string(i + 1) + " " + off);
+        }
+    }
     connect::RobotAddress address;
     try
     {
@@ -355,9 +331,9 @@ MissionReport runMission(const MissionSpec& spec, const std::function<void(const
     }
     if (state.connection != robot::ConnectionState::Connected)
     {
-        r.outcome = "could not connect to " + spec.robot + " (" + robot::connectionStateName(state.connection) + ")";
-        say(r.outcome);
-        return r;
+        // not the mission's fault nor its input's: nothing ran, so there is nothing to report
+        throw std::runtime_error("could not connect to the robot at " + spec.robot + " (" +
+                                 robot::connectionStateName(state.connection) + ")");
     }
     robot->enableMotors(true);
     robot->enableSonars(true);
@@ -399,6 +375,22 @@ MissionReport runMission(const MissionSpec& spec, const std::function<void(const
     bool legOpen = false;  // the current goal is planned and being followed
     while (state.time - t0 < spec.time_limit_s)
     {
+        if (spec.goals.empty())
+        {
+            progress.report("mission", (state.time - t0) / spec.time_limit_s);
+        }
+        else
+        {
+            progress.report("mission: goal " + std::to_string(std::min(next + 1, spec.goals.size())) + " of " +
+                                std::to_string(spec.goals.size()),
+                            static_cast<double>(next) / static_cast<double>(spec.goals.size()));
+        }
+        if (progress.cancelled())
+        {
+            lost = "cancelled at " + core::formatNumber(state.time - t0, 1) + " s";
+            say(lost);
+            break;
+        }
         if (legOpen && loop.pathDone())
         {
             r.legs.back().reached = true;

@@ -1,15 +1,16 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <marco/behaviour/Behaviour.h>
+#include <marco/core/IniFile.h>
 #include <marco/core/Params.h>
+#include <marco/core/Paths.h>
 #include <marco/core/TextParse.h>
+#include <marco/map/GridFiles.h>
 #include <marco/mission/MissionSpec.h>
-#include <mrpt/config/CConfigFileMemory.h>
 #include <mrpt/core/bits_math.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <set>
 
 namespace marco::mission
 {
@@ -34,10 +35,9 @@ std::string followerChoices()
 
 namespace
 {
-const std::set<std::string> kMissionKeys{"map",        "robot",        "start", "goals",  "activity", "behaviours",
-                                         "follower",   "speed_mmps",   "seed",  "report", "image",    "rawlog",
-                                         "time_limit_s", "cycle_ms"};
-const std::set<std::string> kOtherSections{"robot", "roadmap", "search", "smoothing", "raster", "follow", "reactive", "sim"};
+const std::vector<std::string> kMissionKeys{"map",        "robot",  "start", "goals",  "activity",     "behaviours", "follower",
+                                            "speed_mmps", "seed",   "report", "image", "rawlog", "time_limit_s", "cycle_ms"};
+const std::vector<std::string> kOtherSections{"robot", "roadmap", "search", "smoothing", "raster", "follow", "reactive", "sim"};
 
 class Reader
 {
@@ -189,26 +189,32 @@ void loadBehaviourSection(const Reader& in, const std::string& section, MissionS
 
 MissionSpec loadMission(const std::string& path, core::Diagnostics& warnings)
 {
-    const mrpt::config::CConfigFileMemory cfg(core::stripIniLineComments(core::readFile(path)));
+    const core::IniFile ini(path);  // duplicate keys refused
+    const mrpt::config::CConfigFileBase& cfg = ini.cfg();
     const Reader in(path, cfg);
     MissionSpec m;
     m.source = path;
     const std::string S = "mission";
-    std::vector<std::string> sections;
-    cfg.getAllSections(sections);
+    const std::vector<std::string> sections = ini.sections();
     if (std::find(sections.begin(), sections.end(), S) == sections.end())
     {
         throw core::InputError(path, 0, "no [mission] section");
     }
-    std::vector<std::string> keys;
-    cfg.getAllKeys(S, keys);
-    for (const auto& k : keys)
     {
-        if (!kMissionKeys.count(k))
+        // unknown sections warn, near misses ([mision], [behavior.stop]) are errors
+        std::vector<std::string> known = kOtherSections;
+        known.push_back(S);
+        for (const auto& section : sections)
         {
-            warnings.push_back(core::makeWarning(path, core::findIniLine(path, S, k), "[mission] unknown key '" + k + "' is ignored"));
+            if (const auto dot = section.find('.'); dot != std::string::npos)
+            {
+                known.push_back("behaviour" + section.substr(dot));
+            }
         }
+        const auto w = ini.checkSections(known);
+        warnings.insert(warnings.end(), w.begin(), w.end());
     }
+    core::requireKnownKeys(cfg, S, kMissionKeys, path);
 
     if (!in.has(S, "map") || in.text(S, "map").empty())
     {
@@ -330,12 +336,138 @@ MissionSpec loadMission(const std::string& path, core::Diagnostics& warnings)
         {
             loadBehaviourSection(in, section, m);
         }
-        else if (section != S && !kOtherSections.count(section))
-        {
-            warnings.push_back(core::makeWarning(path, core::findIniLine(path, section, ""), "unknown section [" + section + "] is ignored"));
-        }
     }
     return m;
+}
+
+namespace
+{
+std::string lowerExtension(const fs::path& p)
+{
+    std::string ext = p.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return ext;
+}
+
+/** The files a mission reads, with what they are for messages. */
+std::vector<std::pair<fs::path, std::string>> missionInputs(const MissionSpec& spec)
+{
+    std::vector<std::pair<fs::path, std::string>> in;
+    const auto add = [&](const std::string& path, const std::string& what) {
+        if (!path.empty())
+        {
+            in.emplace_back(core::canonicalPath(path), what);
+        }
+    };
+    add(spec.source, "the mission file");
+    for (const std::string& map : {spec.map, spec.robot.rfind("sim:", 0) == 0 ? spec.robot.substr(4) : std::string()})
+    {
+        add(map, "the map");
+        const std::string ext = lowerExtension(map);
+        if (ext == ".yaml" || ext == ".yml")  // a ROS map: its image
+        {
+            try
+            {
+                add(map::parseRosYaml(core::readFile(map), map).image_path, "the map's image");
+            }
+            catch (const std::exception&)  // the loader will say what is wrong with it
+            {
+            }
+        }
+    }
+    if (spec.robot.rfind("rawlog:", 0) == 0)
+    {
+        add(spec.robot.substr(7), "the robot's rawlog");
+    }
+    add(spec.activity, "the activity");
+    return in;
+}
+}  // namespace
+
+void checkOutputs(const MissionSpec& spec)
+{
+    const auto fail = [&](const std::string& key, const std::string& message) {
+        throw core::InputError(spec.source, core::findIniLine(spec.source, "mission", key), "[mission] " + key + ": " + message);
+    };
+    if (!spec.image.empty())
+    {
+        const std::string ext = lowerExtension(spec.image);
+        if (ext != ".png" && ext != ".tif" && ext != ".tiff")
+        {
+            fail("image", "'" + spec.image + "': give a .png or a .tiff name (both are written)");
+        }
+    }
+    std::vector<std::pair<std::string, std::string>> outputs;  // key, path
+    for (const auto& [key, path] : {std::pair{"report", spec.report}, {"image", spec.image}, {"rawlog", spec.rawlog}})
+    {
+        if (!path.empty())
+        {
+            outputs.emplace_back(key, path);
+        }
+        if (key == std::string("image") && !path.empty())  // written in both formats
+        {
+            fs::path other(path);
+            other.replace_extension(lowerExtension(path) == ".png" ? ".tiff" : ".png");
+            outputs.emplace_back(key, other.string());
+        }
+    }
+    const auto inputs = missionInputs(spec);
+    std::vector<fs::path> objectFolders;  // a thesis map's objects, in any of the folders it reads
+    for (const char* folder : {"objects", "Objetos", "objetos"})
+    {
+        objectFolders.push_back(core::canonicalPath((fs::path(spec.map).parent_path() / folder).string()));
+    }
+    std::vector<std::pair<fs::path, std::string>> written;
+    for (const auto& [key, path] : outputs)
+    {
+        const fs::path p(path);
+        std::error_code ec;
+        if (fs::is_directory(p, ec) || p.filename().empty() || p.filename() == "." || p.filename() == "..")
+        {
+            fail(key, "'" + path + "' is a folder: give a file name");
+        }
+        const fs::path c = core::canonicalPath(path);
+        for (const auto& [input, what] : inputs)
+        {
+            if (c == input)
+            {
+                fail(key, "'" + path + "' is " + what + ": writing it would destroy it");
+            }
+        }
+        if (std::find(objectFolders.begin(), objectFolders.end(), c.parent_path()) != objectFolders.end())
+        {
+            fail(key, "'" + path + "' is in the map's objects folder: write it elsewhere");
+        }
+        for (const auto& [other, otherKey] : written)
+        {
+            if (c == other)
+            {
+                fail(key, "'" + path + "' is also the " + otherKey + ": give each output its own file");
+            }
+        }
+        written.emplace_back(c, key);
+    }
+    for (const auto& [key, path] : outputs)
+    {
+        const fs::path p(path);
+        std::error_code ec;
+        if (p.has_parent_path() && !fs::is_directory(p.parent_path(), ec) && !fs::create_directories(p.parent_path(), ec))
+        {
+            fail(key, "cannot make the folder '" + p.parent_path().string() + "'" + (ec ? ": " + ec.message() : ""));
+        }
+    }
+}
+
+std::string offTheMap(const map::Raster& raster, const mrpt::math::TPoint2D& p)
+{
+    const auto& g = raster.grid;
+    if (p.x >= g.getXMin() && p.x <= g.getXMax() && p.y >= g.getYMin() && p.y <= g.getYMax())
+    {
+        return {};
+    }
+    const auto mm = [](double m) { return core::formatNumber(m * 1000, 0); };
+    return "(" + mm(p.x) + ", " + mm(p.y) + ") mm is off the map (x " + mm(g.getXMin()) + " to " + mm(g.getXMax()) +
+           " mm, y " + mm(g.getYMin()) + " to " + mm(g.getYMax()) + " mm)";
 }
 
 }  // namespace marco::mission

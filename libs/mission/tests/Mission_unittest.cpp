@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <tuple>
 
 using namespace marco;
 
@@ -213,12 +214,35 @@ TEST(MissionFiles, BadGoalsAndUnknownBehavioursAreRefusedWithTheirLine)
         EXPECT_EQ(e.diagnostic().line, 3) << e.what();
         EXPECT_NE(std::string(e.what()).find("'fly'"), std::string::npos) << e.what();
     }
-    std::ofstream(dir / "typo.ini") << "[mission]\nmap = " << MARCO_MAPS_DIR << "/office/office.map\nspeed = 3\n"
-                                    << "[follow]\nlookahead = 4\n";
+    // a key nobody reads is an error naming it and the key meant, in [mission] as in the others
+    for (const auto& [text, line, message] :
+         {std::tuple{"speed = 3\n", 3, "[mission] unknown key 'speed'; did you mean 'speed_mmps'?"},
+          {"goal = 1000 1000\n", 3, "[mission] unknown key 'goal'; did you mean 'goals'?"},
+          {"[follow]\nlookahead = 4\n", 4, "[follow] unknown key 'lookahead'; did you mean 'lookahead_mm'?"},
+          {"seed = 2\nseed = 3\n", 4, "[mission] duplicate key 'seed' (also on line 3): give it once"},
+          {"[mision]\nseed = 2\n", 3, "unknown section [mision]; did you mean [mission]?"},
+          {"[behavior.keep_off]\npriority = 2\n", 3,
+           "unknown section [behavior.keep_off]; did you mean [behaviour.keep_off]?"}})
+    {
+        std::ofstream(dir / "typo.ini") << "[mission]\nmap = " << MARCO_MAPS_DIR << "/office/office.map\n" << text;
+        try
+        {
+            mission::loadMission((dir / "typo.ini").string(), warnings);
+            ADD_FAILURE() << "accepted " << text;
+        }
+        catch (const core::InputError& e)
+        {
+            EXPECT_EQ(e.diagnostic().line, line) << text;
+            EXPECT_EQ(e.diagnostic().message, message);
+        }
+    }
+    std::ofstream(dir / "other.ini") << "[mission]\nmap = " << MARCO_MAPS_DIR << "/office/office.map\n"
+                                     << "[another_tool]\nx = 1\n";
     warnings.clear();
-    const auto spec = mission::loadMission((dir / "typo.ini").string(), warnings);
-    ASSERT_EQ(warnings.size(), 2u) << "unknown keys are warnings";
+    const auto spec = mission::loadMission((dir / "other.ini").string(), warnings);
+    ASSERT_EQ(warnings.size(), 1u) << "a section nobody reads is only a warning";
     EXPECT_EQ(warnings[0].line, 3);
+    EXPECT_EQ(warnings[0].message, "unknown section [another_tool] is ignored");
     EXPECT_EQ(spec.robot, "sim");
     std::ofstream(dir / "nomap.ini") << "[mission]\nmap = nowhere.map\n";
     EXPECT_THROW(mission::loadMission((dir / "nomap.ini").string(), warnings), core::InputError);

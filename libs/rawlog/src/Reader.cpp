@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <limits>
+#include <map>
 #include <stdexcept>
 
 namespace marco::rawlog
@@ -63,12 +64,20 @@ ReadResult readRawlog(const std::string& path)
     auto arch = mrpt::serialization::archiveFrom(strict);
     double first = std::numeric_limits<double>::quiet_NaN(), last = first;
     std::vector<std::pair<mrpt::Clock::time_point, Entry>> stamped;
+    std::map<std::pair<std::string, std::string>, SensorStats> sensors;
     const auto add = [&](mrpt::Clock::time_point t, Entry e) {
         const double s = mrpt::Clock::toDouble(t);
+        const std::string label = e.observation ? e.observation->sensorLabel : std::string();
+        const std::string cls = e.observation ? e.observation->GetRuntimeClass()->className : e.action->GetRuntimeClass()->className;
+        SensorStats& st = sensors[{label, cls}];
+        ++st.count;
         if (t != mrpt::Clock::time_point{})
         {
             first = std::isnan(first) ? s : std::min(first, s);
             last = std::isnan(last) ? s : std::max(last, s);
+            st.first = st.stamped == 0 ? s : std::min(st.first, s);
+            st.last = st.stamped == 0 ? s : std::max(st.last, s);
+            ++st.stamped;
         }
         stamped.emplace_back(t, std::move(e));
     };
@@ -132,7 +141,20 @@ ReadResult readRawlog(const std::string& path)
         r.entries.push_back(std::move(e));
     }
     r.duration = std::isnan(first) ? 0 : last - first;
+    r.first_time = std::isnan(first) ? 0 : first;
+    r.last_time = std::isnan(last) ? 0 : last;
+    for (auto& [key, st] : sensors)
+    {
+        st.label = key.first;
+        st.class_name = key.second;
+        r.sensors.push_back(std::move(st));
+    }
     return r;
+}
+
+double SensorStats::rate() const
+{
+    return stamped >= 2 && last > first ? static_cast<double>(stamped - 1) / (last - first) : 0.0;
 }
 
 }  // namespace marco::rawlog

@@ -8,6 +8,7 @@
 #include <mrpt/obs/CObservationRange.h>
 #include <mrpt/obs/CObservationRobotPose.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -22,12 +23,34 @@ mrpt::math::TPose2D compose(const mrpt::math::TPose2D& a, const mrpt::math::TPos
 }
 }  // namespace
 
-ReplayRobot::ReplayRobot(ReadResult log, double speed) : m_log(std::move(log)), m_speed(speed)
+ReplayRobot::ReplayRobot(ReadResult log, double speed, double max_gap_s) : m_log(std::move(log)), m_speed(speed)
 {
     if (!(speed >= 0))
     {
         throw std::invalid_argument("the replay speed cannot be negative");
     }
+    if (!(max_gap_s > 0))
+    {
+        throw std::invalid_argument("the longest gap played must be positive");
+    }
+    // played time: monotonic, each silence after the latest record so far capped
+    double latest = 0, played = 0;
+    for (std::size_t i = 0; i < m_log.entries.size(); ++i)
+    {
+        Entry& e = m_log.entries[i];
+        const double silence = e.time - latest;
+        if (i > 0 && silence > max_gap_s)
+        {
+            m_gaps.push_back({i, silence});
+        }
+        if (i == 0 || silence > 0)
+        {
+            played += i == 0 ? 0 : std::min(silence, max_gap_s);
+            latest = e.time;
+        }
+        e.time = played;
+    }
+    m_log.duration = played;
     m_state.connection = robot::ConnectionState::Connected;
     const auto poses = robot::pioneer2dx::sonarPoses();
     for (int id = 0; id < robot::pioneer2dx::kSonarCount; ++id)

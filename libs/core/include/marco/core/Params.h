@@ -16,6 +16,7 @@
 #pragma once
 
 #include <marco/core/Diagnostic.h>
+#include <marco/core/IniFile.h>
 #include <marco/core/TextParse.h>
 #include <mrpt/config/CConfigFileBase.h>
 #include <mrpt/typemeta/TEnumType.h>
@@ -23,7 +24,6 @@
 #include <cstdint>
 #include <limits>
 #include <map>
-#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -181,7 +181,7 @@ public:
     template <class T>
     void operator()(const char* key, T& value, const char* /*doc*/)
     {
-        m_known.insert(key);
+        m_keys.emplace_back(key);
         if (!m_cfg.keyExists(m_section, key))
         {
             return;
@@ -202,28 +202,17 @@ public:
         throw InputError(m_source, line, "[" + m_section + "] " + key + ": " + problem);
     }
 
-    std::vector<std::string> unknownKeys() const
+    /** Throws InputError for a key of the section that no field has, suggesting the nearest. */
+    void requireKnownKeys() const
     {
-        std::vector<std::string> keys, unknown;
-        if (m_cfg.sectionExists(m_section))
-        {
-            m_cfg.getAllKeys(m_section, keys);
-        }
-        for (const auto& k : keys)
-        {
-            if (m_known.count(k) == 0)
-            {
-                unknown.push_back(k);
-            }
-        }
-        return unknown;
+        core::requireKnownKeys(m_cfg, m_section, m_keys, m_source);
     }
 
 private:
     const mrpt::config::CConfigFileBase& m_cfg;
     std::string m_section;
     std::string m_source;
-    std::set<std::string> m_known;
+    std::vector<std::string> m_keys;  //!< the fields', in declaration order
 };
 
 struct TextVisitor
@@ -259,9 +248,10 @@ struct KeyListVisitor
 }  // namespace detail
 
 /** Loads every field of p present in [section]; absent keys keep their current value.
- *  Then p.validate() runs. Bad values throw InputError naming source (the INI file, when
- *  known), its line, the section and the key. Returns warnings for keys the struct does not
- *  know (most often a typo). */
+ *  Then p.validate() runs. Bad values, and keys the struct does not have (most often a typo:
+ *  the message suggests the nearest field), throw InputError naming source (the INI file, when
+ *  known), its line, the section and the key. Returns warnings (none at present; kept for the
+ *  callers that print them). Duplicate keys are IniFile's to refuse: cfg holds one of each. */
 template <class P>
 Diagnostics loadParams(P& p, const mrpt::config::CConfigFileBase& cfg, const std::string& section,
                        const std::string& source = {})
@@ -269,6 +259,7 @@ Diagnostics loadParams(P& p, const mrpt::config::CConfigFileBase& cfg, const std
     P candidate = p;
     detail::LoadVisitor v(cfg, section, source);
     P::forEachField(candidate, v);
+    v.requireKnownKeys();
     try
     {
         candidate.validate();
@@ -277,15 +268,8 @@ Diagnostics loadParams(P& p, const mrpt::config::CConfigFileBase& cfg, const std
     {
         v.fail(e.key(), e.message());
     }
-    Diagnostics warnings;
-    for (const auto& k : v.unknownKeys())
-    {
-        const int line = source.empty() ? 0 : findIniLine(source, section, k);
-        warnings.push_back(makeWarning(source, line,
-                                       "[" + section + "] unknown key '" + k + "' is ignored"));
-    }
     p = candidate;
-    return warnings;
+    return {};
 }
 
 /** Writes every field of p into [section], each with its documentation as a comment. */

@@ -6,6 +6,7 @@
 // written as the report JSON, the thesis' saved image (PNG and TIFF) and a rawlog.
 #pragma once
 
+#include <marco/core/Progress.h>
 #include <marco/mission/MissionSpec.h>
 #include <nlohmann/json_fwd.hpp>
 
@@ -62,8 +63,12 @@ struct MissionReport
 };
 
 /** Runs it. Throws core::InputError for bad input found late (a map that does not load, a
- *  start off the map, an activity with a syntax error); everything else is in the report. */
-MissionReport runMission(const MissionSpec& spec, const std::function<void(const std::string&)>& log = {});
+ *  start off the map, an activity with a syntax error) and std::runtime_error naming the
+ *  address when the robot cannot be connected; everything else is in the report. progress:
+ *  simulated time over the time limit (goals done over goals when there are goals); a cancel
+ *  ends the run as a lost robot would, and the report says so. */
+MissionReport runMission(const MissionSpec& spec, const std::function<void(const std::string&)>& log = {},
+                         const core::Progress& progress = {});
 
 nlohmann::json reportJson(const MissionReport& report);
 

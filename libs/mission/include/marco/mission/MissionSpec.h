@@ -70,7 +70,22 @@ std::string followerChoices();
 
 /** Reads and checks a mission file. Throws core::InputError naming the file, the line and the
  *  key for anything wrong (a missing map, an unknown behaviour, a parameter out of its range,
- *  a goal that is not two numbers...). Keys it does not know are warnings. */
+ *  a goal that is not two numbers...). A key a section does not have and a key given twice
+ *  are errors too (the message suggests the nearest key); a section nobody reads is a warning,
+ *  unless it misspells a known one ([mision], [behavior.stop]): see marco/core/IniFile.h. */
 MissionSpec loadMission(const std::string& path, core::Diagnostics& warnings);
+
+/** Refuses, before anything runs, outputs that would destroy or lose something: an output
+ *  (report, image and its other format, rawlog) that is an input (the mission file, the map
+ *  and the files it reads: a ROS map's image, a thesis map's objects folder; the activity, a
+ *  rawlog or sim map robot), two outputs that are one file, and a folder given as an output.
+ *  Paths are compared canonically (./x, ../dir/x and symbolic links are the same file). Also
+ *  makes missing output folders and checks the image's extension. Throws core::InputError
+ *  naming the mission file's key. */
+void checkOutputs(const MissionSpec& spec);
+
+/** Empty when p (m) is on the raster's grid, else "(x, y) mm is off the map (x a to b mm,
+ *  y c to d mm)": a goal or start there is bad input, not a path that cannot be found. */
+std::string offTheMap(const map::Raster& raster, const mrpt::math::TPoint2D& p);
 
 }  // namespace marco::mission

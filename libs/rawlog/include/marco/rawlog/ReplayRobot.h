@@ -12,8 +12,22 @@ namespace marco::rawlog
 class ReplayRobot final : public robot::Robot
 {
 public:
-    /** speed: recorded seconds per second of update() time (0: everything at the first call). */
-    ReplayRobot(ReadResult log, double speed = 1.0);
+    /** (Default=5 s) a longer silence between records is played as this long, like rosbag
+     *  play's --skip-empty: a record stamped years before the rest must not stall the replay. */
+    static constexpr double kDefaultMaxGap = 5.0;
+
+    /** A silence longer than the cap: where, and how long it was recorded. */
+    struct Gap
+    {
+        std::size_t entry{0};  //!< the entry after it
+        double recorded_s{0};
+    };
+
+    /** speed: recorded seconds per second of update() time (0: everything at the first call).
+     *  max_gap_s: longer silences are played as max_gap_s (> 0), and records stamped before
+     *  the latest one played play at once; the entries' times and duration() are played
+     *  time. */
+    ReplayRobot(ReadResult log, double speed = 1.0, double max_gap_s = kDefaultMaxGap);
 
     robot::RobotInfo info() const override;
     void setVelocity(double) override { ++m_ignored; }
@@ -33,7 +47,9 @@ public:
     std::vector<robot::RobotEvent> takeEvents() override;
 
     bool finished() const { return m_next >= m_log.entries.size(); }
-    double duration() const { return m_log.duration; }
+    double duration() const { return m_log.duration; }  //!< s of played time, gaps capped
+    /** The silences longer than the cap, in order. */
+    const std::vector<Gap>& gaps() const { return m_gaps; }
     std::size_t played() const { return m_next; }
     /** The latest laser scan played, if the log has any. */
     const mrpt::obs::CObservation2DRangeScan::Ptr& lastScan() const { return m_scan; }
@@ -56,6 +72,7 @@ private:
     std::size_t m_scans{0}, m_ignored{0};
     double m_path{0};
     std::vector<robot::RobotEvent> m_events;
+    std::vector<Gap> m_gaps;
 };
 
 }  // namespace marco::rawlog

@@ -54,7 +54,7 @@ public:
             const bool unlabeled = a->shortID().rfind('<', 0) == 0;
             if (unlabeled)
             {
-                required.push_back(a);  // positionals, in order
+                (a->isRequired() ? required : optional).push_back(a);  // positionals, in order
             }
             else
             {

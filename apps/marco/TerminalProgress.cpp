@@ -24,6 +24,10 @@ TerminalProgress::TerminalProgress(std::ostream& err, bool terminal, bool quiet,
             return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
         };
     }
+    if (!m_terminal)
+    {
+        m_last = m_clock();  // the first line after a second: short work prints nothing
+    }
 }
 
 TerminalProgress::~TerminalProgress() { finish(); }

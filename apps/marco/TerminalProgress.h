@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Progress of long work (a replay, a mission, a planner's preparation) shown to the person at
 // the terminal, on stderr so that stdout stays the command's result: a bar redrawn in place
-// when stderr is a terminal, else (a log file, CI) one line a second at most; nothing with
-// --quiet. The clock is injected, so tests drive it without sleeping.
+// when stderr is a terminal, else (a log file, CI) one line a second at most, the first after
+// a second (work done sooner prints none); nothing with --quiet. The clock is injected, so tests drive it without sleeping.
 #pragma once
 
 #include <marco/core/Progress.h>

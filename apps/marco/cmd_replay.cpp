@@ -192,9 +192,9 @@ int replay(const Invocation& inv)
         rawlog::ReplayRobot robot(std::move(log), speed > 0 ? speed : 1.0, gapArg.getValue());
         for (const auto& g : robot.gaps())
         {
-            inv.err << "warning: " << file.getValue() << ": nothing recorded for " << span(g.recorded_s)
-                    << " before record " << g.entry + 1 << "; played as " << core::formatNumber(gapArg.getValue())
-                    << " s (--max-gap)\n";
+            inv.err << "warning: " << file.getValue() << ": nothing recorded for " << span(g.to - g.from)
+                    << " between " << utc(summary.first_time + g.from) << " and " << utc(summary.first_time + g.to)
+                    << " UTC; played as " << core::formatNumber(gapArg.getValue()) << " s (--max-gap)\n";
         }
 
         auto progress = TerminalProgress::forStderr(quiet.getValue());

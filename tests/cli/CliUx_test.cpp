@@ -214,7 +214,7 @@ TEST(TerminalProgress, OffATerminalALineASecondAtMost)
             p.report("replay", i / 10.0);
         }
     }
-    EXPECT_EQ(err.str(), "replay: 0%\nreplay: 40%\nreplay: 80%\n") << "one at once, then one a second";
+    EXPECT_EQ(err.str(), "replay: 40%\nreplay: 80%\n") << "one a second, the first after a second";
 }
 
 TEST(TerminalProgress, OnATerminalABarRedrawnInPlaceAndTakenAwayAtTheEnd)
@@ -267,16 +267,30 @@ TEST(TerminalProgress, EachOutputLineIsFlushedAsItHappensAndTheBarKeptOffIt)
     EXPECT_EQ(err.str().substr(err.str().size() - 4), "\r\033[K");
 }
 
+TEST_F(CliUx, MissionLinesReachAFileAsTheyHappen)
+{
+    // the mission is killed part way, when its rawlog outgrows a file size limit (SIGXFSZ, at
+    // about 11 s of its 26): 'reached goal 1' (at 4 s) is in the output file only if the line
+    // was flushed when it happened, not kept for the end
+    const std::string m =
+        mission("live.ini", "start = 1000 1000 0\ngoals = 2000 1000; 7000 5000\nrawlog = " + tmp("live.rawlog") + "\n");
+    const CliRun r = run("ulimit -c 0; ulimit -f 150; " MARCO_BIN, "run " + m);
+    EXPECT_NE(r.code, 0) << "killed by the limit: " << r.out << r.err;
+    EXPECT_EQ(r.out.find("reached 2 goal(s)"), std::string::npos) << "killed before the end: " << r.out;
+    EXPECT_EQ(r.out.rfind("reached goal 1 at ", 0), 0u) << r.out;
+}
+
 // ---- replay ----
 
 TEST_F(CliUx, ReplayIsAsFastAsPossibleAndSkipsYearsOfSilence)
 {
-    // as rawlog-edit --info: test_rtk_path.rawlog has one record stamped 3 years before the rest
+    // test_rtk_path.rawlog: a comment stamped 3 years after its GPS records, first in the file
     const std::string rtk = MARCO_MRPT_DATASETS_DIR "/test_rtk_path.rawlog";
     ASSERT_TRUE(fs::exists(rtk)) << "mrpt-common's datasets";
     CliRun r = marco("replay --quiet " + rtk);
     ASSERT_EQ(r.code, 0) << r.err;
-    EXPECT_NE(r.err.find("warning: " + rtk + ": nothing recorded for 2.8 years before record 2; played as 5 s"),
+    EXPECT_NE(r.err.find("warning: " + rtk + ": nothing recorded for 2.8 years between 2008-11-09 10:10:31.200 and "
+                                             "2011-08-28 13:56:38.988 UTC; played as 5 s (--max-gap)\n"),
               std::string::npos)
         << r.err;
     EXPECT_NE(r.out.find("692 records, 88314443.99 s (2008-11-09 10:09:15.000 to 2011-08-28 13:56:38.988 UTC), "
@@ -316,7 +330,7 @@ TEST_F(CliUx, ReplayIsAsFastAsPossibleAndSkipsYearsOfSilence)
     const std::string log = gapRawlog("gap.rawlog", 2, 3);
     r = marco("replay " + log + " --max-gap 0.5");
     ASSERT_EQ(r.code, 0) << r.err;
-    EXPECT_NE(r.out.find("22 records, 94672800 s ("), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("22 records, 94672802 s (2017-09-13 18:26:40.000 to 2020-09-13 12:26:42.000 UTC)"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("UTC), played as 2.5 s\n"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("ODOMETRY  CObservationOdometry      22"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("odometry: 1 m travelled, ending at (1000, 0) mm"), std::string::npos) << r.out;

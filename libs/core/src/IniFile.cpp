@@ -57,7 +57,8 @@ std::string nearestName(std::string_view word, const std::vector<std::string>& k
     }
     for (const auto& k : known)
     {
-        if (std::string_view(k).substr(0, word.size()) == word || word.substr(0, k.size()) == k)
+        const std::size_t shorter = std::min(word.size(), k.size());
+        if (shorter >= 3 && (std::string_view(k).substr(0, word.size()) == word || word.substr(0, k.size()) == k))
         {
             return k;
         }
@@ -109,7 +110,8 @@ void requireUniqueKeys(std::string_view text, const std::string& source)
 {
     std::map<std::pair<std::string, std::string>, int> seen;  // (section, key) → first line
     std::string section;
-    for (const TextLine& l : contentLines(stripIniLineComments(text), '\0'))
+    const std::string stripped = stripIniLineComments(text);  // the lines point into it
+    for (const TextLine& l : contentLines(stripped, '\0'))
     {
         const std::string_view line = l.text;
         if (line.front() == '#' || line.front() == ';' || line.substr(0, 2) == "//")

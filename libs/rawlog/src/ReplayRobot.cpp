@@ -33,21 +33,20 @@ ReplayRobot::ReplayRobot(ReadResult log, double speed, double max_gap_s) : m_log
     {
         throw std::invalid_argument("the longest gap played must be positive");
     }
-    // played time: monotonic, each silence after the latest record so far capped
-    double latest = 0, played = 0;
-    for (std::size_t i = 0; i < m_log.entries.size(); ++i)
+    // in time order (a record stamped years out of order must not hold the others back), each
+    // silence capped
+    auto& entries = m_log.entries;
+    std::stable_sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) { return a.time < b.time; });
+    double previous = entries.empty() ? 0 : entries.front().time, played = 0;
+    for (Entry& e : entries)
     {
-        Entry& e = m_log.entries[i];
-        const double silence = e.time - latest;
-        if (i > 0 && silence > max_gap_s)
+        const double silence = e.time - previous;
+        if (silence > max_gap_s)
         {
-            m_gaps.push_back({i, silence});
+            m_gaps.push_back({previous, e.time});
         }
-        if (i == 0 || silence > 0)
-        {
-            played += i == 0 ? 0 : std::min(silence, max_gap_s);
-            latest = e.time;
-        }
+        played += std::min(silence, max_gap_s);
+        previous = e.time;
         e.time = played;
     }
     m_log.duration = played;

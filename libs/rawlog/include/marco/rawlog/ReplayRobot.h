@@ -16,17 +16,16 @@ public:
      *  play's --skip-empty: a record stamped years before the rest must not stall the replay. */
     static constexpr double kDefaultMaxGap = 5.0;
 
-    /** A silence longer than the cap: where, and how long it was recorded. */
+    /** A silence longer than the cap: s of recorded time since the first record. */
     struct Gap
     {
-        std::size_t entry{0};  //!< the entry after it
-        double recorded_s{0};
+        double from{0}, to{0};
     };
 
     /** speed: recorded seconds per second of update() time (0: everything at the first call).
-     *  max_gap_s: longer silences are played as max_gap_s (> 0), and records stamped before
-     *  the latest one played play at once; the entries' times and duration() are played
-     *  time. */
+     *  The records play in the order of their timestamps (a file's order where they tie);
+     *  a silence longer than max_gap_s (> 0) plays as max_gap_s. The entries' times and
+     *  duration() are then played time. */
     ReplayRobot(ReadResult log, double speed = 1.0, double max_gap_s = kDefaultMaxGap);
 
     robot::RobotInfo info() const override;

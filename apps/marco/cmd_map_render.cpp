@@ -51,6 +51,7 @@ int mapRender(const Invocation& inv)
         {
             return code;
         }
+        checkImageOutput(out.getValue(), "--out", {file.getValue()});  // an image map is an input
         options.resolve(inv);
         render::RenderParams rp;
         if (size.isSet())

@@ -392,6 +392,17 @@ TEST_F(CliUx, ExitCodesSayWhoseFaultItIs)
     EXPECT_EQ(r.code, 2);
     EXPECT_TRUE(r.out.empty()) << "nothing planned: " << r.out;
     EXPECT_NE(r.err.find("give a .png, .jpg, .bmp or .tiff name"), std::string::npos) << r.err;
+    r = marco("map render " + kOffice + " --out " + tmp("map.gif"));
+    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_EQ(r.err, "--out '" + tmp("map.gif") + "': the image format is chosen by the name's extension: give a "
+                     ".png, .jpg, .bmp or .tiff name\n");
+    // an image map drawn over itself
+    fs::copy_file(kMaps + "/ros/two_rooms.pgm", tmp("room.png"));
+    const std::string before = slurp(tmp("room.png"));
+    r = marco("map render " + tmp("room.png") + " --out " + dir.string() + "/./room.png");
+    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_NE(r.err.find("is an input: writing it would destroy it"), std::string::npos) << r.err;
+    EXPECT_EQ(slurp(tmp("room.png")), before);
 }
 
 TEST_F(CliUx, ARobotThatCannotBeConnectedIsAFailureNamingItsAddress)

@@ -206,7 +206,7 @@ TEST_F(MarcoCli, HelpUsageAndUnknownCommands)
     {
         const CliRun r = marco(std::string(sub) + " --help");
         EXPECT_EQ(r.code, 0) << sub;
-        EXPECT_NE(r.out.find("USAGE"), std::string::npos) << sub;
+        EXPECT_EQ(r.out.rfind("usage: marco " + std::string(sub), 0), 0u) << sub;
     }
     EXPECT_EQ(marco("--help").code, 0);
     EXPECT_EQ(marco("").code, 2);

@@ -203,7 +203,7 @@ TEST(MissionFiles, BadGoalsAndUnknownBehavioursAreRefusedWithTheirLine)
     }
     const auto dir = std::filesystem::path(::testing::TempDir());
     std::ofstream(dir / "fly.ini") << "[mission]\nmap = " << MARCO_MAPS_DIR << "/office/office.map\n"
-                                   << "behaviours = keep_off fly ; no such\nspeed = 3\n";
+                                   << "behaviours = keep_off fly ; no such\n";
     try
     {
         mission::loadMission((dir / "fly.ini").string(), warnings);
@@ -415,9 +415,16 @@ TEST(MissionFiles, OutputsAndFollowPathSettingsAreCheckedBeforeTheRun)
         EXPECT_EQ(e.diagnostic().line, 4) << e.what();
         EXPECT_NE(std::string(e.what()).find(".png"), std::string::npos) << e.what();
     }
+    // a misspelt section is not ignored (it was a warning, and the mission ran without it)
     std::ofstream(dir / "section.ini") << head << "[behavior.keep_off]\nsensitivity = 1\n";
-    warnings.clear();
-    mission::loadMission((dir / "section.ini").string(), warnings);
-    ASSERT_EQ(warnings.size(), 1u);
-    EXPECT_EQ(warnings[0].line, 4) << warnings[0].str();
+    try
+    {
+        mission::loadMission((dir / "section.ini").string(), warnings);
+        FAIL() << "accepted";
+    }
+    catch (const core::InputError& e)
+    {
+        EXPECT_EQ(e.diagnostic().line, 4) << e.what();
+        EXPECT_NE(std::string(e.what()).find("did you mean [behaviour.keep_off]?"), std::string::npos) << e.what();
+    }
 }

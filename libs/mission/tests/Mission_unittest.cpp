@@ -428,3 +428,40 @@ TEST(MissionFiles, OutputsAndFollowPathSettingsAreCheckedBeforeTheRun)
         EXPECT_NE(std::string(e.what()).find("did you mean [behaviour.keep_off]?"), std::string::npos) << e.what();
     }
 }
+
+TEST(Missions, ProgressIsGoalsDoneOrTimeAndACancelEndsTheRunWithAReport)
+{
+    auto spec = load("office_follow.ini");
+    spec.goals = {{4.0, 2.0}, {7.4, 5.4}};
+    spec.report = spec.image = spec.rawlog = "";
+    std::vector<std::pair<std::string, double>> seen;
+    core::Progress progress;
+    progress.on_report = [&](std::string_view stage, double f) {
+        if (seen.empty() || seen.back().first != stage || seen.back().second != f)
+        {
+            seen.emplace_back(std::string(stage), f);
+        }
+    };
+    auto r = mission::runMission(spec, {}, progress);
+    ASSERT_TRUE(r.reached) << r.outcome;
+    ASSERT_EQ(seen.size(), 2u);
+    EXPECT_EQ(seen[0], (std::pair<std::string, double>{"mission: goal 1 of 2", 0.0}));
+    EXPECT_EQ(seen[1], (std::pair<std::string, double>{"mission: goal 2 of 2", 0.5}));
+
+    // no goals: the robot's time over the time limit; cancelled half way
+    spec.goals.clear();
+    spec.behaviours = {"constant_velocity", "avoid_collision"};
+    spec.time_limit_s = 10;
+    double last = -1;
+    bool rising = true;
+    progress.on_report = [&](std::string_view stage, double f) {
+        rising = rising && stage == "mission" && f >= last && f < 1;
+        last = f;
+    };
+    progress.should_cancel = [&] { return last >= 0.5; };
+    r = mission::runMission(spec, {}, progress);
+    EXPECT_TRUE(rising);
+    EXPECT_FALSE(r.done);
+    EXPECT_EQ(r.outcome.rfind("cancelled at 5", 0), 0u) << r.outcome;
+    EXPECT_NEAR(r.time_s, 5.0, 0.15);
+}

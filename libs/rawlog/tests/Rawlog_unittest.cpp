@@ -3,6 +3,7 @@
 #include <marco/rawlog/Rawlog.h>
 #include <marco/rawlog/ReplayRobot.h>
 #include <marco/sim/Simulator.h>
+#include <mrpt/obs/CObservationOdometry.h>
 #include <sys/wait.h>
 
 #include <cstdlib>
@@ -167,4 +168,31 @@ TEST(Rawlog, MrptsRawlogEditReadsOurFiles)
         EXPECT_NE(text.str().find(label), std::string::npos) << label << "\n" << text.str();
     }
     EXPECT_NE(text.str().find("Overall number of objects         : 156"), std::string::npos) << text.str();
+}
+
+TEST(ReplayRobot, PlaysInTimestampOrderAndCapsLongSilences)
+{
+    // odometry at x = 1, 2, 3 m stamped 0, 1 and 2 s; first in the file a record stamped a
+    // year later (as test_rtk_path.rawlog's comment): it must not hold the others back
+    rawlog::ReadResult log;
+    const auto odometry = [](double t, double x) {
+        auto o = mrpt::obs::CObservationOdometry::Create();
+        o->odometry = mrpt::poses::CPose2D(x, 0, 0);
+        return rawlog::Entry{t, o, nullptr};
+    };
+    const double year = 365.25 * 86400;
+    log.entries = {odometry(year, 9), odometry(0, 1), odometry(1, 2), odometry(2, 3)};
+    log.duration = year;
+    rawlog::ReplayRobot robot(std::move(log), 1.0, 5.0);
+    ASSERT_EQ(robot.gaps().size(), 1u);
+    EXPECT_EQ(robot.gaps()[0].from, 2.0);
+    EXPECT_EQ(robot.gaps()[0].to, year);
+    EXPECT_EQ(robot.duration(), 7.0) << "2 s of records and the year played as 5 s";
+    EXPECT_NEAR(robot.update(1.5).odometry.x, 2.0, 1e-9) << "the early records play first";
+    EXPECT_NEAR(robot.update(1.0).odometry.x, 3.0, 1e-9);
+    EXPECT_NEAR(robot.update(4.0).odometry.x, 3.0, 1e-9) << "the silence";
+    EXPECT_FALSE(robot.finished());
+    EXPECT_NEAR(robot.update(0.6).odometry.x, 9.0, 1e-9);
+    EXPECT_TRUE(robot.finished());
+    EXPECT_THROW(rawlog::ReplayRobot(rawlog::ReadResult{}, 1.0, 0.0), std::invalid_argument);
 }

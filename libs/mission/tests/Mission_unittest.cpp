@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <tuple>
 
 using namespace marco;
 
@@ -202,7 +203,7 @@ TEST(MissionFiles, BadGoalsAndUnknownBehavioursAreRefusedWithTheirLine)
     }
     const auto dir = std::filesystem::path(::testing::TempDir());
     std::ofstream(dir / "fly.ini") << "[mission]\nmap = " << MARCO_MAPS_DIR << "/office/office.map\n"
-                                   << "behaviours = keep_off fly ; no such\nspeed = 3\n";
+                                   << "behaviours = keep_off fly ; no such\n";
     try
     {
         mission::loadMission((dir / "fly.ini").string(), warnings);
@@ -213,12 +214,35 @@ TEST(MissionFiles, BadGoalsAndUnknownBehavioursAreRefusedWithTheirLine)
         EXPECT_EQ(e.diagnostic().line, 3) << e.what();
         EXPECT_NE(std::string(e.what()).find("'fly'"), std::string::npos) << e.what();
     }
-    std::ofstream(dir / "typo.ini") << "[mission]\nmap = " << MARCO_MAPS_DIR << "/office/office.map\nspeed = 3\n"
-                                    << "[follow]\nlookahead = 4\n";
+    // a key nobody reads is an error naming it and the key meant, in [mission] as in the others
+    for (const auto& [text, line, message] :
+         {std::tuple{"speed = 3\n", 3, "[mission] unknown key 'speed'; did you mean 'speed_mmps'?"},
+          {"goal = 1000 1000\n", 3, "[mission] unknown key 'goal'; did you mean 'goals'?"},
+          {"[follow]\nlookahead = 4\n", 4, "[follow] unknown key 'lookahead'; did you mean 'lookahead_mm'?"},
+          {"seed = 2\nseed = 3\n", 4, "[mission] duplicate key 'seed' (also on line 3): give it once"},
+          {"[mision]\nseed = 2\n", 3, "unknown section [mision]; did you mean [mission]?"},
+          {"[behavior.keep_off]\npriority = 2\n", 3,
+           "unknown section [behavior.keep_off]; did you mean [behaviour.keep_off]?"}})
+    {
+        std::ofstream(dir / "typo.ini") << "[mission]\nmap = " << MARCO_MAPS_DIR << "/office/office.map\n" << text;
+        try
+        {
+            mission::loadMission((dir / "typo.ini").string(), warnings);
+            ADD_FAILURE() << "accepted " << text;
+        }
+        catch (const core::InputError& e)
+        {
+            EXPECT_EQ(e.diagnostic().line, line) << text;
+            EXPECT_EQ(e.diagnostic().message, message);
+        }
+    }
+    std::ofstream(dir / "other.ini") << "[mission]\nmap = " << MARCO_MAPS_DIR << "/office/office.map\n"
+                                     << "[another_tool]\nx = 1\n";
     warnings.clear();
-    const auto spec = mission::loadMission((dir / "typo.ini").string(), warnings);
-    ASSERT_EQ(warnings.size(), 2u) << "unknown keys are warnings";
+    const auto spec = mission::loadMission((dir / "other.ini").string(), warnings);
+    ASSERT_EQ(warnings.size(), 1u) << "a section nobody reads is only a warning";
     EXPECT_EQ(warnings[0].line, 3);
+    EXPECT_EQ(warnings[0].message, "unknown section [another_tool] is ignored");
     EXPECT_EQ(spec.robot, "sim");
     std::ofstream(dir / "nomap.ini") << "[mission]\nmap = nowhere.map\n";
     EXPECT_THROW(mission::loadMission((dir / "nomap.ini").string(), warnings), core::InputError);
@@ -391,9 +415,53 @@ TEST(MissionFiles, OutputsAndFollowPathSettingsAreCheckedBeforeTheRun)
         EXPECT_EQ(e.diagnostic().line, 4) << e.what();
         EXPECT_NE(std::string(e.what()).find(".png"), std::string::npos) << e.what();
     }
+    // a misspelt section is not ignored (it was a warning, and the mission ran without it)
     std::ofstream(dir / "section.ini") << head << "[behavior.keep_off]\nsensitivity = 1\n";
-    warnings.clear();
-    mission::loadMission((dir / "section.ini").string(), warnings);
-    ASSERT_EQ(warnings.size(), 1u);
-    EXPECT_EQ(warnings[0].line, 4) << warnings[0].str();
+    try
+    {
+        mission::loadMission((dir / "section.ini").string(), warnings);
+        FAIL() << "accepted";
+    }
+    catch (const core::InputError& e)
+    {
+        EXPECT_EQ(e.diagnostic().line, 4) << e.what();
+        EXPECT_NE(std::string(e.what()).find("did you mean [behaviour.keep_off]?"), std::string::npos) << e.what();
+    }
+}
+
+TEST(Missions, ProgressIsGoalsDoneOrTimeAndACancelEndsTheRunWithAReport)
+{
+    auto spec = load("office_follow.ini");
+    spec.goals = {{4.0, 2.0}, {7.4, 5.4}};
+    spec.report = spec.image = spec.rawlog = "";
+    std::vector<std::pair<std::string, double>> seen;
+    core::Progress progress;
+    progress.on_report = [&](std::string_view stage, double f) {
+        if (seen.empty() || seen.back().first != stage || seen.back().second != f)
+        {
+            seen.emplace_back(std::string(stage), f);
+        }
+    };
+    auto r = mission::runMission(spec, {}, progress);
+    ASSERT_TRUE(r.reached) << r.outcome;
+    ASSERT_EQ(seen.size(), 2u);
+    EXPECT_EQ(seen[0], (std::pair<std::string, double>{"mission: goal 1 of 2", 0.0}));
+    EXPECT_EQ(seen[1], (std::pair<std::string, double>{"mission: goal 2 of 2", 0.5}));
+
+    // no goals: the robot's time over the time limit; cancelled half way
+    spec.goals.clear();
+    spec.behaviours = {"constant_velocity", "avoid_collision"};
+    spec.time_limit_s = 10;
+    double last = -1;
+    bool rising = true;
+    progress.on_report = [&](std::string_view stage, double f) {
+        rising = rising && stage == "mission" && f >= last && f < 1;
+        last = f;
+    };
+    progress.should_cancel = [&] { return last >= 0.5; };
+    r = mission::runMission(spec, {}, progress);
+    EXPECT_TRUE(rising);
+    EXPECT_FALSE(r.done);
+    EXPECT_EQ(r.outcome.rfind("cancelled at 5", 0), 0u) << r.outcome;
+    EXPECT_NEAR(r.time_s, 5.0, 0.15);
 }

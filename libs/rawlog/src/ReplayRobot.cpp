@@ -8,6 +8,7 @@
 #include <mrpt/obs/CObservationRange.h>
 #include <mrpt/obs/CObservationRobotPose.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -22,12 +23,33 @@ mrpt::math::TPose2D compose(const mrpt::math::TPose2D& a, const mrpt::math::TPos
 }
 }  // namespace
 
-ReplayRobot::ReplayRobot(ReadResult log, double speed) : m_log(std::move(log)), m_speed(speed)
+ReplayRobot::ReplayRobot(ReadResult log, double speed, double max_gap_s) : m_log(std::move(log)), m_speed(speed)
 {
     if (!(speed >= 0))
     {
         throw std::invalid_argument("the replay speed cannot be negative");
     }
+    if (!(max_gap_s > 0))
+    {
+        throw std::invalid_argument("the longest gap played must be positive");
+    }
+    // in time order (a record stamped years out of order must not hold the others back), each
+    // silence capped
+    auto& entries = m_log.entries;
+    std::stable_sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) { return a.time < b.time; });
+    double previous = entries.empty() ? 0 : entries.front().time, played = 0;
+    for (Entry& e : entries)
+    {
+        const double silence = e.time - previous;
+        if (silence > max_gap_s)
+        {
+            m_gaps.push_back({previous, e.time});
+        }
+        played += std::min(silence, max_gap_s);
+        previous = e.time;
+        e.time = played;
+    }
+    m_log.duration = played;
     m_state.connection = robot::ConnectionState::Connected;
     const auto poses = robot::pioneer2dx::sonarPoses();
     for (int id = 0; id < robot::pioneer2dx::kSonarCount; ++id)

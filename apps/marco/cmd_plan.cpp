@@ -143,7 +143,9 @@ int plan(const Invocation& inv)
         if (image.isSet())
         {
             render::MapCanvas canvas(raster);
-            render::drawPlan(canvas, r);
+            canvas.drawForbidden(w);
+            render::drawPlan(canvas, r, start.isSet() || !w.start ? std::nullopt
+                                                                  : std::optional<double>(w.start->phi));
             canvas.save(image.getValue());
         }
         if (json.getValue() != "-")

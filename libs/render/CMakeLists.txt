@@ -7,5 +7,5 @@ marco_add_library(render
 target_include_directories(marco_render SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 
 marco_add_tests(render
-  SOURCES tests/MapCanvas_unittest.cpp
+  SOURCES tests/MapCanvas_unittest.cpp tests/Layers_unittest.cpp
   DEPS marco::render)

@@ -306,6 +306,7 @@ MissionReport runMission(const MissionSpec& spec, const std::function<void(const
         say(w.str());
     }
     r.map = std::make_shared<const map::Raster>(map::rasterize(world, spec.raster));
+    r.world = std::make_shared<const map::World>(world);
     const map::Raster& raster = *r.map;
     planner::Planner planner(std::make_shared<mrpt::maps::COccupancyGridMap2D>(raster.grid));
     const std::optional<TPose2D> start = spec.start ? spec.start : world.start;
@@ -492,7 +493,11 @@ MissionReport runMission(const MissionSpec& spec, const std::function<void(const
         }
         for (const auto& e : robot->takeEvents())
         {
-            bumps += e.kind == robot::RobotEventKind::Bumped;
+            if (e.kind == robot::RobotEventKind::Bumped)
+            {
+                ++bumps;
+                r.contacts.push_back({e.time - t0, truth(state)});
+            }
             say(core::formatNumber(std::max(0.0, e.time - t0), 1) + " s: " + robot::eventKindName(e.kind) +
                 (e.message.empty() ? "" : ": " + e.message));
         }

@@ -4,9 +4,11 @@
 #include <marco/map/MapLoader.h>
 #include <marco/mission/Mission.h>
 #include <marco/render/MapCanvas.h>
+#include <marco/robot/Pioneer2DX.h>
 #include <mrpt/core/bits_math.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -19,6 +21,10 @@ double round3(double v) { return std::round(v * 1000) / 1000; }
 nlohmann::json pose(const mrpt::math::TPose2D& p)
 {
     return {round1(p.x * 1000), round1(p.y * 1000), round1(mrpt::RAD2DEG(p.phi))};
+}
+nlohmann::json sample(const TrajectorySample& s)
+{
+    return {round3(s.t), round1(s.pose.x * 1000), round1(s.pose.y * 1000), round1(mrpt::RAD2DEG(s.pose.phi))};
 }
 }  // namespace
 
@@ -33,6 +39,11 @@ nlohmann::json reportJson(const MissionReport& r)
     j["max_deviation_mm"] = round1(r.max_deviation_mm);
     j["mean_deviation_mm"] = round1(r.mean_deviation_mm);
     j["collisions"] = r.collisions;
+    auto& contacts = j["contacts"] = nlohmann::json::array();
+    for (const auto& c : r.contacts)
+    {
+        contacts.push_back(sample(c));
+    }
     j["min_clearance_mm"] = round1(r.min_clearance_mm);
     j["braking_events"] = r.braking_events;
     j["final_pose"] = pose(r.final_pose);
@@ -63,7 +74,7 @@ nlohmann::json reportJson(const MissionReport& r)
     auto& trajectory = j["trajectory"] = nlohmann::json::array();
     for (const auto& s : r.trajectory)
     {
-        trajectory.push_back({round3(s.t), round1(s.pose.x * 1000), round1(s.pose.y * 1000), round1(mrpt::RAD2DEG(s.pose.phi))});
+        trajectory.push_back(sample(s));
     }
     j["log"] = r.log;
     return j;
@@ -82,19 +93,66 @@ void writeMissionImage(const MissionSpec& spec, const MissionReport& r, const st
     const int width = static_cast<int>(std::max(800u, std::min(raster.width(), 2000u)));
     const int height = static_cast<int>(std::lround(width * static_cast<double>(raster.height()) / raster.width()));
     render::MapCanvas canvas(raster, width, height);
+    if (r.world)
+    {
+        canvas.drawForbidden(*r.world);
+    }
+    const int thickness = canvas.lineThickness();
     for (const auto& leg : r.legs)
     {
-        canvas.drawPolyline(leg.curve, cv::Scalar(220, 120, 0), 2);  // the planned curve: blue
-        canvas.drawMarker(leg.goal, "", cv::Scalar(0, 160, 0));
+        canvas.drawPolyline(leg.curve, cv::Scalar(220, 120, 0), thickness, false, "planned curve");  // blue
     }
     mrpt::math::TPoint2D lastDot(1e9, 1e9);
+    const int dot = std::max(2, thickness);
     for (const auto& s : r.trajectory)
     {
         const mrpt::math::TPoint2D p(s.pose.x, s.pose.y);
         if ((p - lastDot).norm() >= 0.05)  // the robot's red dots, 50 mm apart
         {
-            canvas.drawDot(p, 2, cv::Scalar(0, 0, 220));
+            canvas.drawDot(p, dot, cv::Scalar(0, 0, 220));
             lastDot = p;
+        }
+    }
+    if (!r.trajectory.empty())
+    {
+        canvas.addLegend("path followed", cv::Scalar(0, 0, 220), render::LegendSymbol::Dots);
+    }
+    for (std::size_t i = 0; i < spec.goals.size(); ++i)
+    {
+        canvas.drawGoal(spec.goals[i], std::to_string(i + 1), "");
+    }
+    const auto start = !r.trajectory.empty() ? std::optional(r.trajectory.front().pose)
+                       : spec.start          ? spec.start
+                       : r.world             ? r.world->start
+                                             : std::nullopt;
+    if (start)
+    {
+        canvas.drawStart(*start);
+    }
+    for (const auto& c : r.contacts)
+    {
+        canvas.drawContact(c.pose.translation());
+    }
+    if (!r.trajectory.empty())
+    {
+        using namespace robot::pioneer2dx;
+        canvas.drawFootprint(r.final_pose, {{kBodyFront, kWidth / 2}, {kBodyRear, kWidth / 2},
+                                            {kBodyRear, -kWidth / 2}, {kBodyFront, -kWidth / 2}});
+    }
+    const std::string contacts =
+        std::to_string(r.collisions) + (r.collisions == 1 ? " contact" : " contacts");
+    if (spec.goals.empty())
+    {
+        canvas.addCaption(r.outcome);
+    }
+    else
+    {
+        const auto reached = std::count_if(r.legs.begin(), r.legs.end(), [](const Leg& l) { return l.reached; });
+        canvas.addCaption("reached " + std::to_string(reached) + "/" + std::to_string(spec.goals.size()) +
+                          " goals in " + core::formatNumber(r.time_s, 1) + " s, " + contacts);
+        if (!r.done)
+        {
+            canvas.addCaption(r.outcome);
         }
     }
     namespace fs = std::filesystem;

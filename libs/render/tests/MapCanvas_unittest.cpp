@@ -80,18 +80,18 @@ TEST(MapCanvas, StartPoseIsMarkedAndSaved)
 {
     const map::World w = room();
     const map::Raster r = map::rasterize(w, coarse());
-    render::RenderParams rp;
-    rp.robot_radius_mm = 200;
-    const render::MapCanvas c = render::renderMap(r, w, rp);
+    const render::MapCanvas c = render::renderMap(r, w);
     const render::Palette pal;
-    // the heading line runs along +x from the start pose
-    EXPECT_EQ(pixelAt(c, 0.62, 0.5), bgr(pal.start));
-    EXPECT_EQ(pixelAt(c, 0.5, 0.6), bgr(pal.free)) << "inside the circle, off the heading line";
+    // the start's triangle points along +x from the start pose
+    const double u = c.markerSize() / c.pixelsPerMetre();  // m
+    EXPECT_EQ(pixelAt(c, 0.5 + 0.8 * u, 0.5), bgr(pal.start));
+    EXPECT_EQ(pixelAt(c, 0.5 - 0.8 * u, 0.5), bgr(pal.free)) << "behind the triangle";
 
     const auto path = (std::filesystem::path(::testing::TempDir()) / "marco_canvas.png").string();
     c.save(path);
     const cv::Mat back = cv::imread(path);
     EXPECT_EQ(back.cols, c.image().cols);
+    EXPECT_GT(back.rows, c.image().rows) << "the legend's panel is below the map";
     std::filesystem::remove(path);
     EXPECT_THROW(c.save("/nonexistent-folder/x.png"), std::runtime_error);
     EXPECT_THROW(c.save(path + ".unknown-extension"), std::runtime_error);

@@ -50,6 +50,7 @@ struct MissionReport
     double path_length_mm{0};  //!< travelled
     double max_deviation_mm{0}, mean_deviation_mm{0};  //!< from the planned curves, after the first 0.5 m of each
     std::uint64_t collisions{0};
+    std::vector<TrajectorySample> contacts;  //!< when and where (the robot's pose) it bumped
     double min_clearance_mm{0};  //!< between the robot's body and the nearest obstacle
     int braking_events{0};
     mrpt::math::TPose2D final_pose;
@@ -59,6 +60,7 @@ struct MissionReport
     std::vector<Leg> legs;
     std::vector<std::string> log;  //!< warnings, activity output, events
     std::shared_ptr<const map::Raster> map;  //!< the mission's map as planned on, for the image
+    std::shared_ptr<const map::World> world;  //!< the map as loaded, for the image's forbidden zones
 };
 
 /** Runs it. Throws core::InputError for bad input found late (a map that does not load, a
@@ -68,8 +70,10 @@ MissionReport runMission(const MissionSpec& spec, const std::function<void(const
 nlohmann::json reportJson(const MissionReport& report);
 
 /** The map (report.map, or spec.map loaded again when the report has none) with the planned
- *  curves (blue) and the path followed (red dots), as the thesis saved it: no robot, no sonar. Writes `path` and the same picture in the other format
- *  (.png and .tiff). Throws std::runtime_error when it cannot be written. */
+ *  curves (blue) and the path followed (red dots), as the thesis saved it, and the start at its
+ *  heading, the numbered goals, the robot's footprint at the end, the contacts, the forbidden
+ *  zones, the outcome, a scale bar and a legend. Writes `path` and the same picture in the
+ *  other format (.png and .tiff). Throws std::runtime_error when it cannot be written. */
 void writeMissionImage(const MissionSpec& spec, const MissionReport& report, const std::string& path);
 
 /** Writes the outputs the spec names (report, image; the rawlog is written while running). */

@@ -6,6 +6,8 @@
 #include <marco/planner/Planner.h>
 #include <marco/render/MapCanvas.h>
 
+#include <optional>
+
 namespace marco::render
 {
 struct PlanPalette
@@ -15,10 +17,11 @@ struct PlanPalette
     cv::Scalar search{0, 140, 255};   //!< orange
     cv::Scalar pruned{220, 120, 0};   //!< blue
     cv::Scalar smoothed{0, 0, 220};   //!< red
-    cv::Scalar goal{0, 160, 0};
 };
 
-/** Draws the roadmap, the three paths, the start (with the safety disc) and the goal. */
-void drawPlan(MapCanvas& canvas, const planner::PlanResult& plan, const PlanPalette& palette = {});
+/** Draws the roadmap, the three paths, the start (at start_heading, rad, when it is known;
+ *  with the safety disc) and the goal, and writes the outcome as the caption. */
+void drawPlan(MapCanvas& canvas, const planner::PlanResult& plan,
+              std::optional<double> start_heading = {}, const PlanPalette& palette = {});
 
 }  // namespace marco::render

@@ -156,13 +156,13 @@ TEST_F(MarcoCli, RenderWritesTheImage)
     ASSERT_EQ(r.code, 0) << r.err;
     cv::Mat img = cv::imread(tmp("office.png"));
     EXPECT_EQ(img.cols, 900);
-    EXPECT_EQ(img.rows, 700);
+    EXPECT_GT(img.rows, 700) << "the map, and the legend's panel below it";
 
     r = marco("map render " + kOffice + " --out " + tmp("small.png") + " --size 400x300 --resolution 20");
     ASSERT_EQ(r.code, 0) << r.err;
     img = cv::imread(tmp("small.png"));
     EXPECT_EQ(img.cols, 400);
-    EXPECT_EQ(img.rows, 300);
+    EXPECT_GT(img.rows, 300);
 
     EXPECT_EQ(marco("map render " + kOffice + " --out " + tmp("x.png") + " --size big").code, 2);
     EXPECT_EQ(marco("map render " + kOffice + " --out " + tmp("x.png") + " --resolution -3").code, 2);

@@ -116,6 +116,13 @@ void writeMissionImage(const MissionSpec& spec, const MissionReport& r, const st
     if (!r.trajectory.empty())
     {
         canvas.addLegend("path followed", cv::Scalar(0, 0, 220), render::LegendSymbol::Dots);
+        using namespace robot::pioneer2dx;
+        canvas.drawFootprint(r.final_pose, {{kBodyFront, kWidth / 2}, {kBodyRear, kWidth / 2},
+                                            {kBodyRear, -kWidth / 2}, {kBodyFront, -kWidth / 2}});
+    }
+    for (const auto& c : r.contacts)
+    {
+        canvas.drawContact(c.pose.translation());
     }
     for (std::size_t i = 0; i < spec.goals.size(); ++i)
     {
@@ -128,16 +135,6 @@ void writeMissionImage(const MissionSpec& spec, const MissionReport& r, const st
     if (start)
     {
         canvas.drawStart(*start);
-    }
-    for (const auto& c : r.contacts)
-    {
-        canvas.drawContact(c.pose.translation());
-    }
-    if (!r.trajectory.empty())
-    {
-        using namespace robot::pioneer2dx;
-        canvas.drawFootprint(r.final_pose, {{kBodyFront, kWidth / 2}, {kBodyRear, kWidth / 2},
-                                            {kBodyRear, -kWidth / 2}, {kBodyFront, -kWidth / 2}});
     }
     const std::string contacts =
         std::to_string(r.collisions) + (r.collisions == 1 ? " contact" : " contacts");

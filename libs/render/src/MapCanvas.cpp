@@ -198,7 +198,7 @@ int MapCanvas::lineThickness() const
     return std::max(1, static_cast<int>(std::lround(markerSize() / 5)));
 }
 
-double MapCanvas::fontScale() const { return markerSize() / 20; }
+double MapCanvas::fontScale() const { return markerSize() / 17; }
 
 void MapCanvas::addLegend(const std::string& label, const cv::Scalar& colour, LegendSymbol symbol)
 {
@@ -229,10 +229,10 @@ void MapCanvas::drawLabel(const cv::Point2d& at, const std::string& text, const 
 
 void MapCanvas::drawArrow(const TPose2D& pose, const cv::Scalar& colour)
 {
-    const double len = 2 * markerSize();
+    const double len = 2.4 * markerSize();
     const cv::Point2d c = toPixel(pose.translation()), d = pixelDirection(pose.phi), n(-d.y, d.x);
-    const std::vector<cv::Point2d> arrow{c + len * 0.5 * d, c - len * 0.5 * d + len * 0.4 * n,
-                                         c - len * 0.3 * d, c - len * 0.5 * d - len * 0.4 * n};
+    const std::vector<cv::Point2d> arrow{c + len * 0.5 * d, c - len * 0.5 * d + len * 0.35 * n,
+                                         c - len * 0.25 * d, c - len * 0.5 * d - len * 0.35 * n};
     fillPolygon(m_image, arrow, colour);
     outlinePolygon(m_image, arrow, m_palette.text, 1);
 }
@@ -339,7 +339,7 @@ void MapCanvas::drawForbidden(const map::World& world)
     const cv::Scalar fill = blend(m_palette.free, m_palette.forbidden, m_palette.forbidden_alpha);
     const int t = lineThickness();
     cv::Mat mask = cv::Mat::zeros(m_image.size(), CV_8U);
-    cv::Rect2d areaBounds;
+    cv::Point2d lo(1e18, 1e18), hi(-1e18, -1e18);  // the areas' bounds, px
     bool anyArea = false;
     std::vector<std::vector<cv::Point2d>> areas;
     for (const auto& o : world.objects)
@@ -353,8 +353,11 @@ void MapCanvas::drawForbidden(const map::World& world)
         {
             px.push_back(toPixel(p));
         }
-        const cv::Rect2d b = cv::boundingRect2f(std::vector<cv::Point2f>(px.begin(), px.end()));
-        areaBounds = anyArea ? (areaBounds | b) : b;
+        for (const auto& q : px)
+        {
+            lo = {std::min(lo.x, q.x), std::min(lo.y, q.y)};
+            hi = {std::max(hi.x, q.x), std::max(hi.y, q.y)};
+        }
         anyArea = true;
         fillPolygon(mask, px, cv::Scalar(255));
         areas.push_back(std::move(px));
@@ -366,8 +369,9 @@ void MapCanvas::drawForbidden(const map::World& world)
         cv::Mat over(m_image.size(), m_image.type(), fill);
         const int wall = std::max(1, static_cast<int>(std::lround(m_cellPixels)));
         const auto near = [&](const cv::Point2d& p)
-        { return p.x >= areaBounds.x - wall && p.x <= areaBounds.br().x + wall &&
-                 p.y >= areaBounds.y - wall && p.y <= areaBounds.br().y + wall; };
+        { return p.x >= lo.x - wall && p.x <= hi.x + wall && p.y >= lo.y - wall && p.y <= hi.y + wall; };
+        const cv::Rect nearRect(cv::Point(static_cast<int>(lo.x) - wall - 1, static_cast<int>(lo.y) - wall - 1),
+                                cv::Point(static_cast<int>(hi.x) + wall + 2, static_cast<int>(hi.y) + wall + 2));
         for (const auto& o : world.objects)
         {
             if (o.forbidden || o.shape.size() < 3)
@@ -381,9 +385,6 @@ void MapCanvas::drawForbidden(const map::World& world)
             }
             fillPolygon(over, px, o.code == map::ObjectCode::Movable ? m_palette.movable : m_palette.obstacle);
         }
-        const cv::Rect nearRect(static_cast<int>(areaBounds.x) - wall, static_cast<int>(areaBounds.y) - wall,
-                                static_cast<int>(areaBounds.width) + 2 * wall + 2,
-                                static_cast<int>(areaBounds.height) + 2 * wall + 2);
         for (const auto& s : world.segments)
         {
             cv::Point a = toPixel(s.a), b = toPixel(s.b);

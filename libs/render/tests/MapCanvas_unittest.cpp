@@ -84,7 +84,7 @@ TEST(MapCanvas, StartPoseIsMarkedAndSaved)
     const render::Palette pal;
     // the start's triangle points along +x from the start pose
     const double u = c.markerSize() / c.pixelsPerMetre();  // m
-    EXPECT_EQ(pixelAt(c, 0.5 + 0.8 * u, 0.5), bgr(pal.start));
+    EXPECT_EQ(pixelAt(c, 0.5 + 0.4 * u, 0.5), bgr(pal.start));
     EXPECT_EQ(pixelAt(c, 0.5 - 0.8 * u, 0.5), bgr(pal.free)) << "behind the triangle";
 
     const auto path = (std::filesystem::path(::testing::TempDir()) / "marco_canvas.png").string();

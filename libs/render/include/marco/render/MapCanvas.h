@@ -90,8 +90,8 @@ public:
     /** Line width for markers and paths, px: a fifth of markerSize(), at least 1. */
     int lineThickness() const;
 
-    /** The start: a filled triangle 2 markerSize() long pointing along pose.phi, centred on
-     *  the pose. */
+    /** The start: an arrowhead 2.4 markerSize() long pointing along pose.phi, centred on the
+     *  pose. */
     void drawStart(const mrpt::math::TPose2D& pose, const std::string& legend = "start");
     /** A start without a heading: a filled disc. */
     void drawStartPoint(const mrpt::math::TPoint2D& p, const std::string& legend = "start");

@@ -84,6 +84,10 @@ std::string extensionOf(const std::string& path)
 ScaleBar chooseScaleBar(double pixels_per_metre, int width_px)
 {
     ScaleBar bar;
+    if (!(pixels_per_metre > 0) || !std::isfinite(pixels_per_metre))
+    {
+        return bar;
+    }
     const double longest = std::max(1.0, 0.25 * width_px) / pixels_per_metre;  // m
     double decade = std::pow(10.0, std::floor(std::log10(longest)));
     for (; bar.metres == 0; decade /= 10)
@@ -304,9 +308,25 @@ void MapCanvas::drawFootprint(const TPose2D& pose, const std::vector<TPoint2D>& 
     const int t = lineThickness();
     if (px.size() >= 3)
     {
-        cv::Mat tinted = m_image.clone();
-        fillPolygon(tinted, px, m_palette.robot);
-        cv::addWeighted(tinted, 0.35, m_image, 0.65, 0, m_image);
+        // see-through: the body tinted on a copy of the pixels it covers, blended back
+        std::vector<cv::Point> corners;
+        for (const auto& q : px)
+        {
+            corners.push_back(q);
+        }
+        const cv::Rect box = (cv::boundingRect(corners) + cv::Size(4, 4) - cv::Point(2, 2)) &
+                             cv::Rect(0, 0, m_image.cols, m_image.rows);
+        if (!box.empty())
+        {
+            cv::Mat roi = m_image(box), tinted = roi.clone();
+            std::vector<cv::Point2d> local;
+            for (const auto& q : px)
+            {
+                local.push_back(q - cv::Point2d(box.tl()));
+            }
+            fillPolygon(tinted, local, m_palette.robot);
+            cv::addWeighted(tinted, 0.35, roi, 0.65, 0, roi);
+        }
         outlinePolygon(m_image, px, m_palette.robot, std::max(1, t / 2));
     }
     const cv::Point2d d = pixelDirection(pose.phi);

@@ -43,7 +43,13 @@ cv::Vec3b bgr(const cv::Scalar& s)
 
 cv::Vec3b pixel(const cv::Mat& img, const cv::Point2d& p)
 {
-    return img.at<cv::Vec3b>(static_cast<int>(std::lround(p.y)), static_cast<int>(std::lround(p.x)));
+    const cv::Point q(static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y)));
+    if (!cv::Rect(0, 0, img.cols, img.rows).contains(q))
+    {
+        ADD_FAILURE() << "pixel " << q << " is outside the " << img.cols << " x " << img.rows << " image";
+        return {1, 2, 3};
+    }
+    return img.at<cv::Vec3b>(q);
 }
 
 bool near(const cv::Vec3b& a, const cv::Vec3b& b, int tolerance = 3)
@@ -183,6 +189,17 @@ TEST(Layers, TheScaleBarIsARoundLengthDrawnToScale)
     }
 }
 
+TEST(Layers, AScaleThatIsNotAPositiveNumberHasNoBar)
+{
+    for (const double ppm : {0.0, -5.0, std::nan(""), HUGE_VAL})
+    {
+        EXPECT_EQ(render::chooseScaleBar(ppm, 800).metres, 0.0) << ppm;
+    }
+    const render::ScaleBar fine = render::chooseScaleBar(1e6, 800);  // 1 um per pixel
+    EXPECT_NEAR(fine.metres, 2e-4, 1e-12);
+    EXPECT_EQ(fine.pixels, 200);
+}
+
 TEST(Layers, ForbiddenZonesHaveTheirOwnColourAndWallsStayWalls)
 {
     map::World w = room(6, 4);
@@ -290,6 +307,8 @@ TEST(Layers, FootprintContactsAndTheCaptionAreDrawn)
     // turned by 90 deg the 0.44 m body is long in y: its rear corner is at (1.19, 0.735)
     EXPECT_NE(pixel(c.image(), c.toPixel({1.15, 0.78})), bgr(pal.free)) << "inside the body";
     EXPECT_EQ(pixel(c.image(), c.toPixel({1.3, 1})), bgr(pal.free)) << "beside it";
+    c.drawFootprint({4.2, -0.1, 1}, body);  // half off the picture: drawn where it shows
+    EXPECT_NE(pixel(c.image(), c.toPixel({4.05, -0.05})), bgr(pal.obstacle)) << "tinted";
     c.drawContact({3, 3});
     EXPECT_EQ(pixel(c.image(), c.toPixel({3, 3})), bgr(pal.contact));
     EXPECT_TRUE(hasLegend(c, "robot at the end"));

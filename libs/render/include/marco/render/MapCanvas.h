@@ -64,7 +64,8 @@ struct ScaleBar
     cv::Point at;       //!< the bar's left end in composed()
 };
 
-/** The longest round length at most a quarter of width_px (at least 1 pixel). */
+/** The longest round length at most a quarter of width_px (at least 1 pixel); none (0 m) for
+ *  a scale that is not a positive number. */
 ScaleBar chooseScaleBar(double pixels_per_metre, int width_px);
 
 class MapCanvas

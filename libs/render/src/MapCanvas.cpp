@@ -552,11 +552,12 @@ int MapCanvas::layoutPanel(cv::Mat* panel, ScaleBar* barOut) const
         cv::line(*panel, {pad + bar.pixels - 1, mid0 - tick}, {pad + bar.pixels - 1, mid0 + tick},
                  m_palette.text, t);
     }
-    text(bar.label, pad + bar.pixels + pad / 2, y, m_palette.text);
-    int x = pad + bar.pixels + pad / 2 + textWidth(bar.label) + 2 * pad;
+    const int gap = pad * 3 / 4;  // between a symbol and its words
+    text(bar.label, pad + bar.pixels + gap, y, m_palette.text);
+    int x = pad + bar.pixels + gap + textWidth(bar.label) + 2 * pad;
     for (const auto& e : m_legend)
     {
-        const int entryWidth = symbolWidth + pad / 2 + textWidth(e.label);
+        const int entryWidth = symbolWidth + gap + textWidth(e.label);
         if (x + entryWidth > width - pad && x > pad)
         {
             x = pad;
@@ -623,7 +624,7 @@ int MapCanvas::layoutPanel(cv::Mat* panel, ScaleBar* barOut) const
                     break;
             }
         }
-        text(e.label, x + symbolWidth + pad / 2, y, m_palette.text);
+        text(e.label, x + symbolWidth + gap, y, m_palette.text);
         x += entryWidth + 2 * pad;
     }
     y += rowHeight + pad / 2;

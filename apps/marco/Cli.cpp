@@ -3,6 +3,7 @@
 
 #include <marco/core/Diagnostic.h>
 #include <marco/core/Paths.h>
+#include <marco/render/MapCanvas.h>
 #include <tclap/CmdLine.h>
 
 #include <algorithm>
@@ -164,17 +165,14 @@ bool parse(TCLAP::CmdLine& cmd, const Invocation& inv, int& exit_code)
 void checkImageOutput(const std::string& path, const std::string& flag, const std::vector<std::string>& inputs)
 {
     namespace fs = std::filesystem;
-    std::string ext = fs::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     std::error_code ec;
     if (fs::is_directory(path, ec) || fs::path(path).filename().empty())
     {
         throw core::InputError("", 0, flag + " '" + path + "' is a folder: give a file name");
     }
-    if (ext != ".png" && ext != ".jpg" && ext != ".jpeg" && ext != ".bmp" && ext != ".tif" && ext != ".tiff")
+    if (!render::isSupportedImageExtension(path))
     {
-        throw core::InputError("", 0, flag + " '" + path + "': the image format is chosen by the name's extension: "
-                                      "give a .png, .jpg, .bmp or .tiff name");
+        throw core::InputError("", 0, flag + " " + render::unsupportedImageMessage(path));
     }
     for (const auto& input : inputs)
     {

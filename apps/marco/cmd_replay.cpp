@@ -66,7 +66,7 @@ bool hasOdometry(const rawlog::ReadResult& log)
 }
 
 /** A free canvas around the trajectory, with a 1 m margin, about 800 pixels across. */
-map::Raster blankAround(const std::vector<mrpt::math::TPoint2D>& points)
+map::Raster blankAround(const std::vector<mrpt::math::TPose2D>& points)
 {
     double x0 = points.front().x, x1 = x0, y0 = points.front().y, y1 = y0;
     for (const auto& p : points)
@@ -201,14 +201,14 @@ int replay(const Invocation& inv)
         using Clock = std::chrono::steady_clock;
         const double tick = 0.05;  // s of played time per step
         auto next = Clock::now();
-        std::vector<mrpt::math::TPoint2D> trajectory;
+        std::vector<mrpt::math::TPose2D> trajectory;
         while (!robot.finished())
         {
             const robot::RobotState s = robot.update(tick);
-            const mrpt::math::TPoint2D p(s.odometry.x, s.odometry.y);
-            if (odometry && (trajectory.empty() || (p - trajectory.back()).norm() >= 0.01))
+            if (odometry && (trajectory.empty() || std::hypot(s.odometry.x - trajectory.back().x,
+                                                              s.odometry.y - trajectory.back().y) >= 0.01))
             {
-                trajectory.push_back(p);
+                trajectory.push_back(s.odometry);
             }
             progress.report("replay", entries == 0 ? 1.0 : static_cast<double>(robot.played()) / entries);
             if (speed > 0)
@@ -255,9 +255,7 @@ int replay(const Invocation& inv)
                 const int height = static_cast<int>(
                     std::lround(width * static_cast<double>(raster.height()) / raster.width()));
                 render::MapCanvas canvas(raster, width, height);
-                canvas.drawPolyline(trajectory, cv::Scalar(0, 0, 220), 2);
-                canvas.drawMarker(trajectory.front(), "start", cv::Scalar(0, 160, 0));
-                canvas.drawMarker(trajectory.back(), "end", cv::Scalar(0, 0, 220));
+                render::drawTrajectory(canvas, trajectory, {}, {0, 0, 220}, "odometry");
                 canvas.save(imageArg.getValue());
                 o << "trajectory: " << trajectory.size() << " points drawn to " << imageArg.getValue() << "\n";
             }

@@ -365,8 +365,7 @@ TEST_F(CliUx, ReplayDrawsTheTrajectoryOnTheMapOrOnABlankCanvas)
     r = marco("replay " + log + " --image " + tmp("t.xyz"));
     EXPECT_EQ(r.code, 2);
     EXPECT_EQ(r.err, "--image '" + tmp("t.xyz") +
-                         "': the image format is chosen by the name's extension: give a .png, .jpg, .bmp or "
-                         ".tiff name\n");
+                         "': cannot write a '.xyz' image: use .png, .jpg, .jpeg, .bmp, .tif or .tiff\n");
     EXPECT_EQ(marco("replay " + log + " --image " + log + ".png --map " + kOffice + ".nowhere").code, 2);
     r = marco("replay " MARCO_MRPT_DATASETS_DIR "/test_rtk_path.rawlog --quiet --image " + tmp("gps.png"));
     EXPECT_EQ(r.code, 0);
@@ -391,11 +390,13 @@ TEST_F(CliUx, ExitCodesSayWhoseFaultItIs)
     r = marco("plan " + kOffice + " --goal 7000,5000 --image " + tmp("plan.gif"));
     EXPECT_EQ(r.code, 2);
     EXPECT_TRUE(r.out.empty()) << "nothing planned: " << r.out;
-    EXPECT_NE(r.err.find("give a .png, .jpg, .bmp or .tiff name"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("cannot write a '.gif' image: use .png, .jpg, .jpeg, .bmp, .tif or .tiff"),
+              std::string::npos)
+        << r.err;
     r = marco("map render " + kOffice + " --out " + tmp("map.gif"));
     EXPECT_EQ(r.code, 2) << r.out;
-    EXPECT_EQ(r.err, "--out '" + tmp("map.gif") + "': the image format is chosen by the name's extension: give a "
-                     ".png, .jpg, .bmp or .tiff name\n");
+    EXPECT_EQ(r.err, "--out '" + tmp("map.gif") +
+                         "': cannot write a '.gif' image: use .png, .jpg, .jpeg, .bmp, .tif or .tiff\n");
     // an image map drawn over itself
     fs::copy_file(kMaps + "/ros/two_rooms.pgm", tmp("room.png"));
     const std::string before = slurp(tmp("room.png"));

@@ -13,6 +13,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <iostream>
 #include <memory>
@@ -114,8 +115,11 @@ int main(int argc, char** argv)
             sp.watchdog *= speedArg.getValue();
             sp.client_timeout *= speedArg.getValue();
             sp.frame_timeout *= speedArg.getValue();
+            sp.sim_interval_ms = static_cast<unsigned>(std::lround(params.step_ms));
+            sp.real_interval_ms = static_cast<unsigned>(std::lround(params.step_ms / speedArg.getValue()));
             servers.push_back(std::make_unique<pioneer::TcpServer>(
                 *sims.back(), static_cast<unsigned short>(portArg.getValue() + i), bindArg.getValue(), sp));
+            servers.back()->setLog([](const std::string& line) { std::cerr << "marco-sim: " << line << std::endl; });
             std::cout << "marco-sim: robot " << i << " at (" << core::formatNumber(poses[static_cast<std::size_t>(i)].x * 1000, 0)
                       << ", " << core::formatNumber(poses[static_cast<std::size_t>(i)].y * 1000, 0) << ") mm on "
                       << bindArg.getValue() << ":" << portArg.getValue() + i << "\n";
@@ -124,11 +128,15 @@ int main(int argc, char** argv)
         std::signal(SIGINT, onSignal);
         std::signal(SIGTERM, onSignal);
 
-        // real-time pacing: the sockets are watched while waiting for the next step
+        // real-time pacing: the sockets are watched while waiting for the next step. When the
+        // steps fall behind the wall clock (a slow machine, a stall), the lost time is dropped
+        // rather than made up in a burst of steps: a burst would run the sessions' timers (on
+        // simulated time) past a client that speaks on wall-clock time
         using Clock = std::chrono::steady_clock;
+        constexpr double kMaxLag = 0.1;  //!< s behind the wall clock before the schedule restarts
         const double step = params.step_ms / 1000.0;
-        const auto t0 = Clock::now();
-        double simTime = 0;
+        auto t0 = Clock::now();
+        double simTime = 0, simTime0 = 0;
         while (!g_stop && (durationArg.getValue() == 0 || simTime < durationArg.getValue() - 1e-9))
         {
             simTime += step;
@@ -137,8 +145,13 @@ int main(int argc, char** argv)
                 sims[static_cast<std::size_t>(i)]->update(step);
                 servers[static_cast<std::size_t>(i)]->tick(simTime);
             }
-            const auto due = t0 + std::chrono::duration_cast<Clock::duration>(
-                                      std::chrono::duration<double>(simTime / speedArg.getValue()));
+            auto due = t0 + std::chrono::duration_cast<Clock::duration>(
+                                std::chrono::duration<double>((simTime - simTime0) / speedArg.getValue()));
+            if (std::chrono::duration<double>(Clock::now() - due).count() > kMaxLag)
+            {
+                t0 = due = Clock::now();
+                simTime0 = simTime;
+            }
             do
             {
                 const double left = std::chrono::duration<double>(due - Clock::now()).count();
@@ -153,7 +166,8 @@ int main(int argc, char** argv)
             const auto stats = servers[static_cast<std::size_t>(i)]->totalParseStats();
             std::cout << "marco-sim: robot " << i << ": " << servers[static_cast<std::size_t>(i)]->clientsServed()
                       << " client(s), " << stats.packets << " packets, " << stats.errors()
-                      << " bad bytes or frames dropped, " << sims[static_cast<std::size_t>(i)]->collisions()
+                      << " bad bytes or frames dropped, " << servers[static_cast<std::size_t>(i)]->clientsFlooding()
+                      << " client(s) dropped for flooding, " << sims[static_cast<std::size_t>(i)]->collisions()
                       << " collision(s)\n";
         }
         return kOk;

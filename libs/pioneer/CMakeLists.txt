@@ -5,11 +5,11 @@ marco_add_library(pioneer
   SOURCES src/Packet.cpp src/Protocol.cpp src/ServerSession.cpp src/ByteStream.cpp src/Client.cpp
           src/TcpServer.cpp src/Socket.cpp
   PUBLIC_DEPS marco::robot
-  PRIVATE_DEPS mrpt::comms)
+  PRIVATE_DEPS mrpt::comms marco::core)
 
 marco_add_tests(pioneer
   SOURCES tests/Packet_unittest.cpp tests/ServerSession_unittest.cpp tests/Loopback_unittest.cpp
-          tests/Serial_unittest.cpp
+          tests/Serial_unittest.cpp tests/SimCommands_unittest.cpp tests/Flood_unittest.cpp
   DEPS marco::pioneer marco::sim mrpt::comms)
 
 if(MARCO_BUILD_FUZZERS AND MARCO_BUILD_TESTS)

@@ -3,7 +3,8 @@
 # Pioneer 2-DX's geometry [1, 4]; no transport, no GUI.
 marco_add_library(robot
   SOURCES src/Robot.cpp src/NavInterface.cpp
-  PUBLIC_DEPS mrpt::poses mrpt::nav mrpt::kinematics mrpt::maps)
+  PUBLIC_DEPS mrpt::poses mrpt::nav mrpt::kinematics mrpt::maps
+  PRIVATE_DEPS marco::core)
 
 marco_add_tests(robot
   SOURCES tests/NavInterface_unittest.cpp

@@ -14,6 +14,7 @@
 #include <marco/robot/Pioneer2DX.h>
 #include <marco/sim/Simulator.h>
 #include <mrpt/core/bits_math.h>
+#include <mrpt/math/wrap2pi.h>
 
 #include <algorithm>
 #include <cmath>
@@ -32,6 +33,28 @@ constexpr double kSkip = 0.5;      //!< m of each leg before deviation counts (t
 constexpr double kConnectTimeout = 10.0;  //!< s
 constexpr double kTrajectoryPeriod = 0.1;  //!< s: the trajectory at 10 Hz, whatever the cycle
 constexpr double kFrozenClock = 10.0;     //!< s of cycles without the robot's clock moving: it is gone
+constexpr double kPlaceTimeout = 2.0;     //!< s of the robot's clock for a simulator to report it placed
+
+/** A simulator over the network was asked to put its robot at `at`: its state once its true
+ *  pose says so (SIM_SET_POSE and SIMSTAT carry mm and whole degrees), or after kPlaceTimeout. */
+robot::RobotState awaitPlacement(robot::Robot& robot, const TPose2D& at, double dt)
+{
+    const auto there = [&](const robot::RobotState& s) {
+        return s.ground_truth && std::hypot(s.ground_truth->x - at.x, s.ground_truth->y - at.y) < 0.002 &&
+               std::abs(mrpt::math::wrapToPi(s.ground_truth->phi - at.phi)) < mrpt::DEG2RAD(1.0);
+    };
+    robot::RobotState s = robot.update(dt);
+    for (int k = 0; !there(s) && s.connection == robot::ConnectionState::Connected && k < 1000; ++k)
+    {
+        const double t = s.time;
+        s = robot.update(dt);
+        if (s.time - t > kPlaceTimeout)
+        {
+            break;
+        }
+    }
+    return there(s) ? s : robot::RobotState{};
+}
 
 /** The robot body's clearance from the obstacles of a grid: the distance from the nearest
  *  obstacle cell to points 20 mm apart round the body's outline. */
@@ -363,6 +386,22 @@ MissionReport runMission(const MissionSpec& spec, const std::function<void(const
     robot->enableSonars(true);
     if (!sim && address.kind != connect::RobotAddress::Kind::Rawlog)
     {
+        // a simulator over the network (marco-sim, MobileSim) is put where the mission starts
+        // and measured on its true pose, as in-process; a real robot's poses are its odometry
+        if (robot->placeAt(*start))
+        {
+            if (!awaitPlacement(*robot, *start, dt).ground_truth)
+            {
+                const char* key = spec.start ? "start" : "robot";
+                throw core::InputError(spec.source, core::findIniLine(spec.source, "mission", key),
+                                       std::string("[mission] ") + key + ": the simulator at " + spec.robot +
+                                           " did not put the robot at the start (its body does not fit there?)");
+            }
+        }
+        else
+        {
+            say("the robot is not a simulator: poses and measures are its odometry");
+        }
         robot->resetOdometry(*start);  // the odometric frame is the map's, from here on
     }
     state = robot->update(dt);

@@ -25,6 +25,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             (void)decodeSip(p);
             (void)decodeConfig(p);
             (void)parseSync2Reply(p);
+            (void)decodeSimStat(p);
+            (void)parseSimSetPose(p);
             const auto frame = encode(p);
             PacketParser again;
             const auto back = again.feed(frame.data(), frame.size());

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
+#include <marco/core/TextParse.h>
 #include <marco/pioneer/Client.h>
 #include <marco/robot/Pioneer2DX.h>
 #include <mrpt/core/bits_math.h>
@@ -14,6 +15,9 @@ namespace marco::pioneer
 namespace
 {
 constexpr int kSyncTries = 5;  //!< sync attempts on one link before it is reopened, as ARIA gives up
+/** SIPs after OPEN without a CONFIG reply (or, from a simulator, a SIMSTAT) before the
+ *  connection counts as made all the same. */
+constexpr int kOpeningSips = 3;
 
 int rounded(double v) { return static_cast<int>(std::lround(v)); }
 
@@ -98,6 +102,9 @@ void Client::send(const Packet& p)
 
 void Client::startSync()
 {
+    m_haveConfig = m_simulator = false;
+    m_openingSips = 0;
+    m_state.ground_truth.reset();
     m_phase = Phase::Sync0;
     m_phaseStart = now();
     ++m_syncTries;
@@ -149,18 +156,73 @@ void Client::sendCommand(const Packet& p)
     }
 }
 
-void Client::setVelocity(double mps) { sendCommand(command(cmd::VEL, rounded(mps * 1000))); }
-void Client::move(double distance_m) { sendCommand(command(cmd::MOVE, rounded(distance_m * 1000))); }
-void Client::setRotationalVelocity(double radps) { sendCommand(command(cmd::RVEL, rounded(mrpt::RAD2DEG(radps)))); }
+bool Client::accepted(const std::string& why)
+{
+    if (why.empty())
+    {
+        return true;
+    }
+    event(robot::RobotEventKind::CommandRefused, why);  // dropped: the previous command stands
+    return false;
+}
+
+namespace
+{
+/** A command's integer argument: finite values are clamped to the protocol's 16 bits before
+ *  they are rounded (a double beyond an int's range cannot be converted). */
+int toArgument(double v) { return rounded(std::clamp(v, -32767.0, 32767.0)); }
+}  // namespace
+
+void Client::setVelocity(double mps)
+{
+    if (accepted(robot::refusal("setVelocity", {mps})))
+    {
+        sendCommand(command(cmd::VEL, toArgument(mps * 1000)));  // (the robot clamps to its maximum)
+    }
+}
+void Client::move(double distance_m)
+{
+    if (!accepted(robot::refusal("move", {distance_m})))
+    {
+        return;
+    }
+    if (std::abs(distance_m * 1000) > 32767)
+    {
+        // cut short, it would stop somewhere it was not told to
+        accepted("move(" + core::formatNumber(distance_m, 3) + "): beyond the ±32.767 m a MOVE can carry");
+        return;
+    }
+    sendCommand(command(cmd::MOVE, rounded(distance_m * 1000)));
+}
+void Client::setRotationalVelocity(double radps)
+{
+    if (accepted(robot::refusal("setRotationalVelocity", {radps})))
+    {
+        sendCommand(command(cmd::RVEL, toArgument(mrpt::RAD2DEG(radps))));
+    }
+}
 void Client::setHeading(double rad)
 {
-    // into the robot's own frame
-    sendCommand(command(cmd::HEAD, rounded(mrpt::RAD2DEG(mrpt::math::wrapToPi(rad - m_frame.phi)))));
+    if (accepted(robot::refusal("setHeading", {rad})))
+    {
+        // into the robot's own frame
+        sendCommand(command(cmd::HEAD, rounded(mrpt::RAD2DEG(mrpt::math::wrapToPi(rad - m_frame.phi)))));
+    }
 }
-void Client::setDeltaHeading(double rad) { sendCommand(command(cmd::DHEAD, rounded(mrpt::RAD2DEG(rad)))); }
+void Client::setDeltaHeading(double rad)
+{
+    if (accepted(robot::refusal("setDeltaHeading", {rad})))
+    {
+        sendCommand(command(cmd::DHEAD, rounded(mrpt::RAD2DEG(mrpt::math::wrapToPi(rad)))));
+    }
+}
 void Client::setWheelVelocities(double left_mps, double right_mps)
 {
-    const auto unit = [&](double v) { return std::clamp(rounded(v * 1000 / m_conv.vel2_divisor), -127, 127); };
+    if (!accepted(robot::refusal("setWheelVelocities", {left_mps, right_mps})))
+    {
+        return;
+    }
+    const auto unit = [&](double v) { return rounded(std::clamp(v * 1000 / m_conv.vel2_divisor, -127.0, 127.0)); };
     const int value = static_cast<std::int16_t>(static_cast<std::uint16_t>((unit(left_mps) & 0xFF) << 8 |
                                                                             (unit(right_mps) & 0xFF)));
     sendCommand(command(cmd::VEL2, value));
@@ -170,12 +232,17 @@ void Client::emergencyStop() { sendCommand(command(cmd::ESTOP)); }
 
 void Client::setLimits(const robot::MotionLimits& l)
 {
-    sendCommand(command(cmd::SETV, rounded(l.max_velocity * 1000)));
-    sendCommand(command(cmd::SETRV, rounded(mrpt::RAD2DEG(l.max_rotational_velocity))));
-    sendCommand(command(cmd::SETA, rounded(l.acceleration * 1000)));
-    sendCommand(command(cmd::SETA, -rounded(l.deceleration * 1000)));
-    sendCommand(command(cmd::SETRA, rounded(mrpt::RAD2DEG(l.rotational_acceleration))));
-    sendCommand(command(cmd::SETRA, -rounded(mrpt::RAD2DEG(l.rotational_deceleration))));
+    if (!accepted(robot::refusal("setLimits", {l.max_velocity, l.max_rotational_velocity, l.acceleration,
+                                               l.deceleration, l.rotational_acceleration, l.rotational_deceleration})))
+    {
+        return;
+    }
+    sendCommand(command(cmd::SETV, toArgument(l.max_velocity * 1000)));
+    sendCommand(command(cmd::SETRV, toArgument(mrpt::RAD2DEG(l.max_rotational_velocity))));
+    sendCommand(command(cmd::SETA, toArgument(l.acceleration * 1000)));
+    sendCommand(command(cmd::SETA, -toArgument(l.deceleration * 1000)));
+    sendCommand(command(cmd::SETRA, toArgument(mrpt::RAD2DEG(l.rotational_acceleration))));
+    sendCommand(command(cmd::SETRA, -toArgument(mrpt::RAD2DEG(l.rotational_deceleration))));
     m_info.limits = l;
 }
 
@@ -184,11 +251,27 @@ void Client::enableSonars(bool on) { sendCommand(command(cmd::SONAR, on ? 1 : 0)
 
 void Client::resetOdometry(const mrpt::math::TPose2D& pose)
 {
+    if (!accepted(robot::refusal("resetOdometry", pose)))
+    {
+        return;
+    }
     const double phi = mrpt::math::wrapToPi(pose.phi - m_robotOdometry.phi);
     const double c = std::cos(phi), s = std::sin(phi);
     m_frame = {pose.x - (c * m_robotOdometry.x - s * m_robotOdometry.y),
                pose.y - (s * m_robotOdometry.x + c * m_robotOdometry.y), phi};
     m_state.odometry = compose(m_frame, m_robotOdometry);
+}
+
+bool Client::placeAt(const mrpt::math::TPose2D& pose)
+{
+    if (m_phase != Phase::Connected || !m_simulator || !accepted(robot::refusal("placeAt", pose)))
+    {
+        return false;
+    }
+    // MobileSim's units: mm and whole degrees
+    send(simSetPose({rounded(pose.x * 1000), rounded(pose.y * 1000),
+                     rounded(mrpt::RAD2DEG(mrpt::math::wrapToPi(pose.phi)))}));
+    return true;
 }
 
 void Client::onSip(const StandardSip& s)
@@ -299,19 +382,39 @@ void Client::handle(const Packet& p)
         case Phase::Connected:
             if (const auto s = decodeSip(p))
             {
-                if (m_phase == Phase::Opening)
+                onSip(*s);
+                ++m_openingSips;
+                // connected once it is known what answers: the CONFIG reply and, from a
+                // simulator, its first true pose (or a few SIPs without them)
+                if (m_phase == Phase::Opening &&
+                    ((m_haveConfig && (!m_simulator || m_state.ground_truth)) || m_openingSips >= kOpeningSips))
                 {
                     m_phase = Phase::Connected;
                     ++m_connections;
                     m_state.connection = robot::ConnectionState::Connected;
                     event(robot::RobotEventKind::Connected,
                           "connected to " + m_identity.name + " (" + m_identity.type + " " + m_identity.subtype +
-                              ") at " + m_stream->describe());
+                              (m_simulator ? ", a simulator" : "") + ") at " + m_stream->describe());
                 }
-                onSip(*s);
+            }
+            else if (const auto st = decodeSimStat(p))
+            {
+                if (m_simulator)
+                {
+                    m_state.ground_truth = mrpt::math::TPose2D(
+                        st->truth.x_mm / 1000.0, st->truth.y_mm / 1000.0,
+                        mrpt::math::wrapToPi(mrpt::DEG2RAD(static_cast<double>(st->truth.theta_deg))));
+                }
             }
             else if (const auto c = decodeConfig(p))
             {
+                if (!m_haveConfig && c->serial == kSimulatorSerial)
+                {
+                    // MobileSim or marco-sim: its true pose before every SIP
+                    m_simulator = true;
+                    send(command(cmd::SIM_STAT, 2));
+                }
+                m_haveConfig = true;
                 m_cycle = c->sip_cycle_ms > 0 ? c->sip_cycle_ms / 1000.0 : 0.1;
                 m_info.limits.max_velocity = c->trans_vel_max / 1000.0;
                 m_info.limits.max_rotational_velocity = mrpt::DEG2RAD(static_cast<double>(c->rot_vel_max));

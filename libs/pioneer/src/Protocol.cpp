@@ -251,4 +251,84 @@ std::optional<ConfigReply> decodeConfig(const Packet& p)
     return c;
 }
 
+Packet simSetPose(const SimPose& pose)
+{
+    Packet p{cmd::SIM_SET_POSE, {}};
+    DataWriter w(p.data);
+    w.u8(0);  // the argument type, which MobileSim ignores
+    w.s32(pose.x_mm);
+    w.s32(pose.y_mm);
+    w.s32(pose.theta_deg);
+    return p;
+}
+
+std::optional<SimPose> parseSimSetPose(const Packet& p)
+{
+    if (p.id != cmd::SIM_SET_POSE)
+    {
+        return std::nullopt;
+    }
+    DataReader r(p.data);
+    r.u8();
+    SimPose pose;
+    pose.x_mm = r.s32();
+    pose.y_mm = r.s32();
+    pose.theta_deg = r.s32();
+    if (!r.ok())
+    {
+        return std::nullopt;
+    }
+    return pose;
+}
+
+Packet encodeSimStat(const SimStat& s)
+{
+    Packet p{sip::SIMSTAT, {}};
+    DataWriter w(p.data);
+    w.u8(0);
+    w.u8(0);
+    w.u32(s.flags);
+    w.u16(s.sim_interval_ms);
+    w.u16(s.real_interval_ms);
+    w.u16(s.last_interval_ms);
+    w.s32(s.truth.x_mm);
+    w.s32(s.truth.y_mm);
+    w.s32(s.z_mm);
+    w.s32(s.truth.theta_deg);
+    w.s32(0);   // latitude,
+    w.s32(0);   // longitude,
+    w.s32(0);   // altitude: no georeference
+    w.s32(-1);  // no simulated GPS
+    for (int k = 0; k < 3; ++k)
+    {
+        w.s32(0);  // odometry error (flag bit 2 off: not given)
+    }
+    return p;
+}
+
+std::optional<SimStat> decodeSimStat(const Packet& p)
+{
+    if (p.id != sip::SIMSTAT)
+    {
+        return std::nullopt;
+    }
+    DataReader r(p.data);
+    r.u8();
+    r.u8();
+    SimStat s;
+    s.flags = r.u32();
+    s.sim_interval_ms = r.u16();
+    s.real_interval_ms = r.u16();
+    s.last_interval_ms = r.u16();
+    s.truth.x_mm = r.s32();
+    s.truth.y_mm = r.s32();
+    s.z_mm = r.s32();
+    s.truth.theta_deg = r.s32();
+    if (!r.ok())
+    {
+        return std::nullopt;
+    }
+    return s;
+}
+
 }  // namespace marco::pioneer

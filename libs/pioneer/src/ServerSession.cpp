@@ -9,7 +9,10 @@ namespace marco::pioneer
 {
 namespace
 {
-int rounded(double v) { return static_cast<int>(std::lround(v)); }
+/** Rounded to an int, whatever the robot reports (a pose that is not finite sends 0). */
+int rounded(double v) { return std::isfinite(v) ? static_cast<int>(std::lround(std::clamp(v, -2e9, 2e9))) : 0; }
+
+constexpr int kInt16Max = 32767;  //!< a command's integer argument: 2 bytes of magnitude
 }  // namespace
 
 ServerSession::ServerSession(robot::Robot& robot, const ServerParams& params)
@@ -41,9 +44,22 @@ void ServerSession::receive(const std::uint8_t* bytes, std::size_t count, double
         m_parser.expire();
     }
     m_lastBytes = now;
-    for (const Packet& p : m_parser.feed(bytes, count))
+    const auto packets = m_parser.feed(bytes, count);
+    m_bytesWithoutPacket = packets.empty() ? m_bytesWithoutPacket + count : 0;
+    for (const Packet& p : packets)
     {
         handle(p, now);
+        if (m_state == State::Closed)
+        {
+            return;
+        }
+    }
+    if (m_bytesWithoutPacket >= m_params.max_garbage_bytes)
+    {
+        // no Pioneer client sends this much without one good packet: free the robot
+        m_flooded = true;
+        m_robot.stop();
+        m_state = State::Closed;
     }
 }
 
@@ -91,8 +107,25 @@ void ServerSession::handle(const Packet& p, double now)
 
 void ServerSession::execute(const Packet& p)
 {
+    if (p.id == cmd::SIM_SET_POSE && m_params.simulator)
+    {
+        // (its own argument layout: a type byte and three 4-byte integers)
+        const auto pose = parseSimSetPose(p);
+        const mrpt::math::TPose2D where = pose ? mrpt::math::TPose2D(pose->x_mm / 1000.0, pose->y_mm / 1000.0,
+                                                                     mrpt::DEG2RAD(static_cast<double>(pose->theta_deg)))
+                                               : mrpt::math::TPose2D();
+        if (!pose || !robot::refusal("SIM_SET_POSE", where).empty())
+        {
+            ++m_badCommands;
+            return;
+        }
+        m_robot.placeAt(where);  // (where the body does not fit, it stays: SIMSTAT tells)
+        return;
+    }
     const Argument a = argument(p);
-    if (a.kind == Argument::Kind::Invalid)
+    // VEL2 carries 16 raw bits, so -32768 too; every other integer is within ±32767
+    if (a.kind == Argument::Kind::Invalid ||
+        (a.kind == Argument::Kind::Int && (a.value > kInt16Max || a.value < -kInt16Max - (p.id == cmd::VEL2))))
     {
         ++m_badCommands;
         return;
@@ -210,6 +243,24 @@ void ServerSession::execute(const Packet& p)
                 m_bumpStall = std::clamp(a.value, 0, 3);
             }
             return;
+        case cmd::SIM_STAT:
+            if (!m_params.simulator || !m_robot.state().ground_truth)
+            {
+                ++m_ignoredCommands;  // not a simulator: as a real robot would
+            }
+            else if (a.kind == Argument::Kind::None || (isInt && a.value == 1))
+            {
+                sendSimStat();
+            }
+            else if (isInt && (a.value == 0 || a.value == 2))
+            {
+                m_simStatEverySip = a.value == 2;
+            }
+            else
+            {
+                ++m_badCommands;
+            }
+            return;
         case cmd::CONFIG:
         {
             const robot::RobotInfo info = m_robot.info();
@@ -217,6 +268,7 @@ void ServerSession::execute(const Packet& p)
             c.type = m_params.identity.type;
             c.subtype = m_params.identity.subtype;
             c.name = m_params.identity.name;
+            c.serial = m_params.simulator ? kSimulatorSerial : "MARCO";
             c.trans_vel_top = static_cast<unsigned>(rounded(info.top_velocity * 1000));
             c.sip_cycle_ms = static_cast<unsigned>(rounded(m_params.sip_period * 1000));
             c.watchdog_ms = static_cast<unsigned>(rounded(m_params.watchdog * 1000));
@@ -266,6 +318,21 @@ StandardSip ServerSession::makeSip()
     return sip;
 }
 
+void ServerSession::sendSimStat()
+{
+    const auto truth = m_robot.state().ground_truth;
+    if (!truth)
+    {
+        return;
+    }
+    SimStat s;
+    s.sim_interval_ms = m_params.sim_interval_ms;
+    s.real_interval_ms = s.last_interval_ms = m_params.real_interval_ms;
+    s.truth = {rounded(truth->x * 1000.0), rounded(truth->y * 1000.0), rounded(mrpt::RAD2DEG(truth->phi))};
+    send(encodeSimStat(s));
+    ++m_simStats;
+}
+
 void ServerSession::tick(double now)
 {
     if (!m_ticked)
@@ -296,6 +363,10 @@ void ServerSession::tick(double now)
         if ((m_bumpStall & 1 && sip.front_bumpers) || (m_bumpStall & 2 && sip.rear_bumpers))
         {
             m_robot.stop();
+        }
+        if (m_simStatEverySip)
+        {
+            sendSimStat();  // before each SIP, as MobileSim does
         }
         send(encodeSip(sip));
         ++m_sips;

@@ -3,6 +3,7 @@
 
 #include <marco/pioneer/TcpServer.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -36,6 +37,15 @@ ParseStats TcpServer::totalParseStats() const
 
 void TcpServer::endSession()
 {
+    if (m_session && m_session->flooded())
+    {
+        ++m_floods;
+        if (m_log)
+        {
+            m_log("port " + std::to_string(m_port) + ": client dropped: " +
+                  std::to_string(m_params.max_garbage_bytes) + " bytes without one Pioneer packet");
+        }
+    }
     m_pastStats = totalParseStats();
     m_session.reset();
     m_client.reset();
@@ -75,14 +85,17 @@ void TcpServer::poll(double wait_s, double now)
         m_session = std::make_unique<ServerSession>(m_robot, m_params);
         ++m_clients;
     }
+    // a bounded amount per poll: a client that floods is throttled, not served until it stops
     std::uint8_t buffer[1024];
-    for (int wait = waitMs;; wait = 0)
+    std::size_t left = std::max<std::size_t>(1, m_params.max_read_per_poll);
+    for (int wait = waitMs; left > 0 && m_session->state() != ServerSession::State::Closed; wait = 0)
     {
-        const std::size_t n = m_client->read(buffer, sizeof buffer, wait);
+        const std::size_t n = m_client->read(buffer, std::min(sizeof buffer, left), wait);
         if (n == 0)
         {
             break;
         }
+        left -= n;
         m_session->receive(buffer, n, now);
     }
     if (!m_client->isOpen())

@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <marco/robot/Pioneer2DX.h>
 #include <marco/robot/Robot.h>
+#include <marco/core/TextParse.h>
 #include <mrpt/core/bits_math.h>
+
+#include <cmath>
 
 namespace marco::robot
 {
@@ -43,8 +46,33 @@ std::string eventKindName(RobotEventKind k)
             return "low_battery";
         case RobotEventKind::ProtocolError:
             return "protocol_error";
+        case RobotEventKind::CommandRefused:
+            return "command_refused";
     }
     return "unknown";
+}
+
+std::string refusal(const std::string& command, std::initializer_list<double> values)
+{
+    bool bad = false;
+    std::string text = command + "(";
+    for (const double v : values)
+    {
+        bad = bad || !std::isfinite(v);
+        text += (text.back() == '(' ? "" : ", ") + core::formatNumber(v, 3);
+    }
+    return bad ? text + "): not a finite number" : "";
+}
+
+std::string refusal(const std::string& command, const mrpt::math::TPose2D& pose)
+{
+    std::string why = refusal(command, {pose.x, pose.y, pose.phi});
+    if (why.empty() && (std::abs(pose.x) > kMaxCoordinate || std::abs(pose.y) > kMaxCoordinate))
+    {
+        why = command + "(" + core::formatNumber(pose.x, 3) + ", " + core::formatNumber(pose.y, 3) +
+              ", ...): beyond " + core::formatNumber(kMaxCoordinate / 1000, 0) + " km of the origin";
+    }
+    return why;
 }
 
 namespace pioneer2dx

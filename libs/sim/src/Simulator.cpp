@@ -110,29 +110,77 @@ robot::RobotInfo Simulator::info() const
     return i;
 }
 
-void Simulator::setVelocity(double mps) { m_control.setVelocity(mps); }
-void Simulator::move(double distance_m) { m_control.move(distance_m, m_odometry); }
-void Simulator::setRotationalVelocity(double radps) { m_control.setRotationalVelocity(radps); }
-void Simulator::setHeading(double rad) { m_control.setHeading(rad); }
-void Simulator::setDeltaHeading(double rad) { m_control.setHeading(m_odometry.phi + rad); }
+bool Simulator::accepted(const std::string& why)
+{
+    if (why.empty())
+    {
+        return true;
+    }
+    event(robot::RobotEventKind::CommandRefused, why);  // dropped: the previous command stands
+    return false;
+}
+
+void Simulator::setVelocity(double mps)
+{
+    if (accepted(robot::refusal("setVelocity", {mps})))
+    {
+        m_control.setVelocity(mps);
+    }
+}
+void Simulator::move(double distance_m)
+{
+    if (accepted(robot::refusal("move", {distance_m})))
+    {
+        m_control.move(distance_m, m_odometry);
+    }
+}
+void Simulator::setRotationalVelocity(double radps)
+{
+    if (accepted(robot::refusal("setRotationalVelocity", {radps})))
+    {
+        m_control.setRotationalVelocity(radps);
+    }
+}
+void Simulator::setHeading(double rad)
+{
+    if (accepted(robot::refusal("setHeading", {rad})))
+    {
+        m_control.setHeading(rad);
+    }
+}
+void Simulator::setDeltaHeading(double rad)
+{
+    if (accepted(robot::refusal("setDeltaHeading", {rad})))
+    {
+        m_control.setHeading(m_odometry.phi + mrpt::math::wrapToPi(rad));
+    }
+}
 void Simulator::setWheelVelocities(double left_mps, double right_mps)
 {
-    m_control.setWheelVelocities(left_mps, right_mps);
+    if (accepted(robot::refusal("setWheelVelocities", {left_mps, right_mps})))
+    {
+        m_control.setWheelVelocities(left_mps, right_mps);
+    }
 }
 void Simulator::stop() { m_control.stop(); }
 void Simulator::emergencyStop() { m_control.emergencyStop(); }
 
 void Simulator::setLimits(const robot::MotionLimits& limits)
 {
+    if (!accepted(robot::refusal("setLimits", {limits.max_velocity, limits.max_rotational_velocity,
+                                               limits.acceleration, limits.deceleration,
+                                               limits.rotational_acceleration, limits.rotational_deceleration})))
+    {
+        return;
+    }
     // what the motors can do: speeds up to the top ones, accelerations that do stop the robot
     robot::MotionLimits l = limits;
-    const auto sane = [](double v, double lo, double hi) { return std::isfinite(v) ? std::clamp(v, lo, hi) : hi; };
-    l.max_velocity = sane(l.max_velocity, 0.0, dx::kTopVelocity);
-    l.max_rotational_velocity = sane(l.max_rotational_velocity, 0.0, dx::kTopRotationalVelocity);
-    l.acceleration = sane(l.acceleration, 0.01, 10.0);
-    l.deceleration = sane(l.deceleration, 0.01, 10.0);
-    l.rotational_acceleration = sane(l.rotational_acceleration, 0.01, 50.0);
-    l.rotational_deceleration = sane(l.rotational_deceleration, 0.01, 50.0);
+    l.max_velocity = std::clamp(l.max_velocity, 0.0, dx::kTopVelocity);
+    l.max_rotational_velocity = std::clamp(l.max_rotational_velocity, 0.0, dx::kTopRotationalVelocity);
+    l.acceleration = std::clamp(l.acceleration, 0.01, 10.0);
+    l.deceleration = std::clamp(l.deceleration, 0.01, 10.0);
+    l.rotational_acceleration = std::clamp(l.rotational_acceleration, 0.01, 50.0);
+    l.rotational_deceleration = std::clamp(l.rotational_deceleration, 0.01, 50.0);
     m_control.setLimits(l);
 }
 
@@ -159,11 +207,40 @@ void Simulator::enableSonars(bool on)
     m_sonarsOn = on;
 }
 
-void Simulator::resetOdometry(const TPose2D& pose) { m_odometry = pose; }
+void Simulator::resetOdometry(const TPose2D& pose)
+{
+    if (accepted(robot::refusal("resetOdometry", pose)))
+    {
+        m_odometry = {pose.x, pose.y, mrpt::math::wrapToPi(pose.phi)};
+    }
+}
+
+bool Simulator::placeAt(const TPose2D& pose)
+{
+    if (!accepted(robot::refusal("placeAt", pose)))
+    {
+        return false;
+    }
+    const TPose2D p(pose.x, pose.y, mrpt::math::wrapToPi(pose.phi));
+    if (bodyCollides(p))
+    {
+        return false;  // (not refused: a place it does not fit, which the caller may well try)
+    }
+    setGroundTruth(p);
+    m_bumpers = {};
+    m_stalled = false;
+    return true;
+}
 
 const TPose2D& Simulator::groundTruth() const { return m_vehicle->getCurrentGTPose(); }
 
-void Simulator::setGroundTruth(const TPose2D& pose) { m_vehicle->setCurrentGTPose(pose); }
+void Simulator::setGroundTruth(const TPose2D& pose)
+{
+    if (accepted(robot::refusal("setGroundTruth", pose)))
+    {
+        m_vehicle->setCurrentGTPose({pose.x, pose.y, mrpt::math::wrapToPi(pose.phi)});
+    }
+}
 
 bool Simulator::moveObject(const std::string& name, const TPose2D& pose)
 {

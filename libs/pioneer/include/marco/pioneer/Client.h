@@ -8,6 +8,10 @@
 // differences, so wrapping does not matter), in a frame resetOdometry() places: the reset
 // is done here, not on the robot, so its own position commands keep working.
 // Time: SIPs come every cycle of robot time, so the robot clock is their count × the cycle.
+// A simulator (MobileSim, marco-sim: CONFIG's serial number "SIM") is asked for its SIMSTAT
+// before every SIP, which gives RobotState::ground_truth (mm and whole degrees, in the
+// simulator's world frame), and placeAt() sends it SIM_SET_POSE. Bad command arguments are
+// refused as Robot.h says, before anything is converted to the protocol's 16-bit integers.
 #pragma once
 
 #include <marco/pioneer/ByteStream.h>
@@ -52,6 +56,8 @@ public:
     void enableMotors(bool on) override;
     void enableSonars(bool on) override;
     void resetOdometry(const mrpt::math::TPose2D& pose = {}) override;
+    /** A simulator only (SIM_SET_POSE, in mm and whole degrees); false for a real robot. */
+    bool placeAt(const mrpt::math::TPose2D& pose) override;
     robot::RobotState update(double dt) override;
     robot::RobotState state() const override { return m_state; }
     std::vector<robot::RobotEvent> takeEvents() override;
@@ -59,6 +65,9 @@ public:
     /** Sends ENABLE 0 and CLOSE and closes the link, for good (update() will not reopen it). */
     void disconnect();
     const Identity& identity() const { return m_identity; }
+    /** Whether the robot is a simulator: its CONFIG reply's serial number is "SIM", as
+     *  MobileSim's and marco-sim's are. Known once connected. */
+    bool isSimulator() const { return m_simulator; }
     const ParseStats& parseStats() const { return m_parser.stats(); }
     std::uint64_t sipsReceived() const { return m_sips; }
     std::uint64_t connections() const { return m_connections; }
@@ -72,6 +81,8 @@ private:
     void lose(const std::string& why);
     void startSync();
     void event(robot::RobotEventKind kind, std::string message);
+    /** True when `why` is empty, else a CommandRefused event. */
+    bool accepted(const std::string& why);
     double now() const;
 
     std::unique_ptr<ByteStream> m_stream;
@@ -93,6 +104,8 @@ private:
     mrpt::math::TPose2D m_frame;          //!< our odometric frame = m_frame ⊕ robot's
     double m_cycle{0.1};
     int m_syncTries{0};
+    bool m_haveConfig{false}, m_simulator{false};
+    int m_openingSips{0};
     std::uint64_t m_sips{0}, m_connections{0};
 };
 

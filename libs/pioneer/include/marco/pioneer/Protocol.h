@@ -21,13 +21,14 @@ constexpr std::uint8_t SYNC0 = 0, SYNC1 = 1, SYNC2 = 2;
 constexpr std::uint8_t PULSE = 0, OPEN = 1, CLOSE = 2, POLLING = 3, ENABLE = 4, SETA = 5, SETV = 6, SETO = 7,
                        MOVE = 8, ROTATE = 9, SETRV = 10, VEL = 11, HEAD = 12, DHEAD = 13, SAY = 15, CONFIG = 18,
                        ENCODER = 19, RVEL = 21, SETRA = 23, SONAR = 28, STOP = 29, VEL2 = 32, BUMPSTALL = 44,
-                       ESTOP = 55, BATTERYINFO = 62, SIM_SET_POSE = 224, SIM_RESET = 225;
+                       ESTOP = 55, BATTERYINFO = 62, SIM_SET_POSE = 224, SIM_RESET = 225,
+                       SIM_STAT = 237;
 }  // namespace cmd
 
 /** Packet ids (server -> client). */
 namespace sip
 {
-constexpr std::uint8_t STANDARD = 0x32, STANDARD_MOVING = 0x33, CONFIG = 0x20;
+constexpr std::uint8_t STANDARD = 0x32, STANDARD_MOVING = 0x33, CONFIG = 0x20, SIMSTAT = 0x62;
 }
 
 /** What the raw numbers of a SIP mean for a robot subtype (the client multiplies). */
@@ -100,5 +101,35 @@ struct ConfigReply
 };
 Packet encodeConfig(const ConfigReply& c);
 std::optional<ConfigReply> decodeConfig(const Packet& p);
+
+/** The serial number MobileSim (and marco-sim) put in the CONFIG reply: a client tells a
+ *  simulator from a real robot by it, as MobileSim's manual suggests. */
+constexpr const char* kSimulatorSerial = "SIM";
+
+/** MobileSim's simulator commands and packets, as its manual and ARIA's ArCommands define
+ *  them. SIM_SET_POSE (224): a type byte (ignored), then the true pose as three 4-byte
+ *  integers, x and y in mm and the heading in degrees; the odometry does not change.
+ *  SIM_STAT (237): none or 1 asks for one SIMSTAT packet, 2 for one before every SIP, 0 stops.
+ *  SIMSTAT (0x62): two reserved bytes, 4 bytes of flags (bit 0: a map), the simulated, real and
+ *  last measured loop intervals (ms, 2 bytes each), the true x, y, z (mm) and heading (degrees),
+ *  4 bytes each, then geographic position and odometry error fields (sent as zeros). */
+struct SimPose
+{
+    std::int32_t x_mm{0}, y_mm{0}, theta_deg{0};
+};
+Packet simSetPose(const SimPose& pose);
+/** nullopt when not SIM_SET_POSE or cut short. */
+std::optional<SimPose> parseSimSetPose(const Packet& p);
+
+struct SimStat
+{
+    std::uint32_t flags{1};
+    unsigned sim_interval_ms{10}, real_interval_ms{10}, last_interval_ms{10};
+    SimPose truth;  //!< the robot's true pose
+    std::int32_t z_mm{0};
+};
+Packet encodeSimStat(const SimStat& s);
+/** nullopt when not a SIMSTAT packet or cut short before the true pose. */
+std::optional<SimStat> decodeSimStat(const Packet& p);
 
 }  // namespace marco::pioneer

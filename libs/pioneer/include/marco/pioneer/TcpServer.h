@@ -6,6 +6,7 @@
 
 #include <marco/pioneer/ServerSession.h>
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -25,8 +26,9 @@ public:
               const ServerParams& params = {});
     ~TcpServer();
 
-    /** Accepts a client when none is connected, and takes what the client sent, waiting at
-     *  most wait_s for it; `now` is the robot's time. */
+    /** Accepts a client when none is connected, and takes what the client sent (at most
+     *  ServerParams::max_read_per_poll bytes), waiting at most wait_s for it; `now` is the
+     *  robot's time. */
     void poll(double wait_s, double now);
     /** The robot's time: SIPs and the watchdog; sends what is due. */
     void tick(double now);
@@ -35,6 +37,10 @@ public:
     /** The current client's session (nullptr between clients). */
     const ServerSession* session() const { return m_session.get(); }
     std::uint64_t clientsServed() const { return m_clients; }
+    /** Clients whose session ended because they flooded it with bytes that are no packets. */
+    std::uint64_t clientsFlooding() const { return m_floods; }
+    /** Told when a client is dropped, and why. */
+    void setLog(std::function<void(const std::string&)> log) { m_log = std::move(log); }
     /** Every bad frame of every session so far. */
     ParseStats totalParseStats() const;
     unsigned short port() const { return m_port; }
@@ -50,7 +56,8 @@ private:
     std::unique_ptr<detail::TcpConnection> m_client;
     std::unique_ptr<ServerSession> m_session;
     ParseStats m_pastStats;
-    std::uint64_t m_clients{0};
+    std::uint64_t m_clients{0}, m_floods{0};
+    std::function<void(const std::string&)> m_log;
 };
 
 }  // namespace marco::pioneer

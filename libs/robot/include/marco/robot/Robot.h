@@ -3,11 +3,19 @@
 // [SPEC 1, 4]. SI units throughout (m, rad, s); the Pioneer backends convert to mm and degrees
 // at their boundary. Time is the robot's own clock and only moves in update(), so a simulated
 // robot runs as fast as the caller steps it and tests never sleep.
+//
+// Bad command arguments (one rule for every implementation): commands never throw. A number
+// that is not finite, or a pose beyond kMaxCoordinate, is refused: the command is dropped (the
+// previous one on its channel stands) and a RobotEvent of kind CommandRefused names the command
+// and the value. Finite values beyond what the robot can do are clamped to its limits (speeds,
+// accelerations) or wrapped (headings); a distance a Pioneer cannot be sent in one MOVE
+// (±32.767 m) is refused. So nothing a caller or the network says puts NaN into a pose.
 #pragma once
 
 #include <mrpt/math/TPose2D.h>
 
 #include <cstdint>
+#include <initializer_list>
 #include <optional>
 #include <string>
 #include <vector>
@@ -90,8 +98,18 @@ enum class RobotEventKind
     MotorsEnabled,
     MotorsDisabled,
     LowBattery,
-    ProtocolError  //!< bad bytes from the link: counted and dropped
+    ProtocolError,  //!< bad bytes from the link: counted and dropped
+    CommandRefused  //!< a command with an argument that is not finite or out of range: dropped
 };
+
+/** m: poses (odometry, placement) farther than this (1000 km) from the origin are refused. */
+constexpr double kMaxCoordinate = 1e6;
+
+/** Why a command with these arguments is refused: "" when all are finite numbers, else the
+ *  command and its values ("setVelocity(nan)"). */
+std::string refusal(const std::string& command, std::initializer_list<double> values);
+/** As refusal(), for a pose: also refused beyond kMaxCoordinate. */
+std::string refusal(const std::string& command, const mrpt::math::TPose2D& pose);
 
 std::string eventKindName(RobotEventKind k);
 
@@ -129,6 +147,16 @@ public:
     virtual void enableMotors(bool on) = 0;
     virtual void enableSonars(bool on) = 0;
     virtual void resetOdometry(const mrpt::math::TPose2D& pose = {}) = 0;
+    /** Puts a simulated robot at `pose` in the world's frame, as one picks it up and sets it
+     *  down: the odometry does not notice (MobileSim's SIM_SET_POSE). False when it cannot be
+     *  placed: a real robot or a replay (the default), or a pose refused or where the robot's
+     *  body does not fit. Over the network the placement takes a round trip: state()'s
+     *  ground_truth shows the robot there once the simulator has done it. */
+    virtual bool placeAt(const mrpt::math::TPose2D& pose)
+    {
+        (void)pose;
+        return false;
+    }
 
     /** Lets time pass: a simulator advances dt seconds; a connection handles what has
      *  arrived, waiting at most dt seconds for it; a replay plays dt seconds of its log.

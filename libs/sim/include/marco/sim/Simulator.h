@@ -57,6 +57,8 @@ public:
     void enableMotors(bool on) override;
     void enableSonars(bool on) override;
     void resetOdometry(const mrpt::math::TPose2D& pose = {}) override;
+    /** The robot's true pose, where its body fits (the odometry does not notice). */
+    bool placeAt(const mrpt::math::TPose2D& pose) override;
     robot::RobotState update(double dt) override;
     robot::RobotState state() const override;
     std::vector<robot::RobotEvent> takeEvents() override;
@@ -83,6 +85,8 @@ private:
     /** Contact points of the body at `pose` with obstacle cells, in the robot's frame. */
     std::vector<mrpt::math::TPoint2D> contacts(const mrpt::math::TPose2D& pose, bool first_only) const;
     void event(robot::RobotEventKind kind, std::string message);
+    /** True when `why` is empty, else a CommandRefused event. */
+    bool accepted(const std::string& why);
 
     map::World m_world;
     SimParams m_params;

@@ -12,3 +12,14 @@ target_compile_definitions(marco_cli_tests PRIVATE
   MARCO_MRPT_DATASETS_DIR="/usr/share/mrpt/datasets")
 add_dependencies(marco_cli_tests marco marco-sim)
 gtest_discover_tests(marco_cli_tests DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+# Missions over the Pioneer protocol against marco-sim on loopback.
+add_executable(marco_pioneer_cli_tests cli/PioneerCli_test.cpp)
+target_link_libraries(marco_pioneer_cli_tests PRIVATE GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
+                      marco_warnings)
+target_compile_definitions(marco_pioneer_cli_tests PRIVATE
+  MARCO_BIN="$<TARGET_FILE:marco>"
+  MARCO_SIM_BIN="$<TARGET_FILE:marco-sim>"
+  MARCO_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps")
+add_dependencies(marco_pioneer_cli_tests marco marco-sim)
+gtest_discover_tests(marco_pioneer_cli_tests DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -72,6 +72,10 @@ int main(int argc, char** argv)
                                          1.0, "X", cmd);
         TCLAP::ValueArg<double> durationArg("", "duration", "Stop after this many simulated seconds (default: run)",
                                             false, 0.0, "S", cmd);
+        TCLAP::SwitchArg asRobotArg("", "as-robot",
+                                    "Answer as a real robot: no simulator commands (SIM_SET_POSE, SIM_STAT) and no "
+                                    "simulator's CONFIG serial, to try a client's real-robot path",
+                                    cmd, false);
         cmd.parse(argc, argv);
 
         const int robots = robotsArg.getValue();
@@ -115,6 +119,7 @@ int main(int argc, char** argv)
             sp.watchdog *= speedArg.getValue();
             sp.client_timeout *= speedArg.getValue();
             sp.frame_timeout *= speedArg.getValue();
+            sp.simulator = !asRobotArg.getValue();
             sp.sim_interval_ms = static_cast<unsigned>(std::lround(params.step_ms));
             sp.real_interval_ms = static_cast<unsigned>(std::lround(params.step_ms / speedArg.getValue()));
             servers.push_back(std::make_unique<pioneer::TcpServer>(

@@ -451,8 +451,9 @@ TEST_F(MarcoCli, RunsAMissionAndExitsByItsOutcome)
 
 TEST_F(MarcoCli, RunsAMissionOnARobotOverThePioneerProtocol)
 {
-    // marco-sim serves the robot on loopback (and stops by itself); the mission drives it for
-    // 2 s of the robot's clock with constant velocity, on the odometry
+    // marco-sim serves the robot on loopback (and stops by itself); the mission puts it at its
+    // start (marco-sim's own is 1000 1000 90) and drives it for 2 s of the robot's clock with
+    // constant velocity, measured on its true pose
     const std::string sim = std::string(MARCO_SIM_BIN) + " --map " + kOffice + " --port 28141 --duration 15 >" +
                             tmp("sim.txt") + " 2>&1 &";
     ASSERT_EQ(std::system(sim.c_str()), 0);
@@ -463,7 +464,9 @@ TEST_F(MarcoCli, RunsAMissionOnARobotOverThePioneerProtocol)
     ASSERT_EQ(r.code, 0) << r.out << r.err;
     EXPECT_NE(r.out.find("connected to MARCO"), std::string::npos) << r.out;
     const auto report = nlohmann::json::parse(slurp(tmp("tcp.json")));
-    EXPECT_EQ(report["poses"], "odometry");
+    EXPECT_EQ(report["poses"], "ground_truth");
+    EXPECT_NEAR(report["trajectory"][0][1].get<double>(), 1000, 20) << "from the start asked for";
+    EXPECT_NEAR(report["trajectory"][0][3].get<double>(), 0, 1.5) << "facing the way asked for";
     const double x = report["final_pose"][0].get<double>();
     EXPECT_GT(x, 1150) << "it drove on: 200 mm/s for 2 s of the robot's clock from x = 1000 mm";
     EXPECT_LT(x, 1450);

@@ -107,8 +107,13 @@ void ServerSession::handle(const Packet& p, double now)
 
 void ServerSession::execute(const Packet& p)
 {
-    if (p.id == cmd::SIM_SET_POSE && m_params.simulator)
+    if (p.id == cmd::SIM_SET_POSE)
     {
+        if (!m_params.simulator)
+        {
+            ++m_ignoredCommands;  // not a simulator: as a real robot would
+            return;
+        }
         // (its own argument layout: a type byte and three 4-byte integers)
         const auto pose = parseSimSetPose(p);
         const mrpt::math::TPose2D where = pose ? mrpt::math::TPose2D(pose->x_mm / 1000.0, pose->y_mm / 1000.0,

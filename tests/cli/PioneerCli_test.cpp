@@ -191,3 +191,13 @@ TEST_F(PioneerCli, AClientFloodingGarbageDoesNotKeepTheNextFromItsMission)
     EXPECT_EQ(r["poses"], "ground_truth");
     EXPECT_GT(r["final_pose"][0].get<double>(), 1150) << "it drove: 200 mm/s for 2 s from x = 1000 mm";
 }
+
+TEST_F(PioneerCli, AStartTheSimulatedRobotDoesNotFitAtIsBadInputNamingTheKey)
+{
+    startSim(28145);
+    std::string out;
+    // (inside the cabinet at 750..1200, 3400..4200)
+    EXPECT_EQ(runMission("inside", 28145, "start = 1000 3800 0\ngoals = 2000 2000\n", &out), 2) << out;
+    EXPECT_NE(out.find("inside.ini:5: [mission] start: the simulator"), std::string::npos) << out;
+    EXPECT_FALSE(fs::exists(tmp("inside.json"))) << "nothing run, nothing written";
+}

@@ -44,14 +44,12 @@ robot::RobotState awaitPlacement(robot::Robot& robot, const TPose2D& at, double 
                std::abs(mrpt::math::wrapToPi(s.ground_truth->phi - at.phi)) < mrpt::DEG2RAD(1.0);
     };
     robot::RobotState s = robot.update(dt);
-    for (int k = 0; !there(s) && s.connection == robot::ConnectionState::Connected && k < 1000; ++k)
+    const double asked = s.time;
+    for (int k = 0; !there(s) && s.connection == robot::ConnectionState::Connected && s.time - asked < kPlaceTimeout &&
+                    k < 1000;
+         ++k)
     {
-        const double t = s.time;
         s = robot.update(dt);
-        if (s.time - t > kPlaceTimeout)
-        {
-            break;
-        }
     }
     return there(s) ? s : robot::RobotState{};
 }

@@ -64,7 +64,9 @@ struct RobotState
     bool motors_enabled{false};
     bool sonars_enabled{false};
     ConnectionState connection{ConnectionState::Disconnected};
-    std::optional<mrpt::math::TPose2D> ground_truth;  //!< simulators only: where it really is
+    /** Simulators only: where it really is, in the world's frame (in process, or from a
+     *  simulator's SIMSTAT over the Pioneer protocol). */
+    std::optional<mrpt::math::TPose2D> ground_truth;
 };
 
 /** Speed and acceleration limits the robot's own controller applies (SI). */

@@ -21,6 +21,10 @@ constexpr int kOpeningSips = 3;
 
 int rounded(double v) { return static_cast<int>(std::lround(v)); }
 
+/** A command's integer argument: finite values are clamped to the protocol's 16 bits before
+ *  they are rounded (a double beyond an int's range cannot be converted). */
+int toArgument(double v) { return rounded(std::clamp(v, -32767.0, 32767.0)); }
+
 /** The difference of two 15-bit wrapping positions. */
 int wrapDelta(unsigned now, unsigned before)
 {
@@ -165,13 +169,6 @@ bool Client::accepted(const std::string& why)
     event(robot::RobotEventKind::CommandRefused, why);  // dropped: the previous command stands
     return false;
 }
-
-namespace
-{
-/** A command's integer argument: finite values are clamped to the protocol's 16 bits before
- *  they are rounded (a double beyond an int's range cannot be converted). */
-int toArgument(double v) { return rounded(std::clamp(v, -32767.0, 32767.0)); }
-}  // namespace
 
 void Client::setVelocity(double mps)
 {

@@ -4,6 +4,8 @@
 // answers as a real one is measured on its odometry and the report says so; a client flooding
 // garbage does not keep the next one from its mission. No timing is asserted: waits only bound
 // a failure.
+#include "CliTest.h"
+
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -29,14 +31,6 @@ namespace
 {
 const std::string kOffice = std::string(MARCO_MAPS_DIR) + "/office/office.map";
 
-std::string slurp(const fs::path& p)
-{
-    std::ifstream f(p);
-    std::stringstream s;
-    s << f.rdbuf();
-    return s.str();
-}
-
 int connectTo(unsigned short port)
 {
     const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
@@ -55,28 +49,19 @@ int connectTo(unsigned short port)
     return -1;
 }
 
-class PioneerCli : public ::testing::Test
+class PioneerCli : public CliTest
 {
 protected:
-    fs::path dir;
     pid_t simPid{-1};
 
-    void SetUp() override
-    {
-        dir = fs::path(::testing::TempDir()) /
-              (std::string("marco_pcli_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir);
-        fs::create_directories(dir);
-    }
     void TearDown() override
     {
         if (simPid > 0)
         {
             ::kill(simPid, SIGTERM);  // (the one this test started)
         }
-        fs::remove_all(dir);
+        CliTest::TearDown();
     }
-    std::string tmp(const std::string& name) const { return (dir / name).string(); }
 
     /** marco-sim in the background on `port`, for at most 60 s of its own. */
     void startSim(unsigned short port, const std::string& extra = "")

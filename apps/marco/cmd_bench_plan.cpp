@@ -11,11 +11,14 @@
 #include <marco/map/Rasterizer.h>
 #include <marco/planner/Planner.h>
 #include <marco/planner/ShortestPath.h>
+#include <marco/planner/SyntheticBuilding.h>
 #include <mrpt/config/CConfigFileMemory.h>
 
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <fstream>
+#include <malloc.h>
 #include <iomanip>
 #include <iostream>
 #include <random>
@@ -130,6 +133,100 @@ std::string fixed(double v, int digits = 2)
     s << std::fixed << std::setprecision(digits) << v;
     return s.str();
 }
+
+/** A field of /proc/self/status in MB (VmHWM: peak resident memory, VmRSS: now), or -1. */
+double statusMb(const std::string& field)
+{
+    std::ifstream in("/proc/self/status");
+    std::string line;
+    while (std::getline(in, line))
+    {
+        if (line.rfind(field + ":", 0) == 0)
+        {
+            return std::stod(line.substr(field.size() + 1)) / 1024.0;
+        }
+    }
+    return -1;
+}
+
+/** Starts a new peak: freed memory back to the system, and the peak reset to what is resident
+ *  now (Linux's clear_refs; false where it is not allowed). */
+bool resetPeakMemory()
+{
+    malloc_trim(0);
+    std::ofstream f("/proc/self/clear_refs");
+    f << "5";
+    f.flush();
+    return static_cast<bool>(f);
+}
+
+/** The big-map figures, as `marco plan` runs at its default settings: load (or generate),
+ *  rasterise, prepare, then queries between far-apart points, every path checked with the
+ *  reference swept-area check. */
+void bigMapFigures(std::ostream& o, int seeds)
+{
+    o << "\nbig maps at marco plan's default settings (peak = resident memory of load, raster and "
+         "preparation):\n";
+    o << std::left << std::setw(12) << "map" << std::right << std::setw(10) << "cells" << std::setw(8) << "cell mm"
+      << std::setw(10) << "prep ms" << std::setw(9) << "peak MB" << std::setw(10) << "query ms" << std::setw(10)
+      << "length m" << std::setw(8) << "found" << std::setw(10) << "ref ok" << "\n";
+    for (const std::string& name : std::vector<std::string>{"building", "malaga"})
+    {
+        const bool peakReset = resetPeakMemory();
+        const auto t0 = Clock::now();
+        map::World w;
+        if (name == "building")
+        {
+            w = planner::syntheticBuilding();
+        }
+        else
+        {
+            core::Diagnostics warnings;
+            w = map::loadMapOrThrow(std::string(MARCO_MRPT_DATASETS_DIR) + "/2006-MalagaCampus.gridmap.gz", {},
+                                    warnings);
+        }
+        planner::Planner planner(std::make_shared<mrpt::maps::COccupancyGridMap2D>(map::rasterize(w).grid));
+        w = map::World{};
+        const double loadMs = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+        const planner::PlannerParams params;
+        double prepareMs = 0;
+        const planner::CollisionMap& cm = planner.prepared(params, &prepareMs);
+        const double peak = statusMb("VmHWM");
+        const auto queries = farQueries(cm, 3, 20.0);
+        std::vector<double> ms, lengths;
+        int found = 0, referenceOk = 0, runs = 0;
+        for (const Query& q : queries)
+        {
+            for (int s = 1; s <= seeds; ++s)
+            {
+                planner::PlannerParams p = params;
+                p.roadmap.seed = static_cast<std::uint64_t>(s);
+                const planner::PlanResult r = planner.plan(q.start, q.goal, p);
+                ++runs;
+                ms.push_back(r.time_ms.total);
+                if (!r.found())
+                {
+                    continue;
+                }
+                ++found;
+                lengths.push_back(r.smoothed_length);
+                bool ok = true;
+                for (std::size_t k = 1; k < r.smoothed_path.size() && ok; ++k)
+                {
+                    ok = cm.segmentFreeReference(r.smoothed_path[k - 1], r.smoothed_path[k]);
+                }
+                referenceOk += ok;
+            }
+        }
+        o << std::left << std::setw(12) << name << std::right << std::setw(10)
+          << (std::to_string(cm.frame().nx) + "x" + std::to_string(cm.frame().ny)) << std::setw(8)
+          << fixed(m2mm(cm.frame().res), 0) << std::setw(10) << fixed(prepareMs, 1) << std::setw(9)
+          << (peakReset ? fixed(peak, 0) : "-") << std::setw(10) << fixed(median(ms), 2) << std::setw(10)
+          << fixed(median(lengths), 2) << std::setw(8) << (std::to_string(found) + "/" + std::to_string(runs))
+          << std::setw(10) << (std::to_string(referenceOk) + "/" + std::to_string(found)) << "   (load + raster "
+          << fixed(loadMs, 0) << " ms)\n";
+    }
+}
 }  // namespace
 
 int benchPlan(const Invocation& inv)
@@ -144,7 +241,7 @@ int benchPlan(const Invocation& inv)
                            ' ', MARCO_VERSION);
         TCLAP::ValueArg<int> seeds("", "seeds", "Runs per query (default 20)", false, 20, "N", cmd);
         TCLAP::ValueArg<std::string> only("", "maps", "Comma-separated subset of: office, corridor, "
-                                          "table_legs, aria_lab, ros_two_rooms, door40, malaga",
+                                          "table_legs, aria_lab, ros_two_rooms, door40, malaga, big",
                                           false, "", "LIST", cmd);
         TCLAP::ValueArg<std::string> mapsDir("", "maps-dir", "Folder of the sample maps", false,
                                              MARCO_MAPS_DIR, "DIR", cmd);
@@ -154,10 +251,18 @@ int benchPlan(const Invocation& inv)
                                     false, 1000000, "N", cmd);
         TCLAP::ValueArg<std::string> config("", "config", "Planner INI for our planner (see config/planner.ini)",
                                              false, "", "FILE.ini", cmd);
+        TCLAP::ValueArg<std::string> writeBuilding("", "write-building",
+                                                   "Write the generated building (the big map) as an ARIA "
+                                                   "map to FILE.map and stop", false, "", "FILE.map", cmd);
         int code = kOk;
         if (!parse(cmd, inv, code))
         {
             return code;
+        }
+        if (writeBuilding.isSet())
+        {
+            core::writeFile(writeBuilding.getValue(), planner::toAriaMapText(planner::syntheticBuilding()));
+            return kOk;
         }
         if (seeds.getValue() < 1 || checks.getValue() < 1)
         {
@@ -211,6 +316,12 @@ int benchPlan(const Invocation& inv)
 
         bench::seedOmpl(1);
         auto& o = inv.out;
+        if (wanted("big"))
+        {
+            // first, while the process is small: peak memory is then the big maps' own
+            bigMapFigures(o, std::min(seeds.getValue(), 5));
+            o << "\n";
+        }
         o << "marco bench plan: " << seeds.getValue() << " seeds per query; safety radius "
           << defaults.robot.safety_radius_mm << " mm; lengths are % over the any-angle reference\n\n";
         o << std::left << std::setw(15) << "map" << std::setw(3) << "q" << std::right << std::setw(8)

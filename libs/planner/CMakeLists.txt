@@ -3,6 +3,7 @@
 marco_add_library(planner
   SOURCES src/PlannerParams.cpp src/CollisionMap.cpp src/Passages.cpp src/MedialAxis.cpp src/Roadmap.cpp
           src/GraphSearch.cpp src/PathPost.cpp src/Planner.cpp src/ShortestPath.cpp
+          src/SyntheticBuilding.cpp
   PUBLIC_DEPS marco::map marco::core mrpt::maps
   PRIVATE_DEPS opencv_core opencv_imgproc)
 target_include_directories(marco_planner SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -22,7 +22,8 @@ MapOptions::MapOptions(TCLAP::CmdLine& cmd, bool with_resolution, const std::str
     if (with_resolution)
     {
         m_resolution = std::make_unique<TCLAP::ValueArg<double>>(
-            "", "resolution", "Cell size of the occupancy grid, mm (default 10)", false, 0.0, "MM",
+            "", "resolution", "Cell size of the occupancy grid, mm (default 10; vector maps over 4 million cells get a "
+            "coarser whole multiple; grid maps keep their own)", false, 0.0, "MM",
             cmd);
     }
 }
@@ -48,6 +49,7 @@ void MapOptions::resolve(const Invocation& inv)
     {
         m_raster.resolution_mm = m_resolution->getValue();
         m_raster.native_resolution = false;
+        m_raster.auto_resolution_cells = 0;  // the cell size asked for
         try
         {
             m_raster.validate();

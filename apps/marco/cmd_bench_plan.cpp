@@ -18,6 +18,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <ctime>
 #include <malloc.h>
 #include <iomanip>
 #include <iostream>
@@ -149,6 +150,14 @@ double statusMb(const std::string& field)
     return -1;
 }
 
+/** CPU time of the whole process (every thread), ms: on a busy machine, what the work cost. */
+double cpuMs()
+{
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+}
+
 /** Starts a new peak: freed memory back to the system, and the peak reset to what is resident
  *  now (Linux's clear_refs; false where it is not allowed). */
 bool resetPeakMemory()
@@ -165,10 +174,12 @@ bool resetPeakMemory()
  *  reference swept-area check. */
 void bigMapFigures(std::ostream& o, int seeds)
 {
-    o << "\nbig maps at marco plan's default settings (peak = resident memory of load, raster and "
-         "preparation):\n";
+    o << "\nbig maps at marco plan's default settings (cpu: the preparation's CPU time; peak: resident "
+         "memory of load, raster and preparation; est: resident before preparing + the planner's "
+         "estimate):\n";
     o << std::left << std::setw(12) << "map" << std::right << std::setw(10) << "cells" << std::setw(8) << "cell mm"
-      << std::setw(10) << "prep ms" << std::setw(9) << "peak MB" << std::setw(10) << "query ms" << std::setw(10)
+      << std::setw(10) << "prep ms" << std::setw(9) << "cpu ms" << std::setw(9) << "peak MB" << std::setw(8)
+      << "est MB" << std::setw(10) << "query ms" << std::setw(10)
       << "length m" << std::setw(8) << "found" << std::setw(10) << "ref ok" << "\n";
     for (const std::string& name : std::vector<std::string>{"building", "malaga"})
     {
@@ -190,8 +201,11 @@ void bigMapFigures(std::ostream& o, int seeds)
         const double loadMs = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
         const planner::PlannerParams params;
         double prepareMs = 0;
+        const double rss = statusMb("VmRSS"), cpu0 = cpuMs();
         const planner::CollisionMap& cm = planner.prepared(params, &prepareMs);
+        const double cpu = cpuMs() - cpu0;
         const double peak = statusMb("VmHWM");
+        const double estimate = rss + planner::preparationBytes(cm.frame().nx, cm.frame().ny) / 1048576.0;
         const auto queries = farQueries(cm, 3, 20.0);
         std::vector<double> ms, lengths;
         int found = 0, referenceOk = 0, runs = 0;
@@ -220,8 +234,8 @@ void bigMapFigures(std::ostream& o, int seeds)
         }
         o << std::left << std::setw(12) << name << std::right << std::setw(10)
           << (std::to_string(cm.frame().nx) + "x" + std::to_string(cm.frame().ny)) << std::setw(8)
-          << fixed(m2mm(cm.frame().res), 0) << std::setw(10) << fixed(prepareMs, 1) << std::setw(9)
-          << (peakReset ? fixed(peak, 0) : "-") << std::setw(10) << fixed(median(ms), 2) << std::setw(10)
+          << fixed(m2mm(cm.frame().res), 0) << std::setw(10) << fixed(prepareMs, 1) << std::setw(9) << fixed(cpu, 1)
+          << std::setw(9) << (peakReset ? fixed(peak, 0) : "-") << std::setw(8) << fixed(estimate, 0) << std::setw(10) << fixed(median(ms), 2) << std::setw(10)
           << fixed(median(lengths), 2) << std::setw(8) << (std::to_string(found) + "/" + std::to_string(runs))
           << std::setw(10) << (std::to_string(referenceOk) + "/" + std::to_string(found)) << "   (load + raster "
           << fixed(loadMs, 0) << " ms)\n";

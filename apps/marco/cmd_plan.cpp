@@ -62,6 +62,7 @@ nlohmann::ordered_json planJson(const planner::PlanResult& r)
     j["link_checks"] = r.link_checks;
     j["smoothing_repairs"] = r.smoothing_repairs;
     j["warnings"] = r.warnings;
+    j["notes"] = r.notes;
     return j;
 }
 }  // namespace
@@ -154,6 +155,10 @@ int plan(const Invocation& inv)
             {
                 o << "warning: " << wmsg << "\n";
             }
+            for (const auto& note : r.notes)
+            {
+                o << "note: " << note << "\n";
+            }
             if (r.found())
             {
                 o << "length: search " << core::formatNumber(m2mm(r.search_length), 0) << " mm, pruned "
@@ -163,7 +168,8 @@ int plan(const Invocation& inv)
             o << "roadmap: " << r.roadmap.nodes.size() << " nodes, " << r.roadmap.edges.size()
               << " links (" << r.link_checks << " checked); " << r.connection_checks
               << " connection checks in all\n";
-            o << "time: prepare " << core::formatNumber(r.time_ms.prepare, 2) << " ms (cached), total "
+            o << "time: prepare " << core::formatNumber(r.time_ms.prepare, 2)
+              << (r.time_ms.prepare_cached ? " ms (cached), total " : " ms, total ")
               << core::formatNumber(r.time_ms.total, 2) << " ms (roadmap "
               << core::formatNumber(r.time_ms.roadmap, 2) << ", search "
               << core::formatNumber(r.time_ms.search, 2) << ", prune "

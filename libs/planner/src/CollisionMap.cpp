@@ -1,14 +1,29 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <marco/planner/CollisionMap.h>
 
+#include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
 namespace marco::planner
 {
+namespace
+{
+/** Every so many rows, long loops ask whether to stop. */
+constexpr int kRowsPerCheck = 256;
+
+void checkCancel(const core::Progress& progress, int row)
+{
+    if (row % kRowsPerCheck == 0 && progress.cancelled())
+    {
+        throw PreparationCancelled{};
+    }
+}
+}  // namespace
+
 CollisionMap::CollisionMap(const mrpt::maps::COccupancyGridMap2D& grid, double safety_radius_m,
-                           float free_above)
+                           float free_above, const core::Progress& progress)
 {
     if (!(safety_radius_m >= 0))
     {
@@ -16,77 +31,141 @@ CollisionMap::CollisionMap(const mrpt::maps::COccupancyGridMap2D& grid, double s
     }
     const int nx = static_cast<int>(grid.getSizeX()), ny = static_cast<int>(grid.getSizeY());
     m_frame = map::CellFrame{grid.getXMin(), grid.getYMin(), grid.getResolution(), nx, ny};
+    const std::size_t n = static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny);
+    // obstacles straight from the grid's log-odds cells, through a table of their 256 values
+    using Grid = mrpt::maps::COccupancyGridMap2D;
+    std::uint8_t isObstacle[256];
+    for (int v = -128; v < 128; ++v)
+    {
+        isObstacle[v + 128] = !(Grid::l2p(static_cast<Grid::cellType>(v)) > free_above);
+    }
+    auto obstacle = std::make_shared<std::vector<std::uint8_t>>(n, 0);
+    const auto& raw = grid.getRawMap();
+    cv::Mat notObstacle(ny, nx, CV_8UC1);
+    for (int j = 0; j < ny; ++j)
+    {
+        checkCancel(progress, j);
+        auto* row = notObstacle.ptr<std::uint8_t>(j);
+        const Grid::cellType* cells = &raw[static_cast<std::size_t>(j) * static_cast<std::size_t>(nx)];
+        std::uint8_t* o = &(*obstacle)[index(0, j)];
+        for (int i = 0; i < nx; ++i)
+        {
+            o[i] = isObstacle[static_cast<int>(cells[i]) + 128];
+            row[i] = o[i] ? 0 : 1;
+        }
+    }
+    progress.report("dilating", 0.1);
+    if (progress.cancelled())
+    {
+        throw PreparationCancelled{};
+    }
+
+    // Exact Euclidean distance of every cell centre to the nearest obstacle centre.
+    auto distance = std::make_shared<std::vector<float>>();
+    {
+        cv::Mat dist;
+        cv::distanceTransform(notObstacle, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+        notObstacle.release();
+        progress.report("dilating", 0.6);
+        distance->resize(n);
+        for (int j = 0; j < ny; ++j)
+        {
+            const float* d = dist.ptr<float>(j);
+            std::copy(d, d + nx, distance->begin() + static_cast<std::ptrdiff_t>(index(0, j)));
+        }
+    }
+    m_obstacle = std::move(obstacle);
+    m_distance = std::move(distance);
+    threshold(safety_radius_m, progress);
+    progress.report("regions", 0.8);
+
+    // Regions of free space (4-connected: a segment's closed traversal is 4-connected).
+    cv::Mat clear(ny, nx, CV_8UC1);
+    for (int j = 0; j < ny; ++j)
+    {
+        const std::uint8_t* b = &m_blocked[index(0, j)];
+        auto* c = clear.ptr<std::uint8_t>(j);
+        for (int i = 0; i < nx; ++i)
+        {
+            c[i] = b[i] ? 0 : 1;
+        }
+    }
+    cv::Mat labels;
+    const int count = cv::connectedComponents(clear, labels, 4, CV_32S);
+    clear.release();
+    if (progress.cancelled())
+    {
+        throw PreparationCancelled{};
+    }
+    m_region.assign(n, -1);
+    std::vector<std::size_t> sizes(static_cast<std::size_t>(std::max(0, count - 1)), 0);
+    for (int j = 0; j < ny; ++j)
+    {
+        const std::int32_t* l = labels.ptr<std::int32_t>(j);
+        std::int32_t* r = &m_region[index(0, j)];
+        for (int i = 0; i < nx; ++i)
+        {
+            r[i] = l[i] - 1;
+            if (l[i] > 0)
+            {
+                ++sizes[static_cast<std::size_t>(l[i] - 1)];
+            }
+        }
+    }
+    labels.release();
+    m_regionCells.resize(sizes.size());
+    for (std::size_t k = 0; k < sizes.size(); ++k)
+    {
+        m_regionCells[k].reserve(sizes[k]);
+    }
+    for (std::size_t k = 0; k < n; ++k)
+    {
+        if (m_region[k] >= 0)
+        {
+            m_regionCells[static_cast<std::size_t>(m_region[k])].push_back(static_cast<std::int32_t>(k));
+        }
+    }
+    progress.report("regions", 1.0);
+}
+
+CollisionMap::CollisionMap(const CollisionMap& base, double safety_radius_m)
+    : m_frame(base.m_frame), m_obstacle(base.m_obstacle), m_distance(base.m_distance)
+{
+    if (!(safety_radius_m >= 0))
+    {
+        throw std::invalid_argument("the safety radius cannot be negative");
+    }
+    threshold(safety_radius_m, {});
+}
+
+void CollisionMap::threshold(double safety_radius_m, const core::Progress& progress)
+{
+    const int nx = m_frame.nx, ny = m_frame.ny;
     m_safetyRadius = safety_radius_m;
     m_discRadius = safety_radius_m + std::sqrt(2.0) * m_frame.res;
     const double rc = m_discRadius / m_frame.res;
     m_discCells2 = static_cast<std::int64_t>(std::floor(rc * rc + 1e-9));
-
     const std::size_t n = static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny);
-    m_obstacle.assign(n, 0);
-    cv::Mat notObstacle(ny, nx, CV_8UC1);
-    for (int j = 0; j < ny; ++j)
-    {
-        auto* row = notObstacle.ptr<std::uint8_t>(j);
-        for (int i = 0; i < nx; ++i)
-        {
-            const bool obstacle = !(grid.getCell(i, j) > free_above);
-            m_obstacle[index(i, j)] = obstacle ? 1 : 0;
-            row[i] = obstacle ? 0 : 1;
-        }
-    }
-
-    // Exact Euclidean distance of every cell centre to the nearest obstacle centre.
-    cv::Mat dist;
-    cv::distanceTransform(notObstacle, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
-    m_distance.assign(n, 0.0f);
     m_blocked.assign(n, 0);
-    cv::Mat clear(ny, nx, CV_8UC1);
-    for (int j = 0; j < ny; ++j)
-    {
-        const float* d = dist.ptr<float>(j);
-        auto* c = clear.ptr<std::uint8_t>(j);
-        for (int i = 0; i < nx; ++i)
-        {
-            const std::size_t k = index(i, j);
-            m_distance[k] = d[i];
-            // distances are square roots of whole numbers: recover the number exactly
-            const double dd = static_cast<double>(d[i]);
-            const bool blocked = dd * dd < static_cast<double>(m_discCells2) + 0.5;
-            m_blocked[k] = blocked ? 1 : 0;
-            c[i] = blocked ? 0 : 1;
-        }
-    }
-
-    // Clear 8 x 8 blocks.
+    // distances are square roots of whole numbers: recover the number exactly
+    const double limit = static_cast<double>(m_discCells2) + 0.5;
     const int bnx = (nx + kBlock - 1) / kBlock, bny = (ny + kBlock - 1) / kBlock;
     m_blockFrame = map::CellFrame{m_frame.x0, m_frame.y0, m_frame.res * kBlock, bnx, bny};
     m_blockClear.assign(static_cast<std::size_t>(bnx) * static_cast<std::size_t>(bny), 1);
+    const std::vector<float>& distance = *m_distance;
     for (int j = 0; j < ny; ++j)
     {
+        checkCancel(progress, j);
+        const float* d = &distance[index(0, j)];
+        std::uint8_t* b = &m_blocked[index(0, j)];
+        std::uint8_t* clear = &m_blockClear[static_cast<std::size_t>(j / kBlock) * bnx];
         for (int i = 0; i < nx; ++i)
         {
-            if (m_blocked[index(i, j)])
+            const double dd = static_cast<double>(d[i]);
+            b[i] = dd * dd < limit ? 1 : 0;
+            if (b[i])
             {
-                m_blockClear[static_cast<std::size_t>(j / kBlock) * bnx + i / kBlock] = 0;
-            }
-        }
-    }
-
-    // Regions of free space (4-connected: a segment's closed traversal is 4-connected).
-    cv::Mat labels;
-    const int count = cv::connectedComponents(clear, labels, 4, CV_32S);
-    m_region.assign(n, -1);
-    m_regionCells.assign(static_cast<std::size_t>(std::max(0, count - 1)), {});
-    for (int j = 0; j < ny; ++j)
-    {
-        const std::int32_t* l = labels.ptr<std::int32_t>(j);
-        for (int i = 0; i < nx; ++i)
-        {
-            if (l[i] > 0)
-            {
-                m_region[index(i, j)] = l[i] - 1;
-                m_regionCells[static_cast<std::size_t>(l[i] - 1)].push_back(
-                    static_cast<std::int32_t>(index(i, j)));
+                clear[i / kBlock] = 0;
             }
         }
     }
@@ -110,7 +189,7 @@ bool CollisionMap::pointFree(const mrpt::math::TPoint2D& p) const
 
 int CollisionMap::region(const mrpt::math::TPoint2D& p) const
 {
-    if (!insideGrid(p))
+    if (!insideGrid(p) || m_region.empty())
     {
         return -1;
     }
@@ -236,7 +315,7 @@ bool CollisionMap::segmentFreeReference(const mrpt::math::TPoint2D& a,
     {
         for (int i = imin; i <= imax; ++i)
         {
-            if (swept[static_cast<std::size_t>(j - jmin) * w + (i - imin)] && m_obstacle[index(i, j)])
+            if (swept[static_cast<std::size_t>(j - jmin) * w + (i - imin)] && (*m_obstacle)[index(i, j)])
             {
                 return false;
             }

@@ -81,17 +81,37 @@ bool deletable(unsigned bits, bool second)
                   : !(p(2) && p(4) && p(6)) && !(p(4) && p(6) && p(8));
 }
 
-/** The thinned free space, trimmed of spurs under min_branch (m). */
-PaddedMask skeletonMask(const CollisionMap& map, double min_branch)
+/** deletable() for every neighbourhood, one table per sub-iteration (bit 0: first). */
+struct DeletableTable
 {
+    std::uint8_t bits[256]{};
+    DeletableTable()
+    {
+        for (unsigned n = 0; n < 256; ++n)
+        {
+            bits[n] = static_cast<std::uint8_t>(deletable(n, false) | deletable(n, true) << 1);
+        }
+    }
+};
+
+/** The thinned free space, trimmed of spurs under min_branch (m). Progress is reported as the
+ *  share of the free cells deleted; cancellation is checked every round. */
+PaddedMask skeletonMask(const CollisionMap& map, double min_branch, const core::Progress& progress)
+{
+    static const DeletableTable table;
     const auto& f = map.frame();
     PaddedMask img(f);
     std::vector<std::int32_t> candidates;
+    const std::vector<std::uint8_t>& blocked = map.blockedMask();
+    std::size_t freeCells = 0;
     for (int j = 0; j < f.ny; ++j)
     {
+        const std::uint8_t* row = &blocked[map.index(0, j)];
+        std::uint8_t* out = &img[img.at(0, j)];
         for (int i = 0; i < f.nx; ++i)
         {
-            img[img.at(i, j)] = map.blockedCell(i, j) ? 0 : 1;
+            out[i] = row[i] ? 0 : 1;
+            freeCells += row[i] ? 0 : 1;
         }
     }
     for (int j = 0; j < f.ny; ++j)
@@ -105,6 +125,7 @@ PaddedMask skeletonMask(const CollisionMap& map, double min_branch)
             }
         }
     }
+    std::size_t deleted = 0;
 
     // thinning: only cells on the border can go, so only they (and the neighbours of the
     // cells just deleted) are looked at again
@@ -117,7 +138,7 @@ PaddedMask skeletonMask(const CollisionMap& map, double min_branch)
         marked.clear();
         for (const std::int32_t c : candidates)
         {
-            if (img[c] && deletable(img.neighbourBits(c), second))
+            if (img[c] && (table.bits[img.neighbourBits(c)] >> (second ? 1 : 0) & 1u))
             {
                 marked.push_back(c);
             }
@@ -137,7 +158,12 @@ PaddedMask skeletonMask(const CollisionMap& map, double min_branch)
         };
         for (const std::int32_t c : candidates)
         {
-            keep(c);
+            // a cell deletable in neither sub-iteration stays so until a neighbour goes (and
+            // comes back as that neighbour's neighbour)
+            if (img[c] && table.bits[img.neighbourBits(c)] != 0)
+            {
+                keep(c);
+            }
         }
         for (const std::int32_t c : marked)
         {
@@ -148,9 +174,23 @@ PaddedMask skeletonMask(const CollisionMap& map, double min_branch)
         }
         candidates.swap(next);
         idle = marked.empty() ? idle + 1 : 0;
+        deleted += marked.size();
+        if (progress.cancelled())
+        {
+            throw PreparationCancelled{};
+        }
+        progress.report("medial axis", freeCells ? 0.9 * static_cast<double>(deleted) / freeCells : 0.0);
     }
 
     // trim spurs: peel the ends, all at once, one cell per pass
+    candidates.clear();
+    for (std::int32_t c = 0; c < static_cast<std::int32_t>(img.size()); ++c)
+    {
+        if (img[c])
+        {
+            candidates.push_back(c);
+        }
+    }
     const int passes = static_cast<int>(std::ceil(min_branch / f.res));
     std::vector<std::int32_t> ends;
     for (int pass = 0; pass < passes; ++pass)
@@ -177,10 +217,11 @@ PaddedMask skeletonMask(const CollisionMap& map, double min_branch)
 
 }  // namespace
 
-std::vector<std::uint8_t> freeSpaceSkeleton(const CollisionMap& map, double min_branch)
+std::vector<std::uint8_t> freeSpaceSkeleton(const CollisionMap& map, double min_branch,
+                                            const core::Progress& progress)
 {
     const auto& f = map.frame();
-    const PaddedMask img = skeletonMask(map, min_branch);
+    const PaddedMask img = skeletonMask(map, min_branch, progress);
     std::vector<std::uint8_t> out(static_cast<std::size_t>(f.nx) * static_cast<std::size_t>(f.ny), 0);
     for (int j = 0; j < f.ny; ++j)
     {
@@ -192,11 +233,11 @@ std::vector<std::uint8_t> freeSpaceSkeleton(const CollisionMap& map, double min_
     return out;
 }
 
-MedialAxis findMedialAxis(const CollisionMap& map, double spacing)
+MedialAxis findMedialAxis(const CollisionMap& map, double spacing, const core::Progress& progress)
 {
     MedialAxis axis;
     const auto& f = map.frame();
-    const PaddedMask skeleton = skeletonMask(map, 0.5 * spacing);
+    const PaddedMask skeleton = skeletonMask(map, 0.5 * spacing, progress);
     const auto centre = [&](std::int32_t c) {
         const std::int32_t k = skeleton.mapIndex(c);
         return map.cellCentre(k % f.nx, k / f.nx);

@@ -10,96 +10,117 @@ namespace marco::planner
 {
 namespace
 {
-/** Along one direction, for every free cell: the length of the run of free cells through it
- *  and how far the run goes on either side of it (cells times the step length). */
-struct Runs
-{
-    std::vector<float> total, before, after;
-};
-
-Runs runLengths(const CollisionMap& m, int di, int dj)
+/** Pinched cells (1 in the mask): the run of free cells through the cell along a direction d
+ *  is at most max_run long, and the run along d's perpendicular goes on at least min_side on
+ *  both sides of it (lengths: cells times the step). The free cells before and after each one
+ *  along each direction are counted in two sweeps over the rows, each count from a neighbour
+ *  already swept (row-major, so the cost is that of reading the map twice), and capped where
+ *  the tests no longer change. */
+cv::Mat pinchedCells(const CollisionMap& m, float max_run, float min_side, const core::Progress& progress)
 {
     const auto& f = m.frame();
-    const std::size_t n = static_cast<std::size_t>(f.nx) * static_cast<std::size_t>(f.ny);
-    Runs r{std::vector<float>(n, 0.0f), std::vector<float>(n, 0.0f), std::vector<float>(n, 0.0f)};
-    const float step = static_cast<float>(std::sqrt(static_cast<double>(di * di + dj * dj)));
-    std::vector<std::size_t> run;
-    auto inside = [&](int i, int j) { return i >= 0 && j >= 0 && i < f.nx && j < f.ny; };
-    for (int j = 0; j < f.ny; ++j)
+    const int nx = f.nx, ny = f.ny;
+    // directions: horizontal, vertical, diagonal, anti-diagonal; each one's perpendicular
+    constexpr int kPerpendicular[4] = {1, 0, 3, 2};
+    constexpr float kStep[4] = {1.0f, 1.0f, 1.41421356f, 1.41421356f};
+    const int cap = std::min(65535, static_cast<int>(std::ceil(std::max(max_run, min_side))) + 1);
+    const std::vector<std::uint8_t>& blocked = m.blockedMask();
+    const auto at = [nx](int i, int j) { return static_cast<std::size_t>(j) * static_cast<std::size_t>(nx) + i; };
+    const auto freeAt = [&](int i, int j) { return i >= 0 && j >= 0 && i < nx && j < ny && !blocked[at(i, j)]; };
+    // up the rows: the free cells before each one along H, V, D (their previous cells are in
+    // this row or the one below) and after it along A (its next cell is in the row below)
+    const int upDi[4] = {-1, 0, -1, 1}, upDj[4] = {0, -1, -1, -1};
+    std::vector<std::uint16_t> up(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny) * 4, 0);
+    for (int j = 0; j < ny; ++j)
     {
-        for (int i = 0; i < f.nx; ++i)
+        if (j % 256 == 0 && progress.cancelled())
         {
-            if (inside(i - di, j - dj))
+            throw PreparationCancelled{};
+        }
+        for (int i = 0; i < nx; ++i)
+        {
+            if (blocked[at(i, j)])
             {
-                continue;  // not the first cell of a line in this direction
+                continue;
             }
-            int ci = i, cj = j;
-            while (inside(ci, cj))
+            for (int d = 0; d < 4; ++d)
             {
-                run.clear();
-                while (inside(ci, cj) && !m.blockedCell(ci, cj))
-                {
-                    run.push_back(m.index(ci, cj));
-                    ci += di;
-                    cj += dj;
-                }
-                for (std::size_t k = 0; k < run.size(); ++k)
-                {
-                    r.total[run[k]] = static_cast<float>(run.size()) * step;
-                    r.before[run[k]] = static_cast<float>(k) * step;
-                    r.after[run[k]] = static_cast<float>(run.size() - 1 - k) * step;
-                }
-                ci += di;
-                cj += dj;
+                const int pi = i + upDi[d], pj = j + upDj[d];
+                up[at(i, j) * 4 + d] = freeAt(pi, pj)
+                                           ? static_cast<std::uint16_t>(std::min(cap, up[at(pi, pj) * 4 + d] + 1))
+                                           : 0;
             }
         }
     }
-    return r;
+    progress.report("passages", 0.5);
+    // down the rows, right to left: after along H, V, D, before along A (from this row or the
+    // one above, kept in two rows), and the decision
+    const int downDi[4] = {1, 0, 1, -1}, downDj[4] = {0, 1, 1, 1};
+    std::vector<std::uint16_t> down(static_cast<std::size_t>(nx) * 8, 0);  // row j + 1, row j
+    cv::Mat pinched(ny, nx, CV_8UC1, cv::Scalar(0));
+    for (int j = ny - 1; j >= 0; --j)
+    {
+        if (j % 256 == 0 && progress.cancelled())
+        {
+            throw PreparationCancelled{};
+        }
+        std::copy(down.begin() + nx * 4, down.end(), down.begin());  // row j becomes row j + 1
+        std::uint16_t* above = down.data();
+        std::uint16_t* here = down.data() + static_cast<std::size_t>(nx) * 4;
+        auto* row = pinched.ptr<std::uint8_t>(j);
+        for (int i = nx - 1; i >= 0; --i)
+        {
+            std::fill(here + i * 4, here + i * 4 + 4, std::uint16_t{0});
+            if (blocked[at(i, j)])
+            {
+                continue;
+            }
+            int before[4], after[4];
+            for (int d = 0; d < 4; ++d)
+            {
+                const int qi = i + downDi[d], qj = j + downDj[d];
+                int n = 0;
+                if (freeAt(qi, qj))
+                {
+                    n = std::min(cap, (qj == j ? here : above)[qi * 4 + d] + 1);
+                }
+                here[i * 4 + d] = static_cast<std::uint16_t>(n);
+                const int u = up[at(i, j) * 4 + d];
+                before[d] = d == 3 ? n : u;
+                after[d] = d == 3 ? u : n;
+            }
+            for (int d = 0; d < 4 && !row[i]; ++d)
+            {
+                const int q = kPerpendicular[d];
+                const bool across = static_cast<float>(before[d] + after[d] + 1) * kStep[d] <= max_run;
+                const bool sides = static_cast<float>(before[q]) * kStep[q] >= min_side &&
+                                   static_cast<float>(after[q]) * kStep[q] >= min_side;
+                row[i] = across && sides ? 1 : 0;
+            }
+        }
+    }
+    return pinched;
 }
 }  // namespace
 
 std::vector<Passage> findPassages(const CollisionMap& m, double width, double extension,
-                                  double spacing)
+                                  double spacing, const core::Progress& progress)
 {
     const auto& f = m.frame();
     const float maxRun = static_cast<float>(width / f.res);
     // directions: horizontal, vertical and the two diagonals; each one's perpendicular
-    const int dirs[4][2] = {{1, 0}, {0, 1}, {1, 1}, {1, -1}};
-    const int perpendicular[4] = {1, 0, 3, 2};
-    std::vector<Runs> runs;
-    for (const auto& d : dirs)
-    {
-        runs.push_back(runLengths(m, d[0], d[1]));
-    }
     // Pinched: a short run across (along d), and free space on BOTH sides along the
     // perpendicular. The second test tells a passage from a room's concave corner, where the
     // diagonal across is short too but one side runs into the corner.
     const float minSide = std::max(2.0f, 0.5f * maxRun);
-    cv::Mat pinched(f.ny, f.nx, CV_8UC1, cv::Scalar(0));
-    for (int j = 0; j < f.ny; ++j)
-    {
-        auto* row = pinched.ptr<std::uint8_t>(j);
-        for (int i = 0; i < f.nx; ++i)
-        {
-            if (m.blockedCell(i, j))
-            {
-                continue;
-            }
-            const std::size_t k = m.index(i, j);
-            for (int d = 0; d < 4; ++d)
-            {
-                const Runs& across = runs[static_cast<std::size_t>(d)];
-                const Runs& along = runs[static_cast<std::size_t>(perpendicular[d])];
-                if (across.total[k] <= maxRun && along.before[k] >= minSide && along.after[k] >= minSide)
-                {
-                    row[i] = 1;
-                    break;
-                }
-            }
-        }
-    }
+    cv::Mat pinched = pinchedCells(m, maxRun, minSide, progress);
     cv::Mat labels;
     const int count = cv::connectedComponents(pinched, labels, 8, CV_32S);
+    pinched.release();
+    if (progress.cancelled())
+    {
+        throw PreparationCancelled{};
+    }
     std::vector<std::vector<std::pair<int, int>>> groups(static_cast<std::size_t>(std::max(0, count - 1)));
     for (int j = 0; j < f.ny; ++j)
     {

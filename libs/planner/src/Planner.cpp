@@ -5,6 +5,7 @@
 #include <marco/planner/Planner.h>
 
 #include <chrono>
+#include <cmath>
 #include <random>
 
 namespace marco::planner
@@ -39,40 +40,103 @@ std::string statusKey(PlanStatus s)
     return "unknown";
 }
 
+double preparationBytes(int nx, int ny)
+{
+    // bytes per cell at the peak, by what is alive then (see CollisionMap, findPassages,
+    // findMedialAxis): the prepared map keeps obstacles 1, distances 4, blocked 1, regions 4,
+    // region cells 4 at most; the roomy map's blocked cells 1. On top, the largest of the
+    // passing buffers: building the map (its OpenCV image 1 and distances 4, the transform's
+    // own 8, or the labels 4 and their work 8), passages (flags 1, pinched 1, labels 4, work 8)
+    // or the medial axis (mask 1, stamps 4, three cell lists of 4 at most, visited 1).
+    constexpr double persistent = 1 + 4 + 1 + 4 + 4 + 1;
+    constexpr double passing = 1 + 4 + 12 + 1;
+    const double cells = static_cast<double>(nx) * static_cast<double>(ny);
+    return cells * (persistent + passing) + 16e6;  // + 16 MB for the roadmaps and lists
+}
+
+namespace
+{
+/** "5.1 GB" or "730 MB". */
+std::string bytesText(double bytes)
+{
+    return bytes >= 1e9 ? core::formatNumber(bytes / 1e9, 1) + " GB"
+                        : core::formatNumber(bytes / 1e6, 0) + " MB";
+}
+}  // namespace
+
 Planner::Planner(std::shared_ptr<const mrpt::maps::COccupancyGridMap2D> grid) : m_grid(std::move(grid)) {}
 
-const CollisionMap& Planner::prepared(const PlannerParams& params, double* prepare_ms)
+const CollisionMap& Planner::prepared(const PlannerParams& params, double* prepare_ms,
+                                      const core::Progress& progress)
 {
     const RoadmapParams& rp = params.roadmap;
     const double radius = mm2m(params.robot.safety_radius_mm);
     const auto t0 = Clock::now();
+    bool built = false;
+    auto cancelPoint = [&] {
+        if (progress.cancelled())
+        {
+            throw PreparationCancelled{};
+        }
+    };
     if (!m_map || radius != m_preparedRadius)
     {
-        m_map = std::make_unique<CollisionMap>(*m_grid, radius);
-        m_preparedRadius = radius;
-        m_passageWidth = m_axisSpacing = -1;
+        const int nx = static_cast<int>(m_grid->getSizeX()), ny = static_cast<int>(m_grid->getSizeY());
+        const double need = preparationBytes(nx, ny);
+        const double budget = params.planner.memory_budget_mb * 1e6;
+        if (need > budget)
+        {
+            // memory grows with the cells, as 1 / resolution²: the resolution that fits
+            const double res = m2mm(m_grid->getResolution()), fixed = preparationBytes(0, 0);
+            const std::string advice =
+                budget > fixed ? "try --resolution " +
+                                     core::formatNumber(std::ceil(res * std::sqrt((need - fixed) / (budget - fixed)) *
+                                                                  1.02),
+                                                        0) +
+                                     " or coarser"
+                               : "raise the budget";
+            throw core::InputError("", 0,
+                                   "planning this map at " + core::formatNumber(res, 3) + " mm would need about " +
+                                       bytesText(need) + ", over the " + bytesText(budget) +
+                                       " budget ([planner] memory_budget_mb); " + advice);
+        }
+        m_map.reset();  // the old map's memory is free before the new one is built
+        m_roomy.reset();
+        m_passageKey.reset();
+        m_axisKey.reset();
         m_baseKey.clear();
+        m_map = std::make_unique<CollisionMap>(*m_grid, radius, 0.75f, progress.part(0.0, 0.35));
+        m_preparedRadius = radius;
+        built = true;
     }
     const double roomy = radius + mm2m(params.smoothing.clearance_mm);
     if (params.smoothing.shorten && params.smoothing.clearance_mm > 0 && (!m_roomy || roomy != m_roomyRadius))
     {
-        m_roomy = std::make_unique<CollisionMap>(*m_grid, roomy);
+        cancelPoint();
+        m_roomy = std::make_unique<CollisionMap>(*m_map, roomy);
         m_roomyRadius = roomy;
+        built = true;
     }
+    progress.report("passages", 0.4);
     const double width = rp.passage_nodes ? mm2m(rp.passage_width_mm) : -1;
     const double passageSpacing = 0.5 * mm2m(rp.max_connection_mm);
-    if (width != m_passageWidth || passageSpacing != m_passageSpacing)
+    if (m_passageKey != std::pair{width, passageSpacing})
     {
         m_passages = width < 0 ? std::vector<Passage>{}
-                               : findPassages(*m_map, width, /*extension=*/radius, passageSpacing);
-        m_passageWidth = width;
-        m_passageSpacing = passageSpacing;
+                               : findPassages(*m_map, width, /*extension=*/radius, passageSpacing,
+                                              progress.part(0.4, 0.55));
+        m_passageKey = std::pair{width, passageSpacing};
+        m_baseKey.clear();
+        built = true;
     }
+    progress.report("medial axis", 0.55);
     const double spacing = rp.medial_axis_nodes ? mm2m(rp.medial_axis_spacing_mm) : -1;
-    if (spacing != m_axisSpacing)
+    if (m_axisKey != spacing)
     {
-        m_axis = spacing < 0 ? MedialAxis{} : findMedialAxis(*m_map, spacing);
-        m_axisSpacing = spacing;
+        m_axis = spacing < 0 ? MedialAxis{} : findMedialAxis(*m_map, spacing, progress.part(0.55, 0.9));
+        m_axisKey = spacing;
+        m_baseKey.clear();
+        built = true;
     }
     // the base roadmap depends on these (and on the passages and the axis above)
     std::string key;
@@ -84,9 +148,14 @@ const CollisionMap& Planner::prepared(const PlannerParams& params, double* prepa
     }
     if (key != m_baseKey)
     {
+        cancelPoint();
+        progress.report("roadmap", 0.9);
         m_base = buildBaseRoadmap(*m_map, m_passages, m_axis, m_map->frame(), rp);
         m_baseKey = key;
+        built = true;
     }
+    progress.report("ready", 1.0);
+    m_lastCached = !built;
     if (prepare_ms)
     {
         *prepare_ms = msSince(t0);
@@ -97,11 +166,33 @@ const CollisionMap& Planner::prepared(const PlannerParams& params, double* prepa
 PlanResult Planner::plan(const mrpt::math::TPoint2D& start, const mrpt::math::TPoint2D& goal,
                          const PlannerParams& params, const std::function<bool()>& cancelled)
 {
+    core::Progress progress;
+    progress.should_cancel = cancelled;
+    return plan(start, goal, params, progress);
+}
+
+PlanResult Planner::plan(const mrpt::math::TPoint2D& start, const mrpt::math::TPoint2D& goal,
+                         const PlannerParams& params, const core::Progress& progress)
+{
     PlanResult r;
     r.start = start;
     r.goal = goal;
     r.safety_radius = mm2m(params.robot.safety_radius_mm);
-    const CollisionMap& map = prepared(params, &r.time_ms.prepare);
+    const auto tPrepare = Clock::now();
+    try
+    {
+        prepared(params, &r.time_ms.prepare, progress);
+    }
+    catch (const PreparationCancelled&)
+    {
+        r.status = PlanStatus::Cancelled;
+        r.message = "cancelled while preparing the map";
+        r.time_ms.prepare = msSince(tPrepare);
+        return r;
+    }
+    r.time_ms.prepare_cached = m_lastCached;
+    const CollisionMap& map = *m_map;
+    const auto& cancelled = progress.should_cancel;
     const std::uint64_t checks0 = map.segmentChecks();
     const auto tTotal = Clock::now();
     RoadmapStats stats;
@@ -288,8 +379,10 @@ PlanResult Planner::plan(const mrpt::math::TPoint2D& start, const mrpt::math::TP
     r.smoothing_repairs = s.repairs;
     if (s.repairs > 0)
     {
-        r.warnings.push_back("the smoothed curve touched an obstacle; " + std::to_string(s.repairs) +
-                             " repair rounds tightened corners to keep it collision-free");
+        // the repair worked (the curve is checked free): information; a fall-back is a warning
+        (s.fell_back ? r.warnings : r.notes)
+            .push_back("the smoothed curve touched an obstacle; " + std::to_string(s.repairs) +
+                       " repair rounds tightened corners to keep it collision-free");
     }
     if (s.fell_back)
     {

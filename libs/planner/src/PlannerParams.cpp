@@ -5,6 +5,12 @@ namespace marco::planner
 {
 using core::requireParam;
 
+void PreparationParams::validate() const
+{
+    requireParam(memory_budget_mb > 0 && memory_budget_mb <= 1e9, "memory_budget_mb",
+                 "must be between 0 and 1000000000 MB");
+}
+
 void RobotParams::validate() const
 {
     requireParam(safety_radius_mm > 0 && safety_radius_mm < 100000, "safety_radius_mm",
@@ -49,9 +55,10 @@ void SmoothingParams::validate() const
 core::Diagnostics PlannerParams::load(const mrpt::config::CConfigFileBase& cfg,
                                       const std::string& source)
 {
-    PlannerParams p = *this;  // all four sections load, or none
+    PlannerParams p = *this;  // all sections load, or none
     core::Diagnostics w;
     auto append = [&w](const core::Diagnostics& d) { w.insert(w.end(), d.begin(), d.end()); };
+    append(core::loadParams(p.planner, cfg, "planner", source));
     append(core::loadParams(p.robot, cfg, "robot", source));
     append(core::loadParams(p.roadmap, cfg, "roadmap", source));
     append(core::loadParams(p.search, cfg, "search", source));
@@ -62,7 +69,8 @@ core::Diagnostics PlannerParams::load(const mrpt::config::CConfigFileBase& cfg,
 
 std::string PlannerParams::toIni() const
 {
-    return core::paramsToIni(robot, "robot") + "\n" + core::paramsToIni(roadmap, "roadmap") + "\n" +
+    return core::paramsToIni(planner, "planner") + "\n" + core::paramsToIni(robot, "robot") + "\n" +
+           core::paramsToIni(roadmap, "roadmap") + "\n" +
            core::paramsToIni(search, "search") + "\n" + core::paramsToIni(smoothing, "smoothing");
 }
 

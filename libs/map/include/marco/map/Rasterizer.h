@@ -41,6 +41,11 @@ struct RasterParams
     double raster_occupied_below{0.35};
     /** (Default=0.65) an imported grid's cell with a higher free probability is free. */
     double raster_free_above{0.65};
+    /** (Default=4000000) a vector map (thesis, ARIA) that would have more cells than this at
+     *  resolution_mm gets the smallest whole multiple of resolution_mm that keeps it within
+     *  them (AriaCoda's 25 x 52 m columbia.map: 20 mm), as ROS costmaps of large buildings
+     *  use 50 mm; 0 = always resolution_mm. --resolution switches it off. */
+    std::uint64_t auto_resolution_cells{4'000'000};
     /** (Default=200000000) refuse to allocate grids larger than this many cells. */
     std::uint64_t max_cells{200'000'000};
 
@@ -58,6 +63,9 @@ struct RasterParams
           "Imported grid cells with a lower free probability are obstacles, 0-1");
         v("raster_free_above", s.raster_free_above,
           "Imported grid cells with a higher free probability are free, 0-1");
+        v("auto_resolution_cells", s.auto_resolution_cells,
+          "Vector maps larger than this many cells get a coarser whole multiple of resolution_mm "
+          "(0 = off)");
         v("max_cells", s.max_cells, "Largest grid allowed, cells (protects memory)");
     }
     void validate() const;

@@ -16,15 +16,23 @@
 // property test proves it.
 #pragma once
 
+#include <marco/core/Progress.h>
 #include <marco/map/CellRaster.h>
 #include <mrpt/maps/COccupancyGridMap2D.h>
 #include <mrpt/math/TPoint2D.h>
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace marco::planner
 {
+/** Thrown by the preparation steps (CollisionMap, findPassages, findMedialAxis) when their
+ *  core::Progress says cancel; the Planner returns PlanStatus::Cancelled for it. */
+struct PreparationCancelled
+{
+};
+
 /** What planners need from a map: point and segment validity for the robot's disc. */
 class ValidityChecker
 {
@@ -38,9 +46,13 @@ class CollisionMap final : public ValidityChecker
 {
 public:
     /** Prepares grid for a disc of safety_radius_m (m): dilation, clear blocks, and the
-     *  connected regions of free space. */
+     *  connected regions of free space. Reports progress ("dilating", "regions"); throws
+     *  PreparationCancelled when progress says cancel. */
     CollisionMap(const mrpt::maps::COccupancyGridMap2D& grid, double safety_radius_m,
-                 float free_above = 0.75f);
+                 float free_above = 0.75f, const core::Progress& progress = {});
+    /** The same map for another disc, sharing base's obstacles and distances (cheap): point
+     *  and segment checks only (no regions: region() is -1, regionCount() 0). */
+    CollisionMap(const CollisionMap& base, double safety_radius_m);
 
     double safetyRadius() const { return m_safetyRadius; }
     /** Safety radius plus one cell diagonal, m. */
@@ -60,10 +72,10 @@ public:
     const std::vector<std::int32_t>& regionCells(int region) const;
 
     bool insideGrid(const mrpt::math::TPoint2D& p) const;
-    bool obstacleCell(int i, int j) const { return m_obstacle[index(i, j)] != 0; }
+    bool obstacleCell(int i, int j) const { return (*m_obstacle)[index(i, j)] != 0; }
     bool blockedCell(int i, int j) const { return m_blocked[index(i, j)] != 0; }
     /** Distance from the cell's centre to the nearest obstacle cell's centre, in cells. */
-    float obstacleDistance(int i, int j) const { return m_distance[index(i, j)]; }
+    float obstacleDistance(int i, int j) const { return (*m_distance)[index(i, j)]; }
     const std::vector<std::uint8_t>& blockedMask() const { return m_blocked; }
 
     /** Segment checks done so far (fast ones). Counting makes the map unsafe to share
@@ -83,14 +95,17 @@ public:
     static constexpr int kBlock = 8;  //!< side of the clear-block summary, cells
 
 private:
+    /** Blocked cells and clear blocks for a disc of safety_radius_m, from the distances. */
+    void threshold(double safety_radius_m, const core::Progress& progress);
+
     map::CellFrame m_frame;
     map::CellFrame m_blockFrame;
     double m_safetyRadius{0};
     double m_discRadius{0};
     std::int64_t m_discCells2{0};  //!< floor((R / res)²): the disc in squared cells
-    std::vector<std::uint8_t> m_obstacle;
+    std::shared_ptr<const std::vector<std::uint8_t>> m_obstacle;
     std::vector<std::uint8_t> m_blocked;
-    std::vector<float> m_distance;
+    std::shared_ptr<const std::vector<float>> m_distance;
     std::vector<std::uint8_t> m_blockClear;
     std::vector<std::int32_t> m_region;
     std::vector<std::vector<std::int32_t>> m_regionCells;

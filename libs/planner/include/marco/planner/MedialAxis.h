@@ -33,9 +33,11 @@ struct MedialAxis
 
 /** The free-space skeleton of a prepared map as a mask (1 = skeleton cell), indexed like
  *  CollisionMap::index; spurs shorter than min_branch (m) are trimmed. */
-std::vector<std::uint8_t> freeSpaceSkeleton(const CollisionMap& map, double min_branch);
+std::vector<std::uint8_t> freeSpaceSkeleton(const CollisionMap& map, double min_branch,
+                                            const core::Progress& progress = {});
 
-/** Nodes every `spacing` metres along the skeleton (spurs under spacing / 2 trimmed). */
-MedialAxis findMedialAxis(const CollisionMap& map, double spacing);
+/** Nodes every `spacing` metres along the skeleton (spurs under spacing / 2 trimmed). Reports
+ *  progress while thinning; throws PreparationCancelled when progress says cancel. */
+MedialAxis findMedialAxis(const CollisionMap& map, double spacing, const core::Progress& progress = {});
 
 }  // namespace marco::planner

@@ -22,8 +22,9 @@ struct Passage
     std::vector<mrpt::math::TPoint2D> nodes;  //!< ordered along the axis; consecutive ones join
 };
 
-/** Finds the narrow passages of a prepared map. width, extension and spacing in metres. */
+/** Finds the narrow passages of a prepared map. width, extension and spacing in metres.
+ *  Throws PreparationCancelled when progress says cancel. */
 std::vector<Passage> findPassages(const CollisionMap& map, double width, double extension,
-                                  double spacing);
+                                  double spacing, const core::Progress& progress = {});
 
 }  // namespace marco::planner

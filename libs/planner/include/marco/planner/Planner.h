@@ -10,7 +10,9 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace marco::planner
@@ -33,6 +35,8 @@ std::string statusKey(PlanStatus s);  //!< "found", "no_path", ...
 struct PhaseTimes
 {
     double prepare{0}, roadmap{0}, search{0}, prune{0}, smooth{0}, total{0};
+    /** True when this query built nothing: the prepared map of an earlier one was reused. */
+    bool prepare_cached{false};
 };
 
 struct PlanResult
@@ -40,6 +44,7 @@ struct PlanResult
     PlanStatus status{PlanStatus::NotFound};
     std::string message;                 //!< what happened, for people
     std::vector<std::string> warnings;
+    std::vector<std::string> notes;      //!< information, not a problem (a repair that worked)
     mrpt::math::TPoint2D start, goal;
     double safety_radius{0};             //!< m
     Roadmap roadmap;
@@ -55,18 +60,32 @@ struct PlanResult
     bool found() const { return status == PlanStatus::Found; }
 };
 
+/** Upper bound of the bytes preparing a map of nx x ny cells allocates at its peak (both
+ *  prepared maps, the passage and medial-axis buffers, OpenCV's work buffers), the grid
+ *  itself not included. Checked against the memory budget before anything is allocated. */
+double preparationBytes(int nx, int ny);
+
 /** One map, many queries. Preparation for a safety radius is cached between queries. */
 class Planner
 {
 public:
     explicit Planner(std::shared_ptr<const mrpt::maps::COccupancyGridMap2D> grid);
 
-    /** cancelled, when given, is polled between phases (and by the backtracking search). */
+    /** cancelled, when given, is polled between phases, inside the preparation every few
+     *  rows, and by the backtracking search. */
     PlanResult plan(const mrpt::math::TPoint2D& start, const mrpt::math::TPoint2D& goal,
                     const PlannerParams& params, const std::function<bool()>& cancelled = {});
+    /** The same, reporting the preparation's progress ("dilating", "regions", "passages",
+     *  "medial axis", "roadmap", fractions 0 to 1, never decreasing) when it has to be done.
+     *  Cancelled, it returns PlanStatus::Cancelled and keeps only what was finished. */
+    PlanResult plan(const mrpt::math::TPoint2D& start, const mrpt::math::TPoint2D& goal,
+                    const PlannerParams& params, const core::Progress& progress);
 
-    /** The prepared map for a safety radius (m), built on first use. */
-    const CollisionMap& prepared(const PlannerParams& params, double* prepare_ms = nullptr);
+    /** The prepared map for a safety radius (m), built on first use. Throws core::InputError
+     *  when the map is over params.planner.memory_budget_mb, PreparationCancelled when
+     *  progress says cancel. */
+    const CollisionMap& prepared(const PlannerParams& params, double* prepare_ms = nullptr,
+                                 const core::Progress& progress = {});
     const std::vector<Passage>& passages() const { return m_passages; }
     const MedialAxis& medialAxis() const { return m_axis; }
 
@@ -77,12 +96,14 @@ private:
     double m_roomyRadius{-1};
     double m_preparedRadius{-1};
     std::vector<Passage> m_passages;
-    double m_passageWidth{-1};  //!< of m_passages; -1 = none
-    double m_passageSpacing{-1};
+    /** (width, spacing) m_passages were found with for m_map (width -1: switched off); none
+     *  when they are not for the current map. */
+    std::optional<std::pair<double, double>> m_passageKey;
     MedialAxis m_axis;
-    double m_axisSpacing{-1};   //!< of m_axis; -1 = none
+    std::optional<double> m_axisKey;  //!< spacing of m_axis (-1: switched off), as m_passageKey
     Roadmap m_base;
     std::string m_baseKey;      //!< the parameters m_base was built with
+    bool m_lastCached{false};   //!< the last prepared() built nothing
 };
 
 }  // namespace marco::planner

@@ -194,15 +194,32 @@ struct SmoothingParams
     void validate() const;
 };
 
+struct PreparationParams
+{
+    /** (Default=2048 MB) most memory the preparation of a map (dilation, regions, passages,
+     *  medial axis) may take, by an estimate made before anything is allocated: a map over it
+     *  is refused with the resolution that would fit. */
+    double memory_budget_mb{2048.0};
+
+    template <class Self, class V>
+    static void forEachField(Self& s, V& v)
+    {
+        v("memory_budget_mb", s.memory_budget_mb,
+          "Most memory preparing a map may take, MB (estimated before allocating)");
+    }
+    void validate() const;
+};
+
 /** All planning parameters, as one INI file. */
 struct PlannerParams
 {
+    PreparationParams planner;  //!< INI section [planner]
     RobotParams robot;
     RoadmapParams roadmap;
     SearchParams search;
     SmoothingParams smoothing;
 
-    /** Loads the four sections; returns warnings (unknown keys). Throws core::InputError. */
+    /** Loads the five sections; returns warnings (unknown keys). Throws core::InputError. */
     core::Diagnostics load(const mrpt::config::CConfigFileBase& cfg, const std::string& source = {});
     std::string toIni() const;
 };

@@ -129,8 +129,6 @@ PaddedMask skeletonMask(const CollisionMap& map, double min_branch, const core::
 
     // thinning: only cells on the border can go, so only they (and the neighbours of the
     // cells just deleted) are looked at again
-    std::vector<std::uint32_t> stamp(img.size(), 0);
-    std::uint32_t round = 0;
     std::vector<std::int32_t> marked, next;
     bool second = false;
     for (int idle = 0; idle < 2; second = !second)
@@ -147,12 +145,12 @@ PaddedMask skeletonMask(const CollisionMap& map, double min_branch, const core::
         {
             img[c] = 0;
         }
-        ++round;
         next.clear();
+        // a cell queued for the next round carries bit 1 (neighbourBits only asks != 0)
         auto keep = [&](std::int32_t c) {
-            if (img[c] && stamp[static_cast<std::size_t>(c)] != round)
+            if (img[c] == 1)
             {
-                stamp[static_cast<std::size_t>(c)] = round;
+                img[c] = 3;
                 next.push_back(c);
             }
         };
@@ -171,6 +169,10 @@ PaddedMask skeletonMask(const CollisionMap& map, double min_branch, const core::
             {
                 keep(img.neighbour(c, d));
             }
+        }
+        for (const std::int32_t c : next)
+        {
+            img[c] = 1;
         }
         candidates.swap(next);
         idle = marked.empty() ? idle + 1 : 0;

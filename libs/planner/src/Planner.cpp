@@ -47,7 +47,7 @@ double preparationBytes(int nx, int ny)
     // region cells 4 at most; the roomy map's blocked cells 1. On top, the largest of the
     // passing buffers: building the map (its OpenCV image 1 and distances 4, the transform's
     // own 8, or the labels 4 and their work 8), passages (flags 1, pinched 1, labels 4, work 8)
-    // or the medial axis (mask 1, stamps 4, three cell lists of 4 at most, visited 1).
+    // or the medial axis (mask 1, three cell lists of 4 at most, visited 1).
     constexpr double persistent = 1 + 4 + 1 + 4 + 4 + 1;
     constexpr double passing = 1 + 4 + 12 + 1;
     const double cells = static_cast<double>(nx) * static_cast<double>(ny);

@@ -112,9 +112,10 @@ Raster rasterize(const World& world, const RasterParams& params)
     };
     if (!(world.raster && params.native_resolution) && params.auto_resolution_cells > 0)
     {
-        // a large vector map: the smallest whole multiple of the resolution that fits
+        // a large vector map: the smallest whole multiple of the resolution that fits, up to
+        // ten times it (a map larger still is too large for the cells asked for)
         const double base = res;
-        for (int k = 2; cellsAt(res) > static_cast<double>(params.auto_resolution_cells) && base * k <= 10.0; ++k)
+        for (int k = 2; cellsAt(res) > static_cast<double>(params.auto_resolution_cells) && k <= 10; ++k)
         {
             res = base * k;
         }

@@ -16,7 +16,7 @@ namespace
  *  along each direction are counted in two sweeps over the rows, each count from a neighbour
  *  already swept (row-major, so the cost is that of reading the map twice), and capped where
  *  the tests no longer change. */
-cv::Mat pinchedCells(const CollisionMap& m, float max_run, float min_side, const core::Progress& progress)
+cv::Mat pinchedMask(const CollisionMap& m, float max_run, float min_side, const core::Progress& progress)
 {
     const auto& f = m.frame();
     const int nx = f.nx, ny = f.ny;
@@ -103,6 +103,20 @@ cv::Mat pinchedCells(const CollisionMap& m, float max_run, float min_side, const
 }
 }  // namespace
 
+std::vector<std::uint8_t> pinchedCells(const CollisionMap& m, double width)
+{
+    const auto& f = m.frame();
+    const float maxRun = static_cast<float>(width / f.res);
+    const cv::Mat mask = pinchedMask(m, maxRun, std::max(2.0f, 0.5f * maxRun), {});
+    std::vector<std::uint8_t> out(static_cast<std::size_t>(f.nx) * static_cast<std::size_t>(f.ny));
+    for (int j = 0; j < f.ny; ++j)
+    {
+        std::copy(mask.ptr<std::uint8_t>(j), mask.ptr<std::uint8_t>(j) + f.nx,
+                  out.begin() + static_cast<std::ptrdiff_t>(m.index(0, j)));
+    }
+    return out;
+}
+
 std::vector<Passage> findPassages(const CollisionMap& m, double width, double extension,
                                   double spacing, const core::Progress& progress)
 {
@@ -113,7 +127,7 @@ std::vector<Passage> findPassages(const CollisionMap& m, double width, double ex
     // perpendicular. The second test tells a passage from a room's concave corner, where the
     // diagonal across is short too but one side runs into the corner.
     const float minSide = std::max(2.0f, 0.5f * maxRun);
-    cv::Mat pinched = pinchedCells(m, maxRun, minSide, progress);
+    cv::Mat pinched = pinchedMask(m, maxRun, minSide, progress);
     cv::Mat labels;
     const int count = cv::connectedComponents(pinched, labels, 8, CV_32S);
     pinched.release();

@@ -7,6 +7,7 @@
 #include <malloc.h>
 #include <marco/core/Diagnostic.h>
 #include <marco/core/Units.h>
+#include <marco/planner/Passages.h>
 #include <marco/planner/Planner.h>
 #include <marco/planner/SyntheticBuilding.h>
 
@@ -325,4 +326,59 @@ TEST(Preparation, ASuccessfulSmoothingRepairIsANoteNotAWarning)
         }
     }
     EXPECT_GT(repaired, 0) << "no query needed a repair: the test shows nothing";
+}
+
+TEST(Passages, PinchedCellsAreThoseOfTheRunsThroughThem)
+{
+    // seeded random boxes; each free cell checked by walking its runs one cell at a time
+    // (the definition in Passages.h) against the two-sweep computation
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    int total = 0;
+    for (int trial = 0; trial < 6; ++trial)
+    {
+        map::World w;
+        w.outline = room(4.0, 3.0);
+        for (int k = 0; k < 12; ++k)
+        {
+            w.objects.push_back(box(0.2 + 3.4 * u(rng), 0.2 + 2.4 * u(rng), 0.05 + 0.4 * u(rng), 0.05 + 0.4 * u(rng)));
+        }
+        const CollisionMap cm(*gridOf(w, 20), 0.1 + 0.1 * u(rng));
+        const double width = 0.08 + 0.3 * u(rng);
+        const auto pinched = pinchedCells(cm, width);
+        const auto& f = cm.frame();
+        const float maxRun = static_cast<float>(width / f.res), minSide = std::max(2.0f, 0.5f * maxRun);
+        const int di[4] = {1, 0, 1, 1}, dj[4] = {0, 1, 1, -1}, perpendicular[4] = {1, 0, 3, 2};
+        const float step[4] = {1.0f, 1.0f, static_cast<float>(std::sqrt(2.0)), static_cast<float>(std::sqrt(2.0))};
+        const auto freeCell = [&](int i, int j) { return i >= 0 && j >= 0 && i < f.nx && j < f.ny && !cm.blockedCell(i, j); };
+        const auto count = [&](int i, int j, int a, int b) {
+            int n = 0;
+            while (freeCell(i + (n + 1) * a, j + (n + 1) * b))
+            {
+                ++n;
+            }
+            return n;
+        };
+        int seen = 0;
+        for (int j = 0; j < f.ny; ++j)
+        {
+            for (int i = 0; i < f.nx; ++i)
+            {
+                bool expected = false;
+                for (int d = 0; d < 4 && freeCell(i, j); ++d)
+                {
+                    const int q = perpendicular[d];
+                    const int before = count(i, j, -di[d], -dj[d]), after = count(i, j, di[d], dj[d]);
+                    const int sideBefore = count(i, j, -di[q], -dj[q]), sideAfter = count(i, j, di[q], dj[q]);
+                    expected = expected || (static_cast<float>(before + after + 1) * step[d] <= maxRun &&
+                                            static_cast<float>(sideBefore) * step[q] >= minSide &&
+                                            static_cast<float>(sideAfter) * step[q] >= minSide);
+                }
+                seen += expected;
+                ASSERT_EQ(pinched[cm.index(i, j)] != 0, expected) << "trial " << trial << " cell " << i << ", " << j;
+            }
+        }
+        total += seen;
+    }
+    EXPECT_GT(total, 50) << "the random maps had hardly any pinched cells: the test shows little";
 }

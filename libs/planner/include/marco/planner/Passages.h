@@ -13,6 +13,7 @@
 #include <marco/planner/CollisionMap.h>
 #include <mrpt/math/TPoint2D.h>
 
+#include <cstdint>
 #include <vector>
 
 namespace marco::planner
@@ -21,6 +22,10 @@ struct Passage
 {
     std::vector<mrpt::math::TPoint2D> nodes;  //!< ordered along the axis; consecutive ones join
 };
+
+/** The pinched cells (1) of a prepared map for a passage width (m), indexed like
+ *  CollisionMap::index: what findPassages groups. */
+std::vector<std::uint8_t> pinchedCells(const CollisionMap& map, double width);
 
 /** Finds the narrow passages of a prepared map. width, extension and spacing in metres.
  *  Throws PreparationCancelled when progress says cancel. */

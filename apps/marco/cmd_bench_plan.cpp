@@ -14,17 +14,17 @@
 #include <marco/planner/SyntheticBuilding.h>
 #include <mrpt/config/CConfigFileMemory.h>
 
+#include <malloc.h>
+#include <tclap/CmdLine.h>
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
-#include <ctime>
-#include <malloc.h>
 #include <iomanip>
 #include <iostream>
 #include <random>
 #include <sstream>
-#include <tclap/CmdLine.h>
 
 namespace marco::cli
 {
@@ -174,13 +174,15 @@ bool resetPeakMemory()
  *  reference swept-area check. */
 void bigMapFigures(std::ostream& o, int seeds)
 {
-    o << "\nbig maps at marco plan's default settings (cpu: the preparation's CPU time; peak: resident "
+    o << "\nbig maps at marco plan's default settings (cpu: the preparation's CPU time; peak: "
+         "resident "
          "memory of load, raster and preparation; est: resident before preparing + the planner's "
          "estimate):\n";
-    o << std::left << std::setw(12) << "map" << std::right << std::setw(10) << "cells" << std::setw(8) << "cell mm"
-      << std::setw(10) << "prep ms" << std::setw(9) << "cpu ms" << std::setw(9) << "peak MB" << std::setw(8)
-      << "est MB" << std::setw(10) << "query ms" << std::setw(10)
-      << "length m" << std::setw(8) << "found" << std::setw(10) << "ref ok" << "\n";
+    o << std::left << std::setw(12) << "map" << std::right << std::setw(10) << "cells"
+      << std::setw(8) << "cell mm" << std::setw(10) << "prep ms" << std::setw(9) << "cpu ms"
+      << std::setw(9) << "peak MB" << std::setw(8) << "est MB" << std::setw(10) << "query ms"
+      << std::setw(10) << "length m" << std::setw(8) << "found" << std::setw(10) << "ref ok"
+      << "\n";
     for (const std::string& name : std::vector<std::string>{"building", "malaga"})
     {
         const bool peakReset = resetPeakMemory();
@@ -193,10 +195,12 @@ void bigMapFigures(std::ostream& o, int seeds)
         else
         {
             core::Diagnostics warnings;
-            w = map::loadMapOrThrow(std::string(MARCO_MRPT_DATASETS_DIR) + "/2006-MalagaCampus.gridmap.gz", {},
-                                    warnings);
+            w = map::loadMapOrThrow(
+                std::string(MARCO_MRPT_DATASETS_DIR) + "/2006-MalagaCampus.gridmap.gz", {},
+                warnings);
         }
-        planner::Planner planner(std::make_shared<mrpt::maps::COccupancyGridMap2D>(map::rasterize(w).grid));
+        planner::Planner planner(
+            std::make_shared<mrpt::maps::COccupancyGridMap2D>(map::rasterize(w).grid));
         w = map::World{};
         const double loadMs = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
         const planner::PlannerParams params;
@@ -205,7 +209,8 @@ void bigMapFigures(std::ostream& o, int seeds)
         const planner::CollisionMap& cm = planner.prepared(params, &prepareMs);
         const double cpu = cpuMs() - cpu0;
         const double peak = statusMb("VmHWM");
-        const double estimate = rss + planner::preparationBytes(cm.frame().nx, cm.frame().ny) / 1048576.0;
+        const double estimate =
+            rss + planner::preparationBytes(cm.frame().nx, cm.frame().ny) / 1048576.0;
         const auto queries = farQueries(cm, 3, 20.0);
         std::vector<double> ms, lengths;
         int found = 0, referenceOk = 0, runs = 0;
@@ -234,10 +239,12 @@ void bigMapFigures(std::ostream& o, int seeds)
         }
         o << std::left << std::setw(12) << name << std::right << std::setw(10)
           << (std::to_string(cm.frame().nx) + "x" + std::to_string(cm.frame().ny)) << std::setw(8)
-          << fixed(m2mm(cm.frame().res), 0) << std::setw(10) << fixed(prepareMs, 1) << std::setw(9) << fixed(cpu, 1)
-          << std::setw(9) << (peakReset ? fixed(peak, 0) : "-") << std::setw(8) << fixed(estimate, 0) << std::setw(10) << fixed(median(ms), 2) << std::setw(10)
-          << fixed(median(lengths), 2) << std::setw(8) << (std::to_string(found) + "/" + std::to_string(runs))
-          << std::setw(10) << (std::to_string(referenceOk) + "/" + std::to_string(found)) << "   (load + raster "
+          << fixed(m2mm(cm.frame().res), 0) << std::setw(10) << fixed(prepareMs, 1) << std::setw(9)
+          << fixed(cpu, 1) << std::setw(9) << (peakReset ? fixed(peak, 0) : "-") << std::setw(8)
+          << fixed(estimate, 0) << std::setw(10) << fixed(median(ms), 2) << std::setw(10)
+          << fixed(median(lengths), 2) << std::setw(8)
+          << (std::to_string(found) + "/" + std::to_string(runs)) << std::setw(10)
+          << (std::to_string(referenceOk) + "/" + std::to_string(found)) << "   (load + raster "
           << fixed(loadMs, 0) << " ms)\n";
     }
 }
@@ -254,9 +261,11 @@ int benchPlan(const Invocation& inv)
                            "sample count) and MRPT's PlannerSimple2D.",
                            ' ', MARCO_VERSION);
         TCLAP::ValueArg<int> seeds("", "seeds", "Runs per query (default 20)", false, 20, "N", cmd);
-        TCLAP::ValueArg<std::string> only("", "maps", "Comma-separated subset of: office, corridor, "
-                                          "table_legs, aria_lab, ros_two_rooms, door40, malaga, big",
-                                          false, "", "LIST", cmd);
+        TCLAP::ValueArg<std::string> only(
+            "", "maps",
+            "Comma-separated subset of: office, corridor, "
+            "table_legs, aria_lab, ros_two_rooms, door40, malaga, big",
+            false, "", "LIST", cmd);
         TCLAP::ValueArg<std::string> mapsDir("", "maps-dir", "Folder of the sample maps", false,
                                              MARCO_MAPS_DIR, "DIR", cmd);
         TCLAP::ValueArg<double> omplLimit("", "ompl-time-limit", "OMPL time limit per run, s (default 2)",
@@ -265,9 +274,11 @@ int benchPlan(const Invocation& inv)
                                     false, 1000000, "N", cmd);
         TCLAP::ValueArg<std::string> config("", "config", "Planner INI for our planner (see config/planner.ini)",
                                              false, "", "FILE.ini", cmd);
-        TCLAP::ValueArg<std::string> writeBuilding("", "write-building",
-                                                   "Write the generated building (the big map) as an ARIA "
-                                                   "map to FILE.map and stop", false, "", "FILE.map", cmd);
+        TCLAP::ValueArg<std::string> writeBuilding(
+            "", "write-building",
+            "Write the generated building (the big map) as an ARIA "
+            "map to FILE.map and stop",
+            false, "", "FILE.map", cmd);
         int code = kOk;
         if (!parse(cmd, inv, code))
         {
@@ -275,7 +286,8 @@ int benchPlan(const Invocation& inv)
         }
         if (writeBuilding.isSet())
         {
-            core::writeFile(writeBuilding.getValue(), planner::toAriaMapText(planner::syntheticBuilding()));
+            core::writeFile(writeBuilding.getValue(),
+                            planner::toAriaMapText(planner::syntheticBuilding()));
             return kOk;
         }
         if (seeds.getValue() < 1 || checks.getValue() < 1)

@@ -105,17 +105,20 @@ Raster rasterize(const World& world, const RasterParams& params)
     const double ox = world.raster ? world.raster->getXMin() : 0.0;
     const double oy = world.raster ? world.raster->getYMin() : 0.0;
     constexpr double kEps = 1e-3;  // tolerance for float-stored grid bounds, in cells
-    const auto cellsAt = [&](double r) {
+    const auto cellsAt = [&](double r)
+    {
         const double x0 = ox + std::floor((b.xmin - ox) / r + kEps) * r;
         const double y0 = oy + std::floor((b.ymin - oy) / r + kEps) * r;
-        return std::max(1.0, std::ceil((b.xmax - x0) / r - kEps)) * std::max(1.0, std::ceil((b.ymax - y0) / r - kEps));
+        return std::max(1.0, std::ceil((b.xmax - x0) / r - kEps)) *
+               std::max(1.0, std::ceil((b.ymax - y0) / r - kEps));
     };
     if (!(world.raster && params.native_resolution) && params.auto_resolution_cells > 0)
     {
         // a large vector map: the smallest whole multiple of the resolution that fits, up to
         // ten times it (a map larger still is too large for the cells asked for)
         const double base = res;
-        for (int k = 2; cellsAt(res) > static_cast<double>(params.auto_resolution_cells) && k <= 10; ++k)
+        for (int k = 2; cellsAt(res) > static_cast<double>(params.auto_resolution_cells) && k <= 10;
+             ++k)
         {
             res = base * k;
         }

@@ -46,7 +46,8 @@ CollisionMap::CollisionMap(const mrpt::maps::COccupancyGridMap2D& grid, double s
     {
         checkCancel(progress, j);
         auto* row = notObstacle.ptr<std::uint8_t>(j);
-        const Grid::cellType* cells = &raw[static_cast<std::size_t>(j) * static_cast<std::size_t>(nx)];
+        const Grid::cellType* cells =
+            &raw[static_cast<std::size_t>(j) * static_cast<std::size_t>(nx)];
         std::uint8_t* o = &(*obstacle)[index(0, j)];
         for (int i = 0; i < nx; ++i)
         {
@@ -122,7 +123,8 @@ CollisionMap::CollisionMap(const mrpt::maps::COccupancyGridMap2D& grid, double s
     {
         if (m_region[k] >= 0)
         {
-            m_regionCells[static_cast<std::size_t>(m_region[k])].push_back(static_cast<std::int32_t>(k));
+            m_regionCells[static_cast<std::size_t>(m_region[k])].push_back(
+                static_cast<std::int32_t>(k));
         }
     }
     progress.report("regions", 1.0);
@@ -315,7 +317,8 @@ bool CollisionMap::segmentFreeReference(const mrpt::math::TPoint2D& a,
     {
         for (int i = imin; i <= imax; ++i)
         {
-            if (swept[static_cast<std::size_t>(j - jmin) * w + (i - imin)] && (*m_obstacle)[index(i, j)])
+            if (swept[static_cast<std::size_t>(j - jmin) * w + (i - imin)] &&
+                (*m_obstacle)[index(i, j)])
             {
                 return false;
             }

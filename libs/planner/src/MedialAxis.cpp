@@ -147,7 +147,8 @@ PaddedMask skeletonMask(const CollisionMap& map, double min_branch, const core::
         }
         next.clear();
         // a cell queued for the next round carries bit 1 (neighbourBits only asks != 0)
-        auto keep = [&](std::int32_t c) {
+        auto keep = [&](std::int32_t c)
+        {
             if (img[c] == 1)
             {
                 img[c] = 3;
@@ -181,7 +182,8 @@ PaddedMask skeletonMask(const CollisionMap& map, double min_branch, const core::
         {
             throw PreparationCancelled{};
         }
-        progress.report("medial axis", freeCells ? 0.9 * static_cast<double>(deleted) / freeCells : 0.0);
+        progress.report("medial axis",
+                        freeCells ? 0.9 * static_cast<double>(deleted) / freeCells : 0.0);
     }
 
     // trim spurs: peel the ends, all at once, one cell per pass

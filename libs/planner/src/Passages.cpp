@@ -16,7 +16,8 @@ namespace
  *  along each direction are counted in two sweeps over the rows, each count from a neighbour
  *  already swept (row-major, so the cost is that of reading the map twice), and capped where
  *  the tests no longer change. */
-cv::Mat pinchedMask(const CollisionMap& m, float max_run, float min_side, const core::Progress& progress)
+cv::Mat pinchedMask(const CollisionMap& m, float max_run, float min_side,
+                    const core::Progress& progress)
 {
     const auto& f = m.frame();
     const int nx = f.nx, ny = f.ny;
@@ -25,12 +26,15 @@ cv::Mat pinchedMask(const CollisionMap& m, float max_run, float min_side, const 
     constexpr float kStep[4] = {1.0f, 1.0f, 1.41421356f, 1.41421356f};
     const int cap = std::min(65535, static_cast<int>(std::ceil(std::max(max_run, min_side))) + 1);
     const std::vector<std::uint8_t>& blocked = m.blockedMask();
-    const auto at = [nx](int i, int j) { return static_cast<std::size_t>(j) * static_cast<std::size_t>(nx) + i; };
-    const auto freeAt = [&](int i, int j) { return i >= 0 && j >= 0 && i < nx && j < ny && !blocked[at(i, j)]; };
+    const auto at = [nx](int i, int j)
+    { return static_cast<std::size_t>(j) * static_cast<std::size_t>(nx) + i; };
+    const auto freeAt = [&](int i, int j)
+    { return i >= 0 && j >= 0 && i < nx && j < ny && !blocked[at(i, j)]; };
     // up the rows: the free cells before each one along H, V, D (their previous cells are in
     // this row or the one below) and after it along A (its next cell is in the row below)
     const int upDi[4] = {-1, 0, -1, 1}, upDj[4] = {0, -1, -1, -1};
-    std::vector<std::uint16_t> up(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny) * 4, 0);
+    std::vector<std::uint16_t> up(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny) * 4,
+                                  0);
     for (int j = 0; j < ny; ++j)
     {
         if (j % 256 == 0 && progress.cancelled())
@@ -46,9 +50,10 @@ cv::Mat pinchedMask(const CollisionMap& m, float max_run, float min_side, const 
             for (int d = 0; d < 4; ++d)
             {
                 const int pi = i + upDi[d], pj = j + upDj[d];
-                up[at(i, j) * 4 + d] = freeAt(pi, pj)
-                                           ? static_cast<std::uint16_t>(std::min(cap, up[at(pi, pj) * 4 + d] + 1))
-                                           : 0;
+                up[at(i, j) * 4 + d] =
+                    freeAt(pi, pj)
+                        ? static_cast<std::uint16_t>(std::min(cap, up[at(pi, pj) * 4 + d] + 1))
+                        : 0;
             }
         }
     }
@@ -92,7 +97,8 @@ cv::Mat pinchedMask(const CollisionMap& m, float max_run, float min_side, const 
             for (int d = 0; d < 4 && !row[i]; ++d)
             {
                 const int q = kPerpendicular[d];
-                const bool across = static_cast<float>(before[d] + after[d] + 1) * kStep[d] <= max_run;
+                const bool across =
+                    static_cast<float>(before[d] + after[d] + 1) * kStep[d] <= max_run;
                 const bool sides = static_cast<float>(before[q]) * kStep[q] >= min_side &&
                                    static_cast<float>(after[q]) * kStep[q] >= min_side;
                 row[i] = across && sides ? 1 : 0;

@@ -73,7 +73,8 @@ const CollisionMap& Planner::prepared(const PlannerParams& params, double* prepa
     const double radius = mm2m(params.robot.safety_radius_mm);
     const auto t0 = Clock::now();
     bool built = false;
-    auto cancelPoint = [&] {
+    auto cancelPoint = [&]
+    {
         if (progress.cancelled())
         {
             throw PreparationCancelled{};
@@ -81,7 +82,8 @@ const CollisionMap& Planner::prepared(const PlannerParams& params, double* prepa
     };
     if (!m_map || radius != m_preparedRadius)
     {
-        const int nx = static_cast<int>(m_grid->getSizeX()), ny = static_cast<int>(m_grid->getSizeY());
+        const int nx = static_cast<int>(m_grid->getSizeX()),
+                  ny = static_cast<int>(m_grid->getSizeY());
         const double need = preparationBytes(nx, ny);
         const double budget = params.planner.memory_budget_mb * 1e6;
         if (need > budget)
@@ -89,15 +91,17 @@ const CollisionMap& Planner::prepared(const PlannerParams& params, double* prepa
             // memory grows with the cells, as 1 / resolution²: the resolution that fits
             const double res = m2mm(m_grid->getResolution()), fixed = preparationBytes(0, 0);
             const std::string advice =
-                budget > fixed ? "try --resolution " +
-                                     core::formatNumber(std::ceil(res * std::sqrt((need - fixed) / (budget - fixed)) *
-                                                                  1.02),
-                                                        0) +
-                                     " or coarser"
-                               : "raise the budget";
+                budget > fixed
+                    ? "try --resolution " +
+                          core::formatNumber(
+                              std::ceil(res * std::sqrt((need - fixed) / (budget - fixed)) * 1.02),
+                              0) +
+                          " or coarser"
+                    : "raise the budget";
             throw core::InputError("", 0,
-                                   "planning this map at " + core::formatNumber(res, 3) + " mm would need about " +
-                                       bytesText(need) + ", over the " + bytesText(budget) +
+                                   "planning this map at " + core::formatNumber(res, 3) +
+                                       " mm would need about " + bytesText(need) + ", over the " +
+                                       bytesText(budget) +
                                        " budget ([planner] memory_budget_mb); " + advice);
         }
         m_map.reset();  // the old map's memory is free before the new one is built
@@ -133,7 +137,8 @@ const CollisionMap& Planner::prepared(const PlannerParams& params, double* prepa
     const double spacing = rp.medial_axis_nodes ? mm2m(rp.medial_axis_spacing_mm) : -1;
     if (m_axisKey != spacing)
     {
-        m_axis = spacing < 0 ? MedialAxis{} : findMedialAxis(*m_map, spacing, progress.part(0.55, 0.9));
+        m_axis =
+            spacing < 0 ? MedialAxis{} : findMedialAxis(*m_map, spacing, progress.part(0.55, 0.9));
         m_axisKey = spacing;
         m_baseKey.clear();
         built = true;

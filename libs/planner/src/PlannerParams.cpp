@@ -70,8 +70,8 @@ core::Diagnostics PlannerParams::load(const mrpt::config::CConfigFileBase& cfg,
 std::string PlannerParams::toIni() const
 {
     return core::paramsToIni(planner, "planner") + "\n" + core::paramsToIni(robot, "robot") + "\n" +
-           core::paramsToIni(roadmap, "roadmap") + "\n" +
-           core::paramsToIni(search, "search") + "\n" + core::paramsToIni(smoothing, "smoothing");
+           core::paramsToIni(roadmap, "roadmap") + "\n" + core::paramsToIni(search, "search") +
+           "\n" + core::paramsToIni(smoothing, "smoothing");
 }
 
 }  // namespace marco::planner

@@ -23,7 +23,10 @@ class Builder
 public:
     explicit Builder(std::uint64_t seed) : m_rng(seed) {}
 
-    double uniform(double a, double b) { return std::uniform_real_distribution<double>(a, b)(m_rng); }
+    double uniform(double a, double b)
+    {
+        return std::uniform_real_distribution<double>(a, b)(m_rng);
+    }
     double normal(double sigma) { return std::normal_distribution<double>(0.0, sigma)(m_rng); }
     std::mt19937_64& rng() { return m_rng; }
 
@@ -41,7 +44,8 @@ public:
             while (t < g0 - 0.05)
             {
                 const double end = std::min(g0, t + uniform(0.8, 2.6));
-                const TPoint2D p = a + u * t + n * normal(0.004), q = a + u * end + n * normal(0.004);
+                const TPoint2D p = a + u * t + n * normal(0.004),
+                               q = a + u * end + n * normal(0.004);
                 world.segments.push_back({p, q});
                 t = end;
             }
@@ -132,7 +136,8 @@ map::World syntheticBuilding(const SyntheticBuildingParams& params)
         for (int k = 0; k < desks; ++k)
         {
             const double w = b.uniform(0.8, 1.6), h = b.uniform(0.6, 0.8);
-            const double x = b.uniform(r.x0 + 0.6, r.x1 - w - 0.6), y = b.uniform(r.y0 + 0.6, r.y1 - h - 0.6);
+            const double x = b.uniform(r.x0 + 0.6, r.x1 - w - 0.6),
+                         y = b.uniform(r.y0 + 0.6, r.y1 - h - 0.6);
             b.box(x, y, w, h);
             chairs.emplace_back(TPoint2D(x + 0.5 * w, y - 0.45), 0.25);
         }

@@ -56,12 +56,30 @@ void uncounted(void* p) noexcept
 }
 }  // namespace
 
-void* operator new(std::size_t n) { return counted(n); }
-void* operator new[](std::size_t n) { return counted(n); }
-void operator delete(void* p) noexcept { uncounted(p); }
-void operator delete[](void* p) noexcept { uncounted(p); }
-void operator delete(void* p, std::size_t) noexcept { uncounted(p); }
-void operator delete[](void* p, std::size_t) noexcept { uncounted(p); }
+void* operator new(std::size_t n)
+{
+    return counted(n);
+}
+void* operator new[](std::size_t n)
+{
+    return counted(n);
+}
+void operator delete(void* p) noexcept
+{
+    uncounted(p);
+}
+void operator delete[](void* p) noexcept
+{
+    uncounted(p);
+}
+void operator delete(void* p, std::size_t) noexcept
+{
+    uncounted(p);
+}
+void operator delete[](void* p, std::size_t) noexcept
+{
+    uncounted(p);
+}
 
 namespace
 {
@@ -87,11 +105,13 @@ std::shared_ptr<mrpt::maps::COccupancyGridMap2D> building(std::uint64_t seed, do
     b.seed = seed;
     map::RasterParams r;
     r.resolution_mm = res_mm;
-    return std::make_shared<mrpt::maps::COccupancyGridMap2D>(map::rasterize(syntheticBuilding(b), r).grid);
+    return std::make_shared<mrpt::maps::COccupancyGridMap2D>(
+        map::rasterize(syntheticBuilding(b), r).grid);
 }
 
 /** The free cell centre of the largest region nearest to a random point. */
-std::vector<std::pair<TPoint2D, TPoint2D>> queries(const CollisionMap& cm, int count, std::uint64_t seed)
+std::vector<std::pair<TPoint2D, TPoint2D>> queries(const CollisionMap& cm, int count,
+                                                   std::uint64_t seed)
 {
     int best = 0;
     for (int r = 1; r < cm.regionCount(); ++r)
@@ -158,7 +178,8 @@ TEST(MemoryBudget, OverBudgetIsRefusedBeforeAllocatingWithAResolutionThatFits)
     fine.resolution_mm = 2;
     fine.margin_mm = 100;
     fine.auto_resolution_cells = 0;
-    const auto grid = std::make_shared<mrpt::maps::COccupancyGridMap2D>(map::rasterize(twoRooms(1.0), fine).grid);
+    const auto grid =
+        std::make_shared<mrpt::maps::COccupancyGridMap2D>(map::rasterize(twoRooms(1.0), fine).grid);
     PlannerParams p;
     p.planner.memory_budget_mb = 60;
     Planner planner(grid);
@@ -173,8 +194,10 @@ TEST(MemoryBudget, OverBudgetIsRefusedBeforeAllocatingWithAResolutionThatFits)
     {
         message = e.diagnostic().message;
     }
-    EXPECT_LT(g_allocated.load() - before, 64u * 1024u) << "refused before allocating the map's buffers";
-    EXPECT_NE(message.find("planning this map at 2 mm would need about"), std::string::npos) << message;
+    EXPECT_LT(g_allocated.load() - before, 64u * 1024u)
+        << "refused before allocating the map's buffers";
+    EXPECT_NE(message.find("planning this map at 2 mm would need about"), std::string::npos)
+        << message;
     EXPECT_NE(message.find("over the 60 MB budget ([planner] memory_budget_mb); try --resolution "),
               std::string::npos)
         << message;
@@ -183,8 +206,9 @@ TEST(MemoryBudget, OverBudgetIsRefusedBeforeAllocatingWithAResolutionThatFits)
     EXPECT_GT(suggested, 2);
     fine.resolution_mm = suggested;
     const map::Raster coarser = map::rasterize(twoRooms(1.0), fine);
-    EXPECT_LE(preparationBytes(static_cast<int>(coarser.width()), static_cast<int>(coarser.height())),
-              p.planner.memory_budget_mb * 1e6);
+    EXPECT_LE(
+        preparationBytes(static_cast<int>(coarser.width()), static_cast<int>(coarser.height())),
+        p.planner.memory_budget_mb * 1e6);
     Planner fits(std::make_shared<mrpt::maps::COccupancyGridMap2D>(coarser.grid));
     EXPECT_TRUE(fits.plan({1.0, 1.0}, {7.0, 3.0}, p).found());
 }
@@ -200,7 +224,8 @@ TEST(MemoryBudget, TheEstimateBoundsWhatPreparationAllocates)
     g_peak = held;
     planner.prepared(p);
     const double used = static_cast<double>(g_peak.load() - held);
-    const double estimate = preparationBytes(static_cast<int>(grid->getSizeX()), static_cast<int>(grid->getSizeY()));
+    const double estimate =
+        preparationBytes(static_cast<int>(grid->getSizeX()), static_cast<int>(grid->getSizeY()));
     EXPECT_GT(used, 0.25 * (estimate - 16e6)) << "the estimate is not far off either";
     EXPECT_LE(used, estimate);
 }
@@ -220,7 +245,8 @@ TEST(Preparation, CancelledAfterAnyReportThenPlansAsAFreshPlanner)
     {
         Planner counting(grid);
         core::Progress progress;
-        progress.on_report = [&](std::string_view, double f) {
+        progress.on_report = [&](std::string_view, double f)
+        {
             ++total;
             fractions.push_back(f);
         };
@@ -341,17 +367,22 @@ TEST(Passages, PinchedCellsAreThoseOfTheRunsThroughThem)
         w.outline = room(4.0, 3.0);
         for (int k = 0; k < 12; ++k)
         {
-            w.objects.push_back(box(0.2 + 3.4 * u(rng), 0.2 + 2.4 * u(rng), 0.05 + 0.4 * u(rng), 0.05 + 0.4 * u(rng)));
+            w.objects.push_back(box(0.2 + 3.4 * u(rng), 0.2 + 2.4 * u(rng), 0.05 + 0.4 * u(rng),
+                                    0.05 + 0.4 * u(rng)));
         }
         const CollisionMap cm(*gridOf(w, 20), 0.1 + 0.1 * u(rng));
         const double width = 0.08 + 0.3 * u(rng);
         const auto pinched = pinchedCells(cm, width);
         const auto& f = cm.frame();
-        const float maxRun = static_cast<float>(width / f.res), minSide = std::max(2.0f, 0.5f * maxRun);
+        const float maxRun = static_cast<float>(width / f.res),
+                    minSide = std::max(2.0f, 0.5f * maxRun);
         const int di[4] = {1, 0, 1, 1}, dj[4] = {0, 1, 1, -1}, perpendicular[4] = {1, 0, 3, 2};
-        const float step[4] = {1.0f, 1.0f, static_cast<float>(std::sqrt(2.0)), static_cast<float>(std::sqrt(2.0))};
-        const auto freeCell = [&](int i, int j) { return i >= 0 && j >= 0 && i < f.nx && j < f.ny && !cm.blockedCell(i, j); };
-        const auto count = [&](int i, int j, int a, int b) {
+        const float step[4] = {1.0f, 1.0f, static_cast<float>(std::sqrt(2.0)),
+                               static_cast<float>(std::sqrt(2.0))};
+        const auto freeCell = [&](int i, int j)
+        { return i >= 0 && j >= 0 && i < f.nx && j < f.ny && !cm.blockedCell(i, j); };
+        const auto count = [&](int i, int j, int a, int b)
+        {
             int n = 0;
             while (freeCell(i + (n + 1) * a, j + (n + 1) * b))
             {
@@ -368,14 +399,18 @@ TEST(Passages, PinchedCellsAreThoseOfTheRunsThroughThem)
                 for (int d = 0; d < 4 && freeCell(i, j); ++d)
                 {
                     const int q = perpendicular[d];
-                    const int before = count(i, j, -di[d], -dj[d]), after = count(i, j, di[d], dj[d]);
-                    const int sideBefore = count(i, j, -di[q], -dj[q]), sideAfter = count(i, j, di[q], dj[q]);
-                    expected = expected || (static_cast<float>(before + after + 1) * step[d] <= maxRun &&
-                                            static_cast<float>(sideBefore) * step[q] >= minSide &&
-                                            static_cast<float>(sideAfter) * step[q] >= minSide);
+                    const int before = count(i, j, -di[d], -dj[d]),
+                              after = count(i, j, di[d], dj[d]);
+                    const int sideBefore = count(i, j, -di[q], -dj[q]),
+                              sideAfter = count(i, j, di[q], dj[q]);
+                    expected =
+                        expected || (static_cast<float>(before + after + 1) * step[d] <= maxRun &&
+                                     static_cast<float>(sideBefore) * step[q] >= minSide &&
+                                     static_cast<float>(sideAfter) * step[q] >= minSide);
                 }
                 seen += expected;
-                ASSERT_EQ(pinched[cm.index(i, j)] != 0, expected) << "trial " << trial << " cell " << i << ", " << j;
+                ASSERT_EQ(pinched[cm.index(i, j)] != 0, expected)
+                    << "trial " << trial << " cell " << i << ", " << j;
             }
         }
         total += seen;

@@ -38,6 +38,7 @@ std::vector<std::uint8_t> freeSpaceSkeleton(const CollisionMap& map, double min_
 
 /** Nodes every `spacing` metres along the skeleton (spurs under spacing / 2 trimmed). Reports
  *  progress while thinning; throws PreparationCancelled when progress says cancel. */
-MedialAxis findMedialAxis(const CollisionMap& map, double spacing, const core::Progress& progress = {});
+MedialAxis findMedialAxis(const CollisionMap& map, double spacing,
+                          const core::Progress& progress = {});
 
 }  // namespace marco::planner

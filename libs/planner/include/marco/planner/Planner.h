@@ -44,7 +44,7 @@ struct PlanResult
     PlanStatus status{PlanStatus::NotFound};
     std::string message;                 //!< what happened, for people
     std::vector<std::string> warnings;
-    std::vector<std::string> notes;      //!< information, not a problem (a repair that worked)
+    std::vector<std::string> notes;  //!< information, not a problem (a repair that worked)
     mrpt::math::TPoint2D start, goal;
     double safety_radius{0};             //!< m
     Roadmap roadmap;

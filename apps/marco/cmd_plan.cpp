@@ -3,6 +3,7 @@
 //            [--image OUT.png]            exit 0 path found, 3 no path, 2 bad input
 #include "Cli.h"
 #include "MapOptions.h"
+#include "TerminalProgress.h"
 
 #include <marco/core/TextParse.h>
 #include <marco/core/Units.h>
@@ -63,6 +64,7 @@ nlohmann::ordered_json planJson(const planner::PlanResult& r)
     j["link_checks"] = r.link_checks;
     j["smoothing_repairs"] = r.smoothing_repairs;
     j["warnings"] = r.warnings;
+    j["notes"] = r.notes;
     return j;
 }
 }  // namespace
@@ -89,9 +91,9 @@ int plan(const Invocation& inv)
                                            "(default: not drawn)", false, "", "OUT.png", cmd);
         TCLAP::SwitchArg quiet("q", "quiet", "No progress while the map is prepared", cmd);
         MapOptions options(cmd, /*with_resolution=*/true,
-                           "INI file: [robot], [roadmap], [search], [smoothing] (see "
+                           "INI file: [planner], [robot], [roadmap], [search], [smoothing] (see "
                            "config/planner.ini), and [raster]",
-                           {"robot", "roadmap", "search", "smoothing"});
+                           {"planner", "robot", "roadmap", "search", "smoothing"});
         int code = kOk;
         if (!parse(cmd, inv, code))
         {
@@ -139,7 +141,11 @@ int plan(const Invocation& inv)
             }
         }
         planner::Planner planner(std::make_shared<mrpt::maps::COccupancyGridMap2D>(raster.grid));
-        const planner::PlanResult r = planner.plan(startPoint, goalPoint, params);
+        planner::PlanResult r;
+        {
+            auto progress = TerminalProgress::forStderr(quiet.getValue());
+            r = planner.plan(startPoint, goalPoint, params, progress.sink());
+        }
 
         if (json.isSet())
         {
@@ -169,6 +175,10 @@ int plan(const Invocation& inv)
             {
                 o << "warning: " << wmsg << "\n";
             }
+            for (const auto& note : r.notes)
+            {
+                o << "note: " << note << "\n";
+            }
             if (r.found())
             {
                 o << "length: search " << core::formatNumber(m2mm(r.search_length), 0) << " mm, pruned "
@@ -178,7 +188,8 @@ int plan(const Invocation& inv)
             o << "roadmap: " << r.roadmap.nodes.size() << " nodes, " << r.roadmap.edges.size()
               << " links (" << r.link_checks << " checked); " << r.connection_checks
               << " connection checks in all\n";
-            o << "time: prepare " << core::formatNumber(r.time_ms.prepare, 2) << " ms (cached), total "
+            o << "time: prepare " << core::formatNumber(r.time_ms.prepare, 2)
+              << (r.time_ms.prepare_cached ? " ms (cached), total " : " ms, total ")
               << core::formatNumber(r.time_ms.total, 2) << " ms (roadmap "
               << core::formatNumber(r.time_ms.roadmap, 2) << ", search "
               << core::formatNumber(r.time_ms.search, 2) << ", prune "

@@ -41,7 +41,7 @@ const std::vector<std::string> kMissionKeys{"map",          "robot",    "start",
                                             "report",       "image",    "rawlog",
                                             "time_limit_s", "cycle_ms", "activity_instruction_limit",
                                             "activity_memory_mb"};
-const std::vector<std::string> kOtherSections{"robot", "roadmap", "search", "smoothing", "raster", "follow", "reactive", "sim"};
+const std::vector<std::string> kOtherSections{"planner", "robot", "roadmap", "search", "smoothing", "raster", "follow", "reactive", "sim"};
 
 class Reader
 {
@@ -324,6 +324,7 @@ MissionSpec loadMission(const std::string& path, core::Diagnostics& warnings)
     m.rawlog = in.text(S, "rawlog");
 
     // the other sections, with their own field lists and checks
+    in.params(m.planner.planner, "planner", warnings);
     in.params(m.planner.robot, "robot", warnings);
     in.params(m.planner.roadmap, "roadmap", warnings);
     in.params(m.planner.search, "search", warnings);

@@ -2,6 +2,7 @@
 // Lua's errors are longjmps here (the system's liblua is C): a function that raises one keeps
 // no C++ object alive at that point; messages are built in helpers that return first.
 #include <marco/activity/Activity.h>
+#include <marco/activity/Patterns.h>
 #include <marco/core/Diagnostic.h>
 #include <marco/core/Params.h>
 #include <marco/core/TextParse.h>
@@ -218,6 +219,15 @@ void charge(lua_State* L, lua_Unsigned n)
     }
     raiseStop(L);
 }
+
+/** Pattern matching (string.find, ...) runs in C++ steps, charged as instructions. */
+std::int64_t patternStepsLeft(lua_State* L)
+{
+    const Script& s = scriptOf(L);
+    return s.stopped ? 0 : std::max<std::int64_t>(s.budget, 0);
+}
+void chargePatternSteps(lua_State* L, std::uint64_t steps) { charge(L, steps); }
+const PatternBudget kPatternBudget{patternStepsLeft, chargePatternSteps};
 
 /** The state's allocator (lua_Alloc): counts the bytes Lua asks for and refuses what would
  *  pass the limit. A shrink never fails (the manual's rule). A refusal stops the activity once
@@ -847,6 +857,7 @@ void openLibraries(lua_State* L, const ActivityParams& p)
         lua_setfield(L, -2, w.name);
         lua_pop(L, 1);
     }
+    openPatterns(L, kPatternBudget);
     lua_getglobal(L, LUA_COLIBNAME);
     lua_pushcfunction(L, luaWrap);
     lua_setfield(L, -2, "wrap");

@@ -142,6 +142,13 @@ struct State
         }
         std::string out = lua_tostring(L, -1);
         lua_pop(L, 1);
+        // an error's position (the chunk's line 1) left out
+        const auto at = out.find("\"[string ");
+        const auto end = out.find("]:1: ", at);
+        if (at != std::string::npos && end != std::string::npos)
+        {
+            out.erase(at + 1, end + 5 - at - 1);
+        }
         return out;
     }
 
@@ -293,4 +300,114 @@ TEST(PatternMatch, RandomPatternsGiveWhatLuasLibraryGives)
     // the generator reaches errors and matches both (not a comparison of nils)
     EXPECT_GT(errors, 1000);
     EXPECT_GT(matched, 4000);
+}
+
+TEST(PatternMatch, EachFeatureOfTheManualAsLuaHasIt)
+{
+    State real(false), ours(true);
+    for (const char* f : {"find", "match", "gmatch", "gsub"})
+    {
+        for (State* st : {&real, &ours})
+        {
+            lua_getglobal(st->L, "string");
+            lua_getfield(st->L, -1, f);
+        }
+        EXPECT_NE(lua_tocfunction(real.L, -1), lua_tocfunction(ours.L, -1)) << f << " is ours";
+        lua_pop(real.L, 2);
+        lua_pop(ours.L, 2);
+    }
+    const struct
+    {
+        const char* chunk;
+        const char* expected;
+    } cases[] = {
+        // find: plain, init, captures
+        {"return ('hello world'):find('o w')", "boolean:true integer:5 integer:7"},
+        {"return ('a.b'):find('.', 2, true)", "boolean:true integer:2 integer:2"},
+        {"return ('hello'):find('', 6)", "boolean:true integer:6 integer:5"},
+        {"return ('hello'):find('', 7)", "boolean:true nil:nil"},
+        {"return ('abcabc'):find('b', -2)", "boolean:true integer:5 integer:5"},
+        {"return ('abcabc'):find('b', -100)", "boolean:true integer:2 integer:2"},
+        {"return string.find(12345, 34)", "boolean:true integer:3 integer:4"},
+        {"return ('THE (quick) fox'):find('%((%a+)%)')",
+         "boolean:true integer:5 integer:11 \"quick\""},
+        // classes, complements, sets
+        {"return ('ab12 cd'):match('%D+')", "boolean:true \"ab\""},
+        {"return ('x-9]'):match('[%d%]%-]+')", "boolean:true \"-9]\""},
+        {"return ('Ab_9!'):match('^[%u][a-c]_[^%a]%p$')", "boolean:true \"Ab_9!\""},
+        {"return ('tab\\there'):match('%s(%l+)')", "boolean:true \"here\""},
+        {"return ('0x1F;'):match('0x(%x+)')", "boolean:true \"1F\""},
+        {"return ('a\\1b'):find('%c')", "boolean:true integer:2 integer:2"},
+        {"return ('  x '):match('%g')", "boolean:true \"x\""},
+        {"return ('a]b'):match('[]]')", "boolean:true \"]\""},
+        // quantifiers and anchors
+        {"return ('hello'):find('l+')", "boolean:true integer:3 integer:4"},
+        {"return ('aaab'):match('a-b')", "boolean:true \"aaab\""},
+        {"return ('aaab'):match('^a-')", "boolean:true \"\""},
+        {"return ('<a><b>'):match('<(.-)>')", "boolean:true \"a\""},
+        {"return ('<a><b>'):match('<(.*)>')", "boolean:true \"a><b\""},
+        {"return ('color colour'):gsub('colou?r', 'c')", "boolean:true \"c c\" integer:2"},
+        {"return ('a$b'):match('a$b')", "boolean:true \"a$b\""},
+        {"return ('ab'):match('^b')", "boolean:true nil:nil"},
+        {"return ('key = 42'):match('^(%w+)%s*=%s*(%d+)$')", "boolean:true \"key\" \"42\""},
+        // captures, position captures, back-references, %b, %f
+        {"return ('  x'):match('()x()')", "boolean:true integer:3 integer:4"},
+        {"return ('x = \"a\" .. \"b\"'):match('([\"\\'])(.-)%1')", "boolean:true \"\\\"\" \"a\""},
+        {"return ('aa'):find('()a%1')", "boolean:true nil:nil"},
+        {"return ('f(a(b)c)d'):match('%b()')", "boolean:true \"(a(b)c)\""},
+        {"return ('THE (quick) fox'):gsub('%f[%a]%a+', string.lower)",
+         "boolean:true \"the (quick) fox\" integer:3"},
+        {"return ('word'):find('%f[%W]')", "boolean:true integer:5 integer:4"},
+        // gmatch, its init, '^' no anchor there
+        {"local t = {} for k, v in ('a=1, b=2'):gmatch('(%w+)=(%w+)') do t[#t + 1] = k .. v end "
+         "return table.concat(t, ' ')",
+         "boolean:true \"a1 b2\""},
+        {"local t = {} for w in ('one two three'):gmatch('%a+', 5) do t[#t + 1] = w end "
+         "return table.concat(t, ',')",
+         "boolean:true \"two,three\""},
+        {"local n = 0 for w in ('a^b'):gmatch('^b') do n = n + 1 end return n",
+         "boolean:true integer:1"},
+        {"local t = {} for a in ('abc'):gmatch('') do t[#t + 1] = a end return #t",
+         "boolean:true integer:4"},
+        // gsub: string, table, function, number; %0-%9 and %%; the limit
+        {"return ('hello world'):gsub('(%w+) (%w+)', '%2 %1 %%')",
+         "boolean:true \"world hello %\" integer:1"},
+        {"return ('abc'):gsub('%w', '%0%0', 2)", "boolean:true \"aabbc\" integer:2"},
+        {"return ('abc'):gsub('', '-')", "boolean:true \"-a-b-c-\" integer:4"},
+        {"return ('aaa'):gsub('^a', 'x')", "boolean:true \"xaa\" integer:1"},
+        {"return ('abc'):gsub('()b', '%1')", "boolean:true \"a2c\" integer:1"},
+        {"return ('abc'):gsub('b', 'x', 0)", "boolean:true \"abc\" integer:0"},
+        {"return ('abc'):gsub('b', 5)", "boolean:true \"a5c\" integer:1"},
+        {"return ('hello world'):gsub('o', {o = '0'})", "boolean:true \"hell0 w0rld\" integer:2"},
+        {"return ('abc'):gsub('%w', function(c) if c == 'b' then return false end "
+         "return c:upper() end)",
+         "boolean:true \"AbC\" integer:3"},
+        // errors, as Lua words them
+        {"return ('a'):find('%')", "boolean:false \"malformed pattern (ends with '%')\""},
+        {"return ('a'):find('[a')", "boolean:false \"malformed pattern (missing ']')\""},
+        {"return ('a'):find('%b')",
+         "boolean:false \"malformed pattern (missing arguments to '%b')\""},
+        {"return ('a'):find('%fa')", "boolean:false \"missing '[' after '%f' in pattern\""},
+        {"return ('a'):match('a)')", "boolean:false \"invalid pattern capture\""},
+        {"return ('a'):find('(a')", "boolean:false \"unfinished capture\""},
+        {"return ('aa'):find('(a)%2')", "boolean:false \"invalid capture index %2\""},
+        {"return ('b'):find('a%2')", "boolean:true nil:nil"},  // (checked only when reached)
+        {"return ('a'):gsub('a', '%2')", "boolean:false \"invalid capture index %2\""},
+        {"return ('a'):gsub('a', '%x')",
+         "boolean:false \"invalid use of '%' in replacement string\""},
+        {"return ('a'):gsub('a', {a = {}})", "boolean:false \"invalid replacement value (a table)\""},
+        {"return string.gsub('a', 'a', true)",
+         "boolean:false \"bad argument #3 to 'gsub' (string/function/table expected, got "
+         "boolean)\""},
+        {"return ('a'):find(string.rep('()', 33))", "boolean:false \"too many captures\""},
+        {"return string.rep('a', 300):find(string.rep('a?', 300))",
+         "boolean:false \"pattern too complex\""},
+        {"return string.rep('a', 150):find(string.rep('a?', 150))",
+         "boolean:true integer:1 integer:150"},
+    };
+    for (const auto& c : cases)
+    {
+        EXPECT_EQ(ours.eval(c.chunk), c.expected) << c.chunk;
+        EXPECT_EQ(real.eval(c.chunk), c.expected) << "(Lua's own) " << c.chunk;
+    }
 }

@@ -359,6 +359,60 @@ TEST(ActivityLimits, LibraryLoopsThatRunInCAreBoundedToo)
     EXPECT_TRUE(r.logged("lists: 3 2 1"));
 }
 
+TEST(ActivityLimits, PatternMatchingIsChargedToTheBudget)
+{
+    // Lua's own matcher backtracks for hours on these, in C, where no hook fires
+    Rig r;
+    r.expectStopped("backtracking", "string.find(string.rep('a', 3000), '.-.-.-.-b')\n", 1,
+                    kInstructions);
+    r.expectStopped("balanced", "local s = string.rep('(', 100000)\nprint(s:find('%b()'))\n", 2,
+                    kInstructions);
+    r.expectStopped("gsub_backtracking",
+                    "local s = string.rep('a', 3000)\nprint(s:gsub('(.-)(.-)(.-)b', '%3%2%1'))\n", 2,
+                    kInstructions);
+    r.expectStopped("gmatch_backtracking",
+                    "for m in string.rep('a', 3000):gmatch('.-.-.-.-b') do end\n", 1,
+                    kInstructions);
+    r.expectStopped("in_pcall",
+                    "local s = string.rep('a', 3000)\n"
+                    "while true do pcall(string.match, s, '.-.-.-.-b') end\n",
+                    2, kInstructions);
+    r.expectStopped("in_coroutine",
+                    "local co = coroutine.wrap(function()\n"
+                    "  return pcall(string.find, string.rep('a', 3000), '.-.-.-.-b')\n"
+                    "end)\n"
+                    "print(pcall(co))\n",
+                    0, kInstructions);
+    r.expectStopped("method", "local s = string.rep('a', 3000)\nlocal i = s:find('.-.-.-.-b')\n", 2,
+                    kInstructions);
+    // a plain search that compares a million characters at each of a million places
+    r.expectStopped("plain",
+                    "local s = string.rep('a', 1 << 21)\n"
+                    "local p = string.rep('a', 1 << 20) .. 'b'\n"
+                    "print(s:find(p, 1, true))\n",
+                    3, kInstructions);
+    EXPECT_FALSE(r.logged("backtracking: ")) << ::testing::PrintToString(r.log);
+}
+
+TEST(ActivityLimits, OrdinaryPatternMatchingFitsInTheDefaultStep)
+{
+    Rig r(ActivityParams{});
+    r.activities.load(script("parsing",
+                             "local line = {}\n"
+                             "for i = 1, 200 do line[i] = 'key' .. i .. ' = ' .. i * 3 end\n"
+                             "local text = table.concat(line, '\\n')\n"
+                             "local sum, n = 0, 0\n"
+                             "for k, v in text:gmatch('(%w+)%s*=%s*(%d+)') do sum = sum + tonumber(v) n = n + 1 end\n"
+                             "local upper, count = text:gsub('%f[%w]%l+', string.upper)\n"
+                             "print(n, sum, count, upper:sub(1, 10), text:find('key200', 1, true),\n"
+                             "      ('pose 1.5 -2'):match('^pose%s+(%S+)%s+(%S+)$'))\n"));
+    r.activities.step(0);
+    EXPECT_EQ(r.info("parsing").state, ActivityState::Finished) << r.info("parsing").error;
+    EXPECT_TRUE(r.logged("parsing: 200\t60300\t200\tKEY1 = 3\nK\t"))
+        << ::testing::PrintToString(r.log);
+    EXPECT_TRUE(r.logged("\t1.5\t-2")) << ::testing::PrintToString(r.log);
+}
+
 TEST(ActivityLimits, NonFiniteAndOversizedNumbersAreRefusedAtTheScriptBoundary)
 {
     Rig r;

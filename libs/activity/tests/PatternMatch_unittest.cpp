@@ -411,3 +411,53 @@ TEST(PatternMatch, EachFeatureOfTheManualAsLuaHasIt)
         EXPECT_EQ(real.eval(c.chunk), c.expected) << "(Lua's own) " << c.chunk;
     }
 }
+
+namespace
+{
+std::uint64_t g_charged = 0;      //!< steps charged so far
+std::int64_t g_left = 0;          //!< steps the counting budget still has
+std::int64_t countedLeft(lua_State*) { return g_left; }
+void countedCharge(lua_State* L, std::uint64_t steps)
+{
+    g_charged += steps;
+    if (steps > static_cast<std::uint64_t>(g_left))
+    {
+        luaL_error(L, "out of steps");
+    }
+    g_left -= static_cast<std::int64_t>(steps);
+}
+const PatternBudget kCounted{countedLeft, countedCharge};
+}  // namespace
+
+TEST(PatternMatch, EveryStepIsChargedAndTheBudgetEndsAMatch)
+{
+    lua_State* L = luaL_newstate();
+    luaL_openlibs(L);
+    marco::activity::openPatterns(L, kCounted);
+    const auto run = [&](const char* chunk) {
+        const bool ok = luaL_dostring(L, chunk) == LUA_OK;
+        std::string out = ok ? "ok" : lua_tostring(L, -1);
+        lua_settop(L, 0);
+        return out;
+    };
+    g_left = 1000000;
+    g_charged = 0;
+    EXPECT_EQ(run("assert(('key = 42'):match('^(%w+)%s*=%s*(%d+)$') == 'key')"), "ok");
+    EXPECT_GT(g_charged, 10u) << "a match costs its steps";
+    EXPECT_LT(g_charged, 200u) << "and not more";
+    // (.-){4}b on n 'a's tries about n^4 / 24 ways: the budget ends it, in the middle
+    g_left = 1000000;
+    g_charged = 0;
+    EXPECT_NE(run("string.find(string.rep('a', 3000), '.-.-.-.-b')").find("out of steps"),
+              std::string::npos);
+    EXPECT_EQ(g_charged, 1000001u) << "the step past the budget is the last";
+    g_left = 1000000;
+    g_charged = 0;
+    EXPECT_EQ(run("assert(not string.rep('a', 100):find('.-.-b'))"), "ok");
+    EXPECT_GT(g_charged, 100u * 100 / 2) << "backtracking is counted";
+    g_left = 1000;
+    EXPECT_NE(run("string.gsub(string.rep('x', 5000), 'x', 'y')").find("out of steps"),
+              std::string::npos)
+        << "gsub's searches share one budget";
+    lua_close(L);
+}

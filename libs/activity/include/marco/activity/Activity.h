@@ -33,7 +33,8 @@ struct ActivityParams
     bool allow_os{false};   //!< (Default=false) the os library
     /** (Default=1000000) Lua instructions one step of an activity may run, counted over all
      *  its coroutines and the finalizers (__gc) that run meanwhile, and charged for work done
-     *  inside library functions (a coroutine created, an element moved). Past it the activity
+     *  inside library functions (a coroutine created, an element moved, a step of pattern
+     *  matching in string.find, match, gmatch, gsub: see Patterns.h). Past it the activity
      *  is stopped, "file:line: instruction limit of N per step exceeded", whatever pcall it is
      *  in (a loop that never waits). Its finalizers get one more such budget when it ends.
      *  1000 to 1e9. */

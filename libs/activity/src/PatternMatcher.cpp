@@ -59,7 +59,10 @@ bool inClass(unsigned char c, unsigned char cl)
 
 PatternMatcher::PatternMatcher(const char* subject, Size length, const char* pattern,
                                Size patternLength, Size from)
-    : m_subject(subject), m_length(length), m_pattern(pattern), m_patternLength(patternLength),
+    : m_subject(subject),
+      m_length(length),
+      m_pattern(pattern),
+      m_patternLength(patternLength),
       m_from(from)
 {
 }
@@ -99,7 +102,8 @@ PatternMatcher::Found PatternMatcher::searchPlain(Size from)
     for (Size at = from; at <= last;)
     {
         const void* hit = std::memchr(m_subject + at, m_pattern[0], last - at + 1);
-        const Size h = hit ? static_cast<Size>(static_cast<const char*>(hit) - m_subject) : last + 1;
+        const Size h =
+            hit ? static_cast<Size>(static_cast<const char*>(hit) - m_subject) : last + 1;
         tick(static_cast<std::int64_t>((h - at) / 64 + 1));  // memchr's scan, 64 bytes a step
         if (!hit)
         {

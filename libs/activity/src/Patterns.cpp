@@ -56,8 +56,8 @@ Found attempt(PatternMatcher& m, Size from, bool anchored, Size lastEnd, bool pl
 }
 
 /** A search with its steps charged; a malformed pattern raised as Lua's error. */
-Found search(lua_State* L, PatternMatcher& m, Size from, bool anchored, Size lastEnd = PatternMatcher::kNone,
-             bool plain = false)
+Found search(lua_State* L, PatternMatcher& m, Size from, bool anchored,
+             Size lastEnd = PatternMatcher::kNone, bool plain = false)
 {
     const PatternBudget& budget = budgetOf(L);
     m.allow(budget.left(L));
@@ -108,7 +108,10 @@ int pushCaptures(lua_State* L, const PatternMatcher& m, const char* subject, Fou
     return n;
 }
 
-bool anchoredPattern(const char* p, Size lp) { return lp > 0 && p[0] == '^'; }
+bool anchoredPattern(const char* p, Size lp)
+{
+    return lp > 0 && p[0] == '^';
+}
 
 /** string.find (find) and string.match. */
 int findOrMatch(lua_State* L, bool find)
@@ -122,9 +125,9 @@ int findOrMatch(lua_State* L, bool find)
         luaL_pushfail(L);
         return 1;
     }
-    const bool plain = find && (lua_toboolean(L, 4) != 0 ||
-                                std::string_view(p, lp).find_first_of("^$*+?.([%-") ==
-                                    std::string_view::npos);
+    const bool plain =
+        find && (lua_toboolean(L, 4) != 0 ||
+                 std::string_view(p, lp).find_first_of("^$*+?.([%-") == std::string_view::npos);
     const bool anchored = !plain && anchoredPattern(p, lp);
     PatternMatcher m(s, ls, p, lp, anchored ? 1 : 0);
     const Found f = search(L, m, init, anchored, PatternMatcher::kNone, plain);
@@ -142,8 +145,14 @@ int findOrMatch(lua_State* L, bool find)
     return 2 + (plain ? 0 : pushCaptures(L, m, s, f, false));
 }
 
-int luaFind(lua_State* L) { return findOrMatch(L, true); }
-int luaMatch(lua_State* L) { return findOrMatch(L, false); }
+int luaFind(lua_State* L)
+{
+    return findOrMatch(L, true);
+}
+int luaMatch(lua_State* L)
+{
+    return findOrMatch(L, false);
+}
 
 /** gmatch's iterator. Upvalues: 1 the budget, 2 the subject, 3 the pattern, 4 where the next
  *  search starts, 5 the end of the last match (-1: none). */
@@ -262,9 +271,10 @@ int luaGsub(lua_State* L)
     const char* p = luaL_checklstring(L, 2, &lp);
     const int type = lua_type(L, 3);
     const lua_Integer most = luaL_optinteger(L, 4, static_cast<lua_Integer>(ls) + 1);
-    luaL_argexpected(L, type == LUA_TNUMBER || type == LUA_TSTRING || type == LUA_TFUNCTION ||
-                            type == LUA_TTABLE,
-                     3, "string/function/table");
+    luaL_argexpected(
+        L,
+        type == LUA_TNUMBER || type == LUA_TSTRING || type == LUA_TFUNCTION || type == LUA_TTABLE,
+        3, "string/function/table");
     const bool anchored = anchoredPattern(p, lp);
     PatternMatcher m(s, ls, p, lp, anchored ? 1 : 0);
     luaL_Buffer b;

@@ -62,9 +62,12 @@ function gsub(s, p, kind, n, template)
 end
 )";
 
-std::int64_t unlimited(lua_State*) { return std::numeric_limits<std::int64_t>::max() / 2; }
-void free(lua_State*, std::uint64_t) {}
-const PatternBudget kUnlimited{unlimited, free};
+std::int64_t unlimited(lua_State*)
+{
+    return std::numeric_limits<std::int64_t>::max() / 2;
+}
+void noCharge(lua_State*, std::uint64_t) {}
+const PatternBudget kUnlimited{unlimited, noCharge};
 
 /** A state with the standard libraries, ours instead of the pattern functions if asked. */
 struct State
@@ -156,10 +159,22 @@ struct State
 };
 
 using Arg = State::Arg;
-Arg str(const std::string& s) { return {Arg::Str, 0, s}; }
-Arg num(lua_Integer i) { return {Arg::Int, i, {}}; }
-Arg nil() { return {}; }
-Arg boolean(bool b) { return {Arg::Bool, b ? 1 : 0, {}}; }
+Arg str(const std::string& s)
+{
+    return {Arg::Str, 0, s};
+}
+Arg num(lua_Integer i)
+{
+    return {Arg::Int, i, {}};
+}
+Arg nil()
+{
+    return {};
+}
+Arg boolean(bool b)
+{
+    return {Arg::Bool, b ? 1 : 0, {}};
+}
 
 std::string printable(const std::string& s)
 {
@@ -177,7 +192,10 @@ struct Generator
     std::mt19937 rng;
     explicit Generator(unsigned seed) : rng(seed) {}
 
-    std::size_t pick(std::size_t n) { return std::uniform_int_distribution<std::size_t>(0, n - 1)(rng); }
+    std::size_t pick(std::size_t n)
+    {
+        return std::uniform_int_distribution<std::size_t>(0, n - 1)(rng);
+    }
     template <std::size_t N>
     std::string one(const char* const (&options)[N])
     {
@@ -199,18 +217,17 @@ struct Generator
     std::string pattern()
     {
         static const char* const kItems[] = {
-            "a",     "b",     "x",      ".",     "%a",    "%d",    "%l",    "%s",    "%u",
-            "%w",    "%x",    "%p",     "%c",    "%g",    "%A",    "%D",    "%S",    "%W",
-            "%L",    "%U",    "%P",     "%%",    "%.",    "%]",    "%-",    "%(",    "[ab]",
-            "[^a]",  "[a-c]", "[%d_]",  "[%a-]", "[]]",   "[^]a]", "[a-]",  "[-a]",  "[%]x]",
-            "[^%s]", "%Q",    "%z",     "-",     "1",     " ",     "]"};
+            "a",     "b",     "x",     ".",     "%a",  "%d",    "%l",   "%s",   "%u",
+            "%w",    "%x",    "%p",    "%c",    "%g",  "%A",    "%D",   "%S",   "%W",
+            "%L",    "%U",    "%P",    "%%",    "%.",  "%]",    "%-",   "%(",   "[ab]",
+            "[^a]",  "[a-c]", "[%d_]", "[%a-]", "[]]", "[^]a]", "[a-]", "[-a]", "[%]x]",
+            "[^%s]", "%Q",    "%z",    "-",     "1",   " ",     "]"};
         static const char* const kQuantifiers[] = {"", "", "", "*", "+", "-", "?"};
-        static const char* const kSpecials[] = {"(",      ")",      "()",     "%1",     "%2",
-                                                "%0",     "%bab",   "%b()",   "%b)(",   "%baa",
-                                                "%f[%w]", "%f[^a]", "%f[a]",  "%f[%z]", "$",
-                                                "^",      "(a)",    "(.-)",   "((a)b)", "(%w+)"};
-        static const char* const kBadEnds[] = {"%", "[a", "[", "[^", "[%", "%b", "%ba", "%f",
-                                               "%fa", "%f[a"};
+        static const char* const kSpecials[] = {
+            "(",      ")",      "()",    "%1",     "%2", "%0", "%bab", "%b()", "%b)(",   "%baa",
+            "%f[%w]", "%f[^a]", "%f[a]", "%f[%z]", "$",  "^",  "(a)",  "(.-)", "((a)b)", "(%w+)"};
+        static const char* const kBadEnds[] = {"%",  "[a",  "[",  "[^",  "[%",
+                                               "%b", "%ba", "%f", "%fa", "%f[a"};
         std::string p = pick(5) == 0 ? "^" : "";
         const std::size_t n = pick(7);
         for (std::size_t k = 0; k < n; ++k)
@@ -241,7 +258,8 @@ struct Generator
 
     std::string replacement()
     {
-        static const char* const kPieces[] = {"%0", "%1", "%2", "%3", "%9", "%%", "y", "-", "%x", "%"};
+        static const char* const kPieces[] = {"%0", "%1", "%2", "%3", "%9",
+                                              "%%", "y",  "-",  "%x", "%"};
         std::string r;
         const std::size_t n = pick(4);
         for (std::size_t k = 0; k < n; ++k)
@@ -254,9 +272,9 @@ struct Generator
     Arg init(std::size_t length)
     {
         const auto n = static_cast<lua_Integer>(length);
-        const lua_Integer options[] = {1, 2, 0, -1, -3, n, n + 1, n + 2, -n, -n - 5,
-                                       std::numeric_limits<lua_Integer>::min(),
-                                       std::numeric_limits<lua_Integer>::max()};
+        constexpr lua_Integer kMin = std::numeric_limits<lua_Integer>::min();
+        constexpr lua_Integer kMax = std::numeric_limits<lua_Integer>::max();
+        const lua_Integer options[] = {1, 2, 0, -1, -3, n, n + 1, n + 2, -n, -n - 5, kMin, kMax};
         return pick(4) == 0 ? nil() : num(options[pick(std::size(options))]);
     }
 };
@@ -271,8 +289,8 @@ TEST(PatternMatch, RandomPatternsGiveWhatLuasLibraryGives)
     {
         const std::string s = g.subject(), p = g.pattern();
         const Arg init = g.init(s.size());
-        static const char* const kKinds[] = {"string", "func", "table", "number", "badfunc",
-                                             "boolean"};
+        static const char* const kKinds[] = {"string", "func",    "table",
+                                             "number", "badfunc", "boolean"};
         const lua_Integer limits[] = {1, 2, 0, -1};
         const Arg n = g.pick(3) == 0 ? num(limits[g.pick(4)]) : nil();
         const std::vector<std::pair<const char*, std::vector<Arg>>> calls = {
@@ -287,7 +305,7 @@ TEST(PatternMatch, RandomPatternsGiveWhatLuasLibraryGives)
             const std::string expected = real.call(calls[c].first, calls[c].second);
             const std::string got = ours.call(calls[c].first, calls[c].second);
             errors += expected.rfind("boolean:false", 0) == 0 ? 1 : 0;
-            matched += expected.find('"') != std::string::npos ? 1 : 0;
+            matched += expected.rfind("boolean:true \"", 0) == 0 ? 1 : 0;  // (a capture or gsub's)
             if (expected != got)
             {
                 ++mismatches;
@@ -299,7 +317,7 @@ TEST(PatternMatch, RandomPatternsGiveWhatLuasLibraryGives)
     }
     // the generator reaches errors and matches both (not a comparison of nils)
     EXPECT_GT(errors, 1000);
-    EXPECT_GT(matched, 4000);
+    EXPECT_GT(matched, 2000);
 }
 
 TEST(PatternMatch, EachFeatureOfTheManualAsLuaHasIt)
@@ -395,7 +413,8 @@ TEST(PatternMatch, EachFeatureOfTheManualAsLuaHasIt)
         {"return ('a'):gsub('a', '%2')", "boolean:false \"invalid capture index %2\""},
         {"return ('a'):gsub('a', '%x')",
          "boolean:false \"invalid use of '%' in replacement string\""},
-        {"return ('a'):gsub('a', {a = {}})", "boolean:false \"invalid replacement value (a table)\""},
+        {"return ('a'):gsub('a', {a = {}})",
+         "boolean:false \"invalid replacement value (a table)\""},
         {"return string.gsub('a', 'a', true)",
          "boolean:false \"bad argument #3 to 'gsub' (string/function/table expected, got "
          "boolean)\""},
@@ -414,9 +433,12 @@ TEST(PatternMatch, EachFeatureOfTheManualAsLuaHasIt)
 
 namespace
 {
-std::uint64_t g_charged = 0;      //!< steps charged so far
-std::int64_t g_left = 0;          //!< steps the counting budget still has
-std::int64_t countedLeft(lua_State*) { return g_left; }
+std::uint64_t g_charged = 0;  //!< steps charged so far
+std::int64_t g_left = 0;      //!< steps the counting budget still has
+std::int64_t countedLeft(lua_State*)
+{
+    return g_left;
+}
 void countedCharge(lua_State* L, std::uint64_t steps)
 {
     g_charged += steps;
@@ -434,7 +456,8 @@ TEST(PatternMatch, EveryStepIsChargedAndTheBudgetEndsAMatch)
     lua_State* L = luaL_newstate();
     luaL_openlibs(L);
     marco::activity::openPatterns(L, kCounted);
-    const auto run = [&](const char* chunk) {
+    const auto run = [&](const char* chunk)
+    {
         const bool ok = luaL_dostring(L, chunk) == LUA_OK;
         std::string out = ok ? "ok" : lua_tostring(L, -1);
         lua_settop(L, 0);

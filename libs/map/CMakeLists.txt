@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # marco::map — the world model, every map format, and rasterisation to an occupancy grid.
 set(MARCO_MAP_PARSER_SOURCES
-  src/World.cpp src/ThesisFormat.cpp src/AriaFormat.cpp src/Geometry.cpp)
+  src/World.cpp src/ThesisFormat.cpp src/AriaFormat.cpp src/Geometry.cpp src/ImageProbe.cpp
+  src/Conversion.cpp)
 marco_add_library(map
   SOURCES ${MARCO_MAP_PARSER_SOURCES} src/GridFiles.cpp src/MapLoader.cpp src/Rasterizer.cpp
   PUBLIC_DEPS marco::core mrpt::maps mrpt::math mrpt::poses

@@ -7,7 +7,7 @@ add_library(marco_map_fuzzlib STATIC
   ${PROJECT_SOURCE_DIR}/libs/core/src/TextParse.cpp
   ${PROJECT_SOURCE_DIR}/libs/core/src/Params.cpp
   ../src/World.cpp ../src/ThesisFormat.cpp ../src/AriaFormat.cpp ../src/Geometry.cpp
-  ../src/GridFiles.cpp ../src/Rasterizer.cpp)
+  ../src/GridFiles.cpp ../src/Rasterizer.cpp ../src/ImageProbe.cpp)
 target_include_directories(marco_map_fuzzlib PUBLIC ../include ${PROJECT_SOURCE_DIR}/libs/core/include)
 target_include_directories(marco_map_fuzzlib SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_compile_options(marco_map_fuzzlib PUBLIC ${_sanitizers} PRIVATE -fsanitize=fuzzer-no-link)

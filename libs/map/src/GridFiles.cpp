@@ -2,11 +2,16 @@
 #include <marco/core/TextParse.h>
 #include <marco/core/Units.h>
 #include <marco/map/GridFiles.h>
+#include <marco/map/ImageProbe.h>
+#include <marco/map/Limits.h>
 #include <mrpt/io/CFileGZInputStream.h>
 #include <mrpt/io/CFileGZOutputStream.h>
+#include <mrpt/io/CMemoryStream.h>
 #include <mrpt/serialization/CArchive.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <opencv2/core.hpp>
@@ -22,7 +27,13 @@ namespace fs = std::filesystem;
 
 void ImageImportParams::validate() const
 {
-    core::requireParam(resolution_mm > 0, "resolution_mm", "must be positive");
+    core::requireParam(resolution_mm >= m2mm(kMinResolutionM) && resolution_mm <= m2mm(kMaxResolutionM),
+                       "resolution_mm",
+                       "must be between " + core::formatNumber(m2mm(kMinResolutionM)) + " and " +
+                           core::formatNumber(m2mm(kMaxResolutionM)) + " mm");
+    core::requireParam(std::abs(origin_x_mm) <= m2mm(kMaxOriginM) &&
+                           std::abs(origin_y_mm) <= m2mm(kMaxOriginM),
+                       "origin_x_mm", "origin must be within 100 km of (0, 0)");
     core::requireParam(occupied_thresh > 0 && occupied_thresh <= 1, "occupied_thresh",
                        "must be between 0 and 1");
     core::requireParam(free_thresh >= 0 && free_thresh < occupied_thresh, "free_thresh",
@@ -31,7 +42,6 @@ void ImageImportParams::validate() const
 
 namespace
 {
-constexpr std::size_t kMaxPixels = 200'000'000;
 
 /** map_server's rule: darkness p = (255 - v) / 255 (or v / 255 negated); above occupied_thresh
  *  occupied, below free_thresh free, else unknown (trinary) or a scaled value (scale). */
@@ -102,13 +112,38 @@ GridPtr gridFromImage(const cv::Mat& image, double res, double ox, double oy, do
     return grid;
 }
 
-cv::Mat readImage(const std::string& path)
+const char* const kReadableImages = "PNG, PGM/PPM/PBM, JPEG, BMP, TIFF";
+
+/** The image's size from its header; refuses a missing, unknown or too large image before
+ *  anything is decoded. */
+ImageSize probeImage(const std::string& path)
 {
     std::error_code ec;
     if (!fs::is_regular_file(path, ec))
     {
         throw InputError(path, 0, "image file not found");
     }
+    const auto size = probeImageSize(path);
+    if (!size)
+    {
+        throw InputError(path, 0,
+                         std::string("not an image this program can read, or its header is damaged (") +
+                             kReadableImages + ")");
+    }
+    if (size->width > kMaxFileGridCells || size->height > kMaxFileGridCells ||
+        size->width * size->height > kMaxFileGridCells)
+    {
+        throw InputError(path, 0,
+                         "the image is too large: its header says " + std::to_string(size->width) +
+                             " x " + std::to_string(size->height) + " pixels, more than the limit of " +
+                             std::to_string(kMaxFileGridCells) + " (refused before decoding)");
+    }
+    return *size;
+}
+
+/** Decodes an image probeImage accepted. */
+cv::Mat decodeImage(const std::string& path, const ImageSize& size)
+{
     cv::Mat img;
     try
     {
@@ -120,13 +155,193 @@ cv::Mat readImage(const std::string& path)
     }
     if (img.empty())
     {
-        throw InputError(path, 0, "not an image this program can read (PNG, PGM, JPEG, BMP, TIFF)");
+        throw InputError(path, 0, std::string("not an image this program can read (") +
+                                      kReadableImages + ")");
     }
-    if (static_cast<std::size_t>(img.cols) * static_cast<std::size_t>(img.rows) > kMaxPixels)
+    if (static_cast<std::uint64_t>(img.cols) != size.width ||
+        static_cast<std::uint64_t>(img.rows) != size.height)
     {
-        throw InputError(path, 0, "the image is too large (more than 200 million pixels)");
+        throw InputError(path, 0, "the image's size differs from what its header says: refused");
     }
     return img;
+}
+
+/** MRPT keeps a grid's bounds as 32-bit floats: a grid whose far corner lies more than this
+ *  many cells from (0, 0) cannot address its cells exactly. */
+constexpr double kMaxCellsFromOrigin = 1e6;
+
+/** Refuses a w x h grid at (ox, oy) with cells of res metres that MRPT cannot hold. */
+void checkGridPlacement(double ox, double oy, double res, const ImageSize& size,
+                        const std::string& path, int line)
+{
+    const double far = std::max({std::abs(ox), std::abs(oy),
+                                 std::abs(ox + static_cast<double>(size.width) * res),
+                                 std::abs(oy + static_cast<double>(size.height) * res)});
+    if (far / res > kMaxCellsFromOrigin)
+    {
+        throw InputError(path, line,
+                         "the map lies too far from (0, 0) for its resolution: its far corner is " +
+                             core::formatNumber(far / res, 0) + " cells away, and MRPT keeps a "
+                             "grid's bounds as 32-bit floats (at most " +
+                             core::formatNumber(kMaxCellsFromOrigin, 0) +
+                             " cells); move the origin nearer or use coarser cells");
+    }
+}
+
+/** The decompressed bytes of a .gridmap(.gz), read through a bound: the serialized
+ *  COccupancyGridMap2D's header (MRPT's archive format: a byte 0x80 | name length, the class
+ *  name, a version byte 0-6; then, from version 2, bits per cell (8 or 16); then size_x,
+ *  size_y (uint32), x_min, x_max, y_min, y_max, resolution (float), little-endian) is checked
+ *  against kMaxFileGridCells before anything is allocated, and decompression stops at what
+ *  that grid needs, so a lying header or a gzip bomb costs neither time nor memory. The one
+ *  length field after the cells (the likelihood options' OWA weights, a float vector) is
+ *  checked against the bytes that follow, since MRPT allocates what it says. */
+std::vector<std::uint8_t> readGridmapBytes(const std::string& path)
+{
+    std::unique_ptr<mrpt::io::CFileGZInputStream> in;
+    try
+    {
+        in = std::make_unique<mrpt::io::CFileGZInputStream>(path);
+    }
+    catch (const std::exception&)
+    {
+        throw InputError(path, 0, "cannot be opened for reading");
+    }
+    std::vector<std::uint8_t> bytes;
+    // Appends up to n bytes; returns false at the end of the data.
+    auto readMore = [&](std::size_t n)
+    {
+        const std::size_t had = bytes.size();
+        bytes.resize(had + n);
+        std::size_t got = 0;
+        try
+        {
+            while (got < n)
+            {
+                const std::size_t r = in->Read(bytes.data() + had + got, n - got);
+                if (r == 0)
+                {
+                    break;
+                }
+                got += r;
+            }
+        }
+        catch (const std::exception&)
+        {
+            bytes.resize(had + got);
+            throw InputError(path, 0, "the compressed data is damaged or truncated");
+        }
+        bytes.resize(had + got);
+        return got == n;
+    };
+    auto u32At = [&](std::size_t i)
+    {
+        std::uint32_t v = 0;
+        std::memcpy(&v, bytes.data() + i, 4);  // little-endian, as MRPT writes (x86, ARM)
+        return v;
+    };
+    auto f32At = [&](std::size_t i)
+    {
+        float v = 0;
+        std::memcpy(&v, bytes.data() + i, 4);
+        return v;
+    };
+    const std::string notGridmap = "not an MRPT gridmap (a serialized COccupancyGridMap2D)";
+
+    readMore(1);
+    if (bytes.empty() || !(bytes[0] & 0x80))
+    {
+        throw InputError(path, 0, notGridmap);
+    }
+    const std::size_t nameLength = bytes[0] & 0x7f;
+    readMore(nameLength + 1);
+    if (bytes.size() < 2 + nameLength)
+    {
+        throw InputError(path, 0, notGridmap);
+    }
+    const std::string name(reinterpret_cast<const char*>(bytes.data() + 1), nameLength);
+    if (name != "COccupancyGridMap2D" && name != "mrpt::maps::COccupancyGridMap2D")
+    {
+        throw InputError(path, 0, "holds a " + quoteForMessage(name) + ", not an occupancy grid map");
+    }
+    const int version = bytes[1 + nameLength];
+    if (version > 6)
+    {
+        throw InputError(path, 0, "gridmap version " + std::to_string(version) +
+                                      " is newer than this program reads (0 to 6)");
+    }
+    std::size_t at = 2 + nameLength;
+    unsigned bitsPerCell = 8;
+    if (version >= 2)
+    {
+        readMore(1);
+        if (bytes.size() < at + 1 || (bytes[at] != 8 && bytes[at] != 16))
+        {
+            throw InputError(path, 0, notGridmap + ": bits per cell are not 8 or 16");
+        }
+        bitsPerCell = bytes[at];
+        at += 1;
+    }
+    if (!readMore(28))
+    {
+        throw InputError(path, 0, "the file ends inside the gridmap's header (truncated?)");
+    }
+    const std::uint64_t sizeX = u32At(at), sizeY = u32At(at + 4);
+    const double xmin = f32At(at + 8), xmax = f32At(at + 12), ymin = f32At(at + 16),
+                 ymax = f32At(at + 20), res = f32At(at + 24);
+    at += 28;
+    const bool finite = std::isfinite(xmin) && std::isfinite(xmax) && std::isfinite(ymin) &&
+                        std::isfinite(ymax) && std::isfinite(res);
+    if (!finite || !(res > 0) || !(xmax > xmin) || !(ymax > ymin))
+    {
+        throw InputError(path, 0, "the gridmap's header holds impossible bounds or resolution");
+    }
+    // MRPT sizes the grid from the bounds (setSize), not from size_x and size_y: check both.
+    const double cellsX = std::round((xmax - xmin) / res), cellsY = std::round((ymax - ymin) / res);
+    const double limit = static_cast<double>(kMaxFileGridCells);
+    if (static_cast<double>(sizeX) * static_cast<double>(sizeY) > limit || cellsX * cellsY > limit)
+    {
+        throw InputError(path, 0,
+                         "the gridmap claims " + std::to_string(sizeX) + " x " +
+                             std::to_string(sizeY) + " cells, more than the limit of " +
+                             std::to_string(kMaxFileGridCells));
+    }
+    if (std::abs(cellsX - static_cast<double>(sizeX)) > 1 ||
+        std::abs(cellsY - static_cast<double>(sizeY)) > 1)
+    {
+        throw InputError(path, 0,
+                         "the gridmap's header is inconsistent: " + std::to_string(sizeX) + " x " +
+                             std::to_string(sizeY) + " cells but bounds for " +
+                             core::formatNumber(cellsX, 0) + " x " + core::formatNumber(cellsY, 0));
+    }
+    // MRPT reads as many cells as its setSize makes, which may be one row or column more.
+    const std::size_t cellBytes = static_cast<std::size_t>((sizeX + 1) * (sizeY + 1)) * (bitsPerCell / 8);
+    constexpr std::size_t kTrailerBytes = 64 * 1024;  // options after the cells: ~500 bytes
+    const std::size_t exact = static_cast<std::size_t>(sizeX * sizeY) * (bitsPerCell / 8);
+    readMore(cellBytes + kTrailerBytes);
+    if (bytes.size() < at + exact)
+    {
+        throw InputError(path, 0,
+                         "the file ends before its " + std::to_string(sizeX) + " x " +
+                             std::to_string(sizeY) + " cells (truncated?)");
+    }
+    if (readMore(1))
+    {
+        throw InputError(path, 0,
+                         "more data follows the gridmap than its header accounts for (not a "
+                         "gridmap, or a decompression bomb): refused");
+    }
+    if (version >= 1)
+    {
+        // insertion options (20 bytes) and likelihood options up to OWA_weights (62 bytes)
+        const std::size_t owa = at + exact + 82;
+        if (bytes.size() < owa + 4 ||
+            static_cast<std::uint64_t>(u32At(owa)) * 4 > bytes.size() - owa - 4)
+        {
+            throw InputError(path, 0, "the gridmap's options after the cells are damaged or truncated");
+        }
+    }
+    return bytes;
 }
 
 /** map_saver's grey levels. */
@@ -211,9 +426,13 @@ RosMapMetadata parseRosYaml(std::string_view text, const std::string& path)
         else if (key == "resolution")
         {
             m.resolution = yamlNumber(value, key, path, l.number);
-            if (!(m.resolution > 0))
+            if (!(m.resolution >= kMinResolutionM && m.resolution <= kMaxResolutionM))
             {
-                throw InputError(path, l.number, "resolution must be positive (metres per pixel)");
+                throw InputError(path, l.number,
+                                 "resolution " + core::formatNumber(m.resolution, 12) +
+                                     " is outside " + core::formatNumber(kMinResolutionM, 4) +
+                                     " to " + core::formatNumber(kMaxResolutionM) +
+                                     " (metres per pixel)");
             }
             hasResolution = true;
         }
@@ -240,9 +459,17 @@ RosMapMetadata parseRosYaml(std::string_view text, const std::string& path)
             {
                 throw InputError(path, l.number, "origin must have 3 numbers [x, y, yaw]");
             }
+            if (std::abs(xs[0]) > kMaxOriginM || std::abs(xs[1]) > kMaxOriginM)
+            {
+                throw InputError(path, l.number,
+                                 "origin [" + core::formatNumber(xs[0]) + ", " +
+                                     core::formatNumber(xs[1]) +
+                                     "] is out of range (more than 100 km from (0, 0))");
+            }
             m.origin_x = xs[0];
             m.origin_y = xs[1];
             m.origin_yaw = xs[2];
+            m.origin_line = l.number;
             hasOrigin = true;
         }
         else if (key == "negate")
@@ -322,11 +549,13 @@ GridPtr loadGridmap(const std::string& path)
     {
         throw InputError(path, 0, "file not found");
     }
+    const std::vector<std::uint8_t> bytes = readGridmapBytes(path);
     mrpt::serialization::CSerializable::Ptr obj;
     try
     {
-        mrpt::io::CFileGZInputStream f(path);
-        auto a = mrpt::serialization::archiveFrom(f);
+        mrpt::io::CMemoryStream memory;
+        memory.assignMemoryNotOwn(bytes.data(), bytes.size());
+        auto a = mrpt::serialization::archiveFrom(memory);
         obj = a.ReadObject();
     }
     catch (const std::exception& e)
@@ -369,11 +598,13 @@ GridPtr loadRosMap(const std::string& yaml_path, core::Diagnostics& warnings)
     const RosMapMetadata m = parseRosYaml(core::readFile(yaml_path), yaml_path);
     if (std::abs(m.origin_yaw) > 1e-9)
     {
-        warnings.push_back(core::makeWarning(yaml_path, 0,
+        warnings.push_back(core::makeWarning(yaml_path, m.origin_line,
                                              "the origin's yaw is ignored (map_server ignores it "
                                              "too): the map is loaded unrotated"));
     }
-    const cv::Mat img = readImage(m.image_path);
+    const ImageSize size = probeImage(m.image_path);
+    checkGridPlacement(m.origin_x, m.origin_y, m.resolution, size, yaml_path, m.origin_line);
+    const cv::Mat img = decodeImage(m.image_path, size);
     return gridFromImage(img, m.resolution, m.origin_x, m.origin_y, m.occupied_thresh,
                          m.free_thresh, m.negate, m.mode);
 }
@@ -395,10 +626,13 @@ void saveRosMap(const mrpt::maps::COccupancyGridMap2D& grid, const std::string& 
 GridPtr loadImageMap(const std::string& path, const ImageImportParams& params)
 {
     params.validate();
-    const cv::Mat img = readImage(path);
-    return gridFromImage(img, mm2m(params.resolution_mm), mm2m(params.origin_x_mm),
-                         mm2m(params.origin_y_mm), params.occupied_thresh, params.free_thresh,
-                         params.negate, RosMapMetadata::Mode::Trinary);
+    const ImageSize size = probeImage(path);
+    const double res = mm2m(params.resolution_mm);
+    checkGridPlacement(mm2m(params.origin_x_mm), mm2m(params.origin_y_mm), res, size, path, 0);
+    const cv::Mat img = decodeImage(path, size);
+    return gridFromImage(img, res, mm2m(params.origin_x_mm), mm2m(params.origin_y_mm),
+                         params.occupied_thresh, params.free_thresh, params.negate,
+                         RosMapMetadata::Mode::Trinary);
 }
 
 void saveImageMap(const mrpt::maps::COccupancyGridMap2D& grid, const std::string& path)

@@ -2,6 +2,7 @@
 #include <marco/core/TextParse.h>
 #include <marco/core/Units.h>
 #include <marco/map/Geometry.h>
+#include <marco/map/Limits.h>
 #include <marco/map/ThesisFormat.h>
 
 #include <cmath>
@@ -112,6 +113,28 @@ std::string safeStem(std::string s)
     return s;
 }
 
+/** Why a name written in a world file is not a plain object name (a file name inside the
+ *  objects folder), or nullopt when it is one. Only the name itself is quoted. */
+std::optional<std::string> objectNameProblem(std::string_view name)
+{
+    if (name.find('/') != std::string_view::npos || name.find('\\') != std::string_view::npos)
+    {
+        return "it holds a path separator";
+    }
+    if (name.front() == '.')
+    {
+        return "it starts with a dot";
+    }
+    for (const char c : name)
+    {
+        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+        {
+            return "it holds a control character";
+        }
+    }
+    return std::nullopt;
+}
+
 bool sameShape(const MapObject& a, const MapObject& b)
 {
     if (a.code != b.code || a.name != b.name || a.shape.size() != b.shape.size())
@@ -137,13 +160,18 @@ ObjectResolver objectFolderResolver(const std::string& world_path)
     return [dir](const std::string& name, std::vector<std::string>& looked_for)
                -> std::optional<ObjectFile>
     {
+        if (name.empty() || objectNameProblem(name))
+        {
+            return std::nullopt;  // never a path outside the objects folders
+        }
         for (const char* folder : {"objects", "Objetos", "objetos"})
         {
             const fs::path candidate = dir / folder / (name + ".dat");
             std::error_code ec;
             if (fs::is_regular_file(candidate, ec))
             {
-                return ObjectFile{candidate.string(), core::readFile(candidate.string())};
+                return ObjectFile{candidate.string(),
+                                  core::readFile(candidate.string(), true, kMaxObjectFileBytes)};
             }
             looked_for.push_back(candidate.string());
         }
@@ -207,6 +235,13 @@ MapObject parseThesisObject(std::string_view text, const std::string& path,
                          "an object needs at least 3 points to enclose an area; this one says " +
                              std::to_string(*count));
     }
+    if (static_cast<std::uint64_t>(*count) > kMaxPointsPerObject)
+    {
+        throw InputError(path, countLine.number,
+                         "an object may have at most " + std::to_string(kMaxPointsPerObject) +
+                             " points; this one says " + std::to_string(*count) +
+                             " (simplify its outline)");
+    }
     const std::size_t listed = lines.size() - 3;
     if (listed < static_cast<std::uint64_t>(*count))
     {
@@ -268,6 +303,12 @@ World parseThesisWorld(std::string_view text, const std::string& path,
     {
         throw InputError(path, countLine.number, "the number of objects cannot be negative");
     }
+    if (static_cast<std::uint64_t>(*count) > kMaxObjectsPerWorld)
+    {
+        throw InputError(path, countLine.number,
+                         "a world may place at most " + std::to_string(kMaxObjectsPerWorld) +
+                             " objects; this one says " + std::to_string(*count));
+    }
     if (lines.size() < 2)
     {
         throw InputError(path, countLine.number,
@@ -327,6 +368,14 @@ World parseThesisWorld(std::string_view text, const std::string& path,
                                  "for the room outline");
         }
         const std::string name(tokens[0]);
+        if (const auto problem = objectNameProblem(name))
+        {
+            throw InputError(path, ref.number,
+                             "object name " + quoteForMessage(name) + " is not a plain name (" +
+                                 *problem +
+                                 "): objects are files in the objects folder next to the world "
+                                 "file, named without folder or extension");
+        }
         std::optional<mrpt::math::TPose2D> pose;
         if (tokens.size() == 4)
         {

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
+#include <marco/core/TextParse.h>
 #include <marco/map/World.h>
 #include <mrpt/maps/COccupancyGridMap2D.h>
 
@@ -175,6 +176,41 @@ MapObject rectangleObject(std::string name, ObjectCode code, double x, double y,
     o.shape = {{0, 0}, {w, 0}, {w, h}, {0, h}};
     o.pose = mrpt::math::TPose2D(x, y, phi);
     return o;
+}
+
+std::optional<NamedGoal> findGoal(const World& w, std::string_view name)
+{
+    for (const auto& g : w.goals)
+    {
+        if (g.name == name)
+        {
+            return g;
+        }
+    }
+    return std::nullopt;
+}
+
+std::string unknownGoalMessage(const World& w, std::string_view name)
+{
+    std::string m = "the map has no goal " + core::quoteForMessage(name, 80);
+    std::string names;
+    std::size_t listed = 0, named = 0;
+    for (const auto& g : w.goals)
+    {
+        if (g.name.empty())
+        {
+            continue;
+        }
+        if (++named <= 20)  // a long list would drown the message
+        {
+            names += (listed++ ? ", " : "") + core::quoteForMessage(g.name, 80);
+        }
+    }
+    if (named > listed)
+    {
+        names += " and " + std::to_string(named - listed) + " more";
+    }
+    return m + (names.empty() ? "; it has no named goals" : "; its goals are " + names);
 }
 
 }  // namespace marco::map

@@ -57,18 +57,24 @@ struct RosMapMetadata
     std::string image_path;     //!< resolved against the YAML file's folder
     double resolution{0};       //!< m per pixel
     double origin_x{0}, origin_y{0}, origin_yaw{0};  //!< pose of the lower-left pixel, m, rad
+    int origin_line{0};         //!< line of the origin key, for messages
     bool negate{false};
     double occupied_thresh{0.65};
     double free_thresh{0.196};
     Mode mode{Mode::Trinary};
 };
 
-/** Parses a map_server YAML text. Throws core::InputError naming the line. */
+/** Parses a map_server YAML text. Throws core::InputError naming the line, also for a
+ *  resolution or an origin outside Limits.h's ranges. */
 RosMapMetadata parseRosYaml(std::string_view text, const std::string& path);
 
+/** Reads a .gridmap(.gz). The header's size is checked against kMaxFileGridCells before
+ *  anything is allocated and decompression is bounded by what that grid needs. */
 GridPtr loadGridmap(const std::string& path);
 void saveGridmap(const mrpt::maps::COccupancyGridMap2D& grid, const std::string& path);
 
+/** Loads the YAML and its image; the image's size is read from its header and checked
+ *  against kMaxFileGridCells before it is decoded. */
 GridPtr loadRosMap(const std::string& yaml_path, core::Diagnostics& warnings);
 /** Writes yaml_path and, beside it, the image as <stem>.pgm (map_saver's values:
  *  0 occupied, 254 free, 205 unknown). */

@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace mrpt::maps
@@ -117,5 +118,13 @@ struct World
     /** True when the world has a raster layer or any obstacle geometry. */
     bool hasGeometry() const;
 };
+
+/** The map's goal called `name` (the exact name, case-sensitive), or nullopt: the one place a
+ *  goal is looked up by name (the command line's --goal, a mission's goals). */
+std::optional<NamedGoal> findGoal(const World& w, std::string_view name);
+
+/** Why `name` is not a goal of w, for messages: "the map has no goal 'Lab bnch'; its goals
+ *  are 'Lab bench', 'Door'" (or "...; it has no named goals"). */
+std::string unknownGoalMessage(const World& w, std::string_view name);
 
 }  // namespace marco::map

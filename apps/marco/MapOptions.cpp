@@ -93,6 +93,29 @@ mrpt::math::TPoint2D parsePointMm(const std::string& text, const std::string& fl
     return {mm2m(*x), mm2m(*y)};
 }
 
+map::NamedGoal parseGoal(const std::string& text, const map::World& w, const std::string& flag)
+{
+    try
+    {
+        const mrpt::math::TPoint2D p = parsePointMm(text, flag);
+        map::NamedGoal g;
+        g.pose = mrpt::math::TPose2D(p.x, p.y, 0);
+        return g;
+    }
+    catch (const core::InputError&)
+    {
+        // not two numbers: a goal's name
+    }
+    if (const auto named = map::findGoal(w, text))
+    {
+        return *named;
+    }
+    throw core::InputError("", 0,
+                           flag + " " + core::quoteForMessage(text, 80) +
+                               " is neither X,Y in millimetres nor a goal of the map: " +
+                               map::unknownGoalMessage(w, text));
+}
+
 map::World loadWorld(const std::string& path, const MapOptions& options, const Invocation& inv)
 {
     core::Diagnostics warnings;

@@ -44,6 +44,12 @@ private:
 /** "X,Y" in millimetres → metres. Throws core::InputError naming the flag. */
 mrpt::math::TPoint2D parsePointMm(const std::string& text, const std::string& flag);
 
+/** A goal as given on the command line: "X,Y" in millimetres, or the exact name of one of the
+ *  map's goals (ARIA Goal and GoalWithHeading cairns, found by map::findGoal; its heading is
+ *  kept). Throws core::InputError naming the flag, and listing the map's goals for an unknown
+ *  name. */
+map::NamedGoal parseGoal(const std::string& text, const map::World& w, const std::string& flag);
+
 /** Loads a map, printing its warnings to inv.err; throws core::InputError when it is bad. */
 map::World loadWorld(const std::string& path, const MapOptions& options, const Invocation& inv);
 

@@ -76,7 +76,9 @@ int plan(const Invocation& inv)
                            ' ', MARCO_VERSION);
         TCLAP::UnlabeledValueArg<std::string> file("WORLD", "Map file (any supported format)", true,
                                                    "", "WORLD", cmd);
-        TCLAP::ValueArg<std::string> goal("", "goal", "Goal position, mm", true, "", "X,Y", cmd);
+        TCLAP::ValueArg<std::string> goal("", "goal",
+                                          "Goal: X,Y in mm, or the name of one of the map's goals",
+                                          true, "", "X,Y|NAME", cmd);
         TCLAP::ValueArg<std::string> start("", "start",
                                            "Start position, mm (default: the map's start pose)",
                                            false, "", "X,Y", cmd);
@@ -108,8 +110,8 @@ int plan(const Invocation& inv)
         {
             params.roadmap.seed = seed.getValue();
         }
-        const auto goalPoint = parsePointMm(goal.getValue(), "--goal");
         const map::World w = loadWorld(file.getValue(), options, inv);
+        const auto goalPoint = parseGoal(goal.getValue(), w, "--goal").pose.translation();
         mrpt::math::TPoint2D startPoint;
         if (start.isSet())
         {

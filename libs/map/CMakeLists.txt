@@ -18,6 +18,9 @@ marco_add_tests(map
     tests/Geometry_unittest.cpp
     tests/MapLoader_unittest.cpp
     tests/SampleMaps_unittest.cpp
+    tests/ThesisLimits_unittest.cpp
+    tests/GridLimits_unittest.cpp
+    tests/AriaWriter_unittest.cpp
   DEPS marco::map mrpt::io mrpt::serialization opencv_core opencv_imgcodecs)
 
 if(MARCO_BUILD_FUZZERS AND MARCO_BUILD_TESTS)

@@ -246,7 +246,8 @@ std::vector<std::uint8_t> readGridmapBytes(const std::string& path)
         std::memcpy(&v, bytes.data() + i, 4);
         return v;
     };
-    const std::string notGridmap = "not an MRPT gridmap (a serialized COccupancyGridMap2D)";
+    const std::string notGridmap =
+        "not a readable MRPT gridmap: it does not start with a serialized COccupancyGridMap2D";
 
     readMore(1);
     if (bytes.empty() || !(bytes[0] & 0x80))
@@ -277,7 +278,7 @@ std::vector<std::uint8_t> readGridmapBytes(const std::string& path)
         readMore(1);
         if (bytes.size() < at + 1 || (bytes[at] != 8 && bytes[at] != 16))
         {
-            throw InputError(path, 0, notGridmap + ": bits per cell are not 8 or 16");
+            throw InputError(path, 0, "not a readable MRPT gridmap: bits per cell are not 8 or 16");
         }
         bitsPerCell = bytes[at];
         at += 1;
@@ -333,8 +334,8 @@ std::vector<std::uint8_t> readGridmapBytes(const std::string& path)
     }
     if (version >= 1)
     {
-        // insertion options (20 bytes) and likelihood options up to OWA_weights (62 bytes)
-        const std::size_t owa = at + exact + 82;
+        // insertion options (20 bytes) and likelihood options up to OWA_weights (58 bytes)
+        const std::size_t owa = at + exact + 78;
         if (bytes.size() < owa + 4 ||
             static_cast<std::uint64_t>(u32At(owa)) * 4 > bytes.size() - owa - 4)
         {

@@ -2,6 +2,7 @@
 #include <marco/behaviour/Behaviour.h>
 #include <marco/core/Params.h>
 #include <marco/core/TextParse.h>
+#include <marco/map/MapLoader.h>
 #include <marco/mission/MissionSpec.h>
 #include <mrpt/config/CConfigFileMemory.h>
 #include <mrpt/core/bits_math.h>
@@ -241,6 +242,7 @@ MissionSpec loadMission(const std::string& path, core::Diagnostics& warnings)
     if (in.has(S, "goals"))
     {
         const std::string all = in.text(S, "goals");
+        std::vector<std::pair<std::size_t, std::string>> named;  // goal index, a map goal's name
         std::size_t from = 0;
         while (from <= all.size())
         {
@@ -251,12 +253,35 @@ MissionSpec loadMission(const std::string& path, core::Diagnostics& warnings)
             {
                 continue;
             }
+            std::string blanks(part);
+            std::replace(blanks.begin(), blanks.end(), ',', ' ');
+            const auto tokens = core::splitWhitespace(blanks);
+            if (std::any_of(tokens.begin(), tokens.end(), [](auto t) { return !core::parseDouble(t); }))
+            {
+                named.emplace_back(m.goals.size(), part);  // not numbers: a goal of the map
+                m.goals.emplace_back();
+                continue;
+            }
             const auto v = in.numbers(S, "goals", part);
             if (v.size() != 2)
             {
                 in.fail(S, "goals", "each goal is x mm and y mm, goals separated by ';' ('" + part + "' is not)");
             }
             m.goals.emplace_back(v[0] / 1000.0, v[1] / 1000.0);
+        }
+        if (!named.empty())
+        {
+            core::Diagnostics mapWarnings;  // the run reports them when it loads the map
+            const map::World world = map::loadMapOrThrow(m.map, {}, mapWarnings);
+            for (const auto& [index, name] : named)
+            {
+                const auto goal = map::findGoal(world, name);
+                if (!goal)
+                {
+                    in.fail(S, "goals", map::unknownGoalMessage(world, name));
+                }
+                m.goals[index] = goal->pose.translation();
+            }
         }
     }
     if (in.has(S, "activity") && !in.text(S, "activity").empty())

@@ -46,7 +46,7 @@ struct MissionSpec
     std::string map;                           //!< the map file (resolved)
     std::string robot{"sim"};                  //!< a robot address (see marco::connect), paths resolved
     std::optional<mrpt::math::TPose2D> start;  //!< m, m, rad; none: the map's start pose
-    std::vector<mrpt::math::TPoint2D> goals;   //!< m, visited in order
+    std::vector<mrpt::math::TPoint2D> goals;   //!< m, visited in order (names resolved on the map)
     std::string activity;                      //!< a Lua file (resolved), or none
     std::vector<std::string> behaviours;       //!< active from the start
     std::string follower{"pure_pursuit"};      //!< pure_pursuit | control_points | reactive
@@ -70,7 +70,8 @@ std::string followerChoices();
 
 /** Reads and checks a mission file. Throws core::InputError naming the file, the line and the
  *  key for anything wrong (a missing map, an unknown behaviour, a parameter out of its range,
- *  a goal that is not two numbers...). Keys it does not know are warnings. */
+ *  a goal that is neither two numbers nor the name of one of the map's goals...). Keys it
+ *  does not know are warnings. */
 MissionSpec loadMission(const std::string& path, core::Diagnostics& warnings);
 
 }  // namespace marco::mission

@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # Integration tests: the tools as a user runs them.
-add_executable(marco_cli_tests cli/MarcoCli_test.cpp)
+add_executable(marco_cli_tests cli/MarcoCli_test.cpp cli/MapsCli_test.cpp)
 target_link_libraries(marco_cli_tests PRIVATE GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
                       opencv_core opencv_imgcodecs marco_warnings)
 target_include_directories(marco_cli_tests SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

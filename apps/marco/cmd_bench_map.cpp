@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// marco bench map: parse and rasterise a generated world of many objects; time per phase.
+// marco bench map: parse, measure and rasterise a generated world of many objects; time per
+// phase (what `marco map info` and planning do with it).
 #include "Cli.h"
 
 #include <marco/core/TextParse.h>
 #include <marco/core/Units.h>
+#include <marco/map/Geometry.h>
+#include <marco/map/Limits.h>
 #include <marco/map/MapLoader.h>
 #include <marco/map/Rasterizer.h>
 #include <marco/map/ThesisFormat.h>
@@ -96,10 +99,12 @@ int benchMap(const Invocation& inv)
     return guarded(inv, [&]
     {
         TCLAP::CmdLine cmd("Benchmark: writes a generated world of many objects in the thesis "
-                           "format, then times parsing it (reading every file) and rasterising "
-                           "it to an occupancy grid.",
+                           "format, then times parsing it (reading every file), its exact free "
+                           "area (as map info measures it) and rasterising it to an occupancy "
+                           "grid.",
                            ' ', MARCO_VERSION);
-        TCLAP::ValueArg<int> objects("", "objects", "Number of objects (default 1000)", false, 1000,
+        TCLAP::ValueArg<int> objects("", "objects",
+                                     "Number of objects, 1 to 100000 (default 1000)", false, 1000,
                                      "N", cmd);
         TCLAP::ValueArg<double> resolution("", "resolution", "Cell size, mm (default 10)", false,
                                            10.0, "MM", cmd);
@@ -112,10 +117,12 @@ int benchMap(const Invocation& inv)
         {
             return code;
         }
-        if (objects.getValue() < 1 || objects.getValue() > 1000000 || repeat.getValue() < 1 ||
-            side.getValue() <= 0)
+        if (objects.getValue() < 1 ||
+            static_cast<std::size_t>(objects.getValue()) > map::kMaxObjectsPerWorld ||
+            repeat.getValue() < 1 || side.getValue() <= 0)
         {
-            inv.err << inv.name << ": --objects 1..1000000, --repeat >= 1, --side > 0\n";
+            inv.err << inv.name << ": --objects 1.." << map::kMaxObjectsPerWorld
+                    << ", --repeat >= 1, --side > 0\n";
             return kBadInput;
         }
 
@@ -132,7 +139,8 @@ int benchMap(const Invocation& inv)
 
         map::RasterParams rp;
         rp.resolution_mm = resolution.getValue();
-        Stats parse, raster;
+        Stats parse, area, raster;
+        double freeM2 = 0;
         std::size_t cells = 0, freeCells = 0;
         for (int r = 0; r < repeat.getValue(); ++r)
         {
@@ -144,6 +152,9 @@ int benchMap(const Invocation& inv)
                 inv.err << loaded.error->str() << "\n";
                 return kFailure;
             }
+            t0 = Clock::now();
+            freeM2 = map::exactFreeArea(*loaded.world, loaded.world->bounds()).m2;
+            area.add(msSince(t0));
             t0 = Clock::now();
             const map::Raster rs = map::rasterize(*loaded.world, rp);
             raster.add(msSince(t0));
@@ -158,6 +169,7 @@ int benchMap(const Invocation& inv)
           << core::formatNumber(resolution.getValue()) << " mm cells (" << cells / 1000000.0
           << " M cells, " << freeCells / 1000000.0 << " M free), " << repeat.getValue()
           << " runs, seed " << seed.getValue() << "\n";
+        o << "exact free area " << core::formatNumber(freeM2, 3) << " m2\n";
         o << "generate + write files: " << std::fixed << std::setprecision(1) << writeMs << " ms\n";
         o << std::left << std::setw(28) << "phase" << std::right << std::setw(10) << "min ms"
           << std::setw(10) << "median" << std::setw(10) << "max" << "\n";
@@ -168,11 +180,12 @@ int benchMap(const Invocation& inv)
               << std::setw(10) << s.max() << "\n";
         };
         row("parse (read + objects)", parse);
+        row("free area (exact)", area);
         row("rasterise", raster);
         Stats total;
         for (std::size_t i = 0; i < parse.ms.size(); ++i)
         {
-            total.add(parse.ms[i] + raster.ms[i]);
+            total.add(parse.ms[i] + area.ms[i] + raster.ms[i]);
         }
         row("total", total);
         return kOk;

@@ -7,7 +7,7 @@ marco_add_library(mission
   PRIVATE_DEPS marco::navigator marco::connect marco::rawlog marco::render mrpt::config)
 
 marco_add_tests(mission
-  SOURCES tests/Mission_unittest.cpp
+  SOURCES tests/Mission_unittest.cpp tests/NamedGoals_unittest.cpp
   DEPS marco::mission)
 if(TARGET marco_mission_tests)
   target_compile_definitions(marco_mission_tests PRIVATE MARCO_SHARE_DIR="${PROJECT_SOURCE_DIR}/share")

@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // `marco` end to end: exit codes, messages, files written, round trips through every format.
+#include "CliTest.h"
+
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -12,65 +14,13 @@
 #include <string>
 
 namespace fs = std::filesystem;
+using namespace marco::clitest;
 
 namespace
 {
-struct CliRun
+class MarcoCli : public CliTest
 {
-    int code{-1};
-    std::string out;
-    std::string err;
 };
-
-std::string slurp(const fs::path& p)
-{
-    std::ifstream f(p);
-    std::stringstream s;
-    s << f.rdbuf();
-    return s.str();
-}
-
-class MarcoCli : public ::testing::Test
-{
-protected:
-    fs::path dir;
-
-    void SetUp() override
-    {
-        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        dir = fs::path(::testing::TempDir()) / (std::string("marco_cli_") + info->name());
-        fs::remove_all(dir);
-        fs::create_directories(dir);
-    }
-    void TearDown() override { fs::remove_all(dir); }
-
-    std::string tmp(const std::string& name) const { return (dir / name).string(); }
-
-    CliRun marco(const std::string& args) const { return run(MARCO_BIN, args); }
-    CliRun marcoSim(const std::string& args) const { return run(MARCO_SIM_BIN, args); }
-
-    CliRun run(const std::string& binary, const std::string& args) const
-    {
-        const auto out = dir / "stdout.txt", err = dir / "stderr.txt";
-        const std::string cmd = binary + " " + args + " >" + out.string() + " 2>" + err.string();
-        const int status = std::system(cmd.c_str());
-        CliRun r;
-        r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
-        r.out = slurp(out);
-        r.err = slurp(err);
-        return r;
-    }
-
-    nlohmann::json info(const std::string& args) const
-    {
-        const CliRun r = marco("map info --json " + args);
-        EXPECT_EQ(r.code, 0) << r.err;
-        return nlohmann::json::parse(r.out);
-    }
-};
-
-const std::string kMaps = MARCO_MAPS_DIR;
-const std::string kOffice = kMaps + "/office/office.map";
 }  // namespace
 
 TEST_F(MarcoCli, InfoJsonOfTheOffice)
@@ -201,7 +151,8 @@ TEST_F(MarcoCli, ConvertRoundTripsThroughEveryFormat)
     EXPECT_EQ(image["bounds_mm"], gridmap["bounds_mm"]);
     EXPECT_NEAR(image["free_area_m2"].get<double>(), rasterFree, 1e-9);
 
-    const CliRun refused = marco("map convert " + kMaps + "/aria/lab.map --to " + tmp("lab.map"));
+    const CliRun refused =
+        marco("map convert " + kMaps + "/aria/lab.map --to " + tmp("lab.map") + " --format thesis");
     EXPECT_EQ(refused.code, 2);
     EXPECT_NE(refused.err.find("only polygon objects"), std::string::npos) << refused.err;
     EXPECT_EQ(marco("map convert " + kOffice + " --to " + tmp("office.doc")).code, 2);

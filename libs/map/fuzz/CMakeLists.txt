@@ -14,7 +14,7 @@ target_compile_options(marco_map_fuzzlib PUBLIC ${_sanitizers} PRIVATE -fsanitiz
 target_link_libraries(marco_map_fuzzlib PUBLIC mrpt::maps mrpt::config mrpt::typemeta mrpt::io
   mrpt::serialization opencv_core opencv_imgproc opencv_imgcodecs Boost::boost)
 
-foreach(name thesis_world thesis_object aria_map ros_yaml)
+foreach(name thesis_world thesis_object aria_map ros_yaml image_probe)
   add_executable(fuzz_${name} fuzz_${name}.cpp)
   target_link_libraries(fuzz_${name} PRIVATE marco_map_fuzzlib marco_warnings)
   target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)

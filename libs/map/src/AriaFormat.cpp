@@ -4,6 +4,7 @@
 #include <marco/map/AriaFormat.h>
 #include <marco/map/Limits.h>
 #include <mrpt/maps/COccupancyGridMap2D.h>
+#include <mrpt/math/wrap2pi.h>
 
 #include <cctype>
 #include <cmath>
@@ -384,7 +385,10 @@ namespace
 /** ARIA writes positions as whole millimetres ("%.0f") and headings with six decimals. */
 std::string mmText(double metres) { return core::formatNumber(std::round(m2mm(metres)), 0); }
 
-std::string degText(double radians) { return core::formatNumber(RAD2DEG(radians), 6); }
+std::string degText(double radians)
+{
+    return core::formatNumber(RAD2DEG(mrpt::math::wrapToPi(radians)), 6);
+}
 
 /** An axis-aligned rectangle in the object's own frame: corners `from` and `to` such that the
  *  shape is from, (to.x, from.y), to, (from.x, to.y) (the reader's order), or the same
@@ -426,15 +430,6 @@ std::optional<FromTo> fromToOf(const MapObject& o)
     const double c = std::cos(o.pose.phi), s = std::sin(o.pose.phi);
     const mrpt::math::TPoint2D shift{c * o.pose.x + s * o.pose.y, -s * o.pose.x + c * o.pose.y};
     return FromTo{corners->first + shift, corners->second + shift, o.pose.phi};
-}
-
-/** The cairn's pose for a rectangle: its centre in the world (ARIA ignores it for drawing
- *  the rectangle, tools show the label there) and the heading that turns from/to. */
-mrpt::math::TPose2D centreOf(const FromTo& r)
-{
-    const mrpt::math::TPoint2D m = (r.from + r.to) * 0.5;
-    const double c = std::cos(r.phi), s = std::sin(r.phi);
-    return {c * m.x - s * m.y, s * m.x + c * m.y, r.phi};
 }
 
 std::string quoted(const std::string& s)
@@ -525,11 +520,11 @@ std::string ariaMapText(const World& w, const AriaWriteParams& params)
         const auto fromTo = fromToOf(o);
         if (o.forbidden && fromTo)
         {
-            cairns.push_back(cairn("ForbiddenArea", centreOf(*fromTo), o.name, fromTo));
+            cairns.push_back(cairn("ForbiddenArea", {0, 0, fromTo->phi}, o.name, fromTo));
         }
         else if (o.code == ObjectCode::Movable && fromTo)
         {
-            cairns.push_back(cairn(kSimBoxObstacle, centreOf(*fromTo), o.name, fromTo));
+            cairns.push_back(cairn(kSimBoxObstacle, {0, 0, fromTo->phi}, o.name, fromTo));
             boxes = true;
         }
         else

@@ -303,11 +303,11 @@ World parseThesisWorld(std::string_view text, const std::string& path,
     {
         throw InputError(path, countLine.number, "the number of objects cannot be negative");
     }
-    if (static_cast<std::uint64_t>(*count) > kMaxObjectsPerWorld)
+    if (static_cast<std::uint64_t>(*count) > kMaxObjectsPerWorld + 1)
     {
         throw InputError(path, countLine.number,
                          "a world may place at most " + std::to_string(kMaxObjectsPerWorld) +
-                             " objects; this one says " + std::to_string(*count));
+                             " objects and its outline; this one says " + std::to_string(*count));
     }
     if (lines.size() < 2)
     {
@@ -464,6 +464,12 @@ World parseThesisWorld(std::string_view text, const std::string& path,
                                  " x y heading'; only the room outline (001) goes without one");
         }
         o.pose = *pose;
+        if (w.objects.size() == kMaxObjectsPerWorld)
+        {
+            throw InputError(path, ref.number,
+                             "a world may place at most " + std::to_string(kMaxObjectsPerWorld) +
+                                 " objects besides its outline");
+        }
         w.objects.push_back(std::move(o));
     }
     return w;

@@ -8,6 +8,7 @@
 #include <marco/map/Conversion.h>
 #include <marco/map/Limits.h>
 #include <mrpt/maps/COccupancyGridMap2D.h>
+#include <mrpt/math/wrap2pi.h>
 
 #include <random>
 #include <sstream>
@@ -100,7 +101,7 @@ void expectSameContent(const World& a, const World& b, double tol)
     {
         EXPECT_NEAR(a.start->x, b.start->x, tol);
         EXPECT_NEAR(a.start->y, b.start->y, tol);
-        EXPECT_NEAR(a.start->phi, b.start->phi, 1e-6);
+        EXPECT_NEAR(mrpt::math::wrapToPi(a.start->phi - b.start->phi), 0, 1e-6);
     }
     ASSERT_EQ(a.goals.size(), b.goals.size());
     for (std::size_t i = 0; i < a.goals.size(); ++i)
@@ -109,7 +110,7 @@ void expectSameContent(const World& a, const World& b, double tol)
         EXPECT_EQ(a.goals[i].has_heading, b.goals[i].has_heading);
         EXPECT_NEAR(a.goals[i].pose.x, b.goals[i].pose.x, tol);
         EXPECT_NEAR(a.goals[i].pose.y, b.goals[i].pose.y, tol);
-        EXPECT_NEAR(a.goals[i].pose.phi, b.goals[i].pose.phi, 1e-6);
+        EXPECT_NEAR(mrpt::math::wrapToPi(a.goals[i].pose.phi - b.goals[i].pose.phi), 0, 1e-6);
     }
     ASSERT_EQ(a.objects.size(), b.objects.size());
     for (std::size_t i = 0; i < a.objects.size(); ++i)

@@ -71,13 +71,27 @@ TEST(ThesisObjectNames, TheFolderResolverNeverLeavesTheObjectsFolder)
 
 TEST(ThesisLimits, ObjectsPerWorldAreCappedAtTheCountLine)
 {
-    const std::string count = std::to_string(kMaxObjectsPerWorld + 1);
-    const core::Diagnostic d = errorOf([&] {
+    const std::string count = std::to_string(kMaxObjectsPerWorld + 2);
+    core::Diagnostic d = errorOf([&] {
         core::Diagnostics w;
         parseThesisWorld("# big\n" + count + "\nroom\n0 0 0\n", "w.map", memoryResolver({}), w);
     });
     EXPECT_EQ(d.line, 2);
-    EXPECT_EQ(d.message, "a world may place at most 100000 objects; this one says " + count);
+    EXPECT_EQ(d.message,
+              "a world may place at most 100000 objects and its outline; this one says " + count);
+    // 100,001 objects and no outline: refused at the one too many
+    std::string text = std::to_string(kMaxObjectsPerWorld + 1) + "\n";
+    for (std::size_t i = 0; i <= kMaxObjectsPerWorld; ++i)
+    {
+        text += "cabinet 0 0 0\n";
+    }
+    text += "0 0 0\n";
+    d = errorOf([&] {
+        core::Diagnostics w;
+        parseThesisWorld(text, "w.map", memoryResolver({{"cabinet", kCabinet}}), w);
+    });
+    EXPECT_EQ(d.line, static_cast<int>(kMaxObjectsPerWorld) + 2);
+    EXPECT_EQ(d.message, "a world may place at most 100000 objects besides its outline");
 }
 
 TEST(ThesisLimits, PointsPerObjectAreCappedAtTheCountLine)
@@ -118,10 +132,12 @@ TEST(ThesisLimits, AnObjectFileTooLargeIsRefusedBeforeReading)
 
 TEST(ThesisLimits, ATwentyThousandObjectWorldLoadsAndMeasuresExactly)
 {
-    // 20,000 rectangles of their own sizes on a jittered grid, every fifth movable, in a
-    // square room. Each turns about its corner within a radius of 850 mm, inside its own
-    // 2 m cell: they are disjoint, so the exact free area is known.
+    // 20,000 rectangles on a jittered grid in a square room, from 2,000 object files (each
+    // used ten times, so the object cache is exercised too), every fifth file movable. Each
+    // turns about its corner within a radius of 850 mm, inside its own 2 m cell: they are
+    // disjoint, so the exact free area is known.
     constexpr int kCount = 20'000;
+    constexpr int kFiles = 2'000;
     constexpr int kPerRow = 142;
     constexpr double kPitchMm = 2000;
     TempDir dir("twenty_thousand");
@@ -132,24 +148,28 @@ TEST(ThesisLimits, ATwentyThousandObjectWorldLoadsAndMeasuresExactly)
     room << "room\n001\n4\n(0,0)\n(" << sideMm << ",0)\n(" << sideMm << "," << sideMm << ")\n(0,"
          << sideMm << ")\n";
     dir.write("objects/room.dat", room.str());
+    std::vector<double> wMm(kFiles), hMm(kFiles);
+    for (int f = 0; f < kFiles; ++f)
+    {
+        wMm[f] = std::round(100 + 500 * unit(rng));
+        hMm[f] = std::round(100 + 500 * unit(rng));
+        std::ostringstream o;
+        o << "o" << f << "\n" << (f % 5 == 4 ? "003" : "002") << "\n4\n(0,0)\n(" << wMm[f]
+          << ",0)\n(" << wMm[f] << "," << hMm[f] << ")\n(0," << hMm[f] << ")\n";
+        dir.write("objects/o" + std::to_string(f) + ".dat", o.str());
+    }
     std::ostringstream world;
     world << kCount + 1 << "\nroom\n";
-    std::vector<double> wMm(kCount), hMm(kCount), xMm(kCount), yMm(kCount), hdg(kCount);
+    std::vector<double> xMm(kCount), yMm(kCount), hdg(kCount);
     double obstacleAreaM2 = 0;
     for (int k = 0; k < kCount; ++k)
     {
-        wMm[k] = std::round(100 + 500 * unit(rng));
-        hMm[k] = std::round(100 + 500 * unit(rng));
+        const int f = k % kFiles;
         xMm[k] = (k % kPerRow + 0.5) * kPitchMm + std::round(100 * unit(rng));
         yMm[k] = (k / kPerRow + 0.5) * kPitchMm + std::round(100 * unit(rng));
         hdg[k] = std::round(360 * unit(rng));
-        obstacleAreaM2 += wMm[k] * hMm[k] * 1e-6;
-        const std::string name = "o" + std::to_string(k);
-        std::ostringstream o;
-        o << name << "\n" << (k % 5 == 4 ? "003" : "002") << "\n4\n(0,0)\n(" << wMm[k] << ",0)\n("
-          << wMm[k] << "," << hMm[k] << ")\n(0," << hMm[k] << ")\n";
-        dir.write("objects/" + name + ".dat", o.str());
-        world << name << " " << xMm[k] << " " << yMm[k] << " " << hdg[k] << "\n";
+        obstacleAreaM2 += wMm[f] * hMm[f] * 1e-6;
+        world << "o" << f << " " << xMm[k] << " " << yMm[k] << " " << hdg[k] << "\n";
     }
     world << "200 200 0\n";
     dir.write("w.map", world.str());
@@ -162,12 +182,12 @@ TEST(ThesisLimits, ATwentyThousandObjectWorldLoadsAndMeasuresExactly)
     for (int k : {0, 1, 4999, 12345, kCount - 1})
     {
         const MapObject& o = w.objects[static_cast<std::size_t>(k)];
-        EXPECT_EQ(o.reference, "o" + std::to_string(k));
+        EXPECT_EQ(o.reference, "o" + std::to_string(k % kFiles));
         EXPECT_NEAR(o.pose.x, xMm[k] / 1000, 1e-9);
         EXPECT_NEAR(o.pose.y, yMm[k] / 1000, 1e-9);
         EXPECT_NEAR(o.pose.phi, DEG2RAD(hdg[k]), 1e-9);
         ASSERT_EQ(o.shape.size(), 4u);
-        EXPECT_NEAR(o.shape[2].x, wMm[k] / 1000, 1e-12);
+        EXPECT_NEAR(o.shape[2].x, wMm[k % kFiles] / 1000, 1e-12);
     }
     const Bounds b = w.bounds();
     EXPECT_NEAR(b.xmax, sideMm / 1000, 1e-9);

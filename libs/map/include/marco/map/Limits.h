@@ -8,7 +8,7 @@
 
 namespace marco::map
 {
-/** Objects a thesis world may place (the outline included), and objects (forbidden areas,
+/** Objects a thesis world may place besides its outline, and objects (forbidden areas,
  *  simulator boxes) an ARIA map may hold. The thesis' rooms hold tens of objects and a whole
  *  building floor a few thousand; 100,000 still loads in well under a second. */
 inline constexpr std::size_t kMaxObjectsPerWorld = 100'000;

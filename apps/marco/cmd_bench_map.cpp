@@ -130,6 +130,15 @@ int benchMap(const Invocation& inv)
         const fs::path dir = fs::temp_directory_path() /
                              ("marco-bench-map-" + std::to_string(::getpid()));
         fs::create_directories(dir);
+        struct RemoveOnExit  // the generated files go whatever happens (errors throw)
+        {
+            fs::path path;
+            ~RemoveOnExit()
+            {
+                std::error_code ec;
+                fs::remove_all(path, ec);
+            }
+        } cleanup{dir};
         const std::string worldPath = (dir / "world.map").string();
 
         const auto tGen = Clock::now();
@@ -161,7 +170,6 @@ int benchMap(const Invocation& inv)
             cells = rs.classes.size();
             freeCells = rs.count(map::CellClass::Free);
         }
-        fs::remove_all(dir);
 
         auto& o = inv.out;
         o << "marco bench map: " << objects.getValue() << " objects in a "

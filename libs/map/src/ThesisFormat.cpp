@@ -10,6 +10,8 @@
 #include <map>
 #include <sstream>
 #include <stdexcept>
+#include <unordered_map>
+#include <unordered_set>
 
 namespace marco::map
 {
@@ -133,22 +135,6 @@ std::optional<std::string> objectNameProblem(std::string_view name)
         }
     }
     return std::nullopt;
-}
-
-bool sameShape(const MapObject& a, const MapObject& b)
-{
-    if (a.code != b.code || a.name != b.name || a.shape.size() != b.shape.size())
-    {
-        return false;
-    }
-    for (std::size_t i = 0; i < a.shape.size(); ++i)
-    {
-        if (std::abs(a.shape[i].x - b.shape[i].x) > 1e-9 || std::abs(a.shape[i].y - b.shape[i].y) > 1e-9)
-        {
-            return false;
-        }
-    }
-    return true;
 }
 
 }  // namespace
@@ -507,43 +493,36 @@ ThesisFiles thesisFiles(const World& world)
     }
 
     ThesisFiles files;
-    std::vector<const MapObject*> stems_objects;   // one representative per stem
-    std::vector<std::string> stems;
+    // One file per distinct object text; a name used by different shapes gets _2, _3, ...
+    // Hashed, so that a world of many objects is written in linear time.
+    std::unordered_map<std::string, std::string> stemOfText;  // base + '\n' + text -> stem
+    std::unordered_set<std::string> taken;
+    std::unordered_map<std::string, int> nextSuffix;  // per base
     auto stemFor = [&](const MapObject& o) -> std::string
     {
         const std::string base = safeStem(o.reference.empty() ? o.name : o.reference);
-        std::string stem = base;
-        for (int k = 2;; ++k)
+        std::string text = thesisObjectText(o);
+        const auto known = stemOfText.find(base + '\n' + text);
+        if (known != stemOfText.end())
         {
-            bool taken = false;
-            for (std::size_t i = 0; i < stems.size(); ++i)
-            {
-                if (stems[i] == stem)
-                {
-                    if (sameShape(*stems_objects[i], o))
-                    {
-                        return stem;
-                    }
-                    taken = true;
-                    break;
-                }
-            }
-            if (!taken)
-            {
-                stems.push_back(stem);
-                stems_objects.push_back(&o);
-                files.objects.emplace_back(stem, thesisObjectText(o));
-                return stem;
-            }
+            return known->second;
+        }
+        std::string stem = base;
+        for (int& k = nextSuffix.try_emplace(base, 2).first->second; taken.count(stem); ++k)
+        {
             stem = base + "_" + std::to_string(k);
         }
+        taken.insert(stem);
+        stemOfText.emplace(base + '\n' + text, stem);
+        files.objects.emplace_back(stem, std::move(text));
+        return stem;
     };
 
     std::ostringstream s;
     s << "# World file (thesis format): millimetres and degrees.\n"
       << "# Objects are in objects/<name>.dat next to this file.\n";
     s << (world.objects.size() + (world.outline ? 1 : 0)) << "\n";
-    MapObject outline;  // outlive stemFor's pointers
+    MapObject outline;  // written with its points absolute
     if (world.outline)
     {
         outline = *world.outline;

@@ -220,3 +220,34 @@ TEST(ThesisLimits, OverlappingObjectsAreMergedOnceInTheFreeArea)
     EXPECT_TRUE(area.exact);
     EXPECT_NEAR(area.m2, expected, 1e-9);
 }
+
+TEST(ThesisLimits, ManyObjectsOfOneNameGetOneFilePerShape)
+{
+    // 3,000 objects all named "box": every third shares a shape, the rest differ
+    World w;
+    for (int k = 0; k < 3000; ++k)
+    {
+        const double side = k % 3 == 0 ? 0.5 : 0.5 + 0.001 * k;
+        MapObject o = rectangleObject("box", ObjectCode::Fixed, k, 0, side, side);
+        o.reference = "box";
+        w.objects.push_back(o);
+    }
+    const ThesisFiles files = thesisFiles(w);
+    ASSERT_EQ(files.objects.size(), 2001u) << "one file for the shared shape, 2,000 for the others";
+    EXPECT_EQ(files.objects[0].first, "box");
+    EXPECT_EQ(files.objects[1].first, "box_2");
+    EXPECT_EQ(files.objects.back().first, "box_2001");
+    std::map<std::string, std::string> byName;
+    for (const auto& [stem, text] : files.objects)
+    {
+        EXPECT_TRUE(byName.emplace(stem, text).second) << "stems are unique: " << stem;
+    }
+    core::Diagnostics warnings;
+    const World back = parseThesisWorld(files.world_text, "w.map", memoryResolver(byName), warnings);
+    ASSERT_EQ(back.objects.size(), w.objects.size());
+    for (std::size_t k = 0; k < w.objects.size(); k += 499)
+    {
+        EXPECT_NEAR(back.objects[k].shape[2].x, w.objects[k].shape[2].x, 1e-7) << k;
+        EXPECT_NEAR(back.objects[k].pose.x, w.objects[k].pose.x, 1e-7) << k;
+    }
+}

@@ -272,7 +272,15 @@ MissionSpec loadMission(const std::string& path, core::Diagnostics& warnings)
         if (!named.empty())
         {
             core::Diagnostics mapWarnings;  // the run reports them when it loads the map
-            const map::World world = map::loadMapOrThrow(m.map, {}, mapWarnings);
+            map::World world;
+            try
+            {
+                world = map::loadMapOrThrow(m.map, {}, mapWarnings);
+            }
+            catch (const core::InputError& e)
+            {
+                in.fail(S, "goals", "the goals' names cannot be looked up in the map: " + std::string(e.what()));
+            }
             for (const auto& [index, name] : named)
             {
                 const auto goal = map::findGoal(world, name);

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Running the project's tools as a user does, for the end-to-end tests: a fresh folder per
-// test, the command's exit code, stdout and stderr.
+// What the CLI tests share: run `marco` or `marco-sim` in a fresh folder per test, collect the
+// exit code and both streams.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -9,8 +9,13 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+
+namespace marco::clitest
+{
+namespace fs = std::filesystem;
 
 struct CliRun
 {
@@ -19,7 +24,7 @@ struct CliRun
     std::string err;
 };
 
-inline std::string slurp(const std::filesystem::path& p)
+inline std::string slurp(const fs::path& p)
 {
     std::ifstream f(p);
     std::stringstream s;
@@ -27,27 +32,27 @@ inline std::string slurp(const std::filesystem::path& p)
     return s.str();
 }
 
+/** A fresh folder per test (dir), removed afterwards; marco(args) runs the tool. */
 class CliTest : public ::testing::Test
 {
 protected:
-    std::filesystem::path dir;  //!< empty at the start of each test, removed after it
+    fs::path dir;
 
     void SetUp() override
     {
         const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        dir = std::filesystem::path(::testing::TempDir()) /
+        dir = fs::path(::testing::TempDir()) /
               (std::string("marco_cli_") + info->test_suite_name() + "_" + info->name());
-        std::filesystem::remove_all(dir);
-        std::filesystem::create_directories(dir);
+        fs::remove_all(dir);
+        fs::create_directories(dir);
     }
-    void TearDown() override { std::filesystem::remove_all(dir); }
+    void TearDown() override { fs::remove_all(dir); }
 
     std::string tmp(const std::string& name) const { return (dir / name).string(); }
 
     CliRun marco(const std::string& args) const { return run(MARCO_BIN, args); }
     CliRun marcoSim(const std::string& args) const { return run(MARCO_SIM_BIN, args); }
 
-    /** Runs `binary args` through the shell (args may hold redirections and quotes). */
     CliRun run(const std::string& binary, const std::string& args) const
     {
         const auto out = dir / "stdout.txt", err = dir / "stderr.txt";
@@ -59,4 +64,16 @@ protected:
         r.err = slurp(err);
         return r;
     }
+
+    nlohmann::json info(const std::string& args) const
+    {
+        const CliRun r = marco("map info --json " + args);
+        EXPECT_EQ(r.code, 0) << r.err;
+        return nlohmann::json::parse(r.out);
+    }
 };
+
+inline const std::string kMaps = MARCO_MAPS_DIR;
+inline const std::string kOffice = kMaps + "/office/office.map";
+
+}  // namespace marco::clitest

@@ -18,11 +18,10 @@
 #include <vector>
 
 namespace fs = std::filesystem;
+using namespace marco::clitest;
 
 namespace
 {
-const std::string kMaps = MARCO_MAPS_DIR;
-const std::string kOffice = kMaps + "/office/office.map";
 
 std::size_t count(const std::string& text, const std::string& what)
 {

@@ -13,22 +13,13 @@
 #include <string>
 
 namespace fs = std::filesystem;
+using namespace marco::clitest;
 
 namespace
 {
 class MarcoCli : public CliTest
 {
-protected:
-    nlohmann::json info(const std::string& args) const
-    {
-        const CliRun r = marco("map info --json " + args);
-        EXPECT_EQ(r.code, 0) << r.err;
-        return nlohmann::json::parse(r.out);
-    }
 };
-
-const std::string kMaps = MARCO_MAPS_DIR;
-const std::string kOffice = kMaps + "/office/office.map";
 }  // namespace
 
 TEST_F(MarcoCli, InfoJsonOfTheOffice)
@@ -159,7 +150,8 @@ TEST_F(MarcoCli, ConvertRoundTripsThroughEveryFormat)
     EXPECT_EQ(image["bounds_mm"], gridmap["bounds_mm"]);
     EXPECT_NEAR(image["free_area_m2"].get<double>(), rasterFree, 1e-9);
 
-    const CliRun refused = marco("map convert " + kMaps + "/aria/lab.map --to " + tmp("lab.map"));
+    const CliRun refused =
+        marco("map convert " + kMaps + "/aria/lab.map --to " + tmp("lab.map") + " --format thesis");
     EXPECT_EQ(refused.code, 2);
     EXPECT_NE(refused.err.find("only polygon objects"), std::string::npos) << refused.err;
     EXPECT_EQ(marco("map convert " + kOffice + " --to " + tmp("office.doc")).code, 2);

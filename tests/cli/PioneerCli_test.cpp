@@ -26,10 +26,10 @@
 #include <unistd.h>
 
 namespace fs = std::filesystem;
+using namespace marco::clitest;
 
 namespace
 {
-const std::string kOffice = std::string(MARCO_MAPS_DIR) + "/office/office.map";
 
 int connectTo(unsigned short port)
 {

@@ -2,6 +2,7 @@
 #include <marco/core/TextParse.h>
 #include <marco/core/Units.h>
 #include <marco/map/Geometry.h>
+#include <marco/map/Limits.h>
 #include <marco/map/ThesisFormat.h>
 
 #include <cmath>
@@ -9,6 +10,8 @@
 #include <map>
 #include <sstream>
 #include <stdexcept>
+#include <unordered_map>
+#include <unordered_set>
 
 namespace marco::map
 {
@@ -112,20 +115,26 @@ std::string safeStem(std::string s)
     return s;
 }
 
-bool sameShape(const MapObject& a, const MapObject& b)
+/** Why a name written in a world file is not a plain object name (a file name inside the
+ *  objects folder), or nullopt when it is one. Only the name itself is quoted. */
+std::optional<std::string> objectNameProblem(std::string_view name)
 {
-    if (a.code != b.code || a.name != b.name || a.shape.size() != b.shape.size())
+    if (name.find('/') != std::string_view::npos || name.find('\\') != std::string_view::npos)
     {
-        return false;
+        return "it holds a path separator";
     }
-    for (std::size_t i = 0; i < a.shape.size(); ++i)
+    if (name.front() == '.')
     {
-        if (std::abs(a.shape[i].x - b.shape[i].x) > 1e-9 || std::abs(a.shape[i].y - b.shape[i].y) > 1e-9)
+        return "it starts with a dot";
+    }
+    for (const char c : name)
+    {
+        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
         {
-            return false;
+            return "it holds a control character";
         }
     }
-    return true;
+    return std::nullopt;
 }
 
 }  // namespace
@@ -137,13 +146,18 @@ ObjectResolver objectFolderResolver(const std::string& world_path)
     return [dir](const std::string& name, std::vector<std::string>& looked_for)
                -> std::optional<ObjectFile>
     {
+        if (name.empty() || objectNameProblem(name))
+        {
+            return std::nullopt;  // never a path outside the objects folders
+        }
         for (const char* folder : {"objects", "Objetos", "objetos"})
         {
             const fs::path candidate = dir / folder / (name + ".dat");
             std::error_code ec;
             if (fs::is_regular_file(candidate, ec))
             {
-                return ObjectFile{candidate.string(), core::readFile(candidate.string())};
+                return ObjectFile{candidate.string(),
+                                  core::readFile(candidate.string(), true, kMaxObjectFileBytes)};
             }
             looked_for.push_back(candidate.string());
         }
@@ -207,6 +221,13 @@ MapObject parseThesisObject(std::string_view text, const std::string& path,
                          "an object needs at least 3 points to enclose an area; this one says " +
                              std::to_string(*count));
     }
+    if (static_cast<std::uint64_t>(*count) > kMaxPointsPerObject)
+    {
+        throw InputError(path, countLine.number,
+                         "an object may have at most " + std::to_string(kMaxPointsPerObject) +
+                             " points; this one says " + std::to_string(*count) +
+                             " (simplify its outline)");
+    }
     const std::size_t listed = lines.size() - 3;
     if (listed < static_cast<std::uint64_t>(*count))
     {
@@ -268,6 +289,12 @@ World parseThesisWorld(std::string_view text, const std::string& path,
     {
         throw InputError(path, countLine.number, "the number of objects cannot be negative");
     }
+    if (static_cast<std::uint64_t>(*count) > kMaxObjectsPerWorld + 1)
+    {
+        throw InputError(path, countLine.number,
+                         "a world may place at most " + std::to_string(kMaxObjectsPerWorld) +
+                             " objects and its outline; this one says " + std::to_string(*count));
+    }
     if (lines.size() < 2)
     {
         throw InputError(path, countLine.number,
@@ -327,6 +354,14 @@ World parseThesisWorld(std::string_view text, const std::string& path,
                                  "for the room outline");
         }
         const std::string name(tokens[0]);
+        if (const auto problem = objectNameProblem(name))
+        {
+            throw InputError(path, ref.number,
+                             "object name " + quoteForMessage(name) + " is not a plain name (" +
+                                 *problem +
+                                 "): objects are files in the objects folder next to the world "
+                                 "file, named without folder or extension");
+        }
         std::optional<mrpt::math::TPose2D> pose;
         if (tokens.size() == 4)
         {
@@ -415,6 +450,12 @@ World parseThesisWorld(std::string_view text, const std::string& path,
                                  " x y heading'; only the room outline (001) goes without one");
         }
         o.pose = *pose;
+        if (w.objects.size() == kMaxObjectsPerWorld)
+        {
+            throw InputError(path, ref.number,
+                             "a world may place at most " + std::to_string(kMaxObjectsPerWorld) +
+                                 " objects besides its outline");
+        }
         w.objects.push_back(std::move(o));
     }
     return w;
@@ -452,43 +493,36 @@ ThesisFiles thesisFiles(const World& world)
     }
 
     ThesisFiles files;
-    std::vector<const MapObject*> stems_objects;   // one representative per stem
-    std::vector<std::string> stems;
+    // One file per distinct object text; a name used by different shapes gets _2, _3, ...
+    // Hashed, so that a world of many objects is written in linear time.
+    std::unordered_map<std::string, std::string> stemOfText;  // base + '\n' + text -> stem
+    std::unordered_set<std::string> taken;
+    std::unordered_map<std::string, int> nextSuffix;  // per base
     auto stemFor = [&](const MapObject& o) -> std::string
     {
         const std::string base = safeStem(o.reference.empty() ? o.name : o.reference);
-        std::string stem = base;
-        for (int k = 2;; ++k)
+        std::string text = thesisObjectText(o);
+        const auto known = stemOfText.find(base + '\n' + text);
+        if (known != stemOfText.end())
         {
-            bool taken = false;
-            for (std::size_t i = 0; i < stems.size(); ++i)
-            {
-                if (stems[i] == stem)
-                {
-                    if (sameShape(*stems_objects[i], o))
-                    {
-                        return stem;
-                    }
-                    taken = true;
-                    break;
-                }
-            }
-            if (!taken)
-            {
-                stems.push_back(stem);
-                stems_objects.push_back(&o);
-                files.objects.emplace_back(stem, thesisObjectText(o));
-                return stem;
-            }
+            return known->second;
+        }
+        std::string stem = base;
+        for (int& k = nextSuffix.try_emplace(base, 2).first->second; taken.count(stem); ++k)
+        {
             stem = base + "_" + std::to_string(k);
         }
+        taken.insert(stem);
+        stemOfText.emplace(base + '\n' + text, stem);
+        files.objects.emplace_back(stem, std::move(text));
+        return stem;
     };
 
     std::ostringstream s;
     s << "# World file (thesis format): millimetres and degrees.\n"
       << "# Objects are in objects/<name>.dat next to this file.\n";
     s << (world.objects.size() + (world.outline ? 1 : 0)) << "\n";
-    MapObject outline;  // outlive stemFor's pointers
+    MapObject outline;  // written with its points absolute
     if (world.outline)
     {
         outline = *world.outline;

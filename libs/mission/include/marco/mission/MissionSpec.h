@@ -47,7 +47,7 @@ struct MissionSpec
     std::string map;                           //!< the map file (resolved)
     std::string robot{"sim"};                  //!< a robot address (see marco::connect), paths resolved
     std::optional<mrpt::math::TPose2D> start;  //!< m, m, rad; none: the map's start pose
-    std::vector<mrpt::math::TPoint2D> goals;   //!< m, visited in order
+    std::vector<mrpt::math::TPoint2D> goals;   //!< m, visited in order (names resolved on the map)
     std::string activity;                      //!< a Lua file (resolved), or none
     activity::ActivityParams activity_params;  //!< its limits: activity_instruction_limit, activity_memory_mb
     std::vector<std::string> behaviours;       //!< active from the start
@@ -72,9 +72,10 @@ std::string followerChoices();
 
 /** Reads and checks a mission file. Throws core::InputError naming the file, the line and the
  *  key for anything wrong (a missing map, an unknown behaviour, a parameter out of its range,
- *  a goal that is not two numbers...). A key a section does not have and a key given twice
- *  are errors too (the message suggests the nearest key); a section nobody reads is a warning,
- *  unless it misspells a known one ([mision], [behavior.stop]): see marco/core/IniFile.h. */
+ *  a goal that is neither two numbers nor the name of one of the map's goals...). A key a
+ *  section does not have and a key given twice are errors too (the message suggests the
+ *  nearest key); a section nobody reads is a warning, unless it misspells a known one
+ *  ([mision], [behavior.stop]): see marco/core/IniFile.h. */
 MissionSpec loadMission(const std::string& path, core::Diagnostics& warnings);
 
 /** Refuses, before anything runs, outputs that would destroy or lose something: an output

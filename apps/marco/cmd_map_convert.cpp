@@ -4,6 +4,7 @@
 #include "Cli.h"
 #include "MapOptions.h"
 
+#include <marco/core/Paths.h>
 #include <marco/core/TextParse.h>
 #include <marco/core/Units.h>
 #include <marco/map/AriaFormat.h>
@@ -12,6 +13,7 @@
 #include <marco/map/ThesisFormat.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <iostream>
 
 namespace marco::cli
@@ -73,6 +75,26 @@ int mapConvert(const Invocation& inv)
             inv.err << inv.name << ": --format is for .map outputs; " << outPath
                     << " gets its format from its extension\n";
             return kBadInput;
+        }
+        // An output that is the input (or a file the input reads) would destroy it.
+        {
+            namespace fs = std::filesystem;
+            std::vector<std::string> written{outPath};
+            if (toRos)
+            {
+                written.push_back((fs::path(outPath).parent_path() /
+                                   (fs::path(outPath).stem().string() + ".pgm"))
+                                      .string());
+            }
+            for (const auto& out : written)
+            {
+                if (core::samePath(out, file.getValue()))
+                {
+                    inv.err << inv.name << ": --to '" << out
+                            << "' is the map being converted: writing it would destroy it\n";
+                    return kBadInput;
+                }
+            }
         }
         options.resolve(inv);
         const map::World w = loadWorld(file.getValue(), options, inv);

@@ -444,9 +444,11 @@ TEST_F(CliUx, HelpListsRequiredFirstHidesIgnoreRestAndStatesDefaults)
         }
     }
     const CliRun plan = marco("plan --help");
-    EXPECT_EQ(plan.out.rfind("usage: marco plan WORLD --goal X,Y [options]\n", 0), 0u) << plan.out;
+    EXPECT_EQ(plan.out.rfind("usage: marco plan WORLD --goal X,Y|NAME [options]\n", 0), 0u) << plan.out;
     EXPECT_NE(plan.out.find("  --seed N\n      Random seed of the roadmap (default 1)\n"), std::string::npos) << plan.out;
-    EXPECT_NE(plan.out.find("mm (default 10; grid maps keep their own cell size"), std::string::npos) << plan.out;
+    EXPECT_NE(plan.out.find("mm (default 10; vector maps over 4 million cells get a\n      coarser whole multiple; grid maps keep their own cell size unless this is given)"),
+              std::string::npos)
+        << plan.out;
     EXPECT_NE(plan.out.find("  -q, --quiet\n"), std::string::npos) << plan.out;
     const CliRun run = marco("run --help");
     EXPECT_NE(run.out.find("(default: the mission's seed =, else 1)"), std::string::npos) << run.out;

@@ -118,3 +118,23 @@ TEST_F(MapsCli, RosYamlOutOfRangeIsBadInputWithItsLine)
     EXPECT_EQ(r.code, 2) << r.err;
     EXPECT_EQ(r.err.rfind(tmp("m.yaml") + ":3: origin", 0), 0u) << r.err;
 }
+
+// Converting a map onto itself (or a ROS map's image onto its own input) destroyed the input.
+TEST_F(MapsCli, ConvertingOntoTheInputIsRefusedAndTheInputSurvives)
+{
+    const std::string lab = tmp("lab.map");
+    std::filesystem::copy_file(kLab, lab);
+    const std::string before = slurp(lab);
+    CliRun r = marco("map convert " + lab + " --to " + tmp("./lab.map") + " --format aria");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("is the map being converted"), std::string::npos) << r.err;
+    EXPECT_EQ(slurp(lab), before);
+
+    const std::string pgm = tmp("room.pgm");
+    std::filesystem::copy_file(kMaps + "/ros/two_rooms.pgm", pgm);
+    const std::string image = slurp(pgm);
+    r = marco("map convert " + pgm + " --image-resolution 50 --to " + tmp("room.yaml"));
+    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_NE(r.err.find("room.pgm' is the map being converted"), std::string::npos) << r.err;
+    EXPECT_EQ(slurp(pgm), image);
+}

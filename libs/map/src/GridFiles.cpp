@@ -31,9 +31,10 @@ void ImageImportParams::validate() const
                        "resolution_mm",
                        "must be between " + core::formatNumber(m2mm(kMinResolutionM)) + " and " +
                            core::formatNumber(m2mm(kMaxResolutionM)) + " mm");
-    core::requireParam(std::abs(origin_x_mm) <= m2mm(kMaxOriginM) &&
-                           std::abs(origin_y_mm) <= m2mm(kMaxOriginM),
-                       "origin_x_mm", "origin must be within 100 km of (0, 0)");
+    core::requireParam(std::abs(origin_x_mm) <= m2mm(kMaxOriginM), "origin_x_mm",
+                       "must be within 100 km of 0");
+    core::requireParam(std::abs(origin_y_mm) <= m2mm(kMaxOriginM), "origin_y_mm",
+                       "must be within 100 km of 0");
     core::requireParam(occupied_thresh > 0 && occupied_thresh <= 1, "occupied_thresh",
                        "must be between 0 and 1");
     core::requireParam(free_thresh >= 0 && free_thresh < occupied_thresh, "free_thresh",
@@ -211,19 +212,23 @@ std::vector<std::uint8_t> readGridmapBytes(const std::string& path)
     // Appends up to n bytes; returns false at the end of the data.
     auto readMore = [&](std::size_t n)
     {
+        // in chunks of at most 4 MiB: a truncated file that claims a big grid commits no
+        // more memory than it really holds
+        constexpr std::size_t kChunk = 4u << 20;
         const std::size_t had = bytes.size();
-        bytes.resize(had + n);
         std::size_t got = 0;
         try
         {
             while (got < n)
             {
-                const std::size_t r = in->Read(bytes.data() + had + got, n - got);
-                if (r == 0)
+                const std::size_t want = std::min(kChunk, n - got);
+                bytes.resize(had + got + want);
+                const std::size_t r = in->Read(bytes.data() + had + got, want);
+                got += r;
+                if (r < want)
                 {
                     break;
                 }
-                got += r;
             }
         }
         catch (const std::exception&)
@@ -293,14 +298,15 @@ std::vector<std::uint8_t> readGridmapBytes(const std::string& path)
     at += 28;
     const bool finite = std::isfinite(xmin) && std::isfinite(xmax) && std::isfinite(ymin) &&
                         std::isfinite(ymax) && std::isfinite(res);
-    if (!finite || !(res > 0) || !(xmax > xmin) || !(ymax > ymin))
+    if (!finite || !(res > 0) || !(xmax > xmin) || !(ymax > ymin) || sizeX == 0 || sizeY == 0)
     {
         throw InputError(path, 0, "the gridmap's header holds impossible bounds or resolution");
     }
     // MRPT sizes the grid from the bounds (setSize), not from size_x and size_y: check both.
     const double cellsX = std::round((xmax - xmin) / res), cellsY = std::round((ymax - ymin) / res);
     const double limit = static_cast<double>(kMaxFileGridCells);
-    if (static_cast<double>(sizeX) * static_cast<double>(sizeY) > limit || cellsX * cellsY > limit)
+    if (static_cast<double>(sizeX + 1) * static_cast<double>(sizeY + 1) > limit ||
+        (cellsX + 1) * (cellsY + 1) > limit)
     {
         throw InputError(path, 0,
                          "the gridmap claims " + std::to_string(sizeX) + " x " +

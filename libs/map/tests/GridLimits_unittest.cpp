@@ -126,6 +126,19 @@ TEST(GridmapLimits, ALyingHeaderIsRefusedBeforeAllocating)
     putFloat(u.bytes, u.sizes_at + 24, -0.05f);
     writePlain(dir.file("negative.gridmap"), u.bytes);
     EXPECT_TRUE(contains(gridmapError(dir.file("negative.gridmap")), "impossible bounds"));
+
+    // size_x 0 with bounds narrower than half a cell: 0 x 4e9 cells passed the product check,
+    // and the reader sized a buffer for one column of 4e9 cells
+    Serialized z = serialize(randomGrid(1.0f, 1));
+    put32(z.bytes, z.sizes_at, 0);
+    put32(z.bytes, z.sizes_at + 4, 4000000000u);
+    putFloat(z.bytes, z.sizes_at + 8, 0.0f);       // x_min
+    putFloat(z.bytes, z.sizes_at + 12, 0.01f);     // x_max: under half a 0.05 m cell
+    putFloat(z.bytes, z.sizes_at + 16, 0.0f);      // y_min
+    putFloat(z.bytes, z.sizes_at + 20, 2.0e8f);    // y_max: 4e9 cells
+    writePlain(dir.file("zero_wide.gridmap"), z.bytes);
+    const std::string g = gridmapError(dir.file("zero_wide.gridmap"));
+    EXPECT_TRUE(contains(g, "impossible bounds") || contains(g, "more than the limit")) << g;
 }
 
 TEST(GridmapLimits, AGzipBombIsNotDecompressedWhole)

@@ -50,12 +50,14 @@ inline bool contains(const std::string& haystack, const std::string& needle)
     return haystack.find(needle) != std::string::npos;
 }
 
-/** A fresh folder under the test temp dir, removed at the end of the test. */
+/** A fresh folder under the test temp dir, removed at the end of the test. Its name holds the
+ *  running test's, so tests that ctest runs side by side never share one. */
 class TempDir
 {
 public:
     explicit TempDir(const std::string& name)
-        : m_path(std::filesystem::path(::testing::TempDir()) / ("marco_" + name))
+        : m_path(std::filesystem::path(::testing::TempDir()) /
+                 ("marco_" + name + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name()))
     {
         std::filesystem::remove_all(m_path);
         std::filesystem::create_directories(m_path);

@@ -313,6 +313,24 @@ MissionReport runMission(const MissionSpec& spec, const std::function<void(const
                                    "[mission] goals: goal " + std::to_string(i + 1) + " " + off);
         }
     }
+    // The map is prepared for planning before the robot is connected: a map over the planner's
+    // memory budget is bad input found now (not after the robot drove off), and a long
+    // preparation shows its progress. A cancel here ends the run at the loop's first check.
+    if (!spec.goals.empty())
+    {
+        try
+        {
+            planner.prepared(spec.planner, nullptr, progress);
+        }
+        catch (const core::InputError& e)
+        {
+            throw core::InputError(spec.source, core::findIniLine(spec.source, "mission", "map"),
+                                   "[mission] map: " + e.diagnostic().message);
+        }
+        catch (const planner::PreparationCancelled&)
+        {
+        }
+    }
     connect::RobotAddress address;
     try
     {

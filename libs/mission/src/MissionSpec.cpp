@@ -168,6 +168,25 @@ void loadBehaviourSection(const Reader& in, const std::string& section, MissionS
         }
         else
         {
+            // the key is checked before its value: "sensitivty = high" is a misspelt key
+            std::vector<std::string> known{"priority"};
+            if (b)
+            {
+                known.push_back("timeout_ms");
+                for (const auto& p : b->parameters())
+                {
+                    known.push_back(p.name);
+                }
+            }
+            else
+            {
+                known.push_back("speed_mmps");
+            }
+            if (std::find(known.begin(), known.end(), key) == known.end())
+            {
+                throw core::InputError(in.path(), core::findIniLine(in.path(), section, key),
+                                       core::unknownKeyMessage(section, key, known));
+            }
             const double v = in.number(section, key, 0, -1e12, 1e12);
             try
             {

@@ -465,3 +465,51 @@ TEST(Missions, ProgressIsGoalsDoneOrTimeAndACancelEndsTheRunWithAReport)
     EXPECT_EQ(r.outcome.rfind("cancelled at 5", 0), 0u) << r.outcome;
     EXPECT_NEAR(r.time_s, 5.0, 0.15);
 }
+
+// A map over the planner's memory budget is bad input found before the robot is connected (it
+// was found at the first leg, after the robot had set off, and no report was written). The
+// robot here cannot be connected at all: had the mission tried, it would fail differently.
+TEST(MissionFiles, AMapOverThePlannersMemoryBudgetIsRefusedBeforeTheRobotIsConnected)
+{
+    auto spec = load("office_follow.ini");
+    spec.planner.planner.memory_budget_mb = 1;
+    spec.robot = "tcp://127.0.0.1:9";
+    try
+    {
+        mission::runMission(spec);
+        FAIL() << "the mission ran";
+    }
+    catch (const core::InputError& e)
+    {
+        EXPECT_EQ(e.diagnostic().file, spec.source);
+        EXPECT_NE(e.diagnostic().message.find("memory_budget_mb"), std::string::npos) << e.what();
+        EXPECT_NE(e.diagnostic().message.find("try --resolution"), std::string::npos) << e.what();
+    }
+}
+
+// A misspelt behaviour parameter is an unknown key with the nearest one suggested (its value
+// was read first, so "sensitivty = high" said "not a number").
+TEST(MissionFiles, AMisspeltBehaviourParameterSuggestsTheOneMeant)
+{
+    const auto dir = std::filesystem::path(::testing::TempDir());
+    const auto path = (dir / "marco_misspelt_parameter.ini").string();
+    for (const char* value : {"high", "2"})
+    {
+        std::ofstream(path) << "[mission]\nmap = " << MARCO_MAPS_DIR << "/office/office.map\n"
+                            << "behaviours = keep_off\n[behaviour.keep_off]\nsensitivty = " << value << "\n";
+        core::Diagnostics warnings;
+        try
+        {
+            mission::loadMission(path, warnings);
+            ADD_FAILURE() << "accepted";
+        }
+        catch (const core::InputError& e)
+        {
+            EXPECT_EQ(e.diagnostic().line, 5) << e.what();
+            EXPECT_NE(e.diagnostic().message.find("[behaviour.keep_off] unknown key 'sensitivty'; did you mean "
+                                                  "'sensitivity'?"),
+                      std::string::npos)
+                << e.what();
+        }
+    }
+}

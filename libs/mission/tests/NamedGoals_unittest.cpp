@@ -15,7 +15,9 @@ namespace
 class NamedGoals : public ::testing::Test
 {
 protected:
-    fs::path dir = fs::path(::testing::TempDir()) / "marco_mission_named_goals";
+    fs::path dir = fs::path(::testing::TempDir()) /
+                   (std::string("marco_mission_named_goals_") +
+                    ::testing::UnitTest::GetInstance()->current_test_info()->name());
     void SetUp() override
     {
         fs::remove_all(dir);

@@ -96,7 +96,7 @@ const CollisionMap& Planner::prepared(const PlannerParams& params, double* prepa
                           core::formatNumber(
                               std::ceil(res * std::sqrt((need - fixed) / (budget - fixed)) * 1.02),
                               0) +
-                          " or coarser"
+                          " or coarser ([raster] resolution_mm)"
                     : "raise the budget";
             throw core::InputError("", 0,
                                    "planning this map at " + core::formatNumber(res, 3) +

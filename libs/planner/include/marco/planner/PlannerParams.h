@@ -219,7 +219,8 @@ struct PlannerParams
     SearchParams search;
     SmoothingParams smoothing;
 
-    /** Loads the five sections; returns warnings (unknown keys). Throws core::InputError. */
+    /** Loads the five sections, all or none. Throws core::InputError for a bad value or a key a
+     *  section does not have; returns warnings (none at present). */
     core::Diagnostics load(const mrpt::config::CConfigFileBase& cfg, const std::string& source = {});
     std::string toIni() const;
 };

@@ -13,6 +13,9 @@ namespace
 constexpr int kDi[8] = {0, 1, 1, 1, 0, -1, -1, -1};
 constexpr int kDj[8] = {1, 1, 0, -1, -1, -1, 0, 1};
 
+/** The axis is thinned on cells of at most spacing / this a side (208 mm at 2.5 m). */
+constexpr double kAxisCellsPerSpacing = 12.0;
+
 /** A mask with a one-cell empty border, so that every cell of the map has 8 neighbours. */
 class PaddedMask
 {
@@ -94,24 +97,77 @@ struct DeletableTable
     }
 };
 
+/** The map's cells per side of a cell of f (f a coarse frame over the map's). */
+int coarseFactor(const map::CellFrame& fine, const map::CellFrame& f)
+{
+    return static_cast<int>(std::lround(f.res / fine.res));
+}
+
+/** The grid the axis is thinned on: cells of a whole number of the map's cells, at most
+ *  spacing / kAxisCellsPerSpacing and the safety radius a side (the map's own cells when they
+ *  are coarser). Every obstacle cell is dilated by more than the safety radius, so blocked
+ *  strips are at least 2k - 1 map cells thick and a coarse cell never reaches across one. */
+map::CellFrame axisFrame(const CollisionMap& map, double spacing)
+{
+    const map::CellFrame& fine = map.frame();
+    const double side = std::min(spacing / kAxisCellsPerSpacing, map.safetyRadius());
+    const int k = std::max(1, static_cast<int>(std::floor(side / fine.res)));
+    return map::CellFrame{fine.x0, fine.y0, fine.res * k, fine.nx / k, fine.ny / k};
+}
+
 /** The thinned free space, trimmed of spurs under min_branch (m). Progress is reported as the
  *  share of the free cells deleted; cancellation is checked every round. */
-PaddedMask skeletonMask(const CollisionMap& map, double min_branch, const core::Progress& progress)
+PaddedMask skeletonMask(const CollisionMap& map, const map::CellFrame& f, double min_branch,
+                        const core::Progress& progress)
 {
     static const DeletableTable table;
-    const auto& f = map.frame();
     PaddedMask img(f);
     std::vector<std::int32_t> candidates;
     const std::vector<std::uint8_t>& blocked = map.blockedMask();
+    const int k = coarseFactor(map.frame(), f);
     std::size_t freeCells = 0;
-    for (int j = 0; j < f.ny; ++j)
+    if (k == 1)
     {
-        const std::uint8_t* row = &blocked[map.index(0, j)];
-        std::uint8_t* out = &img[img.at(0, j)];
-        for (int i = 0; i < f.nx; ++i)
+        for (int j = 0; j < f.ny; ++j)
         {
-            out[i] = row[i] ? 0 : 1;
-            freeCells += row[i] ? 0 : 1;
+            const std::uint8_t* row = &blocked[map.index(0, j)];
+            std::uint8_t* out = &img[img.at(0, j)];
+            for (int i = 0; i < f.nx; ++i)
+            {
+                out[i] = row[i] ? 0 : 1;
+                freeCells += row[i] ? 0 : 1;
+            }
+        }
+    }
+    else
+    {
+        // a coarse cell is free when any of its k x k map cells is (a gap one map cell wide
+        // stays open); the dilated obstacles are at least 2k - 1 cells thick (axisFrame), so
+        // free spaces they part stay parted. Cells at the map's far edges that do not fill a
+        // coarse cell are left out.
+        std::vector<std::uint8_t> rowFree(static_cast<std::size_t>(f.nx));
+        for (int j = 0; j < f.ny; ++j)
+        {
+            std::fill(rowFree.begin(), rowFree.end(), std::uint8_t{0});
+            for (int fj = j * k; fj < (j + 1) * k; ++fj)
+            {
+                const std::uint8_t* row = &blocked[map.index(0, fj)];
+                for (int i = 0; i < f.nx; ++i)
+                {
+                    std::uint8_t all = 1;
+                    for (int fi = i * k; fi < (i + 1) * k; ++fi)
+                    {
+                        all &= row[fi];
+                    }
+                    rowFree[static_cast<std::size_t>(i)] |= static_cast<std::uint8_t>(all == 0);
+                }
+            }
+            std::uint8_t* out = &img[img.at(0, j)];
+            for (int i = 0; i < f.nx; ++i)
+            {
+                out[i] = rowFree[static_cast<std::size_t>(i)];
+                freeCells += out[i];
+            }
         }
     }
     for (int j = 0; j < f.ny; ++j)
@@ -225,7 +281,7 @@ std::vector<std::uint8_t> freeSpaceSkeleton(const CollisionMap& map, double min_
                                             const core::Progress& progress)
 {
     const auto& f = map.frame();
-    const PaddedMask img = skeletonMask(map, min_branch, progress);
+    const PaddedMask img = skeletonMask(map, f, min_branch, progress);
     std::vector<std::uint8_t> out(static_cast<std::size_t>(f.nx) * static_cast<std::size_t>(f.ny), 0);
     for (int j = 0; j < f.ny; ++j)
     {
@@ -240,11 +296,30 @@ std::vector<std::uint8_t> freeSpaceSkeleton(const CollisionMap& map, double min_
 MedialAxis findMedialAxis(const CollisionMap& map, double spacing, const core::Progress& progress)
 {
     MedialAxis axis;
-    const auto& f = map.frame();
-    const PaddedMask skeleton = skeletonMask(map, 0.5 * spacing, progress);
+    // thinned on coarse cells (the nodes are spacing apart, and the links are checked on the
+    // map's own cells all the same)
+    const map::CellFrame f = axisFrame(map, spacing);
+    const PaddedMask skeleton = skeletonMask(map, f, 0.5 * spacing, progress);
+    const int factor = coarseFactor(map.frame(), f);
+    // a skeleton cell's point: the centre of its free map cell nearest the cell's centre
     const auto centre = [&](std::int32_t c) {
         const std::int32_t k = skeleton.mapIndex(c);
-        return map.cellCentre(k % f.nx, k / f.nx);
+        const int i0 = k % f.nx * factor, j0 = k / f.nx * factor;
+        int best = -1, bi = i0, bj = j0;
+        for (int j = j0; j < j0 + factor; ++j)
+        {
+            for (int i = i0; i < i0 + factor; ++i)
+            {
+                const int di = 2 * (i - i0) + 1 - factor, dj = 2 * (j - j0) + 1 - factor;
+                if (!map.blockedCell(i, j) && (best < 0 || di * di + dj * dj < best))
+                {
+                    best = di * di + dj * dj;
+                    bi = i;
+                    bj = j;
+                }
+            }
+        }
+        return map.cellCentre(bi, bj);
     };
 
     // nodes, merged when close (a junction spread over a few cells is one node)

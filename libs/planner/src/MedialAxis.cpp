@@ -15,6 +15,8 @@ constexpr int kDj[8] = {1, 1, 0, -1, -1, -1, 0, 1};
 
 /** The axis is thinned on cells of at most spacing / this a side (208 mm at 2.5 m). */
 constexpr double kAxisCellsPerSpacing = 12.0;
+/** ... and of at most this many map cells a side (the skeleton keeps the rooms' shapes). */
+constexpr int kMaxAxisFactor = 4;
 
 /** A mask with a one-cell empty border, so that every cell of the map has 8 neighbours. */
 class PaddedMask
@@ -111,7 +113,7 @@ map::CellFrame axisFrame(const CollisionMap& map, double spacing)
 {
     const map::CellFrame& fine = map.frame();
     const double side = std::min(spacing / kAxisCellsPerSpacing, map.safetyRadius());
-    const int k = std::max(1, static_cast<int>(std::floor(side / fine.res)));
+    const int k = std::clamp(static_cast<int>(std::floor(side / fine.res)), 1, kMaxAxisFactor);
     return map::CellFrame{fine.x0, fine.y0, fine.res * k, fine.nx / k, fine.ny / k};
 }
 

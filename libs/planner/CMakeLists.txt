@@ -10,5 +10,5 @@ target_include_directories(marco_planner SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 marco_add_tests(planner
   SOURCES tests/CollisionMap_unittest.cpp tests/MedialAxis_unittest.cpp tests/Planner_unittest.cpp
-          tests/PathPost_unittest.cpp tests/Preparation_unittest.cpp
+          tests/PathPost_unittest.cpp tests/Preparation_unittest.cpp tests/CoarseAxis_unittest.cpp
   DEPS marco::planner)

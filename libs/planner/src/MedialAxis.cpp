@@ -15,8 +15,9 @@ constexpr int kDj[8] = {1, 1, 0, -1, -1, -1, 0, 1};
 
 /** The axis is thinned on cells of at most spacing / this a side (208 mm at 2.5 m). */
 constexpr double kAxisCellsPerSpacing = 12.0;
-/** ... and of at most this many map cells a side (the skeleton keeps the rooms' shapes). */
-constexpr int kMaxAxisFactor = 4;
+/** ... and of at most this many map cells a side (seeded maps: coarser cells split the axis
+ *  of a region more often than the map's own cells do). */
+constexpr int kMaxAxisFactor = 2;
 
 /** A mask with a one-cell empty border, so that every cell of the map has 8 neighbours. */
 class PaddedMask
@@ -109,11 +110,13 @@ int coarseFactor(const map::CellFrame& fine, const map::CellFrame& f)
  *  spacing / kAxisCellsPerSpacing and the safety radius a side (the map's own cells when they
  *  are coarser). Every obstacle cell is dilated by more than the safety radius, so blocked
  *  strips are at least 2k - 1 map cells thick and a coarse cell never reaches across one. */
-map::CellFrame axisFrame(const CollisionMap& map, double spacing)
+map::CellFrame axisFrame(const CollisionMap& map, double spacing, int cell_factor)
 {
     const map::CellFrame& fine = map.frame();
     const double side = std::min(spacing / kAxisCellsPerSpacing, map.safetyRadius());
-    const int k = std::clamp(static_cast<int>(std::floor(side / fine.res)), 1, kMaxAxisFactor);
+    const int k = cell_factor > 0
+                      ? cell_factor
+                      : std::clamp(static_cast<int>(std::floor(side / fine.res)), 1, kMaxAxisFactor);
     return map::CellFrame{fine.x0, fine.y0, fine.res * k, fine.nx / k, fine.ny / k};
 }
 
@@ -295,12 +298,13 @@ std::vector<std::uint8_t> freeSpaceSkeleton(const CollisionMap& map, double min_
     return out;
 }
 
-MedialAxis findMedialAxis(const CollisionMap& map, double spacing, const core::Progress& progress)
+MedialAxis findMedialAxis(const CollisionMap& map, double spacing, const core::Progress& progress,
+                          int cell_factor)
 {
     MedialAxis axis;
     // thinned on coarse cells (the nodes are spacing apart, and the links are checked on the
     // map's own cells all the same)
-    const map::CellFrame f = axisFrame(map, spacing);
+    const map::CellFrame f = axisFrame(map, spacing, cell_factor);
     const PaddedMask skeleton = skeletonMask(map, f, 0.5 * spacing, progress);
     const int factor = coarseFactor(map.frame(), f);
     // a skeleton cell's point: the centre of its free map cell nearest the cell's centre

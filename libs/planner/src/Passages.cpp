@@ -12,10 +12,11 @@ namespace
 {
 /** Pinched cells (1 in the mask): the run of free cells through the cell along a direction d
  *  is at most max_run long, and the run along d's perpendicular goes on at least min_side on
- *  both sides of it (lengths: cells times the step). The free cells before and after each one
- *  along each direction are counted in two sweeps over the rows, each count from a neighbour
- *  already swept (row-major, so the cost is that of reading the map twice), and capped where
- *  the tests no longer change. */
+ *  both sides of it (lengths: cells times the step). The runs are walked from each cell, only
+ *  as far as the tests need; a cell farther than discRadius + max_run from every obstacle,
+ *  and off the grid's edges, has no run that short and is skipped on its distance alone (the
+ *  blocked cell that ends a short run is within max_run of it, and within the disc of an
+ *  obstacle). */
 cv::Mat pinchedMask(const CollisionMap& m, float max_run, float min_side,
                     const core::Progress& progress)
 {
@@ -23,85 +24,71 @@ cv::Mat pinchedMask(const CollisionMap& m, float max_run, float min_side,
     const int nx = f.nx, ny = f.ny;
     // directions: horizontal, vertical, diagonal, anti-diagonal; each one's perpendicular
     constexpr int kPerpendicular[4] = {1, 0, 3, 2};
+    constexpr int kDi[4] = {1, 0, 1, -1}, kDj[4] = {0, 1, 1, 1};
     constexpr float kStep[4] = {1.0f, 1.0f, 1.41421356f, 1.41421356f};
-    const int cap = std::min(65535, static_cast<int>(std::ceil(std::max(max_run, min_side))) + 1);
     const std::vector<std::uint8_t>& blocked = m.blockedMask();
-    const auto at = [nx](int i, int j)
-    { return static_cast<std::size_t>(j) * static_cast<std::size_t>(nx) + i; };
     const auto freeAt = [&](int i, int j)
-    { return i >= 0 && j >= 0 && i < nx && j < ny && !blocked[at(i, j)]; };
-    // up the rows: the free cells before each one along H, V, D (their previous cells are in
-    // this row or the one below) and after it along A (its next cell is in the row below)
-    const int upDi[4] = {-1, 0, -1, 1}, upDj[4] = {0, -1, -1, -1};
-    std::vector<std::uint16_t> up(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny) * 4,
-                                  0);
+    { return i >= 0 && j >= 0 && i < nx && j < ny && !blocked[m.index(i, j)]; };
+    // free cells after (i, j) along (di, dj), counted up to `most` (no bounds to check on
+    // cells that far from the grid's edges)
+    const int edge = static_cast<int>(std::ceil(std::max(max_run, min_side))) + 2;
+    const auto run = [&](int i, int j, int di, int dj, int most)
+    {
+        int n = 0;
+        if (i >= edge && j >= edge && i < nx - edge && j < ny - edge)
+        {
+            const std::uint8_t* c = &blocked[m.index(i, j)];
+            const std::ptrdiff_t step = di + static_cast<std::ptrdiff_t>(dj) * nx;
+            while (n < most && !c[(n + 1) * step])
+            {
+                ++n;
+            }
+            return n;
+        }
+        while (n < most && freeAt(i + (n + 1) * di, j + (n + 1) * dj))
+        {
+            ++n;
+        }
+        return n;
+    };
+    const float reach = static_cast<float>(m.discRadius() / f.res) + max_run + 1.0f;
+    cv::Mat pinched(ny, nx, CV_8UC1, cv::Scalar(0));
     for (int j = 0; j < ny; ++j)
     {
         if (j % 256 == 0 && progress.cancelled())
         {
             throw PreparationCancelled{};
         }
+        auto* row = pinched.ptr<std::uint8_t>(j);
+        const bool nearRowEdge = j < edge || j >= ny - edge;
         for (int i = 0; i < nx; ++i)
         {
-            if (blocked[at(i, j)])
+            if (blocked[m.index(i, j)] ||
+                (m.obstacleDistance(i, j) > reach && !nearRowEdge && i >= edge && i < nx - edge))
             {
                 continue;
-            }
-            for (int d = 0; d < 4; ++d)
-            {
-                const int pi = i + upDi[d], pj = j + upDj[d];
-                up[at(i, j) * 4 + d] =
-                    freeAt(pi, pj)
-                        ? static_cast<std::uint16_t>(std::min(cap, up[at(pi, pj) * 4 + d] + 1))
-                        : 0;
-            }
-        }
-    }
-    progress.report("passages", 0.5);
-    // down the rows, right to left: after along H, V, D, before along A (from this row or the
-    // one above, kept in two rows), and the decision
-    const int downDi[4] = {1, 0, 1, -1}, downDj[4] = {0, 1, 1, 1};
-    std::vector<std::uint16_t> down(static_cast<std::size_t>(nx) * 8, 0);  // row j + 1, row j
-    cv::Mat pinched(ny, nx, CV_8UC1, cv::Scalar(0));
-    for (int j = ny - 1; j >= 0; --j)
-    {
-        if (j % 256 == 0 && progress.cancelled())
-        {
-            throw PreparationCancelled{};
-        }
-        std::copy(down.begin() + nx * 4, down.end(), down.begin());  // row j becomes row j + 1
-        std::uint16_t* above = down.data();
-        std::uint16_t* here = down.data() + static_cast<std::size_t>(nx) * 4;
-        auto* row = pinched.ptr<std::uint8_t>(j);
-        for (int i = nx - 1; i >= 0; --i)
-        {
-            std::fill(here + i * 4, here + i * 4 + 4, std::uint16_t{0});
-            if (blocked[at(i, j)])
-            {
-                continue;
-            }
-            int before[4], after[4];
-            for (int d = 0; d < 4; ++d)
-            {
-                const int qi = i + downDi[d], qj = j + downDj[d];
-                int n = 0;
-                if (freeAt(qi, qj))
-                {
-                    n = std::min(cap, (qj == j ? here : above)[qi * 4 + d] + 1);
-                }
-                here[i * 4 + d] = static_cast<std::uint16_t>(n);
-                const int u = up[at(i, j) * 4 + d];
-                before[d] = d == 3 ? n : u;
-                after[d] = d == 3 ? u : n;
             }
             for (int d = 0; d < 4 && !row[i]; ++d)
             {
+                // across: enough cells to tell a run longer than max_run
+                const int most = static_cast<int>(max_run / kStep[d]) + 1;
+                const int ahead = run(i, j, kDi[d], kDj[d], most);
+                if (ahead == most)
+                {
+                    continue;
+                }
+                const int across = ahead + run(i, j, -kDi[d], -kDj[d], most) + 1;
+                if (static_cast<float>(across) * kStep[d] > max_run)
+                {
+                    continue;
+                }
                 const int q = kPerpendicular[d];
-                const bool across =
-                    static_cast<float>(before[d] + after[d] + 1) * kStep[d] <= max_run;
-                const bool sides = static_cast<float>(before[q]) * kStep[q] >= min_side &&
-                                   static_cast<float>(after[q]) * kStep[q] >= min_side;
-                row[i] = across && sides ? 1 : 0;
+                const int side = static_cast<int>(std::ceil(min_side / kStep[q]));
+                row[i] = static_cast<float>(run(i, j, kDi[q], kDj[q], side)) * kStep[q] >= min_side &&
+                                 static_cast<float>(run(i, j, -kDi[q], -kDj[q], side)) * kStep[q] >=
+                                     min_side
+                             ? 1
+                             : 0;
             }
         }
     }

@@ -62,18 +62,18 @@ CollisionMap::CollisionMap(const mrpt::maps::COccupancyGridMap2D& grid, double s
     }
 
     // Exact Euclidean distance of every cell centre to the nearest obstacle centre.
-    auto distance = std::make_shared<std::vector<float>>();
+    // (written straight into the vector: a Mat of the right size and type is not reallocated)
+    auto distance = std::make_shared<std::vector<float>>(n);
     {
-        cv::Mat dist;
+        cv::Mat dist(ny, nx, CV_32FC1, distance->data());
         cv::distanceTransform(notObstacle, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
         notObstacle.release();
-        progress.report("dilating", 0.6);
-        distance->resize(n);
-        for (int j = 0; j < ny; ++j)
+        if (dist.data != reinterpret_cast<uchar*>(distance->data()))  // (never, but then copy)
         {
-            const float* d = dist.ptr<float>(j);
-            std::copy(d, d + nx, distance->begin() + static_cast<std::ptrdiff_t>(index(0, j)));
+            cv::Mat into(ny, nx, CV_32FC1, distance->data());
+            dist.copyTo(into);
         }
+        progress.report("dilating", 0.6);
     }
     m_obstacle = std::move(obstacle);
     m_distance = std::move(distance);
@@ -91,29 +91,29 @@ CollisionMap::CollisionMap(const mrpt::maps::COccupancyGridMap2D& grid, double s
             c[i] = b[i] ? 0 : 1;
         }
     }
-    cv::Mat labels;
+    // labels straight into the regions, then 0 (none) .. count - 1 shifted down by one
+    m_region.resize(n);
+    cv::Mat labels(ny, nx, CV_32SC1, m_region.data());
     const int count = cv::connectedComponents(clear, labels, 4, CV_32S);
     clear.release();
+    if (labels.data != reinterpret_cast<uchar*>(m_region.data()))  // (never, but then copy)
+    {
+        cv::Mat into(ny, nx, CV_32SC1, m_region.data());
+        labels.copyTo(into);
+    }
+    labels.release();
     if (progress.cancelled())
     {
         throw PreparationCancelled{};
     }
-    m_region.assign(n, -1);
     std::vector<std::size_t> sizes(static_cast<std::size_t>(std::max(0, count - 1)), 0);
-    for (int j = 0; j < ny; ++j)
+    for (std::int32_t& r : m_region)
     {
-        const std::int32_t* l = labels.ptr<std::int32_t>(j);
-        std::int32_t* r = &m_region[index(0, j)];
-        for (int i = 0; i < nx; ++i)
+        if (--r >= 0)
         {
-            r[i] = l[i] - 1;
-            if (l[i] > 0)
-            {
-                ++sizes[static_cast<std::size_t>(l[i] - 1)];
-            }
+            ++sizes[static_cast<std::size_t>(r)];
         }
     }
-    labels.release();
     m_regionCells.resize(sizes.size());
     for (std::size_t k = 0; k < sizes.size(); ++k)
     {

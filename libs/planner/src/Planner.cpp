@@ -46,7 +46,7 @@ double preparationBytes(int nx, int ny)
     // findMedialAxis): the prepared map keeps obstacles 1, distances 4, blocked 1, regions 4,
     // region cells 4 at most; the roomy map's blocked cells 1. On top, the largest of the
     // passing buffers: building the map (its OpenCV image 1 and distances 4, the transform's
-    // own 8, or the labels 4 and their work 8), passages (flags 1, pinched 1, labels 4, work 8)
+    // own 8, or the labels' work 8), passages (pinched 1, labels 4, work 8)
     // or the medial axis (mask 1, three cell lists of 4 at most, visited 1).
     constexpr double persistent = 1 + 4 + 1 + 4 + 4 + 1;
     constexpr double passing = 1 + 4 + 12 + 1;

@@ -332,7 +332,11 @@ MedialAxis findMedialAxis(const CollisionMap& map, double spacing, const core::P
     const double merge = std::max(3 * f.res, 0.1 * spacing);
     std::unordered_map<std::int64_t, std::vector<int>> buckets;
     const auto bucket = [&](double v, double v0) { return static_cast<std::int64_t>(std::floor((v - v0) / merge)); };
-    const auto key = [](std::int64_t bx, std::int64_t by) { return (bx << 32) ^ (by & 0xffffffff); };
+    // (shifted unsigned: a bucket left of the map's origin is negative)
+    const auto key = [](std::int64_t bx, std::int64_t by) {
+        return static_cast<std::int64_t>(static_cast<std::uint64_t>(bx) << 32 ^
+                                         (static_cast<std::uint64_t>(by) & 0xffffffffu));
+    };
     const auto nodeAt = [&](std::int32_t c) {
         const auto p = centre(c);
         const std::int64_t bx = bucket(p.x, f.x0), by = bucket(p.y, f.y0);

@@ -5,6 +5,8 @@
 #               AddressSanitizer and UndefinedBehaviorSanitizer ($(BUILD_DIR)-asan)
 BUILD_DIR ?= build
 # The unit tests again under AddressSanitizer + UndefinedBehaviorSanitizer (any report fails).
+# alloc_dealloc_mismatch is off for Debian's libsimpleini (MRPT's INI reader), which frees with
+# free() what it allocated with new[]; leaks are not checked (MRPT's and OpenCV's statics).
 ASAN_DIR ?= $(BUILD_DIR)-asan
 SANITIZE_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 JOBS ?= $(shell nproc)
@@ -44,7 +46,7 @@ run: build
 
 test: build build-asan
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
-	@cd $(ASAN_DIR) && ASAN_OPTIONS=detect_leaks=0:abort_on_error=0:strict_string_checks=1 \
+	@cd $(ASAN_DIR) && ASAN_OPTIONS=detect_leaks=0:alloc_dealloc_mismatch=0:strict_string_checks=1 \
 	  UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS) -L unit
 
 clean:

@@ -229,8 +229,6 @@ std::int64_t patternStepsLeft(lua_State* L)
 void chargePatternSteps(lua_State* L, std::uint64_t steps) { charge(L, steps); }
 const PatternBudget kPatternBudget{patternStepsLeft, chargePatternSteps};
 
-constexpr std::size_t kBytesPerInstruction = 64;  //!< bytes allocated charged as one instruction
-
 /** The state's allocator (lua_Alloc): counts the bytes Lua asks for and refuses what would
  *  pass the limit. A shrink never fails (the manual's rule). A refusal stops the activity once
  *  it is final: Lua's core collects garbage and asks again, the auxiliary library's buffers do
@@ -263,14 +261,6 @@ void* allocate(void* ud, void* ptr, std::size_t osize, std::size_t nsize)
     {
         s.bytes += nsize - old;
         s.refused.pending = false;
-        // Work done in C that makes new data (s:upper() of a long string, table.concat, ..)
-        // runs no instructions: it is charged here, one instruction per 64 bytes made, and a
-        // spent budget arms the hook at once (lua_sethook may be called at any time).
-        s.budget -= static_cast<std::int64_t>((nsize - old) / kBytesPerInstruction);
-        if (s.budget < 0 && !s.stopped && s.co)
-        {
-            lua_sethook(s.co, countHook, LUA_MASKCOUNT, 1);
-        }
         return p;
     }
     if (again)
@@ -936,9 +926,8 @@ void closeState(Script& s)
     }
     const bool wasStopped = s.stopped;
     s.budget = s.owner->params.instruction_limit;
-    s.co = nullptr;  // (the allocator arms no hook on a thread being closed)
     lua_close(s.L);
-    s.L = nullptr;
+    s.L = s.co = nullptr;
     if (s.stopped && !wasStopped)
     {
         s.error = s.stopReason;
@@ -1085,7 +1074,6 @@ void Activities::step(double now)
             s->state = ActivityState::Running;
         }
         s->budget = m->params.instruction_limit;
-        lua_sethook(s->co, countHook, LUA_MASKCOUNT, s->hookEvery);  // (the allocator may have armed it)
         int results = 0;
         const int status = lua_resume(s->co, s->L, 0, &results);
         settleMemory(*s);

@@ -436,7 +436,14 @@ TEST(Missions, ProgressIsGoalsDoneOrTimeAndACancelEndsTheRunWithAReport)
     spec.report = spec.image = spec.rawlog = "";
     std::vector<std::pair<std::string, double>> seen;
     core::Progress progress;
+    std::size_t preparing = 0;  // the map's preparation for planning reports its own stages first
     progress.on_report = [&](std::string_view stage, double f) {
+        if (stage.rfind("mission", 0) != 0)
+        {
+            EXPECT_TRUE(seen.empty()) << "the map is prepared before the mission runs";
+            ++preparing;
+            return;
+        }
         if (seen.empty() || seen.back().first != stage || seen.back().second != f)
         {
             seen.emplace_back(std::string(stage), f);
@@ -444,6 +451,7 @@ TEST(Missions, ProgressIsGoalsDoneOrTimeAndACancelEndsTheRunWithAReport)
     };
     auto r = mission::runMission(spec, {}, progress);
     ASSERT_TRUE(r.reached) << r.outcome;
+    EXPECT_GT(preparing, 0u);
     ASSERT_EQ(seen.size(), 2u);
     EXPECT_EQ(seen[0], (std::pair<std::string, double>{"mission: goal 1 of 2", 0.0}));
     EXPECT_EQ(seen[1], (std::pair<std::string, double>{"mission: goal 2 of 2", 0.5}));
@@ -472,7 +480,7 @@ TEST(Missions, ProgressIsGoalsDoneOrTimeAndACancelEndsTheRunWithAReport)
 TEST(MissionFiles, AMapOverThePlannersMemoryBudgetIsRefusedBeforeTheRobotIsConnected)
 {
     auto spec = load("office_follow.ini");
-    spec.planner.planner.memory_budget_mb = 1;
+    spec.planner.planner.memory_budget_mb = 20;  // the office at 10 mm needs about 37 MB
     spec.robot = "tcp://127.0.0.1:9";
     try
     {

@@ -76,7 +76,7 @@ int mapConvert(const Invocation& inv)
                     << " gets its format from its extension\n";
             return kBadInput;
         }
-        // An output that is the input (or a file the input reads) would destroy it.
+        // An output (or the image a ROS output writes beside it) that is the input destroys it.
         {
             namespace fs = std::filesystem;
             std::vector<std::string> written{outPath};

@@ -8,6 +8,7 @@
 #include <marco/core/TextParse.h>
 #include <marco/core/Units.h>
 #include <marco/map/MapLoader.h>
+#include <marco/map/AriaFormat.h>
 #include <marco/map/Rasterizer.h>
 #include <marco/planner/Planner.h>
 #include <marco/planner/ShortestPath.h>
@@ -287,7 +288,7 @@ int benchPlan(const Invocation& inv)
         if (writeBuilding.isSet())
         {
             core::writeFile(writeBuilding.getValue(),
-                            planner::toAriaMapText(planner::syntheticBuilding()));
+                            map::ariaMapText(planner::syntheticBuilding()));
             return kOk;
         }
         if (seeds.getValue() < 1 || checks.getValue() < 1)

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
-#include <sstream>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -172,37 +171,6 @@ map::World syntheticBuilding(const SyntheticBuildingParams& params)
     b.world.format = map::MapFormat::Aria;
     b.world.start = mrpt::math::TPose2D(0.5 * W, 2.0, M_PI / 2);
     return std::move(b.world);
-}
-
-std::string toAriaMapText(const map::World& world)
-{
-    const map::Bounds bounds = world.bounds(false);
-    std::ostringstream s;
-    const auto mm = [](double m) { return std::lround(m2mm(m)); };
-    s << "2D-Map\n";
-    s << "MinPos: " << mm(bounds.xmin) << " " << mm(bounds.ymin) << "\n";
-    s << "MaxPos: " << mm(bounds.xmax) << " " << mm(bounds.ymax) << "\n";
-    s << "NumPoints: " << world.points.size() << "\n";
-    s << "LineMinPos: " << mm(bounds.xmin) << " " << mm(bounds.ymin) << "\n";
-    s << "LineMaxPos: " << mm(bounds.xmax) << " " << mm(bounds.ymax) << "\n";
-    s << "NumLines: " << world.segments.size() << "\n";
-    s << "Resolution: 10\n";
-    if (world.start)
-    {
-        s << "Cairn: RobotHome " << mm(world.start->x) << " " << mm(world.start->y) << " "
-          << core::formatNumber(RAD2DEG(world.start->phi), 6) << " \"\" ICON \"Home\"\n";
-    }
-    s << "LINES\n";
-    for (const auto& seg : world.segments)
-    {
-        s << mm(seg.a.x) << " " << mm(seg.a.y) << " " << mm(seg.b.x) << " " << mm(seg.b.y) << "\n";
-    }
-    s << "DATA\n";
-    for (const auto& p : world.points)
-    {
-        s << mm(p.x) << " " << mm(p.y) << "\n";
-    }
-    return s.str();
 }
 
 }  // namespace marco::planner

@@ -4,6 +4,7 @@
 #include "TestMaps.h"
 
 #include <gtest/gtest.h>
+#include <marco/map/AriaFormat.h>
 #include <malloc.h>
 #include <marco/core/Diagnostic.h>
 #include <marco/core/Units.h>
@@ -150,7 +151,7 @@ TEST(SyntheticBuilding, HasTheCharacterOfAScannedAriaMap)
     EXPECT_EQ(again.points.front(), w.points.front()) << "seeded";
     EXPECT_EQ(again.points.back(), w.points.back());
     // the ARIA text loads back as the same geometry
-    const std::string text = toAriaMapText(w);
+    const std::string text = map::ariaMapText(w);  // (the ARIA writer of libs/map)
     EXPECT_EQ(text.rfind("2D-Map\n", 0), 0u);
     EXPECT_NE(text.find("NumLines: " + std::to_string(w.segments.size())), std::string::npos);
 }

@@ -31,8 +31,4 @@ struct SyntheticBuildingParams
  *  the corridor near one end. Deterministic for a seed. */
 map::World syntheticBuilding(const SyntheticBuildingParams& params = {});
 
-/** The world's segments and points as the text of an ARIA "2D-Map" file (mm), with the start
- *  pose as RobotHome. */
-std::string toAriaMapText(const map::World& world);
-
 }  // namespace marco::planner

@@ -2,6 +2,7 @@
 # marco::core — diagnostics, strict text parsing, units and INI-backed parameter structs.
 marco_add_library(core
   SOURCES src/Diagnostic.cpp src/TextParse.cpp src/Params.cpp src/IniFile.cpp src/Paths.cpp
+          src/BigBuffers.cpp
   PUBLIC_DEPS mrpt::config mrpt::typemeta)
 
 marco_add_tests(core

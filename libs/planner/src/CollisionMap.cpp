@@ -1,27 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <marco/planner/CollisionMap.h>
 
+#include <marco/core/BigBuffers.h>
+#include <marco/planner/GridTransforms.h>
+
 #include <algorithm>
 #include <cmath>
-#include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
 namespace marco::planner
 {
-namespace
-{
-/** Every so many rows, long loops ask whether to stop. */
-constexpr int kRowsPerCheck = 256;
-
-void checkCancel(const core::Progress& progress, int row)
-{
-    if (row % kRowsPerCheck == 0 && progress.cancelled())
-    {
-        throw PreparationCancelled{};
-    }
-}
-}  // namespace
-
 CollisionMap::CollisionMap(const mrpt::maps::COccupancyGridMap2D& grid, double safety_radius_m,
                            float free_above, const core::Progress& progress)
 {
@@ -39,94 +27,30 @@ CollisionMap::CollisionMap(const mrpt::maps::COccupancyGridMap2D& grid, double s
     {
         isObstacle[v + 128] = !(Grid::l2p(static_cast<Grid::cellType>(v)) > free_above);
     }
-    auto obstacle = std::make_shared<std::vector<std::uint8_t>>(n, 0);
+    auto obstacle = std::make_shared<std::vector<std::uint8_t>>();
+    core::resizeBig(*obstacle, n);
     const auto& raw = grid.getRawMap();
-    cv::Mat notObstacle(ny, nx, CV_8UC1);
     for (int j = 0; j < ny; ++j)
     {
-        checkCancel(progress, j);
-        auto* row = notObstacle.ptr<std::uint8_t>(j);
-        const Grid::cellType* cells =
-            &raw[static_cast<std::size_t>(j) * static_cast<std::size_t>(nx)];
-        std::uint8_t* o = &(*obstacle)[index(0, j)];
-        for (int i = 0; i < nx; ++i)
+        throwIfCancelled(progress, j);
+        for (std::size_t k = index(0, j), end = k + static_cast<std::size_t>(nx); k < end; ++k)
         {
-            o[i] = isObstacle[static_cast<int>(cells[i]) + 128];
-            row[i] = o[i] ? 0 : 1;
+            (*obstacle)[k] = isObstacle[static_cast<int>(raw[k]) + 128];
         }
     }
     progress.report("dilating", 0.1);
-    if (progress.cancelled())
-    {
-        throw PreparationCancelled{};
-    }
 
     // Exact Euclidean distance of every cell centre to the nearest obstacle centre.
-    // (written straight into the vector: a Mat of the right size and type is not reallocated)
-    auto distance = std::make_shared<std::vector<float>>(n);
-    {
-        cv::Mat dist(ny, nx, CV_32FC1, distance->data());
-        cv::distanceTransform(notObstacle, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
-        notObstacle.release();
-        if (dist.data != reinterpret_cast<uchar*>(distance->data()))  // (never, but then copy)
-        {
-            cv::Mat into(ny, nx, CV_32FC1, distance->data());
-            dist.copyTo(into);
-        }
-        progress.report("dilating", 0.6);
-    }
+    auto distance = std::make_shared<std::vector<float>>();
+    euclideanDistances(obstacle->data(), nx, ny, *distance, progress);
+    progress.report("dilating", 0.6);
     m_obstacle = std::move(obstacle);
     m_distance = std::move(distance);
     threshold(safety_radius_m, progress);
     progress.report("regions", 0.8);
 
     // Regions of free space (4-connected: a segment's closed traversal is 4-connected).
-    cv::Mat clear(ny, nx, CV_8UC1);
-    for (int j = 0; j < ny; ++j)
-    {
-        const std::uint8_t* b = &m_blocked[index(0, j)];
-        auto* c = clear.ptr<std::uint8_t>(j);
-        for (int i = 0; i < nx; ++i)
-        {
-            c[i] = b[i] ? 0 : 1;
-        }
-    }
-    // labels straight into the regions, then 0 (none) .. count - 1 shifted down by one
-    m_region.resize(n);
-    cv::Mat labels(ny, nx, CV_32SC1, m_region.data());
-    const int count = cv::connectedComponents(clear, labels, 4, CV_32S);
-    clear.release();
-    if (labels.data != reinterpret_cast<uchar*>(m_region.data()))  // (never, but then copy)
-    {
-        cv::Mat into(ny, nx, CV_32SC1, m_region.data());
-        labels.copyTo(into);
-    }
-    labels.release();
-    if (progress.cancelled())
-    {
-        throw PreparationCancelled{};
-    }
-    std::vector<std::size_t> sizes(static_cast<std::size_t>(std::max(0, count - 1)), 0);
-    for (std::int32_t& r : m_region)
-    {
-        if (--r >= 0)
-        {
-            ++sizes[static_cast<std::size_t>(r)];
-        }
-    }
-    m_regionCells.resize(sizes.size());
-    for (std::size_t k = 0; k < sizes.size(); ++k)
-    {
-        m_regionCells[k].reserve(sizes[k]);
-    }
-    for (std::size_t k = 0; k < n; ++k)
-    {
-        if (m_region[k] >= 0)
-        {
-            m_regionCells[static_cast<std::size_t>(m_region[k])].push_back(
-                static_cast<std::int32_t>(k));
-        }
-    }
+    labelFreeRegions(m_blocked.data(), nx, ny, m_region, m_regionCells, progress);
     progress.report("regions", 1.0);
 }
 
@@ -148,26 +72,49 @@ void CollisionMap::threshold(double safety_radius_m, const core::Progress& progr
     const double rc = m_discRadius / m_frame.res;
     m_discCells2 = static_cast<std::int64_t>(std::floor(rc * rc + 1e-9));
     const std::size_t n = static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny);
-    m_blocked.assign(n, 0);
-    // distances are square roots of whole numbers: recover the number exactly
-    const double limit = static_cast<double>(m_discCells2) + 0.5;
+    core::resizeBig(m_blocked, n);
     const int bnx = (nx + kBlock - 1) / kBlock, bny = (ny + kBlock - 1) / kBlock;
     m_blockFrame = map::CellFrame{m_frame.x0, m_frame.y0, m_frame.res * kBlock, bnx, bny};
     m_blockClear.assign(static_cast<std::size_t>(bnx) * static_cast<std::size_t>(bny), 1);
+    // A distance is the float square root of a whole number k of squared cells, and a cell is
+    // blocked when k <= m_discCells2. Below 2^22 the roots of consecutive whole numbers are
+    // distinct floats, so comparing with the root of m_discCells2 decides exactly (and in
+    // vector registers); beyond it, k is recovered from the distance in double.
+    constexpr std::int64_t kDistinctRoots = std::int64_t{1} << 22;
+    const float rootLimit = std::sqrt(static_cast<float>(m_discCells2));
+    const double limit = static_cast<double>(m_discCells2) + 0.5;
     const std::vector<float>& distance = *m_distance;
     for (int j = 0; j < ny; ++j)
     {
-        checkCancel(progress, j);
+        throwIfCancelled(progress, j);
         const float* d = &distance[index(0, j)];
         std::uint8_t* b = &m_blocked[index(0, j)];
-        std::uint8_t* clear = &m_blockClear[static_cast<std::size_t>(j / kBlock) * bnx];
-        for (int i = 0; i < nx; ++i)
+        if (m_discCells2 < kDistinctRoots)
         {
-            const double dd = static_cast<double>(d[i]);
-            b[i] = dd * dd < limit ? 1 : 0;
-            if (b[i])
+            for (int i = 0; i < nx; ++i)
             {
-                clear[i / kBlock] = 0;
+                b[i] = d[i] <= rootLimit ? 1 : 0;
+            }
+        }
+        else
+        {
+            for (int i = 0; i < nx; ++i)
+            {
+                const double dd = static_cast<double>(d[i]);
+                b[i] = dd * dd < limit ? 1 : 0;
+            }
+        }
+        std::uint8_t* clear = &m_blockClear[static_cast<std::size_t>(j / kBlock) * bnx];
+        for (int c = 0; c < bnx; ++c)
+        {
+            std::uint8_t any = 0;
+            for (int i = c * kBlock, end = std::min(nx, i + kBlock); i < end; ++i)
+            {
+                any |= b[i];
+            }
+            if (any)
+            {
+                clear[c] = 0;
             }
         }
     }

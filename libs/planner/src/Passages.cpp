@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <marco/planner/Passages.h>
 
+#include <marco/core/BigBuffers.h>
+
 #include <algorithm>
 #include <cmath>
 #include <optional>
-#include <opencv2/imgproc.hpp>
+#include <limits>
 
 namespace marco::planner
 {
@@ -17,7 +19,13 @@ namespace
  *  and off the grid's edges, has no run that short and is skipped on its distance alone (the
  *  blocked cell that ends a short run is within max_run of it, and within the disc of an
  *  obstacle). */
-cv::Mat pinchedMask(const CollisionMap& m, float max_run, float min_side,
+struct Pinched
+{
+    std::vector<std::uint8_t> mask;  //!< 1 at a pinched cell, indexed like CollisionMap::index
+    std::vector<std::int32_t> cells; //!< the pinched cells, in row order
+};
+
+Pinched pinchedMask(const CollisionMap& m, float max_run, float min_side,
                     const core::Progress& progress)
 {
     const auto& f = m.frame();
@@ -52,14 +60,12 @@ cv::Mat pinchedMask(const CollisionMap& m, float max_run, float min_side,
         return n;
     };
     const float reach = static_cast<float>(m.discRadius() / f.res) + max_run + 1.0f;
-    cv::Mat pinched(ny, nx, CV_8UC1, cv::Scalar(0));
+    Pinched pinched;
+    core::resizeBig(pinched.mask, static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny));
     for (int j = 0; j < ny; ++j)
     {
-        if (j % 256 == 0 && progress.cancelled())
-        {
-            throw PreparationCancelled{};
-        }
-        auto* row = pinched.ptr<std::uint8_t>(j);
+        throwIfCancelled(progress, j);
+        std::uint8_t* row = &pinched.mask[m.index(0, j)];
         const bool nearRowEdge = j < edge || j >= ny - edge;
         for (int i = 0; i < nx; ++i)
         {
@@ -90,9 +96,77 @@ cv::Mat pinchedMask(const CollisionMap& m, float max_run, float min_side,
                              ? 1
                              : 0;
             }
+            if (row[i])
+            {
+                pinched.cells.push_back(static_cast<std::int32_t>(m.index(i, j)));
+            }
         }
     }
     return pinched;
+}
+
+/** The 8-connected groups of pinched cells, each as (i, j) cells in row order; the groups in
+ *  the order of the first 2 x 2 cell block (in row order of the blocks) each one touches: the
+ *  order cv::connectedComponents numbers them in. Work follows the pinched cells, not the
+ *  grid; the mask is marked (2) on the way. */
+std::vector<std::vector<std::pair<int, int>>> pinchedGroups(Pinched& pinched, int nx, int ny)
+{
+    struct Group
+    {
+        std::int64_t first_block;
+        std::vector<std::int32_t> cells;
+    };
+    std::vector<Group> found;
+    std::vector<std::int32_t> stack;
+    for (const std::int32_t start : pinched.cells)
+    {
+        if (pinched.mask[static_cast<std::size_t>(start)] != 1)
+        {
+            continue;
+        }
+        Group g{std::numeric_limits<std::int64_t>::max(), {}};
+        pinched.mask[static_cast<std::size_t>(start)] = 2;
+        stack.assign(1, start);
+        while (!stack.empty())
+        {
+            const std::int32_t c = stack.back();
+            stack.pop_back();
+            g.cells.push_back(c);
+            const int i = c % nx, j = c / nx;
+            g.first_block = std::min(g.first_block, static_cast<std::int64_t>(j / 2) * nx + i / 2);
+            for (int dj = -1; dj <= 1; ++dj)
+            {
+                for (int di = -1; di <= 1; ++di)
+                {
+                    const int a = i + di, b = j + dj;
+                    if (a < 0 || b < 0 || a >= nx || b >= ny)
+                    {
+                        continue;
+                    }
+                    std::uint8_t& q = pinched.mask[static_cast<std::size_t>(b) * static_cast<std::size_t>(nx) +
+                                                   static_cast<std::size_t>(a)];
+                    if (q == 1)
+                    {
+                        q = 2;
+                        stack.push_back(b * nx + a);
+                    }
+                }
+            }
+        }
+        std::sort(g.cells.begin(), g.cells.end());
+        found.push_back(std::move(g));
+    }
+    std::sort(found.begin(), found.end(),
+              [](const Group& a, const Group& b) { return a.first_block < b.first_block; });
+    std::vector<std::vector<std::pair<int, int>>> groups(found.size());
+    for (std::size_t k = 0; k < found.size(); ++k)
+    {
+        for (const std::int32_t c : found[k].cells)
+        {
+            groups[k].emplace_back(c % nx, c / nx);
+        }
+    }
+    return groups;
 }
 }  // namespace
 
@@ -100,14 +174,7 @@ std::vector<std::uint8_t> pinchedCells(const CollisionMap& m, double width)
 {
     const auto& f = m.frame();
     const float maxRun = static_cast<float>(width / f.res);
-    const cv::Mat mask = pinchedMask(m, maxRun, std::max(2.0f, 0.5f * maxRun), {});
-    std::vector<std::uint8_t> out(static_cast<std::size_t>(f.nx) * static_cast<std::size_t>(f.ny));
-    for (int j = 0; j < f.ny; ++j)
-    {
-        std::copy(mask.ptr<std::uint8_t>(j), mask.ptr<std::uint8_t>(j) + f.nx,
-                  out.begin() + static_cast<std::ptrdiff_t>(m.index(0, j)));
-    }
-    return out;
+    return pinchedMask(m, maxRun, std::max(2.0f, 0.5f * maxRun), {}).mask;
 }
 
 std::vector<Passage> findPassages(const CollisionMap& m, double width, double extension,
@@ -120,25 +187,11 @@ std::vector<Passage> findPassages(const CollisionMap& m, double width, double ex
     // perpendicular. The second test tells a passage from a room's concave corner, where the
     // diagonal across is short too but one side runs into the corner.
     const float minSide = std::max(2.0f, 0.5f * maxRun);
-    cv::Mat pinched = pinchedMask(m, maxRun, minSide, progress);
-    cv::Mat labels;
-    const int count = cv::connectedComponents(pinched, labels, 8, CV_32S);
-    pinched.release();
+    Pinched pinched = pinchedMask(m, maxRun, minSide, progress);
+    const auto groups = pinchedGroups(pinched, f.nx, f.ny);
     if (progress.cancelled())
     {
         throw PreparationCancelled{};
-    }
-    std::vector<std::vector<std::pair<int, int>>> groups(static_cast<std::size_t>(std::max(0, count - 1)));
-    for (int j = 0; j < f.ny; ++j)
-    {
-        const auto* l = labels.ptr<std::int32_t>(j);
-        for (int i = 0; i < f.nx; ++i)
-        {
-            if (l[i] > 0)
-            {
-                groups[static_cast<std::size_t>(l[i] - 1)].emplace_back(i, j);
-            }
-        }
     }
 
     std::vector<Passage> out;

@@ -42,14 +42,14 @@ std::string statusKey(PlanStatus s)
 
 double preparationBytes(int nx, int ny)
 {
-    // bytes per cell at the peak, by what is alive then (see CollisionMap, findPassages,
-    // findMedialAxis): the prepared map keeps obstacles 1, distances 4, blocked 1, regions 4,
-    // region cells 4 at most; the roomy map's blocked cells 1. On top, the largest of the
-    // passing buffers: building the map (its OpenCV image 1 and distances 4, the transform's
-    // own 8, or the labels' work 8), passages (pinched 1, labels 4, work 8)
+    // bytes per cell at the peak, by what is alive then (see CollisionMap, GridTransforms,
+    // findPassages, findMedialAxis): the prepared map keeps obstacles 1, distances 4, blocked
+    // 1, regions 4, region cells 4 at most; the roomy map's blocked cells 1. On top, the
+    // largest of the passing buffers: the labelling's runs (16 bytes a run, at most one run
+    // for two cells: 8), the passages (pinched 1, their list 4, their groups 4 + 8, at most)
     // or the medial axis (mask 1, three cell lists of 4 at most, visited 1).
     constexpr double persistent = 1 + 4 + 1 + 4 + 4 + 1;
-    constexpr double passing = 1 + 4 + 12 + 1;
+    constexpr double passing = 1 + 4 + 12;
     const double cells = static_cast<double>(nx) * static_cast<double>(ny);
     return cells * (persistent + passing) + 16e6;  // + 16 MB for the roadmaps and lists
 }

@@ -216,8 +216,8 @@ TEST(MemoryBudget, OverBudgetIsRefusedBeforeAllocatingWithAResolutionThatFits)
 
 TEST(MemoryBudget, TheEstimateBoundsWhatPreparationAllocates)
 {
-    // counted here: the library's own buffers (OpenCV's are measured by `marco bench plan`,
-    // whose peak resident memory includes them)
+    // counted here: every buffer the preparation allocates (`marco bench plan` measures the
+    // peak resident memory too)
     const auto grid = building(3, 20);
     PlannerParams p;
     Planner planner(grid);

@@ -33,6 +33,16 @@ struct PreparationCancelled
 {
 };
 
+/** For loops over a grid's rows: asks progress at row 0 and every `every` rows after, and
+ *  throws PreparationCancelled when it says cancel. */
+inline void throwIfCancelled(const core::Progress& progress, int row, int every = 256)
+{
+    if (row % every == 0 && progress.cancelled())
+    {
+        throw PreparationCancelled{};
+    }
+}
+
 /** What planners need from a map: point and segment validity for the robot's disc. */
 class ValidityChecker
 {

@@ -61,7 +61,7 @@ struct PlanResult
 };
 
 /** Upper bound of the bytes preparing a map of nx x ny cells allocates at its peak (both
- *  prepared maps, the passage and medial-axis buffers, OpenCV's work buffers), the grid
+ *  prepared maps, the labelling's, passages' and medial axis' work buffers), the grid
  *  itself not included. Checked against the memory budget before anything is allocated. */
 double preparationBytes(int nx, int ny);
 

@@ -7,4 +7,5 @@ marco_add_library(core
 
 marco_add_tests(core
   SOURCES tests/TextParse_unittest.cpp tests/Params_unittest.cpp tests/IniFile_unittest.cpp
+          tests/BigBuffers_unittest.cpp
   DEPS marco::core)

@@ -71,6 +71,7 @@ void CollisionMap::threshold(double safety_radius_m, const core::Progress& progr
     m_discRadius = safety_radius_m + std::sqrt(2.0) * m_frame.res;
     const double rc = m_discRadius / m_frame.res;
     m_discCells2 = static_cast<std::int64_t>(std::floor(rc * rc + 1e-9));
+    m_discRootCells = std::sqrt(static_cast<double>(m_discCells2));
     const std::size_t n = static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny);
     core::resizeBig(m_blocked, n);
     const int bnx = (nx + kBlock - 1) / kBlock, bny = (ny + kBlock - 1) / kBlock;
@@ -192,10 +193,21 @@ bool clip(mrpt::math::TPoint2D& a, mrpt::math::TPoint2D& b, double x0, double y0
 
 bool CollisionMap::segmentFree(const mrpt::math::TPoint2D& a, const mrpt::math::TPoint2D& b) const
 {
-    ++m_checks;
+    m_checks.store(m_checks.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed);
     if (!pointFree(a) || !pointFree(b))
     {
         return false;
+    }
+    // Far from obstacles: every cell the segment touches has its centre within
+    // length + √2 + snap cells of a's cell centre, and the distance to the nearest obstacle
+    // changes by no more than the step between two centres; when a's cell is farther than
+    // that from being blocked, so is every cell of the segment.
+    const double length = std::hypot(b.x - a.x, b.y - a.y) / m_frame.res;
+    const int ai = static_cast<int>(m_frame.u(a.x)), aj = static_cast<int>(m_frame.v(a.y));
+    if (static_cast<double>((*m_distance)[index(ai, aj)]) - (length + std::sqrt(2.0) + 0.01) >
+        m_discRootCells)
+    {
+        return true;
     }
     // Walk the blocks the segment touches (every block holding one of its cells is among
     // them); only inside blocks that are not entirely clear, walk the segment's cells. A

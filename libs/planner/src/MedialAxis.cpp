@@ -100,6 +100,28 @@ struct DeletableTable
     }
 };
 
+/** The skeleton cells that are nodes (junctions, ends, the start of a loop), with their node
+ *  ids: a flag per cell answers the walk's many "is it one?" without a hash lookup. */
+class KeyCells
+{
+public:
+    explicit KeyCells(std::size_t cells) : m_isKey(cells, 0) {}
+    void add(std::int32_t c, int node)
+    {
+        m_isKey[static_cast<std::size_t>(c)] = 1;
+        m_node.emplace(c, node);
+    }
+    /** The node of cell c, or -1 when c is not a key cell. */
+    int node(std::int32_t c) const
+    {
+        return m_isKey[static_cast<std::size_t>(c)] ? m_node.at(c) : -1;
+    }
+
+private:
+    std::vector<std::uint8_t> m_isKey;
+    std::unordered_map<std::int32_t, int> m_node;
+};
+
 /** The map's cells per side of a cell of f (f a coarse frame over the map's). */
 int coarseFactor(const map::CellFrame& fine, const map::CellFrame& f)
 {
@@ -157,6 +179,15 @@ PaddedMask skeletonMask(const CollisionMap& map, const map::CellFrame& f, double
             for (int fj = j * k; fj < (j + 1) * k; ++fj)
             {
                 const std::uint8_t* row = &blocked[map.index(0, fj)];
+                std::uint8_t* free = rowFree.data();
+                if (k == 2)  // (the usual factor, in a loop the compiler vectorises)
+                {
+                    for (int i = 0; i < f.nx; ++i)
+                    {
+                        free[i] |= static_cast<std::uint8_t>((row[2 * i] & row[2 * i + 1]) == 0);
+                    }
+                    continue;
+                }
                 for (int i = 0; i < f.nx; ++i)
                 {
                     std::uint8_t all = 1;
@@ -164,7 +195,7 @@ PaddedMask skeletonMask(const CollisionMap& map, const map::CellFrame& f, double
                     {
                         all &= row[fi];
                     }
-                    rowFree[static_cast<std::size_t>(i)] |= static_cast<std::uint8_t>(all == 0);
+                    free[i] |= static_cast<std::uint8_t>(all == 0);
                 }
             }
             std::uint8_t* out = &img[img.at(0, j)];
@@ -379,12 +410,12 @@ MedialAxis findMedialAxis(const CollisionMap& map, double spacing, const core::P
             }
         }
     }
-    std::unordered_map<std::int32_t, int> keyNode;
+    KeyCells keys(skeleton.size());
     for (const std::int32_t c : cells)
     {
         if (branches(skeleton.neighbourBits(c)) != 2)
         {
-            keyNode.emplace(c, nodeAt(c));
+            keys.add(c, nodeAt(c));
         }
     }
     std::vector<std::uint8_t> visited(skeleton.size(), 0);
@@ -405,9 +436,9 @@ MedialAxis findMedialAxis(const CollisionMap& map, double spacing, const core::P
                 lastCell = previous;
                 arc = (centre(cell) - centre(previous)).norm();
             }
-            if (const auto it = keyNode.find(cell); it != keyNode.end())
+            if (const int k = keys.node(cell); k >= 0)
             {
-                link(last, it->second);
+                link(last, k);
                 return;
             }
             visited[static_cast<std::size_t>(cell)] = 1;
@@ -421,8 +452,8 @@ MedialAxis findMedialAxis(const CollisionMap& map, double spacing, const core::P
                 {
                     continue;
                 }
-                const auto it = keyNode.find(q);
-                if (it != keyNode.end() && it->second != last)
+                const int k = keys.node(q);
+                if (k >= 0 && k != last)
                 {
                     step = d;
                 }
@@ -433,7 +464,7 @@ MedialAxis findMedialAxis(const CollisionMap& map, double spacing, const core::P
                 {
                     const std::int32_t q = skeleton.neighbour(cell, d);
                     if (q != previous && skeleton[q] && !visited[static_cast<std::size_t>(q)] &&
-                        keyNode.find(q) == keyNode.end())
+                        keys.node(q) < 0)
                     {
                         step = d;
                     }
@@ -453,7 +484,7 @@ MedialAxis findMedialAxis(const CollisionMap& map, double spacing, const core::P
         }
     };
     const auto walkFrom = [&](std::int32_t c) {
-        const int from = keyNode.at(c);
+        const int from = keys.node(c);
         for (int d = 0; d < 8; ++d)
         {
             const std::int32_t q = skeleton.neighbour(c, d);
@@ -461,9 +492,9 @@ MedialAxis findMedialAxis(const CollisionMap& map, double spacing, const core::P
             {
                 continue;
             }
-            if (const auto it = keyNode.find(q); it != keyNode.end())
+            if (const int k = keys.node(q); k >= 0)
             {
-                link(from, it->second);
+                link(from, k);
             }
             else if (!visited[static_cast<std::size_t>(q)])
             {
@@ -473,7 +504,7 @@ MedialAxis findMedialAxis(const CollisionMap& map, double spacing, const core::P
     };
     for (const std::int32_t c : cells)
     {
-        if (keyNode.count(c))
+        if (keys.node(c) >= 0)
         {
             walkFrom(c);
         }
@@ -482,14 +513,14 @@ MedialAxis findMedialAxis(const CollisionMap& map, double spacing, const core::P
     // cell of a staircase the walk stepped past: start a loop where nothing round is visited
     for (const std::int32_t c : cells)
     {
-        bool alone = !visited[static_cast<std::size_t>(c)] && !keyNode.count(c);
+        bool alone = !visited[static_cast<std::size_t>(c)] && keys.node(c) < 0;
         for (int d = 0; d < 8 && alone; ++d)
         {
             alone = !visited[static_cast<std::size_t>(skeleton.neighbour(c, d))];
         }
         if (alone)
         {
-            keyNode.emplace(c, nodeAt(c));
+            keys.add(c, nodeAt(c));
             walkFrom(c);
         }
     }

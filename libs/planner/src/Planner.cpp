@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <future>
 #include <random>
 
 namespace marco::planner
@@ -113,35 +114,67 @@ const CollisionMap& Planner::prepared(const PlannerParams& params, double* prepa
         m_preparedRadius = radius;
         built = true;
     }
+    // The roomy map and the passages on a second thread while the medial axis is found on
+    // this one: all three only read the prepared map, and each one's result is kept as soon
+    // as it is whole (a cancelled preparation keeps what was finished). Progress is the
+    // axis'; the other thread only asks whether to stop.
     const double roomy = radius + mm2m(params.smoothing.clearance_mm);
-    if (params.smoothing.shorten && params.smoothing.clearance_mm > 0 && (!m_roomy || roomy != m_roomyRadius))
-    {
-        cancelPoint();
-        m_roomy = std::make_unique<CollisionMap>(*m_map, roomy);
-        m_roomyRadius = roomy;
-        built = true;
-    }
-    progress.report("passages", 0.4);
+    const bool roomyWanted = params.smoothing.shorten && params.smoothing.clearance_mm > 0 &&
+                             (!m_roomy || roomy != m_roomyRadius);
     const double width = rp.passage_nodes ? mm2m(rp.passage_width_mm) : -1;
     const double passageSpacing = 0.5 * mm2m(rp.max_connection_mm);
-    if (m_passageKey != std::pair{width, passageSpacing})
+    const bool passagesWanted = m_passageKey != std::pair{width, passageSpacing};
+    const double spacing = rp.medial_axis_nodes ? mm2m(rp.medial_axis_spacing_mm) : -1;
+    const bool axisWanted = m_axisKey != spacing;
+    cancelPoint();
+    progress.report("passages", 0.4);
+    const auto sideWork = [&, cancelOnly = core::Progress{{}, progress.should_cancel}]
     {
-        m_passages = width < 0 ? std::vector<Passage>{}
-                               : findPassages(*m_map, width, /*extension=*/radius, passageSpacing,
-                                              progress.part(0.4, 0.55));
-        m_passageKey = std::pair{width, passageSpacing};
-        m_baseKey.clear();
+        if (roomyWanted)
+        {
+            m_roomy = std::make_unique<CollisionMap>(*m_map, roomy);
+            m_roomyRadius = roomy;
+        }
+        if (passagesWanted)
+        {
+            m_passages = width < 0 ? std::vector<Passage>{}
+                                   : findPassages(*m_map, width, /*extension=*/radius,
+                                                  passageSpacing, cancelOnly);
+            m_passageKey = std::pair{width, passageSpacing};
+        }
+    };
+    if (passagesWanted || axisWanted)
+    {
+        m_baseKey.clear();  // (the base roadmap is built on both)
+    }
+    std::future<void> side;
+    if (roomyWanted || passagesWanted)
+    {
+        side = std::async(sideWork);  // (run here at get() when no thread can be had)
         built = true;
     }
     progress.report("medial axis", 0.55);
-    const double spacing = rp.medial_axis_nodes ? mm2m(rp.medial_axis_spacing_mm) : -1;
-    if (m_axisKey != spacing)
+    if (axisWanted)
     {
-        m_axis =
-            spacing < 0 ? MedialAxis{} : findMedialAxis(*m_map, spacing, progress.part(0.55, 0.9));
+        try
+        {
+            m_axis = spacing < 0 ? MedialAxis{}
+                                 : findMedialAxis(*m_map, spacing, progress.part(0.55, 0.9));
+        }
+        catch (...)
+        {
+            if (side.valid())
+            {
+                side.wait();  // (its own outcome is kept, or dropped with this one's)
+            }
+            throw;
+        }
         m_axisKey = spacing;
-        m_baseKey.clear();
         built = true;
+    }
+    if (side.valid())
+    {
+        side.get();  // (rethrows what stopped it)
     }
     // the base roadmap depends on these (and on the passages and the axis above)
     std::string key;

@@ -16,7 +16,8 @@ struct Progress
     /** Called with the stage ("dilating", "medial axis", ...) and the fraction of the whole
      *  work done, 0 to 1. May be empty. Called from the working thread. */
     std::function<void(std::string_view stage, double fraction)> on_report;
-    /** Asked between steps; true stops the work. May be empty (never cancelled). */
+    /** Asked between steps; true stops the work. May be empty (never cancelled). Work that
+     *  runs on several threads asks it from each of them, maybe at once. */
     std::function<bool()> should_cancel;
 
     void report(std::string_view stage, double fraction) const

@@ -11,7 +11,8 @@
 //   the centre of every cell of the segment — in a buffer at the map's scale, and reject the
 //   link if any obstacle cell lies inside.
 // - Fast check: obstacles dilated once by R (an exact Euclidean distance transform), then only
-//   the segment's cells are looked up, first on 8 x 8 cell blocks known to be entirely clear.
+//   the segment's cells are looked up, first on 8 x 8 cell blocks known to be entirely clear;
+//   and none at all when the whole segment lies in the clear disc round its start's cell.
 // Both compare the same integer squared distances, so they give the same answer; a seeded
 // property test proves it.
 #pragma once
@@ -21,6 +22,7 @@
 #include <mrpt/maps/COccupancyGridMap2D.h>
 #include <mrpt/math/TPoint2D.h>
 
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -88,9 +90,10 @@ public:
     float obstacleDistance(int i, int j) const { return (*m_distance)[index(i, j)]; }
     const std::vector<std::uint8_t>& blockedMask() const { return m_blocked; }
 
-    /** Segment checks done so far (fast ones). Counting makes the map unsafe to share
-     *  between threads that check at the same time. */
-    std::uint64_t segmentChecks() const { return m_checks; }
+    /** Segment checks done so far (fast ones). Every check of the map is safe from several
+     *  threads at once; the count is exact while one thread checks at a time (it is a
+     *  statistic, kept without a lock on the hot path). */
+    std::uint64_t segmentChecks() const { return m_checks.load(std::memory_order_relaxed); }
 
     mrpt::math::TPoint2D cellCentre(int i, int j) const
     {
@@ -113,13 +116,14 @@ private:
     double m_safetyRadius{0};
     double m_discRadius{0};
     std::int64_t m_discCells2{0};  //!< floor((R / res)²): the disc in squared cells
+    double m_discRootCells{0};     //!< √m_discCells2: a cell nearer an obstacle is blocked
     std::shared_ptr<const std::vector<std::uint8_t>> m_obstacle;
     std::vector<std::uint8_t> m_blocked;
     std::shared_ptr<const std::vector<float>> m_distance;
     std::vector<std::uint8_t> m_blockClear;
     std::vector<std::int32_t> m_region;
     std::vector<std::vector<std::int32_t>> m_regionCells;
-    mutable std::uint64_t m_checks{0};
+    mutable std::atomic<std::uint64_t> m_checks{0};
 };
 
 }  // namespace marco::planner

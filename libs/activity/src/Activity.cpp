@@ -229,6 +229,13 @@ std::int64_t patternStepsLeft(lua_State* L)
 void chargePatternSteps(lua_State* L, std::uint64_t steps) { charge(L, steps); }
 const PatternBudget kPatternBudget{patternStepsLeft, chargePatternSteps};
 
+/** Bytes allocated charged as one instruction: work done in C or by the `..` operator that
+ *  makes new data (s:upper() of a long string, table.concat, s .. "x") runs few or no
+ *  instructions, and a loop of it ran for hours. At 1 KB an instruction, filling the whole
+ *  memory limit costs a few percent of the instruction limit, so the memory limit still
+ *  fires first for a script that holds what it makes. */
+constexpr std::size_t kBytesPerInstruction = 1024;
+
 /** The state's allocator (lua_Alloc): counts the bytes Lua asks for and refuses what would
  *  pass the limit. A shrink never fails (the manual's rule). A refusal stops the activity once
  *  it is final: Lua's core collects garbage and asks again, the auxiliary library's buffers do
@@ -261,6 +268,14 @@ void* allocate(void* ud, void* ptr, std::size_t osize, std::size_t nsize)
     {
         s.bytes += nsize - old;
         s.refused.pending = false;
+        // the bytes made are charged; a spent budget arms the hook at once on the script's
+        // coroutine (lua_sethook may be called at any time), within hookEvery instructions on
+        // any other
+        s.budget -= static_cast<std::int64_t>((nsize - old) / kBytesPerInstruction);
+        if (s.budget < 0 && !s.stopped && s.co)
+        {
+            lua_sethook(s.co, countHook, LUA_MASKCOUNT, 1);
+        }
         return p;
     }
     if (again)
@@ -926,8 +941,9 @@ void closeState(Script& s)
     }
     const bool wasStopped = s.stopped;
     s.budget = s.owner->params.instruction_limit;
+    s.co = nullptr;  // (the allocator arms no hook on a thread being closed)
     lua_close(s.L);
-    s.L = s.co = nullptr;
+    s.L = nullptr;
     if (s.stopped && !wasStopped)
     {
         s.error = s.stopReason;
@@ -1074,6 +1090,7 @@ void Activities::step(double now)
             s->state = ActivityState::Running;
         }
         s->budget = m->params.instruction_limit;
+        lua_sethook(s->co, countHook, LUA_MASKCOUNT, s->hookEvery);  // (the allocator may have armed it)
         int results = 0;
         const int status = lua_resume(s->co, s->L, 0, &results);
         settleMemory(*s);

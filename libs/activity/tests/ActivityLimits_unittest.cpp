@@ -510,3 +510,27 @@ TEST(ActivityLimits, AStoppedCoroutineDoesNotRunItsCloseHandlersWithHooksOff)
                     "coroutine.resume(co)\nwhile true do pcall(coroutine.close, co) end\n",
                     4, kInstructions);
 }
+
+// Work that makes new data in C, or with the `..` operator, runs few counted instructions: a
+// loop of s:upper() over a long string ran for hours at a few instructions per 10 ms call.
+// The bytes made are charged (1 KB an instruction), and the stop names the loop's line.
+TEST(ActivityLimits, WorkThatMakesDataIsChargedByItsBytes)
+{
+    Rig r;
+    r.expectStopped("upper_loop",
+                    "local s = string.rep('x', 1000000)\n"
+                    "while true do local t = s:upper() end\n",
+                    2, kInstructions);
+    r.expectStopped("concat_loop",
+                    "local t = {}\nfor i = 1, 1000 do t[i] = string.rep('y', 1000) end\n"
+                    "while true do local u = table.concat(t) end\n",
+                    3, kInstructions);
+    r.expectStopped("reverse_in_pcall",
+                    "local s = string.rep('z', 1000000)\n"
+                    "while true do pcall(string.reverse, s) end\n",
+                    2, kInstructions);
+    r.expectStopped("operator_loop",
+                    "local s = string.rep('w', 1000000)\n"
+                    "while true do local t = s .. 'x' end\n",
+                    2, kInstructions);
+}

@@ -39,6 +39,7 @@ target_compile_definitions(marco_pioneer_cli_tests PRIVATE
   MARCO_BIN="$<TARGET_FILE:marco>"
   MARCO_SIM_BIN="$<TARGET_FILE:marco-sim>"
   MARCO_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps")
+target_include_directories(marco_pioneer_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 add_dependencies(marco_pioneer_cli_tests marco marco-sim)
 gtest_discover_tests(marco_pioneer_cli_tests DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
                      PROPERTIES LABELS cli)

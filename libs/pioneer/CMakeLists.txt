@@ -11,6 +11,9 @@ marco_add_tests(pioneer
   SOURCES tests/Packet_unittest.cpp tests/ServerSession_unittest.cpp tests/Loopback_unittest.cpp
           tests/Serial_unittest.cpp tests/SimCommands_unittest.cpp tests/Flood_unittest.cpp
   DEPS marco::pioneer marco::sim mrpt::comms)
+if(TARGET marco_pioneer_tests)
+  target_include_directories(marco_pioneer_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+endif()
 
 if(MARCO_BUILD_FUZZERS AND MARCO_BUILD_TESTS)
   add_subdirectory(fuzz)

@@ -6,16 +6,15 @@
 // a failure.
 #include "CliTest.h"
 
+#include <LoopbackSocket.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
-#include <arpa/inet.h>
 #include <atomic>
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <netinet/in.h>
 #include <nlohmann/json.hpp>
 #include <poll.h>
 #include <random>
@@ -31,23 +30,7 @@ using namespace marco::clitest;
 namespace
 {
 
-int connectTo(unsigned short port)
-{
-    const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-    sockaddr_in a{};
-    a.sin_family = AF_INET;
-    a.sin_port = htons(port);
-    ::inet_pton(AF_INET, "127.0.0.1", &a.sin_addr);
-    if (fd >= 0 && ::connect(fd, reinterpret_cast<const sockaddr*>(&a), sizeof a) == 0)
-    {
-        return fd;
-    }
-    if (fd >= 0)
-    {
-        ::close(fd);
-    }
-    return -1;
-}
+int connectTo(unsigned short port) { return marco::testsupport::connectToLoopback(port); }
 
 class PioneerCli : public CliTest
 {

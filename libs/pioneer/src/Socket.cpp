@@ -32,6 +32,10 @@ TcpConnection::TcpConnection(int fd) : m_fd(fd)
 {
     const int one = 1;
     ::setsockopt(m_fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
+    // The protocol sends about 1 KB a second; the kernel need not hold megabytes for a
+    // client that stops reading (what it does not take waits in the server, up to a bound).
+    const int sendBuffer = 32 * 1024;
+    ::setsockopt(m_fd, SOL_SOCKET, SO_SNDBUF, &sendBuffer, sizeof sendBuffer);
 }
 
 TcpConnection::~TcpConnection() { close(); }
@@ -63,32 +67,29 @@ std::size_t TcpConnection::read(std::uint8_t* buffer, std::size_t max, int timeo
     return 0;
 }
 
-bool TcpConnection::write(const std::uint8_t* bytes, std::size_t count, int timeout_ms)
+std::size_t TcpConnection::writeSome(const std::uint8_t* bytes, std::size_t count)
 {
     std::size_t done = 0;
     while (m_fd >= 0 && done < count)
     {
-        if (!waitFor(m_fd, POLLOUT, timeout_ms))
-        {
-            break;
-        }
         const ssize_t n = ::send(m_fd, bytes + done, count - done, MSG_NOSIGNAL | MSG_DONTWAIT);
-        if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR))
+        if (n > 0)
+        {
+            done += static_cast<std::size_t>(n);
+            continue;
+        }
+        if (n < 0 && errno == EINTR)
         {
             continue;
         }
-        if (n <= 0)
+        if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK))
         {
-            break;
+            break;  // full: the rest waits
         }
-        done += static_cast<std::size_t>(n);
+        close();  // the peer has gone
+        return 0;
     }
-    if (done < count)
-    {
-        close();
-        return false;
-    }
-    return true;
+    return done;
 }
 
 TcpListener::TcpListener(const std::string& address, unsigned short port)

@@ -23,8 +23,9 @@ public:
     /** Up to max bytes, waiting at most timeout_ms for the first; 0 when none came. The
      *  connection closes when the peer has gone. */
     std::size_t read(std::uint8_t* buffer, std::size_t max, int timeout_ms);
-    /** Everything, or false (and closed). */
-    bool write(const std::uint8_t* bytes, std::size_t count, int timeout_ms);
+    /** What the socket takes of the bytes now, without waiting (0 when its buffer is full);
+     *  nothing, and closed, when the peer has gone. */
+    std::size_t writeSome(const std::uint8_t* bytes, std::size_t count);
     void close();
 
 private:

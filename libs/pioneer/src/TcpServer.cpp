@@ -47,6 +47,7 @@ void TcpServer::endSession()
         }
     }
     m_pastStats = totalParseStats();
+    m_unsent.clear();
     m_session.reset();
     m_client.reset();
     m_robot.stop();  // nobody is driving it any more
@@ -58,13 +59,28 @@ void TcpServer::flush()
     {
         return;
     }
+    // never waits for the client: what its socket does not take now waits here, up to a bound
     const auto out = m_session->takeOutput();
-    if (!out.empty())
+    m_unsent.insert(m_unsent.end(), out.begin(), out.end());
+    if (m_unsent.empty())
     {
-        if (!m_client->write(out.data(), out.size(), 1000))
+        return;
+    }
+    const std::size_t sent = m_client->writeSome(m_unsent.data(), m_unsent.size());
+    m_unsent.erase(m_unsent.begin(), m_unsent.begin() + static_cast<std::ptrdiff_t>(sent));
+    if (!m_client->isOpen())
+    {
+        endSession();
+    }
+    else if (m_unsent.size() > m_params.max_unsent_bytes)
+    {
+        ++m_notReading;
+        if (m_log)
         {
-            endSession();
+            m_log("port " + std::to_string(m_port) + ": client dropped: it does not read (" +
+                  std::to_string(m_unsent.size()) + " bytes waiting for it)");
         }
+        endSession();
     }
 }
 

@@ -5,16 +5,14 @@
 // flooder writes from its own thread as fast as it can. Timeouts only bound a failure.
 #include <gtest/gtest.h>
 #include <marco/pioneer/Client.h>
+#include <marco/pioneer/Protocol.h>
 #include <marco/pioneer/TcpServer.h>
 #include <marco/sim/Simulator.h>
 
-#include <arpa/inet.h>
+#include <LoopbackSocket.h>
 #include <atomic>
-#include <netinet/in.h>
 #include <random>
-#include <sys/socket.h>
 #include <thread>
-#include <unistd.h>
 
 using namespace marco;
 using namespace marco::pioneer;
@@ -29,23 +27,7 @@ map::World room()
     return w;
 }
 
-int connectTo(unsigned short port)
-{
-    const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-    sockaddr_in a{};
-    a.sin_family = AF_INET;
-    a.sin_port = htons(port);
-    ::inet_pton(AF_INET, "127.0.0.1", &a.sin_addr);
-    if (fd < 0 || ::connect(fd, reinterpret_cast<const sockaddr*>(&a), sizeof a) != 0)
-    {
-        if (fd >= 0)
-        {
-            ::close(fd);
-        }
-        return -1;
-    }
-    return fd;
-}
+int connectTo(unsigned short port) { return testsupport::connectToLoopback(port); }
 
 /** Random bytes (seeded) as fast as the socket takes them, until the server drops the
  *  connection or the test ends. */
@@ -176,4 +158,84 @@ TEST(Flood, AFloodIsDroppedAndTheNextClientIsServedAtTheNormalRate)
         step();
     }
     EXPECT_GT(sim.state().velocity, 0.15) << "and it drives";
+}
+
+// A client that opens a session and then never reads: the server never waits for it. Its
+// output queues up to ServerParams::max_unsent_bytes, then it is dropped, with the simulation
+// stepping all along, and the next client is served at the normal rate.
+TEST(Flood, AClientThatStopsReadingIsDroppedAndTheNextOneServed)
+{
+    sim::Simulator sim(room(), {}, TPose2D(2, 3, 0));
+    ServerParams sp;
+    sp.max_unsent_bytes = 8192;
+    TcpServer server(sim, 28118, "127.0.0.1", sp);
+    std::vector<std::string> log;
+    server.setLog([&](const std::string& line) { log.push_back(line); });
+    const int fd = testsupport::connectToLoopback(28118, /*receive_buffer=*/2048);
+    ASSERT_GE(fd, 0);
+    const auto sendPacket = [&](const Packet& p) {
+        const auto bytes = encode(p);
+        return ::send(fd, bytes.data(), bytes.size(), MSG_NOSIGNAL) == static_cast<ssize_t>(bytes.size());
+    };
+    std::uint64_t sent = 0;
+    // the handshake as the protocol's client makes it (OPEN carries an argument: without
+    // one it is SYNC1's number)
+    for (const Packet& p : {command(cmd::SYNC0), command(cmd::SYNC1), command(cmd::SYNC2),
+                            command(cmd::OPEN, 1)})
+    {
+        ASSERT_TRUE(sendPacket(p));
+        ++sent;
+        // (until the server took it: the wait only bounds a failure)
+        for (int k = 0; k < 40 && (!server.session() || server.session()->parseStats().packets < sent); ++k)
+        {
+            server.poll(0.05, sim.state().time);
+        }
+    }
+    ASSERT_TRUE(server.session());
+    ASSERT_EQ(server.session()->state(), ServerSession::State::Open);
+    int steps = 0;
+    const auto step = [&](double wait = 0) {
+        server.poll(wait, sim.state().time);
+        sim.update(0.01);
+        server.tick(sim.state().time);
+        ++steps;
+    };
+    // SIPs every 100 ms, a pulse from the client every simulated second, and nothing read
+    bool pulsing = true;
+    for (int k = 0; k < 200000 && server.clientsNotReading() == 0 && pulsing; ++k)
+    {
+        const bool pulse = k % 100 == 0;
+        if (pulse)
+        {
+            pulsing = sendPacket(command(cmd::PULSE));
+        }
+        step(pulse ? 0.05 : 0.0);  // (a pulse is waited for: the wait only bounds a failure)
+    }
+    ASSERT_EQ(server.clientsNotReading(), 1u)
+        << "after " << sim.state().time << " s simulated; " << ::testing::PrintToString(log);
+    EXPECT_FALSE(server.clientConnected());
+    EXPECT_NEAR(sim.state().time, 0.01 * steps, 1e-6) << "the simulation ran all along";
+    ASSERT_EQ(log.size(), 1u);
+    EXPECT_NE(log[0].find("client dropped: it does not read"), std::string::npos) << log[0];
+    ::close(fd);
+
+    ClientParams cp;
+    cp.retry_period = 0.2;
+    Client client(std::make_unique<TcpStream>("127.0.0.1", 28118), cp, [&] { return sim.state().time; });
+    const auto clientStep = [&] {
+        step();
+        client.update(0.002);
+    };
+    for (int k = 0; k < 3000 && client.state().connection != robot::ConnectionState::Connected; ++k)
+    {
+        clientStep();
+    }
+    ASSERT_EQ(client.state().connection, robot::ConnectionState::Connected);
+    const auto before = client.sipsReceived();
+    for (int k = 0; k < 200; ++k)
+    {
+        clientStep();
+    }
+    EXPECT_NEAR(static_cast<double>(client.sipsReceived() - before), 20.0, 1.0);
+    EXPECT_EQ(server.clientsServed(), 2u);
 }

@@ -38,6 +38,9 @@ struct ServerParams
     /** TcpServer: bytes read from a client per poll at most (4 KiB; a flood is throttled to
      *  this per poll, so the simulation and its timers keep running). */
     std::size_t max_read_per_poll{4096};
+    /** TcpServer: bytes that may wait for a client that does not read before it is dropped
+     *  (64 KiB, about a minute of SIPs; the server never waits for a client to read). */
+    std::size_t max_unsent_bytes{65536};
     /** Answer as a simulator (MobileSim's CONFIG serial "SIM", SIM_SET_POSE, SIM_STAT). */
     bool simulator{true};
     /** ms, what SIMSTAT reports: simulated and wall-clock time of one simulation step. */

@@ -9,6 +9,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace marco::pioneer
 {
@@ -39,6 +40,8 @@ public:
     std::uint64_t clientsServed() const { return m_clients; }
     /** Clients whose session ended because they flooded it with bytes that are no packets. */
     std::uint64_t clientsFlooding() const { return m_floods; }
+    /** Clients dropped because they stopped reading (ServerParams::max_unsent_bytes). */
+    std::uint64_t clientsNotReading() const { return m_notReading; }
     /** Told when a client is dropped, and why. */
     void setLog(std::function<void(const std::string&)> log) { m_log = std::move(log); }
     /** Every bad frame of every session so far. */
@@ -56,7 +59,8 @@ private:
     std::unique_ptr<detail::TcpConnection> m_client;
     std::unique_ptr<ServerSession> m_session;
     ParseStats m_pastStats;
-    std::uint64_t m_clients{0}, m_floods{0};
+    std::vector<std::uint8_t> m_unsent;  //!< output the client's socket has not taken yet
+    std::uint64_t m_clients{0}, m_floods{0}, m_notReading{0};
     std::function<void(const std::string&)> m_log;
 };
 

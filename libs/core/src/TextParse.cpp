@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <system_error>
 
 namespace marco::core
@@ -186,9 +187,9 @@ std::string formatNumber(double v, int max_decimals)
     return s;
 }
 
-std::vector<TextLine> contentLines(std::string_view text, char comment_char)
+void forEachContentLine(std::string_view text, char comment_char,
+                        const std::function<bool(const TextLine&)>& fn)
 {
-    std::vector<TextLine> out;
     int number = 0;
     std::size_t i = 0;
     while (i <= text.size())
@@ -209,9 +210,9 @@ std::vector<TextLine> contentLines(std::string_view text, char comment_char)
             }
         }
         line = trim(line);
-        if (!line.empty())
+        if (!line.empty() && !fn(TextLine{number, line}))
         {
-            out.push_back(TextLine{number, line});
+            return;
         }
         if (end >= text.size())
         {
@@ -220,6 +221,15 @@ std::vector<TextLine> contentLines(std::string_view text, char comment_char)
         // "\r\n" is one line end
         i = (text[end] == '\r' && end + 1 < text.size() && text[end + 1] == '\n') ? end + 2 : end + 1;
     }
+}
+
+std::vector<TextLine> contentLines(std::string_view text, char comment_char)
+{
+    std::vector<TextLine> out;
+    forEachContentLine(text, comment_char, [&](const TextLine& l) {
+        out.push_back(l);
+        return true;
+    });
     return out;
 }
 

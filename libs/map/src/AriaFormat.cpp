@@ -11,6 +11,7 @@
 #include <optional>
 #include <set>
 #include <sstream>
+#include <utility>
 
 namespace marco::map
 {
@@ -73,24 +74,23 @@ bool isSectionKeyword(std::string_view s)
 /** The cairn types MobileSim turns into box obstacles: "Sim.BoxObstacle", and any type a
  *  "MapInfo: SectorType Name=<type> ... Sim.Obstacle=yes" line declares (MobileSim's rule);
  *  a declaration saying Sim.Obstacle=no takes Sim.BoxObstacle out. */
-std::set<std::string> boxObstacleTypes(const std::vector<core::TextLine>& lines)
+std::set<std::string> boxObstacleTypes(std::string_view text)
 {
     std::set<std::string> types{kSimBoxObstacle};
-    for (const auto& l : lines)
-    {
+    core::forEachContentLine(text, '\0', [&](const core::TextLine& l) {
         if (l.text == "LINES" || l.text == "DATA")
         {
-            break;  // the header is over
+            return false;  // the header is over
         }
         if (!startsWith(l.text, "MapInfo:"))
         {
-            continue;
+            return true;
         }
         const auto tokens = core::splitQuoted(l.text.substr(std::string_view("MapInfo:").size()));
         if (!tokens || tokens->size() < 2 || (*tokens)[0] != "SectorType" ||
             !startsWith((*tokens)[1], "Name="))
         {
-            continue;
+            return true;
         }
         const std::string type = (*tokens)[1].substr(5);
         for (std::size_t k = 2; k < tokens->size(); ++k)
@@ -109,7 +109,8 @@ std::set<std::string> boxObstacleTypes(const std::vector<core::TextLine>& lines)
                 types.erase(type);
             }
         }
-    }
+        return true;
+    });
     return types;
 }
 
@@ -251,40 +252,52 @@ bool looksLikeAriaMap(std::string_view text)
 
 World parseAriaMap(std::string_view text, const std::string& path, core::Diagnostics& warnings)
 {
-    const auto lines = core::contentLines(text, '\0');
-    if (lines.empty() || !startsWith(lines[0].text, "2D-Map"))
+    // (line by line, never a list of them: a map may have millions)
+    bool first = true;
+    core::forEachContentLine(text, '\0', [&](const core::TextLine& l) {
+        if (!startsWith(l.text, "2D-Map"))
+        {
+            throw InputError(path, l.number, "an ARIA map starts with the line '2D-Map'");
+        }
+        first = false;
+        return false;
+    });
+    if (first)
     {
-        throw InputError(path, lines.empty() ? 0 : lines[0].number,
-                         "an ARIA map starts with the line '2D-Map'");
+        throw InputError(path, 0, "an ARIA map starts with the line '2D-Map'");
     }
     World w;
     w.format = MapFormat::Aria;
     w.source = path;
 
     CairnContext context;
-    context.box_types = boxObstacleTypes(lines);
+    context.box_types = boxObstacleTypes(text);
     Section section = Section::Header;
     std::optional<std::int64_t> numLines, numPoints;
     int numLinesLine = 0, numPointsLine = 0;
     std::size_t linesInSection = 0;  // forbidden lines are segments too, but not counted
-    for (std::size_t i = 1; i < lines.size(); ++i)
-    {
-        const std::string_view s = lines[i].text;
-        const int n = lines[i].number;
+    bool header = true;  // the '2D-Map' line
+    core::forEachContentLine(text, '\0', [&](const core::TextLine& line) {
+        if (std::exchange(header, false))
+        {
+            return true;
+        }
+        const std::string_view s = line.text;
+        const int n = line.number;
         if (s == "LINES")
         {
             section = Section::Lines;
-            continue;
+            return true;
         }
         if (s == "DATA")
         {
             section = Section::Data;
-            continue;
+            return true;
         }
         if (section != Section::Header && isSectionKeyword(s))
         {
             section = Section::Other;  // e.g. a scan section of newer map versions
-            continue;
+            return true;
         }
         switch (section)
         {
@@ -331,6 +344,12 @@ World parseAriaMap(std::string_view text, const std::string& path, core::Diagnos
                                      "found " +
                                          quoteForMessage(s));
                 }
+                if (w.segments.size() >= kMaxMapSegments)
+                {
+                    throw InputError(path, n,
+                                     "a map may hold at most " + std::to_string(kMaxMapSegments) +
+                                         " lines");
+                }
                 w.segments.push_back(Segment{
                     pointMm(number(t[0], "x1", path, n), number(t[1], "y1", path, n)),
                     pointMm(number(t[2], "x2", path, n), number(t[3], "y2", path, n))});
@@ -346,13 +365,20 @@ World parseAriaMap(std::string_view text, const std::string& path, core::Diagnos
                                      "a point in the DATA section needs 2 numbers (x y), found " +
                                          quoteForMessage(s));
                 }
+                if (w.points.size() >= kMaxMapPoints)
+                {
+                    throw InputError(path, n,
+                                     "a map may hold at most " + std::to_string(kMaxMapPoints) +
+                                         " points");
+                }
                 w.points.push_back(pointMm(number(t[0], "x", path, n), number(t[1], "y", path, n)));
                 break;
             }
             case Section::Other:
                 break;
         }
-    }
+        return true;
+    });
     if (!w.start && context.dock)
     {
         w.start = context.dock;  // MobileSim starts the robot at the dock when there is no home

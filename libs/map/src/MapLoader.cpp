@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <marco/core/TextParse.h>
 #include <marco/map/AriaFormat.h>
+#include <marco/map/Limits.h>
 #include <marco/map/MapLoader.h>
 #include <marco/map/ThesisFormat.h>
 
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include <fstream>
 #include <new>
 
 namespace marco::map
@@ -45,7 +47,12 @@ MapFormat detectFormat(const std::string& path)
     }
     if (ext == ".map")
     {
-        return looksLikeAriaMap(core::readFile(path)) ? MapFormat::Aria : MapFormat::Thesis;
+        // (its first bytes tell: the file itself may be large)
+        std::ifstream in(path, std::ios::binary);
+        std::string head(4096, '\0');
+        in.read(head.data(), static_cast<std::streamsize>(head.size()));
+        head.resize(static_cast<std::size_t>(std::max<std::streamsize>(0, in.gcount())));
+        return looksLikeAriaMap(head) ? MapFormat::Aria : MapFormat::Thesis;
     }
     for (const char* e : {".png", ".pgm", ".ppm", ".pbm", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff"})
     {
@@ -68,10 +75,11 @@ World loadMapOrThrow(const std::string& path, const LoadOptions& options,
     switch (format)
     {
         case MapFormat::Thesis:
-            w = parseThesisWorld(core::readFile(path), path, objectFolderResolver(path), warnings);
+            w = parseThesisWorld(core::readFile(path, true, kMaxObjectFileBytes), path,
+                                 objectFolderResolver(path), warnings);
             break;
         case MapFormat::Aria:
-            w = parseAriaMap(core::readFile(path), path, warnings);
+            w = parseAriaMap(core::readFile(path, true, kMaxMapFileBytes), path, warnings);
             break;
         case MapFormat::MrptGridmap:
             w.raster = loadGridmap(path);

@@ -3,6 +3,7 @@
 
 #include <marco/core/Units.h>
 #include <marco/map/AriaFormat.h>
+#include <marco/map/Limits.h>
 
 using namespace marco;
 using namespace marco::map;
@@ -109,6 +110,32 @@ TEST(AriaMap, Errors)
     EXPECT_TRUE(contains(d.message, "2D-Map")) << d.message;
     d = ariaError("2D-Map\nNumLines: lots\n");
     EXPECT_EQ(d.line, 2);
+}
+
+TEST(AriaMap, PointsAndLinesAreCappedWithTheLineOfTheFirstOneOver)
+{
+    // (a map of millions of lines is read line by line: no list of its lines is made)
+    std::string text = "2D-Map\nDATA\n";
+    text.reserve(4 * kMaxMapPoints + 64);
+    for (std::size_t k = 0; k <= kMaxMapPoints; ++k)
+    {
+        text += "0 0\n";
+    }
+    auto d = ariaError(text);
+    EXPECT_EQ(d.line, static_cast<int>(kMaxMapPoints) + 3);
+    EXPECT_EQ(d.message, "a map may hold at most 5000000 points");
+    text = "2D-Map\nLINES\n";
+    for (std::size_t k = 0; k <= kMaxMapSegments; ++k)
+    {
+        text += "0 0 1 1\n";
+    }
+    d = ariaError(text);
+    EXPECT_EQ(d.line, static_cast<int>(kMaxMapSegments) + 3);
+    EXPECT_EQ(d.message, "a map may hold at most 1000000 lines");
+    // one under the caps loads
+    text.resize(text.size() - 8);
+    core::Diagnostics warnings;
+    EXPECT_EQ(parseAriaMap(text, "big.map", warnings).segments.size(), kMaxMapSegments);
 }
 
 TEST(AriaMap, UnknownSectionsAreSkipped)

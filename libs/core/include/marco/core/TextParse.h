@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -38,6 +39,10 @@ struct TextLine
 /** The non-blank lines of a text, with everything from comment_char on removed
  *  (pass '\0' for no comments). Accepts \n, \r\n and \r line ends. */
 std::vector<TextLine> contentLines(std::string_view text, char comment_char = '#');
+/** The same lines one at a time, without a list of them (for texts of millions of lines);
+ *  fn returns false to stop. */
+void forEachContentLine(std::string_view text, char comment_char,
+                        const std::function<bool(const TextLine&)>& fn);
 
 /** Reads a whole file. Throws InputError naming the file when it is missing, unreadable, a
  *  directory, larger than max_bytes, or (when require_text) holds NUL bytes. */

@@ -20,6 +20,17 @@ inline constexpr std::size_t kMaxPointsPerObject = 100'000;
 /** Size of one object file: 100,000 points at 20-30 bytes a line, with room for comments. */
 inline constexpr std::size_t kMaxObjectFileBytes = 16u * 1024u * 1024u;
 
+/** Size of a map text file: an ARIA map of kMaxMapPoints points is about 60 MB. A thesis
+ *  world lists its objects, a line or two each, and is held to kMaxObjectFileBytes. */
+inline constexpr std::size_t kMaxMapFileBytes = 256u * 1024u * 1024u;
+
+/** Points of an ARIA map's DATA section: a laser-built map of a large building floor holds
+ *  a few hundred thousand (AriaCoda's columbia.map, 25 x 52 m: 60,000). */
+inline constexpr std::size_t kMaxMapPoints = 5'000'000;
+
+/** Segments of an ARIA map's LINES section (a building floor: a few thousand). */
+inline constexpr std::size_t kMaxMapSegments = 1'000'000;
+
 /** Cells of a grid read from a file (.gridmap(.gz), ROS map image, plain image), checked
  *  against the file's header before anything is allocated or decoded. The same default as
  *  RasterParams::max_cells. */

@@ -189,6 +189,19 @@ void checkGridPlacement(double ox, double oy, double res, const ImageSize& size,
     }
 }
 
+/** The cells COccupancyGridMap2D::setSize makes of these bounds, in its own float
+ *  arithmetic (bounds snapped to whole cells, then the cells between them): what MRPT's
+ *  reader reads, whatever the header's size_x and size_y say. */
+std::uint64_t mrptCellCount(float xmin, float xmax, float ymin, float ymax, float res)
+{
+    const auto cellsBetween = [res](float lo, float hi)
+    {
+        const float a = res * std::round(lo / res), b = res * std::round(hi / res);
+        return static_cast<std::uint64_t>(std::max(0.0f, std::round((b - a) / res)));
+    };
+    return cellsBetween(xmin, xmax) * cellsBetween(ymin, ymax);
+}
+
 /** The decompressed bytes of a .gridmap(.gz), read through a bound: the serialized
  *  COccupancyGridMap2D's header (MRPT's archive format: a byte 0x80 | name length, the class
  *  name, a version byte 0-6; then, from version 2, bits per cell (8 or 16); then size_x,
@@ -321,11 +334,13 @@ std::vector<std::uint8_t> readGridmapBytes(const std::string& path)
                              std::to_string(sizeY) + " cells but bounds for " +
                              core::formatNumber(cellsX, 0) + " x " + core::formatNumber(cellsY, 0));
     }
-    // MRPT reads as many cells as its setSize makes, which may be one row or column more.
-    const std::size_t cellBytes = static_cast<std::size_t>((sizeX + 1) * (sizeY + 1)) * (bitsPerCell / 8);
+    // MRPT reads as many cells as its setSize makes of the bounds (a row or a column more or
+    // less than size_x and size_y may say), and the options after them
+    const std::uint64_t cells = mrptCellCount(f32At(at - 20), f32At(at - 16), f32At(at - 12),
+                                              f32At(at - 8), f32At(at - 4));
     constexpr std::size_t kTrailerBytes = 64 * 1024;  // options after the cells: ~500 bytes
-    const std::size_t exact = static_cast<std::size_t>(sizeX * sizeY) * (bitsPerCell / 8);
-    readMore(cellBytes + kTrailerBytes);
+    const std::size_t exact = static_cast<std::size_t>(cells) * (bitsPerCell / 8);
+    readMore(exact + kTrailerBytes);
     if (bytes.size() < at + exact)
     {
         throw InputError(path, 0,

@@ -190,6 +190,26 @@ TEST(GridmapLimits, ALyingVectorLengthAfterTheCellsIsRefused)
     EXPECT_TRUE(contains(e, "options after the cells are damaged")) << e;
 }
 
+// A header's size_x may be a cell off its bounds (MRPT sizes the grid from the bounds, and
+// reads that many cells): the options after the cells are found where MRPT reads them.
+TEST(GridmapLimits, TheOptionsAreFoundAfterTheCellsMrptReadsNotTheHeadersCount)
+{
+    TempDir dir("gridmap_size_off");
+    const mrpt::maps::COccupancyGridMap2D g = randomGrid(1.0f, 5);
+    Serialized s = serialize(g);
+    put32(s.bytes, s.sizes_at, g.getSizeX() - 1);  // one column fewer than the bounds make
+    writePlain(dir.file("off.gridmap"), s.bytes);
+    const GridPtr loaded = loadGridmap(dir.file("off.gridmap"));
+    ASSERT_TRUE(loaded);
+    EXPECT_EQ(loaded->getSizeX(), g.getSizeX());
+    EXPECT_EQ(loaded->getSizeY(), g.getSizeY());
+    // and a lying vector length is still caught there
+    const std::size_t owa = s.cells_at + g.getSizeX() * g.getSizeY() + 78;
+    put32(s.bytes, owa, 0x40000000u);
+    writePlain(dir.file("off_owa.gridmap"), s.bytes);
+    EXPECT_TRUE(contains(gridmapError(dir.file("off_owa.gridmap")), "options after the cells are damaged"));
+}
+
 TEST(RosYamlLimits, ResolutionAndOriginOutOfRangeNameTheLine)
 {
     auto error = [](const std::string& resolution, const std::string& origin)

@@ -304,8 +304,12 @@ int benchPlan(const Invocation& inv)
         planner::PlannerParams defaults;
         if (config.isSet())
         {
-            for (const auto& w : defaults.load(core::IniFile(config.getValue()).cfg(),
-                                               config.getValue()))
+            const core::IniFile ini(config.getValue());
+            for (const auto& w : ini.checkSections(planner::PlannerParams::sections()))
+            {
+                inv.err << w.str() << "\n";
+            }
+            for (const auto& w : defaults.load(ini.cfg(), ini.path()))
             {
                 inv.err << w.str() << "\n";
             }

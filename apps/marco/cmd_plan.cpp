@@ -95,7 +95,7 @@ int plan(const Invocation& inv)
         MapOptions options(cmd, /*with_resolution=*/true,
                            "INI file: [planner], [robot], [roadmap], [search], [smoothing] (see "
                            "config/planner.ini), and [raster]",
-                           {"planner", "robot", "roadmap", "search", "smoothing"});
+                           planner::PlannerParams::sections());
         int code = kOk;
         if (!parse(cmd, inv, code))
         {

@@ -61,8 +61,12 @@ int record(const Invocation& inv)
         options.replay_speed = 1.0;  // a replay is stepped like a simulation (no waiting)
         if (configArg.isSet())
         {
-            for (const auto& w : core::loadParams(options.sim, core::IniFile(configArg.getValue()).cfg(),
-                                                  "sim", configArg.getValue()))
+            const core::IniFile ini(configArg.getValue());
+            for (const auto& w : ini.checkSections({"sim"}))
+            {
+                inv.err << w.str() << "\n";
+            }
+            for (const auto& w : core::loadParams(options.sim, ini.cfg(), "sim", ini.path()))
             {
                 inv.err << w.str() << "\n";
             }

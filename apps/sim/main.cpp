@@ -89,8 +89,12 @@ int main(int argc, char** argv)
         sim::SimParams params;
         if (configArg.isSet())
         {
-            for (const auto& w : core::loadParams(params, core::IniFile(configArg.getValue()).cfg(),
-                                                  "sim", configArg.getValue()))
+            const core::IniFile ini(configArg.getValue());
+            for (const auto& w : ini.checkSections({"sim"}))
+            {
+                std::cerr << w.str() << "\n";
+            }
+            for (const auto& w : core::loadParams(params, ini.cfg(), "sim", ini.path()))
             {
                 std::cerr << w.str() << "\n";
             }

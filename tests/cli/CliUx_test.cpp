@@ -171,7 +171,7 @@ TEST_F(CliUx, UnknownAndDuplicateKeysInAMissionAreErrorsNamingTheKeyMeant)
     EXPECT_EQ(r.err, tmp("sec.ini") + ":4: unknown section [smoothng]; did you mean [smoothing]?\n");
 }
 
-TEST_F(CliUx, TheSameRulesForConfigFilesOfPlan)
+TEST_F(CliUx, TheSameRulesForEveryToolsConfigFile)
 {
     std::ofstream(tmp("typo.ini")) << "[roadmap]\nnodse = 100\n";
     CliRun r = marco("plan " + kOffice + " --goal 7000,5000 --config " + tmp("typo.ini"));
@@ -189,6 +189,20 @@ TEST_F(CliUx, TheSameRulesForConfigFilesOfPlan)
     r = marco("plan " + kOffice + " --goal 7000,5000 --config " + tmp("other.ini"));
     EXPECT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(r.err, tmp("other.ini") + ":1: warning: unknown section [someone_else] is ignored\n");
+    // and for the other tools' --config: a misspelt section is an error there too
+    std::ofstream(tmp("simm.ini")) << "[simm]\nsonar_noise_mm = 5\n";
+    r = marco("record --robot sim:" + kOffice + " --out " + tmp("r.rawlog") + " --duration 1 --config " +
+              tmp("simm.ini"));
+    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_EQ(r.err, tmp("simm.ini") + ":1: unknown section [simm]; did you mean [sim]?\n");
+    EXPECT_FALSE(std::filesystem::exists(tmp("r.rawlog"))) << "refused before recording";
+    r = marcoSim("--map " + kOffice + " --duration 0 --config " + tmp("simm.ini"));
+    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_EQ(r.err, tmp("simm.ini") + ":1: unknown section [simm]; did you mean [sim]?\n");
+    std::ofstream(tmp("smothing.ini")) << "[smothing]\nshorten = false\n";
+    r = marco("bench plan --maps office --seeds 1 --config " + tmp("smothing.ini"));
+    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_EQ(r.err, tmp("smothing.ini") + ":1: unknown section [smothing]; did you mean [smoothing]?\n");
     // the generated files pass their own rules
     for (const char* f : {"map.ini", "planner.ini"})
     {

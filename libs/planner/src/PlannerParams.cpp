@@ -52,6 +52,12 @@ void SmoothingParams::validate() const
     requireParam(control_spacing_mm > 0, "control_spacing_mm", "must be positive");
 }
 
+const std::vector<std::string>& PlannerParams::sections()
+{
+    static const std::vector<std::string> names{"planner", "robot", "roadmap", "search", "smoothing"};
+    return names;
+}
+
 core::Diagnostics PlannerParams::load(const mrpt::config::CConfigFileBase& cfg,
                                       const std::string& source)
 {

@@ -7,6 +7,8 @@
 #include <mrpt/typemeta/TEnumType.h>
 
 #include <cstdint>
+#include <string>
+#include <vector>
 
 namespace marco::planner
 {
@@ -219,6 +221,8 @@ struct PlannerParams
     SearchParams search;
     SmoothingParams smoothing;
 
+    /** The five INI sections: planner, robot, roadmap, search, smoothing. */
+    static const std::vector<std::string>& sections();
     /** Loads the five sections, all or none. Throws core::InputError for a bad value or a key a
      *  section does not have; returns warnings (none at present). */
     core::Diagnostics load(const mrpt::config::CConfigFileBase& cfg, const std::string& source = {});

@@ -2,13 +2,15 @@
 // marco-sim: simulated Pioneer 2-DX robots served over the Pioneer protocol, like MobileSim:
 // the first on 127.0.0.1:8101, a further one on each next port. ARIA-based clients, marco and
 // the navigator connect to them as to a real robot.
+#include "CommandLine.h"
+
 #include <marco/core/Diagnostic.h>
+#include <marco/core/IniFile.h>
 #include <marco/core/Params.h>
 #include <marco/core/TextParse.h>
 #include <marco/map/MapLoader.h>
 #include <marco/pioneer/TcpServer.h>
 #include <marco/sim/Simulator.h>
-#include <marco/core/IniFile.h>
 #include <tclap/CmdLine.h>
 
 #include <atomic>
@@ -19,13 +21,13 @@
 #include <memory>
 
 using namespace marco;
+using cli::kBadInput;
+using cli::kOk;
 
 namespace
 {
 std::atomic<bool> g_stop{false};
 extern "C" void onSignal(int) { g_stop = true; }
-
-constexpr int kOk = 0, kFailure = 1, kBadInput = 2;
 
 /** Start poses: the map's own, then the next robots beside it, 0.6 m apart, where they fit. */
 std::vector<mrpt::math::TPose2D> startPoses(const map::World& world, const sim::SimParams& params, int robots)
@@ -45,165 +47,153 @@ std::vector<mrpt::math::TPose2D> startPoses(const map::World& world, const sim::
     }
     if (static_cast<int>(poses.size()) < robots)
     {
-        throw std::invalid_argument("no room for " + std::to_string(robots) + " robots beside the start pose");
+        throw core::InputError(world.source, 0,
+                               "no room for " + std::to_string(robots) + " robots beside the start pose");
     }
     return poses;
+}
+
+int simulate(const cli::Invocation& inv)
+{
+    TCLAP::CmdLine cmd("Simulated Pioneer 2-DX robots served over the Pioneer protocol, like MobileSim: the "
+                       "first on 127.0.0.1:8101, a further one on each next port. ARIA clients, marco and the "
+                       "navigator connect to them as to a real robot.",
+                       ' ', MARCO_VERSION);
+    TCLAP::ValueArg<std::string> mapArg("m", "map",
+                                        "World to simulate, any supported map format (default: the bundled "
+                                        "office, maps/office/office.map)",
+                                        false, MARCO_MAPS_DIR "/office/office.map", "FILE", cmd);
+    TCLAP::ValueArg<int> portArg("p", "port", "TCP port of the first robot (default 8101)", false, 8101, "PORT",
+                                 cmd);
+    TCLAP::ValueArg<int> robotsArg("r", "robots", "Robots to simulate, one port each (default 1)", false, 1, "N",
+                                   cmd);
+    TCLAP::ValueArg<std::uint64_t> seedArg("s", "seed", "Seed of the simulation (default 1)", false, 1, "S", cmd);
+    TCLAP::ValueArg<std::string> bindArg("", "bind", "Address to listen on (default 127.0.0.1)", false,
+                                         "127.0.0.1", "IP", cmd);
+    TCLAP::ValueArg<std::string> configArg("c", "config",
+                                           "INI file with a [sim] section (default: config/sim.ini's values)",
+                                           false, "", "FILE.ini", cmd);
+    TCLAP::ValueArg<double> speedArg("", "speed", "Simulated seconds per wall-clock second (default 1)", false,
+                                     1.0, "X", cmd);
+    TCLAP::ValueArg<double> durationArg("", "duration", "Stop after this many simulated seconds (default: run)",
+                                        false, 0.0, "S", cmd);
+    TCLAP::SwitchArg asRobotArg("", "as-robot",
+                                "Answer as a real robot: no simulator commands (SIM_SET_POSE, SIM_STAT) and no "
+                                "simulator's CONFIG serial, to try a client's real-robot path",
+                                cmd, false);
+    int code = kOk;
+    if (!cli::parse(cmd, inv, code))
+    {
+        return code;
+    }
+
+    const int robots = robotsArg.getValue();
+    if (robots < 1 || robots > 64 || portArg.getValue() < 1 || portArg.getValue() + robots - 1 > 65535 ||
+        !(speedArg.getValue() > 0) || durationArg.getValue() < 0)
+    {
+        inv.err << "marco-sim: --robots must be 1 to 64, the ports 1 to 65535, --speed positive and "
+                     "--duration not negative\n";
+        return kBadInput;
+    }
+    sim::SimParams params;
+    if (configArg.isSet())
+    {
+        const core::IniFile ini(configArg.getValue());
+        for (const auto& w : ini.checkSections({"sim"}))
+        {
+            inv.err << w.str() << "\n";
+        }
+        for (const auto& w : core::loadParams(params, ini.cfg(), "sim", ini.path()))
+        {
+            inv.err << w.str() << "\n";
+        }
+    }
+    params.seed = seedArg.getValue();
+    const map::LoadResult loaded = map::loadMap(mapArg.getValue());
+    for (const auto& w : loaded.warnings)
+    {
+        inv.err << w.str() << "\n";
+    }
+    if (!loaded.ok())
+    {
+        inv.err << loaded.error->str() << "\n";
+        return kBadInput;
+    }
+    const auto poses = startPoses(*loaded.world, params, robots);
+    std::vector<std::unique_ptr<sim::Simulator>> sims;
+    std::vector<std::unique_ptr<pioneer::TcpServer>> servers;
+    for (int i = 0; i < robots; ++i)
+    {
+        sim::SimParams p = params;
+        p.seed = params.seed + static_cast<std::uint64_t>(i);
+        sims.push_back(std::make_unique<sim::Simulator>(*loaded.world, p, poses[static_cast<std::size_t>(i)]));
+        // the session's timers run on robot time; clients keep wall time: scale them
+        pioneer::ServerParams sp;
+        sp.watchdog *= speedArg.getValue();
+        sp.client_timeout *= speedArg.getValue();
+        sp.frame_timeout *= speedArg.getValue();
+        sp.simulator = !asRobotArg.getValue();
+        sp.sim_interval_ms = static_cast<unsigned>(std::lround(params.step_ms));
+        sp.real_interval_ms = static_cast<unsigned>(std::lround(params.step_ms / speedArg.getValue()));
+        servers.push_back(std::make_unique<pioneer::TcpServer>(
+            *sims.back(), static_cast<unsigned short>(portArg.getValue() + i), bindArg.getValue(), sp));
+        servers.back()->setLog([&inv](const std::string& line) { inv.err << "marco-sim: " << line << std::endl; });
+        inv.out << "marco-sim: robot " << i << " at (" << core::formatNumber(poses[static_cast<std::size_t>(i)].x * 1000, 0)
+                  << ", " << core::formatNumber(poses[static_cast<std::size_t>(i)].y * 1000, 0) << ") mm on "
+                  << bindArg.getValue() << ":" << portArg.getValue() + i << "\n";
+    }
+    inv.out << "marco-sim: simulating " << mapArg.getValue() << std::endl;
+    std::signal(SIGINT, onSignal);
+    std::signal(SIGTERM, onSignal);
+
+    // real-time pacing: the sockets are watched while waiting for the next step. When the
+    // steps fall behind the wall clock (a slow machine, a stall), the lost time is dropped
+    // rather than made up in a burst of steps: a burst would run the sessions' timers (on
+    // simulated time) past a client that speaks on wall-clock time
+    using Clock = std::chrono::steady_clock;
+    constexpr double kMaxLag = 0.1;  //!< s behind the wall clock before the schedule restarts
+    const double step = params.step_ms / 1000.0;
+    auto t0 = Clock::now();
+    double simTime = 0, simTime0 = 0;
+    while (!g_stop && (durationArg.getValue() == 0 || simTime < durationArg.getValue() - 1e-9))
+    {
+        simTime += step;
+        for (int i = 0; i < robots; ++i)
+        {
+            sims[static_cast<std::size_t>(i)]->update(step);
+            servers[static_cast<std::size_t>(i)]->tick(simTime);
+        }
+        auto due = t0 + std::chrono::duration_cast<Clock::duration>(
+                            std::chrono::duration<double>((simTime - simTime0) / speedArg.getValue()));
+        if (std::chrono::duration<double>(Clock::now() - due).count() > kMaxLag)
+        {
+            t0 = due = Clock::now();
+            simTime0 = simTime;
+        }
+        do
+        {
+            const double left = std::chrono::duration<double>(due - Clock::now()).count();
+            for (auto& s : servers)
+            {
+                s->poll(std::max(0.0, left) / robots, simTime);
+            }
+        } while (Clock::now() < due && !g_stop);
+    }
+    for (int i = 0; i < robots; ++i)
+    {
+        const auto stats = servers[static_cast<std::size_t>(i)]->totalParseStats();
+        inv.out << "marco-sim: robot " << i << ": " << servers[static_cast<std::size_t>(i)]->clientsServed()
+                  << " client(s), " << stats.packets << " packets, " << stats.errors()
+                  << " bad bytes or frames dropped, " << servers[static_cast<std::size_t>(i)]->clientsFlooding()
+                  << " client(s) dropped for flooding, " << sims[static_cast<std::size_t>(i)]->collisions()
+                  << " collision(s)\n";
+    }
+    return kOk;
 }
 }  // namespace
 
 int main(int argc, char** argv)
 {
-    try
-    {
-        TCLAP::CmdLine cmd("marco-sim: simulated Pioneer 2-DX robots over the Pioneer protocol (like MobileSim)", ' ',
-                           MARCO_VERSION);
-        TCLAP::ValueArg<std::string> mapArg("m", "map", "World to simulate, any supported map format", false,
-                                            MARCO_MAPS_DIR "/office/office.map", "FILE", cmd);
-        TCLAP::ValueArg<int> portArg("p", "port", "TCP port of the first robot (default 8101)", false, 8101, "PORT",
-                                     cmd);
-        TCLAP::ValueArg<int> robotsArg("r", "robots", "Robots to simulate, one port each (default 1)", false, 1, "N",
-                                       cmd);
-        TCLAP::ValueArg<std::uint64_t> seedArg("s", "seed", "Seed of the simulation (default 1)", false, 1, "S", cmd);
-        TCLAP::ValueArg<std::string> bindArg("", "bind", "Address to listen on (default 127.0.0.1)", false,
-                                             "127.0.0.1", "IP", cmd);
-        TCLAP::ValueArg<std::string> configArg("c", "config", "INI file with a [sim] section", false, "", "FILE.ini",
-                                               cmd);
-        TCLAP::ValueArg<double> speedArg("", "speed", "Simulated seconds per wall-clock second (default 1)", false,
-                                         1.0, "X", cmd);
-        TCLAP::ValueArg<double> durationArg("", "duration", "Stop after this many simulated seconds (default: run)",
-                                            false, 0.0, "S", cmd);
-        TCLAP::SwitchArg asRobotArg("", "as-robot",
-                                    "Answer as a real robot: no simulator commands (SIM_SET_POSE, SIM_STAT) and no "
-                                    "simulator's CONFIG serial, to try a client's real-robot path",
-                                    cmd, false);
-        cmd.parse(argc, argv);
-
-        const int robots = robotsArg.getValue();
-        if (robots < 1 || robots > 64 || portArg.getValue() < 1 || portArg.getValue() + robots - 1 > 65535 ||
-            !(speedArg.getValue() > 0) || durationArg.getValue() < 0)
-        {
-            std::cerr << "marco-sim: --robots must be 1 to 64, the ports 1 to 65535, --speed positive and "
-                         "--duration not negative\n";
-            return kBadInput;
-        }
-        sim::SimParams params;
-        if (configArg.isSet())
-        {
-            const core::IniFile ini(configArg.getValue());
-            for (const auto& w : ini.checkSections({"sim"}))
-            {
-                std::cerr << w.str() << "\n";
-            }
-            for (const auto& w : core::loadParams(params, ini.cfg(), "sim", ini.path()))
-            {
-                std::cerr << w.str() << "\n";
-            }
-        }
-        params.seed = seedArg.getValue();
-        const map::LoadResult loaded = map::loadMap(mapArg.getValue());
-        for (const auto& w : loaded.warnings)
-        {
-            std::cerr << w.str() << "\n";
-        }
-        if (!loaded.ok())
-        {
-            std::cerr << loaded.error->str() << "\n";
-            return kBadInput;
-        }
-        const auto poses = startPoses(*loaded.world, params, robots);
-        std::vector<std::unique_ptr<sim::Simulator>> sims;
-        std::vector<std::unique_ptr<pioneer::TcpServer>> servers;
-        for (int i = 0; i < robots; ++i)
-        {
-            sim::SimParams p = params;
-            p.seed = params.seed + static_cast<std::uint64_t>(i);
-            sims.push_back(std::make_unique<sim::Simulator>(*loaded.world, p, poses[static_cast<std::size_t>(i)]));
-            // the session's timers run on robot time; clients keep wall time: scale them
-            pioneer::ServerParams sp;
-            sp.watchdog *= speedArg.getValue();
-            sp.client_timeout *= speedArg.getValue();
-            sp.frame_timeout *= speedArg.getValue();
-            sp.simulator = !asRobotArg.getValue();
-            sp.sim_interval_ms = static_cast<unsigned>(std::lround(params.step_ms));
-            sp.real_interval_ms = static_cast<unsigned>(std::lround(params.step_ms / speedArg.getValue()));
-            servers.push_back(std::make_unique<pioneer::TcpServer>(
-                *sims.back(), static_cast<unsigned short>(portArg.getValue() + i), bindArg.getValue(), sp));
-            servers.back()->setLog([](const std::string& line) { std::cerr << "marco-sim: " << line << std::endl; });
-            std::cout << "marco-sim: robot " << i << " at (" << core::formatNumber(poses[static_cast<std::size_t>(i)].x * 1000, 0)
-                      << ", " << core::formatNumber(poses[static_cast<std::size_t>(i)].y * 1000, 0) << ") mm on "
-                      << bindArg.getValue() << ":" << portArg.getValue() + i << "\n";
-        }
-        std::cout << "marco-sim: simulating " << mapArg.getValue() << std::endl;
-        std::signal(SIGINT, onSignal);
-        std::signal(SIGTERM, onSignal);
-
-        // real-time pacing: the sockets are watched while waiting for the next step. When the
-        // steps fall behind the wall clock (a slow machine, a stall), the lost time is dropped
-        // rather than made up in a burst of steps: a burst would run the sessions' timers (on
-        // simulated time) past a client that speaks on wall-clock time
-        using Clock = std::chrono::steady_clock;
-        constexpr double kMaxLag = 0.1;  //!< s behind the wall clock before the schedule restarts
-        const double step = params.step_ms / 1000.0;
-        auto t0 = Clock::now();
-        double simTime = 0, simTime0 = 0;
-        while (!g_stop && (durationArg.getValue() == 0 || simTime < durationArg.getValue() - 1e-9))
-        {
-            simTime += step;
-            for (int i = 0; i < robots; ++i)
-            {
-                sims[static_cast<std::size_t>(i)]->update(step);
-                servers[static_cast<std::size_t>(i)]->tick(simTime);
-            }
-            auto due = t0 + std::chrono::duration_cast<Clock::duration>(
-                                std::chrono::duration<double>((simTime - simTime0) / speedArg.getValue()));
-            if (std::chrono::duration<double>(Clock::now() - due).count() > kMaxLag)
-            {
-                t0 = due = Clock::now();
-                simTime0 = simTime;
-            }
-            do
-            {
-                const double left = std::chrono::duration<double>(due - Clock::now()).count();
-                for (auto& s : servers)
-                {
-                    s->poll(std::max(0.0, left) / robots, simTime);
-                }
-            } while (Clock::now() < due && !g_stop);
-        }
-        for (int i = 0; i < robots; ++i)
-        {
-            const auto stats = servers[static_cast<std::size_t>(i)]->totalParseStats();
-            std::cout << "marco-sim: robot " << i << ": " << servers[static_cast<std::size_t>(i)]->clientsServed()
-                      << " client(s), " << stats.packets << " packets, " << stats.errors()
-                      << " bad bytes or frames dropped, " << servers[static_cast<std::size_t>(i)]->clientsFlooding()
-                      << " client(s) dropped for flooding, " << sims[static_cast<std::size_t>(i)]->collisions()
-                      << " collision(s)\n";
-        }
-        return kOk;
-    }
-    catch (const TCLAP::ArgException& e)
-    {
-        std::cerr << "marco-sim: " << e.error() << " (" << e.argId() << ")\n";
-        return kBadInput;
-    }
-    catch (const core::InputError& e)
-    {
-        std::cerr << e.what() << "\n";
-        return kBadInput;
-    }
-    catch (const core::ParamError& e)
-    {
-        std::cerr << "marco-sim: [sim] " << e.what() << "\n";
-        return kBadInput;
-    }
-    catch (const std::invalid_argument& e)
-    {
-        std::cerr << "marco-sim: " << e.what() << "\n";
-        return kBadInput;
-    }
-    catch (const std::exception& e)
-    {
-        std::cerr << "marco-sim: " << e.what() << "\n";
-        return kFailure;
-    }
+    const cli::Invocation inv{"marco-sim", std::vector<std::string>(argv + 1, argv + argc), std::cout, std::cerr};
+    return cli::guarded(inv, [&] { return simulate(inv); });
 }

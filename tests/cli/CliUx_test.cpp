@@ -469,6 +469,19 @@ TEST_F(CliUx, HelpListsRequiredFirstHidesIgnoreRestAndStatesDefaults)
     const CliRun replay = marco("replay --help");
     EXPECT_NE(replay.out.find("(default 0: as fast as possible)"), std::string::npos) << replay.out;
     EXPECT_NE(replay.out.find("(default 5)"), std::string::npos) << replay.out;
+    // marco-sim's help is laid out the same, and a bad argument answered the same way
+    const CliRun sim = marcoSim("--help");
+    EXPECT_EQ(sim.code, 0);
+    EXPECT_EQ(sim.out.rfind("usage: marco-sim [options]\n", 0), 0u) << sim.out;
+    EXPECT_EQ(sim.out.find("ignore_rest"), std::string::npos) << sim.out;
+    EXPECT_NE(sim.out.find("  -p, --port PORT\n      TCP port of the first robot (default 8101)\n"),
+              std::string::npos)
+        << sim.out;
+    EXPECT_NE(sim.out.find("(default: the bundled office,"), std::string::npos) << sim.out;
+    EXPECT_NE(sim.out.find("\nHelp:\n"), std::string::npos) << sim.out;
+    const CliRun bogus = marcoSim("--bogus");
+    EXPECT_EQ(bogus.code, 2);
+    EXPECT_NE(bogus.err.find("Try 'marco-sim --help'."), std::string::npos) << bogus.err;
 }
 
 TEST(Readme, DefinesTheReportsFields)

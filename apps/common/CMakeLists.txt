@@ -1,0 +1,7 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# What the command line tools share: exit codes, parsing with one --help layout, errors as
+# messages (marco, marco-sim).
+add_library(marco_cli_common STATIC CommandLine.cpp)
+target_include_directories(marco_cli_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(marco_cli_common SYSTEM PRIVATE ${TCLAP_INCLUDE_DIR})
+target_link_libraries(marco_cli_common PUBLIC marco::core PRIVATE marco_warnings)

@@ -23,7 +23,13 @@ int rounded(double v) { return static_cast<int>(std::lround(v)); }
 
 /** A command's integer argument: finite values are clamped to the protocol's 16 bits before
  *  they are rounded (a double beyond an int's range cannot be converted). */
-int toArgument(double v) { return rounded(std::clamp(v, -32767.0, 32767.0)); }
+static_assert(kMaxIntArgument == robot::kMaxCommandArgument, "the robot's commands fit the protocol");
+
+int toArgument(double v)
+{
+    constexpr double kMost = kMaxIntArgument;
+    return rounded(std::clamp(v, -kMost, kMost));
+}
 
 /** The difference of two 15-bit wrapping positions. */
 int wrapDelta(unsigned now, unsigned before)
@@ -183,7 +189,7 @@ void Client::move(double distance_m)
     {
         return;
     }
-    if (std::abs(distance_m * 1000) > 32767)
+    if (std::abs(distance_m * 1000) > kMaxIntArgument)
     {
         // cut short, it would stop somewhere it was not told to
         accepted("move(" + core::formatNumber(distance_m, 3) + "): beyond the ±32.767 m a MOVE can carry");

@@ -40,7 +40,7 @@ Packet command(std::uint8_t id) { return {id, {}}; }
 
 Packet command(std::uint8_t id, int value)
 {
-    value = std::clamp(value, -32767, 32767);
+    value = std::clamp(value, -kMaxIntArgument, kMaxIntArgument);
     Packet p{id, {value < 0 ? kArgNegativeInt : kArgInt}};
     DataWriter(p.data).u16(static_cast<unsigned>(value < 0 ? -value : value));
     return p;

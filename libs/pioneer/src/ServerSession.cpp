@@ -12,7 +12,6 @@ namespace
 /** Rounded to an int, whatever the robot reports (a pose that is not finite sends 0). */
 int rounded(double v) { return std::isfinite(v) ? static_cast<int>(std::lround(std::clamp(v, -2e9, 2e9))) : 0; }
 
-constexpr int kInt16Max = 32767;  //!< a command's integer argument: 2 bytes of magnitude
 }  // namespace
 
 ServerSession::ServerSession(robot::Robot& robot, const ServerParams& params)
@@ -130,7 +129,7 @@ void ServerSession::execute(const Packet& p)
     const Argument a = argument(p);
     // VEL2 carries 16 raw bits, so -32768 too; every other integer is within ±32767
     if (a.kind == Argument::Kind::Invalid ||
-        (a.kind == Argument::Kind::Int && (a.value > kInt16Max || a.value < -kInt16Max - (p.id == cmd::VEL2))))
+        (a.kind == Argument::Kind::Int && (a.value > kMaxIntArgument || a.value < -kMaxIntArgument - (p.id == cmd::VEL2))))
     {
         ++m_badCommands;
         return;

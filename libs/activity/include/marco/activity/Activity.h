@@ -51,8 +51,8 @@ struct ActivityParams
 };
 
 /** The largest robot command a script may give (mm/s, deg/s, mm, deg): what the Pioneer
- *  protocol's signed 16-bit argument carries. */
-constexpr double kMaxCommand = 32767;
+ *  protocol's argument carries. */
+constexpr double kMaxCommand = robot::kMaxCommandArgument;
 
 enum class ActivityState
 {

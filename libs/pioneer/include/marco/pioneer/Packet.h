@@ -40,7 +40,11 @@ std::vector<std::uint8_t> encode(const Packet& p);
 
 // client -> server commands
 Packet command(std::uint8_t id);
-Packet command(std::uint8_t id, int value);  //!< value clamped to ±32767
+/** The largest magnitude of an integer argument: a sign and 15 bits (robot::Robot's commands
+ *  are held to the same, robot::kMaxCommandArgument). */
+constexpr int kMaxIntArgument = 32767;
+
+Packet command(std::uint8_t id, int value);  //!< value clamped to ±kMaxIntArgument
 Packet command(std::uint8_t id, const std::string& text);
 
 /** A command's argument as the server reads it. */

@@ -107,6 +107,10 @@ enum class RobotEventKind
 /** m: poses (odometry, placement) farther than this (1000 km) from the origin are refused. */
 constexpr double kMaxCoordinate = 1e6;
 
+/** The largest magnitude of a robot command's argument (mm/s, deg/s, mm, deg): what the
+ *  Pioneer protocol's argument carries, a sign and 15 bits. */
+constexpr int kMaxCommandArgument = 32767;
+
 /** Why a command with these arguments is refused: "" when all are finite numbers, else the
  *  command and its values ("setVelocity(nan)"). */
 std::string refusal(const std::string& command, std::initializer_list<double> values);

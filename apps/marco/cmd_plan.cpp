@@ -134,6 +134,9 @@ int plan(const Invocation& inv)
             throw core::InputError(file.getValue(), 0, "the map has no start pose: give --start X,Y");
         }
 
+        // the planner's budget before any cell is made (the raster alone can be large)
+        const map::CellFrame cells = map::rasterFrame(w, options.rasterParams());
+        planner::requireWithinBudget(cells.nx, cells.ny, cells.res, params.planner);
         const map::Raster raster = map::rasterize(w, options.rasterParams());
         for (const auto& [flag, p] : {std::pair{"--start", startPoint}, {"--goal", goalPoint}})
         {

@@ -66,7 +66,7 @@ private:
 };
 }  // namespace
 
-Raster rasterize(const World& world, const RasterParams& params)
+CellFrame rasterFrame(const World& world, const RasterParams& params)
 {
     params.validate();
     double res = mm2m(params.resolution_mm);
@@ -139,6 +139,14 @@ Raster rasterize(const World& world, const RasterParams& params)
                 " million; choose a coarser resolution");
     }
 
+    return CellFrame{xmin, ymin, res, static_cast<int>(nxD), static_cast<int>(nyD)};
+}
+
+Raster rasterize(const World& world, const RasterParams& params)
+{
+    const CellFrame planned = rasterFrame(world, params);
+    const double xmin = planned.x0, ymin = planned.y0, res = planned.res;
+    const double nxD = planned.nx, nyD = planned.ny;
     Raster r;
     r.grid.setSize(static_cast<float>(xmin), static_cast<float>(xmin + nxD * res),
                    static_cast<float>(ymin), static_cast<float>(ymin + nyD * res),

@@ -263,6 +263,40 @@ TEST(Rasterizer, GridLayerIsClassifiedAndKeptAtItsResolution)
     EXPECT_EQ(f.count(CellClass::Obstacle), 4u) << "one 50 mm cell is four 25 mm cells";
 }
 
+// rasterFrame is what budgets are checked on before anything is allocated: it has the cells
+// rasterize() then makes, for vector maps (auto resolution too), grids and blank maps.
+TEST(Rasterizer, TheFramePlannedHasTheCellsMade)
+{
+    std::vector<std::pair<World, RasterParams>> cases;
+    for (const char* m : {"office/office.map", "corridor/corridor.map", "aria/lab.map", "ros/two_rooms.yaml"})
+    {
+        core::Diagnostics warnings;
+        const World w = loadMapOrThrow(std::string(MARCO_MAPS_DIR) + "/" + m, {}, warnings);
+        cases.emplace_back(w, RasterParams{});
+        RasterParams coarse = at(37);
+        coarse.native_resolution = false;
+        cases.emplace_back(w, coarse);
+        RasterParams automatic = at(2);
+        automatic.native_resolution = false;
+        automatic.auto_resolution_cells = 100000;  // forces a coarser multiple
+        cases.emplace_back(w, automatic);
+    }
+    World blank;
+    blank.start = mrpt::math::TPose2D(-3.3, 7.1, 0);
+    cases.emplace_back(blank, RasterParams{});
+    for (const auto& [w, p] : cases)
+    {
+        const CellFrame planned = rasterFrame(w, p);
+        const CellFrame made = rasterize(w, p).frame();
+        EXPECT_EQ(planned.nx, made.nx) << w.source;
+        EXPECT_EQ(planned.ny, made.ny) << w.source;
+        EXPECT_NEAR(planned.res, made.res, 1e-9) << w.source;
+        // (MRPT snaps the grid's bounds to whole cells from 0: the origin may move, not by a cell)
+        EXPECT_LT(std::abs(planned.x0 - made.x0), made.res) << w.source;
+        EXPECT_LT(std::abs(planned.y0 - made.y0), made.res) << w.source;
+    }
+}
+
 TEST(Rasterizer, RefusesAbsurdGrids)
 {
     World w;
@@ -271,6 +305,7 @@ TEST(Rasterizer, RefusesAbsurdGrids)
     const auto d = errorOf([&] { rasterize(w, at(10)); });
     EXPECT_EQ(d.file, "huge.map");
     EXPECT_TRUE(contains(d.message, "coarser resolution")) << d.message;
+    EXPECT_EQ(errorOf([&] { rasterFrame(w, at(10)); }).message, d.message) << "before any cell is made";
 }
 
 TEST(RasterParams, IniRoundTripAndValidation)

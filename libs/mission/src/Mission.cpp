@@ -294,6 +294,20 @@ MissionReport runMission(const MissionSpec& spec, const std::function<void(const
     {
         say(w.str());
     }
+    if (!spec.goals.empty())
+    {
+        // the planner's budget before any cell is made (the raster alone can be large)
+        const map::CellFrame cells = map::rasterFrame(world, spec.raster);
+        try
+        {
+            planner::requireWithinBudget(cells.nx, cells.ny, cells.res, spec.planner.planner);
+        }
+        catch (const core::InputError& e)
+        {
+            throw core::InputError(spec.source, core::findIniLine(spec.source, "mission", "map"),
+                                   "[mission] map: " + e.diagnostic().message);
+        }
+    }
     r.map = std::make_shared<const map::Raster>(map::rasterize(world, spec.raster));
     r.world = std::make_shared<const map::World>(world);
     const map::Raster& raster = *r.map;

@@ -65,6 +65,29 @@ std::string bytesText(double bytes)
 }
 }  // namespace
 
+void requireWithinBudget(int nx, int ny, double resolution_m, const PreparationParams& params)
+{
+    const double need = preparationBytes(nx, ny);
+    const double budget = params.memory_budget_mb * 1e6;
+    if (need > budget)
+    {
+        // memory grows with the cells, as 1 / resolution²: the resolution that fits
+        const double res = m2mm(resolution_m), fixed = preparationBytes(0, 0);
+        const std::string advice =
+            budget > fixed
+                ? "try --resolution " +
+                      core::formatNumber(
+                          std::ceil(res * std::sqrt((need - fixed) / (budget - fixed)) * 1.02), 0) +
+                      " or coarser ([raster] resolution_mm)"
+                : "raise the budget";
+        throw core::InputError("", 0,
+                               "planning this map at " + core::formatNumber(res, 3) +
+                                   " mm would need about " + bytesText(need) + ", over the " +
+                                   bytesText(budget) + " budget ([planner] memory_budget_mb); " +
+                                   advice);
+    }
+}
+
 Planner::Planner(std::shared_ptr<const mrpt::maps::COccupancyGridMap2D> grid) : m_grid(std::move(grid)) {}
 
 const CollisionMap& Planner::prepared(const PlannerParams& params, double* prepare_ms,
@@ -83,28 +106,8 @@ const CollisionMap& Planner::prepared(const PlannerParams& params, double* prepa
     };
     if (!m_map || radius != m_preparedRadius)
     {
-        const int nx = static_cast<int>(m_grid->getSizeX()),
-                  ny = static_cast<int>(m_grid->getSizeY());
-        const double need = preparationBytes(nx, ny);
-        const double budget = params.planner.memory_budget_mb * 1e6;
-        if (need > budget)
-        {
-            // memory grows with the cells, as 1 / resolution²: the resolution that fits
-            const double res = m2mm(m_grid->getResolution()), fixed = preparationBytes(0, 0);
-            const std::string advice =
-                budget > fixed
-                    ? "try --resolution " +
-                          core::formatNumber(
-                              std::ceil(res * std::sqrt((need - fixed) / (budget - fixed)) * 1.02),
-                              0) +
-                          " or coarser ([raster] resolution_mm)"
-                    : "raise the budget";
-            throw core::InputError("", 0,
-                                   "planning this map at " + core::formatNumber(res, 3) +
-                                       " mm would need about " + bytesText(need) + ", over the " +
-                                       bytesText(budget) +
-                                       " budget ([planner] memory_budget_mb); " + advice);
-        }
+        requireWithinBudget(static_cast<int>(m_grid->getSizeX()), static_cast<int>(m_grid->getSizeY()),
+                            m_grid->getResolution(), params.planner);
         m_map.reset();  // the old map's memory is free before the new one is built
         m_roomy.reset();
         m_passageKey.reset();

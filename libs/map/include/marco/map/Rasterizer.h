@@ -88,6 +88,12 @@ struct Raster
     CellFrame frame() const;
 };
 
+/** The cells rasterize() would make of a world (their size and counts; the origin before
+ *  MRPT snaps the grid's bounds to whole cells), without making them: for budgets checked
+ *  before anything is allocated. Throws core::InputError when the grid would exceed
+ *  max_cells. */
+CellFrame rasterFrame(const World& world, const RasterParams& params = {});
+
 /** Rasterises a world. Throws core::InputError when the grid would exceed max_cells. */
 Raster rasterize(const World& world, const RasterParams& params = {});
 

@@ -65,6 +65,11 @@ struct PlanResult
  *  itself not included. Checked against the memory budget before anything is allocated. */
 double preparationBytes(int nx, int ny);
 
+/** Throws core::InputError (no file) when preparing a map of nx x ny cells of resolution_m
+ *  would go over params.memory_budget_mb, naming the resolution that would fit. The Planner
+ *  asks it before preparing; tools ask it before they rasterise, with map::rasterFrame. */
+void requireWithinBudget(int nx, int ny, double resolution_m, const PreparationParams& params);
+
 /** One map, many queries. Preparation for a safety radius is cached between queries. */
 class Planner
 {

@@ -37,11 +37,13 @@ std::string stateName(ActivityState s)
 
 void ActivityParams::validate() const
 {
-    core::requireParam(instruction_limit >= 1000 && instruction_limit <= 1000000000,
+    core::requireParam(instruction_limit >= kMinInstructions && instruction_limit <= kMaxInstructions,
                        "instruction_limit",
-                       std::to_string(instruction_limit) + " is outside 1000 to 1000000000");
-    core::requireParam(memory_limit_mb >= 1 && memory_limit_mb <= 4096, "memory_limit_mb",
-                       core::formatNumber(memory_limit_mb) + " MB is outside 1 to 4096 MB");
+                       std::to_string(instruction_limit) + " is outside " + std::to_string(kMinInstructions) +
+                           " to " + std::to_string(kMaxInstructions));
+    core::requireParam(memory_limit_mb >= kMinMemoryMb && memory_limit_mb <= kMaxMemoryMb, "memory_limit_mb",
+                       core::formatNumber(memory_limit_mb) + " MB is outside " + core::formatNumber(kMinMemoryMb) +
+                           " to " + core::formatNumber(kMaxMemoryMb) + " MB");
 }
 
 /** One activity: its Lua state and the limits every thread of that state shares (each

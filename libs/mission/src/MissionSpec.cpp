@@ -326,13 +326,16 @@ MissionSpec loadMission(const std::string& path, core::Diagnostics& warnings)
         m.activity = in.input(S, "activity", in.text(S, "activity"));
     }
     auto& limits = m.activity_params;
-    const double instructions = in.number(S, "activity_instruction_limit", limits.instruction_limit, 1000, 1e9);
+    using activity::ActivityParams;
+    const double instructions = in.number(S, "activity_instruction_limit", limits.instruction_limit,
+                                          ActivityParams::kMinInstructions, ActivityParams::kMaxInstructions);
     if (instructions != std::floor(instructions))
     {
         in.fail(S, "activity_instruction_limit", "a whole number");
     }
     limits.instruction_limit = static_cast<int>(instructions);
-    limits.memory_limit_mb = in.number(S, "activity_memory_mb", limits.memory_limit_mb, 1, 4096);
+    limits.memory_limit_mb = in.number(S, "activity_memory_mb", limits.memory_limit_mb, ActivityParams::kMinMemoryMb,
+                                       ActivityParams::kMaxMemoryMb);
     if (in.has(S, "behaviours"))
     {
         std::string t = in.text(S, "behaviours");

@@ -37,14 +37,17 @@ struct ActivityParams
      *  matching in string.find, match, gmatch, gsub: see Patterns.h). Past it the activity
      *  is stopped, "file:line: instruction limit of N per step exceeded", whatever pcall it is
      *  in (a loop that never waits). Its finalizers get one more such budget when it ends.
-     *  1000 to 1e9. */
+     *  kMinInstructions to kMaxInstructions. */
     int instruction_limit{1000000};
     /** (Default=64 MB, MB = 2^20 bytes) memory one activity's Lua state may hold: the bytes Lua
      *  asks for, garbage not yet collected included. An allocation past it fails; when the
      *  failure stands (Lua's emergency collection could not make room, or the request was a
      *  buffer's, which Lua does not retry) the activity is stopped, "file:line: memory limit
-     *  of 64 MB exceeded". 1 to 4096. */
+     *  of 64 MB exceeded". kMinMemoryMb to kMaxMemoryMb. */
     double memory_limit_mb{64};
+
+    static constexpr int kMinInstructions = 1000, kMaxInstructions = 1000000000;
+    static constexpr double kMinMemoryMb = 1, kMaxMemoryMb = 4096;
 
     /** Throws core::ParamError naming the field for a value outside its range. */
     void validate() const;

@@ -3,8 +3,6 @@
 #include <marco/planner/CollisionMap.h>
 #include <marco/planner/GridTransforms.h>
 
-#include "Chunks.h"
-
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -90,56 +88,42 @@ void euclideanDistances(const std::uint8_t* obstacle, int nx, int ny, std::vecto
     {
         return;
     }
-    // Phase 1, down the columns (in chunks of columns): g, the distance to the nearest
-    // obstacle in the cell's column (`far` when the column has none: more than any distance
-    // inside the grid), kept in the output's own memory until phase 2 turns each row of it
-    // into distances (in chunks of rows).
+    // Phase 1, down the columns: g, the distance to the nearest obstacle in the cell's column
+    // (`far` when the column has none: more than any distance inside the grid). Kept in the
+    // output's own memory, one row at a time, until phase 2 turns each row into distances.
     const std::int32_t far = nx + ny;
+    // `row` is the one worked on, `done` the one finished just before it
+    std::vector<std::int32_t> row(static_cast<std::size_t>(nx)), done(static_cast<std::size_t>(nx));
     const auto rowAt = [&](int j) { return out.data() + static_cast<std::size_t>(j) * static_cast<std::size_t>(nx); };
-    const int chunks = chunksFor(static_cast<double>(n));
-    forChunks(nx, chunks, [&](int c0, int c1) {
-        const int w = c1 - c0;
-        const std::size_t bytes = sizeof(std::int32_t) * static_cast<std::size_t>(w);
-        // `row` is the one worked on, `done` the one finished just before it
-        std::vector<std::int32_t> row(static_cast<std::size_t>(w)), done(static_cast<std::size_t>(w));
-        for (int j = 0; j < ny; ++j)
+    for (int j = 0; j < ny; ++j)
+    {
+        throwIfCancelled(progress, j);
+        const std::uint8_t* o = obstacle + static_cast<std::size_t>(j) * static_cast<std::size_t>(nx);
+        for (int i = 0; i < nx; ++i)
         {
-            throwIfCancelled(progress, j);
-            const std::uint8_t* o = obstacle + static_cast<std::size_t>(j) * static_cast<std::size_t>(nx) + c0;
-            for (int i = 0; i < w; ++i)
-            {
-                row[i] = o[i] ? 0 : std::min(far, (j == 0 ? far : done[i]) + 1);
-            }
-            std::memcpy(rowAt(j) + c0, row.data(), bytes);
-            row.swap(done);
+            row[i] = o[i] ? 0 : std::min(far, (j == 0 ? far : done[i]) + 1);
         }
-        for (int j = ny - 2; j >= 0; --j)  // and back up
+        std::memcpy(rowAt(j), row.data(), sizeof(std::int32_t) * static_cast<std::size_t>(nx));
+        row.swap(done);
+    }
+    // back up the columns, finishing each row's g, then phase 2 along it
+    std::vector<std::int64_t> g2(static_cast<std::size_t>(nx));
+    std::vector<int> site(static_cast<std::size_t>(nx)), start(static_cast<std::size_t>(nx));
+    for (int j = ny - 1; j >= 0; --j)
+    {
+        throwIfCancelled(progress, j);
+        std::memcpy(row.data(), rowAt(j), sizeof(std::int32_t) * static_cast<std::size_t>(nx));
+        for (int i = 0; i < nx; ++i)
         {
-            throwIfCancelled(progress, j);
-            std::memcpy(row.data(), rowAt(j) + c0, bytes);
-            for (int i = 0; i < w; ++i)
+            if (j < ny - 1)
             {
                 row[i] = std::min(row[i], done[i] + 1);
             }
-            std::memcpy(rowAt(j) + c0, row.data(), bytes);
-            row.swap(done);
+            g2[i] = static_cast<std::int64_t>(row[i]) * row[i];
         }
-    });
-    forChunks(ny, chunks, [&](int r0, int r1) {
-        std::vector<std::int32_t> g(static_cast<std::size_t>(nx));
-        std::vector<std::int64_t> g2(static_cast<std::size_t>(nx));
-        std::vector<int> site(static_cast<std::size_t>(nx)), start(static_cast<std::size_t>(nx));
-        for (int j = r0; j < r1; ++j)
-        {
-            throwIfCancelled(progress, j);
-            std::memcpy(g.data(), rowAt(j), sizeof(std::int32_t) * static_cast<std::size_t>(nx));
-            for (int i = 0; i < nx; ++i)
-            {
-                g2[i] = static_cast<std::int64_t>(g[i]) * g[i];
-            }
-            rowDistances(g2.data(), nx, site.data(), start.data(), rowAt(j));
-        }
-    });
+        rowDistances(g2.data(), nx, site.data(), start.data(), rowAt(j));
+        row.swap(done);
+    }
 }
 
 int labelFreeRegions(const std::uint8_t* blocked, int nx, int ny, std::vector<std::int32_t>& label,

@@ -209,6 +209,54 @@ void loadBehaviourSection(const Reader& in, const std::string& section, MissionS
     }
     m.behaviour_settings[name] = s;
 }
+/** Goals are separated by '|' (and by ';' where it does not start a comment). */
+constexpr const char* kGoalSeparators = "|;";
+
+/** Goals are two numbers (x y or x, y). */
+bool looksLikeGoal(std::string_view part)
+{
+    std::string blanks(core::trim(part));
+    std::replace(blanks.begin(), blanks.end(), ',', ' ');
+    const auto tokens = core::splitWhitespace(blanks);
+    return tokens.size() == 2 && core::parseDouble(tokens[0]) && core::parseDouble(tokens[1]);
+}
+
+/** The end-of-line comment of [section] goals in the file, when it reads as more goals
+ *  ("4000 2000 ; 6000 5000": the INI rules make " ; 6000 5000" a comment), else empty. */
+std::string goalsInComment(const std::string& path, const std::string& section)
+{
+    const int line = core::findIniLine(path, section, "goals");
+    if (line <= 0)
+    {
+        return {};
+    }
+    std::string raw;
+    core::forEachContentLine(core::readFile(path), '\0', [&](const core::TextLine& l) {
+        if (l.number == line)
+        {
+            raw = std::string(l.text);
+        }
+        return l.number < line;
+    });
+    // where stripIniLineComments cuts: a ';' or '#' after a blank
+    std::size_t cut = std::string::npos;
+    for (std::size_t i = 1; i < raw.size() && cut == std::string::npos; ++i)
+    {
+        if ((raw[i] == ';' || raw[i] == '#') && (raw[i - 1] == ' ' || raw[i - 1] == '\t'))
+        {
+            cut = i;
+        }
+    }
+    if (cut == std::string::npos || raw[cut] != ';')
+    {
+        return {};
+    }
+    const std::string comment(core::trim(std::string_view(raw).substr(cut)));
+    std::string_view rest = std::string_view(comment).substr(1);
+    // its first part (up to the next separator) reads as a goal
+    const std::size_t end = std::min(rest.find_first_of(kGoalSeparators), rest.size());
+    return looksLikeGoal(rest.substr(0, end)) ? comment : std::string{};
+}
 }  // namespace
 
 MissionSpec loadMission(const std::string& path, core::Diagnostics& warnings)
@@ -271,11 +319,21 @@ MissionSpec loadMission(const std::string& path, core::Diagnostics& warnings)
     if (in.has(S, "goals"))
     {
         const std::string all = in.text(S, "goals");
+        if (const std::string lost = goalsInComment(path, S); !lost.empty())
+        {
+            std::string more(core::trim(std::string_view(lost).substr(1)));
+            std::replace(more.begin(), more.end(), ';', '|');
+            warnings.push_back(core::makeWarning(
+                path, core::findIniLine(path, S, "goals"),
+                "[mission] goals: '" + lost +
+                    "' follows a blank, so it is a comment and its goals are ignored; separate goals "
+                    "with '|' (goals = " + std::string(core::trim(all)) + " | " + more + ")"));
+        }
         std::vector<std::pair<std::size_t, std::string>> named;  // goal index, a map goal's name
         std::size_t from = 0;
         while (from <= all.size())
         {
-            const std::size_t to = std::min(all.find(';', from), all.size());
+            const std::size_t to = std::min(all.find_first_of(kGoalSeparators, from), all.size());
             const std::string part(core::trim(std::string_view(all).substr(from, to - from)));
             from = to + 1;
             if (part.empty())
@@ -294,7 +352,7 @@ MissionSpec loadMission(const std::string& path, core::Diagnostics& warnings)
             const auto v = in.numbers(S, "goals", part);
             if (v.size() != 2)
             {
-                in.fail(S, "goals", "each goal is x mm and y mm, goals separated by ';' ('" + part + "' is not)");
+                in.fail(S, "goals", "each goal is x mm and y mm, goals separated by '|' ('" + part + "' is not)");
             }
             m.goals.emplace_back(v[0] / 1000.0, v[1] / 1000.0);
         }

@@ -67,3 +67,34 @@ TEST_F(NamedGoals, AnUnknownNameListsTheMapsGoals)
     // three numbers are still a malformed goal, not a name
     EXPECT_THROW(mission::loadMission(mission("1 2 3"), warnings), core::InputError);
 }
+
+// Goals are separated by '|'; a ';' does too where it starts no comment. "x y ; x y" lost its
+// second goal to the INI comment rule without a word: now it warns, and says how to write it.
+TEST_F(NamedGoals, GoalsAreSeparatedByBarsAndACommentThatReadsAsGoalsWarns)
+{
+    core::Diagnostics warnings;
+    auto spec = mission::loadMission(mission("4000 2000 | 6000, 5000 | Door"), warnings);
+    ASSERT_EQ(spec.goals.size(), 3u);
+    EXPECT_NEAR(spec.goals[1].x, 6.0, 1e-12);
+    EXPECT_NEAR(spec.goals[2].x, 2.5, 1e-12);
+    EXPECT_TRUE(warnings.empty());
+
+    spec = mission::loadMission(mission("4000 2000; 6000 5000"), warnings);  // no blank before ';'
+    EXPECT_EQ(spec.goals.size(), 2u);
+    EXPECT_TRUE(warnings.empty());
+
+    const std::string path = mission("4000 2000 ; 6000 5000");
+    spec = mission::loadMission(path, warnings);
+    EXPECT_EQ(spec.goals.size(), 1u) << "the INI rules make it a comment";
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_EQ(warnings[0].file, path);
+    EXPECT_EQ(warnings[0].line, 4);
+    EXPECT_EQ(warnings[0].message,
+              "[mission] goals: '; 6000 5000' follows a blank, so it is a comment and its goals are "
+              "ignored; separate goals with '|' (goals = 4000 2000 | 6000 5000)");
+
+    warnings.clear();
+    spec = mission::loadMission(mission("4000 2000   ; to the bench"), warnings);
+    EXPECT_EQ(spec.goals.size(), 1u);
+    EXPECT_TRUE(warnings.empty()) << "a comment that is words stays a comment";
+}

@@ -149,9 +149,20 @@ TEST(Simulator, MultiBounceReadingsComeBackTooLong)
     SimParams p = exactSonars();
     p.sonar_multibounce_percent = 100;
     Simulator sim(room(4, 4), p, TPose2D(2.0, 2.0, 0));
-    const auto s = sim.update(0.32);
-    // every echo took the long way: 1.5 to 3 times the 1.83 m to the wall, or lost beyond 5 m
-    EXPECT_TRUE(!s.sonars[3].echo || s.sonars[3].range > 1.5 * 1.8) << s.sonars[3].range;
+    // every echo took the long way: 1.5 to 3 times the 1.83 m to the wall, or lost beyond 5 m;
+    // over many cycles some do come back (a sonar that never echoed passed before)
+    int echoes = 0;
+    for (int cycle = 0; cycle < 40; ++cycle)
+    {
+        const auto s = sim.update(0.32);
+        if (s.sonars[3].echo)
+        {
+            ++echoes;
+            EXPECT_GT(s.sonars[3].range, 1.5 * 1.8) << "cycle " << cycle;
+            EXPECT_LE(s.sonars[3].range, 5.0) << "cycle " << cycle;
+        }
+    }
+    EXPECT_GE(echoes, 20) << "of 40 cycles";
 }
 
 TEST(Simulator, ContactStopsTheRobotSetsBumpersAndStalls)

@@ -2,6 +2,7 @@
 // marco bench follow: the followers along the planner's office curve at the thesis' speeds.
 #include "Cli.h"
 
+#include <marco/core/Paths.h>
 #include <marco/core/TextParse.h>
 #include <marco/follow/ReactiveFollower.h>
 #include <marco/follow/Trial.h>
@@ -32,7 +33,7 @@ int benchFollow(const Invocation& inv)
             return code;
         }
         core::Diagnostics warnings;
-        const map::World world = map::loadMapOrThrow(MARCO_MAPS_DIR "/office/office.map", {}, warnings);
+        const map::World world = map::loadMapOrThrow(core::dataPath("maps", "office/office.map", MARCO_MAPS_DIR), {}, warnings);
         const auto grid = std::make_shared<mrpt::maps::COccupancyGridMap2D>(map::rasterize(world).grid);
         planner::Planner planner(grid);
         const planner::PlanResult plan = planner.plan({1.0, 1.0}, {7.4, 5.4}, planner::PlannerParams{});

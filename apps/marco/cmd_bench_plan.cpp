@@ -5,6 +5,7 @@
 #include "Cli.h"
 #include "bench/Baselines.h"
 
+#include <marco/core/Paths.h>
 #include <marco/core/TextParse.h>
 #include <marco/core/Units.h>
 #include <marco/map/MapLoader.h>
@@ -267,8 +268,8 @@ int benchPlan(const Invocation& inv)
             "Comma-separated subset of: office, corridor, "
             "table_legs, aria_lab, ros_two_rooms, door40, malaga, big",
             false, "", "LIST", cmd);
-        TCLAP::ValueArg<std::string> mapsDir("", "maps-dir", "Folder of the sample maps", false,
-                                             MARCO_MAPS_DIR, "DIR", cmd);
+        TCLAP::ValueArg<std::string> mapsDir("", "maps-dir", "Folder of the sample maps (default: the bundled ones)",
+                                             false, core::dataPath("maps", "", MARCO_MAPS_DIR), "DIR", cmd);
         TCLAP::ValueArg<double> omplLimit("", "ompl-time-limit", "OMPL time limit per run, s (default 2)",
                                           false, 2.0, "S", cmd);
         TCLAP::ValueArg<int> checks("", "checks", "Segments for the connection-check rate (default 1000000)",

@@ -3,6 +3,7 @@
 // office map), and the Pioneer protocol's round trip on loopback.
 #include "Cli.h"
 
+#include <marco/core/Paths.h>
 #include <marco/core/TextParse.h>
 #include <marco/map/MapLoader.h>
 #include <marco/pioneer/ByteStream.h>
@@ -68,7 +69,7 @@ int benchSim(const Invocation& inv)
             return kBadInput;
         }
         core::Diagnostics warnings;
-        const map::World office = map::loadMapOrThrow(MARCO_MAPS_DIR "/office/office.map", {}, warnings);
+        const map::World office = map::loadMapOrThrow(core::dataPath("maps", "office/office.map", MARCO_MAPS_DIR), {}, warnings);
         auto& o = inv.out;
         o << "marco bench sim: the office map, a Pioneer 2-DX circling at 300 mm/s (0.5 m radius), 10 ms steps\n\n";
         for (const bool sonars : {true, false})

@@ -5,6 +5,7 @@
 
 #include <marco/connect/RobotAddress.h>
 #include <marco/core/Params.h>
+#include <marco/core/Paths.h>
 #include <marco/core/TextParse.h>
 #include <marco/rawlog/Rawlog.h>
 #include <marco/rawlog/ReplayRobot.h>
@@ -30,7 +31,7 @@ int record(const Invocation& inv)
         TCLAP::ValueArg<std::string> outArg("", "out", "Rawlog to write", true, "", "F.rawlog", cmd);
         TCLAP::ValueArg<double> durationArg("", "duration", "Seconds of robot time to record", true, 0, "S", cmd);
         TCLAP::ValueArg<std::string> mapArg("", "map", "The map a bare 'sim' simulates (default: the office)", false,
-                                            MARCO_MAPS_DIR "/office/office.map", "FILE", cmd);
+                                            core::dataPath("maps", "office/office.map", MARCO_MAPS_DIR), "FILE", cmd);
         TCLAP::ValueArg<double> velocityArg("", "velocity", "Drive at this speed while recording, mm/s (default 0)", false, 0,
                                             "MMPS", cmd);
         TCLAP::ValueArg<double> turnArg("", "turn", "Turn at this rate while recording, deg/s (default 0)", false, 0, "DPS", cmd);

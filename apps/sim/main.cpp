@@ -7,6 +7,7 @@
 #include <marco/core/Diagnostic.h>
 #include <marco/core/IniFile.h>
 #include <marco/core/Params.h>
+#include <marco/core/Paths.h>
 #include <marco/core/TextParse.h>
 #include <marco/map/MapLoader.h>
 #include <marco/pioneer/TcpServer.h>
@@ -62,7 +63,8 @@ int simulate(const cli::Invocation& inv)
     TCLAP::ValueArg<std::string> mapArg("m", "map",
                                         "World to simulate, any supported map format (default: the bundled "
                                         "office, maps/office/office.map)",
-                                        false, MARCO_MAPS_DIR "/office/office.map", "FILE", cmd);
+                                        false, core::dataPath("maps", "office/office.map", MARCO_MAPS_DIR), "FILE",
+                                        cmd);
     TCLAP::ValueArg<int> portArg("p", "port", "TCP port of the first robot (default 8101)", false, 8101, "PORT",
                                  cmd);
     TCLAP::ValueArg<int> robotsArg("r", "robots", "Robots to simulate, one port each (default 1)", false, 1, "N",

@@ -432,3 +432,26 @@ TEST_F(MarcoCli, RunsAMissionOnARecordingUntilItEnds)
     EXPECT_EQ(r.code, 0) << r.out << r.err;
     EXPECT_NE(r.out.find("the rawlog ended at 2.9 s"), std::string::npos) << r.out;
 }
+
+// An installed marco-sim finds its data under the prefix it is installed in
+// (<prefix>/share/marco/maps), not in the source tree it was built from; built, it uses the
+// source tree's.
+TEST_F(MarcoCli, AnInstalledSimulatorFindsTheMapsOfItsPrefix)
+{
+    const fs::path prefix = dir / "prefix";
+    fs::create_directories(prefix / "bin");
+    fs::create_directories(prefix / "share" / "marco" / "maps");
+    fs::copy_file(MARCO_SIM_BIN, prefix / "bin" / "marco-sim");
+    fs::copy(fs::path(kMaps) / "office", prefix / "share" / "marco" / "maps" / "office", fs::copy_options::recursive);
+    const std::string args = " --port 28151 --speed 100 --duration 0.05";
+    CliRun r = run((prefix / "bin" / "marco-sim").string(), args);
+    EXPECT_EQ(r.code, 0) << r.err;
+    const std::string installed = (prefix / "share" / "marco" / "maps" / "office" / "office.map").string();
+    EXPECT_NE(r.out.find("simulating " + installed), std::string::npos) << r.out;
+    r = run((prefix / "bin" / "marco-sim").string(), "--help");
+    EXPECT_NE(r.out.find("(default: the bundled office,"), std::string::npos) << r.out;
+    // built: the source tree's map
+    r = marcoSim(args);
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("simulating " + fs::path(kOffice).lexically_normal().string()), std::string::npos) << r.out;
+}

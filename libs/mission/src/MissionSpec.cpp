@@ -97,24 +97,22 @@ public:
     std::string input(const std::string& section, const std::string& key, const std::string& value) const
     {
         const fs::path p(value);
-        if (p.is_absolute())
-        {
-            if (!fs::exists(p))
-            {
-                fail(section, key, "'" + value + "' does not exist");
-            }
-            return value;
-        }
         const fs::path beside = fs::path(m_path).parent_path() / p;
-        if (fs::exists(beside))
+        const std::string found = p.is_absolute()                ? (fs::exists(p) ? value : std::string{})
+                                  : fs::exists(beside)            ? beside.lexically_normal().string()
+                                  : fs::exists(p)                 ? value
+                                                                  : std::string{};
+        if (found.empty())
         {
-            return beside.lexically_normal().string();
+            fail(section, key,
+                 "'" + value + "' does not exist" +
+                     (p.is_absolute() ? "" : " (looked next to the mission file and in the working directory)"));
         }
-        if (fs::exists(p))
+        if (fs::is_directory(found))
         {
-            return value;
+            fail(section, key, "'" + value + "' is a folder: give a file");
         }
-        fail(section, key, "'" + value + "' does not exist (looked next to the mission file and in the working directory)");
+        return found;
     }
     template <class P>
     void params(P& p, const std::string& section, core::Diagnostics& warnings) const

@@ -309,14 +309,15 @@ TEST(MissionFiles, AnyMangledFileIsAcceptedOrRefusedWithAMessageNeverAnotherErro
     // InputError naming the file
     std::ifstream in(example("blank_detour.ini"));
     std::string original((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    // its relative paths made absolute, so that the mangled copies elsewhere still find them
-    const auto absolute = [&original](const std::string& from, const std::string& to) {
-        original.replace(original.find(from), from.size(), to);
-    };
-    absolute("../../maps/", std::string(MARCO_MAPS_DIR) + "/");
-    absolute("sim:worlds/", "sim:" + example("worlds/"));
-    const auto dir = std::filesystem::path(::testing::TempDir()) / "marco_mission_mangled";
+    // The mangled copies are written where the original's relative paths still find the maps
+    // and the worlds (links to them): the text, and so every mutation, is the same wherever the
+    // tree is checked out (absolute paths of another length mutated differently).
+    const auto root = std::filesystem::path(::testing::TempDir()) / "marco_mission_mangled";
+    const auto dir = root / "share" / "missions";
+    std::filesystem::remove_all(root);
     std::filesystem::create_directories(dir);
+    std::filesystem::create_directory_symlink(MARCO_MAPS_DIR, root / "maps");
+    std::filesystem::create_directory_symlink(example("worlds"), dir / "worlds");
     const std::string alphabet = "[]=;#., -+0123456789eEaz\n\t\"'";
     std::uint64_t x = 88172645463325252ull;
     auto next = [&x] {
@@ -519,5 +520,25 @@ TEST(MissionFiles, AMisspeltBehaviourParameterSuggestsTheOneMeant)
                       std::string::npos)
                 << e.what();
         }
+    }
+}
+
+// A folder where a file is wanted (the map, the activity) is refused naming the mission's line,
+// not left to the map reader to call an unknown format.
+TEST(MissionFiles, AFolderGivenAsAnInputIsRefusedAtItsLine)
+{
+    const auto path = (std::filesystem::path(::testing::TempDir()) / "marco_mission_folder.ini").string();
+    std::ofstream(path) << "[mission]\nmap = " MARCO_MAPS_DIR "/office\n";
+    core::Diagnostics warnings;
+    try
+    {
+        mission::loadMission(path, warnings);
+        FAIL() << "a folder was taken as the map";
+    }
+    catch (const core::InputError& e)
+    {
+        EXPECT_EQ(e.diagnostic().file, path);
+        EXPECT_EQ(e.diagnostic().line, 2);
+        EXPECT_EQ(e.diagnostic().message, "[mission] map: '" MARCO_MAPS_DIR "/office' is a folder: give a file");
     }
 }

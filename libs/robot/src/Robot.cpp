@@ -79,7 +79,7 @@ namespace pioneer2dx
 {
 std::vector<mrpt::math::TPose2D> sonarPoses()
 {
-    // the published Pioneer 2-DX ring [SPEC 1]: x, y in mm, heading in degrees
+    // the published Pioneer 2-DX ring: x, y in mm, heading in degrees
     constexpr double ring[kSonarCount][3] = {
         {69, 136, 90},     {114, 119, 50},   {148, 78, 30},    {166, 27, 10},
         {166, -27, -10},   {148, -78, -30},  {114, -119, -50}, {69, -136, -90},

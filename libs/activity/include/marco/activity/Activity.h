@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Activities [SPEC 5]: Lua 5.4 scripts loaded at run time, each a coroutine stepped once per
+// Activities: Lua 5.4 scripts loaded at run time, each a coroutine stepped once per
 // control cycle. Sandboxed: no io, os, package, debug, load or dofile unless configured. A
 // script error stops only that activity and says file:line. Each runs in its own Lua state,
 // under two limits that no pcall can get round (ActivityParams): instructions per step, over

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Fuzzy behaviours [SPEC 5], as Saphira had them: each a set of rules "if context then
+// Fuzzy behaviours, as Saphira had them: each a set of rules "if context then
 // control" over sonar-derived contexts, giving a desirability over the translational speed
 // (mm/s) and over the turn rate (deg/s, positive anticlockwise), and how active it is.
 #pragma once

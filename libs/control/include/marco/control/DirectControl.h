@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Driving the robot or its pan-tilt head from the arrow keys or a joystick, as the thesis did
-// [SPEC 4]: velocity control, never repeated position steps. On each control tick, for each
+// Driving the robot or its pan-tilt head from the arrow keys or a joystick, as the thesis did:
+// velocity control, never repeated position steps. On each control tick, for each
 // of forward, back, turn right and turn left, act only when its state changed: pressed, start
 // that channel at the set speed; released, stop that channel only. Translation and rotation
 // (or tilt and pan) are separate channels. A toggle switches between the robot and the head;

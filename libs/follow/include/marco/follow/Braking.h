@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Braking events, as the thesis saw them at 300 and 700 mm/s [SPEC 6]: the robot slowing down
+// Braking events, as the thesis saw them at 300 and 700 mm/s: the robot slowing down
 // on its way, not for the goal. Counted on the commanded speed, one event per dip.
 #pragma once
 

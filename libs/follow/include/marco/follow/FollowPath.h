@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Path following as a behaviour [SPEC 5, 6; thesis experiment 7.5]: a follower's speeds become
+// Path following as a behaviour [thesis experiment 7.5]: a follower's speeds become
 // the behaviour's desirabilities, so the engine blends them with keep-off (slowing near
 // obstacles) and avoid-collision (turning away, with precedence). Pushed off the path, the
 // follower steers back onto it.

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// What every path follower is [SPEC 6]: each control cycle it is given the robot's state (its
+// What every path follower is: each control cycle it is given the robot's state (its
 // odometric pose, speeds and sonars) and answers with the speeds to command.
 #pragma once
 

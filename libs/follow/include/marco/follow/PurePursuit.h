@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Following the planner's smoothed curve without braking at control points [SPEC 6]: pure
+// Following the planner's smoothed curve without braking at control points: pure
 // pursuit (Coulter, CMU-RI-TR-92-01) steering towards a point a lookahead ahead on the curve,
 // with a speed profile along the curve that respects a lateral-acceleration limit in bends and
 // brakes only for the goal. A robot facing away from the curve turns on the spot first.

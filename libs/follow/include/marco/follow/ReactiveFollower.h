@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The third follower of issue 5: MRPT's PTG reactive navigator (CReactiveNavigationSystem,
+// The third follower: MRPT's PTG reactive navigator (CReactiveNavigationSystem,
 // Blanco, González and Fernández-Madrigal, "Extending obstacle avoidance methods through
 // multiple parameter-space transformations", Autonomous Robots 24, 2008) following the planned
 // path as a sequence of waypoints, with the sonar echoes as its only obstacles. It drives

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The speed a path allows [SPEC 6]: what the pure-pursuit follower drives at, and what the
+// The speed a path allows: what the pure-pursuit follower drives at, and what the
 // braking measure holds every follower's speed against.
 #pragma once
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The thesis' world (.map) and object (.dat) files [4.2.2]; SPEC.md section 2.
+// The thesis' world (.map) and object (.dat) files [4.2.2].
 //
 // World file (mm, degrees; '#' starts a comment; blank lines are ignored):
 //     N                  number of object references that follow

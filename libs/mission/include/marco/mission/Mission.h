@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Running a mission headless [SPEC 5, 6]: the robot is opened, the goals are planned in turn
+// Running a mission headless: the robot is opened, the goals are planned in turn
 // and followed through the control loop with the mission's behaviours (and activity), or, with
 // no goals, the behaviours run until the time limit (the thesis' corridor experiments). What
 // happened is measured on the ground truth when simulated (on the odometry otherwise), and

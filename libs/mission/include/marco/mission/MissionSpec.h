@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// A mission file [SPEC 5, 6]: an INI that says which map and robot, where to go, which
+// A mission file: an INI that says which map and robot, where to go, which
 // behaviours and activity, which follower, and where the report, image and rawlog go. Other
 // tools write these files, so the section and key names are an interface:
 //

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The navigator's control cycle [SPEC 5, 6], with no GUI in it: every cycle the robot's time
+// The navigator's control cycle, with no GUI in it: every cycle the robot's time
 // passes, the activities take their step, the behaviour engine blends the active behaviours
 // (a path being followed is one of them: follow_path) and its speeds go to the robot. The GUI,
 // the missions and the tests all drive a robot through this one loop.

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Every planning parameter of SPEC.md section 6 [6.2, A2.2.2], with the thesis' defaults.
+// Every planning parameter of the thesis' planner [6.2, A2.2.2], with its defaults.
 // INI sections: [robot], [roadmap], [search], [smoothing].
 #pragma once
 

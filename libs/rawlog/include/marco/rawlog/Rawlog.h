@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Robots to and from MRPT rawlogs (the "observations" format, which rawlog-edit, RawLogViewer
-// and every MRPT tool read) [SPEC 9].
+// and every MRPT tool read).
 //
 // What a recording holds, one observation per change, stamped with the recording's start
 // (wall clock) plus the robot's time since its first recorded state:

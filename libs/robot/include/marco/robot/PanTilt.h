@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// A pan-tilt head [SPEC 1, 4]: the Directed Perception PTU-46-17.5 of the thesis, or a
+// A pan-tilt head: the Directed Perception PTU-46-17.5 of the thesis, or a
 // simulated one. SI units (rad, rad/s); transport lives in the concrete drivers. Two modes
 // per axis, as the real head has: velocity (move until told otherwise or a limit is met) and
 // position (go to an angle at the set speed).

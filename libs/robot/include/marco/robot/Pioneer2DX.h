@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The Pioneer 2-DX as the thesis used it [SPEC 1]: body, wheels, encoders and the published
+// The Pioneer 2-DX as the thesis used it: body, wheels, encoders and the published
 // sonar ring geometry.
 #pragma once
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// One robot interface for the simulator, the Pioneer protocol client and rawlog replay
-// [SPEC 1, 4]. SI units throughout (m, rad, s); the Pioneer backends convert to mm and degrees
+// One robot interface for the simulator, the Pioneer protocol client and rawlog replay.
+// SI units throughout (m, rad, s); the Pioneer backends convert to mm and degrees
 // at their boundary. Time is the robot's own clock and only moves in update(), so a simulated
 // robot runs as fast as the caller steps it and tests never sleep.
 //

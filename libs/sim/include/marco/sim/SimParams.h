@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The simulated Pioneer 2-DX [SPEC 1]: stepping, odometry error, sonar model, battery and the
+// The simulated Pioneer 2-DX: stepping, odometry error, sonar model, battery and the
 // motion limits its controller starts with. INI section [sim].
 #pragma once
 

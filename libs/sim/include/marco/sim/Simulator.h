@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// A simulated Pioneer 2-DX in a world of any map format [SPEC 1]: headless, fixed-step and
+// A simulated Pioneer 2-DX in a world of any map format: headless, fixed-step and
 // deterministic for a seed, far faster than real time.
 //
 // - Kinematics: MRPT's CVehicleSimul_DiffDriven integrates the ground truth (its own
-//   odometry errors off: see MRPT_NOTES 6); MotionControl turns commands into speeds.
+//   odometry errors off: MRPT adds them to the ground truth, not to the odometry);
+//   MotionControl turns commands into speeds.
 // - Odometry: dead reckoning of the true wheel motion with a systematic scale error on
 //   distance and turn and random walks on both (SimParams), kept apart from the ground truth.
 // - Sonars: the 16 of the 2-DX ring; every sonar_period_ms one transducer of each ring fires,

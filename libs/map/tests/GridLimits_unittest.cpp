@@ -271,24 +271,25 @@ TEST(ImageLimits, AHugeImageIsRefusedFromItsHeaderBeforeDecoding)
 TEST(ImageProbe, ReadsTheSizeOfEveryFormatOpenCvWrites)
 {
     TempDir dir("probe");
-    cv::Mat grey(23, 37, CV_8UC1, cv::Scalar(128)), colour(23, 37, CV_8UC3, cv::Scalar(1, 2, 3));
-    for (const char* ext : {".png", ".pgm", ".pbm", ".bmp", ".jpg", ".tif", ".tiff"})
+    const cv::Mat grey(23, 37, CV_8UC1, cv::Scalar(128)), colour(23, 37, CV_8UC3, cv::Scalar(1, 2, 3));
+    const struct
     {
-        const std::string path = dir.file(std::string("g") + ext);
-        ASSERT_TRUE(cv::imwrite(path, grey)) << ext;
-        const auto size = probeImageSize(path);
-        ASSERT_TRUE(size) << ext;
-        EXPECT_EQ(size->width, 37u) << ext;
-        EXPECT_EQ(size->height, 23u) << ext;
-    }
-    for (const char* ext : {".png", ".ppm", ".bmp", ".jpg", ".tif"})
+        const char* prefix;
+        const cv::Mat& image;
+        std::vector<const char*> extensions;
+    } cases[] = {{"g", grey, {".png", ".pgm", ".pbm", ".bmp", ".jpg", ".tif", ".tiff"}},
+                 {"c", colour, {".png", ".ppm", ".bmp", ".jpg", ".tif"}}};
+    for (const auto& c : cases)
     {
-        const std::string path = dir.file(std::string("c") + ext);
-        ASSERT_TRUE(cv::imwrite(path, colour)) << ext;
-        const auto size = probeImageSize(path);
-        ASSERT_TRUE(size) << ext;
-        EXPECT_EQ(size->width, 37u) << ext;
-        EXPECT_EQ(size->height, 23u) << ext;
+        for (const char* ext : c.extensions)
+        {
+            const std::string path = dir.file(std::string(c.prefix) + ext);
+            ASSERT_TRUE(cv::imwrite(path, c.image)) << path;
+            const auto size = probeImageSize(path);
+            ASSERT_TRUE(size) << path;
+            EXPECT_EQ(size->width, 37u) << path;
+            EXPECT_EQ(size->height, 23u) << path;
+        }
     }
 }
 

@@ -62,7 +62,9 @@ public:
         }
         for (TCLAP::Arg* a : named)
         {
-            (a->getName() == "help" || a->getName() == "version" ? builtin : a->isRequired() ? required : optional)
+            (a->getName() == "help" || a->getName() == "version" ? builtin
+             : a->isRequired()                                   ? required
+                                                                 : optional)
                 .push_back(a);
         }
         // positionals first, then the required options
@@ -75,7 +77,8 @@ public:
         }
         m_out << (optional.empty() ? "" : " [options]") << "\n\n";
         wrap(m_out, c.getMessage(), 0);
-        const auto list = [&](const char* title, const std::vector<TCLAP::Arg*>& args) {
+        const auto list = [&](const char* title, const std::vector<TCLAP::Arg*>& args)
+        {
             if (args.empty())
             {
                 return;
@@ -98,7 +101,10 @@ public:
         list("Help", builtin);
     }
 
-    void version(TCLAP::CmdLineInterface& c) override { m_out << m_name << " " << c.getVersion() << "\n"; }
+    void version(TCLAP::CmdLineInterface& c) override
+    {
+        m_out << m_name << " " << c.getVersion() << "\n";
+    }
 
 private:
     /** "--goal X,Y", "-q, --quiet", "WORLD". */

@@ -19,7 +19,7 @@ constexpr int kOk = 0;
 constexpr int kFailure = 1;   //!< anything that is not the input's fault (I/O, memory, a bug)
 constexpr int kBadInput = 2;  //!< bad file, bad INI value, bad arguments
 constexpr int kNoPath = 3;    //!< planning found no path
-constexpr int kNotDone = 4;   //!< a mission ran but did not get done (goal not reached, a collision)
+constexpr int kNotDone = 4;  //!< a mission ran but did not get done (goal not reached, a collision)
 
 struct Invocation
 {

@@ -9,7 +9,8 @@
 
 namespace marco::cli
 {
-void checkImageOutput(const std::string& path, const std::string& flag, const std::vector<std::string>& inputs)
+void checkImageOutput(const std::string& path, const std::string& flag,
+                      const std::vector<std::string>& inputs)
 {
     namespace fs = std::filesystem;
     std::error_code ec;
@@ -25,7 +26,8 @@ void checkImageOutput(const std::string& path, const std::string& flag, const st
     {
         if (core::samePath(path, input))
         {
-            throw core::InputError("", 0, flag + " '" + path + "' is an input: writing it would destroy it");
+            throw core::InputError(
+                "", 0, flag + " '" + path + "' is an input: writing it would destroy it");
         }
     }
 }

@@ -12,7 +12,8 @@ namespace marco::cli
 /** Refuses, before any work, an image output the tool cannot write: an extension other than
  *  .png, .jpg, .jpeg, .bmp, .tif or .tiff, a folder, or one of the inputs (compared as files).
  *  Throws core::InputError naming the flag. */
-void checkImageOutput(const std::string& path, const std::string& flag, const std::vector<std::string>& inputs);
+void checkImageOutput(const std::string& path, const std::string& flag,
+                      const std::vector<std::string>& inputs);
 
 // ---- subcommands (one file each) ----
 int mapInfo(const Invocation& inv);

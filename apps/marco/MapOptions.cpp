@@ -16,22 +16,28 @@ MapOptions::MapOptions(TCLAP::CmdLine& cmd, bool with_resolution, const std::str
       m_imageResolution("", "image-resolution",
                         "For image maps: size of one pixel on the floor, mm (default 50)", false,
                         0.0, "MM", cmd),
-      m_imageOrigin("", "image-origin",
-                    "For image maps: world position of the image's lower-left corner, mm (default 0,0)", false,
-                    "", "X,Y", cmd),
+      m_imageOrigin(
+          "", "image-origin",
+          "For image maps: world position of the image's lower-left corner, mm (default 0,0)",
+          false, "", "X,Y", cmd),
       m_sections(std::move(other_sections))
 {
     m_sections.insert(m_sections.end(), {"raster", "image_import"});
     if (with_resolution)
     {
         m_resolution = std::make_unique<TCLAP::ValueArg<double>>(
-            "", "resolution", "Cell size of the occupancy grid, mm (default 10; vector maps over 4 million cells get a "
-            "coarser whole multiple; grid maps keep their own cell size unless this is given)", false, 0.0, "MM",
-            cmd);
+            "", "resolution",
+            "Cell size of the occupancy grid, mm (default 10; vector maps over 4 million cells get "
+            "a "
+            "coarser whole multiple; grid maps keep their own cell size unless this is given)",
+            false, 0.0, "MM", cmd);
     }
 }
 
-bool MapOptions::resolutionGiven() const { return m_resolution && m_resolution->isSet(); }
+bool MapOptions::resolutionGiven() const
+{
+    return m_resolution && m_resolution->isSet();
+}
 
 void MapOptions::resolve(const Invocation& inv)
 {

@@ -21,9 +21,10 @@ class MapOptions
 public:
     /** other_sections: the --config file's sections the subcommand reads itself (the rest
      *  than [raster] and [image_import] are unknown: see core::IniFile::checkSections). */
-    MapOptions(TCLAP::CmdLine& cmd, bool with_resolution,
-               const std::string& config_help = "INI file with [raster] and [image_import] sections",
-               std::vector<std::string> other_sections = {});
+    MapOptions(
+        TCLAP::CmdLine& cmd, bool with_resolution,
+        const std::string& config_help = "INI file with [raster] and [image_import] sections",
+        std::vector<std::string> other_sections = {});
 
     /** Reads the INI (if any) and applies the flags. Call after parsing; throws
      *  core::InputError for bad values. Warnings (unknown INI keys) go to inv.err. */
@@ -32,7 +33,10 @@ public:
     const map::LoadOptions& loadOptions() const { return m_load; }
     const map::RasterParams& rasterParams() const { return m_raster; }
     /** The --config file, or empty. */
-    std::string configPath() const { return m_config.isSet() ? m_config.getValue() : std::string(); }
+    std::string configPath() const
+    {
+        return m_config.isSet() ? m_config.getValue() : std::string();
+    }
     /** True when --resolution was given (a grid map is then resampled). */
     bool resolutionGiven() const;
 

@@ -20,8 +20,11 @@ TerminalProgress::TerminalProgress(std::ostream& err, bool terminal, bool quiet,
 {
     if (!m_clock)
     {
-        m_clock = [] {
-            return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+        m_clock = []
+        {
+            return std::chrono::duration<double>(
+                       std::chrono::steady_clock::now().time_since_epoch())
+                .count();
         };
     }
     if (!m_terminal)
@@ -30,7 +33,10 @@ TerminalProgress::TerminalProgress(std::ostream& err, bool terminal, bool quiet,
     }
 }
 
-TerminalProgress::~TerminalProgress() { finish(); }
+TerminalProgress::~TerminalProgress()
+{
+    finish();
+}
 
 TerminalProgress TerminalProgress::forStderr(bool quiet)
 {
@@ -78,7 +84,8 @@ void TerminalProgress::draw()
     const int percent = static_cast<int>(std::floor(m_fraction * 100));
     const int filled = static_cast<int>(std::lround(m_fraction * kBarWidth));
     m_err << "\r\033[K" << m_stage << " [" << std::string(static_cast<std::size_t>(filled), '#')
-          << std::string(static_cast<std::size_t>(kBarWidth - filled), '.') << "] " << percent << "%" << std::flush;
+          << std::string(static_cast<std::size_t>(kBarWidth - filled), '.') << "] " << percent
+          << "%" << std::flush;
     m_shown = true;
     m_lastPercent = percent;
 }

@@ -2,7 +2,8 @@
 // Progress of long work (a replay, a mission, a planner's preparation) shown to the person at
 // the terminal, on stderr so that stdout stays the command's result: a bar redrawn in place
 // when stderr is a terminal, else (a log file, CI) one line a second at most, the first after
-// a second (work done sooner prints none); nothing with --quiet. The clock is injected, so tests drive it without sleeping.
+// a second (work done sooner prints none); nothing with --quiet. The clock is injected, so tests
+// drive it without sleeping.
 #pragma once
 
 #include <marco/core/Progress.h>

@@ -11,6 +11,8 @@
 #include <marco/map/Rasterizer.h>
 #include <marco/map/ThesisFormat.h>
 
+#include <tclap/CmdLine.h>
+#include <unistd.h>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -18,8 +20,6 @@
 #include <iomanip>
 #include <iostream>
 #include <random>
-#include <unistd.h>
-#include <tclap/CmdLine.h>
 
 namespace marco::cli
 {
@@ -96,108 +96,116 @@ struct Stats
 
 int benchMap(const Invocation& inv)
 {
-    return guarded(inv, [&]
-    {
-        TCLAP::CmdLine cmd("Benchmark: writes a generated world of many objects in the thesis "
-                           "format, then times parsing it (reading every file), its exact free "
-                           "area (as map info measures it) and rasterising it to an occupancy "
-                           "grid.",
-                           ' ', MARCO_VERSION);
-        TCLAP::ValueArg<int> objects("", "objects",
-                                     "Number of objects, 1 to 100000 (default 1000)", false, 1000,
-                                     "N", cmd);
-        TCLAP::ValueArg<double> resolution("", "resolution", "Cell size, mm (default 10)", false,
-                                           10.0, "MM", cmd);
-        TCLAP::ValueArg<double> side("", "side", "Side of the square room, m (default 50)", false,
-                                     50.0, "M", cmd);
-        TCLAP::ValueArg<int> repeat("", "repeat", "Runs per phase (default 5)", false, 5, "N", cmd);
-        TCLAP::ValueArg<unsigned> seed("", "seed", "Random seed (default 1)", false, 1, "N", cmd);
-        int code = kOk;
-        if (!parse(cmd, inv, code))
+    return guarded(
+        inv,
+        [&]
         {
-            return code;
-        }
-        if (objects.getValue() < 1 ||
-            static_cast<std::size_t>(objects.getValue()) > map::kMaxObjectsPerWorld ||
-            repeat.getValue() < 1 || side.getValue() <= 0)
-        {
-            inv.err << inv.name << ": --objects 1.." << map::kMaxObjectsPerWorld
-                    << ", --repeat >= 1, --side > 0\n";
-            return kBadInput;
-        }
-
-        namespace fs = std::filesystem;
-        const fs::path dir = fs::temp_directory_path() /
-                             ("marco-bench-map-" + std::to_string(::getpid()));
-        fs::create_directories(dir);
-        struct RemoveOnExit  // the generated files go whatever happens (errors throw)
-        {
-            fs::path path;
-            ~RemoveOnExit()
+            TCLAP::CmdLine cmd(
+                "Benchmark: writes a generated world of many objects in the thesis "
+                "format, then times parsing it (reading every file), its exact free "
+                "area (as map info measures it) and rasterising it to an occupancy "
+                "grid.",
+                ' ', MARCO_VERSION);
+            TCLAP::ValueArg<int> objects("", "objects",
+                                         "Number of objects, 1 to 100000 (default 1000)", false,
+                                         1000, "N", cmd);
+            TCLAP::ValueArg<double> resolution("", "resolution", "Cell size, mm (default 10)",
+                                               false, 10.0, "MM", cmd);
+            TCLAP::ValueArg<double> side("", "side", "Side of the square room, m (default 50)",
+                                         false, 50.0, "M", cmd);
+            TCLAP::ValueArg<int> repeat("", "repeat", "Runs per phase (default 5)", false, 5, "N",
+                                        cmd);
+            TCLAP::ValueArg<unsigned> seed("", "seed", "Random seed (default 1)", false, 1, "N",
+                                           cmd);
+            int code = kOk;
+            if (!parse(cmd, inv, code))
             {
-                std::error_code ec;
-                fs::remove_all(path, ec);
+                return code;
             }
-        } cleanup{dir};
-        const std::string worldPath = (dir / "world.map").string();
-
-        const auto tGen = Clock::now();
-        const map::World generated = generateWorld(objects.getValue(), side.getValue(), seed.getValue());
-        map::writeThesisWorld(generated, worldPath);
-        const double writeMs = msSince(tGen);
-
-        map::RasterParams rp;
-        rp.resolution_mm = resolution.getValue();
-        Stats parse, area, raster;
-        double freeM2 = 0;
-        std::size_t cells = 0, freeCells = 0;
-        for (int r = 0; r < repeat.getValue(); ++r)
-        {
-            auto t0 = Clock::now();
-            const map::LoadResult loaded = map::loadMap(worldPath);
-            parse.add(msSince(t0));
-            if (!loaded.ok())
+            if (objects.getValue() < 1 ||
+                static_cast<std::size_t>(objects.getValue()) > map::kMaxObjectsPerWorld ||
+                repeat.getValue() < 1 || side.getValue() <= 0)
             {
-                inv.err << loaded.error->str() << "\n";
-                return kFailure;
+                inv.err << inv.name << ": --objects 1.." << map::kMaxObjectsPerWorld
+                        << ", --repeat >= 1, --side > 0\n";
+                return kBadInput;
             }
-            t0 = Clock::now();
-            freeM2 = map::exactFreeArea(*loaded.world, loaded.world->bounds()).m2;
-            area.add(msSince(t0));
-            t0 = Clock::now();
-            const map::Raster rs = map::rasterize(*loaded.world, rp);
-            raster.add(msSince(t0));
-            cells = rs.classes.size();
-            freeCells = rs.count(map::CellClass::Free);
-        }
 
-        auto& o = inv.out;
-        o << "marco bench map: " << objects.getValue() << " objects in a "
-          << core::formatNumber(side.getValue()) << " m room, "
-          << core::formatNumber(resolution.getValue()) << " mm cells (" << cells / 1000000.0
-          << " M cells, " << freeCells / 1000000.0 << " M free), " << repeat.getValue()
-          << " runs, seed " << seed.getValue() << "\n";
-        o << "exact free area " << core::formatNumber(freeM2, 3) << " m2\n";
-        o << "generate + write files: " << std::fixed << std::setprecision(1) << writeMs << " ms\n";
-        o << std::left << std::setw(28) << "phase" << std::right << std::setw(10) << "min ms"
-          << std::setw(10) << "median" << std::setw(10) << "max" << "\n";
-        auto row = [&](const char* name, const Stats& s)
-        {
-            o << std::left << std::setw(28) << name << std::right << std::fixed
-              << std::setprecision(2) << std::setw(10) << s.min() << std::setw(10) << s.median()
-              << std::setw(10) << s.max() << "\n";
-        };
-        row("parse (read + objects)", parse);
-        row("free area (exact)", area);
-        row("rasterise", raster);
-        Stats total;
-        for (std::size_t i = 0; i < parse.ms.size(); ++i)
-        {
-            total.add(parse.ms[i] + area.ms[i] + raster.ms[i]);
-        }
-        row("total", total);
-        return kOk;
-    });
+            namespace fs = std::filesystem;
+            const fs::path dir =
+                fs::temp_directory_path() / ("marco-bench-map-" + std::to_string(::getpid()));
+            fs::create_directories(dir);
+            struct RemoveOnExit  // the generated files go whatever happens (errors throw)
+            {
+                fs::path path;
+                ~RemoveOnExit()
+                {
+                    std::error_code ec;
+                    fs::remove_all(path, ec);
+                }
+            } cleanup{dir};
+            const std::string worldPath = (dir / "world.map").string();
+
+            const auto tGen = Clock::now();
+            const map::World generated =
+                generateWorld(objects.getValue(), side.getValue(), seed.getValue());
+            map::writeThesisWorld(generated, worldPath);
+            const double writeMs = msSince(tGen);
+
+            map::RasterParams rp;
+            rp.resolution_mm = resolution.getValue();
+            Stats parse, area, raster;
+            double freeM2 = 0;
+            std::size_t cells = 0, freeCells = 0;
+            for (int r = 0; r < repeat.getValue(); ++r)
+            {
+                auto t0 = Clock::now();
+                const map::LoadResult loaded = map::loadMap(worldPath);
+                parse.add(msSince(t0));
+                if (!loaded.ok())
+                {
+                    inv.err << loaded.error->str() << "\n";
+                    return kFailure;
+                }
+                t0 = Clock::now();
+                freeM2 = map::exactFreeArea(*loaded.world, loaded.world->bounds()).m2;
+                area.add(msSince(t0));
+                t0 = Clock::now();
+                const map::Raster rs = map::rasterize(*loaded.world, rp);
+                raster.add(msSince(t0));
+                cells = rs.classes.size();
+                freeCells = rs.count(map::CellClass::Free);
+            }
+
+            auto& o = inv.out;
+            o << "marco bench map: " << objects.getValue() << " objects in a "
+              << core::formatNumber(side.getValue()) << " m room, "
+              << core::formatNumber(resolution.getValue()) << " mm cells (" << cells / 1000000.0
+              << " M cells, " << freeCells / 1000000.0 << " M free), " << repeat.getValue()
+              << " runs, seed " << seed.getValue() << "\n";
+            o << "exact free area " << core::formatNumber(freeM2, 3) << " m2\n";
+            o << "generate + write files: " << std::fixed << std::setprecision(1) << writeMs
+              << " ms\n";
+            o << std::left << std::setw(28) << "phase" << std::right << std::setw(10) << "min ms"
+              << std::setw(10) << "median" << std::setw(10) << "max"
+              << "\n";
+            auto row = [&](const char* name, const Stats& s)
+            {
+                o << std::left << std::setw(28) << name << std::right << std::fixed
+                  << std::setprecision(2) << std::setw(10) << s.min() << std::setw(10) << s.median()
+                  << std::setw(10) << s.max() << "\n";
+            };
+            row("parse (read + objects)", parse);
+            row("free area (exact)", area);
+            row("rasterise", raster);
+            Stats total;
+            for (std::size_t i = 0; i < parse.ms.size(); ++i)
+            {
+                total.add(parse.ms[i] + area.ms[i] + raster.ms[i]);
+            }
+            row("total", total);
+            return kOk;
+        });
 }
 
 }  // namespace marco::cli

@@ -59,10 +59,13 @@ std::string span(double s)
 
 bool hasOdometry(const rawlog::ReadResult& log)
 {
-    return std::any_of(log.entries.begin(), log.entries.end(), [](const rawlog::Entry& e) {
-        return std::dynamic_pointer_cast<mrpt::obs::CObservationOdometry>(e.observation) ||
-               std::dynamic_pointer_cast<mrpt::obs::CActionRobotMovement2D>(e.action);
-    });
+    return std::any_of(
+        log.entries.begin(), log.entries.end(),
+        [](const rawlog::Entry& e)
+        {
+            return std::dynamic_pointer_cast<mrpt::obs::CObservationOdometry>(e.observation) ||
+                   std::dynamic_pointer_cast<mrpt::obs::CActionRobotMovement2D>(e.action);
+        });
 }
 
 /** A free canvas around the trajectory, with a 1 m margin, about 800 pixels across. */
@@ -71,14 +74,16 @@ map::Raster blankAround(const std::vector<mrpt::math::TPose2D>& points)
     double x0 = points.front().x, x1 = x0, y0 = points.front().y, y1 = y0;
     for (const auto& p : points)
     {
-        x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
+        x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y),
+        y1 = std::max(y1, p.y);
     }
     const double margin = 1.0;
     const double side = std::max(x1 - x0, y1 - y0) + 2 * margin;
     const double resolution = std::max(0.01, side / 800);
     map::Raster r;
-    r.grid.setSize(static_cast<float>(x0 - margin), static_cast<float>(x1 + margin), static_cast<float>(y0 - margin),
-                   static_cast<float>(y1 + margin), static_cast<float>(resolution), 1.0f);
+    r.grid.setSize(static_cast<float>(x0 - margin), static_cast<float>(x1 + margin),
+                   static_cast<float>(y0 - margin), static_cast<float>(y1 + margin),
+                   static_cast<float>(resolution), 1.0f);
     r.classes.assign(std::size_t{r.width()} * r.height(), map::CellClass::Free);
     return r;
 }
@@ -86,7 +91,8 @@ map::Raster blankAround(const std::vector<mrpt::math::TPose2D>& points)
 void printSensors(std::ostream& o, const rawlog::ReadResult& log)
 {
     std::size_t labelWidth = 6, classWidth = 5;
-    const auto shortName = [](const std::string& c) {
+    const auto shortName = [](const std::string& c)
+    {
         const std::string ns = "mrpt::obs::";
         return c.rfind(ns, 0) == 0 ? c.substr(ns.size()) : c;
     };
@@ -95,18 +101,22 @@ void printSensors(std::ostream& o, const rawlog::ReadResult& log)
         labelWidth = std::max(labelWidth, s.label.size());
         classWidth = std::max(classWidth, shortName(s.class_name).size());
     }
-    o << "per sensor:\n  " << std::left << std::setw(static_cast<int>(labelWidth)) << "label" << "  "
-      << std::setw(static_cast<int>(classWidth)) << "class" << std::right << std::setw(8) << "count"
-      << "  first (UTC)              last (UTC)               " << std::setw(10) << "span s" << std::setw(10) << "rate Hz"
+    o << "per sensor:\n  " << std::left << std::setw(static_cast<int>(labelWidth)) << "label"
+      << "  " << std::setw(static_cast<int>(classWidth)) << "class" << std::right << std::setw(8)
+      << "count"
+      << "  first (UTC)              last (UTC)               " << std::setw(10) << "span s"
+      << std::setw(10) << "rate Hz"
       << "\n";
     for (const auto& s : log.sensors)
     {
-        o << "  " << std::left << std::setw(static_cast<int>(labelWidth)) << (s.label.empty() ? "-" : s.label) << "  "
-          << std::setw(static_cast<int>(classWidth)) << shortName(s.class_name) << std::right << std::setw(8) << s.count << "  ";
+        o << "  " << std::left << std::setw(static_cast<int>(labelWidth))
+          << (s.label.empty() ? "-" : s.label) << "  " << std::setw(static_cast<int>(classWidth))
+          << shortName(s.class_name) << std::right << std::setw(8) << s.count << "  ";
         if (s.stamped > 0)
         {
-            o << utc(s.first) << "  " << utc(s.last) << "  " << std::setw(10) << core::formatNumber(s.last - s.first, 3)
-              << std::setw(10) << (s.rate() > 0 ? core::formatNumber(s.rate(), 3) : "-") << "\n";
+            o << utc(s.first) << "  " << utc(s.last) << "  " << std::setw(10)
+              << core::formatNumber(s.last - s.first, 3) << std::setw(10)
+              << (s.rate() > 0 ? core::formatNumber(s.rate(), 3) : "-") << "\n";
         }
         else
         {
@@ -118,150 +128,171 @@ void printSensors(std::ostream& o, const rawlog::ReadResult& log)
 
 int replay(const Invocation& inv)
 {
-    return guarded(inv, [&] {
-        TCLAP::CmdLine cmd("Plays a rawlog (ours or MRPT's, either format) as a robot, and prints a summary: "
-                           "records per class and per sensor (label, class, count, first and last time, rate, "
-                           "as rawlog-edit --info), and the odometry travelled.",
-                           ' ', MARCO_VERSION);
-        TCLAP::UnlabeledValueArg<std::string> file("RAWLOG", "The rawlog", true, "", "F.rawlog", cmd);
-        TCLAP::ValueArg<double> speedArg("", "speed",
-                                         "Recorded seconds per second: 1 plays in real time (default 0: as fast "
-                                         "as possible)",
-                                         false, 0.0, "X", cmd);
-        TCLAP::ValueArg<double> gapArg("", "max-gap",
-                                       "Silences between records longer than this are played as this long, s "
-                                       "(default " + core::formatNumber(rawlog::ReplayRobot::kDefaultMaxGap) + ")",
-                                       false, rawlog::ReplayRobot::kDefaultMaxGap, "S", cmd);
-        TCLAP::ValueArg<std::string> imageArg("", "image",
-                                              "Draw the odometry's trajectory to OUT.png (on --map, or on a blank "
-                                              "canvas around it)",
-                                              false, "", "OUT.png", cmd);
-        TCLAP::ValueArg<std::string> mapArg("", "map", "Map to draw the trajectory on (default: none)", false, "",
-                                            "WORLD", cmd);
-        TCLAP::SwitchArg quiet("q", "quiet", "No progress bar", cmd);
-        int code = kOk;
-        if (!parse(cmd, inv, code))
+    return guarded(
+        inv,
+        [&]
         {
-            return code;
-        }
-        if (!(speedArg.getValue() >= 0) || !std::isfinite(speedArg.getValue()))
-        {
-            inv.err << inv.name << ": --speed must be 0 (as fast as possible) or more\n";
-            return kBadInput;
-        }
-        if (!(gapArg.getValue() > 0) || !std::isfinite(gapArg.getValue()))
-        {
-            inv.err << inv.name << ": --max-gap must be a positive number of seconds\n";
-            return kBadInput;
-        }
-        if (mapArg.isSet() && !imageArg.isSet())
-        {
-            inv.err << inv.name << ": --map is what --image draws on: give --image too\n";
-            return kBadInput;
-        }
-        if (imageArg.isSet())
-        {
-            checkImageOutput(imageArg.getValue(), "--image", {file.getValue(), mapArg.getValue()});
-        }
-        // the map first: a bad one is found before the replay
-        std::optional<map::Raster> mapRaster;
-        if (mapArg.isSet())
-        {
-            core::Diagnostics warnings;
-            mapRaster = map::rasterize(map::loadMapOrThrow(mapArg.getValue(), {}, warnings));
-            for (const auto& w : warnings)
+            TCLAP::CmdLine cmd(
+                "Plays a rawlog (ours or MRPT's, either format) as a robot, and prints a summary: "
+                "records per class and per sensor (label, class, count, first and last time, rate, "
+                "as rawlog-edit --info), and the odometry travelled.",
+                ' ', MARCO_VERSION);
+            TCLAP::UnlabeledValueArg<std::string> file("RAWLOG", "The rawlog", true, "", "F.rawlog",
+                                                       cmd);
+            TCLAP::ValueArg<double> speedArg(
+                "", "speed",
+                "Recorded seconds per second: 1 plays in real time (default 0: as fast "
+                "as possible)",
+                false, 0.0, "X", cmd);
+            TCLAP::ValueArg<double> gapArg(
+                "", "max-gap",
+                "Silences between records longer than this are played as this long, s "
+                "(default " +
+                    core::formatNumber(rawlog::ReplayRobot::kDefaultMaxGap) + ")",
+                false, rawlog::ReplayRobot::kDefaultMaxGap, "S", cmd);
+            TCLAP::ValueArg<std::string> imageArg(
+                "", "image",
+                "Draw the odometry's trajectory to OUT.png (on --map, or on a blank "
+                "canvas around it)",
+                false, "", "OUT.png", cmd);
+            TCLAP::ValueArg<std::string> mapArg("", "map",
+                                                "Map to draw the trajectory on (default: none)",
+                                                false, "", "WORLD", cmd);
+            TCLAP::SwitchArg quiet("q", "quiet", "No progress bar", cmd);
+            int code = kOk;
+            if (!parse(cmd, inv, code))
             {
-                inv.err << w.str() << "\n";
+                return code;
             }
-        }
-        rawlog::ReadResult log = rawlog::readRawlog(file.getValue());
-        if (log.error)
-        {
-            inv.err << "warning: " << *log.error << "\n";
-        }
-        rawlog::ReadResult summary;  // what is printed: all but the entries, which are played
-        summary.counts = log.counts;
-        summary.records = log.records;
-        summary.duration = log.duration;
-        summary.first_time = log.first_time;
-        summary.last_time = log.last_time;
-        summary.sensors = log.sensors;
-        const bool odometry = hasOdometry(log);
-        const std::size_t entries = log.entries.size();
-        const double speed = speedArg.getValue();
-        rawlog::ReplayRobot robot(std::move(log), speed > 0 ? speed : 1.0, gapArg.getValue());
-        for (const auto& g : robot.gaps())
-        {
-            inv.err << "warning: " << file.getValue() << ": nothing recorded for " << span(g.to - g.from)
-                    << " between " << utc(summary.first_time + g.from) << " and " << utc(summary.first_time + g.to)
-                    << " UTC; played as " << core::formatNumber(gapArg.getValue()) << " s (--max-gap)\n";
-        }
+            if (!(speedArg.getValue() >= 0) || !std::isfinite(speedArg.getValue()))
+            {
+                inv.err << inv.name << ": --speed must be 0 (as fast as possible) or more\n";
+                return kBadInput;
+            }
+            if (!(gapArg.getValue() > 0) || !std::isfinite(gapArg.getValue()))
+            {
+                inv.err << inv.name << ": --max-gap must be a positive number of seconds\n";
+                return kBadInput;
+            }
+            if (mapArg.isSet() && !imageArg.isSet())
+            {
+                inv.err << inv.name << ": --map is what --image draws on: give --image too\n";
+                return kBadInput;
+            }
+            if (imageArg.isSet())
+            {
+                checkImageOutput(imageArg.getValue(), "--image",
+                                 {file.getValue(), mapArg.getValue()});
+            }
+            // the map first: a bad one is found before the replay
+            std::optional<map::Raster> mapRaster;
+            if (mapArg.isSet())
+            {
+                core::Diagnostics warnings;
+                mapRaster = map::rasterize(map::loadMapOrThrow(mapArg.getValue(), {}, warnings));
+                for (const auto& w : warnings)
+                {
+                    inv.err << w.str() << "\n";
+                }
+            }
+            rawlog::ReadResult log = rawlog::readRawlog(file.getValue());
+            if (log.error)
+            {
+                inv.err << "warning: " << *log.error << "\n";
+            }
+            rawlog::ReadResult summary;  // what is printed: all but the entries, which are played
+            summary.counts = log.counts;
+            summary.records = log.records;
+            summary.duration = log.duration;
+            summary.first_time = log.first_time;
+            summary.last_time = log.last_time;
+            summary.sensors = log.sensors;
+            const bool odometry = hasOdometry(log);
+            const std::size_t entries = log.entries.size();
+            const double speed = speedArg.getValue();
+            rawlog::ReplayRobot robot(std::move(log), speed > 0 ? speed : 1.0, gapArg.getValue());
+            for (const auto& g : robot.gaps())
+            {
+                inv.err << "warning: " << file.getValue() << ": nothing recorded for "
+                        << span(g.to - g.from) << " between " << utc(summary.first_time + g.from)
+                        << " and " << utc(summary.first_time + g.to) << " UTC; played as "
+                        << core::formatNumber(gapArg.getValue()) << " s (--max-gap)\n";
+            }
 
-        auto progress = TerminalProgress::forStderr(quiet.getValue());
-        using Clock = std::chrono::steady_clock;
-        const double tick = 0.05;  // s of played time per step
-        auto next = Clock::now();
-        std::vector<mrpt::math::TPose2D> trajectory;
-        while (!robot.finished())
-        {
-            const robot::RobotState s = robot.update(tick);
-            if (odometry && (trajectory.empty() || std::hypot(s.odometry.x - trajectory.back().x,
-                                                              s.odometry.y - trajectory.back().y) >= 0.01))
+            auto progress = TerminalProgress::forStderr(quiet.getValue());
+            using Clock = std::chrono::steady_clock;
+            const double tick = 0.05;  // s of played time per step
+            auto next = Clock::now();
+            std::vector<mrpt::math::TPose2D> trajectory;
+            while (!robot.finished())
             {
-                trajectory.push_back(s.odometry);
+                const robot::RobotState s = robot.update(tick);
+                if (odometry &&
+                    (trajectory.empty() || std::hypot(s.odometry.x - trajectory.back().x,
+                                                      s.odometry.y - trajectory.back().y) >= 0.01))
+                {
+                    trajectory.push_back(s.odometry);
+                }
+                progress.report("replay",
+                                entries == 0 ? 1.0 : static_cast<double>(robot.played()) / entries);
+                if (speed > 0)
+                {
+                    next += std::chrono::duration_cast<Clock::duration>(
+                        std::chrono::duration<double>(tick / speed));
+                    std::this_thread::sleep_until(next);
+                }
             }
-            progress.report("replay", entries == 0 ? 1.0 : static_cast<double>(robot.played()) / entries);
-            if (speed > 0)
-            {
-                next += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(tick / speed));
-                std::this_thread::sleep_until(next);
-            }
-        }
-        progress.finish();
+            progress.finish();
 
-        const robot::RobotState s = robot.state();
-        auto& o = inv.out;
-        o << file.getValue() << ": " << summary.records << " records, " << core::formatNumber(summary.duration, 2)
-          << " s";
-        if (summary.first_time > 0)
-        {
-            o << " (" << utc(summary.first_time) << " to " << utc(summary.last_time) << " UTC)";
-        }
-        if (!robot.gaps().empty())
-        {
-            o << ", played as " << core::formatNumber(robot.duration(), 2) << " s";
-        }
-        o << "\n";
-        for (const auto& [name, n] : summary.counts)
-        {
-            o << "  " << std::left << std::setw(44) << name << std::right << std::setw(8) << n << "\n";
-        }
-        printSensors(o, summary);
-        o << "odometry: " << core::formatNumber(robot.pathLength(), 3) << " m travelled, ending at ("
-          << core::formatNumber(s.odometry.x * 1000, 0) << ", " << core::formatNumber(s.odometry.y * 1000, 0)
-          << ") mm, " << core::formatNumber(s.odometry.phi * 180 / M_PI, 1) << " deg\n";
-        o << "laser scans played: " << robot.scansPlayed() << "\n";
-        if (imageArg.isSet())
-        {
-            if (trajectory.empty())
+            const robot::RobotState s = robot.state();
+            auto& o = inv.out;
+            o << file.getValue() << ": " << summary.records << " records, "
+              << core::formatNumber(summary.duration, 2) << " s";
+            if (summary.first_time > 0)
             {
-                inv.err << "warning: " << file.getValue() << " has no odometry: no trajectory to draw, "
-                        << imageArg.getValue() << " not written\n";
+                o << " (" << utc(summary.first_time) << " to " << utc(summary.last_time) << " UTC)";
             }
-            else
+            if (!robot.gaps().empty())
             {
-                const map::Raster raster = mapRaster ? std::move(*mapRaster) : blankAround(trajectory);
-                const int width = static_cast<int>(std::max(800u, std::min(raster.width(), 2000u)));
-                const int height = static_cast<int>(
-                    std::lround(width * static_cast<double>(raster.height()) / raster.width()));
-                render::MapCanvas canvas(raster, width, height);
-                render::drawTrajectory(canvas, trajectory, {}, {0, 0, 220}, "odometry");
-                canvas.save(imageArg.getValue());
-                o << "trajectory: " << trajectory.size() << " points drawn to " << imageArg.getValue() << "\n";
+                o << ", played as " << core::formatNumber(robot.duration(), 2) << " s";
             }
-        }
-        return kOk;
-    });
+            o << "\n";
+            for (const auto& [name, n] : summary.counts)
+            {
+                o << "  " << std::left << std::setw(44) << name << std::right << std::setw(8) << n
+                  << "\n";
+            }
+            printSensors(o, summary);
+            o << "odometry: " << core::formatNumber(robot.pathLength(), 3)
+              << " m travelled, ending at (" << core::formatNumber(s.odometry.x * 1000, 0) << ", "
+              << core::formatNumber(s.odometry.y * 1000, 0) << ") mm, "
+              << core::formatNumber(s.odometry.phi * 180 / M_PI, 1) << " deg\n";
+            o << "laser scans played: " << robot.scansPlayed() << "\n";
+            if (imageArg.isSet())
+            {
+                if (trajectory.empty())
+                {
+                    inv.err << "warning: " << file.getValue()
+                            << " has no odometry: no trajectory to draw, " << imageArg.getValue()
+                            << " not written\n";
+                }
+                else
+                {
+                    const map::Raster raster =
+                        mapRaster ? std::move(*mapRaster) : blankAround(trajectory);
+                    const int width =
+                        static_cast<int>(std::max(800u, std::min(raster.width(), 2000u)));
+                    const int height = static_cast<int>(
+                        std::lround(width * static_cast<double>(raster.height()) / raster.width()));
+                    render::MapCanvas canvas(raster, width, height);
+                    render::drawTrajectory(canvas, trajectory, {}, {0, 0, 220}, "odometry");
+                    canvas.save(imageArg.getValue());
+                    o << "trajectory: " << trajectory.size() << " points drawn to "
+                      << imageArg.getValue() << "\n";
+                }
+            }
+            return kOk;
+        });
 }
 
 }  // namespace marco::cli

@@ -17,29 +17,39 @@ struct Command
 };
 
 constexpr Command kCommands[] = {
-    {"map", "info", marco::cli::mapInfo, "what a map holds (objects, bounds, free area, start, goals)"},
-    {"map", "check", marco::cli::mapCheck, "exit 0 if a map is valid, 2 with file:line: message if not"},
+    {"map", "info", marco::cli::mapInfo,
+     "what a map holds (objects, bounds, free area, start, goals)"},
+    {"map", "check", marco::cli::mapCheck,
+     "exit 0 if a map is valid, 2 with file:line: message if not"},
     {"map", "render", marco::cli::mapRender, "draw a map to an image"},
     {"map", "convert", marco::cli::mapConvert, "convert between map formats"},
-    {"plan", "", marco::cli::plan, "plan a collision-free smooth path (marco plan WORLD --goal X,Y)"},
-    {"run", "", marco::cli::run, "run an INI mission headless: plan, follow, behaviours; report, image, rawlog"},
-    {"record", "", marco::cli::record, "record a robot as an MRPT rawlog (marco record --robot ADDR --out F)"},
+    {"plan", "", marco::cli::plan,
+     "plan a collision-free smooth path (marco plan WORLD --goal X,Y)"},
+    {"run", "", marco::cli::run,
+     "run an INI mission headless: plan, follow, behaviours; report, image, rawlog"},
+    {"record", "", marco::cli::record,
+     "record a robot as an MRPT rawlog (marco record --robot ADDR --out F)"},
     {"replay", "", marco::cli::replay, "play a rawlog as a robot and summarise it"},
     {"config", "write", marco::cli::configWrite, "write the default INI files"},
     {"bench", "map", marco::cli::benchMap, "time parsing and rasterising a generated world"},
-    {"bench", "plan", marco::cli::benchPlan, "our planner against OMPL's PRM and MRPT's PlannerSimple2D"},
-    {"bench", "sim", marco::cli::benchSim, "simulator speed and the Pioneer protocol's loopback round trip"},
-    {"bench", "follow", marco::cli::benchFollow, "the path followers at 100 to 700 mm/s in the simulator"},
+    {"bench", "plan", marco::cli::benchPlan,
+     "our planner against OMPL's PRM and MRPT's PlannerSimple2D"},
+    {"bench", "sim", marco::cli::benchSim,
+     "simulator speed and the Pioneer protocol's loopback round trip"},
+    {"bench", "follow", marco::cli::benchFollow,
+     "the path followers at 100 to 700 mm/s in the simulator"},
 };
 
 void usage(std::ostream& o, const char* group = nullptr)
 {
-    o << "usage: marco <command> <subcommand> [options]   (marco <command> <subcommand> --help)\n\n";
+    o << "usage: marco <command> <subcommand> [options]   (marco <command> <subcommand> "
+         "--help)\n\n";
     for (const auto& c : kCommands)
     {
         if (group == nullptr || std::strcmp(group, c.group) == 0)
         {
-            const std::string name = std::string(c.group) + (c.name[0] ? std::string(" ") + c.name : "");
+            const std::string name =
+                std::string(c.group) + (c.name[0] ? std::string(" ") + c.name : "");
             o << "  marco " << name << std::string(name.size() < 17 ? 17 - name.size() : 1, ' ')
               << c.summary << "\n";
         }
@@ -80,7 +90,8 @@ int main(int argc, char** argv)
     }
     if (groupKnown)
     {
-        const bool help = argc >= 3 && (std::strcmp(argv[2], "--help") == 0 || std::strcmp(argv[2], "-h") == 0);
+        const bool help =
+            argc >= 3 && (std::strcmp(argv[2], "--help") == 0 || std::strcmp(argv[2], "-h") == 0);
         if (!help)
         {
             std::cerr << "marco " << argv[1] << ": unknown subcommand"

@@ -28,10 +28,14 @@ using cli::kOk;
 namespace
 {
 std::atomic<bool> g_stop{false};
-extern "C" void onSignal(int) { g_stop = true; }
+extern "C" void onSignal(int)
+{
+    g_stop = true;
+}
 
 /** Start poses: the map's own, then the next robots beside it, 0.6 m apart, where they fit. */
-std::vector<mrpt::math::TPose2D> startPoses(const map::World& world, const sim::SimParams& params, int robots)
+std::vector<mrpt::math::TPose2D> startPoses(const map::World& world, const sim::SimParams& params,
+                                            int robots)
 {
     const mrpt::math::TPose2D first = world.start.value_or(mrpt::math::TPose2D{});
     sim::Simulator probe(world, params, first);  // throws when the first does not fit
@@ -39,8 +43,8 @@ std::vector<mrpt::math::TPose2D> startPoses(const map::World& world, const sim::
     for (int k = 1; static_cast<int>(poses.size()) < robots && k < 200; ++k)
     {
         const double side = (k % 2 ? 1.0 : -1.0) * 0.6 * ((k + 1) / 2);
-        const mrpt::math::TPose2D p(first.x - std::sin(first.phi) * side, first.y + std::cos(first.phi) * side,
-                                    first.phi);
+        const mrpt::math::TPose2D p(first.x - std::sin(first.phi) * side,
+                                    first.y + std::cos(first.phi) * side, first.phi);
         if (!probe.bodyCollides(p))
         {
             poses.push_back(p);
@@ -48,41 +52,46 @@ std::vector<mrpt::math::TPose2D> startPoses(const map::World& world, const sim::
     }
     if (static_cast<int>(poses.size()) < robots)
     {
-        throw core::InputError(world.source, 0,
-                               "no room for " + std::to_string(robots) + " robots beside the start pose");
+        throw core::InputError(
+            world.source, 0,
+            "no room for " + std::to_string(robots) + " robots beside the start pose");
     }
     return poses;
 }
 
 int simulate(const cli::Invocation& inv)
 {
-    TCLAP::CmdLine cmd("Simulated Pioneer 2-DX robots served over the Pioneer protocol, like MobileSim: the "
-                       "first on 127.0.0.1:8101, a further one on each next port. ARIA clients, marco and the "
-                       "navigator connect to them as to a real robot.",
-                       ' ', MARCO_VERSION);
-    TCLAP::ValueArg<std::string> mapArg("m", "map",
-                                        "World to simulate, any supported map format (default: the bundled "
-                                        "office, maps/office/office.map)",
-                                        false, core::dataPath("maps", "office/office.map", MARCO_MAPS_DIR), "FILE",
-                                        cmd);
-    TCLAP::ValueArg<int> portArg("p", "port", "TCP port of the first robot (default 8101)", false, 8101, "PORT",
-                                 cmd);
-    TCLAP::ValueArg<int> robotsArg("r", "robots", "Robots to simulate, one port each (default 1)", false, 1, "N",
-                                   cmd);
-    TCLAP::ValueArg<std::uint64_t> seedArg("s", "seed", "Seed of the simulation (default 1)", false, 1, "S", cmd);
-    TCLAP::ValueArg<std::string> bindArg("", "bind", "Address to listen on (default 127.0.0.1)", false,
-                                         "127.0.0.1", "IP", cmd);
-    TCLAP::ValueArg<std::string> configArg("c", "config",
-                                           "INI file with a [sim] section (default: config/sim.ini's values)",
-                                           false, "", "FILE.ini", cmd);
-    TCLAP::ValueArg<double> speedArg("", "speed", "Simulated seconds per wall-clock second (default 1)", false,
-                                     1.0, "X", cmd);
-    TCLAP::ValueArg<double> durationArg("", "duration", "Stop after this many simulated seconds (default: run)",
+    TCLAP::CmdLine cmd(
+        "Simulated Pioneer 2-DX robots served over the Pioneer protocol, like MobileSim: the "
+        "first on 127.0.0.1:8101, a further one on each next port. ARIA clients, marco and the "
+        "navigator connect to them as to a real robot.",
+        ' ', MARCO_VERSION);
+    TCLAP::ValueArg<std::string> mapArg(
+        "m", "map",
+        "World to simulate, any supported map format (default: the bundled "
+        "office, maps/office/office.map)",
+        false, core::dataPath("maps", "office/office.map", MARCO_MAPS_DIR), "FILE", cmd);
+    TCLAP::ValueArg<int> portArg("p", "port", "TCP port of the first robot (default 8101)", false,
+                                 8101, "PORT", cmd);
+    TCLAP::ValueArg<int> robotsArg("r", "robots", "Robots to simulate, one port each (default 1)",
+                                   false, 1, "N", cmd);
+    TCLAP::ValueArg<std::uint64_t> seedArg("s", "seed", "Seed of the simulation (default 1)", false,
+                                           1, "S", cmd);
+    TCLAP::ValueArg<std::string> bindArg("", "bind", "Address to listen on (default 127.0.0.1)",
+                                         false, "127.0.0.1", "IP", cmd);
+    TCLAP::ValueArg<std::string> configArg(
+        "c", "config", "INI file with a [sim] section (default: config/sim.ini's values)", false,
+        "", "FILE.ini", cmd);
+    TCLAP::ValueArg<double> speedArg(
+        "", "speed", "Simulated seconds per wall-clock second (default 1)", false, 1.0, "X", cmd);
+    TCLAP::ValueArg<double> durationArg("", "duration",
+                                        "Stop after this many simulated seconds (default: run)",
                                         false, 0.0, "S", cmd);
-    TCLAP::SwitchArg asRobotArg("", "as-robot",
-                                "Answer as a real robot: no simulator commands (SIM_SET_POSE, SIM_STAT) and no "
-                                "simulator's CONFIG serial, to try a client's real-robot path",
-                                cmd, false);
+    TCLAP::SwitchArg asRobotArg(
+        "", "as-robot",
+        "Answer as a real robot: no simulator commands (SIM_SET_POSE, SIM_STAT) and no "
+        "simulator's CONFIG serial, to try a client's real-robot path",
+        cmd, false);
     int code = kOk;
     if (!cli::parse(cmd, inv, code))
     {
@@ -90,11 +99,13 @@ int simulate(const cli::Invocation& inv)
     }
 
     const int robots = robotsArg.getValue();
-    if (robots < 1 || robots > 64 || portArg.getValue() < 1 || portArg.getValue() + robots - 1 > 65535 ||
-        !(speedArg.getValue() > 0) || durationArg.getValue() < 0)
+    if (robots < 1 || robots > 64 || portArg.getValue() < 1 ||
+        portArg.getValue() + robots - 1 > 65535 || !(speedArg.getValue() > 0) ||
+        durationArg.getValue() < 0)
     {
-        inv.err << "marco-sim: --robots must be 1 to 64, the ports 1 to 65535, --speed positive and "
-                     "--duration not negative\n";
+        inv.err
+            << "marco-sim: --robots must be 1 to 64, the ports 1 to 65535, --speed positive and "
+               "--duration not negative\n";
         return kBadInput;
     }
     sim::SimParams params;
@@ -128,7 +139,8 @@ int simulate(const cli::Invocation& inv)
     {
         sim::SimParams p = params;
         p.seed = params.seed + static_cast<std::uint64_t>(i);
-        sims.push_back(std::make_unique<sim::Simulator>(*loaded.world, p, poses[static_cast<std::size_t>(i)]));
+        sims.push_back(
+            std::make_unique<sim::Simulator>(*loaded.world, p, poses[static_cast<std::size_t>(i)]));
         // the session's timers run on robot time; clients keep wall time: scale them
         pioneer::ServerParams sp;
         sp.watchdog *= speedArg.getValue();
@@ -136,13 +148,17 @@ int simulate(const cli::Invocation& inv)
         sp.frame_timeout *= speedArg.getValue();
         sp.simulator = !asRobotArg.getValue();
         sp.sim_interval_ms = static_cast<unsigned>(std::lround(params.step_ms));
-        sp.real_interval_ms = static_cast<unsigned>(std::lround(params.step_ms / speedArg.getValue()));
+        sp.real_interval_ms =
+            static_cast<unsigned>(std::lround(params.step_ms / speedArg.getValue()));
         servers.push_back(std::make_unique<pioneer::TcpServer>(
-            *sims.back(), static_cast<unsigned short>(portArg.getValue() + i), bindArg.getValue(), sp));
-        servers.back()->setLog([&inv](const std::string& line) { inv.err << "marco-sim: " << line << std::endl; });
-        inv.out << "marco-sim: robot " << i << " at (" << core::formatNumber(poses[static_cast<std::size_t>(i)].x * 1000, 0)
-                  << ", " << core::formatNumber(poses[static_cast<std::size_t>(i)].y * 1000, 0) << ") mm on "
-                  << bindArg.getValue() << ":" << portArg.getValue() + i << "\n";
+            *sims.back(), static_cast<unsigned short>(portArg.getValue() + i), bindArg.getValue(),
+            sp));
+        servers.back()->setLog([&inv](const std::string& line)
+                               { inv.err << "marco-sim: " << line << std::endl; });
+        inv.out << "marco-sim: robot " << i << " at ("
+                << core::formatNumber(poses[static_cast<std::size_t>(i)].x * 1000, 0) << ", "
+                << core::formatNumber(poses[static_cast<std::size_t>(i)].y * 1000, 0) << ") mm on "
+                << bindArg.getValue() << ":" << portArg.getValue() + i << "\n";
     }
     inv.out << "marco-sim: simulating " << mapArg.getValue() << std::endl;
     std::signal(SIGINT, onSignal);
@@ -165,8 +181,8 @@ int simulate(const cli::Invocation& inv)
             sims[static_cast<std::size_t>(i)]->update(step);
             servers[static_cast<std::size_t>(i)]->tick(simTime);
         }
-        auto due = t0 + std::chrono::duration_cast<Clock::duration>(
-                            std::chrono::duration<double>((simTime - simTime0) / speedArg.getValue()));
+        auto due = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
+                            (simTime - simTime0) / speedArg.getValue()));
         if (std::chrono::duration<double>(Clock::now() - due).count() > kMaxLag)
         {
             t0 = due = Clock::now();
@@ -184,11 +200,13 @@ int simulate(const cli::Invocation& inv)
     for (int i = 0; i < robots; ++i)
     {
         const auto stats = servers[static_cast<std::size_t>(i)]->totalParseStats();
-        inv.out << "marco-sim: robot " << i << ": " << servers[static_cast<std::size_t>(i)]->clientsServed()
-                  << " client(s), " << stats.packets << " packets, " << stats.errors()
-                  << " bad bytes or frames dropped, " << servers[static_cast<std::size_t>(i)]->clientsFlooding()
-                  << " client(s) dropped for flooding, " << sims[static_cast<std::size_t>(i)]->collisions()
-                  << " collision(s)\n";
+        inv.out << "marco-sim: robot " << i << ": "
+                << servers[static_cast<std::size_t>(i)]->clientsServed() << " client(s), "
+                << stats.packets << " packets, " << stats.errors()
+                << " bad bytes or frames dropped, "
+                << servers[static_cast<std::size_t>(i)]->clientsFlooding()
+                << " client(s) dropped for flooding, "
+                << sims[static_cast<std::size_t>(i)]->collisions() << " collision(s)\n";
     }
     return kOk;
 }
@@ -196,6 +214,7 @@ int simulate(const cli::Invocation& inv)
 
 int main(int argc, char** argv)
 {
-    const cli::Invocation inv{"marco-sim", std::vector<std::string>(argv + 1, argv + argc), std::cout, std::cerr};
+    const cli::Invocation inv{"marco-sim", std::vector<std::string>(argv + 1, argv + argc),
+                              std::cout, std::cerr};
     return cli::guarded(inv, [&] { return simulate(inv); });
 }

@@ -64,7 +64,8 @@ protected:
         mrpt::io::CFileGZOutputStream f(tmp(name));
         auto arch = mrpt::serialization::archiveFrom(f);
         const double t0 = 1.6e9;  // 2020-09-13
-        const auto odometry = [&](double t, double x) {
+        const auto odometry = [&](double t, double x)
+        {
             auto o = mrpt::obs::CObservationOdometry::Create();
             o->sensorLabel = "ODOMETRY";
             o->timestamp = mrpt::Clock::fromDouble(t);
@@ -85,7 +86,8 @@ protected:
 
 TEST_F(CliUx, AnOutputThatIsAnInputIsRefusedBeforeTheRunAndTheInputSurvives)
 {
-    const std::string text = "[mission]\nmap = " + kOffice + "\ngoals = 2000 1000\ntime_limit_s = 5\n";
+    const std::string text =
+        "[mission]\nmap = " + kOffice + "\ngoals = 2000 1000\ntime_limit_s = 5\n";
     fs::create_directories(dir / "sub");
     std::ofstream(tmp("m.ini")) << text << "report = m.ini\n";  // relative to the working directory
     fs::create_symlink(tmp("m.ini"), tmp("link.ini"));
@@ -98,11 +100,14 @@ TEST_F(CliUx, AnOutputThatIsAnInputIsRefusedBeforeTheRunAndTheInputSurvives)
              {"rawlog", tmp("act.lua")},
          })
     {
-        const std::string body = text + "activity = " + tmp("act.lua") + "\n" + key + " = " + value + "\n";
+        const std::string body =
+            text + "activity = " + tmp("act.lua") + "\n" + key + " = " + value + "\n";
         std::ofstream(tmp("m.ini")) << body;
         const CliRun r = marco("run " + tmp("m.ini"));
         EXPECT_EQ(r.code, 2) << key << " = " << value << "\n" << r.out << r.err;
-        EXPECT_NE(r.err.find("m.ini:6: [mission] " + key + ": '" + value + "' is the"), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find("m.ini:6: [mission] " + key + ": '" + value + "' is the"),
+                  std::string::npos)
+            << r.err;
         EXPECT_NE(r.err.find("writing it would destroy it"), std::string::npos) << r.err;
         EXPECT_EQ(slurp(tmp("m.ini")), body) << "the mission file is intact";
         EXPECT_TRUE(r.out.empty()) << "nothing ran: " << r.out;
@@ -118,28 +123,36 @@ TEST_F(CliUx, TheImagesOtherFormatAndTheMapsCompanionFilesAreInputsToo)
 {
     // a ROS map whose image is room.png: image = room.tiff would write room.png as well
     fs::copy_file(kMaps + "/ros/two_rooms.pgm", tmp("room.png"));
-    std::ofstream(tmp("room.yaml")) << "image: room.png\nresolution: 0.05\norigin: [-0.5, -0.5, 0.0]\n"
-                                    << "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+    std::ofstream(tmp("room.yaml"))
+        << "image: room.png\nresolution: 0.05\norigin: [-0.5, -0.5, 0.0]\n"
+        << "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
     const auto before = slurp(tmp("room.png"));
-    std::ofstream(tmp("ros.ini")) << "[mission]\nmap = room.yaml\nstart = 500 500 0\ntime_limit_s = 1\n"
-                                  << "image = " << tmp("room.tiff") << "\n";
+    std::ofstream(tmp("ros.ini"))
+        << "[mission]\nmap = room.yaml\nstart = 500 500 0\ntime_limit_s = 1\n"
+        << "image = " << tmp("room.tiff") << "\n";
     CliRun r = marco("run " + tmp("ros.ini"));
     EXPECT_EQ(r.code, 2) << r.out << r.err;
-    EXPECT_NE(r.err.find("[mission] image: '" + tmp("room.png") + "' is the map's image"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("[mission] image: '" + tmp("room.png") + "' is the map's image"),
+              std::string::npos)
+        << r.err;
     EXPECT_EQ(slurp(tmp("room.png")), before);
 
     // a thesis map's objects are not to be written over
     fs::copy(kMaps + "/office", dir / "office", fs::copy_options::recursive);
-    std::ofstream(tmp("obj.ini")) << "[mission]\nmap = office/office.map\ntime_limit_s = 1\nreport = "
-                                  << tmp("office/objects/001.dat") << "\n";
+    std::ofstream(tmp("obj.ini"))
+        << "[mission]\nmap = office/office.map\ntime_limit_s = 1\nreport = "
+        << tmp("office/objects/001.dat") << "\n";
     r = marco("run " + tmp("obj.ini"));
     EXPECT_EQ(r.code, 2) << r.out << r.err;
     EXPECT_NE(r.err.find("is in the map's objects folder"), std::string::npos) << r.err;
 
     // two outputs in one file: the report and the rawlog
-    r = marco("run " + mission("two.ini", "time_limit_s = 1\nreport = " + tmp("o.x") + "\nrawlog = " + tmp("o.x") + "\n"));
+    r = marco("run " + mission("two.ini", "time_limit_s = 1\nreport = " + tmp("o.x") +
+                                              "\nrawlog = " + tmp("o.x") + "\n"));
     EXPECT_EQ(r.code, 2) << r.out << r.err;
-    EXPECT_NE(r.err.find("[mission] rawlog: '" + tmp("o.x") + "' is also the report"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("[mission] rawlog: '" + tmp("o.x") + "' is also the report"),
+              std::string::npos)
+        << r.err;
 }
 
 TEST_F(CliUx, AFolderAsAnOutputIsRefusedBeforeTheRun)
@@ -148,9 +161,11 @@ TEST_F(CliUx, AFolderAsAnOutputIsRefusedBeforeTheRun)
     for (const std::string key : {"report", "rawlog", "image"})
     {
         const std::string value = key == "image" ? tmp("out") + "/" : tmp("out");
-        const CliRun r = marco("run " + mission("f.ini", "goals = 2000 1000\n" + key + " = " + value + "\n"));
+        const CliRun r =
+            marco("run " + mission("f.ini", "goals = 2000 1000\n" + key + " = " + value + "\n"));
         EXPECT_EQ(r.code, 2) << key << ": " << r.out << r.err;
-        EXPECT_NE(r.err.find("f.ini:4: [mission] " + key + ": '" + value + "'"), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find("f.ini:4: [mission] " + key + ": '" + value + "'"), std::string::npos)
+            << r.err;
         EXPECT_EQ(r.out.find("reached"), std::string::npos) << "refused before the run: " << r.out;
     }
 }
@@ -162,13 +177,17 @@ TEST_F(CliUx, UnknownAndDuplicateKeysInAMissionAreErrorsNamingTheKeyMeant)
     EXPECT_EQ(r.err, tmp("goal.ini") + ":3: [mission] unknown key 'goal'; did you mean 'goals'?\n");
     r = marco("run " + mission("speed.ini", "goals = 2000 1000\nspeed = 500\n"));
     EXPECT_EQ(r.code, 2) << r.out;
-    EXPECT_EQ(r.err, tmp("speed.ini") + ":4: [mission] unknown key 'speed'; did you mean 'speed_mmps'?\n");
-    r = marco("run " + mission("dup.ini", "goals = 2000 1000\ntime_limit_s = 5\ngoals = 3000 1000\n"));
+    EXPECT_EQ(r.err,
+              tmp("speed.ini") + ":4: [mission] unknown key 'speed'; did you mean 'speed_mmps'?\n");
+    r = marco("run " +
+              mission("dup.ini", "goals = 2000 1000\ntime_limit_s = 5\ngoals = 3000 1000\n"));
     EXPECT_EQ(r.code, 2) << r.out;
-    EXPECT_EQ(r.err, tmp("dup.ini") + ":5: [mission] duplicate key 'goals' (also on line 3): give it once\n");
+    EXPECT_EQ(r.err, tmp("dup.ini") +
+                         ":5: [mission] duplicate key 'goals' (also on line 3): give it once\n");
     r = marco("run " + mission("sec.ini", "time_limit_s = 1\n[smoothng]\ncorner_radius_mm = 5\n"));
     EXPECT_EQ(r.code, 2) << r.out;
-    EXPECT_EQ(r.err, tmp("sec.ini") + ":4: unknown section [smoothng]; did you mean [smoothing]?\n");
+    EXPECT_EQ(r.err,
+              tmp("sec.ini") + ":4: unknown section [smoothng]; did you mean [smoothing]?\n");
 }
 
 TEST_F(CliUx, TheSameRulesForEveryToolsConfigFile)
@@ -176,11 +195,13 @@ TEST_F(CliUx, TheSameRulesForEveryToolsConfigFile)
     std::ofstream(tmp("typo.ini")) << "[roadmap]\nnodse = 100\n";
     CliRun r = marco("plan " + kOffice + " --goal 7000,5000 --config " + tmp("typo.ini"));
     EXPECT_EQ(r.code, 2) << r.out;
-    EXPECT_EQ(r.err, tmp("typo.ini") + ":2: [roadmap] unknown key 'nodse'; did you mean 'nodes'?\n");
+    EXPECT_EQ(r.err,
+              tmp("typo.ini") + ":2: [roadmap] unknown key 'nodse'; did you mean 'nodes'?\n");
     std::ofstream(tmp("dup.ini")) << "[raster]\nmargin_mm = 100\n\n[raster]\nmargin_mm = 200\n";
     r = marco("plan " + kOffice + " --goal 7000,5000 --config " + tmp("dup.ini"));
     EXPECT_EQ(r.code, 2) << r.out;
-    EXPECT_EQ(r.err, tmp("dup.ini") + ":5: [raster] duplicate key 'margin_mm' (also on line 2): give it once\n");
+    EXPECT_EQ(r.err, tmp("dup.ini") +
+                         ":5: [raster] duplicate key 'margin_mm' (also on line 2): give it once\n");
     std::ofstream(tmp("sec.ini")) << "[serch]\nnodes = 10\n";
     r = marco("plan " + kOffice + " --goal 7000,5000 --config " + tmp("sec.ini"));
     EXPECT_EQ(r.code, 2) << r.out;
@@ -191,8 +212,8 @@ TEST_F(CliUx, TheSameRulesForEveryToolsConfigFile)
     EXPECT_EQ(r.err, tmp("other.ini") + ":1: warning: unknown section [someone_else] is ignored\n");
     // and for the other tools' --config: a misspelt section is an error there too
     std::ofstream(tmp("simm.ini")) << "[simm]\nsonar_noise_mm = 5\n";
-    r = marco("record --robot sim:" + kOffice + " --out " + tmp("r.rawlog") + " --duration 1 --config " +
-              tmp("simm.ini"));
+    r = marco("record --robot sim:" + kOffice + " --out " + tmp("r.rawlog") +
+              " --duration 1 --config " + tmp("simm.ini"));
     EXPECT_EQ(r.code, 2) << r.out;
     EXPECT_EQ(r.err, tmp("simm.ini") + ":1: unknown section [simm]; did you mean [sim]?\n");
     EXPECT_FALSE(std::filesystem::exists(tmp("r.rawlog"))) << "refused before recording";
@@ -202,11 +223,13 @@ TEST_F(CliUx, TheSameRulesForEveryToolsConfigFile)
     std::ofstream(tmp("smothing.ini")) << "[smothing]\nshorten = false\n";
     r = marco("bench plan --maps office --seeds 1 --config " + tmp("smothing.ini"));
     EXPECT_EQ(r.code, 2) << r.out;
-    EXPECT_EQ(r.err, tmp("smothing.ini") + ":1: unknown section [smothing]; did you mean [smoothing]?\n");
+    EXPECT_EQ(r.err,
+              tmp("smothing.ini") + ":1: unknown section [smothing]; did you mean [smoothing]?\n");
     // the generated files pass their own rules
     for (const char* f : {"map.ini", "planner.ini"})
     {
-        r = marco("plan " + kOffice + " --goal 7000,5000 --config " MARCO_MAPS_DIR "/../config/" + f);
+        r = marco("plan " + kOffice + " --goal 7000,5000 --config " MARCO_MAPS_DIR "/../config/" +
+                  f);
         EXPECT_EQ(r.code, 0) << f << ": " << r.err;
         EXPECT_TRUE(r.err.empty()) << f << ": " << r.err;
     }
@@ -219,7 +242,8 @@ TEST(TerminalProgress, OffATerminalALineASecondAtMost)
     std::ostringstream err;
     double now = 100;
     {
-        marco::cli::TerminalProgress p(err, /*terminal=*/false, /*quiet=*/false, [&] { return now; });
+        marco::cli::TerminalProgress p(err, /*terminal=*/false, /*quiet=*/false,
+                                       [&] { return now; });
         p.report("replay", 0.0);
         for (int i = 1; i <= 10; ++i)  // 10 reports over 2.5 s
         {
@@ -235,7 +259,8 @@ TEST(TerminalProgress, OnATerminalABarRedrawnInPlaceAndTakenAwayAtTheEnd)
     std::ostringstream err;
     double now = 0;
     {
-        marco::cli::TerminalProgress p(err, /*terminal=*/true, /*quiet=*/false, [&] { return now; });
+        marco::cli::TerminalProgress p(err, /*terminal=*/true, /*quiet=*/false,
+                                       [&] { return now; });
         p.report("mission", 0.5);
         p.report("mission", 0.6);  // at the same instant: not drawn (rate limit)
         now = 0.2;
@@ -285,11 +310,13 @@ TEST_F(CliUx, MissionLinesReachAFileAsTheyHappen)
     // the mission is killed part way, when its rawlog outgrows a file size limit (SIGXFSZ, at
     // about 11 s of its 26): 'reached goal 1' (at 4 s) is in the output file only if the line
     // was flushed when it happened, not kept for the end
-    const std::string m =
-        mission("live.ini", "start = 1000 1000 0\ngoals = 2000 1000; 7000 5000\nrawlog = " + tmp("live.rawlog") + "\n");
+    const std::string m = mission(
+        "live.ini",
+        "start = 1000 1000 0\ngoals = 2000 1000; 7000 5000\nrawlog = " + tmp("live.rawlog") + "\n");
     const CliRun r = run("ulimit -c 0; ulimit -f 150; " MARCO_BIN, "run " + m);
     EXPECT_NE(r.code, 0) << "killed by the limit: " << r.out << r.err;
-    EXPECT_EQ(r.out.find("reached 2 goal(s)"), std::string::npos) << "killed before the end: " << r.out;
+    EXPECT_EQ(r.out.find("reached 2 goal(s)"), std::string::npos)
+        << "killed before the end: " << r.out;
     EXPECT_EQ(r.out.rfind("reached goal 1 at ", 0), 0u) << r.out;
 }
 
@@ -302,13 +329,16 @@ TEST_F(CliUx, ReplayIsAsFastAsPossibleAndSkipsYearsOfSilence)
     ASSERT_TRUE(fs::exists(rtk)) << "mrpt-common's datasets";
     CliRun r = marco("replay --quiet " + rtk);
     ASSERT_EQ(r.code, 0) << r.err;
-    EXPECT_NE(r.err.find("warning: " + rtk + ": nothing recorded for 2.8 years between 2008-11-09 10:10:31.200 and "
-                                             "2011-08-28 13:56:38.988 UTC; played as 5 s (--max-gap)\n"),
+    EXPECT_NE(r.err.find("warning: " + rtk +
+                         ": nothing recorded for 2.8 years between 2008-11-09 10:10:31.200 and "
+                         "2011-08-28 13:56:38.988 UTC; played as 5 s (--max-gap)\n"),
               std::string::npos)
         << r.err;
-    EXPECT_NE(r.out.find("692 records, 88314443.99 s (2008-11-09 10:09:15.000 to 2011-08-28 13:56:38.988 UTC), "
-                         "played as 81.2 s"),
-              std::string::npos)
+    EXPECT_NE(
+        r.out.find(
+            "692 records, 88314443.99 s (2008-11-09 10:09:15.000 to 2011-08-28 13:56:38.988 UTC), "
+            "played as 81.2 s"),
+        std::string::npos)
         << r.out;
     // rawlog-edit: GPS_RTK_FRONT_L / 307 / 4.016 / 76.200, GPS_RTK_REAR / 77 / 1.000 / 76.000
     EXPECT_NE(r.out.find("GPS_RTK_FRONT_L  CObservationGPS"), std::string::npos) << r.out;
@@ -343,10 +373,15 @@ TEST_F(CliUx, ReplayIsAsFastAsPossibleAndSkipsYearsOfSilence)
     const std::string log = gapRawlog("gap.rawlog", 2, 3);
     r = marco("replay " + log + " --max-gap 0.5");
     ASSERT_EQ(r.code, 0) << r.err;
-    EXPECT_NE(r.out.find("22 records, 94672802 s (2017-09-13 18:26:40.000 to 2020-09-13 12:26:42.000 UTC)"), std::string::npos) << r.out;
+    EXPECT_NE(
+        r.out.find(
+            "22 records, 94672802 s (2017-09-13 18:26:40.000 to 2020-09-13 12:26:42.000 UTC)"),
+        std::string::npos)
+        << r.out;
     EXPECT_NE(r.out.find("UTC), played as 2.5 s\n"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("ODOMETRY  CObservationOdometry      22"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("odometry: 1 m travelled, ending at (1000, 0) mm"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("odometry: 1 m travelled, ending at (1000, 0) mm"), std::string::npos)
+        << r.out;
     EXPECT_EQ(marco("replay " + log + " --max-gap 0").code, 2);
     EXPECT_EQ(marco("replay " + log + " --speed -1").code, 2);
 }
@@ -377,10 +412,13 @@ TEST_F(CliUx, ReplayDrawsTheTrajectoryOnTheMapOrOnABlankCanvas)
     // refused before reading anything, in our words
     r = marco("replay " + log + " --image " + tmp("t.xyz"));
     EXPECT_EQ(r.code, 2);
-    EXPECT_EQ(r.err, "--image '" + tmp("t.xyz") +
-                         "': cannot write a '.xyz' image: use .png, .jpg, .jpeg, .bmp, .tif or .tiff\n");
-    EXPECT_EQ(marco("replay " + log + " --image " + log + ".png --map " + kOffice + ".nowhere").code, 2);
-    r = marco("replay " MARCO_MRPT_DATASETS_DIR "/test_rtk_path.rawlog --quiet --image " + tmp("gps.png"));
+    EXPECT_EQ(r.err,
+              "--image '" + tmp("t.xyz") +
+                  "': cannot write a '.xyz' image: use .png, .jpg, .jpeg, .bmp, .tif or .tiff\n");
+    EXPECT_EQ(
+        marco("replay " + log + " --image " + log + ".png --map " + kOffice + ".nowhere").code, 2);
+    r = marco("replay " MARCO_MRPT_DATASETS_DIR "/test_rtk_path.rawlog --quiet --image " +
+              tmp("gps.png"));
     EXPECT_EQ(r.code, 0);
     EXPECT_NE(r.err.find("has no odometry: no trajectory to draw"), std::string::npos) << r.err;
 }
@@ -393,11 +431,14 @@ TEST_F(CliUx, ExitCodesSayWhoseFaultItIs)
     CliRun r = marco("plan " + kOffice + " --goal 1e300,1e300");
     EXPECT_EQ(r.code, 2) << r.out;
     EXPECT_NE(r.err.find("--goal ("), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("mm is off the map (x -500 to 8500 mm, y -500 to 6500 mm)"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("mm is off the map (x -500 to 8500 mm, y -500 to 6500 mm)"),
+              std::string::npos)
+        << r.err;
     EXPECT_EQ(marco("plan " + kOffice + " --goal 7000,5000 --start 90000,1000").code, 2);
     r = marco("run " + mission("off.ini", "goals = 2000 1000; 50000 1000\n"));
     EXPECT_EQ(r.code, 2) << r.out;
-    EXPECT_NE(r.err.find("off.ini:3: [mission] goals: goal 2 (50000, 1000) mm is off the map"), std::string::npos)
+    EXPECT_NE(r.err.find("off.ini:3: [mission] goals: goal 2 (50000, 1000) mm is off the map"),
+              std::string::npos)
         << r.err;
     // an image format we cannot write: refused before planning
     r = marco("plan " + kOffice + " --goal 7000,5000 --image " + tmp("plan.gif"));
@@ -408,8 +449,9 @@ TEST_F(CliUx, ExitCodesSayWhoseFaultItIs)
         << r.err;
     r = marco("map render " + kOffice + " --out " + tmp("map.gif"));
     EXPECT_EQ(r.code, 2) << r.out;
-    EXPECT_EQ(r.err, "--out '" + tmp("map.gif") +
-                         "': cannot write a '.gif' image: use .png, .jpg, .jpeg, .bmp, .tif or .tiff\n");
+    EXPECT_EQ(r.err,
+              "--out '" + tmp("map.gif") +
+                  "': cannot write a '.gif' image: use .png, .jpg, .jpeg, .bmp, .tif or .tiff\n");
     // an image map drawn over itself
     fs::copy_file(kMaps + "/ros/two_rooms.pgm", tmp("room.png"));
     const std::string before = slurp(tmp("room.png"));
@@ -422,16 +464,19 @@ TEST_F(CliUx, ExitCodesSayWhoseFaultItIs)
 TEST_F(CliUx, ARobotThatCannotBeConnectedIsAFailureNamingItsAddress)
 {
     // a port nobody listens on (marco-sim's tests use 28185 and up)
-    const CliRun r = marco("run " + mission("tcp.ini", "robot = tcp://127.0.0.1:9\nstart = 1000 1000 0\n"));
+    const CliRun r =
+        marco("run " + mission("tcp.ini", "robot = tcp://127.0.0.1:9\nstart = 1000 1000 0\n"));
     EXPECT_EQ(r.code, 1) << r.out << r.err;
-    EXPECT_NE(r.err.find("could not connect to the robot at tcp://127.0.0.1:9"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("could not connect to the robot at tcp://127.0.0.1:9"), std::string::npos)
+        << r.err;
 }
 
 // ---- wording and help ----
 
 TEST_F(CliUx, NoDeviationWithoutGoals)
 {
-    CliRun r = marco("run " + mission("wander.ini", "time_limit_s = 2\nbehaviours = avoid_collision\n"));
+    CliRun r =
+        marco("run " + mission("wander.ini", "time_limit_s = 2\nbehaviours = avoid_collision\n"));
     EXPECT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(r.out.find("deviation"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("clearance min"), std::string::npos) << r.out;
@@ -442,8 +487,9 @@ TEST_F(CliUx, NoDeviationWithoutGoals)
 
 TEST_F(CliUx, HelpListsRequiredFirstHidesIgnoreRestAndStatesDefaults)
 {
-    for (const std::string sub : {"map info", "map check", "map render", "map convert", "plan", "run", "record",
-                                  "replay", "config write", "bench map", "bench plan", "bench sim", "bench follow"})
+    for (const std::string sub :
+         {"map info", "map check", "map render", "map convert", "plan", "run", "record", "replay",
+          "config write", "bench map", "bench plan", "bench sim", "bench follow"})
     {
         const CliRun r = marco(sub + " --help");
         EXPECT_EQ(r.code, 0) << sub;
@@ -458,14 +504,20 @@ TEST_F(CliUx, HelpListsRequiredFirstHidesIgnoreRestAndStatesDefaults)
         }
     }
     const CliRun plan = marco("plan --help");
-    EXPECT_EQ(plan.out.rfind("usage: marco plan WORLD --goal X,Y|NAME [options]\n", 0), 0u) << plan.out;
-    EXPECT_NE(plan.out.find("  --seed N\n      Random seed of the roadmap (default 1)\n"), std::string::npos) << plan.out;
-    EXPECT_NE(plan.out.find("mm (default 10; vector maps over 4 million cells get a\n      coarser whole multiple; grid maps keep their own cell size unless this is given)"),
+    EXPECT_EQ(plan.out.rfind("usage: marco plan WORLD --goal X,Y|NAME [options]\n", 0), 0u)
+        << plan.out;
+    EXPECT_NE(plan.out.find("  --seed N\n      Random seed of the roadmap (default 1)\n"),
               std::string::npos)
+        << plan.out;
+    EXPECT_NE(
+        plan.out.find("mm (default 10; vector maps over 4 million cells get a\n      coarser whole "
+                      "multiple; grid maps keep their own cell size unless this is given)"),
+        std::string::npos)
         << plan.out;
     EXPECT_NE(plan.out.find("  -q, --quiet\n"), std::string::npos) << plan.out;
     const CliRun run = marco("run --help");
-    EXPECT_NE(run.out.find("(default: the mission's seed =, else 1)"), std::string::npos) << run.out;
+    EXPECT_NE(run.out.find("(default: the mission's seed =, else 1)"), std::string::npos)
+        << run.out;
     const CliRun replay = marco("replay --help");
     EXPECT_NE(replay.out.find("(default 0: as fast as possible)"), std::string::npos) << replay.out;
     EXPECT_NE(replay.out.find("(default 5)"), std::string::npos) << replay.out;
@@ -487,5 +539,6 @@ TEST_F(CliUx, HelpListsRequiredFirstHidesIgnoreRestAndStatesDefaults)
 TEST(Readme, DefinesTheReportsFields)
 {
     const std::string readme = slurp(MARCO_README);
-    EXPECT_NE(readme.find("`min_clearance_mm`:"), std::string::npos) << "what the clearance measures";
+    EXPECT_NE(readme.find("`min_clearance_mm`:"), std::string::npos)
+        << "what the clearance measures";
 }

@@ -63,7 +63,8 @@ TEST_F(MapsCli, ConvertToMobileSimAndBack)
     EXPECT_NE(r.out.find("ARIA map for MobileSim"), std::string::npos) << r.out;
     EXPECT_TRUE(r.err.empty()) << "ARIA keeps everything: " << r.err;
     nlohmann::json original = info(kLab), back = info(tmp("lab.map"));
-    for (const char* key : {"format", "segments", "points", "start", "goals", "objects", "bounds_mm"})
+    for (const char* key :
+         {"format", "segments", "points", "start", "goals", "objects", "bounds_mm"})
     {
         EXPECT_EQ(back[key], original[key]) << key;
     }
@@ -81,7 +82,8 @@ TEST_F(MapsCli, ConvertToMobileSimAndBack)
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(info(tmp("thesis/office.map"))["format"], "thesis");
 
-    EXPECT_EQ(marco("map convert " + kLab + " --to " + tmp("x.map") + " --format mobilesim").code, 2);
+    EXPECT_EQ(marco("map convert " + kLab + " --to " + tmp("x.map") + " --format mobilesim").code,
+              2);
     EXPECT_EQ(marco("map convert " + kLab + " --to " + tmp("x.yaml") + " --format aria").code, 2);
 }
 
@@ -89,10 +91,11 @@ TEST_F(MapsCli, ConvertWarnsOfWhatTheFormatCannotKeep)
 {
     CliRun r = marco("map convert " + kLab + " --to " + tmp("lab.yaml"));
     ASSERT_EQ(r.code, 0) << r.err;
-    EXPECT_EQ(r.err, tmp("lab.yaml") +
-                         ": warning: the start pose, 2 goals (Lab bench, Door), 1 forbidden line and "
-                         "1 forbidden area are not kept by the ROS map format; forbidden zones "
-                         "are drawn as plain obstacles\n");
+    EXPECT_EQ(r.err,
+              tmp("lab.yaml") +
+                  ": warning: the start pose, 2 goals (Lab bench, Door), 1 forbidden line and "
+                  "1 forbidden area are not kept by the ROS map format; forbidden zones "
+                  "are drawn as plain obstacles\n");
     r = marco("map convert " + kOffice + " --to " + tmp("office.png"));
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(r.err, tmp("office.png") + ": warning: the start pose is not kept by an image\n");

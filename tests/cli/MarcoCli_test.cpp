@@ -41,7 +41,8 @@ TEST_F(MarcoCli, InfoTextAndOtherFormats)
     const CliRun r = marco("map info " + kOffice);
     EXPECT_EQ(r.code, 0);
     EXPECT_NE(r.out.find("free area: 39.012 m2 (exact)"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("1 room outline (001), 5 fixed (002), 4 movable (003)"), std::string::npos);
+    EXPECT_NE(r.out.find("1 room outline (001), 5 fixed (002), 4 movable (003)"),
+              std::string::npos);
 
     const nlohmann::json aria = info(kMaps + "/aria/lab.map");
     EXPECT_EQ(aria["format"], "aria");
@@ -51,14 +52,16 @@ TEST_F(MarcoCli, InfoTextAndOtherFormats)
     EXPECT_EQ(aria["segments"], 15);
     EXPECT_FALSE(aria["free_area_bounded"].get<bool>());
 
-    const nlohmann::json malaga = info(std::string(MARCO_MRPT_DATASETS_DIR) + "/2006-MalagaCampus.gridmap.gz");
+    const nlohmann::json malaga =
+        info(std::string(MARCO_MRPT_DATASETS_DIR) + "/2006-MalagaCampus.gridmap.gz");
     EXPECT_EQ(malaga["format"], "gridmap");
     EXPECT_EQ(malaga["grid"]["size"], nlohmann::json({1888, 2738}));
     EXPECT_EQ(malaga["start"], nullptr);
     EXPECT_GT(malaga["free_area_m2"].get<double>(), 1000.0);
 
     const nlohmann::json blank = info(kMaps + "/blank/blank.map");
-    EXPECT_NEAR(blank["free_area_m2"].get<double>(), 100.0, 1e-4) << "the 10 m blank square (float cells)";
+    EXPECT_NEAR(blank["free_area_m2"].get<double>(), 100.0, 1e-4)
+        << "the 10 m blank square (float cells)";
     EXPECT_FALSE(blank["free_area_bounded"].get<bool>());
 }
 
@@ -107,14 +110,16 @@ TEST_F(MarcoCli, RenderWritesTheImage)
     EXPECT_EQ(img.cols, 900);
     EXPECT_GT(img.rows, 700) << "the map, and the legend's panel below it";
 
-    r = marco("map render " + kOffice + " --out " + tmp("small.png") + " --size 400x300 --resolution 20");
+    r = marco("map render " + kOffice + " --out " + tmp("small.png") +
+              " --size 400x300 --resolution 20");
     ASSERT_EQ(r.code, 0) << r.err;
     img = cv::imread(tmp("small.png"));
     EXPECT_EQ(img.cols, 400);
     EXPECT_GT(img.rows, 300);
 
     EXPECT_EQ(marco("map render " + kOffice + " --out " + tmp("x.png") + " --size big").code, 2);
-    EXPECT_EQ(marco("map render " + kOffice + " --out " + tmp("x.png") + " --resolution -3").code, 2);
+    EXPECT_EQ(marco("map render " + kOffice + " --out " + tmp("x.png") + " --resolution -3").code,
+              2);
     EXPECT_EQ(marco("map render " + kOffice + " --out /nonexistent-dir/x.png").code, 1);
     EXPECT_EQ(marco("map render " + kOffice).code, 2) << "--out is required";
 }
@@ -145,8 +150,10 @@ TEST_F(MarcoCli, ConvertRoundTripsThroughEveryFormat)
 
     const CliRun png = marco("map convert " + kOffice + " --to " + tmp("office.png"));
     ASSERT_EQ(png.code, 0);
-    EXPECT_NE(png.out.find("--image-resolution 10 --image-origin -500,-500"), std::string::npos) << png.out;
-    const nlohmann::json image = info(tmp("office.png") + " --image-resolution 10 --image-origin -500,-500");
+    EXPECT_NE(png.out.find("--image-resolution 10 --image-origin -500,-500"), std::string::npos)
+        << png.out;
+    const nlohmann::json image =
+        info(tmp("office.png") + " --image-resolution 10 --image-origin -500,-500");
     EXPECT_EQ(image["bounds_mm"], gridmap["bounds_mm"]);
     EXPECT_NEAR(image["free_area_m2"].get<double>(), rasterFree, 1e-9);
 
@@ -168,7 +175,8 @@ TEST_F(MarcoCli, ConfigFilesAreGeneratedFromTheDefaults)
             continue;
         }
         const fs::path committed = fs::path(MARCO_CONFIG_DIR) / entry.path().filename();
-        ASSERT_TRUE(fs::exists(committed)) << committed << " is missing: run `marco config write config`";
+        ASSERT_TRUE(fs::exists(committed))
+            << committed << " is missing: run `marco config write config`";
         EXPECT_EQ(slurp(entry.path()), slurp(committed))
             << committed << " drifted from the code's defaults: run `marco config write config`";
     }
@@ -177,24 +185,29 @@ TEST_F(MarcoCli, ConfigFilesAreGeneratedFromTheDefaults)
 TEST_F(MarcoCli, IniValuesAreCheckedAndNamed)
 {
     std::ofstream(dir / "bad.ini") << "[raster]\nmargin_mm = 100\nresolution_mm = fine\n";
-    CliRun r = marco("map render " + kOffice + " --out " + tmp("x.png") + " --config " + tmp("bad.ini"));
+    CliRun r =
+        marco("map render " + kOffice + " --out " + tmp("x.png") + " --config " + tmp("bad.ini"));
     EXPECT_EQ(r.code, 2);
     EXPECT_EQ(r.err, tmp("bad.ini") + ":3: [raster] resolution_mm: 'fine' is not a number\n");
 
     std::ofstream(dir / "typo.ini") << "[raster]\nresolutoin_mm = 20\n";
     r = marco("map check " + kOffice + " --config " + tmp("typo.ini"));
     EXPECT_EQ(r.code, 2);
-    EXPECT_EQ(r.err, tmp("typo.ini") + ":2: [raster] unknown key 'resolutoin_mm'; did you mean 'resolution_mm'?\n");
+    EXPECT_EQ(r.err,
+              tmp("typo.ini") +
+                  ":2: [raster] unknown key 'resolutoin_mm'; did you mean 'resolution_mm'?\n");
 
     std::ofstream(dir / "coarse.ini") << "[raster]\nresolution_mm = 50\nmargin_mm = 0\n";
-    r = marco("map render " + kOffice + " --out " + tmp("c.png") + " --config " + tmp("coarse.ini"));
+    r = marco("map render " + kOffice + " --out " + tmp("c.png") + " --config " +
+              tmp("coarse.ini"));
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(cv::imread(tmp("c.png")).cols, 160);
 }
 
 TEST_F(MarcoCli, HelpUsageAndUnknownCommands)
 {
-    for (const char* sub : {"map info", "map check", "map render", "map convert", "config write", "bench map", "plan"})
+    for (const char* sub : {"map info", "map check", "map render", "map convert", "config write",
+                            "bench map", "plan"})
     {
         const CliRun r = marco(std::string(sub) + " --help");
         EXPECT_EQ(r.code, 0) << sub;
@@ -223,12 +236,15 @@ namespace
 void writeTwoRooms(const fs::path& dir, int door_mm)
 {
     fs::create_directories(dir / "objects");
-    std::ofstream(dir / "objects" / "room.dat") << "room\n001\n4\n(0,0)\n(8150,0)\n(8150,4000)\n(0,4000)\n";
+    std::ofstream(dir / "objects" / "room.dat")
+        << "room\n001\n4\n(0,0)\n(8150,0)\n(8150,4000)\n(0,4000)\n";
     const int low = 2000 - door_mm / 2, high = 2000 + door_mm / 2;
-    std::ofstream(dir / "objects" / "low.dat") << "low\n002\n4\n(0,0)\n(150,0)\n(150," << low << ")\n(0," << low << ")\n";
+    std::ofstream(dir / "objects" / "low.dat")
+        << "low\n002\n4\n(0,0)\n(150,0)\n(150," << low << ")\n(0," << low << ")\n";
     std::ofstream(dir / "objects" / "high.dat")
         << "high\n002\n4\n(0,0)\n(150,0)\n(150," << 4000 - high << ")\n(0," << 4000 - high << ")\n";
-    std::ofstream(dir / "rooms.map") << "3\nroom\nlow 4000 0 0\nhigh 4000 " << high << " 0\n1000 1000 0\n";
+    std::ofstream(dir / "rooms.map")
+        << "3\nroom\nlow 4000 0 0\nhigh 4000 " << high << " 0\n1000 1000 0\n";
 }
 }  // namespace
 
@@ -270,7 +286,9 @@ TEST_F(MarcoCli, PlanWritesJsonAndImage)
     // the same seed gives the same roadmap; another seed another one
     ASSERT_EQ(marco("plan " + kOffice + " --goal 7400,5400 --json " + tmp("again.json")).code, 0);
     EXPECT_EQ(nlohmann::json::parse(slurp(tmp("again.json")))["roadmap"], j["roadmap"]);
-    ASSERT_EQ(marco("plan " + kOffice + " --goal 7400,5400 --seed 9 --json " + tmp("other.json")).code, 0);
+    ASSERT_EQ(
+        marco("plan " + kOffice + " --goal 7400,5400 --seed 9 --json " + tmp("other.json")).code,
+        0);
     EXPECT_NE(nlohmann::json::parse(slurp(tmp("other.json")))["roadmap"], j["roadmap"]);
 }
 
@@ -288,19 +306,26 @@ TEST_F(MarcoCli, PlanExitCodes)
     EXPECT_FALSE(j["found"].get<bool>());
     EXPECT_EQ(j["status"], "no_path");
 
-    EXPECT_EQ(marco("plan " + tmp("wide/rooms.map") + " --goal 100,100").code, 3) << "goal too close to a wall";
+    EXPECT_EQ(marco("plan " + tmp("wide/rooms.map") + " --goal 100,100").code, 3)
+        << "goal too close to a wall";
     EXPECT_EQ(marco("plan " + tmp("wide/rooms.map") + " --goal here").code, 2);
     EXPECT_EQ(marco("plan " + tmp("wide/rooms.map")).code, 2) << "--goal is required";
-    EXPECT_EQ(marco("plan " + kMaps + "/ros/two_rooms.yaml --goal 7000,3000").code, 2) << "no start pose";
-    EXPECT_EQ(marco("plan " + kMaps + "/ros/two_rooms.yaml --start 1500,1500 --goal 7000,3000").code, 0);
+    EXPECT_EQ(marco("plan " + kMaps + "/ros/two_rooms.yaml --goal 7000,3000").code, 2)
+        << "no start pose";
+    EXPECT_EQ(
+        marco("plan " + kMaps + "/ros/two_rooms.yaml --start 1500,1500 --goal 7000,3000").code, 0);
 
     std::ofstream(dir / "bad.ini") << "[roadmap]\nnodes = 1\n";
     r = marco("plan " + kOffice + " --goal 7400,5400 --config " + tmp("bad.ini"));
     EXPECT_EQ(r.code, 2);
-    EXPECT_EQ(r.err, tmp("bad.ini") + ":2: [roadmap] nodes: must be at least 2 (the start and the goal) and at most 1000000\n");
+    EXPECT_EQ(r.err, tmp("bad.ini") +
+                         ":2: [roadmap] nodes: must be at least 2 (the start and the goal) and at "
+                         "most 1000000\n");
 
-    std::ofstream(dir / "backtrack.ini") << "[search]\nmethod = backtracking\nmax_paths = 5\n[smoothing]\nmethod = corner_arcs\n";
-    r = marco("plan " + kOffice + " --goal 7400,5400 --config " + tmp("backtrack.ini") + " --json -");
+    std::ofstream(dir / "backtrack.ini")
+        << "[search]\nmethod = backtracking\nmax_paths = 5\n[smoothing]\nmethod = corner_arcs\n";
+    r = marco("plan " + kOffice + " --goal 7400,5400 --config " + tmp("backtrack.ini") +
+              " --json -");
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_TRUE(nlohmann::json::parse(r.out)["found"].get<bool>());
 }
@@ -331,13 +356,15 @@ TEST_F(MarcoCli, SimServesOneRobotPerPort)
 
 TEST_F(MarcoCli, RecordsASimulatedRunAndReplaysIt)
 {
-    const CliRun rec = marco("record --robot sim:" MARCO_MAPS_DIR "/corridor/corridor.map --out " + tmp("run.rawlog") +
-                             " --duration 5 --velocity 200");
+    const CliRun rec = marco("record --robot sim:" MARCO_MAPS_DIR "/corridor/corridor.map --out " +
+                             tmp("run.rawlog") + " --duration 5 --velocity 200");
     ASSERT_EQ(rec.code, 0) << rec.err;
     EXPECT_NE(rec.out.find("5 s of sim"), std::string::npos) << rec.out;
     const CliRun play = marco("replay " + tmp("run.rawlog") + " --speed 0");
     ASSERT_EQ(play.code, 0) << play.err;
-    EXPECT_NE(play.out.find("mrpt::obs::CObservationOdometry                   51"), std::string::npos) << play.out;
+    EXPECT_NE(play.out.find("mrpt::obs::CObservationOdometry                   51"),
+              std::string::npos)
+        << play.out;
     EXPECT_NE(play.out.find("CObservationRobotPose"), std::string::npos) << play.out;
     EXPECT_EQ(marco("record --robot bogus --out " + tmp("x.rawlog") + " --duration 1").code, 2);
     EXPECT_EQ(marco("record --robot sim --out " + tmp("x.rawlog") + " --duration 0").code, 2);
@@ -371,13 +398,17 @@ TEST_F(MarcoCli, BenchFollowRuns)
 
 TEST_F(MarcoCli, RunsAMissionAndExitsByItsOutcome)
 {
-    const auto mission = [&](const std::string& name, const std::string& extra) {
-        std::ofstream(tmp(name)) << "[mission]\nmap = " << kOffice << "\nstart = 1000 1000 45\ngoals = 7400 5400\n"
-                                 << "speed_mmps = 700\nreport = " << tmp(name + ".json") << "\nimage = " << tmp(name + ".png")
-                                 << "\n" << extra;
+    const auto mission = [&](const std::string& name, const std::string& extra)
+    {
+        std::ofstream(tmp(name)) << "[mission]\nmap = " << kOffice
+                                 << "\nstart = 1000 1000 45\ngoals = 7400 5400\n"
+                                 << "speed_mmps = 700\nreport = " << tmp(name + ".json")
+                                 << "\nimage = " << tmp(name + ".png") << "\n"
+                                 << extra;
         return tmp(name);
     };
-    const CliRun done = marco("run " + mission("done.ini", "rawlog = " + tmp("done.rawlog") + "\n"));
+    const CliRun done =
+        marco("run " + mission("done.ini", "rawlog = " + tmp("done.rawlog") + "\n"));
     EXPECT_EQ(done.code, 0) << done.out << done.err;
     EXPECT_NE(done.out.find("reached 1 goal(s)"), std::string::npos) << done.out;
     const auto report = nlohmann::json::parse(slurp(tmp("done.ini.json")));
@@ -392,9 +423,11 @@ TEST_F(MarcoCli, RunsAMissionAndExitsByItsOutcome)
     EXPECT_NE(late.out.find("not reached in the time limit"), std::string::npos) << late.out;
     EXPECT_FALSE(nlohmann::json::parse(slurp(tmp("late.ini.json")))["reached"].get<bool>());
 
-    const CliRun bad = marco("run " + mission("bad.ini", "[behaviour.avoid_collision]\nturn_gain = 11\n"));
+    const CliRun bad =
+        marco("run " + mission("bad.ini", "[behaviour.avoid_collision]\nturn_gain = 11\n"));
     EXPECT_EQ(bad.code, 2) << bad.out << bad.err;
-    EXPECT_NE(bad.err.find("bad.ini:9: [behaviour.avoid_collision] turn_gain"), std::string::npos) << bad.err;
+    EXPECT_NE(bad.err.find("bad.ini:9: [behaviour.avoid_collision] turn_gain"), std::string::npos)
+        << bad.err;
     EXPECT_NE(bad.err.find("4 to 10"), std::string::npos) << bad.err;
     EXPECT_FALSE(fs::exists(tmp("bad.ini.json"))) << "nothing run, nothing written";
 }
@@ -404,12 +437,13 @@ TEST_F(MarcoCli, RunsAMissionOnARobotOverThePioneerProtocol)
     // marco-sim serves the robot on loopback (and stops by itself); the mission puts it at its
     // start (marco-sim's own is 1000 1000 90) and drives it for 2 s of the robot's clock with
     // constant velocity, measured on its true pose
-    const std::string sim = std::string(MARCO_SIM_BIN) + " --map " + kOffice + " --port 28141 --duration 15 >" +
-                            tmp("sim.txt") + " 2>&1 &";
+    const std::string sim = std::string(MARCO_SIM_BIN) + " --map " + kOffice +
+                            " --port 28141 --duration 15 >" + tmp("sim.txt") + " 2>&1 &";
     ASSERT_EQ(std::system(sim.c_str()), 0);
-    std::ofstream(tmp("tcp.ini")) << "[mission]\nmap = " << kOffice << "\nrobot = tcp://127.0.0.1:28141\n"
-                                  << "start = 1000 1000 0\nbehaviours = constant_velocity\ntime_limit_s = 2\n"
-                                  << "report = " << tmp("tcp.json") << "\n[behaviour.constant_velocity]\nspeed_mmps = 200\n";
+    std::ofstream(tmp("tcp.ini"))
+        << "[mission]\nmap = " << kOffice << "\nrobot = tcp://127.0.0.1:28141\n"
+        << "start = 1000 1000 0\nbehaviours = constant_velocity\ntime_limit_s = 2\n"
+        << "report = " << tmp("tcp.json") << "\n[behaviour.constant_velocity]\nspeed_mmps = 200\n";
     const CliRun r = marco("run " + tmp("tcp.ini"));
     ASSERT_EQ(r.code, 0) << r.out << r.err;
     EXPECT_NE(r.out.find("connected to MARCO"), std::string::npos) << r.out;
@@ -425,9 +459,13 @@ TEST_F(MarcoCli, RunsAMissionOnARobotOverThePioneerProtocol)
 
 TEST_F(MarcoCli, RunsAMissionOnARecordingUntilItEnds)
 {
-    ASSERT_EQ(marco("record --robot sim:" + kOffice + " --out " + tmp("r.rawlog") + " --duration 3 --velocity 200").code, 0);
-    std::ofstream(tmp("replay.ini")) << "[mission]\nmap = " << kOffice << "\nrobot = rawlog:" << tmp("r.rawlog")
-                                     << "\nbehaviours = keep_off\ntime_limit_s = 60\n";
+    ASSERT_EQ(marco("record --robot sim:" + kOffice + " --out " + tmp("r.rawlog") +
+                    " --duration 3 --velocity 200")
+                  .code,
+              0);
+    std::ofstream(tmp("replay.ini"))
+        << "[mission]\nmap = " << kOffice << "\nrobot = rawlog:" << tmp("r.rawlog")
+        << "\nbehaviours = keep_off\ntime_limit_s = 60\n";
     const CliRun r = marco("run " + tmp("replay.ini"));
     EXPECT_EQ(r.code, 0) << r.out << r.err;
     EXPECT_NE(r.out.find("the rawlog ended at 2.9 s"), std::string::npos) << r.out;
@@ -442,16 +480,20 @@ TEST_F(MarcoCli, AnInstalledSimulatorFindsTheMapsOfItsPrefix)
     fs::create_directories(prefix / "bin");
     fs::create_directories(prefix / "share" / "marco" / "maps");
     fs::copy_file(MARCO_SIM_BIN, prefix / "bin" / "marco-sim");
-    fs::copy(fs::path(kMaps) / "office", prefix / "share" / "marco" / "maps" / "office", fs::copy_options::recursive);
+    fs::copy(fs::path(kMaps) / "office", prefix / "share" / "marco" / "maps" / "office",
+             fs::copy_options::recursive);
     const std::string args = " --port 28151 --speed 100 --duration 0.05";
     CliRun r = run((prefix / "bin" / "marco-sim").string(), args);
     EXPECT_EQ(r.code, 0) << r.err;
-    const std::string installed = (prefix / "share" / "marco" / "maps" / "office" / "office.map").string();
+    const std::string installed =
+        (prefix / "share" / "marco" / "maps" / "office" / "office.map").string();
     EXPECT_NE(r.out.find("simulating " + installed), std::string::npos) << r.out;
     r = run((prefix / "bin" / "marco-sim").string(), "--help");
     EXPECT_NE(r.out.find("(default: the bundled office,"), std::string::npos) << r.out;
     // built: the source tree's map
     r = marcoSim(args);
     EXPECT_EQ(r.code, 0) << r.err;
-    EXPECT_NE(r.out.find("simulating " + fs::path(kOffice).lexically_normal().string()), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("simulating " + fs::path(kOffice).lexically_normal().string()),
+              std::string::npos)
+        << r.out;
 }

@@ -10,19 +10,19 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
 #include <atomic>
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <poll.h>
 #include <random>
 #include <sstream>
 #include <string>
-#include <sys/socket.h>
 #include <thread>
-#include <unistd.h>
 
 namespace fs = std::filesystem;
 using namespace marco::clitest;
@@ -30,7 +30,10 @@ using namespace marco::clitest;
 namespace
 {
 
-int connectTo(unsigned short port) { return marco::testsupport::connectToLoopback(port); }
+int connectTo(unsigned short port)
+{
+    return marco::testsupport::connectToLoopback(port);
+}
 
 class PioneerCli : public CliTest
 {
@@ -49,9 +52,9 @@ protected:
     /** marco-sim in the background on `port`, for at most 60 s of its own. */
     void startSim(unsigned short port, const std::string& extra = "")
     {
-        const std::string cmd = "sh -c 'echo $$ >" + tmp("sim.pid") + "; exec " + MARCO_SIM_BIN + " --map " + kOffice +
-                                " --port " + std::to_string(port) + " --duration 60 " + extra + "' >" + tmp("sim.txt") +
-                                " 2>&1 &";
+        const std::string cmd = "sh -c 'echo $$ >" + tmp("sim.pid") + "; exec " + MARCO_SIM_BIN +
+                                " --map " + kOffice + " --port " + std::to_string(port) +
+                                " --duration 60 " + extra + "' >" + tmp("sim.txt") + " 2>&1 &";
         ASSERT_EQ(std::system(cmd.c_str()), 0);
         for (int k = 0; k < 500 && simPid <= 0; ++k)
         {
@@ -61,12 +64,15 @@ protected:
         ASSERT_GT(simPid, 0);
     }
     /** `marco run` of a mission whose [mission] section has these lines. */
-    int runMission(const std::string& name, unsigned short port, const std::string& lines, std::string* out = nullptr)
+    int runMission(const std::string& name, unsigned short port, const std::string& lines,
+                   std::string* out = nullptr)
     {
-        std::ofstream(tmp(name + ".ini")) << "[mission]\nmap = " << kOffice << "\nrobot = tcp://127.0.0.1:" << port
-                                          << "\nreport = " << tmp(name + ".json") << "\n"
-                                          << lines;
-        const std::string cmd = std::string(MARCO_BIN) + " run " + tmp(name + ".ini") + " >" + tmp(name + ".out") + " 2>&1";
+        std::ofstream(tmp(name + ".ini"))
+            << "[mission]\nmap = " << kOffice << "\nrobot = tcp://127.0.0.1:" << port
+            << "\nreport = " << tmp(name + ".json") << "\n"
+            << lines;
+        const std::string cmd = std::string(MARCO_BIN) + " run " + tmp(name + ".ini") + " >" +
+                                tmp(name + ".out") + " 2>&1";
         const int status = std::system(cmd.c_str());
         if (out)
         {
@@ -74,7 +80,10 @@ protected:
         }
         return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
     }
-    nlohmann::json report(const std::string& name) const { return nlohmann::json::parse(slurp(tmp(name + ".json"))); }
+    nlohmann::json report(const std::string& name) const
+    {
+        return nlohmann::json::parse(slurp(tmp(name + ".json")));
+    }
 };
 
 const std::string kDriveTwoSeconds =
@@ -89,8 +98,9 @@ TEST_F(PioneerCli, AMissionPlacedAtAStartFacingAnotherWayCompletesWithoutContact
 {
     startSim(28142);
     std::string out;
-    const int code = runMission("placed", 28142,
-                                "start = 3500 3000 0\ngoals = 3500 4000\nspeed_mmps = 300\ntime_limit_s = 60\n", &out);
+    const int code = runMission(
+        "placed", 28142,
+        "start = 3500 3000 0\ngoals = 3500 4000\nspeed_mmps = 300\ntime_limit_s = 60\n", &out);
     ASSERT_EQ(code, 0) << out << slurp(tmp("sim.txt"));
     const auto r = report("placed");
     EXPECT_TRUE(r["reached"].get<bool>()) << out;
@@ -107,8 +117,10 @@ TEST_F(PioneerCli, ARobotThatIsNoSimulatorIsMeasuredOnItsOdometryAndTheReportSay
 {
     startSim(28143, "--as-robot");
     std::string out;
-    ASSERT_EQ(runMission("robot", 28143, kDriveTwoSeconds, &out), 0) << out << slurp(tmp("sim.txt"));
-    EXPECT_NE(out.find("the robot is not a simulator: poses and measures are its odometry"), std::string::npos)
+    ASSERT_EQ(runMission("robot", 28143, kDriveTwoSeconds, &out), 0)
+        << out << slurp(tmp("sim.txt"));
+    EXPECT_NE(out.find("the robot is not a simulator: poses and measures are its odometry"),
+              std::string::npos)
         << out;
     const auto r = report("robot");
     EXPECT_EQ(r["poses"], "odometry");
@@ -132,32 +144,37 @@ TEST_F(PioneerCli, AClientFloodingGarbageDoesNotKeepTheNextFromItsMission)
     std::atomic<bool> dropped{false};
     timeval wake{0, 200000};  // a blocked send gives up now and then (the loop is bounded)
     ::setsockopt(fd, SOL_SOCKET, SO_SNDTIMEO, &wake, sizeof wake);
-    std::thread flood([&] {
-        std::mt19937 rng(5);
-        std::vector<std::uint8_t> chunk(4096);
-        for (int k = 0; k < 2000; ++k)
+    std::thread flood(
+        [&]
         {
-            for (auto& b : chunk)
+            std::mt19937 rng(5);
+            std::vector<std::uint8_t> chunk(4096);
+            for (int k = 0; k < 2000; ++k)
             {
-                b = static_cast<std::uint8_t>(rng());
+                for (auto& b : chunk)
+                {
+                    b = static_cast<std::uint8_t>(rng());
+                }
+                if (::send(fd, chunk.data(), chunk.size(), MSG_NOSIGNAL) < 0 && errno != EAGAIN &&
+                    errno != EINTR)
+                {
+                    dropped = true;
+                    return;
+                }
             }
-            if (::send(fd, chunk.data(), chunk.size(), MSG_NOSIGNAL) < 0 && errno != EAGAIN && errno != EINTR)
-            {
-                dropped = true;
-                return;
-            }
-        }
-    });
+        });
     std::string out;
     const int code = runMission("after_flood", 28144, kDriveTwoSeconds, &out);
     flood.join();
     ::close(fd);
     ASSERT_EQ(code, 0) << out << slurp(tmp("sim.txt"));
     EXPECT_TRUE(dropped) << "marco-sim closed the flooder's connection";
-    EXPECT_NE(slurp(tmp("sim.txt")).find("client dropped"), std::string::npos) << slurp(tmp("sim.txt"));
+    EXPECT_NE(slurp(tmp("sim.txt")).find("client dropped"), std::string::npos)
+        << slurp(tmp("sim.txt"));
     const auto r = report("after_flood");
     EXPECT_EQ(r["poses"], "ground_truth");
-    EXPECT_GT(r["final_pose"][0].get<double>(), 1150) << "it drove: 200 mm/s for 2 s from x = 1000 mm";
+    EXPECT_GT(r["final_pose"][0].get<double>(), 1150)
+        << "it drove: 200 mm/s for 2 s from x = 1000 mm";
 }
 
 TEST_F(PioneerCli, AStartTheSimulatedRobotDoesNotFitAtIsBadInputNamingTheKey)
@@ -165,7 +182,8 @@ TEST_F(PioneerCli, AStartTheSimulatedRobotDoesNotFitAtIsBadInputNamingTheKey)
     startSim(28145);
     std::string out;
     // (inside the cabinet at 750..1200, 3400..4200)
-    EXPECT_EQ(runMission("inside", 28145, "start = 1000 3800 0\ngoals = 2000 2000\n", &out), 2) << out;
+    EXPECT_EQ(runMission("inside", 28145, "start = 1000 3800 0\ngoals = 2000 2000\n", &out), 2)
+        << out;
     EXPECT_NE(out.find("inside.ini:5: [mission] start: the simulator"), std::string::npos) << out;
     EXPECT_FALSE(fs::exists(tmp("inside.json"))) << "nothing run, nothing written";
 }

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Baselines.h"
 
-#include <chrono>
-#include <deque>
 #include <mrpt/nav/planners/PlannerSimple2D.h>
 #include <mrpt/poses/CPose2D.h>
+#include <chrono>
+#include <deque>
 
 namespace marco::cli::bench
 {
@@ -19,8 +19,8 @@ BaselineResult mrptSimple2D(const mrpt::maps::COccupancyGridMap2D& grid,
     std::deque<mrpt::math::TPoint2D> path;
     bool notFound = true;
     const auto t0 = std::chrono::steady_clock::now();
-    p.computePath(grid, mrpt::poses::CPose2D(start.x, start.y, 0), mrpt::poses::CPose2D(goal.x, goal.y, 0),
-                  path, notFound);
+    p.computePath(grid, mrpt::poses::CPose2D(start.x, start.y, 0),
+                  mrpt::poses::CPose2D(goal.x, goal.y, 0), path, notFound);
     BaselineResult r;
     r.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     r.found = !notFound && !path.empty();

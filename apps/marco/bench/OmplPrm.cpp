@@ -2,13 +2,13 @@
 // The only translation unit that includes OMPL.
 #include "Baselines.h"
 
-#include <chrono>
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/geometric/planners/prm/PRM.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
+#include <chrono>
 
 namespace marco::cli::bench
 {
@@ -101,9 +101,12 @@ BaselineResult omplPrm(const planner::CollisionMap& map, const mrpt::math::TPoin
     BaselineResult r;
     const auto t0 = std::chrono::steady_clock::now();
     const auto deadline = t0 + std::chrono::duration<double>(time_limit_s);
-    const ob::PlannerTerminationCondition ptc([&] {
-        return (samples > 0 && prm->milestoneCount() >= samples) || std::chrono::steady_clock::now() > deadline;
-    });
+    const ob::PlannerTerminationCondition ptc(
+        [&]
+        {
+            return (samples > 0 && prm->milestoneCount() >= samples) ||
+                   std::chrono::steady_clock::now() > deadline;
+        });
     const ob::PlannerStatus status = ss.solve(ptc);
     r.found = status == ob::PlannerStatus::EXACT_SOLUTION;
     if (r.found)

@@ -37,13 +37,15 @@ std::string stateName(ActivityState s)
 
 void ActivityParams::validate() const
 {
-    core::requireParam(instruction_limit >= kMinInstructions && instruction_limit <= kMaxInstructions,
-                       "instruction_limit",
-                       std::to_string(instruction_limit) + " is outside " + std::to_string(kMinInstructions) +
-                           " to " + std::to_string(kMaxInstructions));
-    core::requireParam(memory_limit_mb >= kMinMemoryMb && memory_limit_mb <= kMaxMemoryMb, "memory_limit_mb",
-                       core::formatNumber(memory_limit_mb) + " MB is outside " + core::formatNumber(kMinMemoryMb) +
-                           " to " + core::formatNumber(kMaxMemoryMb) + " MB");
+    core::requireParam(
+        instruction_limit >= kMinInstructions && instruction_limit <= kMaxInstructions,
+        "instruction_limit",
+        std::to_string(instruction_limit) + " is outside " + std::to_string(kMinInstructions) +
+            " to " + std::to_string(kMaxInstructions));
+    core::requireParam(
+        memory_limit_mb >= kMinMemoryMb && memory_limit_mb <= kMaxMemoryMb, "memory_limit_mb",
+        core::formatNumber(memory_limit_mb) + " MB is outside " + core::formatNumber(kMinMemoryMb) +
+            " to " + core::formatNumber(kMaxMemoryMb) + " MB");
 }
 
 /** One activity: its Lua state and the limits every thread of that state shares (each
@@ -59,13 +61,13 @@ struct Script
     double wakeAt{0};
     std::string error;
 
-    int hookEvery{1000};        //!< instructions between two calls of the count hook
-    std::int64_t budget{0};     //!< instructions left in this step
-    std::size_t bytes{0};       //!< what the state holds
-    std::size_t maxBytes{0};    //!< the memory limit
-    bool stopped{false};        //!< a limit was hit: every thread raises from now on
-    bool needsWhere{false};     //!< stopReason still lacks its file:line (the allocator has none)
-    std::string stopReason;     //!< file:line: which limit
+    int hookEvery{1000};      //!< instructions between two calls of the count hook
+    std::int64_t budget{0};   //!< instructions left in this step
+    std::size_t bytes{0};     //!< what the state holds
+    std::size_t maxBytes{0};  //!< the memory limit
+    bool stopped{false};      //!< a limit was hit: every thread raises from now on
+    bool needsWhere{false};   //!< stopReason still lacks its file:line (the allocator has none)
+    std::string stopReason;   //!< file:line: which limit
     struct Refusal
     {
         const void* ptr{nullptr};
@@ -108,10 +110,14 @@ struct Activities::Impl
 
 namespace
 {
-const char* const kFinalizers = "marco.finalizers";  //!< registry: object -> its sentinel (weak keys)
-const char* const kSentinel = "marco.sentinel";      //!< registry: the sentinels' metatable
+const char* const kFinalizers =
+    "marco.finalizers";                          //!< registry: object -> its sentinel (weak keys)
+const char* const kSentinel = "marco.sentinel";  //!< registry: the sentinels' metatable
 
-Script& scriptOf(lua_State* L) { return **static_cast<Script**>(lua_getextraspace(L)); }
+Script& scriptOf(lua_State* L)
+{
+    return **static_cast<Script**>(lua_getextraspace(L));
+}
 
 /** "file:line: " of the innermost Lua function on T's stack (a coroutine an error ended keeps
  *  its stack), or "" when there is none. */
@@ -228,7 +234,10 @@ std::int64_t patternStepsLeft(lua_State* L)
     const Script& s = scriptOf(L);
     return s.stopped ? 0 : std::max<std::int64_t>(s.budget, 0);
 }
-void chargePatternSteps(lua_State* L, std::uint64_t steps) { charge(L, steps); }
+void chargePatternSteps(lua_State* L, std::uint64_t steps)
+{
+    charge(L, steps);
+}
 const PatternBudget kPatternBudget{patternStepsLeft, chargePatternSteps};
 
 /** Bytes allocated charged as one instruction: work done in C or by the `..` operator that
@@ -265,7 +274,7 @@ void* allocate(void* ud, void* ptr, std::size_t osize, std::size_t nsize)
         stopActivity(s, nullptr, memoryMessage(s));
     }
     void* p = nsize - old <= s.maxBytes - std::min(s.bytes, s.maxBytes) ? std::realloc(ptr, nsize)
-                                                                         : nullptr;
+                                                                        : nullptr;
     if (p)
     {
         s.bytes += nsize - old;
@@ -315,7 +324,9 @@ double finiteArg(lua_State* L, int i, const char* function)
     if (!std::isfinite(v))
     {
         luaL_error(L, "%s: argument %d is %s, not a finite number", function, i,
-                   std::isnan(v) ? "nan" : v > 0 ? "inf" : "-inf");
+                   std::isnan(v) ? "nan"
+                   : v > 0       ? "inf"
+                                 : "-inf");
     }
     return v;
 }
@@ -371,7 +382,10 @@ int luaPrint(lua_State* L)
     return 0;
 }
 
-robot::Robot& robotOf(lua_State* L) { return scriptOf(L).owner->robot; }
+robot::Robot& robotOf(lua_State* L)
+{
+    return scriptOf(L).owner->robot;
+}
 
 int luaVelocity(lua_State* L)
 {
@@ -485,7 +499,10 @@ int luaAdded(lua_State* L)
     return lua_error(L);
 }
 
-int finishWrapped(lua_State* L, int, lua_KContext) { return lua_gettop(L); }
+int finishWrapped(lua_State* L, int, lua_KContext)
+{
+    return lua_gettop(L);
+}
 
 /** Calls upvalue 1 (the library's function this one wraps) with the arguments; a yield
  *  inside passes through. */
@@ -711,8 +728,8 @@ int luaTableRemove(lua_State* L)
     lua_Integer pos = luaL_optinteger(L, 2, size);
     if (pos != size)
     {
-        luaL_argcheck(L, static_cast<lua_Unsigned>(pos) - 1u <= static_cast<lua_Unsigned>(size),
-                      2, "position out of bounds");
+        luaL_argcheck(L, static_cast<lua_Unsigned>(pos) - 1u <= static_cast<lua_Unsigned>(size), 2,
+                      "position out of bounds");
     }
     lua_geti(L, 1, pos);  // the result
     if (pos < size)
@@ -790,7 +807,7 @@ int luaSetMetatable(lua_State* L)
 int sentinelGc(lua_State* L)
 {
     Script& s = scriptOf(L);
-    lua_getiuservalue(L, 1, 1);  // 2: the object
+    lua_getiuservalue(L, 1, 1);                       // 2: the object
     lua_getfield(L, LUA_REGISTRYINDEX, kFinalizers);  // 3
     lua_pushvalue(L, 2);
     lua_pushnil(L);
@@ -823,10 +840,12 @@ int sentinelGc(lua_State* L)
 
 void openLibraries(lua_State* L, const ActivityParams& p)
 {
-    const std::pair<const char*, lua_CFunction> libs[] = {
-        {"_G", luaopen_base},           {LUA_COLIBNAME, luaopen_coroutine},
-        {LUA_TABLIBNAME, luaopen_table}, {LUA_STRLIBNAME, luaopen_string},
-        {LUA_MATHLIBNAME, luaopen_math}, {LUA_UTF8LIBNAME, luaopen_utf8}};
+    const std::pair<const char*, lua_CFunction> libs[] = {{"_G", luaopen_base},
+                                                          {LUA_COLIBNAME, luaopen_coroutine},
+                                                          {LUA_TABLIBNAME, luaopen_table},
+                                                          {LUA_STRLIBNAME, luaopen_string},
+                                                          {LUA_MATHLIBNAME, luaopen_math},
+                                                          {LUA_UTF8LIBNAME, luaopen_utf8}};
     for (const auto& [name, open] : libs)
     {
         luaL_requiref(L, name, open, 1);
@@ -907,11 +926,12 @@ int setUp(lua_State* L)
     openLibraries(L, m.params);
     lua_register(L, "wait", luaWait);
     lua_register(L, "print", luaPrint);
-    const luaL_Reg robotFns[] = {
-        {"velocity", luaVelocity}, {"turn", luaTurn},   {"heading", luaHeading},
-        {"delta_heading", luaDeltaHeading},            {"move", luaMove},
-        {"stop", luaStop},         {"pose", luaPose},   {"time", luaTime},
-        {"sonar", luaSonar},       {"bumped", luaBumped}, {nullptr, nullptr}};
+    const luaL_Reg robotFns[] = {{"velocity", luaVelocity}, {"turn", luaTurn},
+                                 {"heading", luaHeading},   {"delta_heading", luaDeltaHeading},
+                                 {"move", luaMove},         {"stop", luaStop},
+                                 {"pose", luaPose},         {"time", luaTime},
+                                 {"sonar", luaSonar},       {"bumped", luaBumped},
+                                 {nullptr, nullptr}};
     luaL_newlib(L, robotFns);
     lua_setglobal(L, "robot");
     for (std::size_t k = 0; k < m.functions.size(); ++k)
@@ -970,8 +990,7 @@ std::string errorOf(Script& s, int status)
     {
         return where(s.co) + "not enough memory";
     }
-    return where(s.co) + "an error whose value is a " + luaL_typename(s.co, -1) +
-           ", not a message";
+    return where(s.co) + "an error whose value is a " + luaL_typename(s.co, -1) + ", not a message";
 }
 }  // namespace
 
@@ -991,8 +1010,7 @@ Activities::~Activities()
     }
 }
 
-void Activities::addFunction(const std::string& table, const std::string& name,
-                             ScriptFunction fn)
+void Activities::addFunction(const std::string& table, const std::string& name, ScriptFunction fn)
 {
     m->functions.push_back({table, name, table + "." + name, std::move(fn)});
 }
@@ -1054,7 +1072,8 @@ std::string Activities::load(const std::string& path)
     lua_xmove(s->L, s->co, 1);  // the chunk onto the coroutine
     // a unique name: the file's stem
     std::string name = std::filesystem::path(path).stem().string();
-    const auto taken = [&](const std::string& n) {
+    const auto taken = [&](const std::string& n)
+    {
         for (const auto& o : m->scripts)
         {
             if (o->name == n)
@@ -1092,7 +1111,8 @@ void Activities::step(double now)
             s->state = ActivityState::Running;
         }
         s->budget = m->params.instruction_limit;
-        lua_sethook(s->co, countHook, LUA_MASKCOUNT, s->hookEvery);  // (the allocator may have armed it)
+        lua_sethook(s->co, countHook, LUA_MASKCOUNT,
+                    s->hookEvery);  // (the allocator may have armed it)
         int results = 0;
         const int status = lua_resume(s->co, s->L, 0, &results);
         settleMemory(*s);
@@ -1176,8 +1196,8 @@ std::vector<Activities::Info> Activities::list() const
     std::vector<Info> out;
     for (const auto& s : m->scripts)
     {
-        out.push_back({s->name, s->path, s->paused ? ActivityState::Paused : s->state, s->error,
-                       s->bytes});
+        out.push_back(
+            {s->name, s->path, s->paused ? ActivityState::Paused : s->state, s->error, s->bytes});
     }
     return out;
 }

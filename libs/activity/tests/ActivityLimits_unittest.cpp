@@ -87,9 +87,10 @@ struct Rig
         activities.load(path);
         // a ticker file of each test's own: ctest runs this binary's tests side by side
         const std::string ticker = activities.load(script(
-            "ticker_" + std::to_string(std::hash<std::string>{}(
-                            ::testing::UnitTest::GetInstance()->current_test_info()->name()) %
-                        100000),
+            "ticker_" + std::to_string(
+                            std::hash<std::string>{}(
+                                ::testing::UnitTest::GetInstance()->current_test_info()->name()) %
+                            100000),
             "local n = 0\nwhile true do n = n + 1 print('tick', n) wait(1) end\n"));
         for (int k = 0; k < steps; ++k)
         {
@@ -124,25 +125,27 @@ TEST(ActivityLimits, PcallCannotSwallowTheInstructionLimit)
                     "end\n"
                     "while true do pcall(deep, 50) end\n",
                     2, kInstructions);
-    r.expectStopped("xpcall_handler",
-                    "while true do\n"
-                    "  xpcall(function() while true do end end, function(e) while true do end end)\n"
-                    "end\n",
-                    2, kInstructions);
+    r.expectStopped(
+        "xpcall_handler",
+        "while true do\n"
+        "  xpcall(function() while true do end end, function(e) while true do end end)\n"
+        "end\n",
+        2, kInstructions);
     r.expectStopped("error_rethrown",
                     "while true do\n"
                     "  local ok, e = pcall(function() while true do end end)\n"
                     "  pcall(error, e)\n"
                     "end\n",
                     2, kInstructions);
-    r.expectStopped("close_handler",
-                    "while true do\n"
-                    "  pcall(function()\n"
-                    "    local x <close> = setmetatable({}, {__close = function() while true do end end})\n"
-                    "    while true do end\n"
-                    "  end)\n"
-                    "end\n",
-                    4, kInstructions);
+    r.expectStopped(
+        "close_handler",
+        "while true do\n"
+        "  pcall(function()\n"
+        "    local x <close> = setmetatable({}, {__close = function() while true do end end})\n"
+        "    while true do end\n"
+        "  end)\n"
+        "end\n",
+        4, kInstructions);
 }
 
 TEST(ActivityLimits, EveryCoroutineOfAnActivityChargesTheSameBudget)
@@ -171,10 +174,12 @@ TEST(ActivityLimits, EveryCoroutineOfAnActivityChargesTheSameBudget)
     // coroutines each too short for the count hook still pay: the work done stays within the
     // limit (4 instructions an iteration at least)
     double done = 0;
-    r.activities.addFunction("probe", "done", [&](const std::vector<double>& a) {
-        done = a.at(0);
-        return std::vector<double>{};
-    });
+    r.activities.addFunction("probe", "done",
+                             [&](const std::vector<double>& a)
+                             {
+                                 done = a.at(0);
+                                 return std::vector<double>{};
+                             });
     r.expectStopped("short_lived",
                     "local n = 0\n"
                     "while true do\n"
@@ -195,12 +200,14 @@ TEST(ActivityLimits, FinalizersRunUnderTheLimitDuringAStepAndAtClose)
                     "print('went on')\n",
                     1, kInstructions);
     EXPECT_FALSE(r.logged("went on")) << "the activity stopped in its finalizer";
-    r.expectStopped("gc_in_pcall",
-                    "local mt = {__gc = function() while true do end end}\n"
-                    "while true do pcall(function() setmetatable({}, mt) collectgarbage() end) end\n",
-                    1, kInstructions);
+    r.expectStopped(
+        "gc_in_pcall",
+        "local mt = {__gc = function() while true do end end}\n"
+        "while true do pcall(function() setmetatable({}, mt) collectgarbage() end) end\n",
+        1, kInstructions);
     // at close: remove(), closeAll() and the destructor each return, the limit logged
-    const std::string held = "keep = setmetatable({}, {__gc = function() while true do end end})\nwait(1)\n";
+    const std::string held =
+        "keep = setmetatable({}, {__gc = function() while true do end end})\nwait(1)\n";
     const std::string a = r.activities.load(script("gc_at_remove", held));
     const std::string b = r.activities.load(script("gc_at_close", held));
     r.activities.step(10);
@@ -220,8 +227,9 @@ TEST(ActivityLimits, FinalizersRunUnderTheLimitDuringAStepAndAtClose)
     }  // (returns)
     // a finalizer making finalizable objects ends too
     Rig chain;
-    chain.activities.load(script("chain", "local function again() setmetatable({}, {__gc = again}) end\n"
-                                          "again()\nwhile true do collectgarbage() wait(1) end\n"));
+    chain.activities.load(script("chain",
+                                 "local function again() setmetatable({}, {__gc = again}) end\n"
+                                 "again()\nwhile true do collectgarbage() wait(1) end\n"));
     for (int k = 0; k < 5; ++k)
     {
         chain.activities.step(k);
@@ -267,8 +275,8 @@ TEST(ActivityLimits, MemoryIsCappedPerActivity)
     p.instruction_limit = 1000000000;  // memory runs out first
     Rig r(p);
     r.expectStopped("huge_string", "local s = string.rep('x', 2^30)\n", 1, kMemory);
-    r.expectStopped("huge_string_in_pcall", "while true do\n  pcall(string.rep, 'x', 2^30)\nend\n", 2,
-                    kMemory);
+    r.expectStopped("huge_string_in_pcall", "while true do\n  pcall(string.rep, 'x', 2^30)\nend\n",
+                    2, kMemory);
     r.expectStopped("doubling", "local s = 'x'\nwhile true do s = s .. s end\n", 2, kMemory);
     r.expectStopped("table_growth", "local t, i = {}, 0\nwhile true do i = i + 1 t[i] = i end\n", 2,
                     kMemory);
@@ -295,21 +303,26 @@ TEST(ActivityLimits, MemoryIsCappedPerActivity)
 TEST(ActivityLimits, TheDefaultLimitsAreOneMillionInstructionsAnd64MB)
 {
     Rig r(ActivityParams{});
-    r.expectStopped("default_memory", "local t = {}\nfor i = 1, 100 do t[i] = string.rep('x', 1 << 20) .. i end\n",
-                    2, "memory limit of 64 MB exceeded");
+    r.expectStopped("default_memory",
+                    "local t = {}\nfor i = 1, 100 do t[i] = string.rep('x', 1 << 20) .. i end\n", 2,
+                    "memory limit of 64 MB exceeded");
     r.expectStopped("default_instructions", "while true do end\n", 1,
                     "instruction limit of 1000000 per step exceeded");
-    EXPECT_THROW(Activities(r.robot, {}, [] {
-                     ActivityParams p;
-                     p.memory_limit_mb = std::nan("");
-                     return p;
-                 }()),
+    EXPECT_THROW(Activities(r.robot, {},
+                            []
+                            {
+                                ActivityParams p;
+                                p.memory_limit_mb = std::nan("");
+                                return p;
+                            }()),
                  core::ParamError);
-    EXPECT_THROW(Activities(r.robot, {}, [] {
-                     ActivityParams p;
-                     p.instruction_limit = 10;
-                     return p;
-                 }()),
+    EXPECT_THROW(Activities(r.robot, {},
+                            []
+                            {
+                                ActivityParams p;
+                                p.instruction_limit = 10;
+                                return p;
+                            }()),
                  core::ParamError);
 }
 
@@ -329,31 +342,35 @@ TEST(ActivityLimits, ErrorObjectsThatAreNotMessagesEndTheActivity)
 TEST(ActivityLimits, LibraryLoopsThatRunInCAreBoundedToo)
 {
     Rig r;
-    r.activities.load(script("empty_rep", "print(#string.rep('', math.maxinteger), #('')"
-                                          ":rep(math.maxinteger, ''), string.rep('ab', 3, ','))\n"));
+    r.activities.load(script("empty_rep",
+                             "print(#string.rep('', math.maxinteger), #('')"
+                             ":rep(math.maxinteger, ''), string.rep('ab', 3, ','))\n"));
     r.activities.step(0);
     EXPECT_TRUE(r.logged("empty_rep: 0\t0\tab,ab,ab")) << "at once";
     r.expectStopped("move", "table.move({}, 1, math.maxinteger - 1, 2)\n", 1, kInstructions);
-    r.expectStopped("insert_len",
-                    "local t = setmetatable({}, {__len = function() return math.maxinteger - 1 end})\n"
-                    "table.insert(t, 1, 'x')\n",
-                    2, kInstructions);
-    r.expectStopped("remove_len",
-                    "local t = setmetatable({}, {__len = function() return math.maxinteger - 1 end})\n"
-                    "table.remove(t, 1)\n",
-                    2, kInstructions);
+    r.expectStopped(
+        "insert_len",
+        "local t = setmetatable({}, {__len = function() return math.maxinteger - 1 end})\n"
+        "table.insert(t, 1, 'x')\n",
+        2, kInstructions);
+    r.expectStopped(
+        "remove_len",
+        "local t = setmetatable({}, {__len = function() return math.maxinteger - 1 end})\n"
+        "table.remove(t, 1)\n",
+        2, kInstructions);
     r.expectStopped("sort", "local t = {}\nfor i = 1, 20000 do t[i] = -i end\ntable.sort(t)\n", 3,
                     kInstructions);
     // and they still do what the manual says
-    r.activities.load(script("lists",
-                             "local t = {1, 2, 3}\n"
-                             "table.insert(t, 4) table.insert(t, 1, 0) table.insert(t, 3, 1.5)\n"
-                             "print(table.concat(t, ' '), table.remove(t), table.remove(t, 1), "
-                             "table.concat(t, ' '))\n"
-                             "print(pcall(table.insert, t, 9, 1))\nprint(pcall(table.insert, t))\n"
-                             "print(table.remove({}), #table.move({1, 2, 3}, 1, 3, 2), table.remove({}, 0))\n"
-                             "local s = {3, 1, 2} table.sort(s) table.sort(s, function(a, b) return a > b end)\n"
-                             "print(table.concat(s, ' '))\n"));
+    r.activities.load(
+        script("lists",
+               "local t = {1, 2, 3}\n"
+               "table.insert(t, 4) table.insert(t, 1, 0) table.insert(t, 3, 1.5)\n"
+               "print(table.concat(t, ' '), table.remove(t), table.remove(t, 1), "
+               "table.concat(t, ' '))\n"
+               "print(pcall(table.insert, t, 9, 1))\nprint(pcall(table.insert, t))\n"
+               "print(table.remove({}), #table.move({1, 2, 3}, 1, 3, 2), table.remove({}, 0))\n"
+               "local s = {3, 1, 2} table.sort(s) table.sort(s, function(a, b) return a > b end)\n"
+               "print(table.concat(s, ' '))\n"));
     r.activities.step(1);
     EXPECT_EQ(r.info("lists").state, ActivityState::Finished) << r.info("lists").error;
     EXPECT_TRUE(r.logged("lists: 0 1 1.5 2 3 4\t4\t0\t1 1.5 2 3"));
@@ -373,8 +390,8 @@ TEST(ActivityLimits, PatternMatchingIsChargedToTheBudget)
     r.expectStopped("balanced", "local s = string.rep('(', 100000)\nprint(s:find('%b()'))\n", 2,
                     kInstructions);
     r.expectStopped("gsub_backtracking",
-                    "local s = string.rep('a', 3000)\nprint(s:gsub('(.-)(.-)(.-)b', '%3%2%1'))\n", 2,
-                    kInstructions);
+                    "local s = string.rep('a', 3000)\nprint(s:gsub('(.-)(.-)(.-)b', '%3%2%1'))\n",
+                    2, kInstructions);
     r.expectStopped("gmatch_backtracking",
                     "for m in string.rep('a', 3000):gmatch('.-.-.-.-b') do end\n", 1,
                     kInstructions);
@@ -402,15 +419,16 @@ TEST(ActivityLimits, PatternMatchingIsChargedToTheBudget)
 TEST(ActivityLimits, OrdinaryPatternMatchingFitsInTheDefaultStep)
 {
     Rig r(ActivityParams{});
-    r.activities.load(script("parsing",
-                             "local line = {}\n"
-                             "for i = 1, 200 do line[i] = 'key' .. i .. ' = ' .. i * 3 end\n"
-                             "local text = table.concat(line, '\\n')\n"
-                             "local sum, n = 0, 0\n"
-                             "for k, v in text:gmatch('(%w+)%s*=%s*(%d+)') do sum = sum + tonumber(v) n = n + 1 end\n"
-                             "local upper, count = text:gsub('%f[%w]%l+', string.upper)\n"
-                             "print(n, sum, count, upper:sub(1, 10), text:find('key200', 1, true),\n"
-                             "      ('pose 1.5 -2'):match('^pose%s+(%S+)%s+(%S+)$'))\n"));
+    r.activities.load(script(
+        "parsing",
+        "local line = {}\n"
+        "for i = 1, 200 do line[i] = 'key' .. i .. ' = ' .. i * 3 end\n"
+        "local text = table.concat(line, '\\n')\n"
+        "local sum, n = 0, 0\n"
+        "for k, v in text:gmatch('(%w+)%s*=%s*(%d+)') do sum = sum + tonumber(v) n = n + 1 end\n"
+        "local upper, count = text:gsub('%f[%w]%l+', string.upper)\n"
+        "print(n, sum, count, upper:sub(1, 10), text:find('key200', 1, true),\n"
+        "      ('pose 1.5 -2'):match('^pose%s+(%S+)%s+(%S+)$'))\n"));
     r.activities.step(0);
     EXPECT_EQ(r.info("parsing").state, ActivityState::Finished) << r.info("parsing").error;
     EXPECT_TRUE(r.logged("parsing: 200\t60300\t200\tKEY1 = 3\nK\t"))
@@ -422,24 +440,28 @@ TEST(ActivityLimits, NonFiniteAndOversizedNumbersAreRefusedAtTheScriptBoundary)
 {
     Rig r;
     double got = 0;
-    r.activities.addFunction("behaviour", "gain", [&](const std::vector<double>& a) {
-        got = a.at(0);
-        return std::vector<double>{};
-    });
+    r.activities.addFunction("behaviour", "gain",
+                             [&](const std::vector<double>& a)
+                             {
+                                 got = a.at(0);
+                                 return std::vector<double>{};
+                             });
     const struct
     {
         const char* name;
         const char* call;
         const char* message;
     } cases[] = {
-        {"velocity_nan", "robot.velocity(0/0)", "robot.velocity: argument 1 is nan, not a finite number"},
+        {"velocity_nan", "robot.velocity(0/0)",
+         "robot.velocity: argument 1 is nan, not a finite number"},
         {"turn_nan", "robot.turn(0/0)", "robot.turn: argument 1 is nan"},
         {"turn_inf", "robot.turn(1/0)", "robot.turn: argument 1 is inf"},
         {"heading_inf", "robot.heading(-math.huge)", "robot.heading: argument 1 is -inf"},
         {"delta_nan", "robot.delta_heading(0/0)", "robot.delta_heading: argument 1 is nan"},
         {"move_nan", "robot.move(0/0)", "robot.move: argument 1 is nan"},
         {"velocity_text_inf", "robot.velocity('1e999')", "robot.velocity: argument 1 is inf"},
-        {"velocity_huge", "robot.velocity(1e300)", "robot.velocity: 1e+300 mm/s is outside -32767 to 32767 mm/s"},
+        {"velocity_huge", "robot.velocity(1e300)",
+         "robot.velocity: 1e+300 mm/s is outside -32767 to 32767 mm/s"},
         {"move_huge", "robot.move(-40000)", "robot.move: -40000 mm is outside -32767 to 32767 mm"},
         {"turn_huge", "robot.turn(2^63)", "robot.turn: 9223372036854775808 deg/s is outside"},
         {"wait_nan", "wait(0/0)", "wait: argument 1 is nan"},
@@ -453,8 +475,9 @@ TEST(ActivityLimits, NonFiniteAndOversizedNumbersAreRefusedAtTheScriptBoundary)
     }
     EXPECT_TRUE(r.robot.commands.empty()) << "nothing reached the robot";
     EXPECT_EQ(got, 0) << "nor the program's function";
-    r.activities.load(script("in_range", "robot.velocity(32767) robot.turn(-32767) robot.move(0)\n"
-                                         "robot.heading(720) behaviour.gain(1e300) wait(1e300)\n"));
+    r.activities.load(script("in_range",
+                             "robot.velocity(32767) robot.turn(-32767) robot.move(0)\n"
+                             "robot.heading(720) behaviour.gain(1e300) wait(1e300)\n"));
     r.activities.step(100);
     EXPECT_EQ(r.info("in_range").state, ActivityState::Waiting) << r.info("in_range").error;
     EXPECT_EQ(r.robot.commands.size(), 4u);
@@ -464,15 +487,17 @@ TEST(ActivityLimits, NonFiniteAndOversizedNumbersAreRefusedAtTheScriptBoundary)
 TEST(ActivityLimits, WaitingInsidePcallAndCoroutinesStillWorks)
 {
     Rig r;
-    r.activities.load(script("yields",
-                             "print(pcall(function() wait(1) return 'pcall' end))\n"
-                             "print(xpcall(function() wait(1) error('x', 0) end, function(e) return 'handled ' .. e end))\n"
-                             "local g = coroutine.wrap(function(a) local b = coroutine.yield(a + 1) return b * 2 end)\n"
-                             "print(g(1), g(5), pcall(g))\n"
-                             "print(pcall(coroutine.wrap(function() error('inner') end)))\n"
-                             "local co = coroutine.create(function() coroutine.yield(7) end)\n"
-                             "print(coroutine.resume(co))\nprint(coroutine.close(co), coroutine.status(co))\n"
-                             "local self\nself = coroutine.wrap(function() return pcall(self) end)\nprint(self())\n"));
+    r.activities.load(script(
+        "yields",
+        "print(pcall(function() wait(1) return 'pcall' end))\n"
+        "print(xpcall(function() wait(1) error('x', 0) end, function(e) return 'handled ' .. e "
+        "end))\n"
+        "local g = coroutine.wrap(function(a) local b = coroutine.yield(a + 1) return b * 2 end)\n"
+        "print(g(1), g(5), pcall(g))\n"
+        "print(pcall(coroutine.wrap(function() error('inner') end)))\n"
+        "local co = coroutine.create(function() coroutine.yield(7) end)\n"
+        "print(coroutine.resume(co))\nprint(coroutine.close(co), coroutine.status(co))\n"
+        "local self\nself = coroutine.wrap(function() return pcall(self) end)\nprint(self())\n"));
     for (int k = 0; k < 4; ++k)
     {
         r.activities.step(k);

@@ -10,7 +10,10 @@ using marco::activity::ActivityState;
 
 namespace
 {
-std::string data(const std::string& name) { return std::string(MARCO_TEST_DATA_DIR) + "/" + name; }
+std::string data(const std::string& name)
+{
+    return std::string(MARCO_TEST_DATA_DIR) + "/" + name;
+}
 
 struct Rig
 {
@@ -35,7 +38,8 @@ struct Rig
 TEST(Activities, StepsACoroutineOncePerCycleInSimulatedTime)
 {
     Rig r;
-    const std::string name = r.activities.load(std::string(MARCO_SHARE_DIR) + "/activities/square.lua");
+    const std::string name =
+        r.activities.load(std::string(MARCO_SHARE_DIR) + "/activities/square.lua");
     EXPECT_EQ(name, "square") << "named after the file";
     r.activities.step(0.0);
     EXPECT_EQ(r.robot.count("move"), 1u);
@@ -87,7 +91,8 @@ TEST(Activities, SandboxedAndBoundedLoops)
     r.activities.load(data("sandbox.lua"));
     r.activities.step(0);
     ASSERT_FALSE(r.log.empty());
-    EXPECT_EQ(r.log.front(), "sandbox: nil\tnil\tnil\tnil\tnil\tnil\tnil") << "no io, os, loading, package or debug";
+    EXPECT_EQ(r.log.front(), "sandbox: nil\tnil\tnil\tnil\tnil\tnil\tnil")
+        << "no io, os, loading, package or debug";
     r.activities.load(data("busy.lua"));
     r.activities.step(1);  // returns: the loop is cut off
     EXPECT_EQ(r.state("busy"), ActivityState::Failed);
@@ -97,14 +102,16 @@ TEST(Activities, PauseResumeRemoveAndAddedFunctions)
 {
     Rig r;
     double gain = 0;
-    r.activities.addFunction("behaviour", "set_gain", [&](const std::vector<double>& a) {
-        if (a.size() != 1)
-        {
-            throw std::invalid_argument("set_gain takes one number");
-        }
-        gain = a[0];
-        return std::vector<double>{gain * 2};
-    });
+    r.activities.addFunction("behaviour", "set_gain",
+                             [&](const std::vector<double>& a)
+                             {
+                                 if (a.size() != 1)
+                                 {
+                                     throw std::invalid_argument("set_gain takes one number");
+                                 }
+                                 gain = a[0];
+                                 return std::vector<double>{gain * 2};
+                             });
     const std::string a = r.activities.load(data("ticker.lua"));
     const std::string b = r.activities.load(data("ticker.lua"));
     EXPECT_EQ(b, "ticker#2") << "names stay unique";
@@ -129,7 +136,8 @@ TEST(Activities, PauseResumeRemoveAndAddedFunctions)
     EXPECT_DOUBLE_EQ(gain, 4.0);
     EXPECT_NE(std::find(r.log.begin(), r.log.end(), "gain: 8.0"), r.log.end());
     EXPECT_EQ(r.state("gain"), ActivityState::Failed);
-    EXPECT_NE(r.activities.list().back().error.find("gain.lua:2: set_gain takes one number"), std::string::npos)
+    EXPECT_NE(r.activities.list().back().error.find("gain.lua:2: set_gain takes one number"),
+              std::string::npos)
         << r.activities.list().back().error;
 }
 
@@ -140,7 +148,8 @@ TEST(Activities, TheShippedExamplesLoadAndRun)
         Rig r;
         for (int id = 0; id < 16; ++id)
         {
-            r.robot.s.sonars.push_back({id, {}, id == 3 ? 0.5 : 5.0, id == 3, 0});  // something close ahead
+            r.robot.s.sonars.push_back(
+                {id, {}, id == 3 ? 0.5 : 5.0, id == 3, 0});  // something close ahead
         }
         const std::string script = std::string(MARCO_SHARE_DIR) + "/activities/" + name;
         r.activities.load(script);
@@ -148,7 +157,8 @@ TEST(Activities, TheShippedExamplesLoadAndRun)
         {
             r.activities.step(t);
         }
-        EXPECT_NE(r.activities.list().front().state, ActivityState::Failed) << r.activities.list().front().error;
+        EXPECT_NE(r.activities.list().front().state, ActivityState::Failed)
+            << r.activities.list().front().error;
         EXPECT_FALSE(r.robot.commands.empty()) << name << " commands the robot";
     }
 }

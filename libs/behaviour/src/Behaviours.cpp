@@ -35,7 +35,8 @@ Perception Perception::from(const robot::RobotState& s)
         {
             continue;
         }
-        const double bearing = mrpt::RAD2DEG(r.sensor_pose.phi);  // the sensor's heading on the robot
+        const double bearing =
+            mrpt::RAD2DEG(r.sensor_pose.phi);  // the sensor's heading on the robot
         double* sector = &p.back;
         if (std::abs(bearing) <= 20)
         {
@@ -68,9 +69,10 @@ void Behaviour::set(const std::string& parameter, double value)
     {
         if (p.name == parameter)
         {
-            core::requireParam(value >= p.min && value <= p.max && std::isfinite(value), p.name.c_str(),
-                               core::formatNumber(value, 3) + " is outside " + core::formatNumber(p.min, 3) + " to " +
-                                   core::formatNumber(p.max, 3) + (p.unit.empty() ? "" : " " + p.unit));
+            core::requireParam(
+                value >= p.min && value <= p.max && std::isfinite(value), p.name.c_str(),
+                core::formatNumber(value, 3) + " is outside " + core::formatNumber(p.min, 3) +
+                    " to " + core::formatNumber(p.max, 3) + (p.unit.empty() ? "" : " " + p.unit));
             p.value = value;
             return;
         }
@@ -128,7 +130,8 @@ public:
         const double frontReach = r + param(0) * 0.4, sideReach = r + param(1) * 0.4;
         const double turn = param(2) * 8.0;  // deg/s at full truth
         const double ahead = near(p.front, r, frontReach);
-        const double fl = near(p.front_left, r, frontReach), fr = near(p.front_right, r, frontReach);
+        const double fl = near(p.front_left, r, frontReach),
+                     fr = near(p.front_right, r, frontReach);
         const double sl = near(p.left, r, sideReach), sr = near(p.right, r, sideReach);
         Desire d;
         // obstacle to the front left: turn right; to the front right: turn left
@@ -136,7 +139,8 @@ public:
         d.turn.addRule(std::max(fr, 0.5 * sr), FuzzySet::triangle(turnDomain(), turn, 0.5 * turn));
         // dead ahead: turn to the freer side, and slow down
         const bool leftFreer = std::min(p.front_left, p.left) >= std::min(p.front_right, p.right);
-        d.turn.addRule(ahead, FuzzySet::triangle(turnDomain(), leftFreer ? turn : -turn, 0.5 * turn));
+        d.turn.addRule(ahead,
+                       FuzzySet::triangle(turnDomain(), leftFreer ? turn : -turn, 0.5 * turn));
         d.speed.addRule(ahead, FuzzySet::triangle(speedDomain(), 0, 40));
         d.turn_activity = std::max({ahead, fl, fr, 0.5 * sl, 0.5 * sr});
         d.speed_activity = ahead;
@@ -150,7 +154,11 @@ public:
 class KeepOff final : public Behaviour
 {
 public:
-    KeepOff() : Behaviour(1, {{"caution_speed_mmps", 30, 0, 500, "mm/s"}, {"sensitivity", 2.0, 0.2, 2.0, ""}}) {}
+    KeepOff()
+        : Behaviour(
+              1, {{"caution_speed_mmps", 30, 0, 500, "mm/s"}, {"sensitivity", 2.0, 0.2, 2.0, ""}})
+    {
+    }
     std::string name() const override { return "keep_off"; }
     Desire evaluate(const Perception& p) override
     {
@@ -187,7 +195,8 @@ public:
     Desire evaluate(const Perception& p) override
     {
         const double stop = param(0) / 1000.0;
-        const double truth = near(std::min({p.front, p.front_left, p.front_right}), stop, stop + 0.3);
+        const double truth =
+            near(std::min({p.front, p.front_left, p.front_right}), stop, stop + 0.3);
         Desire d;
         d.speed.addRule(truth, FuzzySet::triangle(speedDomain(), 0, 10));
         d.speed_activity = truth;
@@ -215,7 +224,8 @@ public:
         const double distance = std::hypot(dx, dy);
         const double error = mrpt::RAD2DEG(mrpt::math::wrapToPi(std::atan2(dy, dx) - p.pose.phi));
         Desire d;
-        const double arrived = near(distance, param(3) / 1000.0, 2 * param(3) / 1000.0);  // 1 when there
+        const double arrived =
+            near(distance, param(3) / 1000.0, 2 * param(3) / 1000.0);  // 1 when there
         if (arrived >= 1)
         {
             if (m_attend)
@@ -229,7 +239,8 @@ public:
         const double facing = 1 - std::min(1.0, std::abs(error) / 60.0);
         const double slow = std::min(1.0, distance / 0.5);
         d.speed.addRule(1, FuzzySet::triangle(speedDomain(), param(2) * facing * slow, 20));
-        d.turn.addRule(1, FuzzySet::triangle(turnDomain(), std::clamp(1.5 * error, -60.0, 60.0), 10));
+        d.turn.addRule(1,
+                       FuzzySet::triangle(turnDomain(), std::clamp(1.5 * error, -60.0, 60.0), 10));
         d.speed_activity = d.turn_activity = 1 - arrived;
         return d;
     }
@@ -242,17 +253,22 @@ private:
 class TurnTo final : public Behaviour
 {
 public:
-    TurnTo() : Behaviour(2, {{"heading_deg", 0, -180, 180, "deg"}, {"turn_dps", 30, 1, 120, "deg/s"}}) {}
+    TurnTo()
+        : Behaviour(2, {{"heading_deg", 0, -180, 180, "deg"}, {"turn_dps", 30, 1, 120, "deg/s"}})
+    {
+    }
     std::string name() const override { return "turn_to"; }
     Desire evaluate(const Perception& p) override
     {
-        const double error = mrpt::RAD2DEG(mrpt::math::wrapToPi(mrpt::DEG2RAD(param(0)) - p.pose.phi));
+        const double error =
+            mrpt::RAD2DEG(mrpt::math::wrapToPi(mrpt::DEG2RAD(param(0)) - p.pose.phi));
         Desire d;
         if (std::abs(error) < 1.0)
         {
             return d;  // there
         }
-        d.turn.addRule(1, FuzzySet::triangle(turnDomain(), std::clamp(2.0 * error, -param(1), param(1)), 5));
+        d.turn.addRule(
+            1, FuzzySet::triangle(turnDomain(), std::clamp(2.0 * error, -param(1), param(1)), 5));
         d.speed.addRule(1, FuzzySet::triangle(speedDomain(), 0, 10));
         d.turn_activity = d.speed_activity = 1;
         return d;
@@ -291,7 +307,8 @@ std::unique_ptr<Behaviour> makeBehaviour(const std::string& name)
         return std::make_unique<Stop>();
     }
     throw std::invalid_argument("no behaviour called '" + name +
-                                "' (there are constant_velocity, avoid_collision, keep_off, stop, stop_collision, go_to_pos, "
+                                "' (there are constant_velocity, avoid_collision, keep_off, stop, "
+                                "stop_collision, go_to_pos, "
                                 "attend_at_pos, turn_to)");
 }
 

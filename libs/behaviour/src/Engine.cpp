@@ -39,7 +39,10 @@ void Engine::activate(const std::string& name, double now)
     s.since = now;
 }
 
-void Engine::deactivate(const std::string& name) { slot(name).on = false; }
+void Engine::deactivate(const std::string& name)
+{
+    slot(name).on = false;
+}
 
 bool Engine::isActive(const std::string& name) const
 {
@@ -53,7 +56,10 @@ bool Engine::isActive(const std::string& name) const
     return false;
 }
 
-Behaviour& Engine::get(const std::string& name) { return *slot(name).behaviour; }
+Behaviour& Engine::get(const std::string& name)
+{
+    return *slot(name).behaviour;
+}
 
 std::vector<std::string> Engine::names() const
 {
@@ -68,8 +74,9 @@ std::vector<std::string> Engine::names() const
 namespace
 {
 /** Blends one control: levels by priority, weighted blending within, precedence across. */
-std::optional<double> blend(const std::map<int, std::vector<std::pair<double, const FuzzySet*>>>& levels,
-                            const Domain& domain)
+std::optional<double> blend(
+    const std::map<int, std::vector<std::pair<double, const FuzzySet*>>>& levels,
+    const Domain& domain)
 {
     FuzzySet total(domain);
     double remaining = 1, said = 0;
@@ -115,7 +122,8 @@ Engine::Output Engine::step(const robot::RobotState& state, double now)
     std::map<int, std::vector<std::pair<double, const FuzzySet*>>> speed, turn;
     for (auto& s : m_slots)
     {
-        if (s.on && s.behaviour->timeout_ms > 0 && (now - s.since) * 1000 >= s.behaviour->timeout_ms)
+        if (s.on && s.behaviour->timeout_ms > 0 &&
+            (now - s.since) * 1000 >= s.behaviour->timeout_ms)
         {
             s.on = false;  // its time is up
         }

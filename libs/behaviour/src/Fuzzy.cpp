@@ -26,7 +26,10 @@ void FuzzySet::addRule(double truth, const FuzzySet& consequent)
     }
 }
 
-double FuzzySet::height() const { return m_mu.empty() ? 0 : *std::max_element(m_mu.begin(), m_mu.end()); }
+double FuzzySet::height() const
+{
+    return m_mu.empty() ? 0 : *std::max_element(m_mu.begin(), m_mu.end());
+}
 
 double FuzzySet::centroid() const
 {

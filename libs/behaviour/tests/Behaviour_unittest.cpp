@@ -50,7 +50,8 @@ TEST(Fuzzy, TrianglesRulesAndCentroids)
     f.addRule(0.5, t);
     EXPECT_DOUBLE_EQ(f.height(), 0.5) << "cut at the rule's truth";
     f.addRule(1.0, FuzzySet::triangle(d, -30, 10));
-    EXPECT_NEAR(f.centroid(), -30 + 60 * (0.5 * 0.75 * 20) / (0.5 * 0.75 * 20 + 10), 0.5) << "pulled to the truer rule";
+    EXPECT_NEAR(f.centroid(), -30 + 60 * (0.5 * 0.75 * 20) / (0.5 * 0.75 * 20 + 10), 0.5)
+        << "pulled to the truer rule";
     EXPECT_DOUBLE_EQ(near(0.1, 0.2, 1.0), 1.0);
     EXPECT_DOUBLE_EQ(near(0.6, 0.2, 1.0), 0.5);
     EXPECT_DOUBLE_EQ(near(2.0, 0.2, 1.0), 0.0);
@@ -120,7 +121,8 @@ TEST(Engine, ParametersAreCheckedAndChangeOnlyTheirBehaviour)
     catch (const core::ParamError& err)
     {
         EXPECT_EQ(err.key(), "sensitivity");
-        EXPECT_NE(std::string(err.what()).find("outside 0.2 to 2"), std::string::npos) << err.what();
+        EXPECT_NE(std::string(err.what()).find("outside 0.2 to 2"), std::string::npos)
+            << err.what();
     }
     EXPECT_THROW(e.get("keep_off").set("speed", 1), core::ParamError);
     e.get("constant_velocity").set("speed_mmps", 250);
@@ -161,8 +163,8 @@ TEST(Engine, WandersACorridorWithoutTouchingIt)
         sim.setRotationalVelocity(mrpt::DEG2RAD(out.turn_dps.value_or(0)));
     }
     EXPECT_EQ(sim.collisions(), 0u);
-    EXPECT_GT(sim.groundTruth().x, 6.6) << "past the pillar: at (" << sim.groundTruth().x << ", "
-                                         << sim.groundTruth().y << ")";
+    EXPECT_GT(sim.groundTruth().x, 6.6)
+        << "past the pillar: at (" << sim.groundTruth().x << ", " << sim.groundTruth().y << ")";
 }
 
 namespace
@@ -199,7 +201,8 @@ TEST(Engine, GoToAndAttendAtAPosition)
         e.activate(name, 0);
         drive(sim, e, 40);
         const auto p = sim.state().odometry;
-        EXPECT_LT(std::hypot(p.x - 5.0, p.y - 4.0), 0.2) << name << " at (" << p.x << ", " << p.y << ")";
+        EXPECT_LT(std::hypot(p.x - 5.0, p.y - 4.0), 0.2)
+            << name << " at (" << p.x << ", " << p.y << ")";
         EXPECT_LT(std::abs(sim.state().velocity), 0.05) << name << " comes to rest";
     }
 }

@@ -13,16 +13,21 @@ namespace marco::connect
 {
 namespace
 {
-bool startsWith(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
+bool startsWith(const std::string& s, const std::string& prefix)
+{
+    return s.rfind(prefix, 0) == 0;
+}
 
 [[noreturn]] void bad(const std::string& text, const std::string& why)
 {
-    throw std::invalid_argument("bad robot address '" + text + "': " + why +
-                                " (use sim, sim:MAP, tcp://HOST:PORT, serial:///dev/ttyS0?baud=9600 or "
-                                "rawlog:FILE)");
+    throw std::invalid_argument(
+        "bad robot address '" + text + "': " + why +
+        " (use sim, sim:MAP, tcp://HOST:PORT, serial:///dev/ttyS0?baud=9600 or "
+        "rawlog:FILE)");
 }
 
-int number(const std::string& text, const std::string& field, const std::string& value, int lo, int hi)
+int number(const std::string& text, const std::string& field, const std::string& value, int lo,
+           int hi)
 {
     const auto v = core::parseInt(value);
     if (!v)
@@ -31,7 +36,8 @@ int number(const std::string& text, const std::string& field, const std::string&
     }
     if (*v < lo || *v > hi)
     {
-        bad(text, field + " " + value + " is out of range " + std::to_string(lo) + "-" + std::to_string(hi));
+        bad(text, field + " " + value + " is out of range " + std::to_string(lo) + "-" +
+                      std::to_string(hi));
     }
     return static_cast<int>(*v);
 }
@@ -62,7 +68,8 @@ RobotAddress parseRobotAddress(const std::string& text)
         a.host = rest.substr(0, colon);
         if (colon != std::string::npos)
         {
-            a.port = static_cast<unsigned short>(number(text, "port", rest.substr(colon + 1), 1, 65535));
+            a.port =
+                static_cast<unsigned short>(number(text, "port", rest.substr(colon + 1), 1, 65535));
         }
         if (a.host.empty())
         {
@@ -125,13 +132,15 @@ std::unique_ptr<robot::Robot> openRobot(const RobotAddress& address, const OpenO
             return std::make_unique<sim::Simulator>(std::move(world), options.sim, options.start);
         }
         case RobotAddress::Kind::Tcp:
-            return std::make_unique<pioneer::Client>(std::make_unique<pioneer::TcpStream>(address.host, address.port),
-                                                     options.client);
+            return std::make_unique<pioneer::Client>(
+                std::make_unique<pioneer::TcpStream>(address.host, address.port), options.client);
         case RobotAddress::Kind::Serial:
             return std::make_unique<pioneer::Client>(
-                std::make_unique<pioneer::SerialStream>(address.device, address.baud), options.client);
+                std::make_unique<pioneer::SerialStream>(address.device, address.baud),
+                options.client);
         case RobotAddress::Kind::Rawlog:
-            return std::make_unique<rawlog::ReplayRobot>(rawlog::readRawlog(address.file), options.replay_speed);
+            return std::make_unique<rawlog::ReplayRobot>(rawlog::readRawlog(address.file),
+                                                         options.replay_speed);
     }
     throw std::logic_error("unknown robot address kind");
 }

@@ -24,9 +24,9 @@ TEST(RobotAddress, EveryForm)
 
 TEST(RobotAddress, BadOnesSayWhatIsWrongAndWhatIsAccepted)
 {
-    for (const char* text : {"", "simulator", "sim:", "tcp://", "tcp://host:port", "tcp://host:70000",
-                             "serial://ttyS0", "serial:///dev/ttyS0?speed=9600", "serial:///dev/ttyS0?baud=fast",
-                             "rawlog:"})
+    for (const char* text : {"", "simulator", "sim:", "tcp://", "tcp://host:port",
+                             "tcp://host:70000", "serial://ttyS0", "serial:///dev/ttyS0?speed=9600",
+                             "serial:///dev/ttyS0?baud=fast", "rawlog:"})
     {
         try
         {
@@ -49,8 +49,10 @@ TEST(RobotAddress, OpensSimulatorsAndReplays)
     auto sim = openRobot(parseRobotAddress("sim"), o);
     EXPECT_EQ(sim->update(0.5).connection, marco::robot::ConnectionState::Connected);
     EXPECT_THROW(openRobot(parseRobotAddress("sim:/no/such.map"), o), marco::core::InputError);
-    auto replay = openRobot(parseRobotAddress("rawlog:" MARCO_MRPT_DATASETS_DIR "/localization_demo.rawlog"), o);
+    auto replay = openRobot(
+        parseRobotAddress("rawlog:" MARCO_MRPT_DATASETS_DIR "/localization_demo.rawlog"), o);
     EXPECT_EQ(replay->info().type, "rawlog");
     auto tcp = openRobot(parseRobotAddress("tcp://127.0.0.1:28199"), o);
-    EXPECT_NE(tcp->state().connection, marco::robot::ConnectionState::Connected) << "not until update()";
+    EXPECT_NE(tcp->state().connection, marco::robot::ConnectionState::Connected)
+        << "not until update()";
 }

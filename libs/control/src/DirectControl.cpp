@@ -11,12 +11,16 @@ void DirectControlParams::validate() const
     requireParam(turn_dps >= 0 && turn_dps <= 360, "turn_dps", "must be between 0 and 360");
     requireParam(pan_dps >= 0 && pan_dps <= 150, "pan_dps", "must be between 0 and 150");
     requireParam(tilt_dps >= 0 && tilt_dps <= 150, "tilt_dps", "must be between 0 and 150");
-    requireParam(robot_rate_hz > 0 && robot_rate_hz <= 100, "robot_rate_hz", "must be above 0 and at most 100");
-    requireParam(pan_tilt_rate_hz > 0 && pan_tilt_rate_hz <= 100, "pan_tilt_rate_hz", "must be above 0 and at most 100");
-    requireParam(joystick_dead_zone >= 0 && joystick_dead_zone < 1, "joystick_dead_zone", "must be from 0 to below 1");
+    requireParam(robot_rate_hz > 0 && robot_rate_hz <= 100, "robot_rate_hz",
+                 "must be above 0 and at most 100");
+    requireParam(pan_tilt_rate_hz > 0 && pan_tilt_rate_hz <= 100, "pan_tilt_rate_hz",
+                 "must be above 0 and at most 100");
+    requireParam(joystick_dead_zone >= 0 && joystick_dead_zone < 1, "joystick_dead_zone",
+                 "must be from 0 to below 1");
 }
 
-DirectControl::DirectControl(robot::Robot& robot, robot::PanTilt* head, const DirectControlParams& params)
+DirectControl::DirectControl(robot::Robot& robot, robot::PanTilt* head,
+                             const DirectControlParams& params)
     : m_robot(robot), m_head(head), m_params(params)
 {
     m_params.validate();
@@ -32,7 +36,7 @@ void DirectControl::setParams(const DirectControlParams& params)
 void DirectControl::setJoystick(double x, double y)
 {
     const double d = m_params.joystick_dead_zone;
-    m_keys = {y > d, y < -d, x < -d, x > d};
+    m_keys = {y > d, y < -d, x<-d, x> d};
 }
 
 void DirectControl::stopChannels()
@@ -128,7 +132,8 @@ void DirectControl::apply(const Keys& k)
 
 void DirectControl::tick(double now)
 {
-    const double period = 1.0 / (m_target == Target::Robot ? m_params.robot_rate_hz : m_params.pan_tilt_rate_hz);
+    const double period =
+        1.0 / (m_target == Target::Robot ? m_params.robot_rate_hz : m_params.pan_tilt_rate_hz);
     if (m_lastTick && now - *m_lastTick < period - 1e-9)
     {
         return;

@@ -94,7 +94,8 @@ TEST(DirectControl, TheToggleDrivesTheHeadWithinItsLimits)
     EXPECT_DOUBLE_EQ(r.last("velocity"), 0.2);
     dc.toggleTarget();
     EXPECT_EQ(dc.target(), control::Target::PanTilt);
-    EXPECT_DOUBLE_EQ(r.last("velocity"), 0.0) << "the robot's channels stop when control moves to the head";
+    EXPECT_DOUBLE_EQ(r.last("velocity"), 0.0)
+        << "the robot's channels stop when control moves to the head";
     dc.tick(0.01);  // up held: the head tilts down
     EXPECT_NEAR(head.velocity(Axis::Tilt), -mrpt::DEG2RAD(20.0), 1e-12);
     dc.setKeys({false, false, false, true});  // right: pans clockwise

@@ -14,7 +14,8 @@ void adviseHugePages(void* data, std::size_t bytes)
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
     constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
     const auto begin = reinterpret_cast<std::uintptr_t>(data);
-    const std::uintptr_t first = (begin + kHuge - 1) & ~(kHuge - 1), last = (begin + bytes) & ~(kHuge - 1);
+    const std::uintptr_t first = (begin + kHuge - 1) & ~(kHuge - 1),
+                         last = (begin + bytes) & ~(kHuge - 1);
     if (data != nullptr && last > first)
     {
         // (advice: a kernel that cannot follow it says so, and nothing else changes)

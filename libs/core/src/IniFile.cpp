@@ -20,7 +20,8 @@ std::size_t editDistance(std::string_view a, std::string_view b)
         for (std::size_t j = 1; j <= b.size(); ++j)
         {
             const std::size_t up = row[j];
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+            row[j] =
+                std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
             diagonal = up;
         }
     }
@@ -35,7 +36,8 @@ std::string nearestName(std::string_view word, const std::vector<std::string>& k
     }
     for (const auto& k : known)  // the unit left out: speed for speed_mmps
     {
-        if (k.size() > word.size() + 1 && std::string_view(k).substr(0, word.size()) == word && k[word.size()] == '_')
+        if (k.size() > word.size() + 1 && std::string_view(k).substr(0, word.size()) == word &&
+            k[word.size()] == '_')
         {
             return k;
         }
@@ -58,7 +60,8 @@ std::string nearestName(std::string_view word, const std::vector<std::string>& k
     for (const auto& k : known)
     {
         const std::size_t shorter = std::min(word.size(), k.size());
-        if (shorter >= 3 && (std::string_view(k).substr(0, word.size()) == word || word.substr(0, k.size()) == k))
+        if (shorter >= 3 &&
+            (std::string_view(k).substr(0, word.size()) == word || word.substr(0, k.size()) == k))
         {
             return k;
         }
@@ -121,7 +124,8 @@ void requireUniqueKeys(std::string_view text, const std::string& source)
         if (line.front() == '[')
         {
             const auto close = line.find(']');
-            section = std::string(trim(line.substr(1, close == std::string_view::npos ? close : close - 1)));
+            section = std::string(
+                trim(line.substr(1, close == std::string_view::npos ? close : close - 1)));
             continue;
         }
         const auto eq = line.find('=');
@@ -134,8 +138,9 @@ void requireUniqueKeys(std::string_view text, const std::string& source)
         if (!added)
         {
             throw InputError(source, l.number,
-                             "[" + section + "] duplicate key " + quoteForMessage(key) + " (also on line " +
-                                 std::to_string(it->second) + "): give it once");
+                             "[" + section + "] duplicate key " + quoteForMessage(key) +
+                                 " (also on line " + std::to_string(it->second) +
+                                 "): give it once");
         }
     }
 }
@@ -182,7 +187,8 @@ Diagnostics IniFile::checkSections(const std::vector<std::string>& known) const
             if (!keys.empty())
             {
                 throw InputError(m_path, findIniLine(m_path, s, keys.front()),
-                                 quoteForMessage(keys.front()) + " is outside any section: put it under its [section]");
+                                 quoteForMessage(keys.front()) +
+                                     " is outside any section: put it under its [section]");
             }
             continue;
         }
@@ -194,7 +200,8 @@ Diagnostics IniFile::checkSections(const std::vector<std::string>& known) const
         const std::string near = misspelledSection(s, known);
         if (!near.empty())
         {
-            throw InputError(m_path, line, "unknown section [" + s + "]; did you mean [" + near + "]?");
+            throw InputError(m_path, line,
+                             "unknown section [" + s + "]; did you mean [" + near + "]?");
         }
         warnings.push_back(makeWarning(m_path, line, "unknown section [" + s + "] is ignored"));
     }

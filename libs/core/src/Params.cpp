@@ -26,9 +26,8 @@ int findIniLine(const std::string& ini_path, const std::string& section, const s
         if (line.front() == '[')
         {
             const auto close = line.find(']');
-            current = std::string(trim(line.substr(1, close == std::string_view::npos
-                                                          ? std::string_view::npos
-                                                          : close - 1)));
+            current = std::string(trim(line.substr(
+                1, close == std::string_view::npos ? std::string_view::npos : close - 1)));
             if (key.empty() && current == section)
             {
                 return number;

@@ -22,13 +22,15 @@ bool samePath(const std::string& a, const std::string& b)
     return !a.empty() && !b.empty() && canonicalPath(a) == canonicalPath(b);
 }
 
-std::string dataPath(const std::string& folder, const std::string& relative, const std::string& built_folder)
+std::string dataPath(const std::string& folder, const std::string& relative,
+                     const std::string& built_folder)
 {
     std::error_code ec;
     const fs::path program = fs::read_symlink("/proc/self/exe", ec);  // (Linux: the running binary)
     if (!ec)
     {
-        const fs::path installed = program.parent_path().parent_path() / "share" / "marco" / folder / relative;
+        const fs::path installed =
+            program.parent_path().parent_path() / "share" / "marco" / folder / relative;
         if (fs::exists(installed, ec))
         {
             return installed.lexically_normal().string();

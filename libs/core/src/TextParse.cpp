@@ -15,7 +15,10 @@ namespace marco::core
 {
 namespace
 {
-bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\v' || c == '\f'; }
+bool isBlank(char c)
+{
+    return c == ' ' || c == '\t' || c == '\v' || c == '\f';
+}
 }  // namespace
 
 std::string_view trim(std::string_view s)
@@ -108,8 +111,8 @@ std::optional<double> parseDouble(std::string_view s)
     // from_chars also accepts "inf"/"nan": only digits, sign, point and exponent are numbers here.
     for (const char c : s)
     {
-        const bool ok = (c >= '0' && c <= '9') || c == '-' || c == '.' || c == 'e' || c == 'E' ||
-                        c == '+';
+        const bool ok =
+            (c >= '0' && c <= '9') || c == '-' || c == '.' || c == 'e' || c == 'E' || c == '+';
         if (!ok)
         {
             return std::nullopt;
@@ -167,8 +170,8 @@ std::string formatNumber(double v, int max_decimals)
     char buf[64];
     const int decimals = std::clamp(max_decimals, 0, 20);
     const int n = std::snprintf(buf, sizeof(buf), "%.*f", decimals, v);
-    std::string s(buf, std::clamp<std::size_t>(n > 0 ? static_cast<std::size_t>(n) : 0, 0,
-                                                 sizeof(buf) - 1));
+    std::string s(
+        buf, std::clamp<std::size_t>(n > 0 ? static_cast<std::size_t>(n) : 0, 0, sizeof(buf) - 1));
     if (s.find('.') != std::string::npos)
     {
         while (!s.empty() && s.back() == '0')
@@ -219,17 +222,20 @@ void forEachContentLine(std::string_view text, char comment_char,
             break;
         }
         // "\r\n" is one line end
-        i = (text[end] == '\r' && end + 1 < text.size() && text[end + 1] == '\n') ? end + 2 : end + 1;
+        i = (text[end] == '\r' && end + 1 < text.size() && text[end + 1] == '\n') ? end + 2
+                                                                                  : end + 1;
     }
 }
 
 std::vector<TextLine> contentLines(std::string_view text, char comment_char)
 {
     std::vector<TextLine> out;
-    forEachContentLine(text, comment_char, [&](const TextLine& l) {
-        out.push_back(l);
-        return true;
-    });
+    forEachContentLine(text, comment_char,
+                       [&](const TextLine& l)
+                       {
+                           out.push_back(l);
+                           return true;
+                       });
     return out;
 }
 

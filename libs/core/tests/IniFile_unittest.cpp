@@ -5,8 +5,8 @@
 #include <marco/core/IniFile.h>
 
 #include <filesystem>
-#include <functional>
 #include <fstream>
+#include <functional>
 
 namespace
 {
@@ -48,17 +48,20 @@ TEST(NearestName, TyposAndPrefixesButNotStrangers)
     const std::vector<std::string> keys{"goals", "map", "seed", "speed_mmps", "time_limit_s"};
     EXPECT_EQ(nearestName("goal", keys), "goals");
     EXPECT_EQ(nearestName("mpa", keys), "map");
-    EXPECT_EQ(nearestName("speed", keys), "speed_mmps") << "the unit left out, though seed is 1 edit away";
+    EXPECT_EQ(nearestName("speed", keys), "speed_mmps")
+        << "the unit left out, though seed is 1 edit away";
     EXPECT_EQ(nearestName("sed", keys), "seed");
     EXPECT_EQ(nearestName("time_limit", keys), "time_limit_s");
     EXPECT_EQ(nearestName("colour", keys), "");
-    EXPECT_EQ(unknownKeyMessage("m", "colour", {"a", "b", "c"}), "[m] unknown key 'colour'; the keys are a, b and c");
+    EXPECT_EQ(unknownKeyMessage("m", "colour", {"a", "b", "c"}),
+              "[m] unknown key 'colour'; the keys are a, b and c");
 }
 
 TEST(IniFile, DuplicateKeysNameBothLines)
 {
-    const auto path = writeIni("marco_dup.ini", "[a]\nx = 1\n[b]\nx = 2 ; same key, other section\n"
-                                                "# x = 3 is a comment\n[a]\n  x=4\n");
+    const auto path = writeIni("marco_dup.ini",
+                               "[a]\nx = 1\n[b]\nx = 2 ; same key, other section\n"
+                               "# x = 3 is a comment\n[a]\n  x=4\n");
     const Diagnostic d = errorOf([&] { IniFile f(path); });
     EXPECT_EQ(d.file, path);
     EXPECT_EQ(d.line, 7);
@@ -77,19 +80,22 @@ TEST(IniFile, CommentsAtTheEndOfLinesAreStripped)
 
 TEST(IniFile, UnknownSectionsWarnAndNearMissesAreErrors)
 {
-    const auto path = writeIni("marco_sections.ini", "[raster]\nmargin_mm = 1\n[other_tool]\nk = 1\n[rastr]\nx = 1\n");
+    const auto path = writeIni("marco_sections.ini",
+                               "[raster]\nmargin_mm = 1\n[other_tool]\nk = 1\n[rastr]\nx = 1\n");
     const IniFile f(path);
     const Diagnostic d = errorOf([&] { (void)f.checkSections({"raster", "image_import"}); });
     EXPECT_EQ(d.line, 5);
     EXPECT_EQ(d.message, "unknown section [rastr]; did you mean [raster]?");
 
-    const IniFile g(writeIni("marco_sections2.ini", "[raster]\nmargin_mm = 1\n[other_tool]\nk = 1\n"));
+    const IniFile g(
+        writeIni("marco_sections2.ini", "[raster]\nmargin_mm = 1\n[other_tool]\nk = 1\n"));
     const Diagnostics w = g.checkSections({"raster", "image_import"});
     ASSERT_EQ(w.size(), 1u);
     EXPECT_EQ(w[0].severity, Diagnostic::Severity::Warning);
     EXPECT_EQ(w[0].line, 3);
     EXPECT_EQ(w[0].message, "unknown section [other_tool] is ignored");
-    EXPECT_EQ(misspelledSection("sim", {"robot", "search", "smoothing"}), "") << "3 letters: 1 edit at most";
+    EXPECT_EQ(misspelledSection("sim", {"robot", "search", "smoothing"}), "")
+        << "3 letters: 1 edit at most";
     EXPECT_EQ(misspelledSection("smothing", {"robot", "search", "smoothing"}), "smoothing");
 }
 
@@ -106,6 +112,9 @@ TEST(RequireKnownKeys, NamesTheLineAndTheNearestKey)
 {
     const auto path = writeIni("marco_keys.ini", "[mission]\nmap = x\ngoal = 1 2\n");
     const IniFile f(path);
-    const Diagnostic d = errorOf([&] { requireKnownKeys(f.cfg(), "mission", {"map", "goals"}, path); });
+    const Diagnostic d = errorOf(
+        [&] {
+            requireKnownKeys(f.cfg(), "mission", {"map", "goals"}, path);
+        });
     EXPECT_EQ(d.str(), path + ":3: [mission] unknown key 'goal'; did you mean 'goals'?");
 }

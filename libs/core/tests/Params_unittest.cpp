@@ -115,7 +115,8 @@ TEST(Params, BadValuesNameSectionKeyFileAndLine)
         std::ofstream f(path);
         f << "# demo\n[other]\nnodes = 1\n\n[roadmap]\ngain = 3\nnodes = many\n";
     }
-    mrpt::config::CConfigFileMemory cfg(std::string("[other]\nnodes = 1\n[roadmap]\ngain = 3\nnodes = many\n"));
+    mrpt::config::CConfigFileMemory cfg(
+        std::string("[other]\nnodes = 1\n[roadmap]\ngain = 3\nnodes = many\n"));
     DemoParams p;
     try
     {

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <gtest/gtest.h>
 
-#include <limits>
 #include <marco/core/Diagnostic.h>
 #include <marco/core/TextParse.h>
+#include <limits>
 
 #include <filesystem>
 #include <fstream>
@@ -145,7 +145,9 @@ TEST_F(ReadFileTest, NamesTheFileInEveryError)
 
 TEST(StripIniLineComments, RemovesCommentsAfterABlankAndKeepsTheLines)
 {
-    const std::string in = "[mission]\nmap = maps/office.map   ; any map\n# a whole line\nname = a#b;c\r\nx = 1\t# tab\n";
+    const std::string in =
+        "[mission]\nmap = maps/office.map   ; any map\n# a whole line\nname = a#b;c\r\nx = 1\t# "
+        "tab\n";
     const std::string out = stripIniLineComments(in);
     EXPECT_EQ(out, "[mission]\nmap = maps/office.map   \n\nname = a#b;c\r\nx = 1\t\n");
 }

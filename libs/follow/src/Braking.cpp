@@ -7,7 +7,8 @@ namespace marco::follow
 {
 using mrpt::math::TPoint2D;
 
-PathBrakingCounter::PathBrakingCounter(const std::vector<TPoint2D>& path, double lateral_accel, double deceleration)
+PathBrakingCounter::PathBrakingCounter(const std::vector<TPoint2D>& path, double lateral_accel,
+                                       double deceleration)
     : m_limit(path, lateral_accel, deceleration), m_goal(path.back())
 {
 }

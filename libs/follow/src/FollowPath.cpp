@@ -10,7 +10,9 @@ namespace marco::follow
 using behaviour::FuzzySet;
 
 FollowPath::FollowPath(std::unique_ptr<Follower> follower, double cruise_mmps)
-    : Behaviour(2, {{"speed_mmps", std::clamp(cruise_mmps, 1.0, 1200.0), 1, 1200, "mm/s"}}), m_follower(std::move(follower)), m_cruise(cruise_mmps)
+    : Behaviour(2, {{"speed_mmps", std::clamp(cruise_mmps, 1.0, 1200.0), 1, 1200, "mm/s"}}),
+      m_follower(std::move(follower)),
+      m_cruise(cruise_mmps)
 {
     if (!m_follower)
     {

@@ -14,7 +14,8 @@ using mrpt::math::TPoint2D;
 
 void FollowParams::validate() const
 {
-    requireParam(speed_mmps > 0 && speed_mmps <= 1600, "speed_mmps", "must be above 0 and at most 1600");
+    requireParam(speed_mmps > 0 && speed_mmps <= 1600, "speed_mmps",
+                 "must be above 0 and at most 1600");
     requireParam(lookahead_mm > 0, "lookahead_mm", "must be positive");
     requireParam(lookahead_time_s >= 0, "lookahead_time_s", "cannot be negative");
     requireParam(lateral_accel_mmps2 > 0, "lateral_accel_mmps2", "must be positive");
@@ -41,9 +42,15 @@ PurePursuit::PurePursuit(std::vector<TPoint2D> curve, const FollowParams& params
 {
 }
 
-double PurePursuit::profileSpeed(double s) const { return m_profile.at(s); }
+double PurePursuit::profileSpeed(double s) const
+{
+    return m_profile.at(s);
+}
 
-FollowCommand PurePursuit::step(const robot::RobotState& state) { return track(state.odometry); }
+FollowCommand PurePursuit::step(const robot::RobotState& state)
+{
+    return track(state.odometry);
+}
 
 FollowCommand PurePursuit::track(const mrpt::math::TPose2D& pose)
 {
@@ -58,7 +65,8 @@ FollowCommand PurePursuit::track(const mrpt::math::TPose2D& pose)
     const auto& curve = m_profile.points();
     const auto& arc = m_profile.arcLengths();
     const double toGo = m_profile.length() - bestS;
-    if (toGo <= m_params.goal_tolerance_mm / 1000.0 || (here - curve.back()).norm() <= m_params.goal_tolerance_mm / 1000.0)
+    if (toGo <= m_params.goal_tolerance_mm / 1000.0 ||
+        (here - curve.back()).norm() <= m_params.goal_tolerance_mm / 1000.0)
     {
         c.done = true;
         return c;
@@ -99,8 +107,8 @@ FollowCommand PurePursuit::track(const mrpt::math::TPose2D& pose)
     return c;
 }
 
-ControlPointFollower::ControlPointFollower(std::vector<mrpt::math::TPose2D> points, const FollowParams& params,
-                                           double reach_mm)
+ControlPointFollower::ControlPointFollower(std::vector<mrpt::math::TPose2D> points,
+                                           const FollowParams& params, double reach_mm)
     : m_points(std::move(points)), m_params(params), m_reach(reach_mm / 1000.0)
 {
     m_params.validate();
@@ -110,7 +118,10 @@ ControlPointFollower::ControlPointFollower(std::vector<mrpt::math::TPose2D> poin
     }
 }
 
-FollowCommand ControlPointFollower::step(const robot::RobotState& state) { return track(state.odometry); }
+FollowCommand ControlPointFollower::step(const robot::RobotState& state)
+{
+    return track(state.odometry);
+}
 
 FollowCommand ControlPointFollower::track(const mrpt::math::TPose2D& pose)
 {
@@ -119,7 +130,8 @@ FollowCommand ControlPointFollower::track(const mrpt::math::TPose2D& pose)
     // point is passed once the robot is beyond the line through it square to the way it came
     // (for the first point, the way on), so that a robot pushed aside (round an obstacle) goes
     // on instead of returning to it, and a hairpin's corner is still visited
-    const auto passed = [&](std::size_t i) {
+    const auto passed = [&](std::size_t i)
+    {
         const auto& p = m_points[i];
         const auto& from = i > 0 ? m_points[i - 1] : p;
         const auto& to = i > 0 ? p : m_points[i + 1];
@@ -147,7 +159,8 @@ FollowCommand ControlPointFollower::track(const mrpt::math::TPose2D& pose)
     }
     // attend-at-pos: arrive at each point ready to stop there
     const double decel = m_params.deceleration_mmps2 / 1000.0;
-    c.v = std::min(m_params.speed_mmps / 1000.0, std::sqrt(2 * decel * distance)) * std::max(0.0, std::cos(bearing));
+    c.v = std::min(m_params.speed_mmps / 1000.0, std::sqrt(2 * decel * distance)) *
+          std::max(0.0, std::cos(bearing));
     return c;
 }
 

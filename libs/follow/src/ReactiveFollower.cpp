@@ -24,21 +24,30 @@ void ReactiveParams::validate() const
 {
     requireParam(body_front_m > body_rear_m && body_front_m - body_rear_m <= 3, "body_front_m",
                  "must be ahead of body_rear_m, by at most 3 m");
-    requireParam(body_width_m > 0 && body_width_m <= 3, "body_width_m", "must be above 0 and at most 3 m");
+    requireParam(body_width_m > 0 && body_width_m <= 3, "body_width_m",
+                 "must be above 0 and at most 3 m");
     requireParam(body_margin_m >= 0 && body_margin_m <= 1, "body_margin_m", "must be 0 to 1 m");
-    requireParam(waypoint_spacing_m >= 0.05 && waypoint_spacing_m <= 5, "waypoint_spacing_m", "must be 0.05 to 5 m");
-    requireParam(waypoint_reach_m > 0 && waypoint_reach_m <= 5, "waypoint_reach_m", "must be above 0 and at most 5 m");
+    requireParam(waypoint_spacing_m >= 0.05 && waypoint_spacing_m <= 5, "waypoint_spacing_m",
+                 "must be 0.05 to 5 m");
+    requireParam(waypoint_reach_m > 0 && waypoint_reach_m <= 5, "waypoint_reach_m",
+                 "must be above 0 and at most 5 m");
     requireParam(final_reach_m >= 0 && final_reach_m <= 5, "final_reach_m", "must be 0 to 5 m");
-    requireParam(skip_lookahead_m > 0 && skip_lookahead_m <= 20, "skip_lookahead_m", "must be above 0 and at most 20 m");
-    requireParam(ref_distance_m >= 1.0 && ref_distance_m <= 10.0, "ref_distance_m", "must be 1 to 10 m");
-    requireParam(ptg_resolution_m >= 0.01 && ptg_resolution_m <= 0.2, "ptg_resolution_m", "must be 0.01 to 0.2 m");
+    requireParam(skip_lookahead_m > 0 && skip_lookahead_m <= 20, "skip_lookahead_m",
+                 "must be above 0 and at most 20 m");
+    requireParam(ref_distance_m >= 1.0 && ref_distance_m <= 10.0, "ref_distance_m",
+                 "must be 1 to 10 m");
+    requireParam(ptg_resolution_m >= 0.01 && ptg_resolution_m <= 0.2, "ptg_resolution_m",
+                 "must be 0.01 to 0.2 m");
     requireParam(ptg_paths >= 11 && ptg_paths <= 1001, "ptg_paths", "must be 11 to 1001");
     requireParam(holonomic_method == "CHolonomicFullEval" || holonomic_method == "CHolonomicND" ||
                      holonomic_method == "CHolonomicVFF",
                  "holonomic_method", "must be CHolonomicFullEval, CHolonomicND or CHolonomicVFF");
-    requireParam(sonar_arc_points >= 1 && sonar_arc_points <= 50, "sonar_arc_points", "must be 1 to 50");
-    requireParam(sonar_memory_s >= 0 && sonar_memory_s <= 10, "sonar_memory_s", "must be 0 to 10 s");
-    requireParam(stuck_timeout_s > 0 && stuck_timeout_s <= 3600, "stuck_timeout_s", "must be above 0 and at most 3600 s");
+    requireParam(sonar_arc_points >= 1 && sonar_arc_points <= 50, "sonar_arc_points",
+                 "must be 1 to 50");
+    requireParam(sonar_memory_s >= 0 && sonar_memory_s <= 10, "sonar_memory_s",
+                 "must be 0 to 10 s");
+    requireParam(stuck_timeout_s > 0 && stuck_timeout_s <= 3600, "stuck_timeout_s",
+                 "must be above 0 and at most 3600 s");
 }
 
 namespace
@@ -92,7 +101,8 @@ Limits limitsFor(const FollowParams& f, const robot::RobotInfo& info)
     Limits l{};
     l.v = f.speed_mmps / 1000.0;
     l.w_dps = f.max_turn_dps;
-    const double decel = info.limits.deceleration > 0 ? info.limits.deceleration : f.deceleration_mmps2 / 1000.0;
+    const double decel =
+        info.limits.deceleration > 0 ? info.limits.deceleration : f.deceleration_mmps2 / 1000.0;
     l.stopping = l.v * l.v / (2 * decel);
     return l;
 }
@@ -126,7 +136,8 @@ void writeConfig(mrpt::config::CConfigFileBase& c, const Limits& l, const Reacti
     // the speed ramps from 0 with the free distance along the chosen trajectory at 15 cm to
     // full beyond the stopping distance and 30 cm (normalised by the reference distance)
     c.write(ptg, "secure_distance_start", 0.15 / p.ref_distance_m);
-    c.write(ptg, "secure_distance_end", std::min(0.9, std::max(0.45, l.stopping + 0.3) / p.ref_distance_m));
+    c.write(ptg, "secure_distance_end",
+            std::min(0.9, std::max(0.45, l.stopping + 0.3) / p.ref_distance_m));
     c.write(ptg, "use_delays_model", false);
     c.write(ptg, "max_distance_predicted_actual_path", 0.15);
     c.write(ptg, "min_normalized_free_space_for_ptg_continuation", 0.2);
@@ -194,10 +205,10 @@ void writeConfig(mrpt::config::CConfigFileBase& c, const Limits& l, const Reacti
         c.write(mo, mrpt::format("score%i_formula", k), std::string(formula));
     }
     c.write(mo, "scores_to_normalize", std::string());
-    c.write("CMultiObjMotionOpt_Scalarization", "scalar_score_formula",
-            std::string("ptg_priority_score*(0.3*target_distance + 0.5*collision_free_distance_score + "
-                        "8.0*euclidean_nearness + 0.1*hysteresis_score + 0.2*path_index_near_target)"));
-
+    c.write(
+        "CMultiObjMotionOpt_Scalarization", "scalar_score_formula",
+        std::string("ptg_priority_score*(0.3*target_distance + 0.5*collision_free_distance_score + "
+                    "8.0*euclidean_nearness + 0.1*hysteresis_score + 0.2*path_index_near_target)"));
 }
 
 /** The PTGs and the robot's shape: circular arcs forwards and backwards (the latter less
@@ -214,7 +225,9 @@ void writePtgConfig(mrpt::config::CConfigFileBase& c, const Limits& l, const Rea
         double K;
         double priority;
     };
-    const PtgDef ptgs[] = {{"CPTG_DiffDrive_C", 1.0, 1.0}, {"CPTG_DiffDrive_alpha", 0, 1.0}, {"CPTG_DiffDrive_C", -1.0, 0.5}};
+    const PtgDef ptgs[] = {{"CPTG_DiffDrive_C", 1.0, 1.0},
+                           {"CPTG_DiffDrive_alpha", 0, 1.0},
+                           {"CPTG_DiffDrive_C", -1.0, 0.5}};
     for (int i = 0; i < 3; ++i)
     {
         const auto key = [i](const char* what) { return mrpt::format("PTG%i_%s", i, what); };
@@ -238,8 +251,10 @@ void writePtgConfig(mrpt::config::CConfigFileBase& c, const Limits& l, const Rea
     }
     const double front = p.body_front_m + p.body_margin_m, rear = p.body_rear_m - p.body_margin_m;
     const double half = 0.5 * p.body_width_m + p.body_margin_m;
-    c.write(rn, "RobotModel_shape2D_xs", mrpt::format("%.4f %.4f %.4f %.4f", rear, front, front, rear));
-    c.write(rn, "RobotModel_shape2D_ys", mrpt::format("%.4f %.4f %.4f %.4f", half, half, -half, -half));
+    c.write(rn, "RobotModel_shape2D_xs",
+            mrpt::format("%.4f %.4f %.4f %.4f", rear, front, front, rear));
+    c.write(rn, "RobotModel_shape2D_ys",
+            mrpt::format("%.4f %.4f %.4f %.4f", half, half, -half, -half));
 }
 
 /** An MRPT message in one line: MRPT's exceptions read "==== MRPT exception ====", the
@@ -289,13 +304,15 @@ public:
     {
         setMinLoggingLevel(mrpt::system::LVL_ERROR);
         logging_enable_console_output = false;
-        logRegisterCallback([this](std::string_view msg, const mrpt::system::VerbosityLevel level, std::string_view,
-                                   const mrpt::Clock::time_point) {
-            if (level >= mrpt::system::LVL_ERROR && error.empty())
+        logRegisterCallback(
+            [this](std::string_view msg, const mrpt::system::VerbosityLevel level, std::string_view,
+                   const mrpt::Clock::time_point)
             {
-                error = oneLine(msg);
-            }
-        });
+                if (level >= mrpt::system::LVL_ERROR && error.empty())
+                {
+                    error = oneLine(msg);
+                }
+            });
         m_timlog_delays.setMinLoggingLevel(mrpt::system::LVL_ERROR);
         m_timlog_delays.logging_enable_console_output = false;
     }
@@ -316,8 +333,8 @@ struct ReactiveFollower::Impl
     Navigator nav;
 };
 
-ReactiveFollower::ReactiveFollower(std::vector<TPoint2D> path, const FollowParams& follow, robot::RobotInfo info,
-                                   const ReactiveParams& params)
+ReactiveFollower::ReactiveFollower(std::vector<TPoint2D> path, const FollowParams& follow,
+                                   robot::RobotInfo info, const ReactiveParams& params)
     : m_follow(follow), m_params(params)
 {
     m_follow.validate();
@@ -417,10 +434,11 @@ FollowCommand ReactiveFollower::step(const robot::RobotState& state)
         for (std::size_t i = 0; i < m_waypoints.size(); ++i)
         {
             const bool last = i + 1 == m_waypoints.size();
-            seq.waypoints.emplace_back(m_waypoints[i].x, m_waypoints[i].y,
-                                       last ? std::max(m_follow.goal_tolerance_mm / 1000.0, m_params.final_reach_m)
-                                            : m_params.waypoint_reach_m,
-                                       /*allow_skip=*/!last);
+            seq.waypoints.emplace_back(
+                m_waypoints[i].x, m_waypoints[i].y,
+                last ? std::max(m_follow.goal_tolerance_mm / 1000.0, m_params.final_reach_m)
+                     : m_params.waypoint_reach_m,
+                /*allow_skip=*/!last);
         }
         m.nav.navigateWaypoints(seq);
         m_started = true;
@@ -435,8 +453,8 @@ FollowCommand ReactiveFollower::step(const robot::RobotState& state)
     }
     else if (state.time - m_progressTime > m_params.stuck_timeout_s)
     {
-        fail(mrpt::format("no progress along the path for %.0f s (%.2f of %.2f m)", m_params.stuck_timeout_s,
-                          m_bestProgress, m_s.back()));
+        fail(mrpt::format("no progress along the path for %.0f s (%.2f of %.2f m)",
+                          m_params.stuck_timeout_s, m_bestProgress, m_s.back()));
         return c;
     }
     try

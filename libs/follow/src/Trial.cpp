@@ -10,10 +10,13 @@ namespace marco::follow
 {
 using mrpt::math::TPoint2D;
 
-double distanceToPath(const std::vector<TPoint2D>& path, const TPoint2D& p) { return projectOntoPath(path, p).distance; }
+double distanceToPath(const std::vector<TPoint2D>& path, const TPoint2D& p)
+{
+    return projectOntoPath(path, p).distance;
+}
 
-TrialResult runTrial(sim::Simulator& sim, Follower& follower, const std::vector<TPoint2D>& path, double skip, double dt,
-                     double time_limit)
+TrialResult runTrial(sim::Simulator& sim, Follower& follower, const std::vector<TPoint2D>& path,
+                     double skip, double dt, double time_limit)
 {
     TrialResult r;
     double travelled = 0, sum = 0;
@@ -39,7 +42,8 @@ TrialResult runTrial(sim::Simulator& sim, Follower& follower, const std::vector<
         {
             const double dev = distanceToPath(path, {g.x, g.y});
             r.max_deviation = std::max(r.max_deviation, dev);
-            r.max_tracking = std::max(r.max_tracking, distanceToPath(path, {s.odometry.x, s.odometry.y}));
+            r.max_tracking =
+                std::max(r.max_tracking, distanceToPath(path, {s.odometry.x, s.odometry.y}));
             sum += dev;
             ++samples;
         }

@@ -16,7 +16,8 @@ namespace
 {
 /** The office curve, followed at a speed by a follower; exact_odometry: a simulator whose
  *  odometry does not drift, to see the follower's own error. */
-follow::TrialResult followAt(double speed_mmps, bool exact_odometry = false, bool control_points = false)
+follow::TrialResult followAt(double speed_mmps, bool exact_odometry = false,
+                             bool control_points = false)
 {
     core::Diagnostics warnings;
     map::World world = map::loadMapOrThrow(MARCO_MAPS_DIR "/office/office.map", {}, warnings);
@@ -54,9 +55,11 @@ TEST(PurePursuit, FollowsTheOfficeCurveAtEverySpeed)
     for (const double speed : {100.0, 200.0, 300.0, 700.0})
     {
         const follow::TrialResult r = followAt(speed);
-        std::printf("  %4.0f mm/s: %s in %.1f s, deviation max %.0f mm mean %.0f mm, %d braking, %llu contacts\n",
-                    speed, r.done ? "arrived" : "NOT arrived", r.time, r.max_deviation * 1000, r.mean_deviation * 1000,
-                    r.braking, static_cast<unsigned long long>(r.contacts));
+        std::printf(
+            "  %4.0f mm/s: %s in %.1f s, deviation max %.0f mm mean %.0f mm, %d braking, %llu "
+            "contacts\n",
+            speed, r.done ? "arrived" : "NOT arrived", r.time, r.max_deviation * 1000,
+            r.mean_deviation * 1000, r.braking, static_cast<unsigned long long>(r.contacts));
         EXPECT_TRUE(r.done) << speed;
         EXPECT_EQ(r.contacts, 0u) << speed;
         // it slows only as the bends ask (at 700 mm/s by over 20 %, which the bare dip would
@@ -68,12 +71,12 @@ TEST(PurePursuit, FollowsTheOfficeCurveAtEverySpeed)
 TEST(PurePursuit, TracksTheCurveWithinTheTargetsOnExactOdometry)
 {
     // the follower's own error, without the odometry's drift: the targets
-    for (const auto& [speed, limit] : {std::pair{100.0, 0.030}, std::pair{200.0, 0.040}, std::pair{300.0, 0.050},
-                                       std::pair{700.0, 0.080}})
+    for (const auto& [speed, limit] : {std::pair{100.0, 0.030}, std::pair{200.0, 0.040},
+                                       std::pair{300.0, 0.050}, std::pair{700.0, 0.080}})
     {
         const follow::TrialResult r = followAt(speed, /*exact_odometry=*/true);
-        std::printf("  %4.0f mm/s on exact odometry: max %.0f mm, mean %.0f mm\n", speed, r.max_deviation * 1000,
-                    r.mean_deviation * 1000);
+        std::printf("  %4.0f mm/s on exact odometry: max %.0f mm, mean %.0f mm\n", speed,
+                    r.max_deviation * 1000, r.mean_deviation * 1000);
         EXPECT_TRUE(r.done);
         EXPECT_LE(r.max_deviation, limit) << speed;
     }
@@ -100,11 +103,15 @@ TEST(ControlPointFollower, BrakesAtTheControlPointsOnlyWhenItMustSlowForThem)
     // about 360 mm/s at every point (one braking event per point, gradual over ~10 cycles),
     // while at 300 mm/s and below it is still at cruise when it moves on and never dips (0 at
     // 100, 200 and 300 mm/s, unlike the thesis' robot, whose reach and deceleration differed)
-    const std::size_t points = [] {
+    const std::size_t points = []
+    {
         core::Diagnostics warnings;
         map::World world = map::loadMapOrThrow(MARCO_MAPS_DIR "/office/office.map", {}, warnings);
-        const auto grid = std::make_shared<mrpt::maps::COccupancyGridMap2D>(map::rasterize(world).grid);
-        return planner::Planner(grid).plan({1.0, 1.0}, {7.4, 5.4}, planner::PlannerParams{}).control_points.size();
+        const auto grid =
+            std::make_shared<mrpt::maps::COccupancyGridMap2D>(map::rasterize(world).grid);
+        return planner::Planner(grid)
+            .plan({1.0, 1.0}, {7.4, 5.4}, planner::PlannerParams{})
+            .control_points.size();
     }();
     for (const double speed : {100.0, 200.0, 300.0, 700.0})
     {
@@ -131,7 +138,8 @@ TEST(PurePursuit, RefusesBadCurvesAndParameters)
     EXPECT_THROW(follow::PurePursuit({{0, 0}, {1, 0}}, p), core::ParamError);
     follow::PurePursuit straight({{0, 0}, {2, 0}});
     EXPECT_NEAR(straight.profileSpeed(0.5), 0.3, 1e-9) << "cruising";
-    EXPECT_NEAR(straight.profileSpeed(1.99), std::sqrt(2 * 0.3 * 0.01), 1e-9) << "braking at 300 mm/s2, only for the goal";
+    EXPECT_NEAR(straight.profileSpeed(1.99), std::sqrt(2 * 0.3 * 0.01), 1e-9)
+        << "braking at 300 mm/s2, only for the goal";
     EXPECT_DOUBLE_EQ(straight.profileSpeed(2.0), 0.0);
 }
 

@@ -26,9 +26,11 @@ follow::ReactiveParams testParams()
 
 void print(const std::string& what, const follow::TrialResult& r, const follow::ReactiveFollower& f)
 {
-    std::printf("  %s: %s in %.1f s, deviation max %.0f mm mean %.0f mm, %d braking, %llu contacts%s%s\n", what.c_str(),
-                r.done ? "arrived" : "NOT arrived", r.time, r.max_deviation * 1000, r.mean_deviation * 1000, r.braking,
-                static_cast<unsigned long long>(r.contacts), f.failed() ? ", error: " : "", f.errorMessage().c_str());
+    std::printf(
+        "  %s: %s in %.1f s, deviation max %.0f mm mean %.0f mm, %d braking, %llu contacts%s%s\n",
+        what.c_str(), r.done ? "arrived" : "NOT arrived", r.time, r.max_deviation * 1000,
+        r.mean_deviation * 1000, r.braking, static_cast<unsigned long long>(r.contacts),
+        f.failed() ? ", error: " : "", f.errorMessage().c_str());
 }
 
 /** A connected robot standing at `pose` at time t, its sonars silent. */
@@ -162,7 +164,8 @@ TEST(ReactiveFollower, DoneWithinTheGoalToleranceAndWaypointsAlongThePath)
 
 TEST(ReactiveFollower, RefusesBadPathsAndParameters)
 {
-    EXPECT_THROW(follow::ReactiveFollower({{1, 1}, {1, 1}}, {}, {}, testParams()), std::invalid_argument);
+    EXPECT_THROW(follow::ReactiveFollower({{1, 1}, {1, 1}}, {}, {}, testParams()),
+                 std::invalid_argument);
     follow::ReactiveParams p = testParams();
     p.holonomic_method = "CHolonomicMagic";
     EXPECT_THROW(follow::ReactiveFollower({{0, 0}, {1, 0}}, {}, {}, p), core::ParamError);
@@ -171,5 +174,6 @@ TEST(ReactiveFollower, RefusesBadPathsAndParameters)
     EXPECT_THROW(follow::ReactiveFollower({{0, 0}, {1, 0}}, {}, {}, p), core::ParamError);
     follow::FollowParams fp;
     fp.speed_mmps = 0;
-    EXPECT_THROW(follow::ReactiveFollower({{0, 0}, {1, 0}}, fp, {}, testParams()), core::ParamError);
+    EXPECT_THROW(follow::ReactiveFollower({{0, 0}, {1, 0}}, fp, {}, testParams()),
+                 core::ParamError);
 }

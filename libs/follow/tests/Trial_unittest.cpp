@@ -58,7 +58,8 @@ TEST(PathSpeedLimit, BendsAndTheGoal)
     const double bendStart = 10.0, bendEnd = 10.0 + M_PI / 2, length = limit.length();
     EXPECT_NEAR(length, 20.0 + M_PI / 2, 1e-3);
     EXPECT_GT(limit.at(3.0), 2.0) << "no limit on a straight far from anything";
-    EXPECT_NEAR(limit.at(0.5 * (bendStart + bendEnd)), std::sqrt(0.4 * 1.0), 0.02) << "sqrt(a r) in the bend";
+    EXPECT_NEAR(limit.at(0.5 * (bendStart + bendEnd)), std::sqrt(0.4 * 1.0), 0.02)
+        << "sqrt(a r) in the bend";
     // slowing ahead of the bend at 0.3 m/s2, for its full limit 0.1 m in (half the window)
     EXPECT_NEAR(limit.at(bendStart - 1.1), std::sqrt(0.4 + 2 * 0.3 * 1.2), 0.02);
     EXPECT_NEAR(limit.at(length - 0.5), std::sqrt(2 * 0.3 * 0.5), 1e-6) << "and to rest at the end";
@@ -71,15 +72,21 @@ TEST(PathBrakingCounter, CountsEachDipOnceWhetherSuddenOrGradual)
     const follow::PathSpeedLimit limit(path);
     const double cruise = 0.7;
     // as fast as the path allows: no braking, although it slows from 0.7 to 0.63 m/s in the bend
-    EXPECT_EQ(countAlong(path, [&](double s) { return std::min({cruise, limit.at(s), 0.1 + s}); }), 0);
+    EXPECT_EQ(countAlong(path,
+                         [&](double s) {
+                             return std::min({cruise, limit.at(s), 0.1 + s});
+                         }),
+              0);
     // a gradual slowdown over 2 m (40 cycles of 5 cm) down to half speed, and back: one event
-    const auto gradual = [&](double s) {
+    const auto gradual = [&](double s)
+    {
         const double dip = std::clamp(1.0 - std::abs(s - 5.0) / 2.0, 0.0, 1.0);
         return std::min({cruise * (1 - 0.5 * dip), limit.at(s), 0.1 + s});
     };
     EXPECT_EQ(countAlong(path, gradual), 1);
     // a sudden stop for 20 cm on the second straight, and a 10 % wobble (not a dip): one event
-    const auto sudden = [&](double s) {
+    const auto sudden = [&](double s)
+    {
         const double v = std::min({cruise, limit.at(s), 0.1 + s});
         if (s > 15.0 && s < 15.2)
         {
@@ -90,7 +97,8 @@ TEST(PathBrakingCounter, CountsEachDipOnceWhetherSuddenOrGradual)
     EXPECT_EQ(countAlong(path, sudden), 1);
     // slowing at each of five "control points" on the first straight (each to 40 % over 0.5 m,
     // like the thesis' follower): five events
-    const auto controlPoints = [&](double s) {
+    const auto controlPoints = [&](double s)
+    {
         const double toPoint = std::abs(std::fmod(s, 2.0) - 1.0);  // points at 1, 3, 5, 7, 9 m
         const double v = s < 10.0 ? cruise * std::clamp(0.4 + 1.2 * toPoint, 0.4, 1.0) : cruise;
         return std::min({v, limit.at(s), 0.1 + s});
@@ -114,7 +122,8 @@ TEST(PathBrakingCounter, SlowingMoreThanTheBendAsksIsBraking)
     EXPECT_EQ(bare.count(), 1);
     // through the bend at 60 % of its limit, from a cruise above it
     EXPECT_EQ(countAlong(path,
-                         [&](double s) {
+                         [&](double s)
+                         {
                              const double v = std::min({0.7, limit.at(s), 0.1 + s});
                              return s > 10.0 && s < 10.0 + M_PI / 4 ? 0.6 * v : v;
                          }),
@@ -122,7 +131,8 @@ TEST(PathBrakingCounter, SlowingMoreThanTheBendAsksIsBraking)
     // the same slowdown within the last metre is arriving, not braking
     const double length = limit.length();
     EXPECT_EQ(countAlong(path,
-                         [&](double s) {
+                         [&](double s)
+                         {
                              const double v = std::min({0.7, limit.at(s), 0.1 + s});
                              return s > length - 0.9 ? 0.5 * v : v;
                          }),

@@ -22,7 +22,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     {
         return 0;
     }
-    const map::MapObject back = map::parseThesisObject(map::thesisObjectText(o), "back.dat", warnings);
+    const map::MapObject back =
+        map::parseThesisObject(map::thesisObjectText(o), "back.dat", warnings);
     if (back.code != o.code || back.shape.size() != o.shape.size())
     {
         std::abort();
@@ -30,7 +31,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (std::size_t i = 0; i < o.shape.size(); ++i)
     {
         // written with 0.1 micrometre precision
-        if (std::abs(back.shape[i].x - o.shape[i].x) > 1e-7 || std::abs(back.shape[i].y - o.shape[i].y) > 1e-7)
+        if (std::abs(back.shape[i].x - o.shape[i].x) > 1e-7 ||
+            std::abs(back.shape[i].y - o.shape[i].y) > 1e-7)
         {
             std::abort();
         }

@@ -19,16 +19,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     while (true)
     {
         const std::size_t sep = input.find("\n@@\n", start);
-        parts.push_back(input.substr(start, sep == std::string::npos ? std::string::npos : sep - start));
+        parts.push_back(
+            input.substr(start, sep == std::string::npos ? std::string::npos : sep - start));
         if (sep == std::string::npos)
         {
             break;
         }
         start = sep + 4;
     }
-    const map::ObjectResolver resolver = [&parts](const std::string& name,
-                                                  std::vector<std::string>& looked_for)
-        -> std::optional<map::ObjectFile>
+    const map::ObjectResolver resolver =
+        [&parts](const std::string& name,
+                 std::vector<std::string>& looked_for) -> std::optional<map::ObjectFile>
     {
         if (parts.size() < 2)
         {

@@ -33,13 +33,17 @@ double number(std::string_view token, const char* what, const std::string& path,
     }
     if (std::abs(*v) > kMaxCoordinateMm)
     {
-        throw InputError(path, line, std::string(what) + " " + quoteForMessage(token) +
-                                         " is out of range (more than 100 km from the origin)");
+        throw InputError(path, line,
+                         std::string(what) + " " + quoteForMessage(token) +
+                             " is out of range (more than 100 km from the origin)");
     }
     return *v;
 }
 
-mrpt::math::TPoint2D pointMm(double x, double y) { return {mm2m(x), mm2m(y)}; }
+mrpt::math::TPoint2D pointMm(double x, double y)
+{
+    return {mm2m(x), mm2m(y)};
+}
 
 enum class Section
 {
@@ -77,40 +81,44 @@ bool isSectionKeyword(std::string_view s)
 std::set<std::string> boxObstacleTypes(std::string_view text)
 {
     std::set<std::string> types{kSimBoxObstacle};
-    core::forEachContentLine(text, '\0', [&](const core::TextLine& l) {
-        if (l.text == "LINES" || l.text == "DATA")
+    core::forEachContentLine(
+        text, '\0',
+        [&](const core::TextLine& l)
         {
-            return false;  // the header is over
-        }
-        if (!startsWith(l.text, "MapInfo:"))
-        {
+            if (l.text == "LINES" || l.text == "DATA")
+            {
+                return false;  // the header is over
+            }
+            if (!startsWith(l.text, "MapInfo:"))
+            {
+                return true;
+            }
+            const auto tokens =
+                core::splitQuoted(l.text.substr(std::string_view("MapInfo:").size()));
+            if (!tokens || tokens->size() < 2 || (*tokens)[0] != "SectorType" ||
+                !startsWith((*tokens)[1], "Name="))
+            {
+                return true;
+            }
+            const std::string type = (*tokens)[1].substr(5);
+            for (std::size_t k = 2; k < tokens->size(); ++k)
+            {
+                std::string attribute = (*tokens)[k];
+                for (char& c : attribute)
+                {
+                    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+                }
+                if (attribute == "sim.obstacle=yes" || attribute == "sim.obstacle=true")
+                {
+                    types.insert(type);
+                }
+                else if (attribute == "sim.obstacle=no" || attribute == "sim.obstacle=false")
+                {
+                    types.erase(type);
+                }
+            }
             return true;
-        }
-        const auto tokens = core::splitQuoted(l.text.substr(std::string_view("MapInfo:").size()));
-        if (!tokens || tokens->size() < 2 || (*tokens)[0] != "SectorType" ||
-            !startsWith((*tokens)[1], "Name="))
-        {
-            return true;
-        }
-        const std::string type = (*tokens)[1].substr(5);
-        for (std::size_t k = 2; k < tokens->size(); ++k)
-        {
-            std::string attribute = (*tokens)[k];
-            for (char& c : attribute)
-            {
-                c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-            }
-            if (attribute == "sim.obstacle=yes" || attribute == "sim.obstacle=true")
-            {
-                types.insert(type);
-            }
-            else if (attribute == "sim.obstacle=no" || attribute == "sim.obstacle=false")
-            {
-                types.erase(type);
-            }
-        }
-        return true;
-    });
+        });
     return types;
 }
 
@@ -198,7 +206,8 @@ void parseCairn(std::string_view text, const std::string& path, int line, World&
     {
         if (!hasFromTo)
         {
-            throw InputError(path, line, "a ForbiddenLine needs its end points: fromX fromY toX toY");
+            throw InputError(path, line,
+                             "a ForbiddenLine needs its end points: fromX fromY toX toY");
         }
         w.segments.push_back(Segment{pointMm(fx, fy), pointMm(tx, ty), true});
     }
@@ -224,10 +233,11 @@ void parseCairn(std::string_view text, const std::string& path, int line, World&
     {
         if (!hasFromTo)
         {
-            warnings.push_back(core::makeWarning(
-                path, line,
-                "a " + type + " without its corners (fromX fromY toX toY) is skipped, as "
-                "MobileSim does"));
+            warnings.push_back(
+                core::makeWarning(path, line,
+                                  "a " + type +
+                                      " without its corners (fromX fromY toX toY) is skipped, as "
+                                      "MobileSim does"));
             return;
         }
         // A box MobileSim simulates (the user may drag it about): a movable object.
@@ -254,14 +264,17 @@ World parseAriaMap(std::string_view text, const std::string& path, core::Diagnos
 {
     // (line by line, never a list of them: a map may have millions)
     bool first = true;
-    core::forEachContentLine(text, '\0', [&](const core::TextLine& l) {
-        if (!startsWith(l.text, "2D-Map"))
-        {
-            throw InputError(path, l.number, "an ARIA map starts with the line '2D-Map'");
-        }
-        first = false;
-        return false;
-    });
+    core::forEachContentLine(text, '\0',
+                             [&](const core::TextLine& l)
+                             {
+                                 if (!startsWith(l.text, "2D-Map"))
+                                 {
+                                     throw InputError(path, l.number,
+                                                      "an ARIA map starts with the line '2D-Map'");
+                                 }
+                                 first = false;
+                                 return false;
+                             });
     if (first)
     {
         throw InputError(path, 0, "an ARIA map starts with the line '2D-Map'");
@@ -276,126 +289,132 @@ World parseAriaMap(std::string_view text, const std::string& path, core::Diagnos
     std::optional<std::int64_t> numLines, numPoints;
     int numLinesLine = 0, numPointsLine = 0;
     std::size_t linesInSection = 0;  // forbidden lines are segments too, but not counted
-    bool header = true;  // the '2D-Map' line
-    core::forEachContentLine(text, '\0', [&](const core::TextLine& line) {
-        if (std::exchange(header, false))
+    bool header = true;              // the '2D-Map' line
+    core::forEachContentLine(
+        text, '\0',
+        [&](const core::TextLine& line)
         {
-            return true;
-        }
-        const std::string_view s = line.text;
-        const int n = line.number;
-        if (s == "LINES")
-        {
-            section = Section::Lines;
-            return true;
-        }
-        if (s == "DATA")
-        {
-            section = Section::Data;
-            return true;
-        }
-        if (section != Section::Header && isSectionKeyword(s))
-        {
-            section = Section::Other;  // e.g. a scan section of newer map versions
-            return true;
-        }
-        switch (section)
-        {
-            case Section::Header:
+            if (std::exchange(header, false))
             {
-                if (startsWith(s, "Cairn:"))
+                return true;
+            }
+            const std::string_view s = line.text;
+            const int n = line.number;
+            if (s == "LINES")
+            {
+                section = Section::Lines;
+                return true;
+            }
+            if (s == "DATA")
+            {
+                section = Section::Data;
+                return true;
+            }
+            if (section != Section::Header && isSectionKeyword(s))
+            {
+                section = Section::Other;  // e.g. a scan section of newer map versions
+                return true;
+            }
+            switch (section)
+            {
+                case Section::Header:
                 {
-                    parseCairn(s, path, n, w, context, warnings);
-                }
-                else if (startsWith(s, "NumLines:") || startsWith(s, "NumPoints:"))
-                {
-                    const bool isLines = startsWith(s, "NumLines:");
-                    const auto v = core::parseInt(core::trim(s.substr(s.find(':') + 1)));
-                    if (!v || *v < 0)
+                    if (startsWith(s, "Cairn:"))
+                    {
+                        parseCairn(s, path, n, w, context, warnings);
+                    }
+                    else if (startsWith(s, "NumLines:") || startsWith(s, "NumPoints:"))
+                    {
+                        const bool isLines = startsWith(s, "NumLines:");
+                        const auto v = core::parseInt(core::trim(s.substr(s.find(':') + 1)));
+                        if (!v || *v < 0)
+                        {
+                            throw InputError(
+                                path, n,
+                                "the count " + quoteForMessage(s) + " is not a whole number");
+                        }
+                        (isLines ? numLines : numPoints) = v;
+                        (isLines ? numLinesLine : numPointsLine) = n;
+                    }
+                    else if (isSectionKeyword(s))
+                    {
+                        section = Section::Other;
+                    }
+                    else if (s.find(':') == std::string_view::npos)
                     {
                         throw InputError(path, n,
-                                         "the count " + quoteForMessage(s) +
-                                             " is not a whole number");
+                                         "unexpected line " + quoteForMessage(s) +
+                                             " in the header: header lines look like 'Key: value', "
+                                             "and LINES or DATA start the sections");
                     }
-                    (isLines ? numLines : numPoints) = v;
-                    (isLines ? numLinesLine : numPointsLine) = n;
+                    // Other "Key: value" lines (MinPos, Resolution, MapInfo, ...) are not needed.
+                    break;
                 }
-                else if (isSectionKeyword(s))
+                case Section::Lines:
                 {
-                    section = Section::Other;
+                    const auto t = core::splitWhitespace(s);
+                    if (t.size() != 4)
+                    {
+                        throw InputError(
+                            path, n,
+                            "a line in the LINES section needs 4 numbers (x1 y1 x2 y2), "
+                            "found " +
+                                quoteForMessage(s));
+                    }
+                    if (w.segments.size() >= kMaxMapSegments)
+                    {
+                        throw InputError(
+                            path, n,
+                            "a map may hold at most " + std::to_string(kMaxMapSegments) + " lines");
+                    }
+                    w.segments.push_back(
+                        Segment{pointMm(number(t[0], "x1", path, n), number(t[1], "y1", path, n)),
+                                pointMm(number(t[2], "x2", path, n), number(t[3], "y2", path, n))});
+                    ++linesInSection;
+                    break;
                 }
-                else if (s.find(':') == std::string_view::npos)
+                case Section::Data:
                 {
-                    throw InputError(path, n,
-                                     "unexpected line " + quoteForMessage(s) +
-                                         " in the header: header lines look like 'Key: value', "
-                                         "and LINES or DATA start the sections");
+                    const auto t = core::splitWhitespace(s);
+                    if (t.size() != 2)
+                    {
+                        throw InputError(
+                            path, n,
+                            "a point in the DATA section needs 2 numbers (x y), found " +
+                                quoteForMessage(s));
+                    }
+                    if (w.points.size() >= kMaxMapPoints)
+                    {
+                        throw InputError(
+                            path, n,
+                            "a map may hold at most " + std::to_string(kMaxMapPoints) + " points");
+                    }
+                    w.points.push_back(
+                        pointMm(number(t[0], "x", path, n), number(t[1], "y", path, n)));
+                    break;
                 }
-                // Other "Key: value" lines (MinPos, Resolution, MapInfo, ...) are not needed.
-                break;
+                case Section::Other:
+                    break;
             }
-            case Section::Lines:
-            {
-                const auto t = core::splitWhitespace(s);
-                if (t.size() != 4)
-                {
-                    throw InputError(path, n,
-                                     "a line in the LINES section needs 4 numbers (x1 y1 x2 y2), "
-                                     "found " +
-                                         quoteForMessage(s));
-                }
-                if (w.segments.size() >= kMaxMapSegments)
-                {
-                    throw InputError(path, n,
-                                     "a map may hold at most " + std::to_string(kMaxMapSegments) +
-                                         " lines");
-                }
-                w.segments.push_back(Segment{
-                    pointMm(number(t[0], "x1", path, n), number(t[1], "y1", path, n)),
-                    pointMm(number(t[2], "x2", path, n), number(t[3], "y2", path, n))});
-                ++linesInSection;
-                break;
-            }
-            case Section::Data:
-            {
-                const auto t = core::splitWhitespace(s);
-                if (t.size() != 2)
-                {
-                    throw InputError(path, n,
-                                     "a point in the DATA section needs 2 numbers (x y), found " +
-                                         quoteForMessage(s));
-                }
-                if (w.points.size() >= kMaxMapPoints)
-                {
-                    throw InputError(path, n,
-                                     "a map may hold at most " + std::to_string(kMaxMapPoints) +
-                                         " points");
-                }
-                w.points.push_back(pointMm(number(t[0], "x", path, n), number(t[1], "y", path, n)));
-                break;
-            }
-            case Section::Other:
-                break;
-        }
-        return true;
-    });
+            return true;
+        });
     if (!w.start && context.dock)
     {
         w.start = context.dock;  // MobileSim starts the robot at the dock when there is no home
     }
     if (numLines && static_cast<std::size_t>(*numLines) != linesInSection)
     {
-        warnings.push_back(core::makeWarning(
-            path, numLinesLine,
-            "NumLines says " + std::to_string(*numLines) + " but the LINES section has " +
-                std::to_string(linesInSection)));
+        warnings.push_back(core::makeWarning(path, numLinesLine,
+                                             "NumLines says " + std::to_string(*numLines) +
+                                                 " but the LINES section has " +
+                                                 std::to_string(linesInSection)));
     }
     if (numPoints && static_cast<std::size_t>(*numPoints) != w.points.size())
     {
-        warnings.push_back(core::makeWarning(
-            path, numPointsLine,
-            "NumPoints says " + std::to_string(*numPoints) + " but the DATA section has " +
-                std::to_string(w.points.size())));
+        warnings.push_back(core::makeWarning(path, numPointsLine,
+                                             "NumPoints says " + std::to_string(*numPoints) +
+                                                 " but the DATA section has " +
+                                                 std::to_string(w.points.size())));
     }
     return w;
 }
@@ -409,7 +428,10 @@ namespace marco::map
 namespace
 {
 /** ARIA writes positions as whole millimetres ("%.0f") and headings with six decimals. */
-std::string mmText(double metres) { return core::formatNumber(std::round(m2mm(metres)), 0); }
+std::string mmText(double metres)
+{
+    return core::formatNumber(std::round(m2mm(metres)), 0);
+}
 
 std::string degText(double radians)
 {
@@ -427,11 +449,13 @@ std::optional<std::pair<mrpt::math::TPoint2D, mrpt::math::TPoint2D>> rectangleCo
         return std::nullopt;
     }
     auto same = [](double a, double b) { return std::abs(a - b) < 1e-9; };
-    if (same(p[0].y, p[1].y) && same(p[1].x, p[2].x) && same(p[2].y, p[3].y) && same(p[3].x, p[0].x))
+    if (same(p[0].y, p[1].y) && same(p[1].x, p[2].x) && same(p[2].y, p[3].y) &&
+        same(p[3].x, p[0].x))
     {
         return std::pair{p[0], p[2]};
     }
-    if (same(p[0].x, p[1].x) && same(p[1].y, p[2].y) && same(p[2].x, p[3].x) && same(p[3].y, p[0].y))
+    if (same(p[0].x, p[1].x) && same(p[1].y, p[2].y) && same(p[2].x, p[3].x) &&
+        same(p[3].y, p[0].y))
     {
         return std::pair{p[0], p[2]};
     }
@@ -487,7 +511,8 @@ struct IntPoint
 };
 IntPoint intMm(const mrpt::math::TPoint2D& p)
 {
-    return {static_cast<long long>(std::llround(m2mm(p.x))), static_cast<long long>(std::llround(m2mm(p.y)))};
+    return {static_cast<long long>(std::llround(m2mm(p.x))),
+            static_cast<long long>(std::llround(m2mm(p.y)))};
 }
 
 class MinMax
@@ -653,6 +678,9 @@ void writeAriaMap(const World& w, const std::string& path, const AriaWriteParams
     core::writeFile(path, ariaMapText(w, params));
 }
 
-bool isAriaRectangle(const MapObject& o) { return fromToOf(o).has_value(); }
+bool isAriaRectangle(const MapObject& o)
+{
+    return fromToOf(o).has_value();
+}
 
 }  // namespace marco::map

@@ -79,8 +79,10 @@ std::string conversionLoss(const World& w, MapFormat to)
             {
                 return {};
             }
-            return counted(oddAreas, "forbidden area is not a rectangle", "forbidden areas are not "
-                           "rectangles") + ": kept as forbidden lines along the edges";
+            return counted(oddAreas, "forbidden area is not a rectangle",
+                           "forbidden areas are not "
+                           "rectangles") +
+                   ": kept as forbidden lines along the edges";
         case MapFormat::Thesis:
         {
             std::vector<std::string> notes;
@@ -91,9 +93,10 @@ std::string conversionLoss(const World& w, MapFormat to)
             }
             if (forbiddenAreas > 0)
             {
-                notes.push_back(areas + (forbiddenAreas == 1 ? " becomes a fixed object"
-                                                             : " become fixed objects") +
-                                " (002): the thesis format has no forbidden zones");
+                notes.push_back(
+                    areas +
+                    (forbiddenAreas == 1 ? " becomes a fixed object" : " become fixed objects") +
+                    " (002): the thesis format has no forbidden zones");
             }
             std::string s;
             for (const auto& n : notes)

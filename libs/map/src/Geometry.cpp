@@ -3,9 +3,9 @@
 #include <marco/map/Geometry.h>
 
 #include <boost/geometry.hpp>
+#include <boost/geometry/geometries/multi_polygon.hpp>
 #include <boost/geometry/geometries/point_xy.hpp>
 #include <boost/geometry/geometries/polygon.hpp>
-#include <boost/geometry/geometries/multi_polygon.hpp>
 #include <boost/geometry/index/rtree.hpp>
 #include <cmath>
 #include <numeric>
@@ -100,7 +100,8 @@ BMulti unionOfObstacles(const std::vector<BPolygon>& polys)
         tree.query(bgi::intersects(boxes[i].first), std::back_inserter(hits));
         for (const auto& [box, j] : hits)
         {
-            if (j > i && findRoot(parent, i) != findRoot(parent, j) && bg::intersects(polys[i], polys[j]))
+            if (j > i && findRoot(parent, i) != findRoot(parent, j) &&
+                bg::intersects(polys[i], polys[j]))
             {
                 parent[findRoot(parent, j)] = findRoot(parent, i);
             }

@@ -27,10 +27,11 @@ namespace fs = std::filesystem;
 
 void ImageImportParams::validate() const
 {
-    core::requireParam(resolution_mm >= m2mm(kMinResolutionM) && resolution_mm <= m2mm(kMaxResolutionM),
-                       "resolution_mm",
-                       "must be between " + core::formatNumber(m2mm(kMinResolutionM)) + " and " +
-                           core::formatNumber(m2mm(kMaxResolutionM)) + " mm");
+    core::requireParam(
+        resolution_mm >= m2mm(kMinResolutionM) && resolution_mm <= m2mm(kMaxResolutionM),
+        "resolution_mm",
+        "must be between " + core::formatNumber(m2mm(kMinResolutionM)) + " and " +
+            core::formatNumber(m2mm(kMaxResolutionM)) + " mm");
     core::requireParam(std::abs(origin_x_mm) <= m2mm(kMaxOriginM), "origin_x_mm",
                        "must be within 100 km of 0");
     core::requireParam(std::abs(origin_y_mm) <= m2mm(kMaxOriginM), "origin_y_mm",
@@ -127,16 +128,18 @@ ImageSize probeImage(const std::string& path)
     const auto size = probeImageSize(path);
     if (!size)
     {
-        throw InputError(path, 0,
-                         std::string("not an image this program can read, or its header is damaged (") +
-                             kReadableImages + ")");
+        throw InputError(
+            path, 0,
+            std::string("not an image this program can read, or its header is damaged (") +
+                kReadableImages + ")");
     }
     if (size->width > kMaxFileGridCells || size->height > kMaxFileGridCells ||
         size->width * size->height > kMaxFileGridCells)
     {
         throw InputError(path, 0,
                          "the image is too large: its header says " + std::to_string(size->width) +
-                             " x " + std::to_string(size->height) + " pixels, more than the limit of " +
+                             " x " + std::to_string(size->height) +
+                             " pixels, more than the limit of " +
                              std::to_string(kMaxFileGridCells) + " (refused before decoding)");
     }
     return *size;
@@ -156,8 +159,8 @@ cv::Mat decodeImage(const std::string& path, const ImageSize& size)
     }
     if (img.empty())
     {
-        throw InputError(path, 0, std::string("not an image this program can read (") +
-                                      kReadableImages + ")");
+        throw InputError(
+            path, 0, std::string("not an image this program can read (") + kReadableImages + ")");
     }
     if (static_cast<std::uint64_t>(img.cols) != size.width ||
         static_cast<std::uint64_t>(img.rows) != size.height)
@@ -175,14 +178,15 @@ constexpr double kMaxCellsFromOrigin = 1e6;
 void checkGridPlacement(double ox, double oy, double res, const ImageSize& size,
                         const std::string& path, int line)
 {
-    const double far = std::max({std::abs(ox), std::abs(oy),
-                                 std::abs(ox + static_cast<double>(size.width) * res),
-                                 std::abs(oy + static_cast<double>(size.height) * res)});
+    const double far =
+        std::max({std::abs(ox), std::abs(oy), std::abs(ox + static_cast<double>(size.width) * res),
+                  std::abs(oy + static_cast<double>(size.height) * res)});
     if (far / res > kMaxCellsFromOrigin)
     {
         throw InputError(path, line,
                          "the map lies too far from (0, 0) for its resolution: its far corner is " +
-                             core::formatNumber(far / res, 0) + " cells away, and MRPT keeps a "
+                             core::formatNumber(far / res, 0) +
+                             " cells away, and MRPT keeps a "
                              "grid's bounds as 32-bit floats (at most " +
                              core::formatNumber(kMaxCellsFromOrigin, 0) +
                              " cells); move the origin nearer or use coarser cells");
@@ -281,13 +285,15 @@ std::vector<std::uint8_t> readGridmapBytes(const std::string& path)
     const std::string name(reinterpret_cast<const char*>(bytes.data() + 1), nameLength);
     if (name != "COccupancyGridMap2D" && name != "mrpt::maps::COccupancyGridMap2D")
     {
-        throw InputError(path, 0, "holds a " + quoteForMessage(name) + ", not an occupancy grid map");
+        throw InputError(path, 0,
+                         "holds a " + quoteForMessage(name) + ", not an occupancy grid map");
     }
     const int version = bytes[1 + nameLength];
     if (version > 6)
     {
-        throw InputError(path, 0, "gridmap version " + std::to_string(version) +
-                                      " is newer than this program reads (0 to 6)");
+        throw InputError(path, 0,
+                         "gridmap version " + std::to_string(version) +
+                             " is newer than this program reads (0 to 6)");
     }
     std::size_t at = 2 + nameLength;
     unsigned bitsPerCell = 8;
@@ -336,8 +342,8 @@ std::vector<std::uint8_t> readGridmapBytes(const std::string& path)
     }
     // MRPT reads as many cells as its setSize makes of the bounds (a row or a column more or
     // less than size_x and size_y may say), and the options after them
-    const std::uint64_t cells = mrptCellCount(f32At(at - 20), f32At(at - 16), f32At(at - 12),
-                                              f32At(at - 8), f32At(at - 4));
+    const std::uint64_t cells =
+        mrptCellCount(f32At(at - 20), f32At(at - 16), f32At(at - 12), f32At(at - 8), f32At(at - 4));
     constexpr std::size_t kTrailerBytes = 64 * 1024;  // options after the cells: ~500 bytes
     const std::size_t exact = static_cast<std::size_t>(cells) * (bitsPerCell / 8);
     readMore(exact + kTrailerBytes);
@@ -360,7 +366,8 @@ std::vector<std::uint8_t> readGridmapBytes(const std::string& path)
         if (bytes.size() < owa + 4 ||
             static_cast<std::uint64_t>(u32At(owa)) * 4 > bytes.size() - owa - 4)
         {
-            throw InputError(path, 0, "the gridmap's options after the cells are damaged or truncated");
+            throw InputError(path, 0,
+                             "the gridmap's options after the cells are damaged or truncated");
         }
     }
     return bytes;
@@ -396,8 +403,9 @@ void writeImage(const std::string& path, const cv::Mat& img)
     }
     if (!ok)
     {
-        throw std::runtime_error(path + ": cannot write the image (unknown extension or no "
-                                        "permission)");
+        throw std::runtime_error(path +
+                                 ": cannot write the image (unknown extension or no "
+                                 "permission)");
     }
 }
 
@@ -406,7 +414,8 @@ double yamlNumber(std::string_view v, const std::string& key, const std::string&
     const auto d = core::parseDouble(core::trim(v));
     if (!d)
     {
-        throw InputError(path, line, key + ": " + quoteForMessage(core::trim(v)) + " is not a number");
+        throw InputError(path, line,
+                         key + ": " + quoteForMessage(core::trim(v)) + " is not a number");
     }
     return *d;
 }
@@ -414,7 +423,8 @@ double yamlNumber(std::string_view v, const std::string& key, const std::string&
 std::string unquote(std::string_view v)
 {
     v = core::trim(v);
-    if (v.size() >= 2 && ((v.front() == '"' && v.back() == '"') || (v.front() == '\'' && v.back() == '\'')))
+    if (v.size() >= 2 &&
+        ((v.front() == '"' && v.back() == '"') || (v.front() == '\'' && v.back() == '\'')))
     {
         v = v.substr(1, v.size() - 2);
     }
@@ -462,8 +472,9 @@ RosMapMetadata parseRosYaml(std::string_view text, const std::string& path)
         {
             if (value.size() < 2 || value.front() != '[' || value.back() != ']')
             {
-                throw InputError(path, l.number,
-                                 "origin must be a list [x, y, yaw], found " + quoteForMessage(value));
+                throw InputError(
+                    path, l.number,
+                    "origin must be a list [x, y, yaw], found " + quoteForMessage(value));
             }
             std::vector<double> xs;
             std::string_view inner = value.substr(1, value.size() - 2);
@@ -507,7 +518,8 @@ RosMapMetadata parseRosYaml(std::string_view text, const std::string& path)
             }
             else
             {
-                throw InputError(path, l.number, "negate must be 0 or 1, found " + quoteForMessage(v));
+                throw InputError(path, l.number,
+                                 "negate must be 0 or 1, found " + quoteForMessage(v));
             }
         }
         else if (key == "occupied_thresh" || key == "free_thresh")
@@ -545,8 +557,9 @@ RosMapMetadata parseRosYaml(std::string_view text, const std::string& path)
     if (!hasImage || !hasResolution || !hasOrigin)
     {
         std::string missing;
-        for (const auto& [has, name] : {std::pair{hasImage, "image"}, std::pair{hasResolution, "resolution"},
-                                        std::pair{hasOrigin, "origin"}})
+        for (const auto& [has, name] :
+             {std::pair{hasImage, "image"}, std::pair{hasResolution, "resolution"},
+              std::pair{hasOrigin, "origin"}})
         {
             if (!has)
             {
@@ -590,7 +603,8 @@ GridPtr loadGridmap(const std::string& path)
     if (!grid)
     {
         throw InputError(path, 0,
-                         std::string("holds a ") + (obj ? obj->GetRuntimeClass()->className : "nothing") +
+                         std::string("holds a ") +
+                             (obj ? obj->GetRuntimeClass()->className : "nothing") +
                              ", not an occupancy grid map");
     }
     if (grid->getSizeX() == 0 || grid->getSizeY() == 0 || !(grid->getResolution() > 0))

@@ -17,7 +17,10 @@ std::uint32_t be16(const std::string& b, std::size_t i)
            static_cast<unsigned char>(b[i + 1]);
 }
 
-std::uint32_t be32(const std::string& b, std::size_t i) { return (be16(b, i) << 16) | be16(b, i + 2); }
+std::uint32_t be32(const std::string& b, std::size_t i)
+{
+    return (be16(b, i) << 16) | be16(b, i + 2);
+}
 
 std::uint32_t le16(const std::string& b, std::size_t i)
 {
@@ -25,7 +28,10 @@ std::uint32_t le16(const std::string& b, std::size_t i)
            static_cast<unsigned char>(b[i]);
 }
 
-std::uint32_t le32(const std::string& b, std::size_t i) { return (le16(b, i + 2) << 16) | le16(b, i); }
+std::uint32_t le32(const std::string& b, std::size_t i)
+{
+    return (le16(b, i + 2) << 16) | le16(b, i);
+}
 
 std::optional<ImageSize> sized(std::uint64_t w, std::uint64_t h, const char* format)
 {
@@ -158,8 +164,8 @@ std::optional<ImageSize> jpeg(const ReadAt& read)
         {
             return std::nullopt;
         }
-        const bool frame = marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 &&
-                           marker != 0xCC;
+        const bool frame =
+            marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC;
         if (frame)
         {
             if (h.size() < 7 || length < 7)
@@ -178,8 +184,10 @@ std::optional<ImageSize> tiff(const ReadAt& read, bool little)
     // 8-byte header: byte order, 42, offset of the first IFD. An IFD: entry count (2), then
     // 12-byte entries: tag (2), type (2), count (4), value or offset (4). ImageWidth = 256,
     // ImageLength = 257, of type SHORT (3) or LONG (4).
-    auto u16 = [little](const std::string& b, std::size_t i) { return little ? le16(b, i) : be16(b, i); };
-    auto u32 = [little](const std::string& b, std::size_t i) { return little ? le32(b, i) : be32(b, i); };
+    auto u16 = [little](const std::string& b, std::size_t i)
+    { return little ? le16(b, i) : be16(b, i); };
+    auto u32 = [little](const std::string& b, std::size_t i)
+    { return little ? le32(b, i) : be32(b, i); };
     const std::string head = read(0, 8);
     if (head.size() < 8 || u16(head, 2) != 42)
     {
@@ -248,31 +256,33 @@ std::optional<ImageSize> probeImageSize(const std::string& path)
     {
         return std::nullopt;
     }
-    return probe([&f](std::uint64_t offset, std::size_t n)
-    {
-        std::string out(n, '\0');
-        f.clear();
-        f.seekg(static_cast<std::streamoff>(offset));
-        if (!f)
+    return probe(
+        [&f](std::uint64_t offset, std::size_t n)
         {
-            return std::string();
-        }
-        f.read(out.data(), static_cast<std::streamsize>(n));
-        out.resize(static_cast<std::size_t>(f.gcount()));
-        return out;
-    });
+            std::string out(n, '\0');
+            f.clear();
+            f.seekg(static_cast<std::streamoff>(offset));
+            if (!f)
+            {
+                return std::string();
+            }
+            f.read(out.data(), static_cast<std::streamsize>(n));
+            out.resize(static_cast<std::size_t>(f.gcount()));
+            return out;
+        });
 }
 
 std::optional<ImageSize> probeImageSizeOfBytes(std::string_view bytes)
 {
-    return probe([bytes](std::uint64_t offset, std::size_t n)
-    {
-        if (offset >= bytes.size())
+    return probe(
+        [bytes](std::uint64_t offset, std::size_t n)
         {
-            return std::string();
-        }
-        return std::string(bytes.substr(static_cast<std::size_t>(offset), n));
-    });
+            if (offset >= bytes.size())
+            {
+                return std::string();
+            }
+            return std::string(bytes.substr(static_cast<std::size_t>(offset), n));
+        });
 }
 
 }  // namespace marco::map

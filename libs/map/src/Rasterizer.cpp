@@ -10,15 +10,15 @@ namespace marco::map
 {
 void RasterParams::validate() const
 {
-    core::requireParam(resolution_mm > 0 && resolution_mm <= 10000, "resolution_mm",
-                       "must be between 0 and 10000 mm (got " + core::formatNumber(resolution_mm) + ")");
+    core::requireParam(
+        resolution_mm > 0 && resolution_mm <= 10000, "resolution_mm",
+        "must be between 0 and 10000 mm (got " + core::formatNumber(resolution_mm) + ")");
     core::requireParam(margin_mm >= 0, "margin_mm", "cannot be negative");
     core::requireParam(blank_size_mm > 0, "blank_size_mm", "must be positive");
     core::requireParam(raster_occupied_below >= 0 && raster_occupied_below <= 1,
                        "raster_occupied_below", "must be between 0 and 1");
     core::requireParam(raster_free_above >= raster_occupied_below && raster_free_above <= 1,
-                       "raster_free_above",
-                       "must be between raster_occupied_below and 1");
+                       "raster_free_above", "must be between raster_occupied_below and 1");
     core::requireParam(max_cells > 0, "max_cells", "must be positive");
 }
 
@@ -78,8 +78,8 @@ CellFrame rasterFrame(const World& world, const RasterParams& params)
     // Vector obstacles get a margin; a grid map keeps its own extent; an empty map is a blank
     // square around the start pose. Start and goals always fit.
     const Bounds vb = world.bounds(/*include_raster=*/false);
-    const bool vectorObstacles = world.outline || !world.objects.empty() ||
-                                 !world.segments.empty() || !world.points.empty();
+    const bool vectorObstacles =
+        world.outline || !world.objects.empty() || !world.segments.empty() || !world.points.empty();
     Bounds b;
     if (vectorObstacles)
     {

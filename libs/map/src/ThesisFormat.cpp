@@ -97,8 +97,8 @@ std::string safeStem(std::string s)
 {
     for (char& c : s)
     {
-        const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                        c == '_' || c == '-' || c == '.';
+        const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
+                        (c >= '0' && c <= '9') || c == '_' || c == '-' || c == '.';
         if (!ok)
         {
             c = '_';
@@ -143,8 +143,8 @@ ObjectResolver objectFolderResolver(const std::string& world_path)
 {
     namespace fs = std::filesystem;
     const fs::path dir = fs::path(world_path).parent_path();
-    return [dir](const std::string& name, std::vector<std::string>& looked_for)
-               -> std::optional<ObjectFile>
+    return [dir](const std::string& name,
+                 std::vector<std::string>& looked_for) -> std::optional<ObjectFile>
     {
         if (name.empty() || objectNameProblem(name))
         {
@@ -204,8 +204,7 @@ MapObject parseThesisObject(std::string_view text, const std::string& path,
 
     if (lines.size() < 3)
     {
-        throw InputError(path, codeLine.number,
-                         "the number of points is missing after the code");
+        throw InputError(path, codeLine.number, "the number of points is missing after the code");
     }
     const TextLine& countLine = lines[2];
     const auto count = core::parseInt(countLine.text);
@@ -233,8 +232,8 @@ MapObject parseThesisObject(std::string_view text, const std::string& path,
     {
         const int where = lines.back().number;
         throw InputError(path, where,
-                         "the object says it has " + std::to_string(*count) +
-                             " points but lists " + std::to_string(listed));
+                         "the object says it has " + std::to_string(*count) + " points but lists " +
+                             std::to_string(listed));
     }
     if (listed > static_cast<std::uint64_t>(*count))
     {
@@ -261,8 +260,8 @@ MapObject parseThesisObject(std::string_view text, const std::string& path,
     }
     else if (std::abs(signedArea(o.shape)) < 1e-12)
     {
-        warnings.push_back(core::makeWarning(path, countLine.number,
-                                             what + " '" + o.name + "' encloses no area"));
+        warnings.push_back(
+            core::makeWarning(path, countLine.number, what + " '" + o.name + "' encloses no area"));
     }
     return o;
 }
@@ -403,8 +402,8 @@ World parseThesisWorld(std::string_view text, const std::string& path,
             if (name.size() > 4 && name.compare(name.size() - 4, 4, ".dat") == 0)
             {
                 message += "; names are written without the extension: '" + name +
-                           "' makes the navigator look for '" + name +
-                           ".dat'; write '" + name.substr(0, name.size() - 4) + "'";
+                           "' makes the navigator look for '" + name + ".dat'; write '" +
+                           name.substr(0, name.size() - 4) + "'";
             }
             throw InputError(path, ref.number, message);
         }
@@ -413,8 +412,9 @@ World parseThesisWorld(std::string_view text, const std::string& path,
         {
             try
             {
-                cached = cache.emplace(file->path, parseThesisObject(file->text, file->path, warnings))
-                             .first;
+                cached =
+                    cache.emplace(file->path, parseThesisObject(file->text, file->path, warnings))
+                        .first;
             }
             catch (const InputError& e)
             {
@@ -428,8 +428,10 @@ World parseThesisWorld(std::string_view text, const std::string& path,
             if (pose)
             {
                 throw InputError(path, ref.number,
-                                 "'" + name + "' is a room outline (code 001): it takes no pose, "
-                                 "its points are absolute; write just '" + name + "'");
+                                 "'" + name +
+                                     "' is a room outline (code 001): it takes no pose, "
+                                     "its points are absolute; write just '" +
+                                     name + "'");
             }
             if (w.outline)
             {
@@ -464,7 +466,9 @@ World parseThesisWorld(std::string_view text, const std::string& path,
 std::string thesisObjectText(const MapObject& o)
 {
     std::ostringstream s;
-    s << (o.name.empty() ? "object" : o.name) << "\n" << codeText(o.code) << "\n" << o.shape.size() << "\n";
+    s << (o.name.empty() ? "object" : o.name) << "\n"
+      << codeText(o.code) << "\n"
+      << o.shape.size() << "\n";
     for (const auto& p : o.shape)
     {
         s << "(" << core::formatNumber(m2mm(p.x), 4) << "," << core::formatNumber(m2mm(p.y), 4)
@@ -553,7 +557,8 @@ void writeThesisWorld(const World& world, const std::string& world_path)
     fs::create_directories(dir, ec);
     if (ec)
     {
-        throw std::runtime_error(dir.string() + ": cannot create the objects folder: " + ec.message());
+        throw std::runtime_error(dir.string() +
+                                 ": cannot create the objects folder: " + ec.message());
     }
     for (const auto& [stem, text] : files.objects)
     {

@@ -112,8 +112,8 @@ std::size_t World::countObjects(ObjectCode code) const
     {
         return outline ? 1 : 0;
     }
-    return static_cast<std::size_t>(std::count_if(objects.begin(), objects.end(),
-                                                  [code](const auto& o) { return o.code == code; }));
+    return static_cast<std::size_t>(std::count_if(
+        objects.begin(), objects.end(), [code](const auto& o) { return o.code == code; }));
 }
 
 Bounds World::bounds(bool include_raster) const
@@ -163,7 +163,8 @@ bool World::hasGeometry() const
     return outline || !objects.empty() || !segments.empty() || !points.empty() || raster;
 }
 
-MapObject rectangleObject(std::string name, ObjectCode code, double x, double y, double w, double h, double phi)
+MapObject rectangleObject(std::string name, ObjectCode code, double x, double y, double w, double h,
+                          double phi)
 {
     MapObject o;
     o.name = std::move(name);

@@ -33,10 +33,12 @@ DATA
 
 core::Diagnostic ariaError(const std::string& text)
 {
-    return errorOf([&] {
-        core::Diagnostics w;
-        parseAriaMap(text, "lab.map", w);
-    });
+    return errorOf(
+        [&]
+        {
+            core::Diagnostics w;
+            parseAriaMap(text, "lab.map", w);
+        });
 }
 }  // namespace
 
@@ -85,7 +87,8 @@ TEST(AriaMap, ForbiddenAreaIsRotatedAboutTheOrigin)
 TEST(AriaMap, CountMismatchIsAWarning)
 {
     core::Diagnostics warnings;
-    parseAriaMap("2D-Map\nNumLines: 3\nNumPoints: 0\nLINES\n0 0 1 1\nDATA\n5 5\n", "m.map", warnings);
+    parseAriaMap("2D-Map\nNumLines: 3\nNumPoints: 0\nLINES\n0 0 1 1\nDATA\n5 5\n", "m.map",
+                 warnings);
     ASSERT_EQ(warnings.size(), 2u);
     EXPECT_EQ(warnings[0].line, 2);
     EXPECT_TRUE(contains(warnings[0].message, "NumLines says 3"));
@@ -141,6 +144,7 @@ TEST(AriaMap, PointsAndLinesAreCappedWithTheLineOfTheFirstOneOver)
 TEST(AriaMap, UnknownSectionsAreSkipped)
 {
     core::Diagnostics warnings;
-    const World w = parseAriaMap("2D-Map-Ex2\nSCAN\nwhatever 1 2 3\nLINES\n0 0 1 1\n", "m.map", warnings);
+    const World w =
+        parseAriaMap("2D-Map-Ex2\nSCAN\nwhatever 1 2 3\nLINES\n0 0 1 1\n", "m.map", warnings);
     EXPECT_EQ(w.segments.size(), 1u);
 }

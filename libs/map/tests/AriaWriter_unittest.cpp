@@ -125,14 +125,16 @@ void expectSameContent(const World& a, const World& b, double tol)
 
 TEST(AriaDock, IsTheStartWhenThereIsNoRobotHome)
 {
-    const World docked = parse("2D-Map\nCairn: Dock 1500 -200 180 \"\" ICON \"Dock 1\"\n"
-                               "Cairn: Dock 9 9 0 \"\" ICON \"Dock 2\"\n");
+    const World docked = parse(
+        "2D-Map\nCairn: Dock 1500 -200 180 \"\" ICON \"Dock 1\"\n"
+        "Cairn: Dock 9 9 0 \"\" ICON \"Dock 2\"\n");
     ASSERT_TRUE(docked.start);
     EXPECT_NEAR(docked.start->x, 1.5, 1e-12);
     EXPECT_NEAR(docked.start->y, -0.2, 1e-12);
     EXPECT_NEAR(docked.start->phi, M_PI, 1e-12);
-    const World homed = parse("2D-Map\nCairn: Dock 1500 -200 180 \"\" ICON \"d\"\n"
-                              "Cairn: RobotHome 10 20 0 \"\" ICON \"h\"\n");
+    const World homed = parse(
+        "2D-Map\nCairn: Dock 1500 -200 180 \"\" ICON \"d\"\n"
+        "Cairn: RobotHome 10 20 0 \"\" ICON \"h\"\n");
     ASSERT_TRUE(homed.start);
     EXPECT_NEAR(homed.start->x, 0.01, 1e-12) << "RobotHome wins over a Dock, wherever it is";
 }
@@ -162,13 +164,14 @@ TEST(AriaBoxObstacle, IsAMovableRectangleTurnedAboutTheOrigin)
 
 TEST(AriaBoxObstacle, TypesComeFromMapInfoDeclarations)
 {
-    const World w = parse("2D-Map\n"
-                          "MapInfo: SectorType Name=Crate Label=Crate Sim.Obstacle=yes\n"
-                          "MapInfo: SectorType \"Name=Marker\" \"Sim.Obstacle=no\"\n"
-                          "MapInfo: SectorType \"Name=Sim.BoxObstacle\" \"Sim.Obstacle=false\"\n"
-                          "Cairn: Crate 0 0 0 \"\" ICON \"c1\" 0 0 500 500\n"
-                          "Cairn: Marker 0 0 0 \"\" ICON \"m\" 0 0 500 500\n"
-                          "Cairn: Sim.BoxObstacle 0 0 0 \"\" ICON \"b\" 0 0 500 500\n");
+    const World w = parse(
+        "2D-Map\n"
+        "MapInfo: SectorType Name=Crate Label=Crate Sim.Obstacle=yes\n"
+        "MapInfo: SectorType \"Name=Marker\" \"Sim.Obstacle=no\"\n"
+        "MapInfo: SectorType \"Name=Sim.BoxObstacle\" \"Sim.Obstacle=false\"\n"
+        "Cairn: Crate 0 0 0 \"\" ICON \"c1\" 0 0 500 500\n"
+        "Cairn: Marker 0 0 0 \"\" ICON \"m\" 0 0 500 500\n"
+        "Cairn: Sim.BoxObstacle 0 0 0 \"\" ICON \"b\" 0 0 500 500\n");
     ASSERT_EQ(w.objects.size(), 1u) << "only the type declared an obstacle";
     EXPECT_EQ(w.objects[0].reference, "Crate");
     core::Diagnostics warnings;
@@ -201,7 +204,8 @@ TEST(AriaWriter, RoundTripsEverythingTheReaderReads)
     expectSameContent(original, back, 1e-9);
     // and once more: the written text is a fixed point
     EXPECT_EQ(ariaMapText(back), text);
-    EXPECT_TRUE(contains(text, "Cairn: GoalWithHeading 2000 3000 -45.5 \"\" ICON \"Door 1\"\n")) << text;
+    EXPECT_TRUE(contains(text, "Cairn: GoalWithHeading 2000 3000 -45.5 \"\" ICON \"Door 1\"\n"))
+        << text;
     EXPECT_TRUE(contains(text, "\"Sim.Obstacle=yes\"\n")) << "MobileSim needs the declaration";
     EXPECT_TRUE(contains(text, "NumLines: 2\n")) << text;
     EXPECT_TRUE(contains(text, "NumPoints: 2\n")) << text;
@@ -222,15 +226,14 @@ TEST(AriaWriter, SeededRandomWorldsRoundTrip)
                 b{mm(rng) / 1000.0, mm(rng) / 1000.0};
             w.segments.push_back(Segment{a, b, i % 3 == 0});
             w.points.push_back({mm(rng) / 1000.0, mm(rng) / 1000.0});
-            w.goals.push_back(NamedGoal{"goal " + std::to_string(i),
-                                        mrpt::math::TPose2D(mm(rng) / 1000.0, mm(rng) / 1000.0,
-                                                            DEG2RAD(deg(rng))),
-                                        i % 2 == 0});
+            w.goals.push_back(NamedGoal{
+                "goal " + std::to_string(i),
+                mrpt::math::TPose2D(mm(rng) / 1000.0, mm(rng) / 1000.0, DEG2RAD(deg(rng))),
+                i % 2 == 0});
             // rectangles turned about the origin, as ARIA keeps them
-            MapObject o = rectangleObject("r" + std::to_string(i),
-                                          i % 2 ? ObjectCode::Movable : ObjectCode::Fixed,
-                                          mm(rng) / 1000.0, mm(rng) / 1000.0, small(rng) / 1000.0,
-                                          small(rng) / 1000.0);
+            MapObject o = rectangleObject(
+                "r" + std::to_string(i), i % 2 ? ObjectCode::Movable : ObjectCode::Fixed,
+                mm(rng) / 1000.0, mm(rng) / 1000.0, small(rng) / 1000.0, small(rng) / 1000.0);
             o.forbidden = i % 2 == 0;
             o.shape = o.worldPolygon();  // the axis-aligned corners, turned about the origin
             o.pose = mrpt::math::TPose2D(0, 0, DEG2RAD(deg(rng)));
@@ -339,7 +342,8 @@ TEST(ConversionLoss, NamesWhatEachFormatCannotHold)
               "zones");
     World startOnly;
     startOnly.start = mrpt::math::TPose2D(1, 2, 0);
-    EXPECT_EQ(conversionLoss(startOnly, MapFormat::Image), "the start pose is not kept by an image");
+    EXPECT_EQ(conversionLoss(startOnly, MapFormat::Image),
+              "the start pose is not kept by an image");
     EXPECT_EQ(conversionLoss(startOnly, MapFormat::Thesis), "");
     EXPECT_EQ(conversionLoss(World{}, MapFormat::MrptGridmap), "");
 }

@@ -17,7 +17,7 @@ TEST(Geometry, SignedAreaAndPerimeter)
 TEST(Geometry, SelfIntersection)
 {
     EXPECT_FALSE(selfIntersects({{0, 0}, {2, 0}, {2, 1}, {0, 1}}));
-    EXPECT_TRUE(selfIntersects({{0, 0}, {1, 1}, {1, 0}, {0, 1}}));  // a bow tie
+    EXPECT_TRUE(selfIntersects({{0, 0}, {1, 1}, {1, 0}, {0, 1}}));           // a bow tie
     EXPECT_FALSE(selfIntersects({{0, 0}, {4, 0}, {4, 4}, {2, 1}, {0, 4}}));  // concave is fine
 }
 

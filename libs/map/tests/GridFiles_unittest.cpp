@@ -45,7 +45,8 @@ TEST(RosYaml, ParsesTheMapServerKeys)
 
 TEST(RosYaml, ErrorsNameTheLine)
 {
-    auto d = errorOf([] { parseRosYaml("image: a.pgm\nresolution: fine\norigin: [0,0,0]\n", "m.yaml"); });
+    auto d = errorOf(
+        [] { parseRosYaml("image: a.pgm\nresolution: fine\norigin: [0,0,0]\n", "m.yaml"); });
     EXPECT_EQ(d.line, 2);
     EXPECT_EQ(d.message, "resolution: 'fine' is not a number");
     d = errorOf([] { parseRosYaml("image: a.pgm\nresolution: 0.1\norigin: [0,0]\n", "m.yaml"); });
@@ -56,11 +57,13 @@ TEST(RosYaml, ErrorsNameTheLine)
     EXPECT_EQ(d.line, 2);
     d = errorOf([] { parseRosYaml("image a.pgm\n", "m.yaml"); });
     EXPECT_EQ(d.line, 1);
-    d = errorOf([] { parseRosYaml("image: a\nresolution: 1\norigin: [0,0,0]\nmode: fancy\n", "m.yaml"); });
+    d = errorOf(
+        [] { parseRosYaml("image: a\nresolution: 1\norigin: [0,0,0]\nmode: fancy\n", "m.yaml"); });
     EXPECT_EQ(d.line, 4);
-    d = errorOf([] {
-        parseRosYaml("image: a\nresolution: 1\norigin: [0,0,0]\nfree_thresh: 0.9\n", "m.yaml");
-    });
+    d = errorOf(
+        [] {
+            parseRosYaml("image: a\nresolution: 1\norigin: [0,0,0]\nfree_thresh: 0.9\n", "m.yaml");
+        });
     EXPECT_TRUE(contains(d.message, "lower than occupied_thresh")) << d.message;
 }
 

@@ -59,13 +59,20 @@ mrpt::maps::COccupancyGridMap2D randomGrid(float side_m, unsigned seed)
     return g;
 }
 
-void put32(std::vector<std::uint8_t>& b, std::size_t at, std::uint32_t v) { std::memcpy(&b[at], &v, 4); }
-void putFloat(std::vector<std::uint8_t>& b, std::size_t at, float v) { std::memcpy(&b[at], &v, 4); }
+void put32(std::vector<std::uint8_t>& b, std::size_t at, std::uint32_t v)
+{
+    std::memcpy(&b[at], &v, 4);
+}
+void putFloat(std::vector<std::uint8_t>& b, std::size_t at, float v)
+{
+    std::memcpy(&b[at], &v, 4);
+}
 
 void writePlain(const std::string& path, const std::vector<std::uint8_t>& bytes)
 {
     std::ofstream f(path, std::ios::binary);
-    f.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    f.write(reinterpret_cast<const char*>(bytes.data()),
+            static_cast<std::streamsize>(bytes.size()));
 }
 
 /** Writes bytes gzip-compressed, then `zeros` more zero bytes. */
@@ -132,10 +139,10 @@ TEST(GridmapLimits, ALyingHeaderIsRefusedBeforeAllocating)
     Serialized z = serialize(randomGrid(1.0f, 1));
     put32(z.bytes, z.sizes_at, 0);
     put32(z.bytes, z.sizes_at + 4, 4000000000u);
-    putFloat(z.bytes, z.sizes_at + 8, 0.0f);       // x_min
-    putFloat(z.bytes, z.sizes_at + 12, 0.01f);     // x_max: under half a 0.05 m cell
-    putFloat(z.bytes, z.sizes_at + 16, 0.0f);      // y_min
-    putFloat(z.bytes, z.sizes_at + 20, 2.0e8f);    // y_max: 4e9 cells
+    putFloat(z.bytes, z.sizes_at + 8, 0.0f);     // x_min
+    putFloat(z.bytes, z.sizes_at + 12, 0.01f);   // x_max: under half a 0.05 m cell
+    putFloat(z.bytes, z.sizes_at + 16, 0.0f);    // y_min
+    putFloat(z.bytes, z.sizes_at + 20, 2.0e8f);  // y_max: 4e9 cells
     writePlain(dir.file("zero_wide.gridmap"), z.bytes);
     const std::string g = gridmapError(dir.file("zero_wide.gridmap"));
     EXPECT_TRUE(contains(g, "impossible bounds") || contains(g, "more than the limit")) << g;
@@ -151,7 +158,8 @@ TEST(GridmapLimits, AGzipBombIsNotDecompressedWhole)
     EXPECT_TRUE(contains(e, "more data follows the gridmap than its header accounts for")) << e;
     // nothing but zeros
     writeGz(dir.file("zeros.gridmap.gz"), {}, 64u << 20);
-    EXPECT_TRUE(contains(gridmapError(dir.file("zeros.gridmap.gz")), "not a readable MRPT gridmap"));
+    EXPECT_TRUE(
+        contains(gridmapError(dir.file("zeros.gridmap.gz")), "not a readable MRPT gridmap"));
 }
 
 TEST(GridmapLimits, TruncatedFilesAreRefusedWithAReason)
@@ -207,17 +215,21 @@ TEST(GridmapLimits, TheOptionsAreFoundAfterTheCellsMrptReadsNotTheHeadersCount)
     const std::size_t owa = s.cells_at + g.getSizeX() * g.getSizeY() + 78;
     put32(s.bytes, owa, 0x40000000u);
     writePlain(dir.file("off_owa.gridmap"), s.bytes);
-    EXPECT_TRUE(contains(gridmapError(dir.file("off_owa.gridmap")), "options after the cells are damaged"));
+    EXPECT_TRUE(
+        contains(gridmapError(dir.file("off_owa.gridmap")), "options after the cells are damaged"));
 }
 
 TEST(RosYamlLimits, ResolutionAndOriginOutOfRangeNameTheLine)
 {
     auto error = [](const std::string& resolution, const std::string& origin)
     {
-        return errorOf([&] {
-            parseRosYaml("image: m.pgm\nresolution: " + resolution + "\norigin: " + origin + "\n",
-                         "m.yaml");
-        });
+        return errorOf(
+            [&]
+            {
+                parseRosYaml(
+                    "image: m.pgm\nresolution: " + resolution + "\norigin: " + origin + "\n",
+                    "m.yaml");
+            });
     };
     for (const char* bad : {"1e-12", "1e30", "0", "0.00009", "10.5"})
     {
@@ -231,7 +243,8 @@ TEST(RosYamlLimits, ResolutionAndOriginOutOfRangeNameTheLine)
         EXPECT_EQ(d.line, 3) << bad;
         EXPECT_TRUE(contains(d.message, "more than 100 km")) << d.message;
     }
-    EXPECT_NO_THROW(parseRosYaml("image: m.pgm\nresolution: 10\norigin: [-100000, 100000, 0]\n", "m"));
+    EXPECT_NO_THROW(
+        parseRosYaml("image: m.pgm\nresolution: 10\norigin: [-100000, 100000, 0]\n", "m"));
 }
 
 TEST(RosYamlLimits, AMapTooFarFromTheOriginForFloatBoundsIsBadInput)
@@ -242,7 +255,8 @@ TEST(RosYamlLimits, AMapTooFarFromTheOriginForFloatBoundsIsBadInput)
     const LoadResult r = loadMap(dir.file("m.yaml"));
     ASSERT_FALSE(r.ok());
     EXPECT_EQ(r.error->line, 3);
-    EXPECT_TRUE(contains(r.error->message, "too far from (0, 0) for its resolution")) << r.error->str();
+    EXPECT_TRUE(contains(r.error->message, "too far from (0, 0) for its resolution"))
+        << r.error->str();
     dir.write("near.yaml", "image: m.pgm\nresolution: 0.01\norigin: [9000.0, 0.0, 0.0]\n");
     EXPECT_TRUE(loadMap(dir.file("near.yaml")).ok());
 }
@@ -257,8 +271,9 @@ TEST(ImageLimits, AHugeImageIsRefusedFromItsHeaderBeforeDecoding)
         const LoadResult r = loadMap(dir.file(file));
         ASSERT_FALSE(r.ok());
         EXPECT_EQ(r.error->file, dir.file("huge.png"));
-        EXPECT_TRUE(contains(r.error->message, "its header says 30000 x 30000 pixels, more than "
-                                               "the limit of 200000000 (refused before decoding)"))
+        EXPECT_TRUE(contains(r.error->message,
+                             "its header says 30000 x 30000 pixels, more than "
+                             "the limit of 200000000 (refused before decoding)"))
             << r.error->str();
     }
     // a header at the limit is read past, and its undecodable body refused in our words
@@ -271,7 +286,8 @@ TEST(ImageLimits, AHugeImageIsRefusedFromItsHeaderBeforeDecoding)
 TEST(ImageProbe, ReadsTheSizeOfEveryFormatOpenCvWrites)
 {
     TempDir dir("probe");
-    const cv::Mat grey(23, 37, CV_8UC1, cv::Scalar(128)), colour(23, 37, CV_8UC3, cv::Scalar(1, 2, 3));
+    const cv::Mat grey(23, 37, CV_8UC1, cv::Scalar(128)),
+        colour(23, 37, CV_8UC3, cv::Scalar(1, 2, 3));
     const struct
     {
         const char* prefix;
@@ -317,10 +333,11 @@ TEST(ImageProbe, HeadersWrittenByHand)
     EXPECT_EQ(t->width, 70000u);
     EXPECT_EQ(t->height, 300u);
     // JPEG: an APP1 segment and fill bytes before the frame header
-    std::string jpeg = std::string("\xFF\xD8\xFF\xE1\x00\x06"
-                                   "abcd"
-                                   "\xFF\xFF\xC2\x00\x0B\x08",
-                                   16) +
+    std::string jpeg = std::string(
+                           "\xFF\xD8\xFF\xE1\x00\x06"
+                           "abcd"
+                           "\xFF\xFF\xC2\x00\x0B\x08",
+                           16) +
                        std::string("\x01\x90\x02\x58", 4) + std::string(8, '\0');
     auto j = probeImageSizeOfBytes(jpeg);
     ASSERT_TRUE(j);

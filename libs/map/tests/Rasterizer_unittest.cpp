@@ -139,7 +139,8 @@ TEST(Rasterizer, RotatedCabinetOccupiesTheRightCells)
             }
         }
     }
-    EXPECT_NEAR(static_cast<double>(inside) * 1e-4, 0.8 * 0.45, 0.8 * 2 * 0.0125 + 2 * 0.45 * 0.0125);
+    EXPECT_NEAR(static_cast<double>(inside) * 1e-4, 0.8 * 0.45,
+                0.8 * 2 * 0.0125 + 2 * 0.45 * 0.0125);
 }
 
 TEST(Rasterizer, NegativeCoordinates)
@@ -188,8 +189,8 @@ TEST(Rasterizer, MovableObjectOutsideTheRoomStaysOutside)
 TEST(Rasterizer, ThinObjectsAndLinesNeverVanish)
 {
     World w;
-    w.objects = {box(0.0, 0.0, 0.004, 1.0)};          // a 4 mm wide board
-    w.segments = {{{0.5, 0.0}, {0.5, 1.0}}};          // a wall line exactly on a cell edge
+    w.objects = {box(0.0, 0.0, 0.004, 1.0)};  // a 4 mm wide board
+    w.segments = {{{0.5, 0.0}, {0.5, 1.0}}};  // a wall line exactly on a cell edge
     w.points = {{0.8, 0.8}};
     const Raster r = rasterize(w, at(10));
     EXPECT_EQ(r.count(CellClass::Fixed), 100u);
@@ -223,12 +224,14 @@ TEST(Rasterizer, FreeAreaMatchesExactGeometryOnRandomWorlds)
     for (int trial = 0; trial < 60; ++trial)
     {
         World w;
-        w.outline = outline({{-1.3, -0.7}, {3.1, -0.7}, {3.1, 2.9}, {1.0, 2.9}, {1.0, 1.9}, {-1.3, 1.9}});
+        w.outline =
+            outline({{-1.3, -0.7}, {3.1, -0.7}, {3.1, 2.9}, {1.0, 2.9}, {1.0, 1.9}, {-1.3, 1.9}});
         const int n = 1 + static_cast<int>(u(rng) * 12);
         for (int k = 0; k < n; ++k)
         {
-            MapObject o = box(0, 0, 0.05 + 0.5 * u(rng), 0.05 + 0.5 * u(rng),
-                              u(rng) < 0.3 ? ObjectCode::Movable : ObjectCode::Fixed, 2 * M_PI * u(rng));
+            MapObject o =
+                box(0, 0, 0.05 + 0.5 * u(rng), 0.05 + 0.5 * u(rng),
+                    u(rng) < 0.3 ? ObjectCode::Movable : ObjectCode::Fixed, 2 * M_PI * u(rng));
             o.pose.x = -1.0 + 3.8 * u(rng);
             o.pose.y = -0.5 + 2.2 * u(rng);
             w.objects.push_back(o);
@@ -237,7 +240,8 @@ TEST(Rasterizer, FreeAreaMatchesExactGeometryOnRandomWorlds)
         ASSERT_TRUE(exact.exact);
         const double mm = 10.0 + 20.0 * u(rng);
         const Raster r = rasterize(w, at(mm));
-        EXPECT_NEAR(r.freeArea(), exact.m2, 1.5 * totalPerimeter(w) * mm2m(mm)) << "trial " << trial;
+        EXPECT_NEAR(r.freeArea(), exact.m2, 1.5 * totalPerimeter(w) * mm2m(mm))
+            << "trial " << trial;
     }
 }
 
@@ -268,7 +272,8 @@ TEST(Rasterizer, GridLayerIsClassifiedAndKeptAtItsResolution)
 TEST(Rasterizer, TheFramePlannedHasTheCellsMade)
 {
     std::vector<std::pair<World, RasterParams>> cases;
-    for (const char* m : {"office/office.map", "corridor/corridor.map", "aria/lab.map", "ros/two_rooms.yaml"})
+    for (const char* m :
+         {"office/office.map", "corridor/corridor.map", "aria/lab.map", "ros/two_rooms.yaml"})
     {
         core::Diagnostics warnings;
         const World w = loadMapOrThrow(std::string(MARCO_MAPS_DIR) + "/" + m, {}, warnings);
@@ -305,7 +310,8 @@ TEST(Rasterizer, RefusesAbsurdGrids)
     const auto d = errorOf([&] { rasterize(w, at(10)); });
     EXPECT_EQ(d.file, "huge.map");
     EXPECT_TRUE(contains(d.message, "coarser resolution")) << d.message;
-    EXPECT_EQ(errorOf([&] { rasterFrame(w, at(10)); }).message, d.message) << "before any cell is made";
+    EXPECT_EQ(errorOf([&] { rasterFrame(w, at(10)); }).message, d.message)
+        << "before any cell is made";
 }
 
 TEST(RasterParams, IniRoundTripAndValidation)
@@ -333,9 +339,10 @@ TEST(RasterParams, IniRoundTripAndValidation)
                             "raster_free_above = 0.1", "raster_occupied_below = 2"})
     {
         RasterParams r;
-        EXPECT_THROW(core::loadParams(r, mrpt::config::CConfigFileMemory(std::string("[raster]\n") + bad),
-                                      "raster"),
-                     core::InputError)
+        EXPECT_THROW(
+            core::loadParams(r, mrpt::config::CConfigFileMemory(std::string("[raster]\n") + bad),
+                             "raster"),
+            core::InputError)
             << bad;
     }
 }
@@ -347,7 +354,9 @@ TEST(CellRaster, RectangleOnGridLinesCoversExactlyItsCells)
     const CellFrame f{0.0, 0.0, 0.1, 20, 20};
     std::set<std::pair<int, int>> cells;
     forEachPolygonCell({{0.3, 0.2}, {0.8, 0.2}, {0.8, 0.5}, {0.3, 0.5}}, f,
-                       [&](int i, int j) { cells.insert({i, j}); });
+                       [&](int i, int j) {
+                           cells.insert({i, j});
+                       });
     EXPECT_EQ(cells.size(), 15u);
     EXPECT_TRUE(cells.count({3, 2}));
     EXPECT_TRUE(cells.count({7, 4}));
@@ -380,7 +389,8 @@ TEST(CellRaster, SegmentTraversalIsExact)
         }
         for (const auto& c : sampled)
         {
-            ASSERT_TRUE(reported.count(c)) << "trial " << trial << " missed " << c.first << "," << c.second;
+            ASSERT_TRUE(reported.count(c))
+                << "trial " << trial << " missed " << c.first << "," << c.second;
         }
         for (const auto& [i, j] : reported)
         {

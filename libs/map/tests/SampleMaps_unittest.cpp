@@ -37,7 +37,8 @@ TEST(SampleMaps, Office)
     const auto cabinet = std::find_if(w.objects.begin(), w.objects.end(),
                                       [](const MapObject& o) { return o.name == "cabinet"; });
     ASSERT_NE(cabinet, w.objects.end());
-    EXPECT_NEAR(std::abs(signedArea(cabinet->shape)), 0.8 * 0.45, 1e-12) << "the 80 x 45 cm cabinet";
+    EXPECT_NEAR(std::abs(signedArea(cabinet->shape)), 0.8 * 0.45, 1e-12)
+        << "the 80 x 45 cm cabinet";
     const Raster r = rasterize(w);
     EXPECT_EQ(r.at(r.grid.x2idx(w.start->x), r.grid.y2idx(w.start->y)), CellClass::Free);
 }

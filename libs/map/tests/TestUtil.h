@@ -16,8 +16,8 @@ namespace marco::map::test
 /** Object files held in memory, keyed by name. */
 inline ObjectResolver memoryResolver(const std::map<std::string, std::string>& files)
 {
-    return [files](const std::string& name, std::vector<std::string>& looked_for)
-               -> std::optional<ObjectFile>
+    return [files](const std::string& name,
+                   std::vector<std::string>& looked_for) -> std::optional<ObjectFile>
     {
         const auto it = files.find(name);
         if (it == files.end())
@@ -57,7 +57,8 @@ class TempDir
 public:
     explicit TempDir(const std::string& name)
         : m_path(std::filesystem::path(::testing::TempDir()) /
-                 ("marco_" + name + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name()))
+                 ("marco_" + name + "_" +
+                  ::testing::UnitTest::GetInstance()->current_test_info()->name()))
     {
         std::filesystem::remove_all(m_path);
         std::filesystem::create_directories(m_path);

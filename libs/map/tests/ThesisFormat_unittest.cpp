@@ -28,18 +28,22 @@ World parse(const std::string& text, core::Diagnostics* warnings = nullptr)
 core::Diagnostic worldError(const std::string& text,
                             const std::map<std::string, std::string>& objects = kObjects)
 {
-    return errorOf([&] {
-        core::Diagnostics w;
-        parseThesisWorld(text, "w.map", memoryResolver(objects), w);
-    });
+    return errorOf(
+        [&]
+        {
+            core::Diagnostics w;
+            parseThesisWorld(text, "w.map", memoryResolver(objects), w);
+        });
 }
 
 core::Diagnostic objectError(const std::string& text)
 {
-    return errorOf([&] {
-        core::Diagnostics w;
-        parseThesisObject(text, "o.dat", w);
-    });
+    return errorOf(
+        [&]
+        {
+            core::Diagnostics w;
+            parseThesisObject(text, "o.dat", w);
+        });
 }
 }  // namespace
 
@@ -78,15 +82,17 @@ TEST(ThesisWorld, ObjectPointsAreInTheObjectFrame)
 
 TEST(ThesisWorld, CommentsBlankLinesAndWindowsLineEnds)
 {
-    const World w = parse("# my office\r\n\r\n2   # two refs\r\nroom\r\n\r\n  cabinet\t100  200 0\r\n"
-                          "# start\r\n0 0 0\r\n");
+    const World w = parse(
+        "# my office\r\n\r\n2   # two refs\r\nroom\r\n\r\n  cabinet\t100  200 0\r\n"
+        "# start\r\n0 0 0\r\n");
     EXPECT_TRUE(w.outline);
     EXPECT_EQ(w.objects.size(), 1u);
 }
 
 TEST(ThesisWorld, TheSameObjectAnyNumberOfTimes)
 {
-    const World w = parse("4\ncabinet 0 0 0\ncabinet 1000 0 0\ncabinet 2000 0 45\ncabinet 3000 0 0\n0 0 0\n");
+    const World w =
+        parse("4\ncabinet 0 0 0\ncabinet 1000 0 0\ncabinet 2000 0 45\ncabinet 3000 0 0\n0 0 0\n");
     ASSERT_EQ(w.objects.size(), 4u);
     EXPECT_NEAR(w.objects[3].pose.x, 3.0, 1e-12);
 }
@@ -119,7 +125,8 @@ TEST(ThesisWorld, WrongCountTooManyListed)
 {
     const auto d = worldError("1\nroom\ncabinet 0 0 0\n0 0 0\n");
     EXPECT_EQ(d.line, 1);
-    EXPECT_TRUE(contains(d.message, "says 1 objects but the file lists 2 (lines 2 to 3)")) << d.message;
+    EXPECT_TRUE(contains(d.message, "says 1 objects but the file lists 2 (lines 2 to 3)"))
+        << d.message;
 }
 
 TEST(ThesisWorld, CountMustBeAWholeNumber)
@@ -212,7 +219,8 @@ TEST(ThesisWorld, SelfIntersectingOutlineIsAWarning)
     auto objects = kObjects;
     objects["bowtie"] = "bowtie\n001\n4\n(0,0)\n(1000,1000)\n(1000,0)\n(0,1000)\n";
     core::Diagnostics warnings;
-    const World w = parseThesisWorld("1\nbowtie\n0 0 0\n", "w.map", memoryResolver(objects), warnings);
+    const World w =
+        parseThesisWorld("1\nbowtie\n0 0 0\n", "w.map", memoryResolver(objects), warnings);
     EXPECT_TRUE(w.outline);
     ASSERT_EQ(warnings.size(), 1u);
     EXPECT_EQ(warnings[0].severity, core::Diagnostic::Severity::Warning);
@@ -229,9 +237,11 @@ TEST(ThesisWorld, EmptyFile)
 TEST(ThesisObject, ParsesNameCodeAndPointsEitherWinding)
 {
     core::Diagnostics w;
-    const MapObject cw = parseThesisObject("box\n2\n4\n(0,0)\n(0,10)\n(10,10)\n(10,0)\n", "o.dat", w);
+    const MapObject cw =
+        parseThesisObject("box\n2\n4\n(0,0)\n(0,10)\n(10,10)\n(10,0)\n", "o.dat", w);
     EXPECT_EQ(cw.code, ObjectCode::Fixed) << "'2' is read as code 002";
-    const MapObject ccw = parseThesisObject("box\n002\n4\n( 0 , 0 )\n(10,0)\n(10,10)\n(0,10)\n", "o.dat", w);
+    const MapObject ccw =
+        parseThesisObject("box\n002\n4\n( 0 , 0 )\n(10,0)\n(10,10)\n(0,10)\n", "o.dat", w);
     EXPECT_EQ(cw.shape.size(), 4u);
     EXPECT_NEAR(ccw.shape[1].x, 0.01, 1e-12);
     EXPECT_TRUE(w.empty());
@@ -292,7 +302,9 @@ TEST(ThesisObject, ZeroAreaIsAWarning)
 
 TEST(ThesisFiles, RoundTripKeepsTheModel)
 {
-    const World a = parse("4\nroom\ncabinet 1200.25 3400 90\nchair -500 250 -30\ncabinet 10 20 33.3\n1000 -1000 45.5\n");
+    const World a = parse(
+        "4\nroom\ncabinet 1200.25 3400 90\nchair -500 250 -30\ncabinet 10 20 33.3\n1000 -1000 "
+        "45.5\n");
     const ThesisFiles files = thesisFiles(a);
     ASSERT_EQ(files.objects.size(), 3u) << "one file per distinct object";
     std::map<std::string, std::string> written(files.objects.begin(), files.objects.end());

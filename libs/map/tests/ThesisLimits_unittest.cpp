@@ -42,10 +42,10 @@ TEST(ThesisObjectNames, APathIsRefusedWithoutReadingIt)
 {
     const SecretWorld world;
     const std::string absolute = world.dir.file("x/secret");
-    for (const std::string& name : {std::string("../../x/secret"), std::string("../x/secret"),
-                                    absolute, std::string("objects/cabinet"),
-                                    std::string("..\\x\\secret"), std::string(".."),
-                                    std::string(".hidden")})
+    for (const std::string& name :
+         {std::string("../../x/secret"), std::string("../x/secret"), absolute,
+          std::string("objects/cabinet"), std::string("..\\x\\secret"), std::string(".."),
+          std::string(".hidden")})
     {
         const LoadResult r = world.load(name);
         ASSERT_FALSE(r.ok()) << name;
@@ -72,10 +72,12 @@ TEST(ThesisObjectNames, TheFolderResolverNeverLeavesTheObjectsFolder)
 TEST(ThesisLimits, ObjectsPerWorldAreCappedAtTheCountLine)
 {
     const std::string count = std::to_string(kMaxObjectsPerWorld + 2);
-    core::Diagnostic d = errorOf([&] {
-        core::Diagnostics w;
-        parseThesisWorld("# big\n" + count + "\nroom\n0 0 0\n", "w.map", memoryResolver({}), w);
-    });
+    core::Diagnostic d = errorOf(
+        [&]
+        {
+            core::Diagnostics w;
+            parseThesisWorld("# big\n" + count + "\nroom\n0 0 0\n", "w.map", memoryResolver({}), w);
+        });
     EXPECT_EQ(d.line, 2);
     EXPECT_EQ(d.message,
               "a world may place at most 100000 objects and its outline; this one says " + count);
@@ -86,20 +88,24 @@ TEST(ThesisLimits, ObjectsPerWorldAreCappedAtTheCountLine)
         text += "cabinet 0 0 0\n";
     }
     text += "0 0 0\n";
-    d = errorOf([&] {
-        core::Diagnostics w;
-        parseThesisWorld(text, "w.map", memoryResolver({{"cabinet", kCabinet}}), w);
-    });
+    d = errorOf(
+        [&]
+        {
+            core::Diagnostics w;
+            parseThesisWorld(text, "w.map", memoryResolver({{"cabinet", kCabinet}}), w);
+        });
     EXPECT_EQ(d.line, static_cast<int>(kMaxObjectsPerWorld) + 2);
     EXPECT_EQ(d.message, "a world may place at most 100000 objects besides its outline");
 }
 
 TEST(ThesisLimits, PointsPerObjectAreCappedAtTheCountLine)
 {
-    const core::Diagnostic d = errorOf([] {
-        core::Diagnostics w;
-        parseThesisObject("blob\n002\n10000000\n(0,0)\n(1,0)\n(1,1)\n", "blob.dat", w);
-    });
+    const core::Diagnostic d = errorOf(
+        []
+        {
+            core::Diagnostics w;
+            parseThesisObject("blob\n002\n10000000\n(0,0)\n(1,0)\n(1,1)\n", "blob.dat", w);
+        });
     EXPECT_EQ(d.line, 3);
     EXPECT_EQ(d.message,
               "an object may have at most 100000 points; this one says 10000000 (simplify its "
@@ -154,8 +160,9 @@ TEST(ThesisLimits, ATwentyThousandObjectWorldLoadsAndMeasuresExactly)
         wMm[f] = std::round(100 + 500 * unit(rng));
         hMm[f] = std::round(100 + 500 * unit(rng));
         std::ostringstream o;
-        o << "o" << f << "\n" << (f % 5 == 4 ? "003" : "002") << "\n4\n(0,0)\n(" << wMm[f]
-          << ",0)\n(" << wMm[f] << "," << hMm[f] << ")\n(0," << hMm[f] << ")\n";
+        o << "o" << f << "\n"
+          << (f % 5 == 4 ? "003" : "002") << "\n4\n(0,0)\n(" << wMm[f] << ",0)\n(" << wMm[f] << ","
+          << hMm[f] << ")\n(0," << hMm[f] << ")\n";
         dir.write("objects/o" + std::to_string(f) + ".dat", o.str());
     }
     std::ostringstream world;
@@ -209,7 +216,8 @@ TEST(ThesisLimits, OverlappingObjectsAreMergedOnceInTheFreeArea)
         const int n = 1 + chain % 7;
         for (int i = 0; i < n; ++i)
         {
-            w.objects.push_back(rectangleObject("s", ObjectCode::Fixed, 2 + 0.5 * i, 2 + 3 * chain, 1, 1));
+            w.objects.push_back(
+                rectangleObject("s", ObjectCode::Fixed, 2 + 0.5 * i, 2 + 3 * chain, 1, 1));
         }
         expected -= 0.5 * n + 0.5;
     }
@@ -243,7 +251,8 @@ TEST(ThesisLimits, ManyObjectsOfOneNameGetOneFilePerShape)
         EXPECT_TRUE(byName.emplace(stem, text).second) << "stems are unique: " << stem;
     }
     core::Diagnostics warnings;
-    const World back = parseThesisWorld(files.world_text, "w.map", memoryResolver(byName), warnings);
+    const World back =
+        parseThesisWorld(files.world_text, "w.map", memoryResolver(byName), warnings);
     ASSERT_EQ(back.objects.size(), w.objects.size());
     for (std::size_t k = 0; k < w.objects.size(); k += 499)
     {

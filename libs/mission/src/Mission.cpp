@@ -28,25 +28,28 @@ using mrpt::math::TPose2D;
 
 namespace
 {
-constexpr double kEngaged = 0.1;   //!< activity above this: the behaviour is doing something
-constexpr double kSkip = 0.5;      //!< m of each leg before deviation counts (the start transient)
-constexpr double kConnectTimeout = 10.0;  //!< s
+constexpr double kEngaged = 0.1;  //!< activity above this: the behaviour is doing something
+constexpr double kSkip = 0.5;     //!< m of each leg before deviation counts (the start transient)
+constexpr double kConnectTimeout = 10.0;   //!< s
 constexpr double kTrajectoryPeriod = 0.1;  //!< s: the trajectory at 10 Hz, whatever the cycle
-constexpr double kFrozenClock = 10.0;     //!< s of cycles without the robot's clock moving: it is gone
-constexpr double kPlaceTimeout = 2.0;     //!< s of the robot's clock for a simulator to report it placed
+constexpr double kFrozenClock = 10.0;  //!< s of cycles without the robot's clock moving: it is gone
+constexpr double kPlaceTimeout =
+    2.0;  //!< s of the robot's clock for a simulator to report it placed
 
 /** A simulator over the network was asked to put its robot at `at`: its state once its true
  *  pose says so (SIM_SET_POSE and SIMSTAT carry mm and whole degrees), or after kPlaceTimeout. */
 robot::RobotState awaitPlacement(robot::Robot& robot, const TPose2D& at, double dt)
 {
-    const auto there = [&](const robot::RobotState& s) {
-        return s.ground_truth && std::hypot(s.ground_truth->x - at.x, s.ground_truth->y - at.y) < 0.002 &&
+    const auto there = [&](const robot::RobotState& s)
+    {
+        return s.ground_truth &&
+               std::hypot(s.ground_truth->x - at.x, s.ground_truth->y - at.y) < 0.002 &&
                std::abs(mrpt::math::wrapToPi(s.ground_truth->phi - at.phi)) < mrpt::DEG2RAD(1.0);
     };
     robot::RobotState s = robot.update(dt);
     const double asked = s.time;
-    for (int k = 0; !there(s) && s.connection == robot::ConnectionState::Connected && s.time - asked < kPlaceTimeout &&
-                    k < 1000;
+    for (int k = 0; !there(s) && s.connection == robot::ConnectionState::Connected &&
+                    s.time - asked < kPlaceTimeout && k < 1000;
          ++k)
     {
         s = robot.update(dt);
@@ -63,7 +66,8 @@ public:
     {
         using namespace robot::pioneer2dx;
         const double hw = kWidth / 2;
-        const TPoint2D corners[] = {{kBodyFront, hw}, {kBodyRear, hw}, {kBodyRear, -hw}, {kBodyFront, -hw}};
+        const TPoint2D corners[] = {
+            {kBodyFront, hw}, {kBodyRear, hw}, {kBodyRear, -hw}, {kBodyFront, -hw}};
         for (int c = 0; c < 4; ++c)
         {
             const TPoint2D a = corners[c], b = corners[(c + 1) % 4];
@@ -82,7 +86,8 @@ public:
         for (const auto& p : m_outline)
         {
             const TPoint2D w(pose.x + c * p.x - s * p.y, pose.y + s * p.x + c * p.y);
-            const int i = static_cast<int>(std::floor(f.u(w.x))), j = static_cast<int>(std::floor(f.v(w.y)));
+            const int i = static_cast<int>(std::floor(f.u(w.x))),
+                      j = static_cast<int>(std::floor(f.v(w.y)));
             if (i < 0 || j < 0 || i >= f.nx || j >= f.ny)
             {
                 return 0;  // off the grid: as good as touching its edge
@@ -154,7 +159,8 @@ private:
     std::map<std::string, std::optional<double>> m_open;
 };
 
-std::unique_ptr<follow::Follower> makeFollower(const MissionSpec& spec, const planner::PlanResult& plan,
+std::unique_ptr<follow::Follower> makeFollower(const MissionSpec& spec,
+                                               const planner::PlanResult& plan,
                                                const robot::RobotInfo& info)
 {
     if (spec.follower == "control_points")
@@ -163,7 +169,8 @@ std::unique_ptr<follow::Follower> makeFollower(const MissionSpec& spec, const pl
     }
     if (spec.follower == "reactive")
     {
-        return std::make_unique<follow::ReactiveFollower>(plan.smoothed_path, spec.follow, info, spec.reactive);
+        return std::make_unique<follow::ReactiveFollower>(plan.smoothed_path, spec.follow, info,
+                                                          spec.reactive);
     }
     return std::make_unique<follow::PurePursuit>(plan.smoothed_path, spec.follow);
 }
@@ -188,7 +195,10 @@ void applySettings(behaviour::Behaviour& b, const BehaviourSetting& s)
 class Measures
 {
 public:
-    Measures(const mrpt::maps::COccupancyGridMap2D& world, const MissionSpec& spec) : m_clearance(world), m_spec(spec) {}
+    Measures(const mrpt::maps::COccupancyGridMap2D& world, const MissionSpec& spec)
+        : m_clearance(world), m_spec(spec)
+    {
+    }
 
     /** A new leg: deviation counts again after its first kSkip metres; braking along its curve. */
     void startLeg(const std::vector<TPoint2D>& curve)
@@ -196,7 +206,8 @@ public:
         m_curve = curve;
         m_legTravelled = 0;
         m_brakingBefore += m_braking ? m_braking->count() : 0;
-        m_braking.emplace(curve, m_spec.follow.lateral_accel_mmps2 / 1000.0, m_spec.follow.deceleration_mmps2 / 1000.0);
+        m_braking.emplace(curve, m_spec.follow.lateral_accel_mmps2 / 1000.0,
+                          m_spec.follow.deceleration_mmps2 / 1000.0);
     }
     /** t: s since the start; here: the pose (ground truth when simulated); following: a leg's
      *  path is being followed. */
@@ -275,12 +286,14 @@ void setUpBehaviours(behaviour::Engine& engine, const MissionSpec& spec, double 
 }
 }  // namespace
 
-MissionReport runMission(const MissionSpec& spec, const std::function<void(const std::string&)>& logFn,
+MissionReport runMission(const MissionSpec& spec,
+                         const std::function<void(const std::string&)>& logFn,
                          const core::Progress& progress)
 {
     checkOutputs(spec);
     MissionReport r;
-    auto say = [&](const std::string& line) {
+    auto say = [&](const std::string& line)
+    {
         r.log.push_back(line);
         if (logFn)
         {
@@ -315,8 +328,9 @@ MissionReport runMission(const MissionSpec& spec, const std::function<void(const
     const std::optional<TPose2D> start = spec.start ? spec.start : world.start;
     if (!start)
     {
-        throw core::InputError(spec.source, core::findIniLine(spec.source, "mission", "map"),
-                               "the map has no start pose: give [mission] start = x_mm y_mm heading_deg");
+        throw core::InputError(
+            spec.source, core::findIniLine(spec.source, "mission", "map"),
+            "the map has no start pose: give [mission] start = x_mm y_mm heading_deg");
     }
 
     for (std::size_t i = 0; i < spec.goals.size(); ++i)
@@ -352,7 +366,8 @@ MissionReport runMission(const MissionSpec& spec, const std::function<void(const
     }
     catch (const std::invalid_argument& e)
     {
-        throw core::InputError(spec.source, core::findIniLine(spec.source, "mission", "robot"), std::string("[mission] robot: ") + e.what());
+        throw core::InputError(spec.source, core::findIniLine(spec.source, "mission", "robot"),
+                               std::string("[mission] robot: ") + e.what());
     }
     connect::OpenOptions options;
     options.map = spec.map;
@@ -379,7 +394,9 @@ MissionReport runMission(const MissionSpec& spec, const std::function<void(const
 
     // connect (a network robot), then start it where the mission says
     robot::RobotState state = robot->update(0);
-    for (double waited = 0; state.connection != robot::ConnectionState::Connected && waited < kConnectTimeout; waited += dt)
+    for (double waited = 0;
+         state.connection != robot::ConnectionState::Connected && waited < kConnectTimeout;
+         waited += dt)
     {
         state = robot->update(dt);
     }
@@ -400,9 +417,10 @@ MissionReport runMission(const MissionSpec& spec, const std::function<void(const
             if (!awaitPlacement(*robot, *start, dt).ground_truth)
             {
                 const char* key = spec.start ? "start" : "robot";
-                throw core::InputError(spec.source, core::findIniLine(spec.source, "mission", key),
-                                       std::string("[mission] ") + key + ": the simulator at " + spec.robot +
-                                           " did not put the robot at the start (its body does not fit there?)");
+                throw core::InputError(
+                    spec.source, core::findIniLine(spec.source, "mission", key),
+                    std::string("[mission] ") + key + ": the simulator at " + spec.robot +
+                        " did not put the robot at the start (its body does not fit there?)");
             }
         }
         else
@@ -413,7 +431,8 @@ MissionReport runMission(const MissionSpec& spec, const std::function<void(const
     }
     state = robot->update(dt);
 
-    navigator::ControlLoop loop(*robot, [&](const std::string& line) { say(line); }, spec.activity_params);
+    navigator::ControlLoop loop(
+        *robot, [&](const std::string& line) { say(line); }, spec.activity_params);
     setUpBehaviours(loop.engine(), spec, state.time);
     loop.exposeBehavioursToActivities();
     if (!spec.activity.empty())
@@ -429,7 +448,8 @@ MissionReport runMission(const MissionSpec& spec, const std::function<void(const
     Measures measures(sim ? sim->grid() : raster.grid, spec);
     const std::uint64_t collisionsBefore = sim ? sim->collisions() : 0;
     std::uint64_t bumps = 0;
-    const auto truth = [&](const robot::RobotState& s) { return s.ground_truth ? *s.ground_truth : s.odometry; };
+    const auto truth = [&](const robot::RobotState& s)
+    { return s.ground_truth ? *s.ground_truth : s.odometry; };
     r.ground_truth = state.ground_truth.has_value();
     const double t0 = state.time;
     std::size_t next = 0;  // the goal being driven to
@@ -438,10 +458,10 @@ MissionReport runMission(const MissionSpec& spec, const std::function<void(const
     std::string ended;  // why the run ended before the time limit (a replay's end)
     int frozen = 0;     // cycles the robot's clock did not move
     auto* replay = dynamic_cast<rawlog::ReplayRobot*>(robot.get());
-    const int followPriority =
-        spec.behaviour_settings.count("follow_path") && spec.behaviour_settings.at("follow_path").priority
-            ? *spec.behaviour_settings.at("follow_path").priority
-            : 2;
+    const int followPriority = spec.behaviour_settings.count("follow_path") &&
+                                       spec.behaviour_settings.at("follow_path").priority
+                                   ? *spec.behaviour_settings.at("follow_path").priority
+                                   : 2;
     bool legOpen = false;  // the current goal is planned and being followed
     while (state.time - t0 < spec.time_limit_s)
     {
@@ -451,7 +471,8 @@ MissionReport runMission(const MissionSpec& spec, const std::function<void(const
         }
         else
         {
-            progress.report("mission: goal " + std::to_string(std::min(next + 1, spec.goals.size())) + " of " +
+            progress.report("mission: goal " +
+                                std::to_string(std::min(next + 1, spec.goals.size())) + " of " +
                                 std::to_string(spec.goals.size()),
                             static_cast<double>(next) / static_cast<double>(spec.goals.size()));
         }
@@ -465,7 +486,8 @@ MissionReport runMission(const MissionSpec& spec, const std::function<void(const
         {
             r.legs.back().reached = true;
             r.legs.back().time_s = state.time - t0;
-            say("reached goal " + std::to_string(next + 1) + " at " + core::formatNumber(state.time - t0, 1) + " s");
+            say("reached goal " + std::to_string(next + 1) + " at " +
+                core::formatNumber(state.time - t0, 1) + " s");
             loop.cancelPath();
             legOpen = false;
             ++next;
@@ -474,7 +496,8 @@ MissionReport runMission(const MissionSpec& spec, const std::function<void(const
         {
             Leg leg;
             leg.goal = spec.goals[next];
-            if ((leg.goal - TPoint2D(state.odometry.x, state.odometry.y)).norm() <= spec.follow.goal_tolerance_mm / 1000.0)
+            if ((leg.goal - TPoint2D(state.odometry.x, state.odometry.y)).norm() <=
+                spec.follow.goal_tolerance_mm / 1000.0)
             {
                 leg.planned = leg.reached = true;  // already there
                 leg.message = "already at the goal";
@@ -484,7 +507,8 @@ MissionReport runMission(const MissionSpec& spec, const std::function<void(const
                 ++next;
                 continue;
             }
-            const planner::PlanResult plan = planner.plan({state.odometry.x, state.odometry.y}, leg.goal, spec.planner);
+            const planner::PlanResult plan =
+                planner.plan({state.odometry.x, state.odometry.y}, leg.goal, spec.planner);
             leg.planned = plan.found();
             leg.message = plan.message;
             leg.curve = plan.smoothed_path;
@@ -496,10 +520,12 @@ MissionReport runMission(const MissionSpec& spec, const std::function<void(const
                 {
                     throw std::runtime_error(plan.message);
                 }
-                loop.followPath(makeFollower(spec, plan, robot->info()), spec.speed_mmps, followPriority);
+                loop.followPath(makeFollower(spec, plan, robot->info()), spec.speed_mmps,
+                                followPriority);
                 if (spec.behaviour_settings.count("follow_path"))
                 {
-                    applySettings(loop.engine().get("follow_path"), spec.behaviour_settings.at("follow_path"));
+                    applySettings(loop.engine().get("follow_path"),
+                                  spec.behaviour_settings.at("follow_path"));
                 }
                 measures.startLeg(leg.curve);
             }
@@ -537,14 +563,15 @@ MissionReport runMission(const MissionSpec& spec, const std::function<void(const
         frozen = state.time > before ? 0 : frozen + 1;
         if (frozen * dt > kFrozenClock)
         {
-            lost = "the robot's clock stood still for " + core::formatNumber(kFrozenClock, 0) + " s";
+            lost =
+                "the robot's clock stood still for " + core::formatNumber(kFrozenClock, 0) + " s";
             say(lost);
             break;
         }
         if (state.connection != robot::ConnectionState::Connected)
         {
-            lost = "the robot's connection was " + robot::connectionStateName(state.connection) + " at " +
-                   core::formatNumber(state.time - t0, 1) + " s";
+            lost = "the robot's connection was " + robot::connectionStateName(state.connection) +
+                   " at " + core::formatNumber(state.time - t0, 1) + " s";
             say(lost);
             break;
         }
@@ -559,8 +586,8 @@ MissionReport runMission(const MissionSpec& spec, const std::function<void(const
                 ++bumps;
                 r.contacts.push_back({e.time - t0, truth(state)});
             }
-            say(core::formatNumber(std::max(0.0, e.time - t0), 1) + " s: " + robot::eventKindName(e.kind) +
-                (e.message.empty() ? "" : ": " + e.message));
+            say(core::formatNumber(std::max(0.0, e.time - t0), 1) + " s: " +
+                robot::eventKindName(e.kind) + (e.message.empty() ? "" : ": " + e.message));
         }
         measures.add(state.time - t0, truth(state), cycle.output, loop.following());
     }
@@ -589,19 +616,23 @@ MissionReport runMission(const MissionSpec& spec, const std::function<void(const
     else if (spec.goals.empty())
     {
         r.done = r.collisions == 0;
-        r.outcome = r.done ? (ended.empty() ? "" : ended + ": ") + "the behaviours ran " + core::formatNumber(r.time_s, 1) +
-                                 " s without a collision"
-                           : std::to_string(r.collisions) + " collision(s) in " + core::formatNumber(r.time_s, 1) + " s";
+        r.outcome = r.done ? (ended.empty() ? "" : ended + ": ") + "the behaviours ran " +
+                                 core::formatNumber(r.time_s, 1) + " s without a collision"
+                           : std::to_string(r.collisions) + " collision(s) in " +
+                                 core::formatNumber(r.time_s, 1) + " s";
     }
     else
     {
         r.reached = next == spec.goals.size();
         r.done = r.reached;
-        r.outcome = r.reached   ? "reached " + std::to_string(spec.goals.size()) + " goal(s) in " + core::formatNumber(r.time_s, 1) + " s"
-                    : failed    ? "goal " + std::to_string(next + 1) + " not reached: " + r.legs.back().message
-                    : !ended.empty() ? "goal " + std::to_string(next + 1) + " not reached: " + ended
-                                : "goal " + std::to_string(next + 1) + " not reached in the time limit (" +
-                                   core::formatNumber(spec.time_limit_s, 1) + " s)";
+        r.outcome =
+            r.reached ? "reached " + std::to_string(spec.goals.size()) + " goal(s) in " +
+                            core::formatNumber(r.time_s, 1) + " s"
+            : failed ? "goal " + std::to_string(next + 1) + " not reached: " + r.legs.back().message
+            : !ended.empty()
+                ? "goal " + std::to_string(next + 1) + " not reached: " + ended
+                : "goal " + std::to_string(next + 1) + " not reached in the time limit (" +
+                      core::formatNumber(spec.time_limit_s, 1) + " s)";
     }
     say(r.outcome);
     return r;

@@ -36,20 +36,35 @@ std::string followerChoices()
 
 namespace
 {
-const std::vector<std::string> kMissionKeys{"map",          "robot",    "start",
-                                            "goals",        "activity", "behaviours",
-                                            "follower",     "speed_mmps", "seed",
-                                            "report",       "image",    "rawlog",
-                                            "time_limit_s", "cycle_ms", "activity_instruction_limit",
+const std::vector<std::string> kMissionKeys{"map",
+                                            "robot",
+                                            "start",
+                                            "goals",
+                                            "activity",
+                                            "behaviours",
+                                            "follower",
+                                            "speed_mmps",
+                                            "seed",
+                                            "report",
+                                            "image",
+                                            "rawlog",
+                                            "time_limit_s",
+                                            "cycle_ms",
+                                            "activity_instruction_limit",
                                             "activity_memory_mb"};
-const std::vector<std::string> kOtherSections{"planner", "robot", "roadmap", "search", "smoothing", "raster", "follow", "reactive", "sim"};
+const std::vector<std::string> kOtherSections{
+    "planner", "robot", "roadmap", "search", "smoothing", "raster", "follow", "reactive", "sim"};
 
 class Reader
 {
 public:
-    Reader(std::string path, const mrpt::config::CConfigFileBase& cfg) : m_path(std::move(path)), m_cfg(cfg) {}
+    Reader(std::string path, const mrpt::config::CConfigFileBase& cfg)
+        : m_path(std::move(path)), m_cfg(cfg)
+    {
+    }
 
-    [[noreturn]] void fail(const std::string& section, const std::string& key, const std::string& message) const
+    [[noreturn]] void fail(const std::string& section, const std::string& key,
+                           const std::string& message) const
     {
         throw core::InputError(m_path, core::findIniLine(m_path, section, key),
                                "[" + section + "] " + key + ": " + message);
@@ -58,8 +73,12 @@ public:
     {
         return std::string(core::trim(m_cfg.read_string(section, key, "")));
     }
-    bool has(const std::string& section, const std::string& key) const { return m_cfg.keyExists(section, key); }
-    double number(const std::string& section, const std::string& key, double fallback, double lo, double hi) const
+    bool has(const std::string& section, const std::string& key) const
+    {
+        return m_cfg.keyExists(section, key);
+    }
+    double number(const std::string& section, const std::string& key, double fallback, double lo,
+                  double hi) const
     {
         if (!has(section, key))
         {
@@ -72,12 +91,15 @@ public:
         }
         if (!(*v >= lo && *v <= hi))
         {
-            fail(section, key, core::formatNumber(*v) + " is outside " + core::formatNumber(lo) + " to " + core::formatNumber(hi));
+            fail(section, key,
+                 core::formatNumber(*v) + " is outside " + core::formatNumber(lo) + " to " +
+                     core::formatNumber(hi));
         }
         return *v;
     }
     /** Numbers separated by blanks (or commas). */
-    std::vector<double> numbers(const std::string& section, const std::string& key, const std::string& part) const
+    std::vector<double> numbers(const std::string& section, const std::string& key,
+                                const std::string& part) const
     {
         std::string t(part);
         std::replace(t.begin(), t.end(), ',', ' ');
@@ -94,19 +116,22 @@ public:
         return out;
     }
     /** An input file: next to the mission file first, then the working directory. */
-    std::string input(const std::string& section, const std::string& key, const std::string& value) const
+    std::string input(const std::string& section, const std::string& key,
+                      const std::string& value) const
     {
         const fs::path p(value);
         const fs::path beside = fs::path(m_path).parent_path() / p;
-        const std::string found = p.is_absolute()                ? (fs::exists(p) ? value : std::string{})
-                                  : fs::exists(beside)            ? beside.lexically_normal().string()
-                                  : fs::exists(p)                 ? value
-                                                                  : std::string{};
+        const std::string found = p.is_absolute()      ? (fs::exists(p) ? value : std::string{})
+                                  : fs::exists(beside) ? beside.lexically_normal().string()
+                                  : fs::exists(p)      ? value
+                                                       : std::string{};
         if (found.empty())
         {
             fail(section, key,
                  "'" + value + "' does not exist" +
-                     (p.is_absolute() ? "" : " (looked next to the mission file and in the working directory)"));
+                     (p.is_absolute()
+                          ? ""
+                          : " (looked next to the mission file and in the working directory)"));
         }
         if (fs::is_directory(found))
         {
@@ -140,7 +165,8 @@ void loadBehaviourSection(const Reader& in, const std::string& section, MissionS
         }
         catch (const std::invalid_argument& e)
         {
-            throw core::InputError(in.path(), core::findIniLine(in.path(), section, ""), "[" + section + "] " + e.what());
+            throw core::InputError(in.path(), core::findIniLine(in.path(), section, ""),
+                                   "[" + section + "] " + e.what());
         }
     }
     BehaviourSetting s;
@@ -194,8 +220,10 @@ void loadBehaviourSection(const Reader& in, const std::string& section, MissionS
                 }
                 else if (key != "speed_mmps" || v < 1 || v > 1200)
                 {
-                    throw core::ParamError(key, key == "speed_mmps" ? core::formatNumber(v) + " is outside 1 to 1200 mm/s"
-                                                                    : "follow_path has no such parameter (it has speed_mmps)");
+                    throw core::ParamError(
+                        key, key == "speed_mmps"
+                                 ? core::formatNumber(v) + " is outside 1 to 1200 mm/s"
+                                 : "follow_path has no such parameter (it has speed_mmps)");
                 }
             }
             catch (const core::ParamError& e)
@@ -229,13 +257,15 @@ std::string goalsInComment(const std::string& path, const std::string& section)
         return {};
     }
     std::string raw;
-    core::forEachContentLine(core::readFile(path), '\0', [&](const core::TextLine& l) {
-        if (l.number == line)
-        {
-            raw = std::string(l.text);
-        }
-        return l.number < line;
-    });
+    core::forEachContentLine(core::readFile(path), '\0',
+                             [&](const core::TextLine& l)
+                             {
+                                 if (l.number == line)
+                                 {
+                                     raw = std::string(l.text);
+                                 }
+                                 return l.number < line;
+                             });
     // where stripIniLineComments cuts: a ';' or '#' after a blank
     std::size_t cut = std::string::npos;
     for (std::size_t i = 1; i < raw.size() && cut == std::string::npos; ++i)
@@ -310,7 +340,8 @@ MissionSpec loadMission(const std::string& path, core::Diagnostics& warnings)
         const auto v = in.numbers(S, "start", in.text(S, "start"));
         if (v.size() != 3)
         {
-            in.fail(S, "start", "give x mm, y mm and heading deg (3 numbers), not " + std::to_string(v.size()));
+            in.fail(S, "start",
+                    "give x mm, y mm and heading deg (3 numbers), not " + std::to_string(v.size()));
         }
         m.start = mrpt::math::TPose2D(v[0] / 1000.0, v[1] / 1000.0, mrpt::DEG2RAD(v[2]));
     }
@@ -321,11 +352,13 @@ MissionSpec loadMission(const std::string& path, core::Diagnostics& warnings)
         {
             std::string more(core::trim(std::string_view(lost).substr(1)));
             std::replace(more.begin(), more.end(), ';', '|');
-            warnings.push_back(core::makeWarning(
-                path, core::findIniLine(path, S, "goals"),
-                "[mission] goals: '" + lost +
-                    "' follows a blank, so it is a comment and its goals are ignored; separate goals "
-                    "with '|' (goals = " + std::string(core::trim(all)) + " | " + more + ")"));
+            warnings.push_back(core::makeWarning(path, core::findIniLine(path, S, "goals"),
+                                                 "[mission] goals: '" + lost +
+                                                     "' follows a blank, so it is a comment and "
+                                                     "its goals are ignored; separate goals "
+                                                     "with '|' (goals = " +
+                                                     std::string(core::trim(all)) + " | " + more +
+                                                     ")"));
         }
         std::vector<std::pair<std::size_t, std::string>> named;  // goal index, a map goal's name
         std::size_t from = 0;
@@ -341,7 +374,8 @@ MissionSpec loadMission(const std::string& path, core::Diagnostics& warnings)
             std::string blanks(part);
             std::replace(blanks.begin(), blanks.end(), ',', ' ');
             const auto tokens = core::splitWhitespace(blanks);
-            if (std::any_of(tokens.begin(), tokens.end(), [](auto t) { return !core::parseDouble(t); }))
+            if (std::any_of(tokens.begin(), tokens.end(),
+                            [](auto t) { return !core::parseDouble(t); }))
             {
                 named.emplace_back(m.goals.size(), part);  // not numbers: a goal of the map
                 m.goals.emplace_back();
@@ -350,7 +384,9 @@ MissionSpec loadMission(const std::string& path, core::Diagnostics& warnings)
             const auto v = in.numbers(S, "goals", part);
             if (v.size() != 2)
             {
-                in.fail(S, "goals", "each goal is x mm and y mm, goals separated by '|' ('" + part + "' is not)");
+                in.fail(
+                    S, "goals",
+                    "each goal is x mm and y mm, goals separated by '|' ('" + part + "' is not)");
             }
             m.goals.emplace_back(v[0] / 1000.0, v[1] / 1000.0);
         }
@@ -364,7 +400,9 @@ MissionSpec loadMission(const std::string& path, core::Diagnostics& warnings)
             }
             catch (const core::InputError& e)
             {
-                in.fail(S, "goals", "the goals' names cannot be looked up in the map: " + std::string(e.what()));
+                in.fail(
+                    S, "goals",
+                    "the goals' names cannot be looked up in the map: " + std::string(e.what()));
             }
             for (const auto& [index, name] : named)
             {
@@ -383,15 +421,16 @@ MissionSpec loadMission(const std::string& path, core::Diagnostics& warnings)
     }
     auto& limits = m.activity_params;
     using activity::ActivityParams;
-    const double instructions = in.number(S, "activity_instruction_limit", limits.instruction_limit,
-                                          ActivityParams::kMinInstructions, ActivityParams::kMaxInstructions);
+    const double instructions =
+        in.number(S, "activity_instruction_limit", limits.instruction_limit,
+                  ActivityParams::kMinInstructions, ActivityParams::kMaxInstructions);
     if (instructions != std::floor(instructions))
     {
         in.fail(S, "activity_instruction_limit", "a whole number");
     }
     limits.instruction_limit = static_cast<int>(instructions);
-    limits.memory_limit_mb = in.number(S, "activity_memory_mb", limits.memory_limit_mb, ActivityParams::kMinMemoryMb,
-                                       ActivityParams::kMaxMemoryMb);
+    limits.memory_limit_mb = in.number(S, "activity_memory_mb", limits.memory_limit_mb,
+                                       ActivityParams::kMinMemoryMb, ActivityParams::kMaxMemoryMb);
     if (in.has(S, "behaviours"))
     {
         std::string t = in.text(S, "behaviours");
@@ -469,7 +508,8 @@ namespace
 std::string lowerExtension(const fs::path& p)
 {
     std::string ext = p.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     return ext;
 }
 
@@ -477,14 +517,16 @@ std::string lowerExtension(const fs::path& p)
 std::vector<std::pair<fs::path, std::string>> missionInputs(const MissionSpec& spec)
 {
     std::vector<std::pair<fs::path, std::string>> in;
-    const auto add = [&](const std::string& path, const std::string& what) {
+    const auto add = [&](const std::string& path, const std::string& what)
+    {
         if (!path.empty())
         {
             in.emplace_back(core::canonicalPath(path), what);
         }
     };
     add(spec.source, "the mission file");
-    for (const std::string& map : {spec.map, spec.robot.rfind("sim:", 0) == 0 ? spec.robot.substr(4) : std::string()})
+    for (const std::string& map :
+         {spec.map, spec.robot.rfind("sim:", 0) == 0 ? spec.robot.substr(4) : std::string()})
     {
         add(map, "the map");
         const std::string ext = lowerExtension(map);
@@ -510,8 +552,10 @@ std::vector<std::pair<fs::path, std::string>> missionInputs(const MissionSpec& s
 
 void checkOutputs(const MissionSpec& spec)
 {
-    const auto fail = [&](const std::string& key, const std::string& message) {
-        throw core::InputError(spec.source, core::findIniLine(spec.source, "mission", key), "[mission] " + key + ": " + message);
+    const auto fail = [&](const std::string& key, const std::string& message)
+    {
+        throw core::InputError(spec.source, core::findIniLine(spec.source, "mission", key),
+                               "[mission] " + key + ": " + message);
     };
     if (!spec.image.empty())
     {
@@ -522,7 +566,8 @@ void checkOutputs(const MissionSpec& spec)
         }
     }
     std::vector<std::pair<std::string, std::string>> outputs;  // key, path
-    for (const auto& [key, path] : {std::pair{"report", spec.report}, {"image", spec.image}, {"rawlog", spec.rawlog}})
+    for (const auto& [key, path] :
+         {std::pair{"report", spec.report}, {"image", spec.image}, {"rawlog", spec.rawlog}})
     {
         if (!path.empty())
         {
@@ -539,14 +584,16 @@ void checkOutputs(const MissionSpec& spec)
     std::vector<fs::path> objectFolders;  // a thesis map's objects, in any of the folders it reads
     for (const char* folder : {"objects", "Objetos", "objetos"})
     {
-        objectFolders.push_back(core::canonicalPath((fs::path(spec.map).parent_path() / folder).string()));
+        objectFolders.push_back(
+            core::canonicalPath((fs::path(spec.map).parent_path() / folder).string()));
     }
     std::vector<std::pair<fs::path, std::string>> written;
     for (const auto& [key, path] : outputs)
     {
         const fs::path p(path);
         std::error_code ec;
-        if (fs::is_directory(p, ec) || p.filename().empty() || p.filename() == "." || p.filename() == "..")
+        if (fs::is_directory(p, ec) || p.filename().empty() || p.filename() == "." ||
+            p.filename() == "..")
         {
             fail(key, "'" + path + "' is a folder: give a file name");
         }
@@ -558,7 +605,8 @@ void checkOutputs(const MissionSpec& spec)
                 fail(key, "'" + path + "' is " + what + ": writing it would destroy it");
             }
         }
-        if (std::find(objectFolders.begin(), objectFolders.end(), c.parent_path()) != objectFolders.end())
+        if (std::find(objectFolders.begin(), objectFolders.end(), c.parent_path()) !=
+            objectFolders.end())
         {
             fail(key, "'" + path + "' is in the map's objects folder: write it elsewhere");
         }
@@ -566,7 +614,8 @@ void checkOutputs(const MissionSpec& spec)
         {
             if (c == other)
             {
-                fail(key, "'" + path + "' is also the " + otherKey + ": give each output its own file");
+                fail(key,
+                     "'" + path + "' is also the " + otherKey + ": give each output its own file");
             }
         }
         written.emplace_back(c, key);
@@ -575,9 +624,11 @@ void checkOutputs(const MissionSpec& spec)
     {
         const fs::path p(path);
         std::error_code ec;
-        if (p.has_parent_path() && !fs::is_directory(p.parent_path(), ec) && !fs::create_directories(p.parent_path(), ec))
+        if (p.has_parent_path() && !fs::is_directory(p.parent_path(), ec) &&
+            !fs::create_directories(p.parent_path(), ec))
         {
-            fail(key, "cannot make the folder '" + p.parent_path().string() + "'" + (ec ? ": " + ec.message() : ""));
+            fail(key, "cannot make the folder '" + p.parent_path().string() + "'" +
+                          (ec ? ": " + ec.message() : ""));
         }
     }
 }
@@ -590,8 +641,8 @@ std::string offTheMap(const map::Raster& raster, const mrpt::math::TPoint2D& p)
         return {};
     }
     const auto mm = [](double m) { return core::formatNumber(m * 1000, 0); };
-    return "(" + mm(p.x) + ", " + mm(p.y) + ") mm is off the map (x " + mm(g.getXMin()) + " to " + mm(g.getXMax()) +
-           " mm, y " + mm(g.getYMin()) + " to " + mm(g.getYMax()) + " mm)";
+    return "(" + mm(p.x) + ", " + mm(p.y) + ") mm is off the map (x " + mm(g.getXMin()) + " to " +
+           mm(g.getXMax()) + " mm, y " + mm(g.getYMin()) + " to " + mm(g.getYMax()) + " mm)";
 }
 
 }  // namespace marco::mission

@@ -16,15 +16,22 @@ namespace marco::mission
 {
 namespace
 {
-double round1(double v) { return std::round(v * 10) / 10; }
-double round3(double v) { return std::round(v * 1000) / 1000; }
+double round1(double v)
+{
+    return std::round(v * 10) / 10;
+}
+double round3(double v)
+{
+    return std::round(v * 1000) / 1000;
+}
 nlohmann::json pose(const mrpt::math::TPose2D& p)
 {
     return {round1(p.x * 1000), round1(p.y * 1000), round1(mrpt::RAD2DEG(p.phi))};
 }
 nlohmann::json sample(const TrajectorySample& s)
 {
-    return {round3(s.t), round1(s.pose.x * 1000), round1(s.pose.y * 1000), round1(mrpt::RAD2DEG(s.pose.phi))};
+    return {round3(s.t), round1(s.pose.x * 1000), round1(s.pose.y * 1000),
+            round1(mrpt::RAD2DEG(s.pose.phi))};
 }
 }  // namespace
 
@@ -86,12 +93,14 @@ void writeMissionImage(const MissionSpec& spec, const MissionReport& r, const st
     if (!loaded)
     {
         core::Diagnostics warnings;
-        loaded = std::make_shared<const map::Raster>(map::rasterize(map::loadMapOrThrow(spec.map, {}, warnings), spec.raster));
+        loaded = std::make_shared<const map::Raster>(
+            map::rasterize(map::loadMapOrThrow(spec.map, {}, warnings), spec.raster));
     }
     const map::Raster& raster = *loaded;
     // at least 800 pixels across, so that the paths show on a fine grid as on a coarse one
     const int width = static_cast<int>(std::max(800u, std::min(raster.width(), 2000u)));
-    const int height = static_cast<int>(std::lround(width * static_cast<double>(raster.height()) / raster.width()));
+    const int height = static_cast<int>(
+        std::lround(width * static_cast<double>(raster.height()) / raster.width()));
     render::MapCanvas canvas(raster, width, height);
     if (r.world)
     {
@@ -100,7 +109,8 @@ void writeMissionImage(const MissionSpec& spec, const MissionReport& r, const st
     const int thickness = canvas.lineThickness();
     for (const auto& leg : r.legs)
     {
-        canvas.drawPolyline(leg.curve, cv::Scalar(220, 120, 0), thickness, false, "planned curve");  // blue
+        canvas.drawPolyline(leg.curve, cv::Scalar(220, 120, 0), thickness, false,
+                            "planned curve");  // blue
     }
     mrpt::math::TPoint2D lastDot(1e9, 1e9);
     const int dot = std::max(2, thickness);
@@ -117,8 +127,10 @@ void writeMissionImage(const MissionSpec& spec, const MissionReport& r, const st
     {
         canvas.addLegend("path followed", cv::Scalar(0, 0, 220), render::LegendSymbol::Dots);
         using namespace robot::pioneer2dx;
-        canvas.drawFootprint(r.final_pose, {{kBodyFront, kWidth / 2}, {kBodyRear, kWidth / 2},
-                                            {kBodyRear, -kWidth / 2}, {kBodyFront, -kWidth / 2}});
+        canvas.drawFootprint(r.final_pose, {{kBodyFront, kWidth / 2},
+                                            {kBodyRear, kWidth / 2},
+                                            {kBodyRear, -kWidth / 2},
+                                            {kBodyFront, -kWidth / 2}});
     }
     for (const auto& c : r.contacts)
     {
@@ -144,9 +156,11 @@ void writeMissionImage(const MissionSpec& spec, const MissionReport& r, const st
     }
     else
     {
-        const auto reached = std::count_if(r.legs.begin(), r.legs.end(), [](const Leg& l) { return l.reached; });
-        canvas.addCaption("reached " + std::to_string(reached) + "/" + std::to_string(spec.goals.size()) +
-                          " goals in " + core::formatNumber(r.time_s, 1) + " s, " + contacts);
+        const auto reached =
+            std::count_if(r.legs.begin(), r.legs.end(), [](const Leg& l) { return l.reached; });
+        canvas.addCaption("reached " + std::to_string(reached) + "/" +
+                          std::to_string(spec.goals.size()) + " goals in " +
+                          core::formatNumber(r.time_s, 1) + " s, " + contacts);
         if (!r.done)
         {
             canvas.addCaption(r.outcome);
@@ -160,7 +174,8 @@ void writeMissionImage(const MissionSpec& spec, const MissionReport& r, const st
     }
     canvas.save(path);
     std::string ext = p.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     fs::path other = p;
     other.replace_extension(ext == ".png" ? ".tiff" : ".png");
     canvas.save(other.string());

@@ -14,9 +14,15 @@ using namespace marco;
 
 namespace
 {
-std::string data(const std::string& name) { return std::string(MARCO_TEST_DATA_DIR) + "/" + name; }
+std::string data(const std::string& name)
+{
+    return std::string(MARCO_TEST_DATA_DIR) + "/" + name;
+}
 /** The example missions shipped in share/missions: the tests run them as users would. */
-std::string example(const std::string& name) { return std::string(MARCO_SHARE_DIR) + "/missions/" + name; }
+std::string example(const std::string& name)
+{
+    return std::string(MARCO_SHARE_DIR) + "/missions/" + name;
+}
 
 mission::MissionSpec load(const std::string& file)
 {
@@ -34,11 +40,15 @@ mission::MissionReport run(const std::string& file, std::uint64_t seed = 1)
 }
 
 /** The room beyond the door: y above the corridor's wall. */
-bool inTheRoom(const mrpt::math::TPose2D& p) { return p.y > 2.3; }
+bool inTheRoom(const mrpt::math::TPose2D& p)
+{
+    return p.y > 2.3;
+}
 
 std::string where(const mission::MissionReport& r)
 {
-    return "at (" + std::to_string(r.final_pose.x) + ", " + std::to_string(r.final_pose.y) + "), " + r.outcome;
+    return "at (" + std::to_string(r.final_pose.x) + ", " + std::to_string(r.final_pose.y) + "), " +
+           r.outcome;
 }
 
 // Sonar-driven behaviours are not deterministic across sonar noise: each experiment runs with
@@ -82,7 +92,8 @@ TEST(CorridorExperiments, WithoutKeepOffItHitsTheCardboardWall)
         atTheWall += r.collisions > 0 && r.final_pose.x > 7.3 && !inTheRoom(r.final_pose);
     }
     EXPECT_GE(hit, 5);
-    EXPECT_GE(atTheWall, 2) << "driving on into the cardboard wall (or its corner with the corridor)";
+    EXPECT_GE(atTheWall, 2)
+        << "driving on into the cardboard wall (or its corner with the corridor)";
 }
 
 TEST(Missions, EveryFollowerTakesTheDetourWithoutCollision)
@@ -103,8 +114,10 @@ TEST(Missions, TheBlankMapDetourLeavesTheStraightPathRoundTheCrateAndRejoinsIt)
     ASSERT_TRUE(r.reached) << where(r);
     EXPECT_EQ(r.collisions, 0u) << where(r);
     ASSERT_EQ(r.legs.size(), 1u);
-    EXPECT_NEAR(r.legs[0].planned_length_mm, 8000, 1) << "the blank map's plan is the straight line";
-    EXPECT_GT(r.max_deviation_mm, 400) << "it went round the crate, whose edge is 150 mm off the line";
+    EXPECT_NEAR(r.legs[0].planned_length_mm, 8000, 1)
+        << "the blank map's plan is the straight line";
+    EXPECT_GT(r.max_deviation_mm, 400)
+        << "it went round the crate, whose edge is 150 mm off the line";
     // and back on the line after it (the last metres), within the odometry's drift
     double after = 0;
     for (const auto& s : r.trajectory)
@@ -151,8 +164,9 @@ TEST(Missions, TheReportImageAndRawlogAreWritten)
     mission::writeOutputs(spec, r);
     std::ifstream in(spec.report);
     const auto j = nlohmann::json::parse(in);
-    for (const char* key : {"reached", "time_s", "path_length_mm", "max_deviation_mm", "mean_deviation_mm", "collisions",
-                            "min_clearance_mm", "braking_events", "final_pose", "trajectory", "behaviours"})
+    for (const char* key : {"reached", "time_s", "path_length_mm", "max_deviation_mm",
+                            "mean_deviation_mm", "collisions", "min_clearance_mm", "braking_events",
+                            "final_pose", "trajectory", "behaviours"})
     {
         EXPECT_TRUE(j.contains(key)) << key;
     }
@@ -202,8 +216,9 @@ TEST(MissionFiles, BadGoalsAndUnknownBehavioursAreRefusedWithTheirLine)
         EXPECT_NE(std::string(e.what()).find("'6000' is not"), std::string::npos) << e.what();
     }
     const auto dir = std::filesystem::path(::testing::TempDir());
-    std::ofstream(dir / "fly.ini") << "[mission]\nmap = " << MARCO_MAPS_DIR << "/office/office.map\n"
-                                   << "behaviours = keep_off fly ; no such\n";
+    std::ofstream(dir / "fly.ini")
+        << "[mission]\nmap = " << MARCO_MAPS_DIR << "/office/office.map\n"
+        << "behaviours = keep_off fly ; no such\n";
     try
     {
         mission::loadMission((dir / "fly.ini").string(), warnings);
@@ -218,13 +233,17 @@ TEST(MissionFiles, BadGoalsAndUnknownBehavioursAreRefusedWithTheirLine)
     for (const auto& [text, line, message] :
          {std::tuple{"speed = 3\n", 3, "[mission] unknown key 'speed'; did you mean 'speed_mmps'?"},
           {"goal = 1000 1000\n", 3, "[mission] unknown key 'goal'; did you mean 'goals'?"},
-          {"[follow]\nlookahead = 4\n", 4, "[follow] unknown key 'lookahead'; did you mean 'lookahead_mm'?"},
-          {"seed = 2\nseed = 3\n", 4, "[mission] duplicate key 'seed' (also on line 3): give it once"},
+          {"[follow]\nlookahead = 4\n", 4,
+           "[follow] unknown key 'lookahead'; did you mean 'lookahead_mm'?"},
+          {"seed = 2\nseed = 3\n", 4,
+           "[mission] duplicate key 'seed' (also on line 3): give it once"},
           {"[mision]\nseed = 2\n", 3, "unknown section [mision]; did you mean [mission]?"},
           {"[behavior.keep_off]\npriority = 2\n", 3,
            "unknown section [behavior.keep_off]; did you mean [behaviour.keep_off]?"}})
     {
-        std::ofstream(dir / "typo.ini") << "[mission]\nmap = " << MARCO_MAPS_DIR << "/office/office.map\n" << text;
+        std::ofstream(dir / "typo.ini")
+            << "[mission]\nmap = " << MARCO_MAPS_DIR << "/office/office.map\n"
+            << text;
         try
         {
             mission::loadMission((dir / "typo.ini").string(), warnings);
@@ -236,8 +255,9 @@ TEST(MissionFiles, BadGoalsAndUnknownBehavioursAreRefusedWithTheirLine)
             EXPECT_EQ(e.diagnostic().message, message);
         }
     }
-    std::ofstream(dir / "other.ini") << "[mission]\nmap = " << MARCO_MAPS_DIR << "/office/office.map\n"
-                                     << "[another_tool]\nx = 1\n";
+    std::ofstream(dir / "other.ini")
+        << "[mission]\nmap = " << MARCO_MAPS_DIR << "/office/office.map\n"
+        << "[another_tool]\nx = 1\n";
     warnings.clear();
     const auto spec = mission::loadMission((dir / "other.ini").string(), warnings);
     ASSERT_EQ(warnings.size(), 1u) << "a section nobody reads is only a warning";
@@ -253,10 +273,12 @@ TEST(Missions, AnActivityDrivesAndSwitchesBehavioursAndItsErrorsStopOnlyIt)
     const auto dir = std::filesystem::path(::testing::TempDir()) / "marco_mission_activity";
     std::filesystem::create_directories(dir);
     // the activity switches on constant velocity for 5 s, then stops it and fails on purpose
-    std::ofstream(dir / "go.lua") << "constant_velocity.on()\nconstant_velocity.speed_mmps(200)\nwait(5)\n"
-                                  << "constant_velocity.off()\nrobot.stop()\nwait(1)\nerror('on purpose')\n";
-    std::ofstream(dir / "go.ini") << "[mission]\nmap = " << MARCO_MAPS_DIR << "/blank/blank.map\nactivity = go.lua\n"
-                                  << "behaviours = avoid_collision\ntime_limit_s = 10\n[behaviour.constant_velocity]\n";
+    std::ofstream(dir / "go.lua")
+        << "constant_velocity.on()\nconstant_velocity.speed_mmps(200)\nwait(5)\n"
+        << "constant_velocity.off()\nrobot.stop()\nwait(1)\nerror('on purpose')\n";
+    std::ofstream(dir / "go.ini")
+        << "[mission]\nmap = " << MARCO_MAPS_DIR << "/blank/blank.map\nactivity = go.lua\n"
+        << "behaviours = avoid_collision\ntime_limit_s = 10\n[behaviour.constant_velocity]\n";
     core::Diagnostics warnings;
     const auto spec = mission::loadMission((dir / "go.ini").string(), warnings);
     EXPECT_EQ(spec.activity, (dir / "go.lua").string()) << "found next to the mission file";
@@ -292,7 +314,8 @@ TEST(Missions, GoalsAreVisitedInOrderAndAnUnreachableOneEndsTheMission)
     ASSERT_EQ(r.legs.size(), 2u);
     EXPECT_TRUE(r.legs[0].reached && r.legs[1].reached);
     EXPECT_LT(r.legs[0].time_s, r.legs[1].time_s);
-    EXPECT_LT((r.legs[1].curve.front() - r.legs[0].curve.back()).norm(), 0.1) << "the second leg starts where the first ended";
+    EXPECT_LT((r.legs[1].curve.front() - r.legs[0].curve.back()).norm(), 0.1)
+        << "the second leg starts where the first ended";
 
     spec.goals = {{4.0, 2.0}, {6.0, 5.0}};  // inside an obstacle
     r = mission::runMission(spec);
@@ -320,7 +343,8 @@ TEST(MissionFiles, AnyMangledFileIsAcceptedOrRefusedWithAMessageNeverAnotherErro
     std::filesystem::create_directory_symlink(example("worlds"), dir / "worlds");
     const std::string alphabet = "[]=;#., -+0123456789eEaz\n\t\"'";
     std::uint64_t x = 88172645463325252ull;
-    auto next = [&x] {
+    auto next = [&x]
+    {
         x ^= x << 13;
         x ^= x >> 7;
         x ^= x << 17;
@@ -335,9 +359,15 @@ TEST(MissionFiles, AnyMangledFileIsAcceptedOrRefusedWithAMessageNeverAnotherErro
             const std::size_t at = next() % text.size();
             switch (next() % 3)
             {
-                case 0: text[at] = alphabet[next() % alphabet.size()]; break;
-                case 1: text.erase(at, 1 + next() % 6); break;
-                default: text.insert(at, 1, alphabet[next() % alphabet.size()]); break;
+                case 0:
+                    text[at] = alphabet[next() % alphabet.size()];
+                    break;
+                case 1:
+                    text.erase(at, 1 + next() % 6);
+                    break;
+                default:
+                    text.insert(at, 1, alphabet[next() % alphabet.size()]);
+                    break;
             }
         }
         const auto file = dir / "mangled.ini";
@@ -390,7 +420,8 @@ TEST(MissionFiles, OutputsAndFollowPathSettingsAreCheckedBeforeTheRun)
 {
     const auto dir = std::filesystem::path(::testing::TempDir()) / "marco_mission_checks";
     std::filesystem::create_directories(dir);
-    const std::string head = std::string("[mission]\nmap = ") + MARCO_MAPS_DIR + "/office/office.map\ngoals = 4000 2000\n";
+    const std::string head = std::string("[mission]\nmap = ") + MARCO_MAPS_DIR +
+                             "/office/office.map\ngoals = 4000 2000\n";
     core::Diagnostics warnings;
     std::ofstream(dir / "timeout.ini") << head << "[behaviour.follow_path]\ntimeout_ms = 2000\n";
     try
@@ -426,7 +457,9 @@ TEST(MissionFiles, OutputsAndFollowPathSettingsAreCheckedBeforeTheRun)
     catch (const core::InputError& e)
     {
         EXPECT_EQ(e.diagnostic().line, 4) << e.what();
-        EXPECT_NE(std::string(e.what()).find("did you mean [behaviour.keep_off]?"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("did you mean [behaviour.keep_off]?"),
+                  std::string::npos)
+            << e.what();
     }
 }
 
@@ -438,7 +471,8 @@ TEST(Missions, ProgressIsGoalsDoneOrTimeAndACancelEndsTheRunWithAReport)
     std::vector<std::pair<std::string, double>> seen;
     core::Progress progress;
     std::size_t preparing = 0;  // the map's preparation for planning reports its own stages first
-    progress.on_report = [&](std::string_view stage, double f) {
+    progress.on_report = [&](std::string_view stage, double f)
+    {
         if (stage.rfind("mission", 0) != 0)
         {
             EXPECT_TRUE(seen.empty()) << "the map is prepared before the mission runs";
@@ -463,7 +497,8 @@ TEST(Missions, ProgressIsGoalsDoneOrTimeAndACancelEndsTheRunWithAReport)
     spec.time_limit_s = 10;
     double last = -1;
     bool rising = true;
-    progress.on_report = [&](std::string_view stage, double f) {
+    progress.on_report = [&](std::string_view stage, double f)
+    {
         rising = rising && stage == "mission" && f >= last && f < 1;
         last = f;
     };
@@ -505,7 +540,8 @@ TEST(MissionFiles, AMisspeltBehaviourParameterSuggestsTheOneMeant)
     for (const char* value : {"high", "2"})
     {
         std::ofstream(path) << "[mission]\nmap = " << MARCO_MAPS_DIR << "/office/office.map\n"
-                            << "behaviours = keep_off\n[behaviour.keep_off]\nsensitivty = " << value << "\n";
+                            << "behaviours = keep_off\n[behaviour.keep_off]\nsensitivty = " << value
+                            << "\n";
         core::Diagnostics warnings;
         try
         {
@@ -515,8 +551,9 @@ TEST(MissionFiles, AMisspeltBehaviourParameterSuggestsTheOneMeant)
         catch (const core::InputError& e)
         {
             EXPECT_EQ(e.diagnostic().line, 5) << e.what();
-            EXPECT_NE(e.diagnostic().message.find("[behaviour.keep_off] unknown key 'sensitivty'; did you mean "
-                                                  "'sensitivity'?"),
+            EXPECT_NE(e.diagnostic().message.find(
+                          "[behaviour.keep_off] unknown key 'sensitivty'; did you mean "
+                          "'sensitivity'?"),
                       std::string::npos)
                 << e.what();
         }
@@ -527,7 +564,8 @@ TEST(MissionFiles, AMisspeltBehaviourParameterSuggestsTheOneMeant)
 // not left to the map reader to call an unknown format.
 TEST(MissionFiles, AFolderGivenAsAnInputIsRefusedAtItsLine)
 {
-    const auto path = (std::filesystem::path(::testing::TempDir()) / "marco_mission_folder.ini").string();
+    const auto path =
+        (std::filesystem::path(::testing::TempDir()) / "marco_mission_folder.ini").string();
     std::ofstream(path) << "[mission]\nmap = " MARCO_MAPS_DIR "/office\n";
     core::Diagnostics warnings;
     try
@@ -539,6 +577,7 @@ TEST(MissionFiles, AFolderGivenAsAnInputIsRefusedAtItsLine)
     {
         EXPECT_EQ(e.diagnostic().file, path);
         EXPECT_EQ(e.diagnostic().line, 2);
-        EXPECT_EQ(e.diagnostic().message, "[mission] map: '" MARCO_MAPS_DIR "/office' is a folder: give a file");
+        EXPECT_EQ(e.diagnostic().message,
+                  "[mission] map: '" MARCO_MAPS_DIR "/office' is a folder: give a file");
     }
 }

@@ -28,7 +28,8 @@ protected:
     std::string mission(const std::string& goals) const
     {
         const fs::path p = dir / "m.ini";
-        std::ofstream(p) << "[mission]\nmap = " MARCO_MAPS_DIR "/aria/lab.map\n# the goals\ngoals = "
+        std::ofstream(p) << "[mission]\nmap = " MARCO_MAPS_DIR
+                            "/aria/lab.map\n# the goals\ngoals = "
                          << goals << "\n";
         return p.string();
     }
@@ -61,8 +62,9 @@ TEST_F(NamedGoals, AnUnknownNameListsTheMapsGoals)
     {
         EXPECT_EQ(e.diagnostic().file, path);
         EXPECT_EQ(e.diagnostic().line, 4);
-        EXPECT_EQ(e.diagnostic().message,
-                  "[mission] goals: the map has no goal 'Kitchen'; its goals are 'Lab bench', 'Door'");
+        EXPECT_EQ(
+            e.diagnostic().message,
+            "[mission] goals: the map has no goal 'Kitchen'; its goals are 'Lab bench', 'Door'");
     }
     // three numbers are still a malformed goal, not a name
     EXPECT_THROW(mission::loadMission(mission("1 2 3"), warnings), core::InputError);
@@ -89,9 +91,10 @@ TEST_F(NamedGoals, GoalsAreSeparatedByBarsAndACommentThatReadsAsGoalsWarns)
     ASSERT_EQ(warnings.size(), 1u);
     EXPECT_EQ(warnings[0].file, path);
     EXPECT_EQ(warnings[0].line, 4);
-    EXPECT_EQ(warnings[0].message,
-              "[mission] goals: '; 6000 5000' follows a blank, so it is a comment and its goals are "
-              "ignored; separate goals with '|' (goals = 4000 2000 | 6000 5000)");
+    EXPECT_EQ(
+        warnings[0].message,
+        "[mission] goals: '; 6000 5000' follows a blank, so it is a comment and its goals are "
+        "ignored; separate goals with '|' (goals = 4000 2000 | 6000 5000)");
 
     warnings.clear();
     spec = mission::loadMission(mission("4000 2000   ; to the bench"), warnings);

@@ -23,45 +23,57 @@ void ControlLoop::exposeBehavioursToActivities()
     }
     for (const std::string& name : names)
     {
-        auto none = [name](const std::vector<double>& a) {
+        auto none = [name](const std::vector<double>& a)
+        {
             if (!a.empty())
             {
                 throw std::invalid_argument(name + ": takes no arguments");
             }
         };
-        m_activities.addFunction(name, "on", [this, name, none](const std::vector<double>& a) {
-            none(a);
-            const bool was = m_engine.isActive(name);
-            m_engine.activate(name, m_robot.state().time);
-            return std::vector<double>{was ? 1.0 : 0.0};
-        });
-        m_activities.addFunction(name, "off", [this, name, none](const std::vector<double>& a) {
-            none(a);
-            const bool was = m_engine.isActive(name);
-            m_engine.deactivate(name);
-            return std::vector<double>{was ? 1.0 : 0.0};
-        });
-        m_activities.addFunction(name, "active", [this, name, none](const std::vector<double>& a) {
-            none(a);
-            return std::vector<double>{m_engine.isActive(name) ? 1.0 : 0.0};
-        });
-        m_activities.addFunction(name, "priority", [this, name](const std::vector<double>& a) {
-            auto& b = m_engine.get(name);
-            const double before = b.priority;
-            if (!a.empty())
+        m_activities.addFunction(name, "on",
+                                 [this, name, none](const std::vector<double>& a)
+                                 {
+                                     none(a);
+                                     const bool was = m_engine.isActive(name);
+                                     m_engine.activate(name, m_robot.state().time);
+                                     return std::vector<double>{was ? 1.0 : 0.0};
+                                 });
+        m_activities.addFunction(name, "off",
+                                 [this, name, none](const std::vector<double>& a)
+                                 {
+                                     none(a);
+                                     const bool was = m_engine.isActive(name);
+                                     m_engine.deactivate(name);
+                                     return std::vector<double>{was ? 1.0 : 0.0};
+                                 });
+        m_activities.addFunction(
+            name, "active",
+            [this, name, none](const std::vector<double>& a)
             {
-                if (a.size() > 1 || !(a[0] >= 0 && a[0] <= 9) || a[0] != std::floor(a[0]))
+                none(a);
+                return std::vector<double>{m_engine.isActive(name) ? 1.0 : 0.0};
+            });
+        m_activities.addFunction(
+            name, "priority",
+            [this, name](const std::vector<double>& a)
+            {
+                auto& b = m_engine.get(name);
+                const double before = b.priority;
+                if (!a.empty())
                 {
-                    throw std::invalid_argument(name + ".priority: a whole number 0 to 9");
+                    if (a.size() > 1 || !(a[0] >= 0 && a[0] <= 9) || a[0] != std::floor(a[0]))
+                    {
+                        throw std::invalid_argument(name + ".priority: a whole number 0 to 9");
+                    }
+                    b.priority = static_cast<int>(a[0]);
                 }
-                b.priority = static_cast<int>(a[0]);
-            }
-            return std::vector<double>{before};
-        });
+                return std::vector<double>{before};
+            });
         std::vector<std::string> parameters;
         if (name == "follow_path" && !m_path)
         {
-            parameters = {"speed_mmps"};  // FollowPath's one parameter; the behaviour comes with a path
+            parameters = {
+                "speed_mmps"};  // FollowPath's one parameter; the behaviour comes with a path
         }
         else
         {
@@ -72,24 +84,28 @@ void ControlLoop::exposeBehavioursToActivities()
         }
         for (const std::string& parameter : parameters)
         {
-            m_activities.addFunction(name, parameter, [this, name, parameter](const std::vector<double>& a) {
-                auto& b = m_engine.get(name);
-                const double before = b.get(parameter);
-                if (a.size() > 1)
+            m_activities.addFunction(
+                name, parameter,
+                [this, name, parameter](const std::vector<double>& a)
                 {
-                    throw std::invalid_argument(name + "." + parameter + ": one value at most");
-                }
-                if (!a.empty())
-                {
-                    b.set(parameter, a[0]);  // throws naming the range
-                }
-                return std::vector<double>{before};
-            });
+                    auto& b = m_engine.get(name);
+                    const double before = b.get(parameter);
+                    if (a.size() > 1)
+                    {
+                        throw std::invalid_argument(name + "." + parameter + ": one value at most");
+                    }
+                    if (!a.empty())
+                    {
+                        b.set(parameter, a[0]);  // throws naming the range
+                    }
+                    return std::vector<double>{before};
+                });
         }
     }
 }
 
-void ControlLoop::followPath(std::unique_ptr<follow::Follower> follower, double cruise_mmps, int priority)
+void ControlLoop::followPath(std::unique_ptr<follow::Follower> follower, double cruise_mmps,
+                             int priority)
 {
     auto b = std::make_unique<follow::FollowPath>(std::move(follower), cruise_mmps);
     b->priority = priority;
@@ -106,9 +122,15 @@ void ControlLoop::cancelPath()
     }
 }
 
-bool ControlLoop::following() const { return m_path && m_engine.isActive("follow_path") && !m_path->done(); }
+bool ControlLoop::following() const
+{
+    return m_path && m_engine.isActive("follow_path") && !m_path->done();
+}
 
-bool ControlLoop::pathDone() const { return m_path && m_path->done(); }
+bool ControlLoop::pathDone() const
+{
+    return m_path && m_path->done();
+}
 
 ControlLoop::Cycle ControlLoop::step(double dt)
 {

@@ -57,9 +57,11 @@ TEST(ControlLoop, TheBlankMapDetourGoesRoundAnUnmappedCrateAndBackOntoThePath)
         widest = std::max(widest, lastDeviation);
     }
     const auto g = sim.groundTruth();
-    EXPECT_TRUE(loop.pathDone()) << "at (" << g.x << ", " << g.y << ") after " << sim.state().time << " s";
+    EXPECT_TRUE(loop.pathDone()) << "at (" << g.x << ", " << g.y << ") after " << sim.state().time
+                                 << " s";
     EXPECT_EQ(sim.collisions(), 0u);
-    EXPECT_GT(widest, 0.45) << "it went round the crate (its edge is 0.4 m off the path; the robot is 0.19 m wide each side)";
+    EXPECT_GT(widest, 0.45) << "it went round the crate (its edge is 0.4 m off the path; the robot "
+                               "is 0.19 m wide each side)";
     EXPECT_LT(lastDeviation, 0.05) << "and came back onto the path";
 }
 
@@ -71,17 +73,19 @@ TEST(ControlLoop, ActivitiesSwitchBehavioursAndTuneThemWithinTheirRanges)
     loop.engine().add(behaviour::makeBehaviour("constant_velocity"));
     loop.engine().add(behaviour::makeBehaviour("keep_off"));
     loop.exposeBehavioursToActivities();
-    loop.activities().load(script("tune.lua", "constant_velocity.on()\n"
-                                              "print(constant_velocity.speed_mmps(250))\n"
-                                              "wait(1)\n"
-                                              "print(constant_velocity.active(), keep_off.active())\n"
-                                              "constant_velocity.off()\n"
-                                              "wait(1)\n"
-                                              "keep_off.caution_speed_mmps(9000)\n"));
+    loop.activities().load(script("tune.lua",
+                                  "constant_velocity.on()\n"
+                                  "print(constant_velocity.speed_mmps(250))\n"
+                                  "wait(1)\n"
+                                  "print(constant_velocity.active(), keep_off.active())\n"
+                                  "constant_velocity.off()\n"
+                                  "wait(1)\n"
+                                  "keep_off.caution_speed_mmps(9000)\n"));
     loop.step(0.1);
     EXPECT_TRUE(loop.engine().isActive("constant_velocity"));
     EXPECT_DOUBLE_EQ(loop.engine().get("constant_velocity").get("speed_mmps"), 250);
-    EXPECT_NE(std::find(log.begin(), log.end(), "tune: 100.0"), log.end()) << "returns the value before: " << ::testing::PrintToString(log);
+    EXPECT_NE(std::find(log.begin(), log.end(), "tune: 100.0"), log.end())
+        << "returns the value before: " << ::testing::PrintToString(log);
     loop.step(0.1);
     EXPECT_NEAR(robot.last("velocity"), 0.25, 0.003) << "the engine commands the speed";
     for (int k = 0; k < 10; ++k)
@@ -89,7 +93,8 @@ TEST(ControlLoop, ActivitiesSwitchBehavioursAndTuneThemWithinTheirRanges)
         loop.step(0.1);
     }
     EXPECT_FALSE(loop.engine().isActive("constant_velocity"));
-    EXPECT_NE(std::find(log.begin(), log.end(), "tune: 1.0\t0.0"), log.end()) << ::testing::PrintToString(log);
+    EXPECT_NE(std::find(log.begin(), log.end(), "tune: 1.0\t0.0"), log.end())
+        << ::testing::PrintToString(log);
     EXPECT_DOUBLE_EQ(robot.last("velocity"), 0) << "a channel the engine lets go of is stopped";
     const auto velocities = robot.count("velocity");
     for (int k = 0; k < 12; ++k)
@@ -109,5 +114,6 @@ TEST(ControlLoop, ActivitiesSwitchBehavioursAndTuneThemWithinTheirRanges)
         }
     }
     EXPECT_TRUE(failed) << "an out-of-range parameter is a script error";
-    EXPECT_DOUBLE_EQ(loop.engine().get("keep_off").get("caution_speed_mmps"), 30) << "and changes nothing";
+    EXPECT_DOUBLE_EQ(loop.engine().get("keep_off").get("caution_speed_mmps"), 30)
+        << "and changes nothing";
 }

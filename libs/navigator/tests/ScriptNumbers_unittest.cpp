@@ -14,8 +14,9 @@ using namespace marco;
 
 TEST(ScriptNumbers, NoBehaviourTakesANonFiniteOrHugeValueFromAScript)
 {
-    const std::vector<std::string> names{"constant_velocity", "avoid_collision", "keep_off",     "stop",
-                                         "stop_collision",    "go_to_pos",       "attend_at_pos", "turn_to"};
+    const std::vector<std::string> names{
+        "constant_velocity", "avoid_collision", "keep_off",      "stop",
+        "stop_collision",    "go_to_pos",       "attend_at_pos", "turn_to"};
     const auto dir = std::filesystem::path(::testing::TempDir()) / "marco_script_numbers";
     std::filesystem::create_directories(dir);
     int cases = 0;
@@ -44,14 +45,17 @@ TEST(ScriptNumbers, NoBehaviourTakesANonFiniteOrHugeValueFromAScript)
                     before.push_back(p.value);
                 }
                 const auto path = dir / "set.lua";
-                std::ofstream(path) << "print('set')\n" << name << "." << setting << "(" << value << ")\n";
+                std::ofstream(path) << "print('set')\n"
+                                    << name << "." << setting << "(" << value << ")\n";
                 loop.activities().load(path.string());
                 loop.step(0.1);
                 const auto info = loop.activities().list().front();
                 const std::string what = name + "." + setting + "(" + value + ")";
                 EXPECT_EQ(info.state, activity::ActivityState::Failed) << what;
-                EXPECT_NE(info.error.find(path.string() + ":2: "), std::string::npos) << what << ": " << info.error;
-                EXPECT_NE(info.error.find(setting), std::string::npos) << what << ": " << info.error;
+                EXPECT_NE(info.error.find(path.string() + ":2: "), std::string::npos)
+                    << what << ": " << info.error;
+                EXPECT_NE(info.error.find(setting), std::string::npos)
+                    << what << ": " << info.error;
                 EXPECT_EQ(b.priority, priority) << what;
                 for (std::size_t i = 0; i < before.size(); ++i)
                 {

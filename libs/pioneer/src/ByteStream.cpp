@@ -11,7 +11,10 @@ namespace marco::pioneer
 {
 namespace
 {
-int ms(double s) { return static_cast<int>(std::lround(std::max(0.0, s) * 1000.0)); }
+int ms(double s)
+{
+    return static_cast<int>(std::lround(std::max(0.0, s) * 1000.0));
+}
 }  // namespace
 
 TcpStream::TcpStream(std::string host, unsigned short port, double connect_timeout_s)
@@ -44,9 +47,15 @@ bool TcpStream::open()
     }
 }
 
-void TcpStream::close() { m_socket.reset(); }
+void TcpStream::close()
+{
+    m_socket.reset();
+}
 
-bool TcpStream::isOpen() const { return m_socket && m_socket->isConnected(); }
+bool TcpStream::isOpen() const
+{
+    return m_socket && m_socket->isConnected();
+}
 
 std::size_t TcpStream::read(std::uint8_t* buffer, std::size_t max, double timeout_s)
 {
@@ -88,9 +97,14 @@ bool TcpStream::write(const std::uint8_t* bytes, std::size_t count)
     return false;
 }
 
-std::string TcpStream::describe() const { return "tcp://" + m_host + ":" + std::to_string(m_port); }
+std::string TcpStream::describe() const
+{
+    return "tcp://" + m_host + ":" + std::to_string(m_port);
+}
 
-SerialStream::SerialStream(std::string device, int baud) : m_device(std::move(device)), m_baud(baud) {}
+SerialStream::SerialStream(std::string device, int baud) : m_device(std::move(device)), m_baud(baud)
+{
+}
 
 SerialStream::~SerialStream() = default;
 
@@ -112,9 +126,15 @@ bool SerialStream::open()
     }
 }
 
-void SerialStream::close() { m_port.reset(); }
+void SerialStream::close()
+{
+    m_port.reset();
+}
 
-bool SerialStream::isOpen() const { return m_port && m_port->isOpen(); }
+bool SerialStream::isOpen() const
+{
+    return m_port && m_port->isOpen();
+}
 
 std::size_t SerialStream::read(std::uint8_t* buffer, std::size_t max, double timeout_s)
 {

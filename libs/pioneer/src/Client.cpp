@@ -14,16 +14,21 @@ namespace marco::pioneer
 {
 namespace
 {
-constexpr int kSyncTries = 5;  //!< sync attempts on one link before it is reopened, as ARIA gives up
+constexpr int kSyncTries =
+    5;  //!< sync attempts on one link before it is reopened, as ARIA gives up
 /** SIPs after OPEN without a CONFIG reply (or, from a simulator, a SIMSTAT) before the
  *  connection counts as made all the same. */
 constexpr int kOpeningSips = 3;
 
-int rounded(double v) { return static_cast<int>(std::lround(v)); }
+int rounded(double v)
+{
+    return static_cast<int>(std::lround(v));
+}
 
 /** A command's integer argument: finite values are clamped to the protocol's 16 bits before
  *  they are rounded (a double beyond an int's range cannot be converted). */
-static_assert(kMaxIntArgument == robot::kMaxCommandArgument, "the robot's commands fit the protocol");
+static_assert(kMaxIntArgument == robot::kMaxCommandArgument,
+              "the robot's commands fit the protocol");
 
 int toArgument(double v)
 {
@@ -53,7 +58,8 @@ mrpt::math::TPose2D compose(const mrpt::math::TPose2D& a, const mrpt::math::TPos
 }
 }  // namespace
 
-Client::Client(std::unique_ptr<ByteStream> stream, const ClientParams& params, std::function<double()> clock)
+Client::Client(std::unique_ptr<ByteStream> stream, const ClientParams& params,
+               std::function<double()> clock)
     : m_stream(std::move(stream)), m_params(params), m_clock(std::move(clock))
 {
     m_info.sonar_poses = robot::pioneer2dx::sonarPoses();
@@ -61,8 +67,8 @@ Client::Client(std::unique_ptr<ByteStream> stream, const ClientParams& params, s
     m_info.top_velocity = robot::pioneer2dx::kTopVelocity;
     for (int id = 0; id < robot::pioneer2dx::kSonarCount; ++id)
     {
-        m_state.sonars.push_back({id, m_info.sonar_poses[static_cast<std::size_t>(id)], m_info.sonar_max_range, false,
-                                  -1.0});  // (not heard from yet)
+        m_state.sonars.push_back({id, m_info.sonar_poses[static_cast<std::size_t>(id)],
+                                  m_info.sonar_max_range, false, -1.0});  // (not heard from yet)
     }
 }
 
@@ -80,7 +86,8 @@ double Client::now() const
     {
         return m_clock();
     }
-    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
 }
 
 void Client::event(robot::RobotEventKind kind, std::string message)
@@ -155,7 +162,10 @@ void Client::disconnect()
     m_state.connection = robot::ConnectionState::Disconnected;
 }
 
-robot::RobotInfo Client::info() const { return m_info; }
+robot::RobotInfo Client::info() const
+{
+    return m_info;
+}
 
 void Client::sendCommand(const Packet& p)
 {
@@ -180,7 +190,8 @@ void Client::setVelocity(double mps)
 {
     if (accepted(robot::refusal("setVelocity", {mps})))
     {
-        sendCommand(command(cmd::VEL, toArgument(mps * 1000)));  // (the robot clamps to its maximum)
+        sendCommand(
+            command(cmd::VEL, toArgument(mps * 1000)));  // (the robot clamps to its maximum)
     }
 }
 void Client::move(double distance_m)
@@ -192,7 +203,8 @@ void Client::move(double distance_m)
     if (std::abs(distance_m * 1000) > kMaxIntArgument)
     {
         // cut short, it would stop somewhere it was not told to
-        accepted("move(" + core::formatNumber(distance_m, 3) + "): beyond the ±32.767 m a MOVE can carry");
+        accepted("move(" + core::formatNumber(distance_m, 3) +
+                 "): beyond the ±32.767 m a MOVE can carry");
         return;
     }
     sendCommand(command(cmd::MOVE, rounded(distance_m * 1000)));
@@ -209,7 +221,8 @@ void Client::setHeading(double rad)
     if (accepted(robot::refusal("setHeading", {rad})))
     {
         // into the robot's own frame
-        sendCommand(command(cmd::HEAD, rounded(mrpt::RAD2DEG(mrpt::math::wrapToPi(rad - m_frame.phi)))));
+        sendCommand(
+            command(cmd::HEAD, rounded(mrpt::RAD2DEG(mrpt::math::wrapToPi(rad - m_frame.phi)))));
     }
 }
 void Client::setDeltaHeading(double rad)
@@ -225,18 +238,26 @@ void Client::setWheelVelocities(double left_mps, double right_mps)
     {
         return;
     }
-    const auto unit = [&](double v) { return rounded(std::clamp(v * 1000 / m_conv.vel2_divisor, -127.0, 127.0)); };
-    const int value = static_cast<std::int16_t>(static_cast<std::uint16_t>((unit(left_mps) & 0xFF) << 8 |
-                                                                            (unit(right_mps) & 0xFF)));
+    const auto unit = [&](double v)
+    { return rounded(std::clamp(v * 1000 / m_conv.vel2_divisor, -127.0, 127.0)); };
+    const int value = static_cast<std::int16_t>(
+        static_cast<std::uint16_t>((unit(left_mps) & 0xFF) << 8 | (unit(right_mps) & 0xFF)));
     sendCommand(command(cmd::VEL2, value));
 }
-void Client::stop() { sendCommand(command(cmd::STOP)); }
-void Client::emergencyStop() { sendCommand(command(cmd::ESTOP)); }
+void Client::stop()
+{
+    sendCommand(command(cmd::STOP));
+}
+void Client::emergencyStop()
+{
+    sendCommand(command(cmd::ESTOP));
+}
 
 void Client::setLimits(const robot::MotionLimits& l)
 {
-    if (!accepted(robot::refusal("setLimits", {l.max_velocity, l.max_rotational_velocity, l.acceleration,
-                                               l.deceleration, l.rotational_acceleration, l.rotational_deceleration})))
+    if (!accepted(robot::refusal(
+            "setLimits", {l.max_velocity, l.max_rotational_velocity, l.acceleration, l.deceleration,
+                          l.rotational_acceleration, l.rotational_deceleration})))
     {
         return;
     }
@@ -249,8 +270,14 @@ void Client::setLimits(const robot::MotionLimits& l)
     m_info.limits = l;
 }
 
-void Client::enableMotors(bool on) { sendCommand(command(cmd::ENABLE, on ? 1 : 0)); }
-void Client::enableSonars(bool on) { sendCommand(command(cmd::SONAR, on ? 1 : 0)); }
+void Client::enableMotors(bool on)
+{
+    sendCommand(command(cmd::ENABLE, on ? 1 : 0));
+}
+void Client::enableSonars(bool on)
+{
+    sendCommand(command(cmd::SONAR, on ? 1 : 0));
+}
 
 void Client::resetOdometry(const mrpt::math::TPose2D& pose)
 {
@@ -295,9 +322,10 @@ void Client::onSip(const StandardSip& s)
     m_state.right_wheel = s.right_velocity * m_conv.velocity / 1000.0;
     m_state.velocity = 0.5 * (m_state.left_wheel + m_state.right_wheel);
     // the SIP's own turn rate, else from the wheels (older firmware sends none)
-    m_state.rotational_velocity = s.has_rotational_velocity
-                                      ? mrpt::DEG2RAD(s.rotational_velocity / 10.0)
-                                      : 0.5 * (s.right_velocity - s.left_velocity) * m_conv.velocity * m_conv.diff;
+    m_state.rotational_velocity =
+        s.has_rotational_velocity
+            ? mrpt::DEG2RAD(s.rotational_velocity / 10.0)
+            : 0.5 * (s.right_velocity - s.left_velocity) * m_conv.velocity * m_conv.diff;
     m_state.battery = (s.battery_x10 ? s.battery_x10 : s.battery) / 10.0;
     m_state.left_stalled = s.left_stall;
     m_state.right_stalled = s.right_stall;
@@ -390,14 +418,16 @@ void Client::handle(const Packet& p)
                 // connected once it is known what answers: the CONFIG reply and, from a
                 // simulator, its first true pose (or a few SIPs without them)
                 if (m_phase == Phase::Opening &&
-                    ((m_haveConfig && (!m_simulator || m_state.ground_truth)) || m_openingSips >= kOpeningSips))
+                    ((m_haveConfig && (!m_simulator || m_state.ground_truth)) ||
+                     m_openingSips >= kOpeningSips))
                 {
                     m_phase = Phase::Connected;
                     ++m_connections;
                     m_state.connection = robot::ConnectionState::Connected;
                     event(robot::RobotEventKind::Connected,
-                          "connected to " + m_identity.name + " (" + m_identity.type + " " + m_identity.subtype +
-                              (m_simulator ? ", a simulator" : "") + ") at " + m_stream->describe());
+                          "connected to " + m_identity.name + " (" + m_identity.type + " " +
+                              m_identity.subtype + (m_simulator ? ", a simulator" : "") + ") at " +
+                              m_stream->describe());
                 }
             }
             else if (const auto st = decodeSimStat(p))
@@ -406,7 +436,8 @@ void Client::handle(const Packet& p)
                 {
                     m_state.ground_truth = mrpt::math::TPose2D(
                         st->truth.x_mm / 1000.0, st->truth.y_mm / 1000.0,
-                        mrpt::math::wrapToPi(mrpt::DEG2RAD(static_cast<double>(st->truth.theta_deg))));
+                        mrpt::math::wrapToPi(
+                            mrpt::DEG2RAD(static_cast<double>(st->truth.theta_deg))));
                 }
             }
             else if (const auto c = decodeConfig(p))
@@ -420,11 +451,14 @@ void Client::handle(const Packet& p)
                 m_haveConfig = true;
                 m_cycle = c->sip_cycle_ms > 0 ? c->sip_cycle_ms / 1000.0 : 0.1;
                 m_info.limits.max_velocity = c->trans_vel_max / 1000.0;
-                m_info.limits.max_rotational_velocity = mrpt::DEG2RAD(static_cast<double>(c->rot_vel_max));
+                m_info.limits.max_rotational_velocity =
+                    mrpt::DEG2RAD(static_cast<double>(c->rot_vel_max));
                 m_info.limits.acceleration = c->trans_accel / 1000.0;
                 m_info.limits.deceleration = c->trans_decel / 1000.0;
-                m_info.limits.rotational_acceleration = mrpt::DEG2RAD(static_cast<double>(c->rot_accel));
-                m_info.limits.rotational_deceleration = mrpt::DEG2RAD(static_cast<double>(c->rot_decel));
+                m_info.limits.rotational_acceleration =
+                    mrpt::DEG2RAD(static_cast<double>(c->rot_accel));
+                m_info.limits.rotational_deceleration =
+                    mrpt::DEG2RAD(static_cast<double>(c->rot_decel));
                 if (c->trans_vel_top > 0)
                 {
                     m_info.top_velocity = c->trans_vel_top / 1000.0;
@@ -455,8 +489,8 @@ robot::RobotState Client::update(double dt)
             else
             {
                 m_nextAttempt = t + m_params.retry_period;
-                m_state.connection =
-                    m_connections > 0 ? robot::ConnectionState::Lost : robot::ConnectionState::Disconnected;
+                m_state.connection = m_connections > 0 ? robot::ConnectionState::Lost
+                                                       : robot::ConnectionState::Disconnected;
             }
         }
         if (m_phase == Phase::Closed)

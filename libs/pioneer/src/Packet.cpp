@@ -25,10 +25,11 @@ std::vector<std::uint8_t> encode(const Packet& p)
 {
     if (p.data.size() > kMaxData)
     {
-        throw std::length_error("a Pioneer packet carries at most " + std::to_string(kMaxData) + " data bytes, not " +
-                                std::to_string(p.data.size()));
+        throw std::length_error("a Pioneer packet carries at most " + std::to_string(kMaxData) +
+                                " data bytes, not " + std::to_string(p.data.size()));
     }
-    std::vector<std::uint8_t> frame = {kHeader1, kHeader2, static_cast<std::uint8_t>(p.data.size() + 3), p.id};
+    std::vector<std::uint8_t> frame = {kHeader1, kHeader2,
+                                       static_cast<std::uint8_t>(p.data.size() + 3), p.id};
     frame.insert(frame.end(), p.data.begin(), p.data.end());
     const std::uint16_t sum = checksum(frame.data() + 3, frame.size() - 3);
     frame.push_back(static_cast<std::uint8_t>(sum >> 8));
@@ -36,7 +37,10 @@ std::vector<std::uint8_t> encode(const Packet& p)
     return frame;
 }
 
-Packet command(std::uint8_t id) { return {id, {}}; }
+Packet command(std::uint8_t id)
+{
+    return {id, {}};
+}
 
 Packet command(std::uint8_t id, int value)
 {
@@ -118,7 +122,10 @@ unsigned DataReader::u8()
     return m_in[m_pos++];
 }
 
-int DataReader::s8() { return static_cast<std::int8_t>(u8()); }
+int DataReader::s8()
+{
+    return static_cast<std::int8_t>(u8());
+}
 
 unsigned DataReader::u16()
 {
@@ -126,7 +133,10 @@ unsigned DataReader::u16()
     return lo | u8() << 8;
 }
 
-int DataReader::s16() { return static_cast<std::int16_t>(u16()); }
+int DataReader::s16()
+{
+    return static_cast<std::int16_t>(u16());
+}
 
 std::uint32_t DataReader::u32()
 {

@@ -9,7 +9,8 @@ namespace marco::pioneer
 Conversions conversionsFor(const std::string& subtype)
 {
     std::string s = subtype;
-    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    std::transform(s.begin(), s.end(), s.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     Conversions c;
     // ARIA's built-in tables for the Pioneer 2 and 3 families
     if (s == "p2dx" || s == "p2de" || s == "p2ce" || s == "p2df")

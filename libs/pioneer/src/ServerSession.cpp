@@ -10,7 +10,10 @@ namespace marco::pioneer
 namespace
 {
 /** Rounded to an int, whatever the robot reports (a pose that is not finite sends 0). */
-int rounded(double v) { return std::isfinite(v) ? static_cast<int>(std::lround(std::clamp(v, -2e9, 2e9))) : 0; }
+int rounded(double v)
+{
+    return std::isfinite(v) ? static_cast<int>(std::lround(std::clamp(v, -2e9, 2e9))) : 0;
+}
 
 }  // namespace
 
@@ -115,9 +118,10 @@ void ServerSession::execute(const Packet& p)
         }
         // (its own argument layout: a type byte and three 4-byte integers)
         const auto pose = parseSimSetPose(p);
-        const mrpt::math::TPose2D where = pose ? mrpt::math::TPose2D(pose->x_mm / 1000.0, pose->y_mm / 1000.0,
-                                                                     mrpt::DEG2RAD(static_cast<double>(pose->theta_deg)))
-                                               : mrpt::math::TPose2D();
+        const mrpt::math::TPose2D where =
+            pose ? mrpt::math::TPose2D(pose->x_mm / 1000.0, pose->y_mm / 1000.0,
+                                       mrpt::DEG2RAD(static_cast<double>(pose->theta_deg)))
+                 : mrpt::math::TPose2D();
         if (!pose || !robot::refusal("SIM_SET_POSE", where).empty())
         {
             ++m_badCommands;
@@ -129,13 +133,15 @@ void ServerSession::execute(const Packet& p)
     const Argument a = argument(p);
     // VEL2 carries 16 raw bits, so -32768 too; every other integer is within ±32767
     if (a.kind == Argument::Kind::Invalid ||
-        (a.kind == Argument::Kind::Int && (a.value > kMaxIntArgument || a.value < -kMaxIntArgument - (p.id == cmd::VEL2))))
+        (a.kind == Argument::Kind::Int &&
+         (a.value > kMaxIntArgument || a.value < -kMaxIntArgument - (p.id == cmd::VEL2))))
     {
         ++m_badCommands;
         return;
     }
     const bool isInt = a.kind == Argument::Kind::Int;
-    const auto needInt = [&]() {
+    const auto needInt = [&]()
+    {
         if (!isInt)
         {
             ++m_badCommands;
@@ -172,7 +178,8 @@ void ServerSession::execute(const Packet& p)
             {
                 const bool rot = p.id == cmd::SETRA;
                 const double v = std::abs(a.value) * (rot ? M_PI / 180.0 : 0.001);
-                double& field = rot ? (a.value > 0 ? limits.rotational_acceleration : limits.rotational_deceleration)
+                double& field = rot ? (a.value > 0 ? limits.rotational_acceleration
+                                                   : limits.rotational_deceleration)
                                     : (a.value > 0 ? limits.acceleration : limits.deceleration);
                 field = v;
                 m_robot.setLimits(limits);
@@ -231,8 +238,10 @@ void ServerSession::execute(const Packet& p)
             {
                 // one signed 16-bit value: the right wheel in the low byte, the left in the high
                 const auto v = static_cast<std::uint16_t>(static_cast<std::int16_t>(a.value));
-                const int right = static_cast<std::int8_t>(v & 0xFF), left = static_cast<std::int8_t>(v >> 8);
-                m_robot.setWheelVelocities(left * m_conv.vel2_divisor / 1000.0, right * m_conv.vel2_divisor / 1000.0);
+                const int right = static_cast<std::int8_t>(v & 0xFF),
+                          left = static_cast<std::int8_t>(v >> 8);
+                m_robot.setWheelVelocities(left * m_conv.vel2_divisor / 1000.0,
+                                           right * m_conv.vel2_divisor / 1000.0);
             }
             return;
         case cmd::STOP:
@@ -277,11 +286,14 @@ void ServerSession::execute(const Packet& p)
             c.sip_cycle_ms = static_cast<unsigned>(rounded(m_params.sip_period * 1000));
             c.watchdog_ms = static_cast<unsigned>(rounded(m_params.watchdog * 1000));
             c.trans_vel_max = static_cast<unsigned>(rounded(info.limits.max_velocity * 1000));
-            c.rot_vel_max = static_cast<unsigned>(rounded(mrpt::RAD2DEG(info.limits.max_rotational_velocity)));
+            c.rot_vel_max =
+                static_cast<unsigned>(rounded(mrpt::RAD2DEG(info.limits.max_rotational_velocity)));
             c.trans_accel = static_cast<unsigned>(rounded(info.limits.acceleration * 1000));
             c.trans_decel = static_cast<unsigned>(rounded(info.limits.deceleration * 1000));
-            c.rot_accel = static_cast<unsigned>(rounded(mrpt::RAD2DEG(info.limits.rotational_acceleration)));
-            c.rot_decel = static_cast<unsigned>(rounded(mrpt::RAD2DEG(info.limits.rotational_deceleration)));
+            c.rot_accel =
+                static_cast<unsigned>(rounded(mrpt::RAD2DEG(info.limits.rotational_acceleration)));
+            c.rot_decel =
+                static_cast<unsigned>(rounded(mrpt::RAD2DEG(info.limits.rotational_deceleration)));
             send(encodeConfig(c));
             return;
         }
@@ -314,8 +326,9 @@ StandardSip ServerSession::makeSip()
     {
         if (r.time > m_lastSipTime)  // fired since the last SIP
         {
-            sip.sonars.push_back({r.id, static_cast<unsigned>(rounded((r.echo ? r.range : maxRange) * 1000.0 /
-                                                                      m_conv.range))});
+            sip.sonars.push_back(
+                {r.id, static_cast<unsigned>(
+                           rounded((r.echo ? r.range : maxRange) * 1000.0 / m_conv.range))});
         }
     }
     m_lastSipTime = s.time;
@@ -332,7 +345,8 @@ void ServerSession::sendSimStat()
     SimStat s;
     s.sim_interval_ms = m_params.sim_interval_ms;
     s.real_interval_ms = s.last_interval_ms = m_params.real_interval_ms;
-    s.truth = {rounded(truth->x * 1000.0), rounded(truth->y * 1000.0), rounded(mrpt::RAD2DEG(truth->phi))};
+    s.truth = {rounded(truth->x * 1000.0), rounded(truth->y * 1000.0),
+               rounded(mrpt::RAD2DEG(truth->phi))};
     send(encodeSimStat(s));
     ++m_simStats;
 }

@@ -2,14 +2,14 @@
 #include "Socket.h"
 
 #include <arpa/inet.h>
-#include <cerrno>
-#include <cstring>
 #include <netinet/in.h>
 #include <netinet/tcp.h>
 #include <poll.h>
-#include <stdexcept>
 #include <sys/socket.h>
 #include <unistd.h>
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
 
 namespace marco::pioneer::detail
 {
@@ -38,7 +38,10 @@ TcpConnection::TcpConnection(int fd) : m_fd(fd)
     ::setsockopt(m_fd, SOL_SOCKET, SO_SNDBUF, &sendBuffer, sizeof sendBuffer);
 }
 
-TcpConnection::~TcpConnection() { close(); }
+TcpConnection::~TcpConnection()
+{
+    close();
+}
 
 void TcpConnection::close()
 {
@@ -109,7 +112,8 @@ TcpListener::TcpListener(const std::string& address, unsigned short port)
     }
     const int one = 1;
     ::setsockopt(m_fd, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
-    if (::bind(m_fd, reinterpret_cast<const sockaddr*>(&addr), sizeof addr) != 0 || ::listen(m_fd, 8) != 0)
+    if (::bind(m_fd, reinterpret_cast<const sockaddr*>(&addr), sizeof addr) != 0 ||
+        ::listen(m_fd, 8) != 0)
     {
         const std::string why = std::strerror(errno);
         ::close(m_fd);

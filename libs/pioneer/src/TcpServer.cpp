@@ -11,14 +11,19 @@ namespace marco::pioneer
 {
 TcpServer::TcpServer(robot::Robot& robot, unsigned short port, const std::string& bind_address,
                      const ServerParams& params)
-    : m_robot(robot), m_port(port), m_params(params),
+    : m_robot(robot),
+      m_port(port),
+      m_params(params),
       m_listener(std::make_unique<detail::TcpListener>(bind_address, port))
 {
 }
 
 TcpServer::~TcpServer() = default;
 
-bool TcpServer::clientConnected() const { return m_client && m_client->isOpen(); }
+bool TcpServer::clientConnected() const
+{
+    return m_client && m_client->isOpen();
+}
 
 ParseStats TcpServer::totalParseStats() const
 {
@@ -104,7 +109,8 @@ void TcpServer::poll(double wait_s, double now)
     // a bounded amount per poll: a client that floods is throttled, not served until it stops
     std::uint8_t buffer[1024];
     std::size_t left = std::max<std::size_t>(1, m_params.max_read_per_poll);
-    for (int wait = waitMs; left > 0 && m_session->state() != ServerSession::State::Closed; wait = 0)
+    for (int wait = waitMs; left > 0 && m_session->state() != ServerSession::State::Closed;
+         wait = 0)
     {
         const std::size_t n = m_client->read(buffer, std::min(sizeof buffer, left), wait);
         if (n == 0)

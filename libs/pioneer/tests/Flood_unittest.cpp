@@ -27,7 +27,10 @@ map::World room()
     return w;
 }
 
-int connectTo(unsigned short port) { return testsupport::connectToLoopback(port); }
+int connectTo(unsigned short port)
+{
+    return testsupport::connectToLoopback(port);
+}
 
 /** Random bytes (seeded) as fast as the socket takes them, until the server drops the
  *  connection or the test ends. */
@@ -38,27 +41,29 @@ public:
     {
         timeval t{0, 20000};  // a blocked send wakes up to look at the stop flag
         ::setsockopt(m_fd, SOL_SOCKET, SO_SNDTIMEO, &t, sizeof t);
-        m_thread = std::thread([this] {
-            std::mt19937 rng(7);
-            std::vector<std::uint8_t> chunk(4096);
-            while (!m_stop)
+        m_thread = std::thread(
+            [this]
             {
-                for (auto& b : chunk)
+                std::mt19937 rng(7);
+                std::vector<std::uint8_t> chunk(4096);
+                while (!m_stop)
                 {
-                    b = static_cast<std::uint8_t>(rng());
+                    for (auto& b : chunk)
+                    {
+                        b = static_cast<std::uint8_t>(rng());
+                    }
+                    const ssize_t n = ::send(m_fd, chunk.data(), chunk.size(), MSG_NOSIGNAL);
+                    if (n > 0)
+                    {
+                        m_sent += static_cast<std::size_t>(n);
+                    }
+                    else if (n < 0 && errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR)
+                    {
+                        m_dropped = true;  // the server closed it
+                        return;
+                    }
                 }
-                const ssize_t n = ::send(m_fd, chunk.data(), chunk.size(), MSG_NOSIGNAL);
-                if (n > 0)
-                {
-                    m_sent += static_cast<std::size_t>(n);
-                }
-                else if (n < 0 && errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR)
-                {
-                    m_dropped = true;  // the server closed it
-                    return;
-                }
-            }
-        });
+            });
     }
     ~Flooder()
     {
@@ -118,9 +123,11 @@ TEST(Flood, AFloodIsDroppedAndTheNextClientIsServedAtTheNormalRate)
     // the next client connects while the flood goes on; its clock is the simulated time
     ClientParams cp;
     cp.retry_period = 0.2;
-    Client client(std::make_unique<TcpStream>("127.0.0.1", 28117), cp, [&] { return sim.state().time; });
+    Client client(std::make_unique<TcpStream>("127.0.0.1", 28117), cp,
+                  [&] { return sim.state().time; });
     int steps = 0;
-    const auto step = [&] {
+    const auto step = [&]
+    {
         server.poll(0.002, sim.state().time);
         sim.update(0.01);
         server.tick(sim.state().time);
@@ -173,20 +180,23 @@ TEST(Flood, AClientThatStopsReadingIsDroppedAndTheNextOneServed)
     server.setLog([&](const std::string& line) { log.push_back(line); });
     const int fd = testsupport::connectToLoopback(28118, /*receive_buffer=*/2048);
     ASSERT_GE(fd, 0);
-    const auto sendPacket = [&](const Packet& p) {
+    const auto sendPacket = [&](const Packet& p)
+    {
         const auto bytes = encode(p);
-        return ::send(fd, bytes.data(), bytes.size(), MSG_NOSIGNAL) == static_cast<ssize_t>(bytes.size());
+        return ::send(fd, bytes.data(), bytes.size(), MSG_NOSIGNAL) ==
+               static_cast<ssize_t>(bytes.size());
     };
     std::uint64_t sent = 0;
     // the handshake as the protocol's client makes it (OPEN carries an argument: without
     // one it is SYNC1's number)
-    for (const Packet& p : {command(cmd::SYNC0), command(cmd::SYNC1), command(cmd::SYNC2),
-                            command(cmd::OPEN, 1)})
+    for (const Packet& p :
+         {command(cmd::SYNC0), command(cmd::SYNC1), command(cmd::SYNC2), command(cmd::OPEN, 1)})
     {
         ASSERT_TRUE(sendPacket(p));
         ++sent;
         // (until the server took it: the wait only bounds a failure)
-        for (int k = 0; k < 40 && (!server.session() || server.session()->parseStats().packets < sent); ++k)
+        for (int k = 0;
+             k < 40 && (!server.session() || server.session()->parseStats().packets < sent); ++k)
         {
             server.poll(0.05, sim.state().time);
         }
@@ -194,7 +204,8 @@ TEST(Flood, AClientThatStopsReadingIsDroppedAndTheNextOneServed)
     ASSERT_TRUE(server.session());
     ASSERT_EQ(server.session()->state(), ServerSession::State::Open);
     int steps = 0;
-    const auto step = [&](double wait = 0) {
+    const auto step = [&](double wait = 0)
+    {
         server.poll(wait, sim.state().time);
         sim.update(0.01);
         server.tick(sim.state().time);
@@ -221,8 +232,10 @@ TEST(Flood, AClientThatStopsReadingIsDroppedAndTheNextOneServed)
 
     ClientParams cp;
     cp.retry_period = 0.2;
-    Client client(std::make_unique<TcpStream>("127.0.0.1", 28118), cp, [&] { return sim.state().time; });
-    const auto clientStep = [&] {
+    Client client(std::make_unique<TcpStream>("127.0.0.1", 28118), cp,
+                  [&] { return sim.state().time; });
+    const auto clientStep = [&]
+    {
         step();
         client.update(0.002);
     };

@@ -31,8 +31,10 @@ struct Loop
     unsigned short port;
 
     explicit Loop(unsigned short p, ClientParams params = {})
-        : sim(room(), {}, TPose2D(2, 3, 0)), server(std::make_unique<TcpServer>(sim, p)),
-          client(std::make_unique<TcpStream>("127.0.0.1", p), params), port(p)
+        : sim(room(), {}, TPose2D(2, 3, 0)),
+          server(std::make_unique<TcpServer>(sim, p)),
+          client(std::make_unique<TcpStream>("127.0.0.1", p), params),
+          port(p)
     {
     }
     /** Simulated seconds, in lockstep. */
@@ -54,7 +56,8 @@ struct Loop
     }
     bool connect()
     {
-        for (int k = 0; k < 300 && client.state().connection != robot::ConnectionState::Connected; ++k)
+        for (int k = 0; k < 300 && client.state().connection != robot::ConnectionState::Connected;
+             ++k)
         {
             run(0.01);
         }
@@ -89,13 +92,15 @@ TEST(Loopback, DriveTurnReadSonarsPoseWithinOdometryError)
     const TPose2D gt = l.sim.groundTruth();
     EXPECT_NEAR(gt.x, 3.0, 0.03);
     EXPECT_NEAR(s.odometry.x, 3.0, 0.01);
-    EXPECT_LT(std::hypot(s.odometry.x - gt.x, s.odometry.y - gt.y), 0.03) << "within odometry error";
+    EXPECT_LT(std::hypot(s.odometry.x - gt.x, s.odometry.y - gt.y), 0.03)
+        << "within odometry error";
 
     l.client.setDeltaHeading(M_PI / 2);
     l.settle(20);
     s = l.client.state();
     EXPECT_NEAR(s.odometry.phi, M_PI / 2, mrpt::DEG2RAD(1.0)) << "SIP headings are 0.088 deg apart";
-    EXPECT_NEAR(mrpt::math::wrapToPi(l.sim.groundTruth().phi - s.odometry.phi), 0, mrpt::DEG2RAD(1.5));
+    EXPECT_NEAR(mrpt::math::wrapToPi(l.sim.groundTruth().phi - s.odometry.phi), 0,
+                mrpt::DEG2RAD(1.5));
 
     l.run(0.5);
     s = l.client.state();
@@ -105,7 +110,8 @@ TEST(Loopback, DriveTurnReadSonarsPoseWithinOdometryError)
         EXPECT_GT(r.time, 0.0) << "sonar " << r.id << " reported";
         heard += r.echo;
     }
-    EXPECT_GE(heard, 10) << "in a 8 x 6 m room most sonars hear a wall (some meet it at a grazing angle)";
+    EXPECT_GE(heard, 10)
+        << "in a 8 x 6 m room most sonars hear a wall (some meet it at a grazing angle)";
     // facing +y from (3, 3): the wall ahead is 3 m away, sonar 3 sits 0.166 m forward
     EXPECT_NEAR(s.sonars[3].range, 3.0 - 0.166, 0.15);
     EXPECT_EQ(l.server->totalParseStats().errors(), 0u);

@@ -14,16 +14,22 @@ TEST(Packet, ChecksumVectors)
 {
     EXPECT_EQ(encode(command(cmd::SYNC0)), (Bytes{0xFA, 0xFB, 0x03, 0x00, 0x00, 0x00}));
     EXPECT_EQ(encode(command(cmd::SYNC2)), (Bytes{0xFA, 0xFB, 0x03, 0x02, 0x00, 0x02}));
-    EXPECT_EQ(encode(command(cmd::VEL, 200)), (Bytes{0xFA, 0xFB, 0x06, 0x0B, 0x3B, 0xC8, 0x00, 0xD3, 0x3B}));
-    EXPECT_EQ(encode(command(cmd::VEL, -200)), (Bytes{0xFA, 0xFB, 0x06, 0x0B, 0x1B, 0xC8, 0x00, 0xD3, 0x1B}));
-    EXPECT_EQ(encode(command(cmd::VEL, 1000)), (Bytes{0xFA, 0xFB, 0x06, 0x0B, 0x3B, 0xE8, 0x03, 0xF3, 0x3E}));
-    EXPECT_EQ(encode(command(cmd::RVEL, -15)), (Bytes{0xFA, 0xFB, 0x06, 0x15, 0x1B, 0x0F, 0x00, 0x24, 0x1B}));
-    EXPECT_EQ(encode(command(cmd::OPEN, 1)), (Bytes{0xFA, 0xFB, 0x06, 0x01, 0x3B, 0x01, 0x00, 0x02, 0x3B}));
+    EXPECT_EQ(encode(command(cmd::VEL, 200)),
+              (Bytes{0xFA, 0xFB, 0x06, 0x0B, 0x3B, 0xC8, 0x00, 0xD3, 0x3B}));
+    EXPECT_EQ(encode(command(cmd::VEL, -200)),
+              (Bytes{0xFA, 0xFB, 0x06, 0x0B, 0x1B, 0xC8, 0x00, 0xD3, 0x1B}));
+    EXPECT_EQ(encode(command(cmd::VEL, 1000)),
+              (Bytes{0xFA, 0xFB, 0x06, 0x0B, 0x3B, 0xE8, 0x03, 0xF3, 0x3E}));
+    EXPECT_EQ(encode(command(cmd::RVEL, -15)),
+              (Bytes{0xFA, 0xFB, 0x06, 0x15, 0x1B, 0x0F, 0x00, 0x24, 0x1B}));
+    EXPECT_EQ(encode(command(cmd::OPEN, 1)),
+              (Bytes{0xFA, 0xFB, 0x06, 0x01, 0x3B, 0x01, 0x00, 0x02, 0x3B}));
     // an odd number of checksummed bytes: the last one is XORed into the low byte
     EXPECT_EQ(encode(Packet{cmd::SAY, {0x2B, 0x02, 0x0A, 0x40}}),
               (Bytes{0xFA, 0xFB, 0x07, 0x0F, 0x2B, 0x02, 0x0A, 0x40, 0x11, 0x75}));
-    const Bytes sync2 = {0xFA, 0xFB, 0x16, 0x02, 0x4D, 0x79, 0x42, 0x6F, 0x74, 0x00, 0x50, 0x69, 0x6F, 0x6E,
-                         0x65, 0x65, 0x72, 0x00, 0x70, 0x33, 0x64, 0x78, 0x00, 0xD4, 0x6D};
+    const Bytes sync2 = {0xFA, 0xFB, 0x16, 0x02, 0x4D, 0x79, 0x42, 0x6F, 0x74,
+                         0x00, 0x50, 0x69, 0x6F, 0x6E, 0x65, 0x65, 0x72, 0x00,
+                         0x70, 0x33, 0x64, 0x78, 0x00, 0xD4, 0x6D};
     EXPECT_EQ(encode(sync2Reply({"MyBot", "Pioneer", "p3dx"})), sync2);
 }
 
@@ -40,8 +46,10 @@ TEST(Packet, ArgumentsRoundTrip)
     const Argument s = argument(command(cmd::SAY, std::string("hello")));
     EXPECT_EQ(s.kind, Argument::Kind::String);
     EXPECT_EQ(s.text, "hello");
-    EXPECT_EQ(argument(Packet{cmd::VEL, {0x3B, 0x01}}).kind, Argument::Kind::Invalid) << "cut short";
-    EXPECT_EQ(argument(Packet{cmd::VEL, {0x77, 0x01, 0x00}}).kind, Argument::Kind::Invalid) << "unknown type";
+    EXPECT_EQ(argument(Packet{cmd::VEL, {0x3B, 0x01}}).kind, Argument::Kind::Invalid)
+        << "cut short";
+    EXPECT_EQ(argument(Packet{cmd::VEL, {0x77, 0x01, 0x00}}).kind, Argument::Kind::Invalid)
+        << "unknown type";
     EXPECT_THROW(encode(Packet{1, Bytes(kMaxData + 1, 0)}), std::length_error);
 }
 
@@ -122,7 +130,8 @@ TEST(PacketParser, SplitsAStreamFedInPieces)
     std::vector<Packet> got;
     for (std::size_t k = 0; k < stream.size(); k += 3)  // three bytes at a time
     {
-        const auto part = parser.feed(stream.data() + k, std::min<std::size_t>(3, stream.size() - k));
+        const auto part =
+            parser.feed(stream.data() + k, std::min<std::size_t>(3, stream.size() - k));
         got.insert(got.end(), part.begin(), part.end());
     }
     ASSERT_EQ(got.size(), 7u);
@@ -140,7 +149,8 @@ TEST(PacketParser, DropsAndCountsBadFramesKeepingTheGoodOnesBehind)
     badLength[2] = 250;
     Bytes truncated(good.begin(), good.begin() + 5);
     Bytes stream = {0x00, 0x13, 0xFA, 0x42};  // garbage, and a header byte not followed by 0xFB
-    for (const Bytes* part : std::initializer_list<const Bytes*>{&good, &badSum, &good, &badLength, &good, &truncated, &good})
+    for (const Bytes* part : std::initializer_list<const Bytes*>{&good, &badSum, &good, &badLength,
+                                                                 &good, &truncated, &good})
     {
         stream.insert(stream.end(), part->begin(), part->end());
     }

@@ -6,12 +6,12 @@
 #include <marco/pioneer/ServerSession.h>
 #include <marco/sim/Simulator.h>
 
-#include <cerrno>
-#include <cstdlib>
 #include <fcntl.h>
 #include <poll.h>
 #include <termios.h>
 #include <unistd.h>
+#include <cerrno>
+#include <cstdlib>
 
 using namespace marco;
 using namespace marco::pioneer;
@@ -34,7 +34,8 @@ TEST(Serial, ClientConnectsAndDrivesOverASerialLine)
     sim::Simulator sim(w, {}, mrpt::math::TPose2D(2, 3, 0));
     ServerSession session(sim);
     Client client(std::make_unique<SerialStream>(device, 9600));
-    const auto step = [&] {
+    const auto step = [&]
+    {
         client.update(0.002);
         std::uint8_t buffer[512];
         for (ssize_t n; (n = ::read(master, buffer, sizeof buffer)) > 0;)
@@ -68,9 +69,11 @@ TEST(Serial, AMissingPortIsReportedNotFatal)
 {
     SerialStream port("/dev/marco-no-such-port", 9600);
     EXPECT_FALSE(port.open());
-    EXPECT_NE(port.lastError().find("/dev/marco-no-such-port"), std::string::npos) << port.lastError();
+    EXPECT_NE(port.lastError().find("/dev/marco-no-such-port"), std::string::npos)
+        << port.lastError();
     double fake = 0;
-    Client client(std::make_unique<SerialStream>("/dev/marco-no-such-port", 9600), {}, [&] { return fake; });
+    Client client(std::make_unique<SerialStream>("/dev/marco-no-such-port", 9600), {},
+                  [&] { return fake; });
     for (int k = 0; k < 5; ++k)
     {
         client.update(0);

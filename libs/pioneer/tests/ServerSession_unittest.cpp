@@ -150,7 +150,7 @@ TEST(ServerSession, GarbageAndBadFramesNeverMoveTheRobot)
     r.feed(noise);
     r.feed(badVel);
     r.feed(shortVel);
-    r.run(0.5);  // (the pause lets the cut frame expire)
+    r.run(0.5);                                           // (the pause lets the cut frame expire)
     r.feed(Packet{cmd::VEL, {kArgString, 3, 'a', 'b'}});  // a malformed argument
     r.feed(Packet{cmd::VEL, {kArgString, 1, 'x', 0}});    // a string where a number belongs
     r.run(1.0);
@@ -191,7 +191,8 @@ TEST(ServerSession, Vel2CarriesBothWheels)
     EXPECT_NEAR(sip->left_velocity, 200, 1);
     EXPECT_NEAR(sip->right_velocity, 100, 1);
     // left -10: the whole value is negative and travels as its magnitude
-    r.feed(command(cmd::VEL2, static_cast<std::int16_t>(static_cast<std::uint16_t>((0xF6 << 8) | 5))));
+    r.feed(
+        command(cmd::VEL2, static_cast<std::int16_t>(static_cast<std::uint16_t>((0xF6 << 8) | 5))));
     r.run(3.0);
     sip = r.lastSip();
     EXPECT_NEAR(sip->left_velocity, -200, 1);
@@ -205,7 +206,8 @@ TEST(ServerSession, Vel2CarriesBothWheels)
 TEST(ServerSession, AnswersAriasConnectionSequence)
 {
     Rig r;
-    const auto wire = [&](const Bytes& b) {
+    const auto wire = [&](const Bytes& b)
+    {
         r.received.clear();
         r.feed(b);
     };
@@ -219,8 +221,8 @@ TEST(ServerSession, AnswersAriasConnectionSequence)
     ASSERT_EQ(r.received.size(), 1u);
     // name, type and subtype, each NUL-terminated; the subtype must be one ARIA has
     // parameters for
-    EXPECT_EQ(r.received[0].data, (Bytes{'M', 'A', 'R', 'C', 'O', 0, 'P', 'i', 'o', 'n', 'e', 'e', 'r', 0, 'p',
-                                         '2', 'd', 'x', 0}));
+    EXPECT_EQ(r.received[0].data, (Bytes{'M', 'A', 'R', 'C', 'O', 0, 'P', 'i', 'o', 'n', 'e', 'e',
+                                         'r', 0, 'p', '2', 'd', 'x', 0}));
     r.run(0.3);
     EXPECT_EQ(r.session.sipsSent(), 0u) << "a SIP during the sync would make ARIA start again";
     wire({0xFA, 0xFB, 0x06, 0x01, 0x3B, 0x01, 0x00, 0x02, 0x3B});  // OPEN 1
@@ -261,7 +263,8 @@ TEST(ServerSession, EndsTheSessionOfAClientGoneSilent)
     r.feed(command(cmd::VEL, 300));
     r.run(1.0);
     r.run(9.0, /*client_talks=*/false);  // past the 8 s ARIA itself would wait
-    EXPECT_EQ(r.session.state(), ServerSession::State::Closed) << "the robot is free for the next client";
+    EXPECT_EQ(r.session.state(), ServerSession::State::Closed)
+        << "the robot is free for the next client";
     EXPECT_NEAR(r.sim.state().velocity, 0.0, 1e-9);
 
     Rig stranger;  // connects and never speaks the protocol

@@ -16,7 +16,10 @@ namespace marco::pioneer::test
 class SessionStream final : public ByteStream
 {
 public:
-    SessionStream(sim::Simulator& sim, const ServerParams& params = {}) : m_sim(sim), m_session(sim, params) {}
+    SessionStream(sim::Simulator& sim, const ServerParams& params = {})
+        : m_sim(sim), m_session(sim, params)
+    {
+    }
 
     bool open() override
     {

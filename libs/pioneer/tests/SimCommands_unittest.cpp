@@ -67,8 +67,8 @@ struct Server
     }
     std::size_t count(std::uint8_t id) const
     {
-        return static_cast<std::size_t>(
-            std::count_if(received.begin(), received.end(), [&](const Packet& p) { return p.id == id; }));
+        return static_cast<std::size_t>(std::count_if(received.begin(), received.end(),
+                                                      [&](const Packet& p) { return p.id == id; }));
     }
     std::optional<SimStat> lastSimStat() const
     {
@@ -104,7 +104,8 @@ struct Link
     }
     bool connect()
     {
-        for (int k = 0; k < 500 && client.state().connection != robot::ConnectionState::Connected; ++k)
+        for (int k = 0; k < 500 && client.state().connection != robot::ConnectionState::Connected;
+             ++k)
         {
             client.update(0.01);
         }
@@ -124,7 +125,10 @@ struct Link
     }
 };
 
-double headingError(double a, double b) { return std::abs(mrpt::math::wrapToPi(a - b)); }
+double headingError(double a, double b)
+{
+    return std::abs(mrpt::math::wrapToPi(a - b));
+}
 }  // namespace
 
 TEST(SimCommands, SetPosePlacesTheRobotAndTheOdometryDoesNotNotice)
@@ -138,7 +142,8 @@ TEST(SimCommands, SetPosePlacesTheRobotAndTheOdometryDoesNotNotice)
     EXPECT_NEAR(gt.x, 5.0, 1e-9);
     EXPECT_NEAR(gt.y, 2.5, 1e-9);
     EXPECT_NEAR(gt.phi, mrpt::DEG2RAD(-135.0), 1e-9);
-    EXPECT_EQ(s.sim.state().odometry, odometryBefore) << "as MobileSim: like carrying the robot elsewhere";
+    EXPECT_EQ(s.sim.state().odometry, odometryBefore)
+        << "as MobileSim: like carrying the robot elsewhere";
     EXPECT_EQ(s.session.badCommands(), 0u);
 }
 
@@ -173,7 +178,8 @@ TEST(SimCommands, SimStatOnceEverySipOrNever)
     }
     st = s.lastSimStat();
     ASSERT_TRUE(st);
-    EXPECT_NEAR(st->truth.x_mm, s.sim.groundTruth().x * 1000, 1.0) << "the true pose, not the odometry";
+    EXPECT_NEAR(st->truth.x_mm, s.sim.groundTruth().x * 1000, 1.0)
+        << "the true pose, not the odometry";
     EXPECT_EQ(st->sim_interval_ms, 10u);
 
     s.feed(command(cmd::SIM_STAT, 0));
@@ -211,11 +217,11 @@ TEST(SimCommands, BadPlacementsAndArgumentsAreRefused)
     s.open();
     Packet cut = simSetPose({5000, 2500, 0});
     cut.data.resize(9);
-    s.feed(cut);                                  // cut short
-    s.feed(simSetPose({2000000000, 2500, 0}));    // 2000 km away
+    s.feed(cut);                                // cut short
+    s.feed(simSetPose({2000000000, 2500, 0}));  // 2000 km away
     EXPECT_EQ(s.session.badCommands(), 2u);
-    s.feed(simSetPose({-500, 3000, 0}));          // outside the room: the body does not fit
-    s.feed(simSetPose({7900, 3000, 0}));          // through the wall
+    s.feed(simSetPose({-500, 3000, 0}));  // outside the room: the body does not fit
+    s.feed(simSetPose({7900, 3000, 0}));  // through the wall
     EXPECT_EQ(s.sim.groundTruth(), TPose2D(2, 3, 0)) << "never moved";
     // integers beyond the protocol's 16 bits: 40000 in the magnitude's two bytes
     s.feed(Packet{cmd::VEL, {kArgInt, 0x40, 0x9C}});
@@ -249,7 +255,8 @@ TEST(SimCommands, ClientFindsASimulatorReadsTheTruthAndPlacesTheRobot)
     EXPECT_NEAR(s.ground_truth->y, 1.7, 0.001);
     EXPECT_LT(headingError(s.ground_truth->phi, mrpt::DEG2RAD(150.0)), 1e-9);
     EXPECT_NEAR(l.sim.groundTruth().x, 5.2, 1e-9);
-    EXPECT_LT(std::hypot(s.odometry.x - 1, s.odometry.y - 1), 1e-3) << "the odometry did not notice";
+    EXPECT_LT(std::hypot(s.odometry.x - 1, s.odometry.y - 1), 1e-3)
+        << "the odometry did not notice";
 
     l.client.setVelocity(0.3);
     l.run(2.0);
@@ -314,6 +321,7 @@ TEST(SimCommands, ClientRefusesWhatIsNotANumberBeforeTheProtocolSeesIt)
     l.client.setRotationalVelocity(0);
     l.run(3.0);
     EXPECT_TRUE(l.refusals().empty());
-    EXPECT_NEAR(l.sim.state().velocity, l.sim.info().limits.max_velocity, 1e-6) << "as fast as it may";
+    EXPECT_NEAR(l.sim.state().velocity, l.sim.info().limits.max_velocity, 1e-6)
+        << "as fast as it may";
     EXPECT_TRUE(std::isfinite(l.sim.groundTruth().x));
 }

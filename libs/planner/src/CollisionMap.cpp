@@ -154,7 +154,8 @@ const std::vector<std::int32_t>& CollisionMap::regionCells(int r) const
 namespace
 {
 /** Liang-Barsky: the part of a-b inside the box, or false when none. */
-bool clip(mrpt::math::TPoint2D& a, mrpt::math::TPoint2D& b, double x0, double y0, double x1, double y1)
+bool clip(mrpt::math::TPoint2D& a, mrpt::math::TPoint2D& b, double x0, double y0, double x1,
+          double y1)
 {
     const double dx = b.x - a.x, dy = b.y - a.y;
     double t0 = 0, t1 = 1;
@@ -215,21 +216,25 @@ bool CollisionMap::segmentFree(const mrpt::math::TPoint2D& a, const mrpt::math::
     // the segment inside B grown by twice the tolerance, so clipping to that box loses none.
     const double side = kBlock * m_frame.res;
     const double pad = 2 * map::kCellSnap * m_frame.res;
-    return map::forEachSegmentCell(a, b, m_blockFrame, true, [&](int bi, int bj) {
-        if (m_blockClear[static_cast<std::size_t>(bj) * m_blockFrame.nx + bi] != 0)
+    return map::forEachSegmentCell(
+        a, b, m_blockFrame, true,
+        [&](int bi, int bj)
         {
-            return true;
-        }
-        mrpt::math::TPoint2D p = a, q = b;
-        const double x0 = m_frame.x0 + bi * side, y0 = m_frame.y0 + bj * side;
-        if (!clip(p, q, x0 - pad, y0 - pad, x0 + side + pad, y0 + side + pad))
-        {
-            return true;
-        }
-        return map::forEachSegmentCell(p, q, m_frame, true, [&](int i, int j) {
-            return i / kBlock != bi || j / kBlock != bj || m_blocked[index(i, j)] == 0;
+            if (m_blockClear[static_cast<std::size_t>(bj) * m_blockFrame.nx + bi] != 0)
+            {
+                return true;
+            }
+            mrpt::math::TPoint2D p = a, q = b;
+            const double x0 = m_frame.x0 + bi * side, y0 = m_frame.y0 + bj * side;
+            if (!clip(p, q, x0 - pad, y0 - pad, x0 + side + pad, y0 + side + pad))
+            {
+                return true;
+            }
+            return map::forEachSegmentCell(
+                p, q, m_frame, true,
+                [&](int i, int j)
+                { return i / kBlock != bi || j / kBlock != bj || m_blocked[index(i, j)] == 0; });
         });
-    });
 }
 
 bool CollisionMap::segmentFreeReference(const mrpt::math::TPoint2D& a,
@@ -264,7 +269,8 @@ bool CollisionMap::segmentFreeReference(const mrpt::math::TPoint2D& a,
             for (int di = -r; di <= r; ++di)
             {
                 const int i = ci + di, j = cj + dj;
-                if (di * di + dj * dj <= m_discCells2 && i >= imin && i <= imax && j >= jmin && j <= jmax)
+                if (di * di + dj * dj <= m_discCells2 && i >= imin && i <= imax && j >= jmin &&
+                    j <= jmax)
                 {
                     swept[static_cast<std::size_t>(j - jmin) * w + (i - imin)] = 1;
                 }

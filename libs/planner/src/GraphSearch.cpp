@@ -15,7 +15,8 @@ double dist(const Roadmap& rm, int a, int b)
 }
 }  // namespace
 
-SearchResult aStar(const Roadmap& rm, int start, int goal, const std::function<bool(int, int)>& usable)
+SearchResult aStar(const Roadmap& rm, int start, int goal,
+                   const std::function<bool(int, int)>& usable)
 {
     SearchResult r;
     const std::size_t n = rm.nodes.size();
@@ -76,7 +77,8 @@ SearchResult backtrack(const Roadmap& rm, int start, int goal, const SearchParam
     std::vector<Roadmap::Adjacency> ordered = rm.neighbours;
     for (auto& adj : ordered)
     {
-        std::sort(adj.begin(), adj.end(), [&](int a, int b) { return dist(rm, a, goal) < dist(rm, b, goal); });
+        std::sort(adj.begin(), adj.end(),
+                  [&](int a, int b) { return dist(rm, a, goal) < dist(rm, b, goal); });
     }
     std::vector<char> onPath(n, 0);
     std::vector<int> path = {start};

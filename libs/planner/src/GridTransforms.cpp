@@ -82,7 +82,8 @@ void rowDistances(const std::int64_t* g2, int nx, int* site, int* start, float* 
 void euclideanDistances(const std::uint8_t* obstacle, int nx, int ny, std::vector<float>& out,
                         const core::Progress& progress)
 {
-    const std::size_t n = static_cast<std::size_t>(std::max(0, nx)) * static_cast<std::size_t>(std::max(0, ny));
+    const std::size_t n =
+        static_cast<std::size_t>(std::max(0, nx)) * static_cast<std::size_t>(std::max(0, ny));
     core::resizeBig(out, n);
     if (n == 0)
     {
@@ -94,11 +95,13 @@ void euclideanDistances(const std::uint8_t* obstacle, int nx, int ny, std::vecto
     const std::int32_t far = nx + ny;
     // `row` is the one worked on, `done` the one finished just before it
     std::vector<std::int32_t> row(static_cast<std::size_t>(nx)), done(static_cast<std::size_t>(nx));
-    const auto rowAt = [&](int j) { return out.data() + static_cast<std::size_t>(j) * static_cast<std::size_t>(nx); };
+    const auto rowAt = [&](int j)
+    { return out.data() + static_cast<std::size_t>(j) * static_cast<std::size_t>(nx); };
     for (int j = 0; j < ny; ++j)
     {
         throwIfCancelled(progress, j);
-        const std::uint8_t* o = obstacle + static_cast<std::size_t>(j) * static_cast<std::size_t>(nx);
+        const std::uint8_t* o =
+            obstacle + static_cast<std::size_t>(j) * static_cast<std::size_t>(nx);
         for (int i = 0; i < nx; ++i)
         {
             row[i] = o[i] ? 0 : std::min(far, (j == 0 ? far : done[i]) + 1);
@@ -129,7 +132,8 @@ void euclideanDistances(const std::uint8_t* obstacle, int nx, int ny, std::vecto
 int labelFreeRegions(const std::uint8_t* blocked, int nx, int ny, std::vector<std::int32_t>& label,
                      std::vector<std::vector<std::int32_t>>& cells, const core::Progress& progress)
 {
-    const std::size_t n = static_cast<std::size_t>(std::max(0, nx)) * static_cast<std::size_t>(std::max(0, ny));
+    const std::size_t n =
+        static_cast<std::size_t>(std::max(0, nx)) * static_cast<std::size_t>(std::max(0, ny));
     core::resizeBig(label, n, std::int32_t{-1});
     cells.clear();
     // runs of free cells, row by row; a run joins those of the row below it that share a
@@ -144,7 +148,8 @@ int labelFreeRegions(const std::uint8_t* blocked, int nx, int ny, std::vector<st
     {
         while (parent[static_cast<std::size_t>(r)] != r)
         {
-            r = parent[static_cast<std::size_t>(r)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(r)])];
+            r = parent[static_cast<std::size_t>(r)] =
+                parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(r)])];
         }
         return r;
     };
@@ -181,7 +186,8 @@ int labelFreeRegions(const std::uint8_t* blocked, int nx, int ny, std::vector<st
             }
             for (std::size_t k = a; k < first && runs[k].begin < hi; ++k)
             {
-                const std::int32_t x = find(static_cast<std::int32_t>(k)), y = find(static_cast<std::int32_t>(r));
+                const std::int32_t x = find(static_cast<std::int32_t>(k)),
+                                   y = find(static_cast<std::int32_t>(r));
                 if (x != y)
                 {
                     parent[static_cast<std::size_t>(std::max(x, y))] = std::min(x, y);
@@ -205,7 +211,8 @@ int labelFreeRegions(const std::uint8_t* blocked, int nx, int ny, std::vector<st
         {
             regionOf[r] = regionOf[static_cast<std::size_t>(root)];
         }
-        sizes[static_cast<std::size_t>(regionOf[r])] += static_cast<std::size_t>(runs[r].end - runs[r].begin);
+        sizes[static_cast<std::size_t>(regionOf[r])] +=
+            static_cast<std::size_t>(runs[r].end - runs[r].begin);
     }
     cells.resize(sizes.size());
     for (std::size_t k = 0; k < sizes.size(); ++k)

@@ -24,7 +24,8 @@ class PaddedMask
 {
 public:
     explicit PaddedMask(const map::CellFrame& f)
-        : m_nx(f.nx), m_stride(f.nx + 2),
+        : m_nx(f.nx),
+          m_stride(f.nx + 2),
           m_cells(static_cast<std::size_t>(f.nx + 2) * static_cast<std::size_t>(f.ny + 2), 0)
     {
         for (int d = 0; d < 8; ++d)
@@ -34,7 +35,10 @@ public:
     }
     /** Padded index of map cell (i, j), and back to CollisionMap::index. */
     std::int32_t at(int i, int j) const { return (j + 1) * m_stride + i + 1; }
-    std::int32_t mapIndex(std::int32_t c) const { return (c / m_stride - 1) * m_nx + c % m_stride - 1; }
+    std::int32_t mapIndex(std::int32_t c) const
+    {
+        return (c / m_stride - 1) * m_nx + c % m_stride - 1;
+    }
     std::int32_t neighbour(std::int32_t c, int d) const { return c + m_offset[d]; }
     std::uint8_t& operator[](std::int32_t c) { return m_cells[static_cast<std::size_t>(c)]; }
     std::uint8_t operator[](std::int32_t c) const { return m_cells[static_cast<std::size_t>(c)]; }
@@ -45,7 +49,8 @@ public:
         unsigned bits = 0;
         for (int d = 0; d < 8; ++d)
         {
-            bits |= static_cast<unsigned>(m_cells[static_cast<std::size_t>(c + m_offset[d])] != 0) << d;
+            bits |= static_cast<unsigned>(m_cells[static_cast<std::size_t>(c + m_offset[d])] != 0)
+                    << d;
         }
         return bits;
     }
@@ -56,7 +61,10 @@ private:
     std::vector<std::uint8_t> m_cells;
 };
 
-int degree(unsigned bits) { return __builtin_popcount(bits); }
+int degree(unsigned bits)
+{
+    return __builtin_popcount(bits);
+}
 
 /** Runs of neighbours round the cell (0 -> 1 transitions along P2..P9, P2): 1 at the end of a
  *  branch, 2 along one (a staircase's corner cells included), 3 or more at a junction. */
@@ -136,9 +144,9 @@ map::CellFrame axisFrame(const CollisionMap& map, double spacing, int cell_facto
 {
     const map::CellFrame& fine = map.frame();
     const double side = std::min(spacing / kAxisCellsPerSpacing, map.safetyRadius());
-    const int k = cell_factor > 0
-                      ? cell_factor
-                      : std::clamp(static_cast<int>(std::floor(side / fine.res)), 1, kMaxAxisFactor);
+    const int k = cell_factor > 0 ? cell_factor
+                                  : std::clamp(static_cast<int>(std::floor(side / fine.res)), 1,
+                                               kMaxAxisFactor);
     return map::CellFrame{fine.x0, fine.y0, fine.res * k, fine.nx / k, fine.ny / k};
 }
 
@@ -318,7 +326,8 @@ std::vector<std::uint8_t> freeSpaceSkeleton(const CollisionMap& map, double min_
 {
     const auto& f = map.frame();
     const PaddedMask img = skeletonMask(map, f, min_branch, progress);
-    std::vector<std::uint8_t> out(static_cast<std::size_t>(f.nx) * static_cast<std::size_t>(f.ny), 0);
+    std::vector<std::uint8_t> out(static_cast<std::size_t>(f.nx) * static_cast<std::size_t>(f.ny),
+                                  0);
     for (int j = 0; j < f.ny; ++j)
     {
         for (int i = 0; i < f.nx; ++i)
@@ -339,7 +348,8 @@ MedialAxis findMedialAxis(const CollisionMap& map, double spacing, const core::P
     const PaddedMask skeleton = skeletonMask(map, f, 0.5 * spacing, progress);
     const int factor = coarseFactor(map.frame(), f);
     // a skeleton cell's point: the centre of its free map cell nearest the cell's centre
-    const auto centre = [&](std::int32_t c) {
+    const auto centre = [&](std::int32_t c)
+    {
         const std::int32_t k = skeleton.mapIndex(c);
         const int i0 = k % f.nx * factor, j0 = k / f.nx * factor;
         int best = -1, bi = i0, bj = j0;
@@ -362,13 +372,16 @@ MedialAxis findMedialAxis(const CollisionMap& map, double spacing, const core::P
     // nodes, merged when close (a junction spread over a few cells is one node)
     const double merge = std::max(3 * f.res, 0.1 * spacing);
     std::unordered_map<std::int64_t, std::vector<int>> buckets;
-    const auto bucket = [&](double v, double v0) { return static_cast<std::int64_t>(std::floor((v - v0) / merge)); };
+    const auto bucket = [&](double v, double v0)
+    { return static_cast<std::int64_t>(std::floor((v - v0) / merge)); };
     // (shifted unsigned: a bucket left of the map's origin is negative)
-    const auto key = [](std::int64_t bx, std::int64_t by) {
+    const auto key = [](std::int64_t bx, std::int64_t by)
+    {
         return static_cast<std::int64_t>(static_cast<std::uint64_t>(bx) << 32 ^
                                          (static_cast<std::uint64_t>(by) & 0xffffffffu));
     };
-    const auto nodeAt = [&](std::int32_t c) {
+    const auto nodeAt = [&](std::int32_t c)
+    {
         const auto p = centre(c);
         const std::int64_t bx = bucket(p.x, f.x0), by = bucket(p.y, f.y0);
         for (std::int64_t dy = -1; dy <= 1; ++dy)
@@ -390,7 +403,8 @@ MedialAxis findMedialAxis(const CollisionMap& map, double spacing, const core::P
         buckets[key(bx, by)].push_back(n);
         return n;
     };
-    const auto link = [&](int a, int b) {
+    const auto link = [&](int a, int b)
+    {
         if (a != b)
         {
             axis.links.emplace_back(std::min(a, b), std::max(a, b));
@@ -420,15 +434,18 @@ MedialAxis findMedialAxis(const CollisionMap& map, double spacing, const core::P
     }
     std::vector<std::uint8_t> visited(skeleton.size(), 0);
     const auto stepLength = [&](int d) { return (d % 2 ? std::sqrt(2.0) : 1.0) * f.res; };
-    const auto walk = [&](int from, std::int32_t origin, int firstDirection) {
-        std::int32_t previous = origin, cell = skeleton.neighbour(origin, firstDirection), lastCell = origin;
+    const auto walk = [&](int from, std::int32_t origin, int firstDirection)
+    {
+        std::int32_t previous = origin, cell = skeleton.neighbour(origin, firstDirection),
+                     lastCell = origin;
         double arc = stepLength(firstDirection);
         int last = from;
         while (true)
         {
             // a new node where the branch has run `spacing` or bends out of sight of the last
             // node: the link to it is then straight and free
-            if (previous != lastCell && (arc >= spacing || !map.segmentFree(node(last), centre(cell))))
+            if (previous != lastCell &&
+                (arc >= spacing || !map.segmentFree(node(last), centre(cell))))
             {
                 const int n = nodeAt(previous);
                 link(last, n);
@@ -483,7 +500,8 @@ MedialAxis findMedialAxis(const CollisionMap& map, double spacing, const core::P
             cell = skeleton.neighbour(cell, step);
         }
     };
-    const auto walkFrom = [&](std::int32_t c) {
+    const auto walkFrom = [&](std::int32_t c)
+    {
         const int from = keys.node(c);
         for (int d = 0; d < 8; ++d)
         {
@@ -528,9 +546,8 @@ MedialAxis findMedialAxis(const CollisionMap& map, double spacing, const core::P
     std::sort(axis.links.begin(), axis.links.end());
     axis.links.erase(std::unique(axis.links.begin(), axis.links.end()), axis.links.end());
     axis.links.erase(std::remove_if(axis.links.begin(), axis.links.end(),
-                                    [&](const std::pair<int, int>& l) {
-                                        return !map.segmentFree(node(l.first), node(l.second));
-                                    }),
+                                    [&](const std::pair<int, int>& l)
+                                    { return !map.segmentFree(node(l.first), node(l.second)); }),
                      axis.links.end());
     return axis;
 }

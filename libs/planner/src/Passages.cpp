@@ -21,8 +21,8 @@ namespace
  *  obstacle). */
 struct Pinched
 {
-    std::vector<std::uint8_t> mask;  //!< 1 at a pinched cell, indexed like CollisionMap::index
-    std::vector<std::int32_t> cells; //!< the pinched cells, in row order
+    std::vector<std::uint8_t> mask;   //!< 1 at a pinched cell, indexed like CollisionMap::index
+    std::vector<std::int32_t> cells;  //!< the pinched cells, in row order
 };
 
 Pinched pinchedMask(const CollisionMap& m, float max_run, float min_side,
@@ -90,11 +90,12 @@ Pinched pinchedMask(const CollisionMap& m, float max_run, float min_side,
                 }
                 const int q = kPerpendicular[d];
                 const int side = static_cast<int>(std::ceil(min_side / kStep[q]));
-                row[i] = static_cast<float>(run(i, j, kDi[q], kDj[q], side)) * kStep[q] >= min_side &&
-                                 static_cast<float>(run(i, j, -kDi[q], -kDj[q], side)) * kStep[q] >=
-                                     min_side
-                             ? 1
-                             : 0;
+                row[i] =
+                    static_cast<float>(run(i, j, kDi[q], kDj[q], side)) * kStep[q] >= min_side &&
+                            static_cast<float>(run(i, j, -kDi[q], -kDj[q], side)) * kStep[q] >=
+                                min_side
+                        ? 1
+                        : 0;
             }
             if (row[i])
             {
@@ -143,8 +144,9 @@ std::vector<std::vector<std::pair<int, int>>> pinchedGroups(Pinched& pinched, in
                     {
                         continue;
                     }
-                    std::uint8_t& q = pinched.mask[static_cast<std::size_t>(b) * static_cast<std::size_t>(nx) +
-                                                   static_cast<std::size_t>(a)];
+                    std::uint8_t& q =
+                        pinched.mask[static_cast<std::size_t>(b) * static_cast<std::size_t>(nx) +
+                                     static_cast<std::size_t>(a)];
                     if (q == 1)
                     {
                         q = 2;
@@ -267,7 +269,8 @@ std::vector<Passage> findPassages(const CollisionMap& m, double width, double ex
             const double t = stations == 0 ? 0.5 * (tmin + tmax) : tmin + length * s / stations;
             if (const auto r = ridge(t))
             {
-                const bool repeated = !ridgePoints.empty() && (*r - ridgePoints.back()).norm() < 2 * f.res;
+                const bool repeated =
+                    !ridgePoints.empty() && (*r - ridgePoints.back()).norm() < 2 * f.res;
                 if (m.pointFree(*r) && !repeated)
                 {
                     ridgePoints.push_back(*r);
@@ -279,7 +282,8 @@ std::vector<Passage> findPassages(const CollisionMap& m, double width, double ex
             continue;
         }
         // one node beyond each end, along the axis, where the open space begins
-        auto beyond = [&](const mrpt::math::TPoint2D& from, double sign) -> std::optional<mrpt::math::TPoint2D>
+        auto beyond = [&](const mrpt::math::TPoint2D& from,
+                          double sign) -> std::optional<mrpt::math::TPoint2D>
         {
             for (double e = extension; e >= 2 * f.res; e *= 0.5)
             {

@@ -137,7 +137,8 @@ void slideCorners(Path& taut, const ValidityChecker& checker)
     {
         const TPoint2D a = taut[k - 1], b = taut[k + 1], v = taut[k];
         const TPoint2D ab = b - a;
-        const double t = std::clamp(((v - a).x * ab.x + (v - a).y * ab.y) / std::max(1e-12, ab.sqrNorm()), 0.0, 1.0);
+        const double t = std::clamp(
+            ((v - a).x * ab.x + (v - a).y * ab.y) / std::max(1e-12, ab.sqrNorm()), 0.0, 1.0);
         const TPoint2D target = a + ab * t;
         double lo = 0, hi = 1;
         for (int it = 0; it < 6; ++it)
@@ -157,10 +158,12 @@ void slideCorners(Path& taut, const ValidityChecker& checker)
     }
 }
 /** The point at arc length s along a path, and the index of the segment it lies on. */
-std::pair<TPoint2D, std::size_t> pointAt(const Path& p, const std::vector<double>& cumulative, double s)
+std::pair<TPoint2D, std::size_t> pointAt(const Path& p, const std::vector<double>& cumulative,
+                                         double s)
 {
     const auto it = std::upper_bound(cumulative.begin(), cumulative.end(), s);
-    std::size_t k = static_cast<std::size_t>(std::max<std::ptrdiff_t>(1, it - cumulative.begin())) - 1;
+    std::size_t k =
+        static_cast<std::size_t>(std::max<std::ptrdiff_t>(1, it - cumulative.begin())) - 1;
     k = std::min(k, p.size() - 2);
     const double len = cumulative[k + 1] - cumulative[k];
     const double t = len > 0 ? std::clamp((s - cumulative[k]) / len, 0.0, 1.0) : 0.0;
@@ -268,7 +271,8 @@ TPoint2D bspline(const TPoint2D& p0, const TPoint2D& p1, const TPoint2D& p2, con
     const double b1 = (3 * t3 - 6 * t2 + 4) / 6.0;
     const double b2 = (-3 * t3 + 3 * t2 + 3 * t + 1) / 6.0;
     const double b3 = t3 / 6.0;
-    return {b0 * p0.x + b1 * p1.x + b2 * p2.x + b3 * p3.x, b0 * p0.y + b1 * p1.y + b2 * p2.y + b3 * p3.y};
+    return {b0 * p0.x + b1 * p1.x + b2 * p2.x + b3 * p3.x,
+            b0 * p0.y + b1 * p1.y + b2 * p2.y + b3 * p3.y};
 }
 
 /** Samples of one piece, excluding its start point. */
@@ -288,8 +292,8 @@ namespace
 {
 /** When the four points lie on one line (to well within the cell traversal's snap tolerance),
  *  the two outermost: the segment that is their convex hull. */
-std::optional<std::pair<TPoint2D, TPoint2D>> collinearHull(const TPoint2D& a, const TPoint2D& b, const TPoint2D& c,
-                                                           const TPoint2D& d)
+std::optional<std::pair<TPoint2D, TPoint2D>> collinearHull(const TPoint2D& a, const TPoint2D& b,
+                                                           const TPoint2D& c, const TPoint2D& d)
 {
     const TPoint2D pts[4] = {a, b, c, d};
     const TPoint2D* lo = &pts[0];

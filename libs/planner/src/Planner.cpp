@@ -18,7 +18,10 @@ double msSince(Clock::time_point t0)
 {
     return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
-std::string mm(double m) { return core::formatNumber(m2mm(m), 0); }
+std::string mm(double m)
+{
+    return core::formatNumber(m2mm(m), 0);
+}
 }  // namespace
 
 std::string statusKey(PlanStatus s)
@@ -88,7 +91,10 @@ void requireWithinBudget(int nx, int ny, double resolution_m, const PreparationP
     }
 }
 
-Planner::Planner(std::shared_ptr<const mrpt::maps::COccupancyGridMap2D> grid) : m_grid(std::move(grid)) {}
+Planner::Planner(std::shared_ptr<const mrpt::maps::COccupancyGridMap2D> grid)
+    : m_grid(std::move(grid))
+{
+}
 
 const CollisionMap& Planner::prepared(const PlannerParams& params, double* prepare_ms,
                                       const core::Progress& progress)
@@ -106,8 +112,9 @@ const CollisionMap& Planner::prepared(const PlannerParams& params, double* prepa
     };
     if (!m_map || radius != m_preparedRadius)
     {
-        requireWithinBudget(static_cast<int>(m_grid->getSizeX()), static_cast<int>(m_grid->getSizeY()),
-                            m_grid->getResolution(), params.planner);
+        requireWithinBudget(static_cast<int>(m_grid->getSizeX()),
+                            static_cast<int>(m_grid->getSizeY()), m_grid->getResolution(),
+                            params.planner);
         m_map.reset();  // the old map's memory is free before the new one is built
         m_roomy.reset();
         m_passageKey.reset();
@@ -181,9 +188,9 @@ const CollisionMap& Planner::prepared(const PlannerParams& params, double* prepa
     }
     // the base roadmap depends on these (and on the passages and the axis above)
     std::string key;
-    for (const double v : {width, spacing, rp.grid_step_mm, rp.min_connection_mm, rp.max_connection_mm,
-                           static_cast<double>(rp.k_neighbours), static_cast<double>(rp.max_connections),
-                           static_cast<double>(rp.method)})
+    for (const double v : {width, spacing, rp.grid_step_mm, rp.min_connection_mm,
+                           rp.max_connection_mm, static_cast<double>(rp.k_neighbours),
+                           static_cast<double>(rp.max_connections), static_cast<double>(rp.method)})
     {
         key += core::formatNumber(v, 9) + " ";
     }
@@ -251,17 +258,19 @@ PlanResult Planner::plan(const mrpt::math::TPoint2D& start, const mrpt::math::TP
     const std::string radius = mm(r.safety_radius) + " mm";
     if (!map.pointFree(start))
     {
-        return finish(PlanStatus::StartBlocked,
-                      "the robot (safety radius " + radius + ") does not fit at the start (" +
-                          mm(start.x) + ", " + mm(start.y) + ") mm: it is too close to an obstacle "
-                          "or off the map");
+        return finish(PlanStatus::StartBlocked, "the robot (safety radius " + radius +
+                                                    ") does not fit at the start (" + mm(start.x) +
+                                                    ", " + mm(start.y) +
+                                                    ") mm: it is too close to an obstacle "
+                                                    "or off the map");
     }
     if (!map.pointFree(goal))
     {
-        return finish(PlanStatus::GoalBlocked,
-                      "the robot (safety radius " + radius + ") does not fit at the goal (" +
-                          mm(goal.x) + ", " + mm(goal.y) + ") mm: it is too close to an obstacle "
-                          "or off the map");
+        return finish(PlanStatus::GoalBlocked, "the robot (safety radius " + radius +
+                                                   ") does not fit at the goal (" + mm(goal.x) +
+                                                   ", " + mm(goal.y) +
+                                                   ") mm: it is too close to an obstacle "
+                                                   "or off the map");
     }
     const int region = map.region(start);
     if (region != map.region(goal))
@@ -303,9 +312,9 @@ PlanResult Planner::plan(const mrpt::math::TPoint2D& start, const mrpt::math::TP
             if (params.search.method == SearchMethod::AStar)
             {
                 // links are checked as A* reaches them: each at most once, only those it needs
-                r.search = aStar(r.roadmap, 0, 1, [&](int u, int v) {
-                    return r.roadmap.linkUsable(u, v, map, stats);
-                });
+                r.search =
+                    aStar(r.roadmap, 0, 1,
+                          [&](int u, int v) { return r.roadmap.linkUsable(u, v, map, stats); });
             }
             else
             {
@@ -331,8 +340,8 @@ PlanResult Planner::plan(const mrpt::math::TPoint2D& start, const mrpt::math::TP
     search();
     std::mt19937_64 growthRng(params.roadmap.seed ^ 0x9E3779B97F4A7C15ull);
     // (not when a search limit stopped it: more nodes would not lift the limit)
-    for (int g = 0; g < params.roadmap.max_growth && r.search.path.empty() && !r.search.stopped_by_limit &&
-                    !isCancelled();
+    for (int g = 0; g < params.roadmap.max_growth && r.search.path.empty() &&
+                    !r.search.stopped_by_limit && !isCancelled();
          ++g)
     {
         const auto tg = Clock::now();
@@ -358,7 +367,8 @@ PlanResult Planner::plan(const mrpt::math::TPoint2D& start, const mrpt::math::TP
         }
         if (!r.search.path.empty())
         {
-            r.warnings.push_back("the roadmap was grown to " + std::to_string(r.roadmap.nodes.size()) +
+            r.warnings.push_back("the roadmap was grown to " +
+                                 std::to_string(r.roadmap.nodes.size()) +
                                  " nodes to join the start and the goal");
         }
     }
@@ -391,8 +401,10 @@ PlanResult Planner::plan(const mrpt::math::TPoint2D& start, const mrpt::math::TP
     {
         // keep the extra clearance where the whole path allows it (not through a door only
         // a little wider than the robot)
-        const bool roomy = params.smoothing.clearance_mm > 0 && m_roomy && pathFree(r.pruned_path, *m_roomy);
-        r.pruned_path = shortenPath(r.pruned_path, roomy ? *m_roomy : map, std::max(2 * map.frame().res, 0.05));
+        const bool roomy =
+            params.smoothing.clearance_mm > 0 && m_roomy && pathFree(r.pruned_path, *m_roomy);
+        r.pruned_path =
+            shortenPath(r.pruned_path, roomy ? *m_roomy : map, std::max(2 * map.frame().res, 0.05));
     }
     r.pruned_length = pathLength(r.pruned_path);
     r.time_ms.prune = msSince(t0);
@@ -404,10 +416,11 @@ PlanResult Planner::plan(const mrpt::math::TPoint2D& start, const mrpt::math::TP
     switch (params.smoothing.method)
     {
         case SmoothingMethod::BSpline:
-            s = smoothBSpline(params.smoothing.bspline_spacing_mm > 0
-                                  ? subdivide(r.pruned_path, mm2m(params.smoothing.bspline_spacing_mm))
-                                  : r.pruned_path,
-                              map, step);
+            s = smoothBSpline(
+                params.smoothing.bspline_spacing_mm > 0
+                    ? subdivide(r.pruned_path, mm2m(params.smoothing.bspline_spacing_mm))
+                    : r.pruned_path,
+                map, step);
             break;
         case SmoothingMethod::CornerArcs:
             s = smoothCornerArcs(r.pruned_path, map, mm2m(params.smoothing.corner_radius_mm), step);
@@ -432,7 +445,8 @@ PlanResult Planner::plan(const mrpt::math::TPoint2D& start, const mrpt::math::TP
     r.smoothed_length = pathLength(r.smoothed_path);
     r.control_points = controlPoints(r.smoothed_path, mm2m(params.smoothing.control_spacing_mm));
     r.time_ms.smooth = msSince(t0);
-    return finish(PlanStatus::Found, "path found: " + core::formatNumber(r.smoothed_length, 2) + " m");
+    return finish(PlanStatus::Found,
+                  "path found: " + core::formatNumber(r.smoothed_length, 2) + " m");
 }
 
 }  // namespace marco::planner

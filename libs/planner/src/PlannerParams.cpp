@@ -54,7 +54,8 @@ void SmoothingParams::validate() const
 
 const std::vector<std::string>& PlannerParams::sections()
 {
-    static const std::vector<std::string> names{"planner", "robot", "roadmap", "search", "smoothing"};
+    static const std::vector<std::string> names{"planner", "robot", "roadmap", "search",
+                                                "smoothing"};
     return names;
 }
 

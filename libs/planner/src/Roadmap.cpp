@@ -102,7 +102,8 @@ bool Roadmap::mayConnect(int i, int j) const
         const auto& ne = neighbour_edges[static_cast<std::size_t>(u)];
         for (std::size_t k = 0; k < n.size(); ++k)
         {
-            if (!seen[static_cast<std::size_t>(n[k])] && links[static_cast<std::size_t>(ne[k])] != Link::Blocked)
+            if (!seen[static_cast<std::size_t>(n[k])] &&
+                links[static_cast<std::size_t>(ne[k])] != Link::Blocked)
             {
                 seen[static_cast<std::size_t>(n[k])] = 1;
                 stack.push_back(n[k]);
@@ -123,7 +124,8 @@ bool Roadmap::linkUsable(int i, int j, const ValidityChecker& checker, RoadmapSt
     if (l == Link::Unchecked)
     {
         ++stats.connection_checks;
-        l = checker.segmentFree(nodes[static_cast<std::size_t>(i)], nodes[static_cast<std::size_t>(j)])
+        l = checker.segmentFree(nodes[static_cast<std::size_t>(i)],
+                                nodes[static_cast<std::size_t>(j)])
                 ? Link::Free
                 : Link::Blocked;
     }
@@ -167,7 +169,10 @@ double FreeSpaceSampler::boundsArea() const
     return f.nx * f.res * f.ny * f.res;
 }
 
-const map::CellFrame& FreeSpaceSampler::frame() const { return m_map.frame(); }
+const map::CellFrame& FreeSpaceSampler::frame() const
+{
+    return m_map.frame();
+}
 
 double FreeSpaceSampler::area() const
 {
@@ -178,7 +183,8 @@ mrpt::math::TPoint2D FreeSpaceSampler::sample(std::mt19937_64& rng) const
 {
     // (by hand rather than with the standard distributions, whose libstdc++ versions take a
     // long-double logarithm per number: this is the roadmap's inner loop)
-    const auto pick = static_cast<std::size_t>((static_cast<unsigned __int128>(rng()) * m_cells.size()) >> 64);
+    const auto pick =
+        static_cast<std::size_t>((static_cast<unsigned __int128>(rng()) * m_cells.size()) >> 64);
     const auto within = [&rng] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };  // [0, 1)
     const std::int32_t k = m_cells[pick];
     const auto& f = m_map.frame();
@@ -195,9 +201,11 @@ namespace
 class NodeGrid
 {
 public:
-    NodeGrid(double cell, const map::CellFrame& bounds, const std::vector<mrpt::math::TPoint2D>& nodes,
-             int first_id)
-        : m_cell(cell), m_x0(bounds.x0), m_y0(bounds.y0),
+    NodeGrid(double cell, const map::CellFrame& bounds,
+             const std::vector<mrpt::math::TPoint2D>& nodes, int first_id)
+        : m_cell(cell),
+          m_x0(bounds.x0),
+          m_y0(bounds.y0),
           m_nx(std::max(1, static_cast<int>(std::ceil(bounds.nx * bounds.res / cell)))),
           m_ny(std::max(1, static_cast<int>(std::ceil(bounds.ny * bounds.res / cell)))),
           m_start(static_cast<std::size_t>(m_nx) * static_cast<std::size_t>(m_ny) + 1, 0)
@@ -218,7 +226,8 @@ public:
         std::vector<std::int32_t> fill(m_start.begin(), m_start.end() - 1);
         for (int id = first_id; id < n; ++id)
         {
-            m_ids[static_cast<std::size_t>(fill[static_cast<std::size_t>(bucketOf[static_cast<std::size_t>(id)])]++)] = id;
+            m_ids[static_cast<std::size_t>(
+                fill[static_cast<std::size_t>(bucketOf[static_cast<std::size_t>(id)])]++)] = id;
         }
     }
     /** Calls fn(id) for the nodes within `radius` of p, ring by ring; stops after the ring at
@@ -227,7 +236,8 @@ public:
     void forNear(const mrpt::math::TPoint2D& p, double radius, Fn&& fn, Enough&& enough) const
     {
         const int x = bx(p.x), y = by(p.y);
-        const int rings = static_cast<int>(std::min<double>(std::ceil(radius / m_cell), std::max(m_nx, m_ny)));
+        const int rings =
+            static_cast<int>(std::min<double>(std::ceil(radius / m_cell), std::max(m_nx, m_ny)));
         std::size_t seen = 0;
         for (int r = 0; r <= rings && seen < m_ids.size(); ++r)
         {
@@ -246,8 +256,9 @@ public:
                     {
                         continue;
                     }
-                    const std::size_t b = static_cast<std::size_t>(yy) * static_cast<std::size_t>(m_nx) +
-                                          static_cast<std::size_t>(xx);
+                    const std::size_t b =
+                        static_cast<std::size_t>(yy) * static_cast<std::size_t>(m_nx) +
+                        static_cast<std::size_t>(xx);
                     seen += m_start[b + 1] - m_start[b];
                     for (std::int32_t k = m_start[b]; k < m_start[b + 1]; ++k)
                     {
@@ -265,8 +276,14 @@ public:
 
 private:
     // (truncation is the floor for the points inside; those outside are clamped anyway)
-    int bx(double x) const { return std::clamp(static_cast<int>((x - m_x0) / m_cell), 0, m_nx - 1); }
-    int by(double y) const { return std::clamp(static_cast<int>((y - m_y0) / m_cell), 0, m_ny - 1); }
+    int bx(double x) const
+    {
+        return std::clamp(static_cast<int>((x - m_x0) / m_cell), 0, m_nx - 1);
+    }
+    int by(double y) const
+    {
+        return std::clamp(static_cast<int>((y - m_y0) / m_cell), 0, m_ny - 1);
+    }
     double m_cell, m_x0, m_y0;
     int m_nx, m_ny;
     std::vector<std::int32_t> m_start;  //!< bucket b holds m_ids[m_start[b] .. m_start[b + 1])
@@ -279,14 +296,15 @@ double bucketSize(double free_area, const RoadmapParams& p, std::size_t nodes, d
     const double area = std::max(1e-6, free_area);
     // and never so small that the grid of buckets gets huge
     const double side = std::sqrt(bounds_area);
-    return std::clamp(2.0 * std::sqrt(area / std::max<std::size_t>(1, nodes)), std::max(0.05, side / 1000),
-                      std::max(0.05, mm2m(p.max_connection_mm)));
+    return std::clamp(2.0 * std::sqrt(area / std::max<std::size_t>(1, nodes)),
+                      std::max(0.05, side / 1000), std::max(0.05, mm2m(p.max_connection_mm)));
 }
 
 /** Tries to join node i to its K nearest among the nodes of the grid that `visible` admits. */
 template <class Visible>
-void connectNode(Roadmap& rm, int i, const NodeGrid& grid, Visible&& visible, const ValidityChecker& checker,
-                 const RoadmapParams& p, RoadmapStats& stats, std::vector<std::pair<double, int>>& scratch)
+void connectNode(Roadmap& rm, int i, const NodeGrid& grid, Visible&& visible,
+                 const ValidityChecker& checker, const RoadmapParams& p, RoadmapStats& stats,
+                 std::vector<std::pair<double, int>>& scratch)
 {
     const double maxD2 = std::pow(mm2m(p.max_connection_mm), 2);
     const double minD2 = std::pow(mm2m(p.min_connection_mm), 2);
@@ -295,7 +313,8 @@ void connectNode(Roadmap& rm, int i, const NodeGrid& grid, Visible&& visible, co
     scratch.clear();
     grid.forNear(
         a, mm2m(p.max_connection_mm),
-        [&](int j) {
+        [&](int j)
+        {
             if (j == i || !visible(j))
             {
                 return;
@@ -307,7 +326,8 @@ void connectNode(Roadmap& rm, int i, const NodeGrid& grid, Visible&& visible, co
                 scratch.emplace_back(d2, j);
             }
         },
-        [&](double nextRing) {
+        [&](double nextRing)
+        {
             // enough when K candidates are nearer than any node of the later rings
             const double ring2 = nextRing * nextRing;
             std::size_t nearer = 0;
@@ -317,7 +337,8 @@ void connectNode(Roadmap& rm, int i, const NodeGrid& grid, Visible&& visible, co
             }
             return nearer >= k0;
         });
-    const std::size_t k = std::min<std::size_t>(scratch.size(), static_cast<std::size_t>(p.k_neighbours));
+    const std::size_t k =
+        std::min<std::size_t>(scratch.size(), static_cast<std::size_t>(p.k_neighbours));
     const auto kth = scratch.begin() + static_cast<std::ptrdiff_t>(k);
     if (k < scratch.size())
     {
@@ -348,12 +369,13 @@ void connectNode(Roadmap& rm, int i, const NodeGrid& grid, Visible&& visible, co
 }
 
 /** Adds candidate links between the given pairs, checked now. */
-void addCheckedLinks(Roadmap& rm, const std::vector<std::pair<int, int>>& pairs, const ValidityChecker& checker)
+void addCheckedLinks(Roadmap& rm, const std::vector<std::pair<int, int>>& pairs,
+                     const ValidityChecker& checker)
 {
     for (const auto& [a, b] : pairs)
     {
-        if (!rm.connected(a, b) &&
-            checker.segmentFree(rm.nodes[static_cast<std::size_t>(a)], rm.nodes[static_cast<std::size_t>(b)]))
+        if (!rm.connected(a, b) && checker.segmentFree(rm.nodes[static_cast<std::size_t>(a)],
+                                                       rm.nodes[static_cast<std::size_t>(b)]))
         {
             rm.addEdge(a, b);
         }
@@ -376,18 +398,20 @@ void growRoadmap(Roadmap& rm, const ValidityChecker& checker, const FreeSpaceSam
 {
     const int old = static_cast<int>(rm.nodes.size());
     addRandomNodes(rm, sampler, rng, count);
-    const NodeGrid grid(bucketSize(sampler.area(), p, rm.nodes.size(), sampler.boundsArea()), sampler.frame(),
-                        rm.nodes, 0);
+    const NodeGrid grid(bucketSize(sampler.area(), p, rm.nodes.size(), sampler.boundsArea()),
+                        sampler.frame(), rm.nodes, 0);
     std::vector<std::pair<double, int>> scratch;
     for (int i = old; i < static_cast<int>(rm.nodes.size()); ++i)
     {
         // point by point: each new node sees the old ones and the new ones before it
-        connectNode(rm, i, grid, [i](int j) { return j < i; }, checker, p, stats, scratch);
+        connectNode(
+            rm, i, grid, [i](int j) { return j < i; }, checker, p, stats, scratch);
     }
 }
 
 Roadmap buildBaseRoadmap(const ValidityChecker& checker, const std::vector<Passage>& passages,
-                         const MedialAxis& axis, const map::CellFrame& bounds, const RoadmapParams& p)
+                         const MedialAxis& axis, const map::CellFrame& bounds,
+                         const RoadmapParams& p)
 {
     Roadmap rm;
     rm.addNode({0, 0}, NodeKind::Start);  // placeholders: each query sets them
@@ -416,7 +440,8 @@ Roadmap buildBaseRoadmap(const ValidityChecker& checker, const std::vector<Passa
     if (p.grid_step_mm > 0)
     {
         const double step = mm2m(p.grid_step_mm);
-        const double x1 = bounds.x0 + bounds.nx * bounds.res, y1 = bounds.y0 + bounds.ny * bounds.res;
+        const double x1 = bounds.x0 + bounds.nx * bounds.res,
+                     y1 = bounds.y0 + bounds.ny * bounds.res;
         for (double y = bounds.y0 + 0.5 * step; y < y1; y += step)
         {
             for (double x = bounds.x0 + 0.5 * step; x < x1; x += step)
@@ -443,14 +468,16 @@ Roadmap buildBaseRoadmap(const ValidityChecker& checker, const std::vector<Passa
     const bool pointByPoint = p.method == ConnectionMethod::PointByPoint;
     for (int i = 2; i < static_cast<int>(rm.nodes.size()); ++i)
     {
-        connectNode(rm, i, grid, [&](int j) { return !pointByPoint || j < i; }, checker, eager, stats, scratch);
+        connectNode(
+            rm, i, grid, [&](int j) { return !pointByPoint || j < i; }, checker, eager, stats,
+            scratch);
     }
     return rm;
 }
 
 Roadmap buildRoadmap(const ValidityChecker& checker, const FreeSpaceSampler& sampler,
-                     const mrpt::math::TPoint2D& start, const mrpt::math::TPoint2D& goal, const Roadmap& base,
-                     const RoadmapParams& p, RoadmapStats& stats)
+                     const mrpt::math::TPoint2D& start, const mrpt::math::TPoint2D& goal,
+                     const Roadmap& base, const RoadmapParams& p, RoadmapStats& stats)
 {
     std::mt19937_64 rng(p.seed);
     Roadmap rm = base;
@@ -467,10 +494,13 @@ Roadmap buildRoadmap(const ValidityChecker& checker, const FreeSpaceSampler& sam
     {
         // the window: uniform over the rotated box, free points only
         std::uniform_real_distribution<double> u(-0.5, 0.5);
-        const double c = std::cos(DEG2RAD(p.window_angle_deg)), s = std::sin(DEG2RAD(p.window_angle_deg));
-        for (std::size_t attempt = 0; placed < inWindow && attempt < 100u * static_cast<std::size_t>(inWindow); ++attempt)
+        const double c = std::cos(DEG2RAD(p.window_angle_deg)),
+                     s = std::sin(DEG2RAD(p.window_angle_deg));
+        for (std::size_t attempt = 0;
+             placed < inWindow && attempt < 100u * static_cast<std::size_t>(inWindow); ++attempt)
         {
-            const double lx = u(rng) * mm2m(p.window_width_mm), ly = u(rng) * mm2m(p.window_height_mm);
+            const double lx = u(rng) * mm2m(p.window_width_mm),
+                         ly = u(rng) * mm2m(p.window_height_mm);
             const mrpt::math::TPoint2D q(mm2m(p.window_x_mm) + c * lx - s * ly,
                                          mm2m(p.window_y_mm) + s * lx + c * ly);
             if (checker.pointFree(q))
@@ -484,15 +514,16 @@ Roadmap buildRoadmap(const ValidityChecker& checker, const FreeSpaceSampler& sam
 
     // start, goal and the new nodes join the base and each other: point by point in the
     // order base, start, goal, new nodes; after pre-generation, each sees all
-    const NodeGrid grid(bucketSize(sampler.area(), p, rm.nodes.size(), sampler.boundsArea()), sampler.frame(),
-                        rm.nodes, 0);
+    const NodeGrid grid(bucketSize(sampler.area(), p, rm.nodes.size(), sampler.boundsArea()),
+                        sampler.frame(), rm.nodes, 0);
     const auto rank = [first](int k) { return k < 2 ? first + k - 2 : (k < first ? k - 2 : k); };
     const bool pointByPoint = p.method == ConnectionMethod::PointByPoint;
     std::vector<std::pair<double, int>> scratch;
     for (int i = 0; i < static_cast<int>(rm.nodes.size()); i = (i == 1 ? first : i + 1))
     {
-        connectNode(rm, i, grid, [&](int j) { return !pointByPoint || rank(j) < rank(i); }, checker, p, stats,
-                    scratch);
+        connectNode(
+            rm, i, grid, [&](int j) { return !pointByPoint || rank(j) < rank(i); }, checker, p,
+            stats, scratch);
     }
     return rm;
 }

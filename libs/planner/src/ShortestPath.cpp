@@ -15,12 +15,15 @@ std::optional<Path> anyAngleShortestPath(const CollisionMap& map, const mrpt::ma
         return std::nullopt;
     }
     const auto& f = map.frame();
-    const auto cellOf = [&](const mrpt::math::TPoint2D& p) {
-        return static_cast<std::int32_t>(map.index(static_cast<int>(f.u(p.x)), static_cast<int>(f.v(p.y))));
+    const auto cellOf = [&](const mrpt::math::TPoint2D& p)
+    {
+        return static_cast<std::int32_t>(
+            map.index(static_cast<int>(f.u(p.x)), static_cast<int>(f.v(p.y))));
     };
     const std::int32_t s = cellOf(start), t = cellOf(goal);
     const std::size_t n = static_cast<std::size_t>(f.nx) * static_cast<std::size_t>(f.ny);
-    auto position = [&](std::int32_t c) -> mrpt::math::TPoint2D {
+    auto position = [&](std::int32_t c) -> mrpt::math::TPoint2D
+    {
         if (c == s)
         {
             return start;
@@ -37,25 +40,29 @@ std::optional<Path> anyAngleShortestPath(const CollisionMap& map, const mrpt::ma
     using Item = std::pair<float, std::int32_t>;
     std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
     const auto h = [&](std::int32_t c) { return static_cast<float>((position(c) - goal).norm()); };
-    const auto d = [&](std::int32_t a, std::int32_t b) { return static_cast<float>((position(a) - position(b)).norm()); };
+    const auto d = [&](std::int32_t a, std::int32_t b)
+    { return static_cast<float>((position(a) - position(b)).norm()); };
     g[static_cast<std::size_t>(s)] = 0;
     parent[static_cast<std::size_t>(s)] = s;
     open.emplace(h(s), s);
 
     // the 8 neighbours that a straight move between centres reaches without touching a
     // blocked cell (a diagonal move passes the shared corner: both side cells must be free)
-    auto forNeighbours = [&](std::int32_t c, auto&& fn) {
+    auto forNeighbours = [&](std::int32_t c, auto&& fn)
+    {
         const int i = c % f.nx, j = c / f.nx;
         for (int dj = -1; dj <= 1; ++dj)
         {
             for (int di = -1; di <= 1; ++di)
             {
                 const int a = i + di, b = j + dj;
-                if ((di == 0 && dj == 0) || a < 0 || b < 0 || a >= f.nx || b >= f.ny || map.blockedCell(a, b))
+                if ((di == 0 && dj == 0) || a < 0 || b < 0 || a >= f.nx || b >= f.ny ||
+                    map.blockedCell(a, b))
                 {
                     continue;
                 }
-                if (di != 0 && dj != 0 && (map.blockedCell(i + di, j) || map.blockedCell(i, j + dj)))
+                if (di != 0 && dj != 0 &&
+                    (map.blockedCell(i + di, j) || map.blockedCell(i, j + dj)))
                 {
                     continue;
                 }
@@ -79,17 +86,19 @@ std::optional<Path> anyAngleShortestPath(const CollisionMap& map, const mrpt::ma
         {
             float best = std::numeric_limits<float>::infinity();
             std::int32_t bestParent = -1;
-            forNeighbours(c, [&](std::int32_t q) {
-                if (closed[static_cast<std::size_t>(q)])
-                {
-                    const float cand = g[static_cast<std::size_t>(q)] + d(q, c);
-                    if (cand < best)
-                    {
-                        best = cand;
-                        bestParent = q;
-                    }
-                }
-            });
+            forNeighbours(c,
+                          [&](std::int32_t q)
+                          {
+                              if (closed[static_cast<std::size_t>(q)])
+                              {
+                                  const float cand = g[static_cast<std::size_t>(q)] + d(q, c);
+                                  if (cand < best)
+                                  {
+                                      best = cand;
+                                      bestParent = q;
+                                  }
+                              }
+                          });
             if (bestParent < 0)
             {
                 continue;
@@ -103,19 +112,21 @@ std::optional<Path> anyAngleShortestPath(const CollisionMap& map, const mrpt::ma
             break;
         }
         const std::int32_t pc = parent[static_cast<std::size_t>(c)];
-        forNeighbours(c, [&](std::int32_t q) {
-            if (closed[static_cast<std::size_t>(q)])
-            {
-                return;
-            }
-            const float cand = g[static_cast<std::size_t>(pc)] + d(pc, q);
-            if (cand < g[static_cast<std::size_t>(q)])
-            {
-                g[static_cast<std::size_t>(q)] = cand;
-                parent[static_cast<std::size_t>(q)] = pc;
-                open.emplace(cand + h(q), q);
-            }
-        });
+        forNeighbours(c,
+                      [&](std::int32_t q)
+                      {
+                          if (closed[static_cast<std::size_t>(q)])
+                          {
+                              return;
+                          }
+                          const float cand = g[static_cast<std::size_t>(pc)] + d(pc, q);
+                          if (cand < g[static_cast<std::size_t>(q)])
+                          {
+                              g[static_cast<std::size_t>(q)] = cand;
+                              parent[static_cast<std::size_t>(q)] = pc;
+                              open.emplace(cand + h(q), q);
+                          }
+                      });
     }
     if (!closed[static_cast<std::size_t>(t)])
     {

@@ -23,7 +23,8 @@ std::map<int, int> componentsByRegion(const CollisionMap& cm, const MedialAxis& 
 {
     std::vector<int> parent(axis.nodes.size());
     std::iota(parent.begin(), parent.end(), 0);
-    const auto root = [&](int a) {
+    const auto root = [&](int a)
+    {
         while (parent[static_cast<std::size_t>(a)] != a)
         {
             a = parent[static_cast<std::size_t>(a)];
@@ -90,8 +91,8 @@ TEST(CoarseAxis, JoinsWhatTheFineAxisJoinsOnSeededMaps)
             const double area = static_cast<double>(cm.regionCells(r).size()) * 0.02 * 0.02;
             if (area >= 4.0)
             {
-                EXPECT_GE(c[r], 1) << "seed " << seed << ", region " << r << " of " << area
-                                   << " m² has no node";
+                EXPECT_GE(c[r], 1)
+                    << "seed " << seed << ", region " << r << " of " << area << " m² has no node";
                 EXPECT_EQ(c[r] >= 1, f[r] >= 1) << "seed " << seed << ", region " << r;
                 splitCoarse += c[r] > 1;
                 splitFine += f[r] > 1;

@@ -62,13 +62,16 @@ double segmentDistance(const mrpt::math::TSegment2D& s, const mrpt::math::TSegme
 {
     auto orient = [](const TPoint2D& a, const TPoint2D& b, const TPoint2D& c)
     { return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x); };
-    const double d1 = orient(s.point1, s.point2, t.point1), d2 = orient(s.point1, s.point2, t.point2);
-    const double d3 = orient(t.point1, t.point2, s.point1), d4 = orient(t.point1, t.point2, s.point2);
+    const double d1 = orient(s.point1, s.point2, t.point1),
+                 d2 = orient(s.point1, s.point2, t.point2);
+    const double d3 = orient(t.point1, t.point2, s.point1),
+                 d4 = orient(t.point1, t.point2, s.point2);
     if (((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0)))
     {
         return 0.0;
     }
-    return std::min({s.distance(t.point1), s.distance(t.point2), t.distance(s.point1), t.distance(s.point2)});
+    return std::min(
+        {s.distance(t.point1), s.distance(t.point2), t.distance(s.point1), t.distance(s.point2)});
 }
 
 /** The check the thesis replaced: six points on the rim of the disc, 60 degrees apart, each
@@ -79,8 +82,8 @@ bool sixRimPointsFree(const CollisionMap& cm, const TPoint2D& a, const TPoint2D&
     {
         const double t = k * M_PI / 3;
         const TPoint2D o(r * std::cos(t), r * std::sin(t));
-        const bool clear = map::forEachSegmentCell(a + o, b + o, cm.frame(), true,
-                                                   [&](int i, int j) { return !cm.obstacleCell(i, j); });
+        const bool clear = map::forEachSegmentCell(
+            a + o, b + o, cm.frame(), true, [&](int i, int j) { return !cm.obstacleCell(i, j); });
         if (!clear)
         {
             return false;
@@ -130,7 +133,8 @@ TEST(CollisionMap, NeverJoinsTwoNodesNearTableLegs)
     // times smaller than the robot. Every link must keep the whole disc off every leg.
     const map::LoadResult l = map::loadMap(MARCO_MAPS_DIR "/table_legs/table_legs.map");
     ASSERT_TRUE(l.ok()) << l.error->str();
-    const auto grid = std::make_shared<mrpt::maps::COccupancyGridMap2D>(map::rasterize(*l.world).grid);
+    const auto grid =
+        std::make_shared<mrpt::maps::COccupancyGridMap2D>(map::rasterize(*l.world).grid);
     Planner planner(grid);
     PlannerParams p;
     p.roadmap.nodes = 200;

@@ -70,7 +70,8 @@ TEST(EuclideanDistances, EqualOpenCVsPreciseTransformOn400RandomGrids)
         {
             for (int i = 0; i < g.nx; ++i)
             {
-                notObstacle.at<std::uint8_t>(j, i) = g.cells[static_cast<std::size_t>(j) * g.nx + i] ? 0 : 1;
+                notObstacle.at<std::uint8_t>(j, i) =
+                    g.cells[static_cast<std::size_t>(j) * g.nx + i] ? 0 : 1;
             }
         }
         cv::Mat expected;
@@ -83,8 +84,8 @@ TEST(EuclideanDistances, EqualOpenCVsPreciseTransformOn400RandomGrids)
             for (int i = 0; i < g.nx; ++i)
             {
                 const float d = ours[static_cast<std::size_t>(j) * g.nx + i];
-                ASSERT_EQ(d, expected.at<float>(j, i)) << "grid " << m << " (" << g.nx << " x " << g.ny
-                                                       << ") cell " << i << ", " << j;
+                ASSERT_EQ(d, expected.at<float>(j, i))
+                    << "grid " << m << " (" << g.nx << " x " << g.ny << ") cell " << i << ", " << j;
                 positive += d > 0;
             }
         }
@@ -120,14 +121,16 @@ TEST(LabelFreeRegions, EqualOpenCVs4ConnectedLabelsOn400RandomGrids)
         {
             for (int i = 0; i < g.nx; ++i)
             {
-                free.at<std::uint8_t>(j, i) = g.cells[static_cast<std::size_t>(j) * g.nx + i] ? 0 : 1;
+                free.at<std::uint8_t>(j, i) =
+                    g.cells[static_cast<std::size_t>(j) * g.nx + i] ? 0 : 1;
             }
         }
         cv::Mat expected;
         const int count = cv::connectedComponents(free, expected, 4, CV_32S) - 1;
         std::vector<std::int32_t> label{3, 3};
         std::vector<std::vector<std::int32_t>> cells(5);
-        ASSERT_EQ(labelFreeRegions(g.cells.data(), g.nx, g.ny, label, cells), count) << "grid " << m;
+        ASSERT_EQ(labelFreeRegions(g.cells.data(), g.nx, g.ny, label, cells), count)
+            << "grid " << m;
         ASSERT_EQ(cells.size(), static_cast<std::size_t>(count));
         std::vector<std::vector<std::int32_t>> expectedCells(static_cast<std::size_t>(count));
         for (int j = 0; j < g.ny; ++j)
@@ -135,7 +138,8 @@ TEST(LabelFreeRegions, EqualOpenCVs4ConnectedLabelsOn400RandomGrids)
             for (int i = 0; i < g.nx; ++i)
             {
                 const std::int32_t k = j * g.nx + i, e = expected.at<std::int32_t>(j, i) - 1;
-                ASSERT_EQ(label[static_cast<std::size_t>(k)], e) << "grid " << m << " cell " << i << ", " << j;
+                ASSERT_EQ(label[static_cast<std::size_t>(k)], e)
+                    << "grid " << m << " cell " << i << ", " << j;
                 if (e >= 0)
                 {
                     expectedCells[static_cast<std::size_t>(e)].push_back(k);
@@ -158,5 +162,6 @@ TEST(GridTransforms, StopWhenCancelled)
     EXPECT_THROW(euclideanDistances(cells.data(), nx, ny, d, cancel), PreparationCancelled);
     std::vector<std::int32_t> label;
     std::vector<std::vector<std::int32_t>> regionCells;
-    EXPECT_THROW(labelFreeRegions(cells.data(), nx, ny, label, regionCells, cancel), PreparationCancelled);
+    EXPECT_THROW(labelFreeRegions(cells.data(), nx, ny, label, regionCells, cancel),
+                 PreparationCancelled);
 }

@@ -21,10 +21,12 @@ int components(std::size_t n, const std::vector<std::pair<int, int>>& links)
 {
     std::vector<int> parent(n);
     std::iota(parent.begin(), parent.end(), 0);
-    const auto root = [&](int a) {
+    const auto root = [&](int a)
+    {
         while (parent[static_cast<std::size_t>(a)] != a)
         {
-            a = parent[static_cast<std::size_t>(a)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(a)])];
+            a = parent[static_cast<std::size_t>(a)] =
+                parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(a)])];
         }
         return a;
     };
@@ -51,7 +53,8 @@ void expectSoundAxis(const CollisionMap& cm, const MedialAxis& axis, double max_
     for (const auto& [a, b] : axis.links)
     {
         ASSERT_LT(a, b);
-        const TPoint2D p = axis.nodes[static_cast<std::size_t>(a)], q = axis.nodes[static_cast<std::size_t>(b)];
+        const TPoint2D p = axis.nodes[static_cast<std::size_t>(a)],
+                       q = axis.nodes[static_cast<std::size_t>(b)];
         EXPECT_TRUE(cm.segmentFreeReference(p, q)) << p << " - " << q;
         EXPECT_LE((q - p).norm(), max_link) << p << " - " << q;
     }
@@ -84,7 +87,8 @@ TEST(MedialAxis, CorridorSkeletonRunsDownTheMiddle)
         }
     }
     ASSERT_GT(cells, 0u);
-    EXPECT_GE(static_cast<double>(central), 0.95 * static_cast<double>(cells)) << "on the centre line";
+    EXPECT_GE(static_cast<double>(central), 0.95 * static_cast<double>(cells))
+        << "on the centre line";
     EXPECT_LT(xmin, 2.0);
     EXPECT_GT(xmax, 8.0);
     EXPECT_LE(static_cast<double>(cells) * f.res, 10.0 * 1.1) << "one cell wide";
@@ -125,7 +129,8 @@ TEST(MedialAxis, OfficeAxisIsOneSoundNetwork)
 {
     const map::LoadResult l = map::loadMap(MARCO_MAPS_DIR "/office/office.map");
     ASSERT_TRUE(l.ok());
-    const auto grid = std::make_shared<mrpt::maps::COccupancyGridMap2D>(map::rasterize(*l.world).grid);
+    const auto grid =
+        std::make_shared<mrpt::maps::COccupancyGridMap2D>(map::rasterize(*l.world).grid);
     const CollisionMap cm(*grid, 0.3);
     const MedialAxis axis = findMedialAxis(cm, 2.5);
     EXPECT_GE(axis.nodes.size(), 8u);

@@ -123,5 +123,6 @@ TEST_F(BlockRoom, AnyAngleReferenceIsShortAndFree)
     // 5.45 m around the dilated block (see ShorteningPullsThePathTaut); a cell of slack
     EXPECT_LT(pathLength(*p), 5.45 + 0.05);
     EXPECT_GT(pathLength(*p), 5.3);
-    EXPECT_FALSE(anyAngleShortestPath(*cm, {1.0, 2.0}, {3.0, 2.0}).has_value()) << "goal in the block";
+    EXPECT_FALSE(anyAngleShortestPath(*cm, {1.0, 2.0}, {3.0, 2.0}).has_value())
+        << "goal in the block";
 }

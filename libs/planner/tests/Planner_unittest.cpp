@@ -73,7 +73,8 @@ TEST(Planner, SameSeedSameRoadmap)
     p.roadmap.seed = 8;
     const PlanResult c = planner.plan({1.0, 1.0}, {7.4, 5.4}, p);
     const auto firstRandom = static_cast<std::size_t>(
-        std::find(a.roadmap.kinds.begin(), a.roadmap.kinds.end(), NodeKind::Random) - a.roadmap.kinds.begin());
+        std::find(a.roadmap.kinds.begin(), a.roadmap.kinds.end(), NodeKind::Random) -
+        a.roadmap.kinds.begin());
     ASSERT_LT(firstRandom, a.roadmap.nodes.size());
     EXPECT_NE(a.roadmap.nodes[firstRandom], c.roadmap.nodes[firstRandom]);
 }
@@ -119,10 +120,12 @@ TEST(Planner, SaysQuicklyWhenNoPathExists)
 TEST(Planner, BlockedStartAndGoal)
 {
     Planner planner(office());
-    EXPECT_EQ(planner.plan({0.1, 1.0}, {7.4, 5.4}, PlannerParams{}).status, PlanStatus::StartBlocked);
+    EXPECT_EQ(planner.plan({0.1, 1.0}, {7.4, 5.4}, PlannerParams{}).status,
+              PlanStatus::StartBlocked);
     EXPECT_EQ(planner.plan({1.0, 1.0}, {1.0, 3.8}, PlannerParams{}).status, PlanStatus::GoalBlocked)
         << "the goal is inside the cabinet";
-    EXPECT_EQ(planner.plan({1.0, 1.0}, {50.0, 50.0}, PlannerParams{}).status, PlanStatus::GoalBlocked);
+    EXPECT_EQ(planner.plan({1.0, 1.0}, {50.0, 50.0}, PlannerParams{}).status,
+              PlanStatus::GoalBlocked);
 }
 
 TEST(Planner, NotFoundSuggestsAResolutionWindow)
@@ -173,7 +176,8 @@ TEST(Planner, LazyAndEagerCheckingBothGiveFreeRoadmaps)
         EXPECT_EQ(r.roadmap.edges.size(), r.roadmap.links.size());
         if (!lazy)
         {
-            EXPECT_GT(r.connection_checks, r.roadmap.edges.size()) << "eager checks every candidate";
+            EXPECT_GT(r.connection_checks, r.roadmap.edges.size())
+                << "eager checks every candidate";
         }
     }
 }
@@ -312,13 +316,14 @@ TEST(PlannerParams, IniRoundTripOfEverySection)
     EXPECT_EQ(q.smoothing.method, SmoothingMethod::CornerArcs);
     EXPECT_EQ(q.search.max_time_ms, 12.5);
 
-    for (const char* bad : {"[roadmap]\nnodes = 1\n", "[roadmap]\nmethod = random\n",
-                            "[robot]\nsafety_radius_mm = -1\n", "[search]\nmax_paths = 0\n",
-                            "[smoothing]\nsample_step_mm = 0\n",
-                            "[roadmap]\nmin_connection_mm = 5000\n"})
+    for (const char* bad :
+         {"[roadmap]\nnodes = 1\n", "[roadmap]\nmethod = random\n",
+          "[robot]\nsafety_radius_mm = -1\n", "[search]\nmax_paths = 0\n",
+          "[smoothing]\nsample_step_mm = 0\n", "[roadmap]\nmin_connection_mm = 5000\n"})
     {
         PlannerParams r;
-        EXPECT_THROW(r.load(mrpt::config::CConfigFileMemory(std::string(bad))), core::InputError) << bad;
+        EXPECT_THROW(r.load(mrpt::config::CConfigFileMemory(std::string(bad))), core::InputError)
+            << bad;
     }
 }
 
@@ -355,7 +360,8 @@ TEST(Planner, SmoothedCurveHasNoSharpCorners)
         for (std::size_t i = 2; i < c.size(); ++i)
         {
             const TPoint2D d1 = c[i - 1] - c[i - 2], d2 = c[i] - c[i - 1];
-            maxTurn = std::max(maxTurn, std::abs(std::atan2(d1.x * d2.y - d1.y * d2.x, d1.x * d2.x + d1.y * d2.y)));
+            maxTurn = std::max(maxTurn, std::abs(std::atan2(d1.x * d2.y - d1.y * d2.x,
+                                                            d1.x * d2.x + d1.y * d2.y)));
         }
         EXPECT_LT(maxTurn, DEG2RAD(15.0)) << "seed " << seed;
         EXPECT_TRUE(referenceFree(planner.prepared(p), c)) << "seed " << seed;
@@ -366,7 +372,8 @@ TEST(Planner, CancelledBetweenPhases)
 {
     Planner planner(office());
     int polls = 0;
-    const PlanResult r = planner.plan({1.0, 1.0}, {7.4, 5.4}, PlannerParams{}, [&] { return ++polls > 0; });
+    const PlanResult r =
+        planner.plan({1.0, 1.0}, {7.4, 5.4}, PlannerParams{}, [&] { return ++polls > 0; });
     EXPECT_EQ(r.status, PlanStatus::Cancelled);
     EXPECT_EQ(statusKey(r.status), "cancelled");
     EXPECT_GE(polls, 1);

@@ -4,10 +4,10 @@
 #include "TestMaps.h"
 
 #include <gtest/gtest.h>
-#include <marco/map/AriaFormat.h>
 #include <malloc.h>
 #include <marco/core/Diagnostic.h>
 #include <marco/core/Units.h>
+#include <marco/map/AriaFormat.h>
 #include <marco/planner/Passages.h>
 #include <marco/planner/Planner.h>
 #include <marco/planner/SyntheticBuilding.h>

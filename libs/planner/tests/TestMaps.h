@@ -18,7 +18,8 @@ inline map::MapObject room(double w, double h)
     return map::rectangleObject("room", map::ObjectCode::Outline, 0, 0, w, h);
 }
 
-inline std::shared_ptr<mrpt::maps::COccupancyGridMap2D> gridOf(const map::World& w, double res_mm = 10)
+inline std::shared_ptr<mrpt::maps::COccupancyGridMap2D> gridOf(const map::World& w,
+                                                               double res_mm = 10)
 {
     map::RasterParams p;
     p.resolution_mm = res_mm;

@@ -38,7 +38,10 @@ public:
         return got;
     }
     std::size_t Write(const void*, std::size_t) override { throw std::logic_error("read-only"); }
-    std::uint64_t Seek(std::int64_t, CStream::TSeekOrigin) override { throw std::logic_error("not seekable"); }
+    std::uint64_t Seek(std::int64_t, CStream::TSeekOrigin) override
+    {
+        throw std::logic_error("not seekable");
+    }
     std::uint64_t getTotalBytesCount() const override { return m_in.getTotalBytesCount(); }
     std::uint64_t getPosition() const override { return m_consumed; }
 
@@ -65,10 +68,12 @@ ReadResult readRawlog(const std::string& path)
     double first = std::numeric_limits<double>::quiet_NaN(), last = first;
     std::vector<std::pair<mrpt::Clock::time_point, Entry>> stamped;
     std::map<std::pair<std::string, std::string>, SensorStats> sensors;
-    const auto add = [&](mrpt::Clock::time_point t, Entry e) {
+    const auto add = [&](mrpt::Clock::time_point t, Entry e)
+    {
         const double s = mrpt::Clock::toDouble(t);
         const std::string label = e.observation ? e.observation->sensorLabel : std::string();
-        const std::string cls = e.observation ? e.observation->GetRuntimeClass()->className : e.action->GetRuntimeClass()->className;
+        const std::string cls = e.observation ? e.observation->GetRuntimeClass()->className
+                                              : e.action->GetRuntimeClass()->className;
         SensorStats& st = sensors[{label, cls}];
         ++st.count;
         if (t != mrpt::Clock::time_point{})
@@ -94,8 +99,8 @@ ReadResult readRawlog(const std::string& path)
             // nothing of a new record read: the clean end; else a cut-off or damaged record
             if (strict.getPosition() != recordStart)
             {
-                r.error = path + ": the file ends inside a record (or is damaged) after " + std::to_string(r.records) +
-                          " complete records; those are kept";
+                r.error = path + ": the file ends inside a record (or is damaged) after " +
+                          std::to_string(r.records) + " complete records; those are kept";
             }
             break;
         }
@@ -129,14 +134,17 @@ ReadResult readRawlog(const std::string& path)
         else
         {
             r.error = path + ": record " + std::to_string(r.records) + " is a " +
-                      obj->GetRuntimeClass()->className + ", not an observation or an action; it is skipped";
+                      obj->GetRuntimeClass()->className +
+                      ", not an observation or an action; it is skipped";
         }
     }
     // times from the first timestamp; an entry without one takes its predecessor's
     double previous = 0;
     for (auto& [t, e] : stamped)
     {
-        e.time = t == mrpt::Clock::time_point{} || std::isnan(first) ? previous : mrpt::Clock::toDouble(t) - first;
+        e.time = t == mrpt::Clock::time_point{} || std::isnan(first)
+                     ? previous
+                     : mrpt::Clock::toDouble(t) - first;
         previous = e.time;
         r.entries.push_back(std::move(e));
     }

@@ -17,7 +17,10 @@ namespace marco::rawlog
 namespace dx = robot::pioneer2dx;
 
 Recorder::Recorder(const std::string& path, const RecorderParams& params)
-    : m_path(path), m_params(params), m_file(std::fopen(path.c_str(), "wb")), m_start(mrpt::Clock::now())
+    : m_path(path),
+      m_params(params),
+      m_file(std::fopen(path.c_str(), "wb")),
+      m_start(mrpt::Clock::now())
 {
     if (!m_file)
     {
@@ -36,7 +39,8 @@ Recorder::~Recorder()
 mrpt::Clock::time_point Recorder::stamp(double robot_time) const
 {
     const double since = robot_time - m_firstTime.value_or(robot_time);
-    return m_start + std::chrono::duration_cast<mrpt::Clock::duration>(std::chrono::duration<double>(since));
+    return m_start +
+           std::chrono::duration_cast<mrpt::Clock::duration>(std::chrono::duration<double>(since));
 }
 
 void Recorder::write(const mrpt::serialization::CSerializable& obj)
@@ -97,7 +101,8 @@ void Recorder::record(const robot::RobotState& s)
             m_sonarTimes[i] = r.time;
             mrpt::obs::CObservationRange::TMeasurement m;
             m.sensorID = static_cast<std::uint16_t>(r.id);
-            m.sensorPose = mrpt::math::TPose3D(r.sensor_pose.x, r.sensor_pose.y, 0, r.sensor_pose.phi, 0, 0);
+            m.sensorPose =
+                mrpt::math::TPose3D(r.sensor_pose.x, r.sensor_pose.y, 0, r.sensor_pose.phi, 0, 0);
             m.sensedDistance = static_cast<float>(r.echo ? r.range : m_params.sonar_max_range);
             sonar.sensedData.push_back(m);
         }
@@ -128,7 +133,8 @@ void Recorder::record(const robot::RobotState& s)
                 const bool front = k < dx::kBumperSegments;
                 const int seg = k % dx::kBumperSegments;
                 const double y = 0.5 * dx::kWidth - (seg + 0.5) * dx::kWidth / dx::kBumperSegments;
-                m.sensorPose = mrpt::math::TPose3D(front ? dx::kBodyFront : dx::kBodyRear, y, 0, front ? 0 : M_PI, 0, 0);
+                m.sensorPose = mrpt::math::TPose3D(front ? dx::kBodyFront : dx::kBodyRear, y, 0,
+                                                   front ? 0 : M_PI, 0, 0);
                 on = ((front ? s.bumpers.front : s.bumpers.rear) >> seg) & 1u;
             }
             else

@@ -23,7 +23,8 @@ mrpt::math::TPose2D compose(const mrpt::math::TPose2D& a, const mrpt::math::TPos
 }
 }  // namespace
 
-ReplayRobot::ReplayRobot(ReadResult log, double speed, double max_gap_s) : m_log(std::move(log)), m_speed(speed)
+ReplayRobot::ReplayRobot(ReadResult log, double speed, double max_gap_s)
+    : m_log(std::move(log)), m_speed(speed)
 {
     if (!(speed >= 0))
     {
@@ -36,7 +37,8 @@ ReplayRobot::ReplayRobot(ReadResult log, double speed, double max_gap_s) : m_log
     // in time order (a record stamped years out of order must not hold the others back), each
     // silence capped
     auto& entries = m_log.entries;
-    std::stable_sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) { return a.time < b.time; });
+    std::stable_sort(entries.begin(), entries.end(),
+                     [](const Entry& a, const Entry& b) { return a.time < b.time; });
     double previous = entries.empty() ? 0 : entries.front().time, played = 0;
     for (Entry& e : entries)
     {
@@ -54,7 +56,8 @@ ReplayRobot::ReplayRobot(ReadResult log, double speed, double max_gap_s) : m_log
     const auto poses = robot::pioneer2dx::sonarPoses();
     for (int id = 0; id < robot::pioneer2dx::kSonarCount; ++id)
     {
-        m_state.sonars.push_back({id, poses[static_cast<std::size_t>(id)], robot::pioneer2dx::kSonarMaxRange, false, -1});
+        m_state.sonars.push_back({id, poses[static_cast<std::size_t>(id)],
+                                  robot::pioneer2dx::kSonarMaxRange, false, -1});
     }
     if (m_log.error)
     {
@@ -76,7 +79,8 @@ void ReplayRobot::resetOdometry(const mrpt::math::TPose2D& pose)
     // our frame ⊕ recorded = pose
     const double phi = mrpt::math::wrapToPi(pose.phi - m_recorded.phi);
     const double c = std::cos(phi), s = std::sin(phi);
-    m_frame = {pose.x - (c * m_recorded.x - s * m_recorded.y), pose.y - (s * m_recorded.x + c * m_recorded.y), phi};
+    m_frame = {pose.x - (c * m_recorded.x - s * m_recorded.y),
+               pose.y - (s * m_recorded.x + c * m_recorded.y), phi};
     m_state.odometry = compose(m_frame, m_recorded);
 }
 
@@ -89,7 +93,8 @@ std::vector<robot::RobotEvent> ReplayRobot::takeEvents()
 
 void ReplayRobot::apply(const Entry& e)
 {
-    const auto moveTo = [&](const mrpt::math::TPose2D& recorded) {
+    const auto moveTo = [&](const mrpt::math::TPose2D& recorded)
+    {
         if (m_haveOdometry)
         {
             m_path += std::hypot(recorded.x - m_recorded.x, recorded.y - m_recorded.y);
@@ -100,7 +105,8 @@ void ReplayRobot::apply(const Entry& e)
     };
     if (e.action)
     {
-        if (const auto move = std::dynamic_pointer_cast<mrpt::obs::CActionRobotMovement2D>(e.action))
+        if (const auto move =
+                std::dynamic_pointer_cast<mrpt::obs::CActionRobotMovement2D>(e.action))
         {
             // the raw odometry increment, or, when the motion was estimated otherwise (scan
             // matching), the estimate's mean

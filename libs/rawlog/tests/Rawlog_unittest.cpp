@@ -49,7 +49,8 @@ TEST(Rawlog, RecordsEveryStreamAndReadsItBack)
     EXPECT_FALSE(r.error) << *r.error;
     EXPECT_EQ(r.counts.at("mrpt::obs::CObservationOdometry"), 50u) << "every 100 ms";
     EXPECT_EQ(r.counts.at("mrpt::obs::CObservationRobotPose"), 50u) << "the ground truth beside it";
-    EXPECT_GE(r.counts.at("mrpt::obs::CObservationRange"), 51u) << "sonars each update, and the bumpers once";
+    EXPECT_GE(r.counts.at("mrpt::obs::CObservationRange"), 51u)
+        << "sonars each update, and the bumpers once";
     EXPECT_EQ(r.counts.at("mrpt::obs::CObservationBatteryState"), 5u);
     EXPECT_NEAR(r.duration, 4.9, 1e-3);
 
@@ -110,15 +111,18 @@ TEST(Rawlog, ACutAtAnyByteKeepsEveryCompleteRecord)
     const fs::path part = tempFile("every_cut_part.rawlog");
     for (std::size_t n = 1; n < bytes.size(); ++n)
     {
-        std::ofstream(part, std::ios::binary | std::ios::trunc).write(bytes.data(), static_cast<std::streamsize>(n));
+        std::ofstream(part, std::ios::binary | std::ios::trunc)
+            .write(bytes.data(), static_cast<std::streamsize>(n));
         const auto r = rawlog::readRawlog(part.string());
-        EXPECT_GE(r.records, previous) << "a longer prefix never reads fewer records (cut at " << n << ")";
+        EXPECT_GE(r.records, previous)
+            << "a longer prefix never reads fewer records (cut at " << n << ")";
         EXPECT_LT(r.records, full.records);
         previous = r.records;
         reported += r.error.has_value();
     }
     EXPECT_EQ(previous, full.records - 1) << "one byte short: all but the last record";
-    EXPECT_GT(reported, bytes.size() * 9 / 10) << "nearly every cut falls inside a record and says so";
+    EXPECT_GT(reported, bytes.size() * 9 / 10)
+        << "nearly every cut falls inside a record and says so";
 }
 
 TEST(Rawlog, ReplaysMrptsOwnDataset)
@@ -154,11 +158,13 @@ TEST(Rawlog, MrptsRawlogEditReadsOurFiles)
 {
     const std::string tool = "/usr/bin/rawlog-edit";
     // mrpt-apps is one of the dependencies `make` installs: without it the setup is broken
-    ASSERT_TRUE(fs::exists(tool)) << tool << " is missing: run scripts/install-deps.sh (Debian package mrpt-apps)";
+    ASSERT_TRUE(fs::exists(tool))
+        << tool << " is missing: run scripts/install-deps.sh (Debian package mrpt-apps)";
     const fs::path file = tempFile("for_rawlog_edit.rawlog");
     recordDrive(file);
     const fs::path out = tempFile("rawlog_edit.txt");
-    const int status = std::system((tool + " --info -i " + file.string() + " > " + out.string() + " 2>&1").c_str());
+    const int status = std::system(
+        (tool + " --info -i " + file.string() + " > " + out.string() + " 2>&1").c_str());
     std::ifstream f(out);
     std::stringstream text;
     text << f.rdbuf();
@@ -167,7 +173,8 @@ TEST(Rawlog, MrptsRawlogEditReadsOurFiles)
     {
         EXPECT_NE(text.str().find(label), std::string::npos) << label << "\n" << text.str();
     }
-    EXPECT_NE(text.str().find("Overall number of objects         : 156"), std::string::npos) << text.str();
+    EXPECT_NE(text.str().find("Overall number of objects         : 156"), std::string::npos)
+        << text.str();
 }
 
 TEST(ReplayRobot, PlaysInTimestampOrderAndCapsLongSilences)
@@ -175,7 +182,8 @@ TEST(ReplayRobot, PlaysInTimestampOrderAndCapsLongSilences)
     // odometry at x = 1, 2, 3 m stamped 0, 1 and 2 s; first in the file a record stamped a
     // year later (as test_rtk_path.rawlog's comment): it must not hold the others back
     rawlog::ReadResult log;
-    const auto odometry = [](double t, double x) {
+    const auto odometry = [](double t, double x)
+    {
         auto o = mrpt::obs::CObservationOdometry::Create();
         o->odometry = mrpt::poses::CPose2D(x, 0, 0);
         return rawlog::Entry{t, o, nullptr};

@@ -18,7 +18,7 @@ using mrpt::math::TPose2D;
 
 namespace
 {
-constexpr int kShift = 4;               // sub-pixel bits for OpenCV drawing
+constexpr int kShift = 4;                 // sub-pixel bits for OpenCV drawing
 constexpr double kMarkerFraction = 0.01;  // of the map area's diagonal
 constexpr double kMinMarkerPx = 9.0;
 constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
@@ -29,7 +29,10 @@ cv::Point fixedPoint(const cv::Point2d& p)
             static_cast<int>(std::lround(p.y * (1 << kShift)))};
 }
 
-int fixedLength(double px) { return static_cast<int>(std::lround(px * (1 << kShift))); }
+int fixedLength(double px)
+{
+    return static_cast<int>(std::lround(px * (1 << kShift)));
+}
 
 cv::Vec3b bgr(const cv::Scalar& s)
 {
@@ -42,7 +45,10 @@ cv::Scalar blend(const cv::Scalar& under, const cv::Scalar& over, double alpha)
 }
 
 /** Unit vector of heading phi in pixels (y down). */
-cv::Point2d pixelDirection(double phi) { return {std::cos(phi), -std::sin(phi)}; }
+cv::Point2d pixelDirection(double phi)
+{
+    return {std::cos(phi), -std::sin(phi)};
+}
 
 void fillPolygon(cv::Mat& img, const std::vector<cv::Point2d>& pts, const cv::Scalar& colour)
 {
@@ -202,7 +208,10 @@ int MapCanvas::lineThickness() const
     return std::max(1, static_cast<int>(std::lround(markerSize() / 5)));
 }
 
-double MapCanvas::fontScale() const { return markerSize() / 17; }
+double MapCanvas::fontScale() const
+{
+    return markerSize() / 17;
+}
 
 void MapCanvas::addLegend(const std::string& label, const cv::Scalar& colour, LegendSymbol symbol)
 {
@@ -214,7 +223,10 @@ void MapCanvas::addLegend(const std::string& label, const cv::Scalar& colour, Le
     m_legend.push_back({label, colour, symbol});
 }
 
-void MapCanvas::addCaption(const std::string& line) { m_captions.push_back(line); }
+void MapCanvas::addCaption(const std::string& line)
+{
+    m_captions.push_back(line);
+}
 
 void MapCanvas::drawLabel(const cv::Point2d& at, const std::string& text, const cv::Scalar& colour)
 {
@@ -227,7 +239,8 @@ void MapCanvas::drawLabel(const cv::Point2d& at, const std::string& text, const 
                              std::max(2, m_image.cols - size.width - 2));
     const int y = std::clamp(static_cast<int>(std::lround(at.y)), size.height + 2,
                              std::max(size.height + 2, m_image.rows - baseline - 2));
-    cv::putText(m_image, text, {x, y}, kFont, f, m_palette.free, t + 2 * std::max(1, t), cv::LINE_AA);
+    cv::putText(m_image, text, {x, y}, kFont, f, m_palette.free, t + 2 * std::max(1, t),
+                cv::LINE_AA);
     cv::putText(m_image, text, {x, y}, kFont, f, colour, t, cv::LINE_AA);
 }
 
@@ -252,8 +265,8 @@ void MapCanvas::drawStartPoint(const TPoint2D& p, const std::string& legend)
     const cv::Point2d c = toPixel(p);
     cv::circle(m_image, fixedPoint(c), fixedLength(0.7 * markerSize()), m_palette.start, cv::FILLED,
                cv::LINE_AA, kShift);
-    cv::circle(m_image, fixedPoint(c), fixedLength(0.7 * markerSize()), m_palette.text, 1, cv::LINE_AA,
-               kShift);
+    cv::circle(m_image, fixedPoint(c), fixedLength(0.7 * markerSize()), m_palette.text, 1,
+               cv::LINE_AA, kShift);
     addLegend(legend, m_palette.start, LegendSymbol::Disc);
 }
 
@@ -268,7 +281,8 @@ void MapCanvas::drawGoal(const TPoint2D& p, const std::string& number, const std
         cv::line(m_image, fixedPoint(c + r * d), fixedPoint(c + 2 * r * d), m_palette.goal,
                  lineThickness(), cv::LINE_AA, kShift);
     }
-    cv::circle(m_image, fixedPoint(c), fixedLength(r), m_palette.goal, cv::FILLED, cv::LINE_AA, kShift);
+    cv::circle(m_image, fixedPoint(c), fixedLength(r), m_palette.goal, cv::FILLED, cv::LINE_AA,
+               kShift);
     cv::circle(m_image, fixedPoint(c), fixedLength(r), m_palette.text, 1, cv::LINE_AA, kShift);
     if (!number.empty())
     {
@@ -345,7 +359,8 @@ void MapCanvas::drawContact(const TPoint2D& p, const std::string& legend)
     const double u = markerSize();
     const cv::Point2d c = toPixel(p);
     const int t = lineThickness();
-    cv::circle(m_image, fixedPoint(c), fixedLength(0.8 * u), m_palette.contact, t, cv::LINE_AA, kShift);
+    cv::circle(m_image, fixedPoint(c), fixedLength(0.8 * u), m_palette.contact, t, cv::LINE_AA,
+               kShift);
     const double a = 0.5 * u;
     cv::line(m_image, fixedPoint(c + cv::Point2d(-a, -a)), fixedPoint(c + cv::Point2d(a, a)),
              m_palette.contact, t, cv::LINE_AA, kShift);
@@ -388,10 +403,13 @@ void MapCanvas::drawForbidden(const map::World& world)
         // points and other objects inside them drawn again
         cv::Mat over(m_image.size(), m_image.type(), fill);
         const int wall = std::max(1, static_cast<int>(std::lround(m_cellPixels)));
-        const auto near = [&](const cv::Point2d& p)
-        { return p.x >= lo.x - wall && p.x <= hi.x + wall && p.y >= lo.y - wall && p.y <= hi.y + wall; };
-        const cv::Rect nearRect(cv::Point(static_cast<int>(lo.x) - wall - 1, static_cast<int>(lo.y) - wall - 1),
-                                cv::Point(static_cast<int>(hi.x) + wall + 2, static_cast<int>(hi.y) + wall + 2));
+        const auto near = [&](const cv::Point2d& p) {
+            return p.x >= lo.x - wall && p.x <= hi.x + wall && p.y >= lo.y - wall &&
+                   p.y <= hi.y + wall;
+        };
+        const cv::Rect nearRect(
+            cv::Point(static_cast<int>(lo.x) - wall - 1, static_cast<int>(lo.y) - wall - 1),
+            cv::Point(static_cast<int>(hi.x) + wall + 2, static_cast<int>(hi.y) + wall + 2));
         for (const auto& o : world.objects)
         {
             if (o.forbidden || o.shape.size() < 3)
@@ -403,7 +421,9 @@ void MapCanvas::drawForbidden(const map::World& world)
             {
                 px.push_back(toPixel(p));
             }
-            fillPolygon(over, px, o.code == map::ObjectCode::Movable ? m_palette.movable : m_palette.obstacle);
+            fillPolygon(
+                over, px,
+                o.code == map::ObjectCode::Movable ? m_palette.movable : m_palette.obstacle);
         }
         for (const auto& s : world.segments)
         {
@@ -439,12 +459,14 @@ void MapCanvas::drawForbidden(const map::World& world)
         const double len = cv::norm(b - a);
         // a pale band hides the raster's obstacle line, so that the gaps do not read as a wall
         cv::line(m_image, fixedPoint(a), fixedPoint(b), fill,
-                 std::max(t + 2, static_cast<int>(std::lround(m_cellPixels)) + 2), cv::LINE_AA, kShift);
+                 std::max(t + 2, static_cast<int>(std::lround(m_cellPixels)) + 2), cv::LINE_AA,
+                 kShift);
         for (double from = 0; from < len; from += dash + gap)
         {
             const double to = std::min(len, from + dash);
-            cv::line(m_image, fixedPoint(a + from / len * (b - a)), fixedPoint(a + to / len * (b - a)),
-                     m_palette.forbidden, t, cv::LINE_AA, kShift);
+            cv::line(m_image, fixedPoint(a + from / len * (b - a)),
+                     fixedPoint(a + to / len * (b - a)), m_palette.forbidden, t, cv::LINE_AA,
+                     kShift);
         }
         addLegend("forbidden line", m_palette.forbidden, LegendSymbol::Dashed);
     }
@@ -502,12 +524,16 @@ int MapCanvas::layoutPanel(cv::Mat* panel, ScaleBar* barOut) const
     const int textHeight = cv::getTextSize("Ag", kFont, f, t, &baseline).height;
     const int rowHeight = std::max(textHeight + baseline, static_cast<int>(std::lround(u))) + pad;
     const auto textWidth = [&](const std::string& s)
-    { int b = 0; return cv::getTextSize(s, kFont, f, t, &b).width; };
+    {
+        int b = 0;
+        return cv::getTextSize(s, kFont, f, t, &b).width;
+    };
     const auto text = [&](const std::string& s, int x, int rowTop, const cv::Scalar& colour)
     {
         if (panel)
         {
-            cv::putText(*panel, s, {x, rowTop + pad / 2 + (rowHeight - pad + textHeight - baseline) / 2},
+            cv::putText(*panel, s,
+                        {x, rowTop + pad / 2 + (rowHeight - pad + textHeight - baseline) / 2},
                         kFont, f, colour, t, cv::LINE_AA);
         }
     };
@@ -547,7 +573,8 @@ int MapCanvas::layoutPanel(cv::Mat* panel, ScaleBar* barOut) const
     if (panel)
     {
         const int tick = static_cast<int>(std::lround(0.4 * u));
-        cv::rectangle(*panel, cv::Rect(pad, mid0 - t, bar.pixels, 2 * t + 1), m_palette.text, cv::FILLED);
+        cv::rectangle(*panel, cv::Rect(pad, mid0 - t, bar.pixels, 2 * t + 1), m_palette.text,
+                      cv::FILLED);
         cv::line(*panel, {pad, mid0 - tick}, {pad, mid0 + tick}, m_palette.text, t);
         cv::line(*panel, {pad + bar.pixels - 1, mid0 - tick}, {pad + bar.pixels - 1, mid0 + tick},
                  m_palette.text, t);
@@ -576,7 +603,8 @@ int MapCanvas::layoutPanel(cv::Mat* panel, ScaleBar* barOut) const
                                       ? blend(m_palette.free, e.colour, m_palette.forbidden_alpha)
                                       : e.colour,
                                   cv::FILLED);
-                    cv::rectangle(*panel, box, e.colour == m_palette.free ? m_palette.text : e.colour, 1);
+                    cv::rectangle(*panel, box,
+                                  e.colour == m_palette.free ? m_palette.text : e.colour, 1);
                     break;
                 case LegendSymbol::Line:
                     cv::line(*panel, {x, mid}, {x + symbolWidth, mid}, e.colour, lt, cv::LINE_AA);
@@ -585,7 +613,8 @@ int MapCanvas::layoutPanel(cv::Mat* panel, ScaleBar* barOut) const
                     for (int k = 0; k < 3; ++k)
                     {
                         const int a = x + k * symbolWidth * 2 / 5;
-                        cv::line(*panel, {a, mid}, {a + symbolWidth / 5, mid}, e.colour, lt, cv::LINE_AA);
+                        cv::line(*panel, {a, mid}, {a + symbolWidth / 5, mid}, e.colour, lt,
+                                 cv::LINE_AA);
                     }
                     break;
                 case LegendSymbol::Dots:
@@ -597,19 +626,23 @@ int MapCanvas::layoutPanel(cv::Mat* panel, ScaleBar* barOut) const
                     break;
                 case LegendSymbol::Arrow:
                 {
-                    const std::vector<cv::Point> arrow{{x + symbolWidth, mid}, {x + symbolWidth / 4, mid - h / 2},
-                                                       {x + symbolWidth / 2, mid}, {x + symbolWidth / 4, mid + h / 2}};
-                    cv::fillConvexPoly(*panel, std::vector<cv::Point>{arrow[0], arrow[1], arrow[2]}, e.colour,
-                                       cv::LINE_AA);
-                    cv::fillConvexPoly(*panel, std::vector<cv::Point>{arrow[0], arrow[2], arrow[3]}, e.colour,
-                                       cv::LINE_AA);
+                    const std::vector<cv::Point> arrow{{x + symbolWidth, mid},
+                                                       {x + symbolWidth / 4, mid - h / 2},
+                                                       {x + symbolWidth / 2, mid},
+                                                       {x + symbolWidth / 4, mid + h / 2}};
+                    cv::fillConvexPoly(*panel, std::vector<cv::Point>{arrow[0], arrow[1], arrow[2]},
+                                       e.colour, cv::LINE_AA);
+                    cv::fillConvexPoly(*panel, std::vector<cv::Point>{arrow[0], arrow[2], arrow[3]},
+                                       e.colour, cv::LINE_AA);
                     break;
                 }
                 case LegendSymbol::Disc:
-                    cv::circle(*panel, {x + symbolWidth / 2, mid}, h / 2 + 1, e.colour, cv::FILLED, cv::LINE_AA);
+                    cv::circle(*panel, {x + symbolWidth / 2, mid}, h / 2 + 1, e.colour, cv::FILLED,
+                               cv::LINE_AA);
                     break;
                 case LegendSymbol::Cross:
-                    cv::circle(*panel, {x + symbolWidth / 2, mid}, h / 2 + 1, e.colour, lt, cv::LINE_AA);
+                    cv::circle(*panel, {x + symbolWidth / 2, mid}, h / 2 + 1, e.colour, lt,
+                               cv::LINE_AA);
                     cv::line(*panel, {x + symbolWidth / 2 - h / 3, mid - h / 3},
                              {x + symbolWidth / 2 + h / 3, mid + h / 3}, e.colour, lt, cv::LINE_AA);
                     cv::line(*panel, {x + symbolWidth / 2 - h / 3, mid + h / 3},
@@ -619,8 +652,8 @@ int MapCanvas::layoutPanel(cv::Mat* panel, ScaleBar* barOut) const
                     cv::rectangle(*panel, box, e.colour, std::max(1, lt / 2));
                     break;
                 case LegendSymbol::Ring:
-                    cv::circle(*panel, {x + symbolWidth / 2, mid}, h / 2, e.colour, std::max(1, lt / 2),
-                               cv::LINE_AA);
+                    cv::circle(*panel, {x + symbolWidth / 2, mid}, h / 2, e.colour,
+                               std::max(1, lt / 2), cv::LINE_AA);
                     break;
             }
         }
@@ -653,11 +686,15 @@ ScaleBar MapCanvas::scaleBar() const
     return bar;
 }
 
-void MapCanvas::save(const std::string& path) const { writeImage(path, composed()); }
+void MapCanvas::save(const std::string& path) const
+{
+    writeImage(path, composed());
+}
 
 const std::vector<std::string>& supportedImageExtensions()
 {
-    static const std::vector<std::string> extensions{".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff"};
+    static const std::vector<std::string> extensions{".png", ".jpg", ".jpeg",
+                                                     ".bmp", ".tif", ".tiff"};
     return extensions;
 }
 
@@ -710,11 +747,13 @@ void writeImage(const std::string& path, const cv::Mat& image)
         throw std::runtime_error("'" + path + "': cannot encode the image as " + ext);
     }
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    out.write(reinterpret_cast<const char*>(bytes.data()),
+              static_cast<std::streamsize>(bytes.size()));
     out.close();
     if (!out)
     {
-        throw std::runtime_error("'" + path + "': cannot write the image (is the folder there, and "
+        throw std::runtime_error("'" + path +
+                                 "': cannot write the image (is the folder there, and "
                                  "can you write to it?)");
     }
 }
@@ -733,7 +772,8 @@ MapCanvas renderMap(const map::Raster& raster, const map::World& world, const Re
         for (const auto& g : world.goals)
         {
             ++number;
-            canvas.drawGoal(g.pose.translation(), g.name.empty() ? std::to_string(number) : "", g.name,
+            canvas.drawGoal(g.pose.translation(), g.name.empty() ? std::to_string(number) : "",
+                            g.name,
                             g.has_heading ? std::optional<double>(g.pose.phi) : std::nullopt);
         }
     }

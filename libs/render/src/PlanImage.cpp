@@ -6,14 +6,15 @@
 
 namespace marco::render
 {
-void drawPlan(MapCanvas& canvas, const planner::PlanResult& plan, std::optional<double> start_heading,
-              const PlanPalette& palette)
+void drawPlan(MapCanvas& canvas, const planner::PlanResult& plan,
+              std::optional<double> start_heading, const PlanPalette& palette)
 {
     const auto& rm = plan.roadmap;
     for (const auto& [i, j] : rm.edges)
     {
-        canvas.drawPolyline({rm.nodes[static_cast<std::size_t>(i)], rm.nodes[static_cast<std::size_t>(j)]},
-                            palette.roadmap_edge, 1, false, "roadmap");
+        canvas.drawPolyline(
+            {rm.nodes[static_cast<std::size_t>(i)], rm.nodes[static_cast<std::size_t>(j)]},
+            palette.roadmap_edge, 1, false, "roadmap");
     }
     const int node = std::max(2, canvas.lineThickness());
     for (const auto& n : rm.nodes)
@@ -35,8 +36,8 @@ void drawPlan(MapCanvas& canvas, const planner::PlanResult& plan, std::optional<
     }
     canvas.drawGoal(plan.goal, "", "");
     canvas.addCaption(plan.found() ? "path found: " + core::formatNumber(plan.smoothed_length, 2) +
-                                         " m smoothed (" + core::formatNumber(plan.search_length, 2) +
-                                         " m searched)"
+                                         " m smoothed (" +
+                                         core::formatNumber(plan.search_length, 2) + " m searched)"
                                    : "no path: " + plan.message);
 }
 

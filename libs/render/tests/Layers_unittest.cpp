@@ -46,7 +46,8 @@ cv::Vec3b pixel(const cv::Mat& img, const cv::Point2d& p)
     const cv::Point q(static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y)));
     if (!cv::Rect(0, 0, img.cols, img.rows).contains(q))
     {
-        ADD_FAILURE() << "pixel " << q << " is outside the " << img.cols << " x " << img.rows << " image";
+        ADD_FAILURE() << "pixel " << q << " is outside the " << img.cols << " x " << img.rows
+                      << " image";
         return {1, 2, 3};
     }
     return img.at<cv::Vec3b>(q);
@@ -149,7 +150,8 @@ TEST(Layers, ThePlanImageDrawsTheStartAtItsHeading)
     const double u = c.markerSize();
     const cv::Point2d centre = c.toPixel(plan.start);
     const render::Palette pal;
-    EXPECT_EQ(pixel(c.image(), centre + cv::Point2d(0, -0.4 * u)), bgr(pal.start)) << "pointing up (+y)";
+    EXPECT_EQ(pixel(c.image(), centre + cv::Point2d(0, -0.4 * u)), bgr(pal.start))
+        << "pointing up (+y)";
     EXPECT_NE(pixel(c.image(), centre + cv::Point2d(0.8 * u, 0)), bgr(pal.start)) << "not along +x";
     EXPECT_TRUE(hasLegend(c, "start"));
     EXPECT_TRUE(hasLegend(c, "goal"));
@@ -165,15 +167,18 @@ TEST(Layers, TheScaleBarIsARoundLengthDrawnToScale)
         const render::MapCanvas c(r, 900, 500);
         const render::ScaleBar bar = c.scaleBar();
         // a round length: 1, 2 or 5 times a power of ten
-        const double mantissa = bar.metres / std::pow(10.0, std::floor(std::log10(bar.metres) + 1e-9));
+        const double mantissa =
+            bar.metres / std::pow(10.0, std::floor(std::log10(bar.metres) + 1e-9));
         EXPECT_TRUE(std::abs(mantissa - 1) < 1e-6 || std::abs(mantissa - 2) < 1e-6 ||
                     std::abs(mantissa - 5) < 1e-6)
             << bar.metres;
-        EXPECT_NEAR(bar.pixels, bar.metres * c.pixelsPerMetre(), 0.5) << "metres / (metres per pixel)";
+        EXPECT_NEAR(bar.pixels, bar.metres * c.pixelsPerMetre(), 0.5)
+            << "metres / (metres per pixel)";
         EXPECT_LE(bar.pixels, c.image().cols / 4);
         EXPECT_GT(bar.pixels, c.image().cols / 10) << "the next round length would not fit";
         // the label says the same length
-        const double labelled = std::stod(bar.label) * (bar.label.find(" cm") != std::string::npos ? 0.01 : 1);
+        const double labelled =
+            std::stod(bar.label) * (bar.label.find(" cm") != std::string::npos ? 0.01 : 1);
         EXPECT_NEAR(labelled, bar.metres, 1e-9) << bar.label;
 
         // and the bar drawn in the panel is that many pixels long
@@ -185,7 +190,8 @@ TEST(Layers, TheScaleBarIsARoundLengthDrawnToScale)
             ++run;
         }
         EXPECT_EQ(run, bar.pixels) << side << " m map, " << bar.label;
-        EXPECT_NE(img.at<cv::Vec3b>(bar.at.y, bar.at.x - 1), bgr(pal.text)) << "the bar starts there";
+        EXPECT_NE(img.at<cv::Vec3b>(bar.at.y, bar.at.x - 1), bgr(pal.text))
+            << "the bar starts there";
     }
 }
 
@@ -206,8 +212,8 @@ TEST(Layers, ForbiddenZonesHaveTheirOwnColourAndWallsStayWalls)
     map::MapObject area = map::rectangleObject("Stairs", map::ObjectCode::Fixed, 1, 1, 1.5, 1.5);
     area.forbidden = true;
     w.objects.push_back(area);
-    w.segments.push_back({{4, 1}, {4, 3}, true});        // a forbidden line
-    w.segments.push_back({{5, 1}, {5, 3}, false});       // a wall
+    w.segments.push_back({{4, 1}, {4, 3}, true});           // a forbidden line
+    w.segments.push_back({{5, 1}, {5, 3}, false});          // a wall
     w.segments.push_back({{1.75, 0.5}, {1.75, 3}, false});  // a wall across the forbidden area
     const map::Raster r = raster(w);
     ASSERT_EQ(r.at(static_cast<unsigned>((1.3 - r.grid.getXMin()) / r.resolution()),
@@ -216,20 +222,24 @@ TEST(Layers, ForbiddenZonesHaveTheirOwnColourAndWallsStayWalls)
         << "still an obstacle for the planner";
     const render::Palette pal;
     const render::MapCanvas c = render::renderMap(r, w);
-    const cv::Vec3b fill = bgr(pal.free * (1 - pal.forbidden_alpha) + pal.forbidden * pal.forbidden_alpha);
+    const cv::Vec3b fill =
+        bgr(pal.free * (1 - pal.forbidden_alpha) + pal.forbidden * pal.forbidden_alpha);
     const cv::Vec3b inArea = pixel(c.image(), c.toPixel({1.3, 1.3}));
     EXPECT_TRUE(near(inArea, fill)) << inArea;
     EXPECT_NE(inArea, bgr(pal.obstacle));
     // the forbidden line: dashes of the forbidden colour, and no wall colour in its gaps
     const double u = c.markerSize() / c.pixelsPerMetre();
-    EXPECT_EQ(pixel(c.image(), c.toPixel({4, 1 + 0.5 * u})), bgr(pal.forbidden)) << "in the first dash";
-    EXPECT_NE(pixel(c.image(), c.toPixel({4, 1 + 1.6 * u})), bgr(pal.obstacle)) << "in the first gap";
+    EXPECT_EQ(pixel(c.image(), c.toPixel({4, 1 + 0.5 * u})), bgr(pal.forbidden))
+        << "in the first dash";
+    EXPECT_NE(pixel(c.image(), c.toPixel({4, 1 + 1.6 * u})), bgr(pal.obstacle))
+        << "in the first gap";
     // walls keep the wall colour, also where one crosses the forbidden area
     EXPECT_EQ(pixel(c.image(), c.toPixel({5, 2})), bgr(pal.obstacle));
     int wallInArea = 0;
     for (int dx = -1; dx <= 1; ++dx)
     {
-        wallInArea += pixel(c.image(), c.toPixel({1.75, 1.5}) + cv::Point2d(dx, 0)) == bgr(pal.obstacle);
+        wallInArea +=
+            pixel(c.image(), c.toPixel({1.75, 1.5}) + cv::Point2d(dx, 0)) == bgr(pal.obstacle);
     }
     EXPECT_GT(wallInArea, 0) << "the wall across the area is drawn over its tint";
     EXPECT_TRUE(hasLegend(c, "forbidden area"));
@@ -250,8 +260,9 @@ TEST(Layers, GoalsAreNumberedOrNamed)
     {
         const double rad = 0.5 * c.markerSize();
         const cv::Point2d ctr = c.toPixel(p);
-        return cv::Mat(c.image(), cv::Rect(static_cast<int>(ctr.x - rad), static_cast<int>(ctr.y - rad),
-                                           static_cast<int>(2 * rad), static_cast<int>(2 * rad)))
+        return cv::Mat(c.image(),
+                       cv::Rect(static_cast<int>(ctr.x - rad), static_cast<int>(ctr.y - rad),
+                                static_cast<int>(2 * rad), static_cast<int>(2 * rad)))
             .clone();
     };
     render::MapCanvas blank(r);
@@ -266,16 +277,18 @@ TEST(Layers, GoalsAreNumberedOrNamed)
     named.drawGoal({2, 2}, "", "Lab bench");
     const double u = named.markerSize();
     const cv::Point2d ctr = named.toPixel({2, 2});
-    const cv::Mat label(named.image(), cv::Rect(static_cast<int>(ctr.x + 1.2 * u), static_cast<int>(ctr.y - u),
-                                                static_cast<int>(4 * u), static_cast<int>(2 * u)));
+    const cv::Mat label(named.image(),
+                        cv::Rect(static_cast<int>(ctr.x + 1.2 * u), static_cast<int>(ctr.y - u),
+                                 static_cast<int>(4 * u), static_cast<int>(2 * u)));
     EXPECT_GT(darkPixels(label.clone()), 10) << "the name is written beside it";
 
     // a name at the right border moves to the disc's left and stays in the picture
     render::MapCanvas edge(r);
     edge.drawGoal({4.05, 2}, "", "Lab bench");
     const cv::Point2d e = edge.toPixel({4.05, 2});
-    const cv::Mat left(edge.image(), cv::Rect(static_cast<int>(e.x - 5 * u), static_cast<int>(e.y - u),
-                                              static_cast<int>(4 * u), static_cast<int>(2 * u)));
+    const cv::Mat left(edge.image(),
+                       cv::Rect(static_cast<int>(e.x - 5 * u), static_cast<int>(e.y - u),
+                                static_cast<int>(4 * u), static_cast<int>(2 * u)));
     EXPECT_GT(darkPixels(left.clone()), 10);
 }
 
@@ -291,7 +304,8 @@ TEST(Layers, MarkersGrowWithTheImage)
     large.drawStart(start);
     const render::Palette pal;
     const double ratio = large.markerSize() / small.markerSize();
-    const double areas = static_cast<double>(count(large.image(), pal.start)) / count(small.image(), pal.start);
+    const double areas =
+        static_cast<double>(count(large.image(), pal.start)) / count(small.image(), pal.start);
     EXPECT_GT(areas, ratio) << "the arrow's area grows with the square of its size";
     EXPECT_GT(large.lineThickness(), small.lineThickness());
 }
@@ -302,7 +316,8 @@ TEST(Layers, FootprintContactsAndTheCaptionAreDrawn)
     const map::Raster r = raster(w);
     render::MapCanvas c(r);
     const render::Palette pal;
-    const std::vector<TPoint2D> body{{0.175, 0.19}, {-0.265, 0.19}, {-0.265, -0.19}, {0.175, -0.19}};
+    const std::vector<TPoint2D> body{
+        {0.175, 0.19}, {-0.265, 0.19}, {-0.265, -0.19}, {0.175, -0.19}};
     c.drawFootprint({1, 1, M_PI / 2}, body);
     // turned by 90 deg the 0.44 m body is long in y: its rear corner is at (1.19, 0.735)
     EXPECT_NE(pixel(c.image(), c.toPixel({1.15, 0.78})), bgr(pal.free)) << "inside the body";

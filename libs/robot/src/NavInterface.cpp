@@ -10,14 +10,17 @@
 namespace marco::robot
 {
 NavInterface::NavInterface(Robot& robot, int arc_points, double arc_width, double memory)
-    : m_robot(robot), m_arcPoints(std::max(1, arc_points)), m_arcWidth(std::clamp(arc_width, 0.0, 1.0)),
+    : m_robot(robot),
+      m_arcPoints(std::max(1, arc_points)),
+      m_arcWidth(std::clamp(arc_width, 0.0, 1.0)),
       m_memory(std::max(0.0, memory))
 {
 }
 
-bool NavInterface::getCurrentPoseAndSpeeds(mrpt::math::TPose2D& pose, mrpt::math::TTwist2D& velocity_global,
-                                           mrpt::system::TTimeStamp& timestamp, mrpt::math::TPose2D& odometry,
-                                           std::string& frame_id)
+bool NavInterface::getCurrentPoseAndSpeeds(mrpt::math::TPose2D& pose,
+                                           mrpt::math::TTwist2D& velocity_global,
+                                           mrpt::system::TTimeStamp& timestamp,
+                                           mrpt::math::TPose2D& odometry, std::string& frame_id)
 {
     const RobotState s = m_robot.state();
     if (s.connection != ConnectionState::Connected)
@@ -50,7 +53,10 @@ bool NavInterface::stop(bool is_emergency_stop)
     return true;
 }
 
-mrpt::kinematics::CVehicleVelCmd::Ptr NavInterface::getEmergencyStopCmd() { return getStopCmd(); }
+mrpt::kinematics::CVehicleVelCmd::Ptr NavInterface::getEmergencyStopCmd()
+{
+    return getStopCmd();
+}
 
 mrpt::kinematics::CVehicleVelCmd::Ptr NavInterface::getStopCmd()
 {
@@ -59,7 +65,8 @@ mrpt::kinematics::CVehicleVelCmd::Ptr NavInterface::getStopCmd()
     return cmd;
 }
 
-bool NavInterface::senseObstacles(mrpt::maps::CSimplePointsMap& obstacles, mrpt::system::TTimeStamp& timestamp)
+bool NavInterface::senseObstacles(mrpt::maps::CSimplePointsMap& obstacles,
+                                  mrpt::system::TTimeStamp& timestamp)
 {
     const RobotState s = m_robot.state();
     const double c = std::cos(s.odometry.phi), sn = std::sin(s.odometry.phi);
@@ -74,29 +81,40 @@ bool NavInterface::senseObstacles(mrpt::maps::CSimplePointsMap& obstacles, mrpt:
             fresh.sonars.push_back(s.sonars[i]);
         }
     }
-    for (const auto& p : sonarEchoPoints(fresh, m_arcWidth * m_robot.info().sonar_cone, m_arcPoints))
+    for (const auto& p :
+         sonarEchoPoints(fresh, m_arcWidth * m_robot.info().sonar_cone, m_arcPoints))
     {
-        m_echoes.push_back({s.time, {s.odometry.x + c * p.x - sn * p.y, s.odometry.y + sn * p.x + c * p.y}});
+        m_echoes.push_back(
+            {s.time, {s.odometry.x + c * p.x - sn * p.y, s.odometry.y + sn * p.x + c * p.y}});
     }
     m_echoes.erase(std::remove_if(m_echoes.begin(), m_echoes.end(),
-                                  [&](const Echo& e) { return e.time < s.time - m_memory || !s.sonars_enabled; }),
+                                  [&](const Echo& e)
+                                  { return e.time < s.time - m_memory || !s.sonars_enabled; }),
                    m_echoes.end());
     // and out of it, in the robot's frame now
     obstacles.clear();
     for (const auto& e : m_echoes)
     {
         const double dx = e.point.x - s.odometry.x, dy = e.point.y - s.odometry.y;
-        obstacles.insertPoint(static_cast<float>(c * dx + sn * dy), static_cast<float>(-sn * dx + c * dy));
+        obstacles.insertPoint(static_cast<float>(c * dx + sn * dy),
+                              static_cast<float>(-sn * dx + c * dy));
     }
     timestamp = mrpt::Clock::fromDouble(s.time);
     return true;
 }
 
-double NavInterface::getNavigationTime() { return m_robot.state().time - m_timerStart; }
+double NavInterface::getNavigationTime()
+{
+    return m_robot.state().time - m_timerStart;
+}
 
-void NavInterface::resetNavigationTimer() { m_timerStart = m_robot.state().time; }
+void NavInterface::resetNavigationTimer()
+{
+    m_timerStart = m_robot.state().time;
+}
 
-std::vector<mrpt::math::TPoint2D> sonarEchoPoints(const RobotState& state, double cone, int arc_points)
+std::vector<mrpt::math::TPoint2D> sonarEchoPoints(const RobotState& state, double cone,
+                                                  int arc_points)
 {
     std::vector<mrpt::math::TPoint2D> points;
     const int n = std::max(1, arc_points);
@@ -109,7 +127,8 @@ std::vector<mrpt::math::TPoint2D> sonarEchoPoints(const RobotState& state, doubl
         const auto& p = r.sensor_pose;
         for (int k = 0; k < n; ++k)
         {
-            const double a = p.phi + (n == 1 ? 0.0 : cone * (static_cast<double>(k) / (n - 1) - 0.5));
+            const double a =
+                p.phi + (n == 1 ? 0.0 : cone * (static_cast<double>(k) / (n - 1) - 0.5));
             points.emplace_back(p.x + r.range * std::cos(a), p.y + r.range * std::sin(a));
         }
     }

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
+#include <marco/core/TextParse.h>
 #include <marco/robot/Pioneer2DX.h>
 #include <marco/robot/Robot.h>
-#include <marco/core/TextParse.h>
 #include <mrpt/core/bits_math.h>
 
 #include <cmath>
@@ -70,7 +70,8 @@ std::string refusal(const std::string& command, const mrpt::math::TPose2D& pose)
     if (why.empty() && (std::abs(pose.x) > kMaxCoordinate || std::abs(pose.y) > kMaxCoordinate))
     {
         why = command + "(" + core::formatNumber(pose.x, 3) + ", " + core::formatNumber(pose.y, 3) +
-              ", ...): beyond " + core::formatNumber(kMaxCoordinate / 1000, 0) + " km of the origin";
+              ", ...): beyond " + core::formatNumber(kMaxCoordinate / 1000, 0) +
+              " km of the origin";
     }
     return why;
 }
@@ -81,10 +82,10 @@ std::vector<mrpt::math::TPose2D> sonarPoses()
 {
     // the published Pioneer 2-DX ring: x, y in mm, heading in degrees
     constexpr double ring[kSonarCount][3] = {
-        {69, 136, 90},     {114, 119, 50},   {148, 78, 30},    {166, 27, 10},
-        {166, -27, -10},   {148, -78, -30},  {114, -119, -50}, {69, -136, -90},
+        {69, 136, 90},     {114, 119, 50},     {148, 78, 30},     {166, 27, 10},
+        {166, -27, -10},   {148, -78, -30},    {114, -119, -50},  {69, -136, -90},
         {-157, -136, -90}, {-203, -119, -130}, {-237, -78, -150}, {-255, -27, -170},
-        {-255, 27, 170},   {-237, 78, 150},  {-203, 119, 130}, {-157, 136, 90}};
+        {-255, 27, 170},   {-237, 78, 150},    {-203, 119, 130},  {-157, 136, 90}};
     std::vector<mrpt::math::TPose2D> poses;
     for (const auto& s : ring)
     {

@@ -9,7 +9,6 @@
 
 using namespace marco::robot;
 
-
 TEST(Pioneer2DX, SonarRingMatchesThePublishedGeometry)
 {
     const auto poses = pioneer2dx::sonarPoses();
@@ -107,6 +106,8 @@ TEST(NavInterface, EchoesSpreadOverTheirCone)
     {
         EXPECT_NEAR(std::hypot(p.x - 0.166, p.y - 0.027), 2.0, 1e-12) << "on the arc at the range";
     }
-    EXPECT_NEAR(std::atan2(points.front().y - 0.027, points.front().x - 0.166), mrpt::DEG2RAD(-10.0), 1e-12);
-    EXPECT_NEAR(std::atan2(points.back().y - 0.027, points.back().x - 0.166), mrpt::DEG2RAD(10.0), 1e-12);
+    EXPECT_NEAR(std::atan2(points.front().y - 0.027, points.front().x - 0.166),
+                mrpt::DEG2RAD(-10.0), 1e-12);
+    EXPECT_NEAR(std::atan2(points.back().y - 0.027, points.back().x - 0.166), mrpt::DEG2RAD(10.0),
+                1e-12);
 }

@@ -35,7 +35,10 @@ MotionControl::MotionControl(const robot::MotionLimits& limits, double axle_leng
 {
 }
 
-void MotionControl::setLimits(const robot::MotionLimits& limits) { m_limits = limits; }
+void MotionControl::setLimits(const robot::MotionLimits& limits)
+{
+    m_limits = limits;
+}
 
 void MotionControl::setVelocity(double v)
 {
@@ -86,7 +89,8 @@ void MotionControl::emergencyStop()
     m_emergency = true;
 }
 
-MotionControl::Speeds MotionControl::step(const mrpt::math::TPose2D& odometry, const Speeds& current, double dt)
+MotionControl::Speeds MotionControl::step(const mrpt::math::TPose2D& odometry,
+                                          const Speeds& current, double dt)
 {
     if (m_emergency)
     {
@@ -136,7 +140,8 @@ MotionControl::Speeds MotionControl::step(const mrpt::math::TPose2D& odometry, c
         }
         else
         {
-            wTarget = approach(m_turnLeft, L.rotational_deceleration, L.max_rotational_velocity, dt);
+            wTarget =
+                approach(m_turnLeft, L.rotational_deceleration, L.max_rotational_velocity, dt);
         }
     }
     return {ramp(current.v, vTarget, L.acceleration, L.deceleration, dt),

@@ -40,7 +40,8 @@ void SimulatedPanTilt::update(double dt)
             const double left = j.target - j.position;
             const double stepMax = j.speed * dt;
             j.velocity = std::abs(left) <= stepMax ? 0 : std::copysign(j.speed, left);
-            j.position = std::abs(left) <= stepMax ? j.target : j.position + std::copysign(stepMax, left);
+            j.position =
+                std::abs(left) <= stepMax ? j.target : j.position + std::copysign(stepMax, left);
             j.toTarget = j.position != j.target;
             continue;
         }

@@ -25,16 +25,22 @@ constexpr float kObstacleBelow = 0.5f;  //!< a cell whose free probability is lo
  *  of the range it is given, and a sonar that hears nothing reads 0: ask for the range / 0.8
  *  and take 0 or anything beyond the range as no echo (measured: 5 m gave 4 m). */
 constexpr double kRayReach = 0.8;
-constexpr double kNoiseChunk = 0.01;  //!< m of travel per draw of the odometry's error rates
+constexpr double kNoiseChunk = 0.01;     //!< m of travel per draw of the odometry's error rates
 constexpr double kConeRayStepDeg = 1.0;  //!< rays across a sonar's cone at most this far apart
 
-std::string mm(double m) { return core::formatNumber(m * 1000.0, 0); }
+std::string mm(double m)
+{
+    return core::formatNumber(m * 1000.0, 0);
+}
 }  // namespace
 
 Simulator::Simulator(map::World world, const SimParams& params, std::optional<TPose2D> start)
-    : m_world(std::move(world)), m_params(params),
+    : m_world(std::move(world)),
+      m_params(params),
       m_vehicle(std::make_unique<mrpt::kinematics::CVehicleSimul_DiffDriven>()),
-      m_control(params.limits(), dx::kAxleLength), m_rng(params.seed), m_sonarPoses(dx::sonarPoses())
+      m_control(params.limits(), dx::kAxleLength),
+      m_rng(params.seed),
+      m_sonarPoses(dx::sonarPoses())
 {
     m_params.validate();
     setLimits(m_params.limits());
@@ -43,7 +49,8 @@ Simulator::Simulator(map::World world, const SimParams& params, std::optional<TP
     const TPose2D s = start ? *start : m_world.start.value_or(TPose2D{});
     if (bodyCollides(s))
     {
-        throw std::invalid_argument("the start pose (" + mm(s.x) + ", " + mm(s.y) + ") mm puts the robot inside an "
+        throw std::invalid_argument("the start pose (" + mm(s.x) + ", " + mm(s.y) +
+                                    ") mm puts the robot inside an "
                                     "obstacle or off the map");
     }
     m_vehicle->setCurrentGTPose(s);
@@ -53,8 +60,9 @@ Simulator::Simulator(map::World world, const SimParams& params, std::optional<TP
     m_odometry = s;
     for (int id = 0; id < dx::kSonarCount; ++id)
     {
-        m_sonars.push_back({id, m_sonarPoses[static_cast<std::size_t>(id)], m_params.sonar_max_range_mm / 1000.0,
-                            false, -1.0});  // (time -1: not fired yet)
+        m_sonars.push_back({id, m_sonarPoses[static_cast<std::size_t>(id)],
+                            m_params.sonar_max_range_mm / 1000.0, false,
+                            -1.0});  // (time -1: not fired yet)
     }
     m_motors = m_params.motors_enabled;
     m_sonarsOn = m_params.sonars_enabled;
@@ -79,7 +87,8 @@ void Simulator::rasterizeWorld()
             m_obstacle[static_cast<std::size_t>(j) * g.getSizeX() + i] = obstacle ? 1 : 0;
             // (the grid's edge counts as an obstacle for the distances: beyond it is one too)
             const bool edge = i == 0 || j == 0 || i + 1 == g.getSizeX() || j + 1 == g.getSizeY();
-            free.at<std::uint8_t>(static_cast<int>(j), static_cast<int>(i)) = obstacle || edge ? 0 : 1;
+            free.at<std::uint8_t>(static_cast<int>(j), static_cast<int>(i)) =
+                obstacle || edge ? 0 : 1;
         }
     }
     // distance of every cell to the nearest obstacle: far from everything, no contact test
@@ -162,21 +171,29 @@ void Simulator::setWheelVelocities(double left_mps, double right_mps)
         m_control.setWheelVelocities(left_mps, right_mps);
     }
 }
-void Simulator::stop() { m_control.stop(); }
-void Simulator::emergencyStop() { m_control.emergencyStop(); }
+void Simulator::stop()
+{
+    m_control.stop();
+}
+void Simulator::emergencyStop()
+{
+    m_control.emergencyStop();
+}
 
 void Simulator::setLimits(const robot::MotionLimits& limits)
 {
-    if (!accepted(robot::refusal("setLimits", {limits.max_velocity, limits.max_rotational_velocity,
-                                               limits.acceleration, limits.deceleration,
-                                               limits.rotational_acceleration, limits.rotational_deceleration})))
+    if (!accepted(robot::refusal(
+            "setLimits",
+            {limits.max_velocity, limits.max_rotational_velocity, limits.acceleration,
+             limits.deceleration, limits.rotational_acceleration, limits.rotational_deceleration})))
     {
         return;
     }
     // what the motors can do: speeds up to the top ones, accelerations that do stop the robot
     robot::MotionLimits l = limits;
     l.max_velocity = std::clamp(l.max_velocity, 0.0, dx::kTopVelocity);
-    l.max_rotational_velocity = std::clamp(l.max_rotational_velocity, 0.0, dx::kTopRotationalVelocity);
+    l.max_rotational_velocity =
+        std::clamp(l.max_rotational_velocity, 0.0, dx::kTopRotationalVelocity);
     l.acceleration = std::clamp(l.acceleration, 0.01, 10.0);
     l.deceleration = std::clamp(l.deceleration, 0.01, 10.0);
     l.rotational_acceleration = std::clamp(l.rotational_acceleration, 0.01, 50.0);
@@ -232,7 +249,10 @@ bool Simulator::placeAt(const TPose2D& pose)
     return true;
 }
 
-const TPose2D& Simulator::groundTruth() const { return m_vehicle->getCurrentGTPose(); }
+const TPose2D& Simulator::groundTruth() const
+{
+    return m_vehicle->getCurrentGTPose();
+}
 
 void Simulator::setGroundTruth(const TPose2D& pose)
 {
@@ -263,10 +283,13 @@ std::vector<TPoint2D> Simulator::contacts(const TPose2D& pose, bool first_only) 
     {
         // nothing within the body's circumscribed circle (and a cell's diagonal): no contact
         const int ci = g.x2idx(pose.x), cj = g.y2idx(pose.y);
-        if (ci >= 0 && cj >= 0 && ci < static_cast<int>(g.getSizeX()) && cj < static_cast<int>(g.getSizeY()))
+        if (ci >= 0 && cj >= 0 && ci < static_cast<int>(g.getSizeX()) &&
+            cj < static_cast<int>(g.getSizeY()))
         {
-            const double reach = std::hypot(std::max(dx::kBodyFront, -dx::kBodyRear), 0.5 * dx::kWidth) + 2 * res;
-            if (m_clearance[static_cast<std::size_t>(cj) * g.getSizeX() + static_cast<std::size_t>(ci)] > reach)
+            const double reach =
+                std::hypot(std::max(dx::kBodyFront, -dx::kBodyRear), 0.5 * dx::kWidth) + 2 * res;
+            if (m_clearance[static_cast<std::size_t>(cj) * g.getSizeX() +
+                            static_cast<std::size_t>(ci)] > reach)
             {
                 return {};
             }
@@ -300,16 +323,18 @@ std::vector<TPoint2D> Simulator::contacts(const TPose2D& pose, bool first_only) 
     {
         for (int i = i0; i <= i1; ++i)
         {
-            const double cx = g.getXMin() + (i + 0.5) * res - pose.x, cy = g.getYMin() + (j + 0.5) * res - pose.y;
+            const double cx = g.getXMin() + (i + 0.5) * res - pose.x,
+                         cy = g.getYMin() + (j + 0.5) * res - pose.y;
             const double lx = c * cx + s * cy, ly = -s * cx + c * cy;
             if (lx < x0 || lx > x1 || ly < y0 || ly > y1)
             {
                 continue;
             }
             // beyond the grid is an obstacle too
-            const bool obstacle = i < 0 || j < 0 || i >= nx || j >= ny ||
-                                  m_obstacle[static_cast<std::size_t>(j) * static_cast<std::size_t>(nx) +
-                                             static_cast<std::size_t>(i)] != 0;
+            const bool obstacle =
+                i < 0 || j < 0 || i >= nx || j >= ny ||
+                m_obstacle[static_cast<std::size_t>(j) * static_cast<std::size_t>(nx) +
+                           static_cast<std::size_t>(i)] != 0;
             if (obstacle)
             {
                 out.emplace_back(lx, ly);
@@ -323,7 +348,10 @@ std::vector<TPoint2D> Simulator::contacts(const TPose2D& pose, bool first_only) 
     return out;
 }
 
-bool Simulator::bodyCollides(const TPose2D& pose) const { return !contacts(pose, true).empty(); }
+bool Simulator::bodyCollides(const TPose2D& pose) const
+{
+    return !contacts(pose, true).empty();
+}
 
 void Simulator::event(robot::RobotEventKind kind, std::string message)
 {
@@ -334,15 +362,18 @@ void Simulator::fireSonar(int id)
 {
     const TPose2D gt = groundTruth();
     const TPose2D& sp = m_sonarPoses[static_cast<std::size_t>(id)];
-    const double minRange = m_params.sonar_min_range_mm / 1000.0, maxRange = m_params.sonar_max_range_mm / 1000.0;
+    const double minRange = m_params.sonar_min_range_mm / 1000.0,
+                 maxRange = m_params.sonar_max_range_mm / 1000.0;
 
     // the cone: a fan of MRPT's grid rays at most 1 degree apart, the nearest hit answering.
     // (MRPT's own sonarSimulator keeps a reading only when the cone's first ray hits, so a
     // post straight ahead in an open room read "no echo".)
     const double c = std::cos(gt.phi), s = std::sin(gt.phi);
-    const double sx = gt.x + c * sp.x - s * sp.y, sy = gt.y + s * sp.x + c * sp.y, heading = gt.phi + sp.phi;
+    const double sx = gt.x + c * sp.x - s * sp.y, sy = gt.y + s * sp.x + c * sp.y,
+                 heading = gt.phi + sp.phi;
     const double half = 0.5 * mrpt::DEG2RAD(m_params.sonar_cone_deg);
-    const int rays = std::max(3, static_cast<int>(std::ceil(m_params.sonar_cone_deg / kConeRayStepDeg)) + 1);
+    const int rays =
+        std::max(3, static_cast<int>(std::ceil(m_params.sonar_cone_deg / kConeRayStepDeg)) + 1);
     m_fanHits.resize(static_cast<std::size_t>(rays));
     m_fanRanges.assign(static_cast<std::size_t>(rays), -1.0);
     int best = -1;
@@ -352,11 +383,13 @@ void Simulator::fireSonar(int id)
         const double angle = angleOf(k);
         float r = 0;
         bool valid = false;
-        m_raster.grid.simulateScanRay(sx, sy, angle, r, valid, maxRange / kRayReach, kObstacleBelow, 0, 0);
+        m_raster.grid.simulateScanRay(sx, sy, angle, r, valid, maxRange / kRayReach, kObstacleBelow,
+                                      0, 0);
         if (valid && r < maxRange)
         {
             m_fanRanges[static_cast<std::size_t>(k)] = r;
-            m_fanHits[static_cast<std::size_t>(k)] = {sx + r * std::cos(angle), sy + r * std::sin(angle)};
+            m_fanHits[static_cast<std::size_t>(k)] = {sx + r * std::cos(angle),
+                                                      sy + r * std::sin(angle)};
             if (best < 0 || r < m_fanRanges[static_cast<std::size_t>(best)])
             {
                 best = k;
@@ -373,11 +406,14 @@ void Simulator::fireSonar(int id)
         // the surface that answered, from the hits beside it: met at a grazing angle, the
         // sound glances off and never comes back
         const int a = std::max(0, best - 1), b = std::min(rays - 1, best + 1);
-        const double ra = m_fanRanges[static_cast<std::size_t>(a)], rb = m_fanRanges[static_cast<std::size_t>(b)];
+        const double ra = m_fanRanges[static_cast<std::size_t>(a)],
+                     rb = m_fanRanges[static_cast<std::size_t>(b)];
         const double rk = m_fanRanges[static_cast<std::size_t>(best)];
-        if (ra > 0 && rb > 0 && std::abs(ra - rk) < 0.25 * rk + 0.05 && std::abs(rb - rk) < 0.25 * rk + 0.05)
+        if (ra > 0 && rb > 0 && std::abs(ra - rk) < 0.25 * rk + 0.05 &&
+            std::abs(rb - rk) < 0.25 * rk + 0.05)
         {
-            const TPoint2D d = m_fanHits[static_cast<std::size_t>(b)] - m_fanHits[static_cast<std::size_t>(a)];
+            const TPoint2D d =
+                m_fanHits[static_cast<std::size_t>(b)] - m_fanHits[static_cast<std::size_t>(a)];
             const double len = d.norm();
             const double angle = angleOf(best);
             if (len > 1e-9)
@@ -397,7 +433,8 @@ void Simulator::fireSonar(int id)
     }
     if (echo)
     {
-        range += normal(m_rng) * (m_params.sonar_noise_mm / 1000.0 + m_params.sonar_noise_percent / 100.0 * range);
+        range += normal(m_rng) *
+                 (m_params.sonar_noise_mm / 1000.0 + m_params.sonar_noise_percent / 100.0 * range);
         range = std::max(range, minRange);
         echo = range < maxRange;
     }
@@ -407,7 +444,8 @@ void Simulator::fireSonar(int id)
 void Simulator::stepOnce(double h)
 {
     const TPose2D before = groundTruth();
-    const MotionControl::Speeds command = m_motors ? m_control.step(m_odometry, m_speeds, h) : MotionControl::Speeds{};
+    const MotionControl::Speeds command =
+        m_motors ? m_control.step(m_odometry, m_speeds, h) : MotionControl::Speeds{};
     m_vehicle->movementCommand(command.v, command.w);
     // MRPT 2.5.8's vehicle integrates in 0.5 ms sub-steps against its own clock, which drifts
     // ahead (100 calls of 10 ms integrated 1.0445 s): ask each time for what its clock still
@@ -415,9 +453,11 @@ void Simulator::stepOnce(double h)
     m_vehicleClock += h;
     m_vehicle->simulateOneTimeStep(std::max(0.0, m_vehicleClock - m_vehicle->getTime()));
     TPose2D after = groundTruth();
-    const auto between = [&](double t) {
-        return TPose2D(before.x + t * (after.x - before.x), before.y + t * (after.y - before.y),
-                       mrpt::math::wrapToPi(before.phi + t * mrpt::math::wrapToPi(after.phi - before.phi)));
+    const auto between = [&](double t)
+    {
+        return TPose2D(
+            before.x + t * (after.x - before.x), before.y + t * (after.y - before.y),
+            mrpt::math::wrapToPi(before.phi + t * mrpt::math::wrapToPi(after.phi - before.phi)));
     };
     // contact is looked for along the step, at poses where no point of the body has moved
     // more than half a cell (a corner must not jump past a thin post); when the robot already
@@ -429,8 +469,10 @@ void Simulator::stepOnce(double h)
                           std::abs(mrpt::math::wrapToPi(after.phi - before.phi)) * reach;
     const int checks = std::max(1, static_cast<int>(std::ceil(travel / (0.5 * res))));
     const std::size_t overlapBefore = bodyCollides(before) ? contacts(before, false).size() : 0;
-    const auto blocked = [&](double t) {
-        return overlapBefore == 0 ? bodyCollides(between(t)) : contacts(between(t), false).size() > overlapBefore;
+    const auto blocked = [&](double t)
+    {
+        return overlapBefore == 0 ? bodyCollides(between(t))
+                                  : contacts(between(t), false).size() > overlapBefore;
     };
     double free = 0, stop = 1;  // the last pose that fits, and the first that does not
     bool hit = false;
@@ -462,17 +504,20 @@ void Simulator::stepOnce(double h)
         m_bumpers = {};
         for (const auto& p : touch)
         {
-            const int segment = std::clamp(
-                static_cast<int>(std::floor((0.5 * dx::kWidth - p.y) / dx::kWidth * dx::kBumperSegments)), 0,
-                dx::kBumperSegments - 1);
-            (p.x >= 0 ? m_bumpers.front : m_bumpers.rear) |= static_cast<std::uint8_t>(1u << segment);
+            const int segment =
+                std::clamp(static_cast<int>(std::floor((0.5 * dx::kWidth - p.y) / dx::kWidth *
+                                                       dx::kBumperSegments)),
+                           0, dx::kBumperSegments - 1);
+            (p.x >= 0 ? m_bumpers.front : m_bumpers.rear) |=
+                static_cast<std::uint8_t>(1u << segment);
         }
         ++m_contactSteps;
         if (!wasTouching)
         {
             ++m_collisions;
             event(robot::RobotEventKind::Bumped, std::string(m_bumpers.front ? "front" : "rear") +
-                                                     " bumper at (" + mm(before.x) + ", " + mm(before.y) + ") mm");
+                                                     " bumper at (" + mm(before.x) + ", " +
+                                                     mm(before.y) + ") mm");
         }
         const bool stalled = command.v != 0 || command.w != 0;
         if (stalled && !m_stalled)
@@ -505,8 +550,10 @@ void Simulator::stepOnce(double h)
         {
             std::normal_distribution<double> normal(0.0, 1.0);
             const double perChunk = 1.0 / std::sqrt(kNoiseChunk);
-            m_distanceErrorRate = normal(m_rng) * m_params.odometry_distance_noise_mm / 1000.0 * perChunk;
-            m_headingErrorRate = normal(m_rng) * mrpt::DEG2RAD(m_params.odometry_heading_noise_deg) * perChunk;
+            m_distanceErrorRate =
+                normal(m_rng) * m_params.odometry_distance_noise_mm / 1000.0 * perChunk;
+            m_headingErrorRate =
+                normal(m_rng) * mrpt::DEG2RAD(m_params.odometry_heading_noise_deg) * perChunk;
             m_noiseChunkLeft = kNoiseChunk;
         }
         const double part = std::min(left, m_noiseChunkLeft);
@@ -537,7 +584,8 @@ void Simulator::stepOnce(double h)
     if (m_battery < m_params.battery_low_v && !m_lowBatteryReported)
     {
         m_lowBatteryReported = true;
-        event(robot::RobotEventKind::LowBattery, "battery at " + core::formatNumber(m_battery, 1) + " V");
+        event(robot::RobotEventKind::LowBattery,
+              "battery at " + core::formatNumber(m_battery, 1) + " V");
     }
 }
 

@@ -23,7 +23,10 @@ map::World room()
     return world;
 }
 
-bool finite(const TPose2D& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.phi); }
+bool finite(const TPose2D& p)
+{
+    return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.phi);
+}
 
 std::vector<std::string> refusals(Simulator& sim)
 {
@@ -93,24 +96,45 @@ TEST(CommandRefusal, PlaceAtPutsTheBodyWhereItFitsAndLeavesTheOdometry)
 TEST(CommandRefusal, RandomCommandsNeverPutNanIntoThePose)
 {
     std::mt19937_64 rng(20261215);
-    const double values[] = {kNan, kInf, -kInf, 1e300, -1e300, 1e9, -1e9, 0.0, 0.3, -0.3, 2.0, 1e-300};
-    const auto pick = [&] {
-        return rng() % 3 == 0 ? std::normal_distribution<double>(0, 1)(rng) : values[rng() % std::size(values)];
+    const double values[] = {kNan, kInf, -kInf, 1e300, -1e300, 1e9,
+                             -1e9, 0.0,  0.3,   -0.3,  2.0,    1e-300};
+    const auto pick = [&]
+    {
+        return rng() % 3 == 0 ? std::normal_distribution<double>(0, 1)(rng)
+                              : values[rng() % std::size(values)];
     };
     Simulator sim(room(), {}, TPose2D(5, 5, 0));
     for (int k = 0; k < 3000; ++k)
     {
         switch (rng() % 9)
         {
-            case 0: sim.setVelocity(pick()); break;
-            case 1: sim.move(pick()); break;
-            case 2: sim.setRotationalVelocity(pick()); break;
-            case 3: sim.setHeading(pick()); break;
-            case 4: sim.setDeltaHeading(pick()); break;
-            case 5: sim.setWheelVelocities(pick(), pick()); break;
-            case 6: sim.setLimits({pick(), pick(), pick(), pick(), pick(), pick()}); break;
-            case 7: sim.resetOdometry(TPose2D(pick(), pick(), pick())); break;
-            default: sim.placeAt(TPose2D(pick(), pick(), pick())); break;
+            case 0:
+                sim.setVelocity(pick());
+                break;
+            case 1:
+                sim.move(pick());
+                break;
+            case 2:
+                sim.setRotationalVelocity(pick());
+                break;
+            case 3:
+                sim.setHeading(pick());
+                break;
+            case 4:
+                sim.setDeltaHeading(pick());
+                break;
+            case 5:
+                sim.setWheelVelocities(pick(), pick());
+                break;
+            case 6:
+                sim.setLimits({pick(), pick(), pick(), pick(), pick(), pick()});
+                break;
+            case 7:
+                sim.resetOdometry(TPose2D(pick(), pick(), pick()));
+                break;
+            default:
+                sim.placeAt(TPose2D(pick(), pick(), pick()));
+                break;
         }
         const auto s = sim.update(0.05);
         ASSERT_TRUE(finite(s.odometry)) << "command " << k;

@@ -32,7 +32,8 @@ Outcome navigate(const std::string& ini, std::uint64_t seed)
     sim::Simulator sim(w, p, mrpt::math::TPose2D(1.0, 2.0, 0));
     robot::NavInterface robot(sim);
     robot.setMinLoggingLevel(mrpt::system::LVL_ERROR);
-    mrpt::nav::CReactiveNavigationSystem nav(robot, /*enableConsoleOutput=*/false, /*enableLogFile=*/false);
+    mrpt::nav::CReactiveNavigationSystem nav(robot, /*enableConsoleOutput=*/false,
+                                             /*enableLogFile=*/false);
     nav.setMinLoggingLevel(mrpt::system::LVL_ERROR);
     mrpt::config::CConfigFile cfg(ini);
     nav.loadConfigFile(cfg);
@@ -57,7 +58,8 @@ Outcome navigate(const std::string& ini, std::uint64_t seed)
         }
     }
     const auto gt = sim.groundTruth();
-    return {nav.getCurrentState() == mrpt::nav::CAbstractNavigator::IDLE && std::hypot(gt.x - 6.5, gt.y - 2.0) < 0.6,
+    return {nav.getCurrentState() == mrpt::nav::CAbstractNavigator::IDLE &&
+                std::hypot(gt.x - 6.5, gt.y - 2.0) < 0.6,
             sim.collisions(), gt};
 }
 }  // namespace
@@ -66,14 +68,16 @@ TEST(ReactiveNav, MrptsNavigatorReachesATargetRoundAnObstacle)
 {
     const std::string ini = "/usr/share/mrpt/config_files/navigation-ptgs/reactive2d_config.ini";
     // mrpt-common is one of the dependencies `make` installs: without it the setup is broken
-    ASSERT_TRUE(std::filesystem::exists(ini)) << ini << " is missing: run scripts/install-deps.sh (mrpt-common)";
+    ASSERT_TRUE(std::filesystem::exists(ini))
+        << ini << " is missing: run scripts/install-deps.sh (mrpt-common)";
     // sonar-only reactive navigation is not perfect: over six seeded runs (measured: five
     // reach it), it must never touch the crate and must nearly always get there
     int reached = 0;
     for (std::uint64_t seed = 1; seed <= 6; ++seed)
     {
         const Outcome o = navigate(ini, seed);
-        EXPECT_EQ(o.collisions, 0u) << "seed " << seed << ", at (" << o.end.x << ", " << o.end.y << ")";
+        EXPECT_EQ(o.collisions, 0u)
+            << "seed " << seed << ", at (" << o.end.x << ", " << o.end.y << ")";
         reached += o.reached;
     }
     EXPECT_GE(reached, 5);

@@ -55,7 +55,8 @@ TEST(Simulator, DrivesOneMetreAndTurnsNinetyDegrees)
     EXPECT_NEAR(gt.y, 3.0, 0.01);
     const auto s = sim.state();
     EXPECT_NEAR(s.odometry.x, 2.0, 0.005) << "the robot's own controller stops on its odometry";
-    EXPECT_LT(std::hypot(s.odometry.x - gt.x, s.odometry.y - gt.y), 0.03) << "within odometry error";
+    EXPECT_LT(std::hypot(s.odometry.x - gt.x, s.odometry.y - gt.y), 0.03)
+        << "within odometry error";
 
     sim.setDeltaHeading(M_PI / 2);
     settle(sim, 20);
@@ -66,7 +67,8 @@ TEST(Simulator, DrivesOneMetreAndTurnsNinetyDegrees)
 
 TEST(Simulator, SameSeedSameRunOtherSeedOtherOdometry)
 {
-    const auto run = [](std::uint64_t seed) {
+    const auto run = [](std::uint64_t seed)
+    {
         SimParams p;
         p.seed = seed;
         Simulator sim(room(10, 10), p, TPose2D(2.0, 5.0, 0));
@@ -98,7 +100,8 @@ TEST(Simulator, OdometryDriftsRealistically)
         sim.move(10.0);
         settle(sim, 60);
         const auto s = sim.state();
-        const double error = std::hypot(s.odometry.x - s.ground_truth->x, s.odometry.y - s.ground_truth->y);
+        const double error =
+            std::hypot(s.odometry.x - s.ground_truth->x, s.odometry.y - s.ground_truth->y);
         worst = std::max(worst, error);
         total += error;
     }
@@ -109,7 +112,8 @@ TEST(Simulator, OdometryDriftsRealistically)
 TEST(Simulator, SonarsReadTheWallsAndFireInRingOrder)
 {
     Simulator sim(room(4, 4), exactSonars(), TPose2D(2.0, 2.0, 0));
-    const auto s = sim.update(0.30);  // one full cycle of both rings: firings at 0.01 s, 0.04 s, ... 0.29 s
+    const auto s =
+        sim.update(0.30);  // one full cycle of both rings: firings at 0.01 s, 0.04 s, ... 0.29 s
     ASSERT_EQ(s.sonars.size(), 16u);
     for (const auto& r : s.sonars)
     {
@@ -118,8 +122,10 @@ TEST(Simulator, SonarsReadTheWallsAndFireInRingOrder)
     }
     for (int i = 0; i + 1 < 8; ++i)
     {
-        EXPECT_LT(s.sonars[static_cast<std::size_t>(i)].time, s.sonars[static_cast<std::size_t>(i + 1)].time);
-        EXPECT_EQ(s.sonars[static_cast<std::size_t>(i)].time, s.sonars[static_cast<std::size_t>(8 + i)].time)
+        EXPECT_LT(s.sonars[static_cast<std::size_t>(i)].time,
+                  s.sonars[static_cast<std::size_t>(i + 1)].time);
+        EXPECT_EQ(s.sonars[static_cast<std::size_t>(i)].time,
+                  s.sonars[static_cast<std::size_t>(8 + i)].time)
             << "both rings fire together";
     }
     // the wall ahead is 2 m from the centre; sonars 3 and 4 sit 0.166 m ahead
@@ -200,13 +206,15 @@ TEST(Simulator, ContactStopsTheRobotSetsBumpersAndStalls)
 TEST(Simulator, MovableObjectsMoveWhileItRuns)
 {
     map::World w = room(6, 4);
-    w.objects.push_back(map::rectangleObject("cardboard", map::ObjectCode::Movable, 3.0, 1.0, 0.1, 2.0));
+    w.objects.push_back(
+        map::rectangleObject("cardboard", map::ObjectCode::Movable, 3.0, 1.0, 0.1, 2.0));
     Simulator sim(w, exactSonars(), TPose2D(1.5, 2.0, 0));
     auto s = sim.update(0.32);
     EXPECT_NEAR(s.sonars[3].range, 3.0 - 1.5 - 0.166, 0.08) << "the cardboard ahead";
     EXPECT_FALSE(sim.moveObject("room", {}));
     EXPECT_FALSE(sim.moveObject("no such thing", {}));
-    ASSERT_TRUE(sim.moveObject("cardboard", TPose2D(5.8, 3.5, 0)));  // out of the way, by the far wall
+    ASSERT_TRUE(
+        sim.moveObject("cardboard", TPose2D(5.8, 3.5, 0)));  // out of the way, by the far wall
     s = sim.update(0.32);
     EXPECT_NEAR(s.sonars[3].range, 6.0 - 1.5 - 0.166, 0.1) << "now the far wall";
 }
@@ -232,7 +240,8 @@ TEST(Simulator, CannotSpinThroughAThinPost)
     // a 1 cm post just inside the sweep of the body's rear corner: spinning at the top turn
     // rate with long steps, the corner must stop at it, not jump past
     map::World w = room(4, 4);
-    w.objects.push_back(map::rectangleObject("post", map::ObjectCode::Fixed, 2.0 - 0.30, 2.0 + 0.05, 0.01, 0.01));
+    w.objects.push_back(
+        map::rectangleObject("post", map::ObjectCode::Fixed, 2.0 - 0.30, 2.0 + 0.05, 0.01, 0.01));
     SimParams p;
     p.step_ms = 100;
     p.sonars_enabled = false;
@@ -276,7 +285,8 @@ TEST(Simulator, HeadingAcrossTheBackIsReached)
     Simulator sim(room(6, 6), {}, TPose2D(3.0, 3.0, mrpt::DEG2RAD(-100.0)));
     sim.setHeading(mrpt::DEG2RAD(170.0));  // the short way: clockwise through -180
     settle(sim, 20);
-    EXPECT_NEAR(mrpt::math::wrapToPi(sim.state().odometry.phi - mrpt::DEG2RAD(170.0)), 0.0, mrpt::DEG2RAD(0.5));
+    EXPECT_NEAR(mrpt::math::wrapToPi(sim.state().odometry.phi - mrpt::DEG2RAD(170.0)), 0.0,
+                mrpt::DEG2RAD(0.5));
 }
 
 TEST(Simulator, AnObstacleMovedOntoTheRobotDoesNotTrapIt)
@@ -296,7 +306,8 @@ TEST(Simulator, SonarsHearAPostInOpenSpace)
 {
     // far from any wall, a 6 cm post 2 m ahead: the front sonars' cones hold it
     map::World w = room(20, 20);
-    w.objects.push_back(map::rectangleObject("post", map::ObjectCode::Fixed, 12.0, 9.97, 0.06, 0.06));
+    w.objects.push_back(
+        map::rectangleObject("post", map::ObjectCode::Fixed, 12.0, 9.97, 0.06, 0.06));
     Simulator sim(w, exactSonars(), TPose2D(10.0, 10.0, 0));
     const auto s = sim.update(0.30);
     for (const int id : {3, 4})

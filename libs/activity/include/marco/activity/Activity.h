@@ -29,8 +29,8 @@ namespace marco::activity
 {
 struct ActivityParams
 {
-    bool allow_io{false};   //!< (Default=false) the io library
-    bool allow_os{false};   //!< (Default=false) the os library
+    bool allow_io{false};  //!< (Default=false) the io library
+    bool allow_os{false};  //!< (Default=false) the os library
     /** (Default=1000000) Lua instructions one step of an activity may run, counted over all
      *  its coroutines and the finalizers (__gc) that run meanwhile, and charged for work done
      *  inside library functions (a coroutine created, an element moved, a step of pattern
@@ -59,8 +59,8 @@ constexpr double kMaxCommand = robot::kMaxCommandArgument;
 
 enum class ActivityState
 {
-    Running,   //!< stepped every cycle
-    Waiting,   //!< in wait()
+    Running,  //!< stepped every cycle
+    Waiting,  //!< in wait()
     Paused,
     Finished,  //!< the script ended
     Failed     //!< a script error: see error()
@@ -76,7 +76,8 @@ class Activities
 public:
     /** log receives every line a script prints and every error, with the activity's name.
      *  Throws core::ParamError for params out of their ranges. */
-    Activities(robot::Robot& robot, std::function<void(const std::string&)> log, const ActivityParams& params = {});
+    Activities(robot::Robot& robot, std::function<void(const std::string&)> log,
+               const ActivityParams& params = {});
     ~Activities();
     Activities(const Activities&) = delete;
     Activities& operator=(const Activities&) = delete;
@@ -103,7 +104,7 @@ public:
     {
         std::string name, path;
         ActivityState state;
-        std::string error;  //!< file:line: message, when Failed
+        std::string error;            //!< file:line: message, when Failed
         std::size_t memory_bytes{0};  //!< what its Lua state holds now (0 once closed)
     };
     std::vector<Info> list() const;

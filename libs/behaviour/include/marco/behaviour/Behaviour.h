@@ -22,9 +22,10 @@ const Domain& turnDomain();   //!< -120 to 120 deg/s
 struct Perception
 {
     double front{1e9}, front_left{1e9}, front_right{1e9}, left{1e9}, right{1e9}, back{1e9};
-    double speed{0};  //!< m/s, now
+    double speed{0};           //!< m/s, now
     mrpt::math::TPose2D pose;  //!< the robot's odometry (goals are in its frame)
-    const robot::RobotState* state{nullptr};  //!< what it was made from (for behaviours that need more)
+    const robot::RobotState* state{
+        nullptr};  //!< what it was made from (for behaviours that need more)
     static Perception from(const robot::RobotState& s);
 };
 
@@ -58,11 +59,14 @@ public:
     double get(const std::string& parameter) const;
     const std::vector<Parameter>& parameters() const { return m_params; }
 
-    int priority{0};        //!< lower = higher priority
-    double timeout_ms{0};   //!< 0: active until deactivated
+    int priority{0};       //!< lower = higher priority
+    double timeout_ms{0};  //!< 0: active until deactivated
 
 protected:
-    Behaviour(int default_priority, std::vector<Parameter> params) : priority(default_priority), m_params(std::move(params)) {}
+    Behaviour(int default_priority, std::vector<Parameter> params)
+        : priority(default_priority), m_params(std::move(params))
+    {
+    }
     double param(std::size_t i) const { return m_params[i].value; }
 
 private:

@@ -21,7 +21,8 @@ public:
     void activate(const std::string& name, double now);
     void deactivate(const std::string& name);
     bool isActive(const std::string& name) const;
-    /** For its parameters, priority and timeout. Throws std::invalid_argument for an unknown name. */
+    /** For its parameters, priority and timeout. Throws std::invalid_argument for an unknown name.
+     */
     Behaviour& get(const std::string& name);
     std::vector<std::string> names() const;
 

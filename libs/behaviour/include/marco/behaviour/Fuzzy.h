@@ -20,7 +20,9 @@ struct Domain
 class FuzzySet
 {
 public:
-    explicit FuzzySet(const Domain& d) : m_domain(d), m_mu(static_cast<std::size_t>(d.points), 0.0) {}
+    explicit FuzzySet(const Domain& d) : m_domain(d), m_mu(static_cast<std::size_t>(d.points), 0.0)
+    {
+    }
     /** 1 at peak, falling linearly to 0 at peak ± half_width. */
     static FuzzySet triangle(const Domain& d, double peak, double half_width);
 

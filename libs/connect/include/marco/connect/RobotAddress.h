@@ -21,15 +21,21 @@ namespace marco::connect
 {
 struct RobotAddress
 {
-    enum class Kind { Sim, Tcp, Serial, Rawlog };
+    enum class Kind
+    {
+        Sim,
+        Tcp,
+        Serial,
+        Rawlog
+    };
     Kind kind{Kind::Sim};
-    std::string map;     //!< Sim: empty = the map in use
-    std::string host;    //!< Tcp
+    std::string map;   //!< Sim: empty = the map in use
+    std::string host;  //!< Tcp
     unsigned short port{8101};
     std::string device;  //!< Serial
     int baud{9600};
-    std::string file;    //!< Rawlog
-    std::string text;    //!< as written
+    std::string file;  //!< Rawlog
+    std::string text;  //!< as written
 };
 
 /** Throws std::invalid_argument with a message that shows the accepted forms. */

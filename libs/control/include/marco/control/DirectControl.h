@@ -21,12 +21,12 @@ namespace marco::control
 {
 struct DirectControlParams
 {
-    double speed_mmps{200.0};      //!< (Default=200 mm/s) forward and back
-    double turn_dps{30.0};         //!< (Default=30 deg/s) turning
-    double pan_dps{30.0};          //!< (Default=30 deg/s) the head's pan
-    double tilt_dps{20.0};         //!< (Default=20 deg/s) the head's tilt
-    double robot_rate_hz{10.0};    //!< (Default=10 Hz) control ticks while driving the robot
-    double pan_tilt_rate_hz{5.0};  //!< (Default=5 Hz) control ticks while driving the head
+    double speed_mmps{200.0};        //!< (Default=200 mm/s) forward and back
+    double turn_dps{30.0};           //!< (Default=30 deg/s) turning
+    double pan_dps{30.0};            //!< (Default=30 deg/s) the head's pan
+    double tilt_dps{20.0};           //!< (Default=20 deg/s) the head's tilt
+    double robot_rate_hz{10.0};      //!< (Default=10 Hz) control ticks while driving the robot
+    double pan_tilt_rate_hz{5.0};    //!< (Default=5 Hz) control ticks while driving the head
     double joystick_dead_zone{0.3};  //!< (Default=0.3) of full deflection, ignored
 
     template <class Self, class V>
@@ -37,8 +37,10 @@ struct DirectControlParams
         v("pan_dps", s.pan_dps, "Pan speed of the head, deg/s");
         v("tilt_dps", s.tilt_dps, "Tilt speed of the head, deg/s");
         v("robot_rate_hz", s.robot_rate_hz, "Control ticks per second while driving the robot");
-        v("pan_tilt_rate_hz", s.pan_tilt_rate_hz, "Control ticks per second while driving the head");
-        v("joystick_dead_zone", s.joystick_dead_zone, "Share of full joystick deflection that is ignored (0 to 1)");
+        v("pan_tilt_rate_hz", s.pan_tilt_rate_hz,
+          "Control ticks per second while driving the head");
+        v("joystick_dead_zone", s.joystick_dead_zone,
+          "Share of full joystick deflection that is ignored (0 to 1)");
     }
     void validate() const;
 };
@@ -47,17 +49,25 @@ struct DirectControlParams
 struct Keys
 {
     bool up{false}, down{false}, left{false}, right{false};
-    bool operator==(const Keys& o) const { return up == o.up && down == o.down && left == o.left && right == o.right; }
+    bool operator==(const Keys& o) const
+    {
+        return up == o.up && down == o.down && left == o.left && right == o.right;
+    }
     bool operator!=(const Keys& o) const { return !(*this == o); }
 };
 
-enum class Target { Robot, PanTilt };
+enum class Target
+{
+    Robot,
+    PanTilt
+};
 
 class DirectControl
 {
 public:
     /** head may be null: the toggle then stays on the robot. Throws core::ParamError. */
-    DirectControl(robot::Robot& robot, robot::PanTilt* head = nullptr, const DirectControlParams& params = {});
+    DirectControl(robot::Robot& robot, robot::PanTilt* head = nullptr,
+                  const DirectControlParams& params = {});
 
     /** The keys as they are now (keyboard). */
     void setKeys(const Keys& keys) { m_keys = keys; }

@@ -208,10 +208,7 @@ public:
     }
 
     /** Throws InputError for a key of the section that no field has, suggesting the nearest. */
-    void requireKnownKeys() const
-    {
-        core::requireKnownKeys(m_cfg, m_section, m_keys, m_source);
-    }
+    void requireKnownKeys() const { core::requireKnownKeys(m_cfg, m_section, m_keys, m_source); }
 
 private:
     const mrpt::config::CConfigFileBase& m_cfg;

@@ -20,6 +20,7 @@ bool samePath(const std::string& a, const std::string& b);
  *  <prefix>/share/marco/<folder>/<relative> for a program in <prefix>/bin, when that exists;
  *  else in the tree the program was built from, <built_folder>/<relative> (`built_folder`: the
  *  folder's path in the source tree, known when it was compiled). */
-std::string dataPath(const std::string& folder, const std::string& relative, const std::string& built_folder);
+std::string dataPath(const std::string& folder, const std::string& relative,
+                     const std::string& built_folder);
 
 }  // namespace marco::core

@@ -36,9 +36,8 @@ struct Progress
         Progress p;
         if (on_report)
         {
-            p.on_report = [parent = on_report, from, to](std::string_view stage, double f) {
-                parent(stage, from + (to - from) * f);
-            };
+            p.on_report = [parent = on_report, from, to](std::string_view stage, double f)
+            { parent(stage, from + (to - from) * f); };
         }
         p.should_cancel = should_cancel;
         return p;

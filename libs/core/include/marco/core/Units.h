@@ -6,8 +6,14 @@
 
 namespace marco
 {
-constexpr double mm2m(double mm) noexcept { return mm * 1e-3; }
-constexpr double m2mm(double m) noexcept { return m * 1e3; }
+constexpr double mm2m(double mm) noexcept
+{
+    return mm * 1e-3;
+}
+constexpr double m2mm(double m) noexcept
+{
+    return m * 1e3;
+}
 using mrpt::DEG2RAD;
 using mrpt::RAD2DEG;
 

@@ -63,8 +63,8 @@ private:
 class PathBrakingCounter
 {
 public:
-    explicit PathBrakingCounter(const std::vector<mrpt::math::TPoint2D>& path, double lateral_accel = 0.4,
-                                double deceleration = 0.3);
+    explicit PathBrakingCounter(const std::vector<mrpt::math::TPoint2D>& path,
+                                double lateral_accel = 0.4, double deceleration = 0.3);
     /** One control cycle: the commanded speed (m/s), the robot truly at `where`. */
     void add(double speed, const mrpt::math::TPoint2D& where);
     int count() const { return m_counter.count(); }

@@ -12,7 +12,7 @@ namespace marco::follow
 /** What a follower tells the robot each cycle. */
 struct FollowCommand
 {
-    double v{0}, w{0};      //!< m/s, rad/s
+    double v{0}, w{0};  //!< m/s, rad/s
     bool done{false};
     double cross_track{0};  //!< m from the path now (as the follower sees it)
 };

@@ -17,14 +17,14 @@ namespace marco::follow
 {
 struct FollowParams
 {
-    double speed_mmps{300.0};            //!< (Default=300 mm/s) cruising speed
-    double lookahead_mm{300.0};          //!< (Default=300 mm) at rest; grows with speed
-    double lookahead_time_s{0.6};        //!< (Default=0.6 s) lookahead = lookahead_mm + speed × this
-    double lateral_accel_mmps2{400.0};   //!< (Default=400 mm/s²) in bends: v ≤ sqrt(a / curvature)
-    double deceleration_mmps2{300.0};    //!< (Default=300 mm/s²) braking for the goal
-    double goal_tolerance_mm{40.0};      //!< (Default=40 mm) done this close to the end
-    double align_deg{60.0};              //!< (Default=60 deg) further off the curve's direction: turn first
-    double max_turn_dps{100.0};          //!< (Default=100 deg/s)
+    double speed_mmps{300.0};      //!< (Default=300 mm/s) cruising speed
+    double lookahead_mm{300.0};    //!< (Default=300 mm) at rest; grows with speed
+    double lookahead_time_s{0.6};  //!< (Default=0.6 s) lookahead = lookahead_mm + speed × this
+    double lateral_accel_mmps2{400.0};  //!< (Default=400 mm/s²) in bends: v ≤ sqrt(a / curvature)
+    double deceleration_mmps2{300.0};   //!< (Default=300 mm/s²) braking for the goal
+    double goal_tolerance_mm{40.0};     //!< (Default=40 mm) done this close to the end
+    double align_deg{60.0};      //!< (Default=60 deg) further off the curve's direction: turn first
+    double max_turn_dps{100.0};  //!< (Default=100 deg/s)
 
     template <class Self, class V>
     static void forEachField(Self& s, V& v)
@@ -32,10 +32,12 @@ struct FollowParams
         v("speed_mmps", s.speed_mmps, "Cruising speed, mm/s");
         v("lookahead_mm", s.lookahead_mm, "Lookahead distance at rest, mm");
         v("lookahead_time_s", s.lookahead_time_s, "Lookahead grows by the speed times this, s");
-        v("lateral_accel_mmps2", s.lateral_accel_mmps2, "Largest lateral acceleration in bends, mm/s2");
+        v("lateral_accel_mmps2", s.lateral_accel_mmps2,
+          "Largest lateral acceleration in bends, mm/s2");
         v("deceleration_mmps2", s.deceleration_mmps2, "Braking for the goal, mm/s2");
         v("goal_tolerance_mm", s.goal_tolerance_mm, "Done this close to the end of the curve, mm");
-        v("align_deg", s.align_deg, "Further than this off the curve's direction, turn on the spot first, deg");
+        v("align_deg", s.align_deg,
+          "Further than this off the curve's direction, turn on the spot first, deg");
         v("max_turn_dps", s.max_turn_dps, "Largest turn rate, deg/s");
     }
     void validate() const;
@@ -59,9 +61,9 @@ public:
 
 private:
     FollowParams m_params;
-    PathSpeedLimit m_profile;     //!< the curve and its speed profile (the cruising speed its cap)
-    std::size_t m_progress{0};    //!< the segment the robot was last nearest to (it only moves on)
-    bool m_underway{false};       //!< it has set off along the curve
+    PathSpeedLimit m_profile;   //!< the curve and its speed profile (the cruising speed its cap)
+    std::size_t m_progress{0};  //!< the segment the robot was last nearest to (it only moves on)
+    bool m_underway{false};     //!< it has set off along the curve
 };
 
 /** The thesis' follower [6.2.3], kept for comparison: to each control point in turn, as

@@ -30,28 +30,33 @@ struct ReactiveParams
      *  every side. (MRPT's differential-drive PTGs take a polygon and ignore a circular
      *  radius.) Defaults: the Pioneer 2-DX. */
     double body_front_m{robot::pioneer2dx::kBodyFront};  //!< (Default=0.175 m) ahead of the axle
-    double body_rear_m{robot::pioneer2dx::kBodyRear};    //!< (Default=-0.265 m) behind the axle (negative)
-    double body_width_m{robot::pioneer2dx::kWidth};      //!< (Default=0.38 m)
-    double body_margin_m{0.05};                          //!< (Default=0.05 m)
-    double waypoint_spacing_m{0.5};    //!< (Default=0.5 m) waypoints this far apart along the path
-    double waypoint_reach_m{0.3};      //!< (Default=0.3 m) an intermediate waypoint counts as reached this close
+    double body_rear_m{
+        robot::pioneer2dx::kBodyRear};  //!< (Default=-0.265 m) behind the axle (negative)
+    double body_width_m{robot::pioneer2dx::kWidth};  //!< (Default=0.38 m)
+    double body_margin_m{0.05};                      //!< (Default=0.05 m)
+    double waypoint_spacing_m{0.5};  //!< (Default=0.5 m) waypoints this far apart along the path
+    double waypoint_reach_m{
+        0.3};  //!< (Default=0.3 m) an intermediate waypoint counts as reached this close
     /** (Default=0.15 m) MRPT's tolerance at the path's end, if above the goal tolerance: its
      *  PTGs cannot aim at a target much closer (within 10-15 cm it turns on the spot, this way
      *  and that, without getting nearer). */
     double final_reach_m{0.15};
-    double skip_lookahead_m{1.5};      //!< (Default=1.5 m) MRPT may skip to a waypoint at most this far away
-    double ref_distance_m{3.0};        //!< (Default=3 m) obstacles further than this are ignored (PTG range)
-    double ptg_resolution_m{0.05};     //!< (Default=0.05 m) cell of the PTGs' collision grids
-    int ptg_paths{121};                //!< (Default=121) trajectories per PTG
+    double skip_lookahead_m{
+        1.5};  //!< (Default=1.5 m) MRPT may skip to a waypoint at most this far away
+    double ref_distance_m{
+        3.0};  //!< (Default=3 m) obstacles further than this are ignored (PTG range)
+    double ptg_resolution_m{0.05};  //!< (Default=0.05 m) cell of the PTGs' collision grids
+    int ptg_paths{121};             //!< (Default=121) trajectories per PTG
     /** MRPT's holonomic method in TP-space: CHolonomicFullEval (default), CHolonomicND or
      *  CHolonomicVFF. On the office curve ND arrived too, weaving more; VFF never set off. */
     std::string holonomic_method{"CHolonomicFullEval"};
     /** Where MRPT caches the PTG collision grids (one subfolder per PTG set); empty (the
      *  default): marco_ptg_cache under the system's temporary directory, never the CWD. */
     std::string ptg_cache_dir;
-    int sonar_arc_points{5};           //!< (Default=5) obstacle points per echo, across its cone
-    double sonar_memory_s{1.0};        //!< (Default=1 s, robot clock) echoes are kept this long
-    double stuck_timeout_s{30.0};      //!< (Default=30 s, robot clock) no progress along the path: error
+    int sonar_arc_points{5};     //!< (Default=5) obstacle points per echo, across its cone
+    double sonar_memory_s{1.0};  //!< (Default=1 s, robot clock) echoes are kept this long
+    double stuck_timeout_s{
+        30.0};  //!< (Default=30 s, robot clock) no progress along the path: error
 
     template <class Self, class V>
     static void forEachField(Self& s, V& v)
@@ -59,19 +64,28 @@ struct ReactiveParams
         v("body_front_m", s.body_front_m, "Body front ahead of the wheel axle, m");
         v("body_rear_m", s.body_rear_m, "Body rear behind the wheel axle (negative), m");
         v("body_width_m", s.body_width_m, "Body width, m");
-        v("body_margin_m", s.body_margin_m, "The collision shape is the body grown by this on every side, m");
+        v("body_margin_m", s.body_margin_m,
+          "The collision shape is the body grown by this on every side, m");
         v("waypoint_spacing_m", s.waypoint_spacing_m, "Waypoints this far apart along the path, m");
-        v("waypoint_reach_m", s.waypoint_reach_m, "An intermediate waypoint counts as reached this close, m");
-        v("final_reach_m", s.final_reach_m, "MRPT's tolerance at the path's end, if above the goal tolerance, m");
-        v("skip_lookahead_m", s.skip_lookahead_m, "MRPT may skip ahead to a waypoint at most this far away, m");
-        v("ref_distance_m", s.ref_distance_m, "Obstacles further than this are ignored (PTG range), m");
+        v("waypoint_reach_m", s.waypoint_reach_m,
+          "An intermediate waypoint counts as reached this close, m");
+        v("final_reach_m", s.final_reach_m,
+          "MRPT's tolerance at the path's end, if above the goal tolerance, m");
+        v("skip_lookahead_m", s.skip_lookahead_m,
+          "MRPT may skip ahead to a waypoint at most this far away, m");
+        v("ref_distance_m", s.ref_distance_m,
+          "Obstacles further than this are ignored (PTG range), m");
         v("ptg_resolution_m", s.ptg_resolution_m, "Cell size of the PTGs' collision grids, m");
         v("ptg_paths", s.ptg_paths, "Trajectories per PTG");
-        v("holonomic_method", s.holonomic_method, "CHolonomicFullEval, CHolonomicND or CHolonomicVFF");
-        v("ptg_cache_dir", s.ptg_cache_dir, "PTG grid cache folder (empty: under the temporary directory)");
-        v("sonar_arc_points", s.sonar_arc_points, "Obstacle points per sonar echo, across its cone");
+        v("holonomic_method", s.holonomic_method,
+          "CHolonomicFullEval, CHolonomicND or CHolonomicVFF");
+        v("ptg_cache_dir", s.ptg_cache_dir,
+          "PTG grid cache folder (empty: under the temporary directory)");
+        v("sonar_arc_points", s.sonar_arc_points,
+          "Obstacle points per sonar echo, across its cone");
         v("sonar_memory_s", s.sonar_memory_s, "Sonar echoes are kept this long, s");
-        v("stuck_timeout_s", s.stuck_timeout_s, "No progress along the path for this long is an error, s");
+        v("stuck_timeout_s", s.stuck_timeout_s,
+          "No progress along the path for this long is an error, s");
     }
     void validate() const;
 };
@@ -121,8 +135,8 @@ private:
     std::unique_ptr<Impl> m_impl;
     bool m_started{false};
     std::string m_error;
-    double m_bestProgress{-1};    //!< m along the path
-    double m_progressTime{0};     //!< robot clock when it last grew
+    double m_bestProgress{-1};  //!< m along the path
+    double m_progressTime{0};   //!< robot clock when it last grew
 };
 
 }  // namespace marco::follow

@@ -17,7 +17,8 @@ struct PathProjection
     double s{0};
     double distance{1e18};
 };
-PathProjection projectOntoPath(const std::vector<mrpt::math::TPoint2D>& path, const mrpt::math::TPoint2D& p);
+PathProjection projectOntoPath(const std::vector<mrpt::math::TPoint2D>& path,
+                               const mrpt::math::TPoint2D& p);
 
 /** The speed a path allows, whoever follows it: sqrt(lateral_accel / curvature) in its bends
  *  (curvature from the turn over a 0.2 m window), at most `cap`, and no faster than lets a
@@ -30,8 +31,9 @@ public:
     /** path: m, at least two distinct points (repeated points are dropped); lateral_accel,
      *  deceleration: m/s² (the defaults: FollowParams' 400 mm/s² in bends, the Pioneer's
      *  300 mm/s² braking); cap: m/s. Throws std::invalid_argument otherwise. */
-    explicit PathSpeedLimit(const std::vector<mrpt::math::TPoint2D>& path, double lateral_accel = 0.4,
-                            double deceleration = 0.3, double cap = kNoLimit);
+    explicit PathSpeedLimit(const std::vector<mrpt::math::TPoint2D>& path,
+                            double lateral_accel = 0.4, double deceleration = 0.3,
+                            double cap = kNoLimit);
     /** m/s at arc length s (m). */
     double at(double s) const;
 
@@ -53,7 +55,8 @@ public:
 
 private:
     std::vector<mrpt::math::TPoint2D> m_path;
-    std::vector<double> m_s, m_bend, m_ahead;  //!< arc length; bend limit; with slowing for what comes
+    std::vector<double> m_s, m_bend,
+        m_ahead;  //!< arc length; bend limit; with slowing for what comes
     double m_deceleration;
     std::size_t m_progress{0};
 };

@@ -14,17 +14,19 @@ namespace marco::follow
 struct TrialResult
 {
     bool done{false};
-    double time{0};                                 //!< s of simulated time
-    double max_deviation{0}, mean_deviation{0};     //!< m: ground truth to the path
-    double max_tracking{0};                         //!< m: odometry to the path (the follower's own error)
-    int braking{0};      //!< dips of the commanded speed the path's bends do not explain (PathBrakingCounter)
+    double time{0};                              //!< s of simulated time
+    double max_deviation{0}, mean_deviation{0};  //!< m: ground truth to the path
+    double max_tracking{0};  //!< m: odometry to the path (the follower's own error)
+    int braking{
+        0};  //!< dips of the commanded speed the path's bends do not explain (PathBrakingCounter)
     std::uint64_t contacts{0};
 };
 
 /** Steps sim and follower every dt until the follower is done or time_limit passes. Deviation
  *  counts only after the first skip metres travelled. */
-TrialResult runTrial(sim::Simulator& sim, Follower& follower, const std::vector<mrpt::math::TPoint2D>& path,
-                     double skip = 0.5, double dt = 0.05, double time_limit = 150);
+TrialResult runTrial(sim::Simulator& sim, Follower& follower,
+                     const std::vector<mrpt::math::TPoint2D>& path, double skip = 0.5,
+                     double dt = 0.05, double time_limit = 150);
 
 /** Distance from p to a polyline, m. */
 double distanceToPath(const std::vector<mrpt::math::TPoint2D>& path, const mrpt::math::TPoint2D& p);

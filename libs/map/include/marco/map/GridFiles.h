@@ -53,11 +53,11 @@ struct RosMapMetadata
         Scale,
         Raw
     };
-    std::string image;          //!< as written in the file
-    std::string image_path;     //!< resolved against the YAML file's folder
-    double resolution{0};       //!< m per pixel
+    std::string image;                               //!< as written in the file
+    std::string image_path;                          //!< resolved against the YAML file's folder
+    double resolution{0};                            //!< m per pixel
     double origin_x{0}, origin_y{0}, origin_yaw{0};  //!< pose of the lower-left pixel, m, rad
-    int origin_line{0};         //!< line of the origin key, for messages
+    int origin_line{0};                              //!< line of the origin key, for messages
     bool negate{false};
     double occupied_thresh{0.65};
     double free_thresh{0.196};

@@ -43,8 +43,8 @@ struct RasterParams
     double raster_free_above{0.65};
     /** (Default=4000000) a vector map (thesis, ARIA) that would have more cells than this at
      *  resolution_mm gets the smallest whole multiple of resolution_mm, up to ten times it,
-     *  that keeps it within them (AriaCoda's 25 x 52 m columbia.map: 20 mm), as ROS costmaps of large buildings
-     *  use 50 mm; 0 = always resolution_mm. --resolution switches it off. */
+     *  that keeps it within them (AriaCoda's 25 x 52 m columbia.map: 20 mm), as ROS costmaps of
+     * large buildings use 50 mm; 0 = always resolution_mm. --resolution switches it off. */
     std::uint64_t auto_resolution_cells{4'000'000};
     /** (Default=200000000) refuse to allocate grids larger than this many cells. */
     std::uint64_t max_cells{200'000'000};

@@ -34,9 +34,8 @@ struct ObjectFile
 
 /** Finds the object file for a name; on failure returns nullopt and appends the paths it
  *  tried to looked_for, so the error can tell the user where to put the file. */
-using ObjectResolver =
-    std::function<std::optional<ObjectFile>(const std::string& name,
-                                            std::vector<std::string>& looked_for)>;
+using ObjectResolver = std::function<std::optional<ObjectFile>(
+    const std::string& name, std::vector<std::string>& looked_for)>;
 
 /** Looks in objects/, Objetos/ and objetos/ next to the world file, appending ".dat". */
 ObjectResolver objectFolderResolver(const std::string& world_path);

@@ -38,11 +38,11 @@ using Polygon = std::vector<mrpt::math::TPoint2D>;
 /** One placed object: a shape in its own frame and the pose of that frame in the world. */
 struct MapObject
 {
-    std::string name;                       //!< as in the object file (cosmetic)
-    std::string reference;                  //!< how the world file named it (the file stem)
-    ObjectCode code{ObjectCode::Fixed};     //!< 001, 002 or 003
-    mrpt::math::TPose2D pose{0, 0, 0};      //!< object frame in the world; identity for outlines
-    Polygon shape;                          //!< in the object frame (an outline's is absolute)
+    std::string name;                    //!< as in the object file (cosmetic)
+    std::string reference;               //!< how the world file named it (the file stem)
+    ObjectCode code{ObjectCode::Fixed};  //!< 001, 002 or 003
+    mrpt::math::TPose2D pose{0, 0, 0};   //!< object frame in the world; identity for outlines
+    Polygon shape;                       //!< in the object frame (an outline's is absolute)
     bool forbidden{false};  //!< an ARIA ForbiddenArea: a no-go zone (an obstacle), not furniture
 
     /** The shape in world coordinates: pose ⊕ each point. */
@@ -102,10 +102,10 @@ std::string formatKey(MapFormat f);
 struct World
 {
     MapFormat format{MapFormat::Thesis};
-    std::string source;                   //!< file it came from (empty for maps built in code)
-    std::optional<MapObject> outline;     //!< code 001; none means everything is free
-    std::vector<MapObject> objects;       //!< codes 002 and 003, in file order
-    std::vector<Segment> segments;        //!< zero-area obstacles
+    std::string source;                        //!< file it came from (empty for maps built in code)
+    std::optional<MapObject> outline;          //!< code 001; none means everything is free
+    std::vector<MapObject> objects;            //!< codes 002 and 003, in file order
+    std::vector<Segment> segments;             //!< zero-area obstacles
     std::vector<mrpt::math::TPoint2D> points;  //!< point obstacles (ARIA DATA)
     std::optional<mrpt::math::TPose2D> start;  //!< robot start pose
     std::vector<NamedGoal> goals;

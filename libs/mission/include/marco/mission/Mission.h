@@ -17,7 +17,7 @@ namespace marco::mission
 {
 struct TrajectorySample
 {
-    double t;                //!< s, robot clock
+    double t;                  //!< s, robot clock
     mrpt::math::TPose2D pose;  //!< m, m, rad: ground truth when simulated
 };
 
@@ -28,7 +28,7 @@ struct BehaviourStats
     std::string name;
     double active_s{0};
     double max_activity{0};
-    double mean_activity{0};  //!< over the time it was on
+    double mean_activity{0};                         //!< over the time it was on
     std::vector<std::pair<double, double>> engaged;  //!< [from, to] s
 };
 
@@ -36,32 +36,34 @@ struct Leg
 {
     mrpt::math::TPoint2D goal;
     bool planned{false}, reached{false};
-    std::string message;                       //!< the planner's, when it failed
-    std::vector<mrpt::math::TPoint2D> curve;   //!< the planned, smoothed path (m)
+    std::string message;                      //!< the planner's, when it failed
+    std::vector<mrpt::math::TPoint2D> curve;  //!< the planned, smoothed path (m)
     double planned_length_mm{0};
-    double time_s{0};                          //!< when reached
+    double time_s{0};  //!< when reached
 };
 
 struct MissionReport
 {
-    bool done{false};      //!< goals reached, or (no goals) the behaviours ran without collision
-    bool reached{false};   //!< every goal reached (false with no goals)
-    std::string outcome;   //!< one line for people
+    bool done{false};     //!< goals reached, or (no goals) the behaviours ran without collision
+    bool reached{false};  //!< every goal reached (false with no goals)
+    std::string outcome;  //!< one line for people
     double time_s{0};
     double path_length_mm{0};  //!< travelled
-    double max_deviation_mm{0}, mean_deviation_mm{0};  //!< from the planned curves, after the first 0.5 m of each
+    double max_deviation_mm{0},
+        mean_deviation_mm{0};  //!< from the planned curves, after the first 0.5 m of each
     std::uint64_t collisions{0};
     std::vector<TrajectorySample> contacts;  //!< when and where (the robot's pose) it bumped
-    double min_clearance_mm{0};  //!< between the robot's body and the nearest obstacle
+    double min_clearance_mm{0};              //!< between the robot's body and the nearest obstacle
     int braking_events{0};
     mrpt::math::TPose2D final_pose;
-    bool ground_truth{false};  //!< poses are the simulator's truth (else odometry)
+    bool ground_truth{false};                  //!< poses are the simulator's truth (else odometry)
     std::vector<TrajectorySample> trajectory;  //!< at 10 Hz (every cycle of 100 ms or more)
     std::vector<BehaviourStats> behaviours;
     std::vector<Leg> legs;
-    std::vector<std::string> log;  //!< warnings, activity output, events
+    std::vector<std::string> log;            //!< warnings, activity output, events
     std::shared_ptr<const map::Raster> map;  //!< the mission's map as planned on, for the image
-    std::shared_ptr<const map::World> world;  //!< the map as loaded, for the image's forbidden zones
+    std::shared_ptr<const map::World>
+        world;  //!< the map as loaded, for the image's forbidden zones
 };
 
 /** Runs it. Throws core::InputError for bad input found late (a map that does not load, a
@@ -69,7 +71,8 @@ struct MissionReport
  *  address when the robot cannot be connected; everything else is in the report. progress:
  *  simulated time over the time limit (goals done over goals when there are goals); a cancel
  *  ends the run as a lost robot would, and the report says so. */
-MissionReport runMission(const MissionSpec& spec, const std::function<void(const std::string&)>& log = {},
+MissionReport runMission(const MissionSpec& spec,
+                         const std::function<void(const std::string&)>& log = {},
                          const core::Progress& progress = {});
 
 nlohmann::json reportJson(const MissionReport& report);
@@ -79,7 +82,8 @@ nlohmann::json reportJson(const MissionReport& report);
  *  heading, the numbered goals, the robot's footprint at the end, the contacts, the forbidden
  *  zones, the outcome, a scale bar and a legend. Writes `path` and the same picture in the
  *  other format (.png and .tiff). Throws std::runtime_error when it cannot be written. */
-void writeMissionImage(const MissionSpec& spec, const MissionReport& report, const std::string& path);
+void writeMissionImage(const MissionSpec& spec, const MissionReport& report,
+                       const std::string& path);
 
 /** Writes the outputs the spec names (report, image; the rawlog is written while running). */
 void writeOutputs(const MissionSpec& spec, const MissionReport& report);

@@ -43,20 +43,21 @@ struct BehaviourSetting
 
 struct MissionSpec
 {
-    std::string source;                        //!< the mission file, for messages
-    std::string map;                           //!< the map file (resolved)
-    std::string robot{"sim"};                  //!< a robot address (see marco::connect), paths resolved
+    std::string source;        //!< the mission file, for messages
+    std::string map;           //!< the map file (resolved)
+    std::string robot{"sim"};  //!< a robot address (see marco::connect), paths resolved
     std::optional<mrpt::math::TPose2D> start;  //!< m, m, rad; none: the map's start pose
     std::vector<mrpt::math::TPoint2D> goals;   //!< m, visited in order (names resolved on the map)
     std::string activity;                      //!< a Lua file (resolved), or none
-    activity::ActivityParams activity_params;  //!< its limits: activity_instruction_limit, activity_memory_mb
-    std::vector<std::string> behaviours;       //!< active from the start
-    std::string follower{"pure_pursuit"};      //!< pure_pursuit | control_points | reactive
-    double speed_mmps{300};                    //!< following speed (overrides [follow] speed_mmps)
-    double time_limit_s{300};                  //!< of the robot's time
-    std::uint64_t seed{1};                     //!< of the simulation and the planner's sampling
-    double cycle_ms{100};                      //!< control cycle (Saphira's was 100 ms)
-    std::string report, image, rawlog;         //!< outputs; empty: not written
+    activity::ActivityParams
+        activity_params;  //!< its limits: activity_instruction_limit, activity_memory_mb
+    std::vector<std::string> behaviours;   //!< active from the start
+    std::string follower{"pure_pursuit"};  //!< pure_pursuit | control_points | reactive
+    double speed_mmps{300};                //!< following speed (overrides [follow] speed_mmps)
+    double time_limit_s{300};              //!< of the robot's time
+    std::uint64_t seed{1};                 //!< of the simulation and the planner's sampling
+    double cycle_ms{100};                  //!< control cycle (Saphira's was 100 ms)
+    std::string report, image, rawlog;     //!< outputs; empty: not written
     std::map<std::string, BehaviourSetting> behaviour_settings;
     planner::PlannerParams planner;
     map::RasterParams raster;

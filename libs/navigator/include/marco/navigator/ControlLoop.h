@@ -35,7 +35,8 @@ public:
 
     /** Follows a path: the follower becomes the behaviour follow_path (replacing the one
      *  before), switched on at the robot's time now. cruise_mmps: the speed it was made for. */
-    void followPath(std::unique_ptr<follow::Follower> follower, double cruise_mmps, int priority = 2);
+    void followPath(std::unique_ptr<follow::Follower> follower, double cruise_mmps,
+                    int priority = 2);
     /** Switches following off: follow_path is deactivated (path() and pathDone() still tell
      *  about the last path until the next followPath()). */
     void cancelPath();
@@ -48,8 +49,8 @@ public:
 
     struct Cycle
     {
-        robot::RobotState state;          //!< after the robot's update
-        behaviour::Engine::Output output; //!< what the engine made of it
+        robot::RobotState state;           //!< after the robot's update
+        behaviour::Engine::Output output;  //!< what the engine made of it
     };
     /** One control cycle of dt seconds of the robot's time. A channel (speed, turn) the engine
      *  has an opinion about is commanded; one it stops having an opinion about is stopped

@@ -73,7 +73,15 @@ public:
     std::uint64_t connections() const { return m_connections; }
 
 private:
-    enum class Phase { Closed, Sync0, Sync1, Sync2, Opening, Connected };
+    enum class Phase
+    {
+        Closed,
+        Sync0,
+        Sync1,
+        Sync2,
+        Opening,
+        Connected
+    };
     void send(const Packet& p);
     void sendCommand(const Packet& p);  //!< only while connected
     void handle(const Packet& p);

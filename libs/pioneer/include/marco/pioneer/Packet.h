@@ -50,7 +50,13 @@ Packet command(std::uint8_t id, const std::string& text);
 /** A command's argument as the server reads it. */
 struct Argument
 {
-    enum class Kind { None, Int, String, Invalid } kind{Kind::None};
+    enum class Kind
+    {
+        None,
+        Int,
+        String,
+        Invalid
+    } kind{Kind::None};
     int value{0};
     std::string text;
 };
@@ -97,11 +103,11 @@ private:
 /** Bad input met while parsing a byte stream: every frame that fails is dropped and counted. */
 struct ParseStats
 {
-    std::uint64_t packets{0};       //!< good frames
+    std::uint64_t packets{0};  //!< good frames
     std::uint64_t bad_checksum{0};
-    std::uint64_t bad_length{0};    //!< a count byte below 3 or above 200
-    std::uint64_t truncated{0};     //!< a frame cut off (the stream paused or ended within it)
-    std::uint64_t garbage{0};       //!< bytes skipped while looking for a header
+    std::uint64_t bad_length{0};  //!< a count byte below 3 or above 200
+    std::uint64_t truncated{0};   //!< a frame cut off (the stream paused or ended within it)
+    std::uint64_t garbage{0};     //!< bytes skipped while looking for a header
     std::uint64_t errors() const { return bad_checksum + bad_length + truncated + garbage; }
 };
 

@@ -18,11 +18,11 @@ namespace marco::pioneer
 namespace cmd
 {
 constexpr std::uint8_t SYNC0 = 0, SYNC1 = 1, SYNC2 = 2;
-constexpr std::uint8_t PULSE = 0, OPEN = 1, CLOSE = 2, POLLING = 3, ENABLE = 4, SETA = 5, SETV = 6, SETO = 7,
-                       MOVE = 8, ROTATE = 9, SETRV = 10, VEL = 11, HEAD = 12, DHEAD = 13, SAY = 15, CONFIG = 18,
-                       ENCODER = 19, RVEL = 21, SETRA = 23, SONAR = 28, STOP = 29, VEL2 = 32, BUMPSTALL = 44,
-                       ESTOP = 55, BATTERYINFO = 62, SIM_SET_POSE = 224, SIM_RESET = 225,
-                       SIM_STAT = 237;
+constexpr std::uint8_t PULSE = 0, OPEN = 1, CLOSE = 2, POLLING = 3, ENABLE = 4, SETA = 5, SETV = 6,
+                       SETO = 7, MOVE = 8, ROTATE = 9, SETRV = 10, VEL = 11, HEAD = 12, DHEAD = 13,
+                       SAY = 15, CONFIG = 18, ENCODER = 19, RVEL = 21, SETRA = 23, SONAR = 28,
+                       STOP = 29, VEL2 = 32, BUMPSTALL = 44, ESTOP = 55, BATTERYINFO = 62,
+                       SIM_SET_POSE = 224, SIM_RESET = 225, SIM_STAT = 237;
 }  // namespace cmd
 
 /** Packet ids (server -> client). */
@@ -34,12 +34,12 @@ constexpr std::uint8_t STANDARD = 0x32, STANDARD_MOVING = 0x33, CONFIG = 0x20, S
 /** What the raw numbers of a SIP mean for a robot subtype (the client multiplies). */
 struct Conversions
 {
-    double distance{1.0};   //!< mm per position unit
-    double angle{0.001534}; //!< rad per heading unit (2π/4096)
-    double velocity{1.0};   //!< mm/s per wheel-speed unit
-    double range{1.0};      //!< mm per sonar range unit
+    double distance{1.0};       //!< mm per position unit
+    double angle{0.001534};     //!< rad per heading unit (2π/4096)
+    double velocity{1.0};       //!< mm/s per wheel-speed unit
+    double range{1.0};          //!< mm per sonar range unit
     double vel2_divisor{20.0};  //!< mm/s per VEL2 unit
-    double diff{0.0056};    //!< rad/s per mm/s of wheel speed difference, halved
+    double diff{0.0056};        //!< rad/s per mm/s of wheel speed difference, halved
 };
 
 /** The conversions for a subtype, as ARIA's parameter tables give them ("p2dx", "p3dx",
@@ -60,15 +60,15 @@ std::optional<Identity> parseSync2Reply(const Packet& p);
 /** The standard SIP, in raw units (see Conversions). */
 struct StandardSip
 {
-    bool moving{false};        //!< id 0x33 instead of 0x32
-    unsigned x{0}, y{0};       //!< 15 bits, wrapping
-    int heading{0};            //!< angle units, -2048 to 2047
+    bool moving{false};   //!< id 0x33 instead of 0x32
+    unsigned x{0}, y{0};  //!< 15 bits, wrapping
+    int heading{0};       //!< angle units, -2048 to 2047
     int left_velocity{0}, right_velocity{0};
-    unsigned battery{130};     //!< decivolts
+    unsigned battery{130};  //!< decivolts
     bool left_stall{false}, right_stall{false};
     std::uint8_t front_bumpers{0}, rear_bumpers{0};  //!< 7 bits each
     int control{0};
-    unsigned flags{0};         //!< bit 0 motors on, bits 1-4 sonar arrays on
+    unsigned flags{0};  //!< bit 0 motors on, bits 1-4 sonar arrays on
     unsigned compass{0};
     struct Sonar
     {
@@ -77,8 +77,8 @@ struct StandardSip
     };
     std::vector<Sonar> sonars;
     // the optional tail, as far as this project sends it
-    unsigned battery_x10{0};   //!< decivolts again (the "real" voltage)
-    int rotational_velocity{0};  //!< 0.1 deg/s
+    unsigned battery_x10{0};              //!< decivolts again (the "real" voltage)
+    int rotational_velocity{0};           //!< 0.1 deg/s
     bool has_rotational_velocity{false};  //!< decoded: the SIP carried it (older ones do not)
 };
 constexpr unsigned kFlagMotors = 0x01, kFlagSonars = 0x1E;
@@ -91,7 +91,8 @@ std::optional<StandardSip> decodeSip(const Packet& p);
 struct ConfigReply
 {
     std::string type{"Pioneer"}, subtype{"p2dx"}, serial{"MARCO-SIM"}, name{"MARCO"};
-    unsigned rot_vel_top{360}, trans_vel_top{1600}, rot_accel_top{300}, trans_accel_top{1000};  //!< deg/s, mm/s
+    unsigned rot_vel_top{360}, trans_vel_top{1600}, rot_accel_top{300},
+        trans_accel_top{1000};  //!< deg/s, mm/s
     unsigned sip_cycle_ms{100};
     bool front_sonar{true}, rear_sonar{true};
     unsigned low_battery_dv{115};

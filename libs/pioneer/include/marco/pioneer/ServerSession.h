@@ -27,10 +27,11 @@ namespace marco::pioneer
 {
 struct ServerParams
 {
-    Identity identity;          //!< what SYNC2 answers (name, type, subtype)
-    double sip_period{0.1};     //!< s of robot time between SIPs
-    double watchdog{2.0};       //!< s without any packet before the robot is stopped
-    double client_timeout{8.0}; //!< s without any packet before the session ends (ARIA's own limit)
+    Identity identity;       //!< what SYNC2 answers (name, type, subtype)
+    double sip_period{0.1};  //!< s of robot time between SIPs
+    double watchdog{2.0};    //!< s without any packet before the robot is stopped
+    double client_timeout{
+        8.0};                   //!< s without any packet before the session ends (ARIA's own limit)
     double frame_timeout{0.1};  //!< s: a frame with a gap this long is dropped as truncated
     /** Bytes received without one good packet before the session ends as a flood (64 KiB: a
      *  serial link's noise is a few bytes; ARIA sends a packet every 100 ms or so). */
@@ -70,7 +71,7 @@ public:
 
     State state() const { return m_state; }
     const ParseStats& parseStats() const { return m_parser.stats(); }
-    std::uint64_t badCommands() const { return m_badCommands; }      //!< malformed arguments
+    std::uint64_t badCommands() const { return m_badCommands; }          //!< malformed arguments
     std::uint64_t ignoredCommands() const { return m_ignoredCommands; }  //!< unknown numbers
     std::uint64_t watchdogStops() const { return m_watchdogStops; }
     std::uint64_t sipsSent() const { return m_sips; }
@@ -94,11 +95,12 @@ private:
     double m_lastPacket{0}, m_lastBytes{0}, m_nextSip{0}, m_lastSipTime{-1};
     bool m_watchdogTripped{false};
     bool m_ticked{false};
-    int m_bumpStall{0};  //!< BUMPSTALL: 1 front, 2 rear, 3 both
+    int m_bumpStall{0};             //!< BUMPSTALL: 1 front, 2 rear, 3 both
     bool m_simStatEverySip{false};  //!< SIM_STAT 2
     std::size_t m_bytesWithoutPacket{0};
     bool m_flooded{false};
-    std::uint64_t m_badCommands{0}, m_ignoredCommands{0}, m_watchdogStops{0}, m_sips{0}, m_simStats{0};
+    std::uint64_t m_badCommands{0}, m_ignoredCommands{0}, m_watchdogStops{0}, m_sips{0},
+        m_simStats{0};
 };
 
 }  // namespace marco::pioneer

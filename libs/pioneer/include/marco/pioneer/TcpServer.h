@@ -23,8 +23,8 @@ class TcpServer
 {
 public:
     /** Throws std::runtime_error naming the address when it cannot listen there. */
-    TcpServer(robot::Robot& robot, unsigned short port, const std::string& bind_address = "127.0.0.1",
-              const ServerParams& params = {});
+    TcpServer(robot::Robot& robot, unsigned short port,
+              const std::string& bind_address = "127.0.0.1", const ServerParams& params = {});
     ~TcpServer();
 
     /** Accepts a client when none is connected, and takes what the client sent (at most

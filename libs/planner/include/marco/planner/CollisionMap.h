@@ -51,7 +51,8 @@ class ValidityChecker
 public:
     virtual ~ValidityChecker() = default;
     virtual bool pointFree(const mrpt::math::TPoint2D& p) const = 0;
-    virtual bool segmentFree(const mrpt::math::TPoint2D& a, const mrpt::math::TPoint2D& b) const = 0;
+    virtual bool segmentFree(const mrpt::math::TPoint2D& a,
+                             const mrpt::math::TPoint2D& b) const = 0;
 };
 
 class CollisionMap final : public ValidityChecker

@@ -13,8 +13,8 @@ namespace marco::planner
 {
 struct SearchResult
 {
-    std::vector<int> path;   //!< node indices from start to goal; empty when none was found
-    double length{0};        //!< m
+    std::vector<int> path;  //!< node indices from start to goal; empty when none was found
+    double length{0};       //!< m
     std::size_t iterations{0};
     std::size_t paths_found{0};
     bool stopped_by_limit{false};  //!< backtracking: a limit ended the search early
@@ -26,8 +26,9 @@ SearchResult aStar(const Roadmap& rm, int start, int goal,
                    const std::function<bool(int, int)>& usable = {});
 
 /** The thesis' search: enumerate simple paths depth first from the start (children nearest
- *  the goal first), keep the shortest that reaches the goal, stop after max_paths paths, max_iterations steps or max_time_ms,
- *  returning the best path so far. `now` is injected so tests control time. */
+ *  the goal first), keep the shortest that reaches the goal, stop after max_paths paths,
+ * max_iterations steps or max_time_ms, returning the best path so far. `now` is injected so tests
+ * control time. */
 SearchResult backtrack(const Roadmap& rm, int start, int goal, const SearchParams& limits,
                        const std::function<double()>& elapsed_ms);
 

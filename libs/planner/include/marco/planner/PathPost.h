@@ -26,9 +26,9 @@ Path shortenPath(const Path& path, const ValidityChecker& checker, double step);
 
 struct SmoothResult
 {
-    Path curve;              //!< sampled every sample_step (and at the exact ends)
-    int repairs{0};          //!< corners tightened to keep the curve free
-    bool fell_back{false};   //!< a piece had to follow the straight path itself
+    Path curve;             //!< sampled every sample_step (and at the exact ends)
+    int repairs{0};         //!< corners tightened to keep the curve free
+    bool fell_back{false};  //!< a piece had to follow the straight path itself
 };
 
 /** Uniform cubic B-spline over the path's nodes, with phantom nodes v0 = 2·v1 − v2 and

@@ -42,11 +42,11 @@ struct PhaseTimes
 struct PlanResult
 {
     PlanStatus status{PlanStatus::NotFound};
-    std::string message;                 //!< what happened, for people
+    std::string message;  //!< what happened, for people
     std::vector<std::string> warnings;
     std::vector<std::string> notes;  //!< information, not a problem (a repair that worked)
     mrpt::math::TPoint2D start, goal;
-    double safety_radius{0};             //!< m
+    double safety_radius{0};  //!< m
     Roadmap roadmap;
     Path search_path, pruned_path, smoothed_path;
     double search_length{0}, pruned_length{0}, smoothed_length{0};  //!< m
@@ -107,8 +107,8 @@ private:
     MedialAxis m_axis;
     std::optional<double> m_axisKey;  //!< spacing of m_axis (-1: switched off), as m_passageKey
     Roadmap m_base;
-    std::string m_baseKey;      //!< the parameters m_base was built with
-    bool m_lastCached{false};   //!< the last prepared() built nothing
+    std::string m_baseKey;     //!< the parameters m_base was built with
+    bool m_lastCached{false};  //!< the last prepared() built nothing
 };
 
 }  // namespace marco::planner

@@ -27,8 +27,8 @@ enum class SearchMethod
 enum class SmoothingMethod
 {
     None,
-    BSpline,     //!< uniform cubic B-spline with phantom end nodes (the default)
-    CornerArcs   //!< each corner replaced by a circular arc of fixed radius
+    BSpline,    //!< uniform cubic B-spline with phantom end nodes (the default)
+    CornerArcs  //!< each corner replaced by a circular arc of fixed radius
 };
 
 struct RobotParams
@@ -69,8 +69,8 @@ struct RoadmapParams
     double grid_step_mm{0.0};
     /** (Default=false) the resolution window is on. */
     bool window_enabled{false};
-    double window_x_mm{0.0};       //!< window centre, mm
-    double window_y_mm{0.0};       //!< window centre, mm
+    double window_x_mm{0.0};  //!< window centre, mm
+    double window_y_mm{0.0};  //!< window centre, mm
     double window_width_mm{1000.0};
     double window_height_mm{1000.0};
     double window_angle_deg{0.0};  //!< rotation of the window about its centre
@@ -121,12 +121,14 @@ struct RoadmapParams
         v("window_height_mm", s.window_height_mm, "Resolution window height, mm");
         v("window_angle_deg", s.window_angle_deg, "Resolution window rotation, degrees");
         v("window_percent", s.window_percent, "Share of the random nodes inside the window, %");
-        v("passage_nodes", s.passage_nodes, "Add nodes in narrow passages found on the map (true/false)");
+        v("passage_nodes", s.passage_nodes,
+          "Add nodes in narrow passages found on the map (true/false)");
         v("passage_width_mm", s.passage_width_mm, "Free gaps narrower than this are passages, mm");
-        v("medial_axis_nodes", s.medial_axis_nodes, "Add nodes along the medial axis of the free space (true/false)");
-        v("medial_axis_spacing_mm", s.medial_axis_spacing_mm, "Spacing of the medial-axis nodes along the axis, mm");
-        v("try_direct", s.try_direct,
-          "Skip the roadmap when the start sees the goal (true/false)");
+        v("medial_axis_nodes", s.medial_axis_nodes,
+          "Add nodes along the medial axis of the free space (true/false)");
+        v("medial_axis_spacing_mm", s.medial_axis_spacing_mm,
+          "Spacing of the medial-axis nodes along the axis, mm");
+        v("try_direct", s.try_direct, "Skip the roadmap when the start sees the goal (true/false)");
         v("lazy_checks", s.lazy_checks,
           "Check links only when the search wants them (true), or each as it is made (false)");
         v("max_growth", s.max_growth,
@@ -155,7 +157,8 @@ struct SearchParams
         v("method", s.method, "Graph search: astar (optimal) or backtracking (the thesis')");
         v("max_paths", s.max_paths, "Backtracking: stop after this many paths (1 = the first)");
         v("max_iterations", s.max_iterations, "Backtracking: most steps");
-        v("max_time_ms", s.max_time_ms, "Backtracking: time limit, ms (the best path so far is kept)");
+        v("max_time_ms", s.max_time_ms,
+          "Backtracking: time limit, ms (the best path so far is kept)");
     }
     void validate() const;
 };
@@ -191,7 +194,8 @@ struct SmoothingParams
         v("clearance_mm", s.clearance_mm,
           "Extra clearance kept when tightening, so smoothing can round corners, mm");
         v("sample_step_mm", s.sample_step_mm, "Spacing of the points of the smoothed curve, mm");
-        v("control_spacing_mm", s.control_spacing_mm, "Spacing of the follower's control points, mm");
+        v("control_spacing_mm", s.control_spacing_mm,
+          "Spacing of the follower's control points, mm");
     }
     void validate() const;
 };
@@ -225,7 +229,8 @@ struct PlannerParams
     static const std::vector<std::string>& sections();
     /** Loads the five sections, all or none. Throws core::InputError for a bad value or a key a
      *  section does not have; returns warnings (none at present). */
-    core::Diagnostics load(const mrpt::config::CConfigFileBase& cfg, const std::string& source = {});
+    core::Diagnostics load(const mrpt::config::CConfigFileBase& cfg,
+                           const std::string& source = {});
     std::string toIni() const;
 };
 

@@ -22,9 +22,9 @@ enum class NodeKind : std::uint8_t
     Start,
     Goal,
     Random,
-    Window,   //!< random, inside the resolution window
-    Grid,     //!< the optional regular grid
-    Passage,  //!< placed by the narrow-passage detector
+    Window,     //!< random, inside the resolution window
+    Grid,       //!< the optional regular grid
+    Passage,    //!< placed by the narrow-passage detector
     MedialAxis  //!< on the medial axis of the free space
 };
 
@@ -36,12 +36,12 @@ struct Roadmap
     {
         Unchecked,  //!< a candidate link, not checked yet (lazy checking)
         Free,
-        Blocked     //!< checked and found blocked; ignored by searches
+        Blocked  //!< checked and found blocked; ignored by searches
     };
-    std::vector<mrpt::math::TPoint2D> nodes;   //!< node 0 is the start, node 1 the goal
+    std::vector<mrpt::math::TPoint2D> nodes;  //!< node 0 is the start, node 1 the goal
     std::vector<NodeKind> kinds;
-    std::vector<std::pair<int, int>> edges;    //!< i < j
-    std::vector<Link> links;                   //!< per edge
+    std::vector<std::pair<int, int>> edges;  //!< i < j
+    std::vector<Link> links;                 //!< per edge
     /** A node's neighbours, held inline up to a typical degree (no allocation per node when
      *  a roadmap is built or copied). */
     using Adjacency = boost::container::small_vector<int, 12>;
@@ -104,13 +104,14 @@ void growRoadmap(Roadmap& rm, const ValidityChecker& checker, const FreeSpaceSam
  *  the passage, medial-axis and grid nodes, joined along their chains and to their K nearest
  *  (every link checked). Nodes 0 and 1 are placeholders for the start and the goal. */
 Roadmap buildBaseRoadmap(const ValidityChecker& checker, const std::vector<Passage>& passages,
-                         const MedialAxis& axis, const map::CellFrame& bounds, const RoadmapParams& params);
+                         const MedialAxis& axis, const map::CellFrame& bounds,
+                         const RoadmapParams& params);
 
 /** Builds the roadmap of one query: the base, the start, the goal and N - 2 random nodes
  *  (those of the resolution window first), each joined to its K nearest. A node is free when
  *  checker.pointFree; a link when checker.segmentFree (lazily: left unchecked). */
 Roadmap buildRoadmap(const ValidityChecker& checker, const FreeSpaceSampler& sampler,
-                     const mrpt::math::TPoint2D& start, const mrpt::math::TPoint2D& goal, const Roadmap& base,
-                     const RoadmapParams& params, RoadmapStats& stats);
+                     const mrpt::math::TPoint2D& start, const mrpt::math::TPoint2D& goal,
+                     const Roadmap& base, const RoadmapParams& params, RoadmapStats& stats);
 
 }  // namespace marco::planner

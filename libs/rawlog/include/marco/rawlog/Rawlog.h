@@ -86,7 +86,7 @@ struct SensorStats
     std::string label;       //!< the observation's sensorLabel ("" for actions and unlabelled ones)
     std::string class_name;  //!< "CObservationOdometry", "CActionRobotMovement2D", ...
     std::size_t count{0};
-    std::size_t stamped{0};  //!< of them with a timestamp
+    std::size_t stamped{0};    //!< of them with a timestamp
     double first{0}, last{0};  //!< s, UNIX time of the earliest and latest stamped ones
 
     /** Hz, as rawlog-edit: (stamped - 1) / (last - first); 0 with fewer than 2 or no span. */
@@ -95,12 +95,12 @@ struct SensorStats
 
 struct ReadResult
 {
-    std::vector<Entry> entries;       //!< in file order
+    std::vector<Entry> entries;                 //!< in file order
     std::map<std::string, std::size_t> counts;  //!< per class name
-    std::size_t records{0};           //!< top-level objects read
-    double duration{0};               //!< s from the first to the last timestamp
+    std::size_t records{0};                     //!< top-level objects read
+    double duration{0};                         //!< s from the first to the last timestamp
     double first_time{0}, last_time{0};  //!< s, UNIX time of the earliest and latest (0: none)
-    std::vector<SensorStats> sensors;  //!< by label, then class
+    std::vector<SensorStats> sensors;    //!< by label, then class
     /** Set when the file ended inside a record (or held something that is not a rawlog):
      *  everything before it is in entries. */
     std::optional<std::string> error;

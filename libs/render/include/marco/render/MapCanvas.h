@@ -20,18 +20,18 @@ namespace marco::render
 struct Palette
 {
     cv::Scalar free{255, 255, 255};
-    cv::Scalar obstacle{0, 0, 0};       //!< outside the outline, fixed objects, lines, points
-    cv::Scalar movable{190, 140, 90};   //!< movable objects (003): steel blue
-    cv::Scalar unknown{205, 205, 205};  //!< unknown cells of imported grids
+    cv::Scalar obstacle{0, 0, 0};          //!< outside the outline, fixed objects, lines, points
+    cv::Scalar movable{190, 140, 90};      //!< movable objects (003): steel blue
+    cv::Scalar unknown{205, 205, 205};     //!< unknown cells of imported grids
     cv::Scalar background{235, 235, 235};  //!< letterbox around a map that does not fill the image
-    cv::Scalar start{0, 0, 220};        //!< start pose: red
-    cv::Scalar goal{0, 160, 0};         //!< goals: green
-    cv::Scalar forbidden{120, 0, 230};  //!< ARIA forbidden lines and areas: crimson
-    double forbidden_alpha{0.3};        //!< opacity of a forbidden area's fill over the floor
-    cv::Scalar robot{140, 0, 110};      //!< the robot's footprint at the end: purple
-    cv::Scalar contact{0, 150, 255};    //!< where the robot bumped: orange
+    cv::Scalar start{0, 0, 220};           //!< start pose: red
+    cv::Scalar goal{0, 160, 0};            //!< goals: green
+    cv::Scalar forbidden{120, 0, 230};     //!< ARIA forbidden lines and areas: crimson
+    double forbidden_alpha{0.3};           //!< opacity of a forbidden area's fill over the floor
+    cv::Scalar robot{140, 0, 110};         //!< the robot's footprint at the end: purple
+    cv::Scalar contact{0, 150, 255};       //!< where the robot bumped: orange
     cv::Scalar text{40, 40, 40};
-    cv::Scalar panel{255, 255, 255};    //!< the caption, scale bar and legend strip
+    cv::Scalar panel{255, 255, 255};  //!< the caption, scale bar and legend strip
 };
 
 /** How a legend entry is drawn. */
@@ -102,7 +102,8 @@ public:
                   std::optional<double> heading = {}, const std::string& legend = "goal");
     /** The robot's body (a polygon in the robot frame, m) at pose, with its heading; ringed
      *  when it is smaller than a marker, so that it shows on a large map. */
-    void drawFootprint(const mrpt::math::TPose2D& pose, const std::vector<mrpt::math::TPoint2D>& body,
+    void drawFootprint(const mrpt::math::TPose2D& pose,
+                       const std::vector<mrpt::math::TPoint2D>& body,
                        const std::string& legend = "robot at the end");
     /** Where the robot bumped: an orange cross in a ring. */
     void drawContact(const mrpt::math::TPoint2D& p, const std::string& legend = "contact");
@@ -114,7 +115,8 @@ public:
     void drawCircle(const mrpt::math::TPoint2D& centre, double radius_m, const cv::Scalar& colour,
                     const std::string& legend = "");
     /** A cross with a label. */
-    void drawMarker(const mrpt::math::TPoint2D& p, const std::string& label, const cv::Scalar& colour);
+    void drawMarker(const mrpt::math::TPoint2D& p, const std::string& label,
+                    const cv::Scalar& colour);
     void drawPolyline(const std::vector<mrpt::math::TPoint2D>& points, const cv::Scalar& colour,
                       int thickness = 1, bool closed = false, const std::string& legend = "");
     void drawDot(const mrpt::math::TPoint2D& p, int radius_px, const cv::Scalar& colour);
@@ -146,9 +148,9 @@ private:
 
     cv::Mat m_image;
     Palette m_palette;
-    double m_scale{1};      //!< pixels per metre
-    double m_offsetX{0};    //!< pixel x of world x = xmin
-    double m_offsetY{0};    //!< pixel y of world y = ymax
+    double m_scale{1};    //!< pixels per metre
+    double m_offsetX{0};  //!< pixel x of world x = xmin
+    double m_offsetY{0};  //!< pixel y of world y = ymax
     double m_xmin{0};
     double m_ymax{0};
     double m_cellPixels{1};  //!< pixels per raster cell
@@ -170,7 +172,7 @@ void writeImage(const std::string& path, const cv::Mat& image);
 
 struct RenderParams
 {
-    int width{0};   //!< 0: one pixel per cell
+    int width{0};  //!< 0: one pixel per cell
     int height{0};
     bool draw_start{true};
     bool draw_goals{true};

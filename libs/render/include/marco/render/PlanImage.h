@@ -14,9 +14,9 @@ struct PlanPalette
 {
     cv::Scalar roadmap_edge{200, 200, 200};
     cv::Scalar roadmap_node{150, 150, 150};
-    cv::Scalar search{0, 140, 255};   //!< orange
-    cv::Scalar pruned{220, 120, 0};   //!< blue
-    cv::Scalar smoothed{0, 0, 220};   //!< red
+    cv::Scalar search{0, 140, 255};  //!< orange
+    cv::Scalar pruned{220, 120, 0};  //!< blue
+    cv::Scalar smoothed{0, 0, 220};  //!< red
 };
 
 /** Draws the roadmap, the three paths, the start (at start_heading, rad, when it is known;

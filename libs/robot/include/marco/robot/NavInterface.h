@@ -19,7 +19,8 @@ public:
     /** arc_points: points per echo, spread evenly over arc_width of the cone's width about
      *  its axis (1 point: the axis only); memory: s an echo is kept, carried along with the
      *  odometry (a ring of sonars takes 0.32 s to go round). */
-    explicit NavInterface(Robot& robot, int arc_points = 5, double arc_width = 1.0, double memory = 1.0);
+    explicit NavInterface(Robot& robot, int arc_points = 5, double arc_width = 1.0,
+                          double memory = 1.0);
 
     bool getCurrentPoseAndSpeeds(mrpt::math::TPose2D& pose, mrpt::math::TTwist2D& velocity_global,
                                  mrpt::system::TTimeStamp& timestamp, mrpt::math::TPose2D& odometry,
@@ -29,7 +30,8 @@ public:
     mrpt::kinematics::CVehicleVelCmd::Ptr getEmergencyStopCmd() override;
     mrpt::kinematics::CVehicleVelCmd::Ptr getStopCmd() override;
     /** The sonar echoes (not the "no echo" readings), in the robot's frame. */
-    bool senseObstacles(mrpt::maps::CSimplePointsMap& obstacles, mrpt::system::TTimeStamp& timestamp) override;
+    bool senseObstacles(mrpt::maps::CSimplePointsMap& obstacles,
+                        mrpt::system::TTimeStamp& timestamp) override;
     double getNavigationTime() override;
     void resetNavigationTimer() override;
 
@@ -50,6 +52,7 @@ private:
 
 /** The sonar echoes of a state as points in the robot's frame (m): arc_points per echo,
  *  across a cone `cone` rad wide at the echo's range. */
-std::vector<mrpt::math::TPoint2D> sonarEchoPoints(const RobotState& state, double cone = 0, int arc_points = 1);
+std::vector<mrpt::math::TPoint2D> sonarEchoPoints(const RobotState& state, double cone = 0,
+                                                  int arc_points = 1);
 
 }  // namespace marco::robot

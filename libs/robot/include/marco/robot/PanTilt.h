@@ -17,9 +17,9 @@ enum class Axis
 
 struct PanTiltLimits
 {
-    double pan_min{mrpt::DEG2RAD(-139.8)}, pan_max{mrpt::DEG2RAD(139.8)};     //!< rad
-    double tilt_min{mrpt::DEG2RAD(-47.33)}, tilt_max{mrpt::DEG2RAD(31.54)};   //!< rad
-    double max_speed{mrpt::DEG2RAD(150.0)};                                   //!< rad/s
+    double pan_min{mrpt::DEG2RAD(-139.8)}, pan_max{mrpt::DEG2RAD(139.8)};    //!< rad
+    double tilt_min{mrpt::DEG2RAD(-47.33)}, tilt_max{mrpt::DEG2RAD(31.54)};  //!< rad
+    double max_speed{mrpt::DEG2RAD(150.0)};                                  //!< rad/s
     double min(Axis a) const { return a == Axis::Pan ? pan_min : tilt_min; }
     double max(Axis a) const { return a == Axis::Pan ? pan_max : tilt_max; }
 };

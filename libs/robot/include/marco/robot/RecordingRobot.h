@@ -25,7 +25,10 @@ public:
     RobotInfo info() const override { return i; }
     void setVelocity(double mps) override { commands.push_back({"velocity", mps}); }
     void move(double m) override { commands.push_back({"move", m}); }
-    void setRotationalVelocity(double radps) override { commands.push_back({"rotational_velocity", radps}); }
+    void setRotationalVelocity(double radps) override
+    {
+        commands.push_back({"rotational_velocity", radps});
+    }
     void setHeading(double rad) override { commands.push_back({"heading", rad}); }
     void setDeltaHeading(double rad) override { commands.push_back({"delta_heading", rad}); }
     void setWheelVelocities(double l, double r) override { commands.push_back({"wheels", l - r}); }
@@ -34,7 +37,10 @@ public:
     void setLimits(const MotionLimits&) override { commands.push_back({"limits", 0}); }
     void enableMotors(bool on) override { commands.push_back({"motors", on ? 1.0 : 0.0}); }
     void enableSonars(bool on) override { commands.push_back({"sonars", on ? 1.0 : 0.0}); }
-    void resetOdometry(const mrpt::math::TPose2D&) override { commands.push_back({"reset_odometry", 0}); }
+    void resetOdometry(const mrpt::math::TPose2D&) override
+    {
+        commands.push_back({"reset_odometry", 0});
+    }
     RobotState update(double dt) override
     {
         s.time += dt;

@@ -52,15 +52,15 @@ struct Bumpers
 
 struct RobotState
 {
-    double time{0};                  //!< s, robot clock (simulated time when simulated)
-    mrpt::math::TPose2D odometry;    //!< the robot's dead reckoning: m, m, rad
-    double velocity{0};              //!< m/s forward, from the wheels
-    double rotational_velocity{0};   //!< rad/s anticlockwise, from the wheels
+    double time{0};                        //!< s, robot clock (simulated time when simulated)
+    mrpt::math::TPose2D odometry;          //!< the robot's dead reckoning: m, m, rad
+    double velocity{0};                    //!< m/s forward, from the wheels
+    double rotational_velocity{0};         //!< rad/s anticlockwise, from the wheels
     double left_wheel{0}, right_wheel{0};  //!< m/s
     std::vector<SonarReading> sonars;      //!< the latest reading of each sonar, index = id
     Bumpers bumpers;
     bool left_stalled{false}, right_stalled{false};
-    double battery{0};                     //!< V
+    double battery{0};  //!< V
     bool motors_enabled{false};
     bool sonars_enabled{false};
     ConnectionState connection{ConnectionState::Disconnected};
@@ -72,12 +72,12 @@ struct RobotState
 /** Speed and acceleration limits the robot's own controller applies (SI). */
 struct MotionLimits
 {
-    double max_velocity{0.75};              //!< m/s
-    double max_rotational_velocity{2.0};    //!< rad/s
-    double acceleration{0.3};               //!< m/s²
-    double deceleration{0.3};               //!< m/s²
-    double rotational_acceleration{1.75};   //!< rad/s²
-    double rotational_deceleration{1.75};   //!< rad/s²
+    double max_velocity{0.75};             //!< m/s
+    double max_rotational_velocity{2.0};   //!< rad/s
+    double acceleration{0.3};              //!< m/s²
+    double deceleration{0.3};              //!< m/s²
+    double rotational_acceleration{1.75};  //!< rad/s²
+    double rotational_deceleration{1.75};  //!< rad/s²
 };
 
 struct RobotInfo

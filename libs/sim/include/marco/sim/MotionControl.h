@@ -40,13 +40,21 @@ public:
     bool rotationDone() const { return m_rot != Rotation::Heading; }
 
 private:
-    enum class Translation { Velocity, Position };
-    enum class Rotation { Velocity, Heading };
+    enum class Translation
+    {
+        Velocity,
+        Position
+    };
+    enum class Rotation
+    {
+        Velocity,
+        Heading
+    };
     robot::MotionLimits m_limits;
     double m_axle;
     Translation m_trans{Translation::Velocity};
     Rotation m_rot{Rotation::Velocity};
-    double m_v{0}, m_w{0};          //!< velocity targets
+    double m_v{0}, m_w{0};           //!< velocity targets
     mrpt::math::TPose2D m_lastPose;  //!< Position: the odometry at the last step
     double m_moveDistance{0};        //!< Position: asked for (m, signed)
     double m_moveLeft{0};            //!< Position: still to go

@@ -60,12 +60,12 @@ struct SimParams
     double battery_low_v{11.5};
 
     // the controller's limits at power-up (the ARCOS defaults)
-    double max_velocity_mmps{750.0};            //!< (Default=750 mm/s)
-    double max_rotational_velocity_dps{100.0};  //!< (Default=100 deg/s)
-    double acceleration_mmps2{300.0};           //!< (Default=300 mm/s²)
-    double deceleration_mmps2{300.0};           //!< (Default=300 mm/s²)
-    double rotational_acceleration_dps2{100.0}; //!< (Default=100 deg/s²)
-    double rotational_deceleration_dps2{100.0}; //!< (Default=100 deg/s²)
+    double max_velocity_mmps{750.0};             //!< (Default=750 mm/s)
+    double max_rotational_velocity_dps{100.0};   //!< (Default=100 deg/s)
+    double acceleration_mmps2{300.0};            //!< (Default=300 mm/s²)
+    double deceleration_mmps2{300.0};            //!< (Default=300 mm/s²)
+    double rotational_acceleration_dps2{100.0};  //!< (Default=100 deg/s²)
+    double rotational_deceleration_dps2{100.0};  //!< (Default=100 deg/s²)
     /** (Default=true) motors are on at power-up (a real Pioneer waits for ENABLE). */
     bool motors_enabled{true};
 
@@ -74,7 +74,8 @@ struct SimParams
     {
         v("step_ms", s.step_ms, "Fixed integration step, ms");
         v("seed", s.seed, "Seed of every random number of the simulation");
-        v("resolution_mm", s.resolution_mm, "Cell size of the simulated world, mm (grid maps keep theirs)");
+        v("resolution_mm", s.resolution_mm,
+          "Cell size of the simulated world, mm (grid maps keep theirs)");
         v("odometry_distance_bias_percent", s.odometry_distance_bias_percent,
           "Systematic error of the distance the odometry measures, %");
         v("odometry_distance_noise_mm", s.odometry_distance_noise_mm,
@@ -85,23 +86,31 @@ struct SimParams
           "Random heading error per square root of a metre travelled, deg");
         v("sonars_enabled", s.sonars_enabled, "Sonars fire from the start (true/false)");
         v("sonar_cone_deg", s.sonar_cone_deg, "Full width of a sonar's cone, deg");
-        v("sonar_period_ms", s.sonar_period_ms, "Time between two firings in one ring, ms (one transducer of each ring; a cycle is 8 of these)");
+        v("sonar_period_ms", s.sonar_period_ms,
+          "Time between two firings in one ring, ms (one transducer of each ring; a cycle is 8 of "
+          "these)");
         v("sonar_min_range_mm", s.sonar_min_range_mm, "Nearer echoes read this, mm");
         v("sonar_max_range_mm", s.sonar_max_range_mm, "No echo within this reads as no echo, mm");
         v("sonar_noise_mm", s.sonar_noise_mm, "Range noise (standard deviation), mm");
-        v("sonar_noise_percent", s.sonar_noise_percent, "Range noise proportional to the range (standard deviation), %");
-        v("sonar_grazing_deg", s.sonar_grazing_deg, "A surface at this angle to the beam or less returns no echo, deg");
+        v("sonar_noise_percent", s.sonar_noise_percent,
+          "Range noise proportional to the range (standard deviation), %");
+        v("sonar_grazing_deg", s.sonar_grazing_deg,
+          "A surface at this angle to the beam or less returns no echo, deg");
         v("sonar_multibounce_percent", s.sonar_multibounce_percent,
           "Share of echoes that come back over a longer multi-bounce path, %");
         v("battery_v", s.battery_v, "Battery at the start, V");
-        v("battery_drain_v_per_hour", s.battery_drain_v_per_hour, "Battery drop per hour standing, V");
+        v("battery_drain_v_per_hour", s.battery_drain_v_per_hour,
+          "Battery drop per hour standing, V");
         v("battery_low_v", s.battery_low_v, "Below this a low-battery event is raised, V");
         v("max_velocity_mmps", s.max_velocity_mmps, "Controller's top speed at power-up, mm/s");
-        v("max_rotational_velocity_dps", s.max_rotational_velocity_dps, "Controller's top turn rate at power-up, deg/s");
+        v("max_rotational_velocity_dps", s.max_rotational_velocity_dps,
+          "Controller's top turn rate at power-up, deg/s");
         v("acceleration_mmps2", s.acceleration_mmps2, "Translational acceleration, mm/s2");
         v("deceleration_mmps2", s.deceleration_mmps2, "Translational deceleration, mm/s2");
-        v("rotational_acceleration_dps2", s.rotational_acceleration_dps2, "Rotational acceleration, deg/s2");
-        v("rotational_deceleration_dps2", s.rotational_deceleration_dps2, "Rotational deceleration, deg/s2");
+        v("rotational_acceleration_dps2", s.rotational_acceleration_dps2,
+          "Rotational acceleration, deg/s2");
+        v("rotational_deceleration_dps2", s.rotational_deceleration_dps2,
+          "Rotational deceleration, deg/s2");
         v("motors_enabled", s.motors_enabled, "Motors on at power-up (true/false)");
     }
     void validate() const;

@@ -84,7 +84,8 @@ private:
     void stepOnce(double h);
     void fireSonar(int id);
     /** Contact points of the body at `pose` with obstacle cells, in the robot's frame. */
-    std::vector<mrpt::math::TPoint2D> contacts(const mrpt::math::TPose2D& pose, bool first_only) const;
+    std::vector<mrpt::math::TPoint2D> contacts(const mrpt::math::TPose2D& pose,
+                                               bool first_only) const;
     void event(robot::RobotEventKind kind, std::string message);
     /** True when `why` is empty, else a CommandRefused event. */
     bool accepted(const std::string& why);
@@ -100,12 +101,12 @@ private:
     std::vector<mrpt::math::TPose2D> m_sonarPoses;
 
     double m_time{0};
-    double m_pending{0};  //!< time asked for but not yet stepped (less than one step)
+    double m_pending{0};       //!< time asked for but not yet stepped (less than one step)
     double m_vehicleClock{0};  //!< the time the MRPT vehicle should have integrated
     mrpt::math::TPose2D m_odometry;
     double m_distanceErrorRate{0}, m_headingErrorRate{0};  //!< odometry error per m travelled
-    double m_noiseChunkLeft{0};                           //!< m until they are drawn again
-    MotionControl::Speeds m_speeds;  //!< what the wheels do now
+    double m_noiseChunkLeft{0};                            //!< m until they are drawn again
+    MotionControl::Speeds m_speeds;                        //!< what the wheels do now
     std::vector<robot::SonarReading> m_sonars;
     std::vector<mrpt::math::TPoint2D> m_fanHits;  //!< scratch of fireSonar
     std::vector<double> m_fanRanges;

@@ -4,11 +4,12 @@
 
 #include <marco/core/Paths.h>
 #include <marco/core/TextParse.h>
+#include <marco/evaluation/Trial.h>
 #include <marco/follow/ReactiveFollower.h>
-#include <marco/follow/Trial.h>
 #include <marco/map/MapLoader.h>
 #include <marco/map/Rasterizer.h>
 #include <marco/planner/Planner.h>
+#include <marco/sim/Simulator.h>
 #include <tclap/CmdLine.h>
 
 #include <cmath>
@@ -99,7 +100,7 @@ int benchFollow(const Invocation& inv)
                     {
                         f = std::make_unique<follow::ReactiveFollower>(curve, fp, sim.info());
                     }
-                    const follow::TrialResult r = follow::runTrial(sim, *f, curve);
+                    const evaluation::TrialResult r = evaluation::runTrial(sim, *f, curve);
                     o << std::left << std::setw(16) << kind << std::right << std::setw(7)
                       << core::formatNumber(speed, 0) << std::setw(9) << (r.done ? "yes" : "no")
                       << std::setw(9) << core::formatNumber(r.time, 1) << std::setw(12)
@@ -107,10 +108,10 @@ int benchFollow(const Invocation& inv)
                       << core::formatNumber(r.mean_deviation * 1000, 0) << std::setw(14)
                       << core::formatNumber(r.max_tracking * 1000, 0) << std::setw(9) << r.braking
                       << std::setw(10) << r.contacts << "\n";
-                    if (!f->failure().empty())
+                    if (const follow::Failure failure = f->failure())
                     {
                         notes.push_back(std::string(kind) + " at " + core::formatNumber(speed, 0) +
-                                        " mm/s: " + f->failure());
+                                        " mm/s: " + failure.message);
                     }
                 }
             }

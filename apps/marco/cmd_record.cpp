@@ -9,7 +9,6 @@
 #include <marco/core/Paths.h>
 #include <marco/core/TextParse.h>
 #include <marco/rawlog/Rawlog.h>
-#include <marco/rawlog/ReplayRobot.h>
 #include <tclap/CmdLine.h>
 
 #include <chrono>
@@ -87,7 +86,7 @@ int record(const Invocation& inv)
                 }
             }
             core::Diagnostics warnings;
-            auto robot = connect::openRobot(address, options, &warnings);
+            auto robot = connect::openRobot(address, options, &warnings).robot;
             for (const auto& w : warnings)
             {
                 inv.err << w.str() << "\n";
@@ -101,7 +100,6 @@ int record(const Invocation& inv)
             // simulations and replays run on their own clock, as fast as they are stepped
             const bool simulated = address.kind == connect::RobotAddress::Kind::Sim ||
                                    address.kind == connect::RobotAddress::Kind::Rawlog;
-            const auto* replay = dynamic_cast<const rawlog::ReplayRobot*>(robot.get());
             const auto started = Clock::now();
             const double connectDeadline = 10.0;  // s of wall clock to connect to a real robot
             bool driving = false;
@@ -142,8 +140,7 @@ int record(const Invocation& inv)
                     inv.err << "  t = " << core::formatNumber(e.time, 2)
                             << " s: " << robot::eventKindName(e.kind) << ": " << e.message << "\n";
                 }
-                if (s.time - recordedFrom >= durationArg.getValue() - 1e-9 ||
-                    (replay && replay->finished()))
+                if (s.time - recordedFrom >= durationArg.getValue() - 1e-9 || s.ended)
                 {
                     break;
                 }

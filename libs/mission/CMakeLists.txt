@@ -3,8 +3,8 @@
 # the image and the rawlog [5, 6].
 marco_add_library(mission
   SOURCES src/MissionSpec.cpp src/Mission.cpp src/Report.cpp
-  PUBLIC_DEPS marco::core marco::activity marco::map marco::planner marco::follow marco::sim nlohmann_json::nlohmann_json
-  PRIVATE_DEPS marco::navigator marco::connect marco::rawlog marco::render mrpt::config)
+  PUBLIC_DEPS marco::core marco::activity marco::map marco::planner marco::follow marco::evaluation marco::navigator marco::sim nlohmann_json::nlohmann_json
+  PRIVATE_DEPS marco::connect marco::rawlog marco::render mrpt::config)
 
 marco_add_tests(mission
   SOURCES tests/Mission_unittest.cpp tests/MissionActivityLimits_unittest.cpp

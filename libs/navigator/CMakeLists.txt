@@ -2,9 +2,10 @@
 # marco::navigator — the control cycle: activities, behaviours (path following among them),
 # commands to the robot [5, 6].
 marco_add_library(navigator
-  SOURCES src/ControlLoop.cpp
-  PUBLIC_DEPS marco::activity marco::behaviour marco::follow marco::robot)
+  SOURCES src/ControlLoop.cpp src/PathPlanning.cpp src/Navigator.cpp
+  PUBLIC_DEPS marco::activity marco::behaviour marco::follow marco::planner marco::robot
+  PRIVATE_DEPS marco::core mrpt::poses)
 
 marco_add_tests(navigator
-  SOURCES tests/ControlLoop_unittest.cpp tests/ScriptNumbers_unittest.cpp
+  SOURCES tests/ControlLoop_unittest.cpp tests/ScriptNumbers_unittest.cpp tests/Navigator_unittest.cpp
   DEPS marco::navigator marco::planner marco::sim)

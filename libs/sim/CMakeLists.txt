@@ -10,4 +10,4 @@ target_include_directories(marco_sim SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 marco_add_tests(sim
   SOURCES tests/MotionControl_unittest.cpp tests/Simulator_unittest.cpp tests/ReactiveNav_unittest.cpp
           tests/CommandRefusal_unittest.cpp
-  DEPS marco::sim mrpt::nav mrpt::config)
+  DEPS marco::sim marco::follow mrpt::nav mrpt::config)

@@ -28,7 +28,7 @@ Perception Perception::from(const robot::RobotState& s)
     Perception p;
     p.speed = s.velocity;
     p.pose = s.odometry;
-    p.state = &s;
+    p.state = s;
     for (const auto& r : s.sonars)
     {
         if (!r.echo)

@@ -61,6 +61,27 @@ Behaviour& Engine::get(const std::string& name)
     return *slot(name).behaviour;
 }
 
+const Behaviour& Engine::get(const std::string& name) const
+{
+    if (const Behaviour* b = find(name))
+    {
+        return *b;
+    }
+    throw std::invalid_argument("no behaviour called '" + name + "' is loaded");
+}
+
+const Behaviour* Engine::find(const std::string& name) const
+{
+    for (const auto& s : m_slots)
+    {
+        if (s.behaviour->name() == name)
+        {
+            return s.behaviour.get();
+        }
+    }
+    return nullptr;
+}
+
 std::vector<std::string> Engine::names() const
 {
     std::vector<std::string> out;

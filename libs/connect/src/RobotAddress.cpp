@@ -111,8 +111,8 @@ RobotAddress parseRobotAddress(const std::string& text)
     bad(text, "unknown kind");
 }
 
-std::unique_ptr<robot::Robot> openRobot(const RobotAddress& address, const OpenOptions& options,
-                                        core::Diagnostics* warnings)
+OpenedRobot openRobot(const RobotAddress& address, const OpenOptions& options,
+                      core::Diagnostics* warnings)
 {
     switch (address.kind)
     {
@@ -129,18 +129,25 @@ std::unique_ptr<robot::Robot> openRobot(const RobotAddress& address, const OpenO
             {
                 warnings->insert(warnings->end(), mapWarnings.begin(), mapWarnings.end());
             }
-            return std::make_unique<sim::Simulator>(std::move(world), options.sim, options.start);
+            auto sim =
+                std::make_unique<sim::Simulator>(std::move(world), options.sim, options.start);
+            auto grid = std::make_shared<const mrpt::maps::COccupancyGridMap2D>(sim->grid());
+            return {std::move(sim), std::move(grid)};
         }
         case RobotAddress::Kind::Tcp:
-            return std::make_unique<pioneer::Client>(
-                std::make_unique<pioneer::TcpStream>(address.host, address.port), options.client);
+            return {std::make_unique<pioneer::Client>(
+                        std::make_unique<pioneer::TcpStream>(address.host, address.port),
+                        options.client),
+                    nullptr};
         case RobotAddress::Kind::Serial:
-            return std::make_unique<pioneer::Client>(
-                std::make_unique<pioneer::SerialStream>(address.device, address.baud),
-                options.client);
+            return {std::make_unique<pioneer::Client>(
+                        std::make_unique<pioneer::SerialStream>(address.device, address.baud),
+                        options.client),
+                    nullptr};
         case RobotAddress::Kind::Rawlog:
-            return std::make_unique<rawlog::ReplayRobot>(rawlog::readRawlog(address.file),
-                                                         options.replay_speed);
+            return {std::make_unique<rawlog::ReplayRobot>(rawlog::readRawlog(address.file),
+                                                          options.replay_speed),
+                    nullptr};
     }
     throw std::logic_error("unknown robot address kind");
 }

@@ -46,13 +46,16 @@ TEST(RobotAddress, OpensSimulatorsAndReplays)
 {
     OpenOptions o;
     o.map = MARCO_MAPS_DIR "/office/office.map";
-    auto sim = openRobot(parseRobotAddress("sim"), o);
+    auto sim = openRobot(parseRobotAddress("sim"), o).robot;
+
     EXPECT_EQ(sim->update(0.5).connection, marco::robot::ConnectionState::Connected);
     EXPECT_THROW(openRobot(parseRobotAddress("sim:/no/such.map"), o), marco::core::InputError);
-    auto replay = openRobot(
-        parseRobotAddress("rawlog:" MARCO_MRPT_DATASETS_DIR "/localization_demo.rawlog"), o);
+    auto replay =
+        openRobot(parseRobotAddress("rawlog:" MARCO_MRPT_DATASETS_DIR "/localization_demo.rawlog"),
+                  o)
+            .robot;
     EXPECT_EQ(replay->info().type, "rawlog");
-    auto tcp = openRobot(parseRobotAddress("tcp://127.0.0.1:28199"), o);
+    auto tcp = openRobot(parseRobotAddress("tcp://127.0.0.1:28199"), o).robot;
     EXPECT_NE(tcp->state().connection, marco::robot::ConnectionState::Connected)
         << "not until update()";
 }

@@ -31,13 +31,7 @@ behaviour::Desire FollowPath::evaluate(const behaviour::Perception& p)
     {
         return d;
     }
-    robot::RobotState fallback;
-    if (!p.state)
-    {
-        fallback.odometry = p.pose;
-        fallback.velocity = p.speed;
-    }
-    m_last = m_follower->step(p.state ? *p.state : fallback);
+    m_last = m_follower->step(p.state);
     if (m_last.done)
     {
         m_done = true;

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
+#include <marco/follow/NavInterface.h>
 #include <marco/follow/ReactiveFollower.h>
 #include <marco/follow/SpeedProfile.h>
-#include <marco/robot/NavInterface.h>
 #include <mrpt/config/CConfigFileMemory.h>
 #include <mrpt/core/bits_math.h>
 #include <mrpt/core/format.h>
@@ -52,7 +52,7 @@ void ReactiveParams::validate() const
 
 namespace
 {
-/** The robot MRPT's navigator sees through robot::NavInterface: the state given to the last
+/** The robot MRPT's navigator sees through follow::NavInterface: the state given to the last
  *  step(), and the speeds it is told (NavInterface only ever sets velocities or stops). */
 class StepRobot final : public robot::Robot
 {
@@ -329,7 +329,7 @@ struct ReactiveFollower::Impl
         iface.setMinLoggingLevel(mrpt::system::LVL_ERROR);
     }
     StepRobot robot;
-    robot::NavInterface iface;
+    follow::NavInterface iface;
     Navigator nav;
 };
 

@@ -2,8 +2,8 @@
 // The planner's smoothed curve across the office, followed by the simulated robot at the
 // thesis' speeds. Deviation is measured on the ground truth, after the first 0.5 m.
 #include <gtest/gtest.h>
+#include <marco/evaluation/Trial.h>
 #include <marco/follow/PurePursuit.h>
-#include <marco/follow/Trial.h>
 #include <marco/map/MapLoader.h>
 #include <marco/planner/Planner.h>
 #include <marco/sim/Simulator.h>
@@ -16,8 +16,8 @@ namespace
 {
 /** The office curve, followed at a speed by a follower; exact_odometry: a simulator whose
  *  odometry does not drift, to see the follower's own error. */
-follow::TrialResult followAt(double speed_mmps, bool exact_odometry = false,
-                             bool control_points = false)
+evaluation::TrialResult followAt(double speed_mmps, bool exact_odometry = false,
+                                 bool control_points = false)
 {
     core::Diagnostics warnings;
     map::World world = map::loadMapOrThrow(MARCO_MAPS_DIR "/office/office.map", {}, warnings);
@@ -46,7 +46,7 @@ follow::TrialResult followAt(double speed_mmps, bool exact_odometry = false,
     {
         f = std::make_unique<follow::PurePursuit>(curve, fp);
     }
-    return follow::runTrial(sim, *f, curve);
+    return evaluation::runTrial(sim, *f, curve);
 }
 }  // namespace
 
@@ -54,7 +54,7 @@ TEST(PurePursuit, FollowsTheOfficeCurveAtEverySpeed)
 {
     for (const double speed : {100.0, 200.0, 300.0, 700.0})
     {
-        const follow::TrialResult r = followAt(speed);
+        const evaluation::TrialResult r = followAt(speed);
         std::printf(
             "  %4.0f mm/s: %s in %.1f s, deviation max %.0f mm mean %.0f mm, %d braking, %llu "
             "contacts\n",
@@ -74,7 +74,7 @@ TEST(PurePursuit, TracksTheCurveWithinTheTargetsOnExactOdometry)
     for (const auto& [speed, limit] : {std::pair{100.0, 0.030}, std::pair{200.0, 0.040},
                                        std::pair{300.0, 0.050}, std::pair{700.0, 0.080}})
     {
-        const follow::TrialResult r = followAt(speed, /*exact_odometry=*/true);
+        const evaluation::TrialResult r = followAt(speed, /*exact_odometry=*/true);
         std::printf("  %4.0f mm/s on exact odometry: max %.0f mm, mean %.0f mm\n", speed,
                     r.max_deviation * 1000, r.mean_deviation * 1000);
         EXPECT_TRUE(r.done);
@@ -86,12 +86,12 @@ TEST(ControlPointFollower, ArrivesButSlowsAtEveryPoint)
 {
     // the thesis' method, kept for comparison: it gets there, but at 700 mm/s slowing for
     // every point it makes the trip far longer than pure pursuit's
-    const follow::TrialResult slow = followAt(100, true, true);
+    const evaluation::TrialResult slow = followAt(100, true, true);
     EXPECT_TRUE(slow.done);
     EXPECT_EQ(slow.contacts, 0u);
-    const follow::TrialResult fast = followAt(700, true, true);
+    const evaluation::TrialResult fast = followAt(700, true, true);
     EXPECT_TRUE(fast.done);
-    const follow::TrialResult pursuit = followAt(700, true, false);
+    const evaluation::TrialResult pursuit = followAt(700, true, false);
     EXPECT_GT(fast.time, 1.3 * pursuit.time) << fast.time << " s against " << pursuit.time << " s";
     EXPECT_THROW(follow::ControlPointFollower({}), std::invalid_argument);
 }
@@ -115,7 +115,7 @@ TEST(ControlPointFollower, BrakesAtTheControlPointsOnlyWhenItMustSlowForThem)
     }();
     for (const double speed : {100.0, 200.0, 300.0, 700.0})
     {
-        const follow::TrialResult r = followAt(speed, true, true);
+        const evaluation::TrialResult r = followAt(speed, true, true);
         std::printf("  %4.0f mm/s: %d braking at %zu control points\n", speed, r.braking, points);
         if (speed < 700)
         {

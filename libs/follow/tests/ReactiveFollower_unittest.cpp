@@ -2,8 +2,8 @@
 // MRPT's reactive navigator as the third follower: along the planner's office curve, and round
 // a crate the plan did not know about, seeing only the sonars. Simulated time only, seeded.
 #include <gtest/gtest.h>
+#include <marco/evaluation/Trial.h>
 #include <marco/follow/ReactiveFollower.h>
-#include <marco/follow/Trial.h>
 #include <marco/map/MapLoader.h>
 #include <marco/planner/Planner.h>
 #include <marco/robot/Pioneer2DX.h>
@@ -24,7 +24,8 @@ follow::ReactiveParams testParams()
     return p;
 }
 
-void print(const std::string& what, const follow::TrialResult& r, const follow::ReactiveFollower& f)
+void print(const std::string& what, const evaluation::TrialResult& r,
+           const follow::ReactiveFollower& f)
 {
     std::printf(
         "  %s: %s in %.1f s, deviation max %.0f mm mean %.0f mm, %d braking, %llu contacts%s%s\n",
@@ -64,7 +65,7 @@ TEST(ReactiveFollower, FollowsTheOfficeCurveAt300WithoutContact)
         follow::FollowParams fp;
         fp.speed_mmps = 300;
         follow::ReactiveFollower f(curve, fp, sim.info(), testParams());
-        const follow::TrialResult r = follow::runTrial(sim, f, curve);
+        const evaluation::TrialResult r = evaluation::runTrial(sim, f, curve);
         print("office, seed " + std::to_string(seed), r, f);
         EXPECT_TRUE(r.done) << seed << ": " << f.errorMessage();
         EXPECT_FALSE(f.failed()) << f.errorMessage();
@@ -94,7 +95,7 @@ TEST(ReactiveFollower, GetsRoundACrateThePlanDidNotKnow)
         follow::FollowParams fp;
         fp.speed_mmps = 300;
         follow::ReactiveFollower f(line, fp, sim.info(), testParams());
-        const follow::TrialResult r = follow::runTrial(sim, f, line, 0.5, 0.05, 60);
+        const evaluation::TrialResult r = evaluation::runTrial(sim, f, line, {0.5, 0.05, 60});
         print("crate, seed " + std::to_string(seed), r, f);
         EXPECT_TRUE(r.done) << seed << ": " << f.errorMessage();
         EXPECT_EQ(r.contacts, 0u) << seed;

@@ -1,18 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <marco/connect/RobotAddress.h>
 #include <marco/core/TextParse.h>
+#include <marco/evaluation/Measures.h>
 #include <marco/follow/PurePursuit.h>
 #include <marco/follow/ReactiveFollower.h>
-#include <marco/follow/Trial.h>
 #include <marco/map/MapLoader.h>
 #include <marco/mission/Mission.h>
 #include <marco/navigator/ControlLoop.h>
-#include <marco/planner/CollisionMap.h>
+#include <marco/navigator/Navigator.h>
 #include <marco/planner/Planner.h>
 #include <marco/rawlog/Rawlog.h>
-#include <marco/rawlog/ReplayRobot.h>
-#include <marco/robot/Pioneer2DX.h>
-#include <marco/sim/Simulator.h>
 #include <mrpt/core/bits_math.h>
 #include <mrpt/math/wrap2pi.h>
 
@@ -28,10 +25,7 @@ using mrpt::math::TPose2D;
 
 namespace
 {
-constexpr double kEngaged = 0.1;  //!< activity above this: the behaviour is doing something
-constexpr double kSkip = 0.5;     //!< m of each leg before deviation counts (the start transient)
-constexpr double kConnectTimeout = 10.0;   //!< s
-constexpr double kTrajectoryPeriod = 0.1;  //!< s: the trajectory at 10 Hz, whatever the cycle
+constexpr double kConnectTimeout = 10.0;  //!< s
 constexpr double kFrozenClock = 10.0;  //!< s of cycles without the robot's clock moving: it is gone
 constexpr double kPlaceTimeout =
     2.0;  //!< s of the robot's clock for a simulator to report it placed
@@ -57,108 +51,6 @@ robot::RobotState awaitPlacement(robot::Robot& robot, const TPose2D& at, double 
     return there(s) ? s : robot::RobotState{};
 }
 
-/** The robot body's clearance from the obstacles of a grid: the distance from the nearest
- *  obstacle cell to points 20 mm apart round the body's outline. */
-class Clearance
-{
-public:
-    explicit Clearance(const mrpt::maps::COccupancyGridMap2D& grid) : m_map(grid, 0.0)
-    {
-        using namespace robot::pioneer2dx;
-        const double hw = kWidth / 2;
-        const TPoint2D corners[] = {
-            {kBodyFront, hw}, {kBodyRear, hw}, {kBodyRear, -hw}, {kBodyFront, -hw}};
-        for (int c = 0; c < 4; ++c)
-        {
-            const TPoint2D a = corners[c], b = corners[(c + 1) % 4];
-            const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / 0.02)));
-            for (int k = 0; k < n; ++k)
-            {
-                m_outline.push_back(a + (b - a) * (static_cast<double>(k) / n));
-            }
-        }
-    }
-    double at(const TPose2D& pose) const
-    {
-        const auto& f = m_map.frame();
-        double best = 1e9;
-        const double c = std::cos(pose.phi), s = std::sin(pose.phi);
-        for (const auto& p : m_outline)
-        {
-            const TPoint2D w(pose.x + c * p.x - s * p.y, pose.y + s * p.x + c * p.y);
-            const int i = static_cast<int>(std::floor(f.u(w.x))),
-                      j = static_cast<int>(std::floor(f.v(w.y)));
-            if (i < 0 || j < 0 || i >= f.nx || j >= f.ny)
-            {
-                return 0;  // off the grid: as good as touching its edge
-            }
-            best = std::min(best, std::max(0.0, (m_map.obstacleDistance(i, j) - 0.5) * f.res));
-        }
-        return best;
-    }
-
-private:
-    planner::CollisionMap m_map;
-    std::vector<TPoint2D> m_outline;
-};
-
-/** Tracks each behaviour's share of the mission. */
-class BehaviourLog
-{
-public:
-    void add(const behaviour::Engine::Output& out, double t, double dt)
-    {
-        for (const auto& [name, a] : out.activity)
-        {
-            auto& s = stats(name);
-            s.active_s += dt;
-            s.max_activity = std::max(s.max_activity, a);
-            m_sum[name] += a * dt;
-            auto& spell = m_open[name];
-            if (a > kEngaged && !spell)
-            {
-                spell = t;
-            }
-            else if (a <= kEngaged && spell)
-            {
-                s.engaged.emplace_back(*spell, t);
-                spell.reset();
-            }
-        }
-    }
-    std::vector<BehaviourStats> finish(double t)
-    {
-        for (auto& s : m_stats)
-        {
-            if (auto& spell = m_open[s.name])
-            {
-                s.engaged.emplace_back(*spell, t);
-            }
-            s.mean_activity = s.active_s > 0 ? m_sum[s.name] / s.active_s : 0;
-        }
-        return m_stats;
-    }
-
-private:
-    BehaviourStats& stats(const std::string& name)
-    {
-        for (auto& s : m_stats)
-        {
-            if (s.name == name)
-            {
-                return s;
-            }
-        }
-        BehaviourStats s;
-        s.name = name;
-        m_stats.push_back(s);
-        return m_stats.back();
-    }
-    std::vector<BehaviourStats> m_stats;
-    std::map<std::string, double> m_sum;
-    std::map<std::string, std::optional<double>> m_open;
-};
-
 std::unique_ptr<follow::Follower> makeFollower(const MissionSpec& spec,
                                                const planner::PlanResult& plan,
                                                const robot::RobotInfo& info)
@@ -175,114 +67,68 @@ std::unique_ptr<follow::Follower> makeFollower(const MissionSpec& spec,
     return std::make_unique<follow::PurePursuit>(plan.smoothed_path, spec.follow);
 }
 
-void applySettings(behaviour::Behaviour& b, const BehaviourSetting& s)
+void applySettings(navigator::ControlLoop& loop, const std::string& name, const BehaviourSetting& s)
 {
     if (s.priority)
     {
-        b.priority = *s.priority;
+        loop.setPriority(name, *s.priority);
     }
     if (s.timeout_ms)
     {
-        b.timeout_ms = *s.timeout_ms;
+        loop.setTimeout(name, *s.timeout_ms);
     }
     for (const auto& [k, v] : s.parameters)
     {
-        b.set(k, v);
+        loop.setParameter(name, k, v);
     }
 }
 
-/** What the report says of the run, sample by sample (every control cycle). */
-class Measures
-{
-public:
-    Measures(const mrpt::maps::COccupancyGridMap2D& world, const MissionSpec& spec)
-        : m_clearance(world), m_spec(spec)
-    {
-    }
-
-    /** A new leg: deviation counts again after its first kSkip metres; braking along its curve. */
-    void startLeg(const std::vector<TPoint2D>& curve)
-    {
-        m_curve = curve;
-        m_legTravelled = 0;
-        m_brakingBefore += m_braking ? m_braking->count() : 0;
-        m_braking.emplace(curve, m_spec.follow.lateral_accel_mmps2 / 1000.0,
-                          m_spec.follow.deceleration_mmps2 / 1000.0);
-    }
-    /** t: s since the start; here: the pose (ground truth when simulated); following: a leg's
-     *  path is being followed. */
-    void add(double t, const TPose2D& here, const behaviour::Engine::Output& output, bool following)
-    {
-        if (m_last)
-        {
-            const double step = std::hypot(here.x - m_last->x, here.y - m_last->y);
-            m_travelled += step;
-            m_legTravelled += step;
-        }
-        m_last = here;
-        if (m_trajectory.empty() || t >= m_trajectory.back().t + kTrajectoryPeriod - 1e-6)
-        {
-            m_trajectory.push_back({t, here});
-        }
-        m_minClearance = std::min(m_minClearance, m_clearance.at(here));
-        m_behaviours.add(output, t, m_spec.cycle_ms / 1000.0);
-        if (following && m_braking)
-        {
-            if (m_legTravelled > kSkip)
-            {
-                const double d = follow::distanceToPath(m_curve, {here.x, here.y});
-                m_maxDeviation = std::max(m_maxDeviation, d);
-                m_deviationSum += d;
-                ++m_deviationSamples;
-            }
-            m_braking->add(output.speed_mmps.value_or(0) / 1000.0, {here.x, here.y});
-        }
-    }
-    void fill(MissionReport& r, double t)
-    {
-        r.path_length_mm = m_travelled * 1000;
-        r.trajectory = std::move(m_trajectory);
-        r.max_deviation_mm = m_maxDeviation * 1000;
-        r.mean_deviation_mm = m_deviationSamples ? m_deviationSum / m_deviationSamples * 1000 : 0;
-        r.braking_events = m_brakingBefore + (m_braking ? m_braking->count() : 0);
-        r.min_clearance_mm = (m_last ? m_minClearance : m_clearance.at(r.final_pose)) * 1000;
-        r.behaviours = m_behaviours.finish(t);
-    }
-
-private:
-    Clearance m_clearance;
-    const MissionSpec& m_spec;
-    std::vector<TPoint2D> m_curve;
-    std::optional<TPose2D> m_last;
-    std::vector<TrajectorySample> m_trajectory;
-    double m_travelled{0}, m_legTravelled{0}, m_minClearance{1e9};
-    double m_maxDeviation{0}, m_deviationSum{0};
-    int m_deviationSamples{0};
-    std::optional<follow::PathBrakingCounter> m_braking;  //!< the current leg's
-    int m_brakingBefore{0};                               //!< the earlier legs'
-    BehaviourLog m_behaviours;
-};
-
-/** The mission's behaviours in the engine: the listed ones switched on, those with only a
+/** The mission's behaviours in the loop: the listed ones switched on, those with only a
  *  [behaviour.NAME] section there but off (for the activity to switch). */
-void setUpBehaviours(behaviour::Engine& engine, const MissionSpec& spec, double now)
+void setUpBehaviours(navigator::ControlLoop& loop, const MissionSpec& spec)
 {
     for (const auto& [name, setting] : spec.behaviour_settings)
     {
         if (name != "follow_path")
         {
-            engine.add(behaviour::makeBehaviour(name));
-            applySettings(engine.get(name), setting);
+            loop.addBehaviour(behaviour::makeBehaviour(name));
+            applySettings(loop, name, setting);
         }
     }
     for (const auto& name : spec.behaviours)
     {
         if (!spec.behaviour_settings.count(name))
         {
-            engine.add(behaviour::makeBehaviour(name));
+            loop.addBehaviour(behaviour::makeBehaviour(name));
         }
-        engine.activate(name, now);
+        loop.activate(name);
     }
+}
+
+/** How the legs' paths are followed: the mission's follower, and follow_path's settings. */
+navigator::FollowSetup followSetup(const MissionSpec& spec, const robot::RobotInfo& info)
+{
+    navigator::FollowSetup f;
+    f.make = [&spec, info](const planner::PlanResult& plan)
+    { return makeFollower(spec, plan, info); };
+    f.cruise_mmps = spec.speed_mmps;
+    const auto s = spec.behaviour_settings.find("follow_path");
+    if (s != spec.behaviour_settings.end())
+    {
+        f.priority = s->second.priority.value_or(f.priority);
+        f.timeout_ms = s->second.timeout_ms.value_or(f.timeout_ms);
+        for (const auto& [k, v] : s->second.parameters)
+        {
+            f.parameters[k] = v;
+        }
+    }
+    return f;
+}
+
+bool near(const TPose2D& a, const TPose2D& b)
+{
+    return std::hypot(a.x - b.x, a.y - b.y) < 0.002 &&
+           std::abs(mrpt::math::wrapToPi(a.phi - b.phi)) < mrpt::DEG2RAD(1.0);
 }
 }  // namespace
 
@@ -324,7 +170,8 @@ MissionReport runMission(const MissionSpec& spec,
     r.map = std::make_shared<const map::Raster>(map::rasterize(world, spec.raster));
     r.world = std::make_shared<const map::World>(world);
     const map::Raster& raster = *r.map;
-    planner::Planner planner(std::make_shared<mrpt::maps::COccupancyGridMap2D>(raster.grid));
+    const auto planningGrid = std::make_shared<const mrpt::maps::COccupancyGridMap2D>(raster.grid);
+    planner::Planner planner(planningGrid);
     const std::optional<TPose2D> start = spec.start ? spec.start : world.start;
     if (!start)
     {
@@ -374,10 +221,10 @@ MissionReport runMission(const MissionSpec& spec,
     options.sim = spec.sim;
     options.start = *start;
     core::Diagnostics robotWarnings;
-    std::unique_ptr<robot::Robot> robot;
+    connect::OpenedRobot opened;
     try
     {
-        robot = connect::openRobot(address, options, &robotWarnings);
+        opened = connect::openRobot(address, options, &robotWarnings);
     }
     catch (const std::invalid_argument& e)  // a start pose the simulated robot does not fit at, ...
     {
@@ -385,20 +232,20 @@ MissionReport runMission(const MissionSpec& spec,
         throw core::InputError(spec.source, core::findIniLine(spec.source, "mission", key),
                                std::string("[mission] ") + key + ": " + e.what());
     }
+    robot::Robot& robot = *opened.robot;
     for (const auto& w : robotWarnings)
     {
         say(w.str());
     }
-    auto* sim = dynamic_cast<sim::Simulator*>(robot.get());
     const double dt = spec.cycle_ms / 1000.0;
 
     // connect (a network robot), then start it where the mission says
-    robot::RobotState state = robot->update(0);
+    robot::RobotState state = robot.update(0);
     for (double waited = 0;
          state.connection != robot::ConnectionState::Connected && waited < kConnectTimeout;
          waited += dt)
     {
-        state = robot->update(dt);
+        state = robot.update(dt);
     }
     if (state.connection != robot::ConnectionState::Connected)
     {
@@ -406,156 +253,164 @@ MissionReport runMission(const MissionSpec& spec,
         throw std::runtime_error("could not connect to the robot at " + spec.robot + " (" +
                                  robot::connectionStateName(state.connection) + ")");
     }
-    robot->enableMotors(true);
-    robot->enableSonars(true);
-    if (!sim && address.kind != connect::RobotAddress::Kind::Rawlog)
+    robot.enableMotors(true);
+    robot.enableSonars(true);
+    const robot::RobotCapabilities can = robot.capabilities();  // (known once connected)
+    if (can.driven)  // (a replay is where its recording was)
     {
-        // a simulator over the network (marco-sim, MobileSim) is put where the mission starts
-        // and measured on its true pose, as in-process; a real robot's poses are its odometry
-        if (robot->placeAt(*start))
+        // a simulator is put where the mission starts and measured on its true pose; a real
+        // robot's poses are its odometry
+        const bool there = state.ground_truth && near(*state.ground_truth, *start);
+        if (can.placeable && !there)
         {
-            if (!awaitPlacement(*robot, *start, dt).ground_truth)
+            if (!robot.placeAt(*start) || !awaitPlacement(robot, *start, dt).ground_truth)
             {
                 const char* key = spec.start ? "start" : "robot";
-                throw core::InputError(
-                    spec.source, core::findIniLine(spec.source, "mission", key),
-                    std::string("[mission] ") + key + ": the simulator at " + spec.robot +
-                        " did not put the robot at the start (its body does not fit there?)");
+                throw core::InputError(spec.source, core::findIniLine(spec.source, "mission", key),
+                                       std::string("[mission] ") + key + ": the simulator at " +
+                                           spec.robot +
+                                           " did not put the robot at the start (its body does "
+                                           "not fit there?)");
             }
         }
-        else
+        else if (!can.simulated)
         {
             say("the robot is not a simulator: poses and measures are its odometry");
         }
-        robot->resetOdometry(*start);  // the odometric frame is the map's, from here on
+        robot.resetOdometry(*start);  // the odometric frame is the map's, from here on
     }
-    state = robot->update(dt);
+    state = robot.update(dt);
 
     navigator::ControlLoop loop(
-        *robot, [&](const std::string& line) { say(line); }, spec.activity_params);
-    setUpBehaviours(loop.engine(), spec, state.time);
+        robot, [&](const std::string& line) { say(line); }, spec.activity_params);
+    setUpBehaviours(loop, spec);
     loop.exposeBehavioursToActivities();
     if (!spec.activity.empty())
     {
         loop.activities().load(spec.activity);
     }
+    navigator::PlanNow planning(planner, planningGrid, spec.planner);
+    navigator::NavigatorParams navParams = spec.navigator;
+    navParams.goal_tolerance_m = spec.follow.goal_tolerance_mm / 1000.0;
+    navigator::Navigator nav(loop, planning, followSetup(spec, robot.info()), navParams);
 
     std::unique_ptr<rawlog::Recorder> recorder;
     if (!spec.rawlog.empty())
     {
         recorder = std::make_unique<rawlog::Recorder>(spec.rawlog);
     }
-    Measures measures(sim ? sim->grid() : raster.grid, spec);
-    const std::uint64_t collisionsBefore = sim ? sim->collisions() : 0;
+    evaluation::MeasureParams measureParams;
+    measureParams.lateral_accel_mps2 = spec.follow.lateral_accel_mmps2 / 1000.0;
+    measureParams.deceleration_mps2 = spec.follow.deceleration_mmps2 / 1000.0;
+    evaluation::RunMeasures measures(
+        opened.simulated_world ? opened.simulated_world.get() : &raster.grid, measureParams);
+    const std::uint64_t collisionsBefore = state.collisions.value_or(0);
     std::uint64_t bumps = 0;
     const auto truth = [&](const robot::RobotState& s)
     { return s.ground_truth ? *s.ground_truth : s.odometry; };
     r.ground_truth = state.ground_truth.has_value();
     const double t0 = state.time;
-    std::size_t next = 0;  // the goal being driven to
-    bool failed = false;
-    std::string lost;   // why the robot went away, if it did
-    std::string ended;  // why the run ended before the time limit (a replay's end)
-    int frozen = 0;     // cycles the robot's clock did not move
-    auto* replay = dynamic_cast<rawlog::ReplayRobot*>(robot.get());
-    const int followPriority = spec.behaviour_settings.count("follow_path") &&
-                                       spec.behaviour_settings.at("follow_path").priority
-                                   ? *spec.behaviour_settings.at("follow_path").priority
-                                   : 2;
-    bool legOpen = false;  // the current goal is planned and being followed
+    follow::Failure failed;  // why the navigation failed, if it did
+    follow::Failure lost;    // why the robot went away, if it did
+    std::string ended;       // why the run ended before the time limit (a replay's end)
+    int frozen = 0;          // cycles the robot's clock did not move
+    const auto at = [&](double t) { return core::formatNumber(t - t0, 1) + " s"; };
+    const auto legOf = [&](std::size_t goal) -> Leg&
+    {
+        while (r.legs.size() <= goal)
+        {
+            Leg leg;
+            leg.goal = spec.goals[r.legs.size()];
+            r.legs.push_back(leg);
+        }
+        return r.legs[goal];
+    };
+    if (!spec.goals.empty())
+    {
+        nav.navigate(spec.goals);
+    }
     while (state.time - t0 < spec.time_limit_s)
     {
+        const navigator::NavigatorStatus& status = nav.status();
         if (spec.goals.empty())
         {
             progress.report("mission", (state.time - t0) / spec.time_limit_s);
         }
         else
         {
-            progress.report("mission: goal " +
-                                std::to_string(std::min(next + 1, spec.goals.size())) + " of " +
-                                std::to_string(spec.goals.size()),
-                            static_cast<double>(next) / static_cast<double>(spec.goals.size()));
+            progress.report(
+                "mission: goal " + std::to_string(std::min(status.goal + 1, spec.goals.size())) +
+                    " of " + std::to_string(spec.goals.size()),
+                static_cast<double>(status.goal) / static_cast<double>(spec.goals.size()));
         }
         if (progress.cancelled())
         {
-            lost = "cancelled at " + core::formatNumber(state.time - t0, 1) + " s";
-            say(lost);
-            break;
-        }
-        if (legOpen && loop.pathDone())
-        {
-            r.legs.back().reached = true;
-            r.legs.back().time_s = state.time - t0;
-            say("reached goal " + std::to_string(next + 1) + " at " +
-                core::formatNumber(state.time - t0, 1) + " s");
-            loop.cancelPath();
-            legOpen = false;
-            ++next;
-        }
-        if (!legOpen && next < spec.goals.size())
-        {
-            Leg leg;
-            leg.goal = spec.goals[next];
-            if ((leg.goal - TPoint2D(state.odometry.x, state.odometry.y)).norm() <=
-                spec.follow.goal_tolerance_mm / 1000.0)
-            {
-                leg.planned = leg.reached = true;  // already there
-                leg.message = "already at the goal";
-                leg.time_s = state.time - t0;
-                r.legs.push_back(leg);
-                say("goal " + std::to_string(next + 1) + ": already there");
-                ++next;
-                continue;
-            }
-            const planner::PlanResult plan =
-                planner.plan({state.odometry.x, state.odometry.y}, leg.goal, spec.planner);
-            leg.planned = plan.found();
-            leg.message = plan.message;
-            leg.curve = plan.smoothed_path;
-            leg.planned_length_mm = plan.smoothed_length * 1000;
-            r.legs.push_back(leg);
-            try
-            {
-                if (!plan.found())
-                {
-                    throw std::runtime_error(plan.message);
-                }
-                loop.followPath(makeFollower(spec, plan, robot->info()), spec.speed_mmps,
-                                followPriority);
-                if (spec.behaviour_settings.count("follow_path"))
-                {
-                    applySettings(loop.engine().get("follow_path"),
-                                  spec.behaviour_settings.at("follow_path"));
-                }
-                measures.startLeg(leg.curve);
-            }
-            catch (const std::exception& e)  // no path, or a follower that cannot start on it
-            {
-                r.legs.back().message = e.what();
-                say("goal " + std::to_string(next + 1) + ": " + e.what());
-                failed = true;
-                break;
-            }
-            legOpen = true;
-        }
-        if (next == spec.goals.size() && !spec.goals.empty())
-        {
-            break;
-        }
-        if (loop.path() && !loop.path()->failure().empty())
-        {
-            r.legs.back().message = spec.follower + ": " + loop.path()->failure();
-            say("goal " + std::to_string(next + 1) + ": " + r.legs.back().message);
-            loop.cancelPath();
-            failed = true;
+            lost = {follow::FailureReason::Cancelled, "cancelled at " + at(state.time)};
+            say(lost.message);
             break;
         }
         const double before = state.time;
-        const auto cycle = loop.step(dt);
-        state = cycle.state;
-        if (replay && replay->finished())
+        const navigator::Navigator::Step step = nav.step(dt);
+        state = step.cycle.state;
+        for (const navigator::NavEvent& e : step.events)
         {
-            ended = "the rawlog ended at " + core::formatNumber(state.time - t0, 1) + " s";
+            const std::string goal = "goal " + std::to_string(e.goal + 1) + ": ";
+            switch (e.kind)
+            {
+                case navigator::NavEventKind::Planned:
+                {
+                    Leg& leg = legOf(e.goal);
+                    leg.planned = e.plan->found();
+                    leg.message = e.plan->message;
+                    leg.curve = e.plan->smoothed_path;
+                    leg.planned_length_mm = e.plan->smoothed_length * 1000;
+                    if (leg.planned)
+                    {
+                        measures.startLeg(leg.curve);
+                    }
+                    break;
+                }
+                case navigator::NavEventKind::LegReached:
+                {
+                    Leg& leg = legOf(e.goal);
+                    if (!leg.planned)  // reached where it stood
+                    {
+                        leg.planned = true;
+                        leg.message = e.message;
+                        say(goal + "already there");
+                    }
+                    else
+                    {
+                        say(e.message);
+                    }
+                    leg.reached = true;
+                    leg.time_s = e.time - t0;
+                    break;
+                }
+                case navigator::NavEventKind::Replanning:
+                    ++legOf(e.goal).replans;
+                    say(e.message);
+                    break;
+                case navigator::NavEventKind::Failed:
+                    failed = nav.status().failure;
+                    if (failed.reason == follow::FailureReason::FollowerGaveUp)
+                    {
+                        legOf(e.goal).message =
+                            spec.follower + ": " + failed.message.substr(goal.size());
+                    }
+                    else if (failed.reason != follow::FailureReason::RobotLost)
+                    {
+                        legOf(e.goal).message = failed.message.substr(goal.size());
+                    }
+                    say(failed.message);
+                    break;
+                default:
+                    break;
+            }
+        }
+        if (state.ended)
+        {
+            ended = "the rawlog ended at " + at(state.time);
             say(ended);
             break;
         }
@@ -563,23 +418,29 @@ MissionReport runMission(const MissionSpec& spec,
         frozen = state.time > before ? 0 : frozen + 1;
         if (frozen * dt > kFrozenClock)
         {
-            lost =
-                "the robot's clock stood still for " + core::formatNumber(kFrozenClock, 0) + " s";
-            say(lost);
+            lost = {
+                follow::FailureReason::RobotClockStopped,
+                "the robot's clock stood still for " + core::formatNumber(kFrozenClock, 0) + " s"};
+            say(lost.message);
             break;
         }
         if (state.connection != robot::ConnectionState::Connected)
         {
-            lost = "the robot's connection was " + robot::connectionStateName(state.connection) +
-                   " at " + core::formatNumber(state.time - t0, 1) + " s";
-            say(lost);
+            lost = {follow::FailureReason::RobotLost,
+                    "the robot's connection was " + robot::connectionStateName(state.connection) +
+                        " at " + at(state.time)};
+            say(lost.message);
+            break;
+        }
+        if (failed)
+        {
             break;
         }
         if (recorder)
         {
             recorder->record(state);
         }
-        for (const auto& e : robot->takeEvents())
+        for (const auto& e : robot.takeEvents())
         {
             if (e.kind == robot::RobotEventKind::Bumped)
             {
@@ -589,33 +450,50 @@ MissionReport runMission(const MissionSpec& spec,
             say(core::formatNumber(std::max(0.0, e.time - t0), 1) + " s: " +
                 robot::eventKindName(e.kind) + (e.message.empty() ? "" : ": " + e.message));
         }
-        measures.add(state.time - t0, truth(state), cycle.output, loop.following());
-    }
-    if (legOpen && loop.pathDone())
-    {
-        r.legs.back().reached = true;
-        r.legs.back().time_s = state.time - t0;
-        ++next;
+        evaluation::RunSample sample;
+        sample.t = state.time - t0;
+        sample.truth = truth(state);
+        sample.odometry = state.odometry;
+        sample.commanded_speed = step.cycle.output.speed_mmps.value_or(0) / 1000.0;
+        sample.following = loop.following();
+        sample.activity = &step.cycle.output.activity;
+        sample.dt = dt;
+        measures.add(sample);
+        if (nav.status().state == navigator::NavState::Arrived && !spec.goals.empty())
+        {
+            break;
+        }
     }
     loop.activities().closeAll();  // its finalizers run now, under the limits, their lines logged
-    robot->stop();
-    robot->update(dt);
+    robot.stop();
+    robot.update(dt);
 
+    const std::size_t reached = nav.status().goal;
     r.time_s = state.time - t0;
     r.final_pose = truth(state);
-    r.collisions = sim ? sim->collisions() - collisionsBefore : bumps;
-    measures.fill(r, r.time_s);
+    r.collisions = can.counts_collisions ? state.collisions.value_or(0) - collisionsBefore : bumps;
+    const evaluation::Measurements m = measures.result(r.time_s, r.final_pose);
+    r.path_length_mm = m.travelled_m * 1000;
+    r.trajectory = m.trajectory;
+    r.max_deviation_mm = m.max_deviation_m * 1000;
+    r.mean_deviation_mm = m.mean_deviation_m * 1000;
+    r.braking_events = m.braking_events;
+    r.min_clearance_mm = m.min_clearance_m.value_or(0) * 1000;
+    r.behaviours = m.behaviours;
     if (r.collisions > 0)
     {
         r.min_clearance_mm = 0;  // it touched (the grid's clearance is good to half a cell)
     }
-    if (!lost.empty())
+    const std::string notReached = "goal " + std::to_string(reached + 1) + " not reached: ";
+    if (lost)
     {
-        r.outcome = lost;
+        r.failure = lost.reason;
+        r.outcome = lost.message;
     }
     else if (spec.goals.empty())
     {
         r.done = r.collisions == 0;
+        r.failure = r.done ? follow::FailureReason::None : follow::FailureReason::Collision;
         r.outcome = r.done ? (ended.empty() ? "" : ended + ": ") + "the behaviours ran " +
                                  core::formatNumber(r.time_s, 1) + " s without a collision"
                            : std::to_string(r.collisions) + " collision(s) in " +
@@ -623,16 +501,29 @@ MissionReport runMission(const MissionSpec& spec,
     }
     else
     {
-        r.reached = next == spec.goals.size();
+        r.reached = reached == spec.goals.size();
         r.done = r.reached;
-        r.outcome =
-            r.reached ? "reached " + std::to_string(spec.goals.size()) + " goal(s) in " +
-                            core::formatNumber(r.time_s, 1) + " s"
-            : failed ? "goal " + std::to_string(next + 1) + " not reached: " + r.legs.back().message
-            : !ended.empty()
-                ? "goal " + std::to_string(next + 1) + " not reached: " + ended
-                : "goal " + std::to_string(next + 1) + " not reached in the time limit (" +
-                      core::formatNumber(spec.time_limit_s, 1) + " s)";
+        if (r.reached)
+        {
+            r.outcome = "reached " + std::to_string(spec.goals.size()) + " goal(s) in " +
+                        core::formatNumber(r.time_s, 1) + " s";
+        }
+        else if (failed)
+        {
+            r.failure = failed.reason;
+            r.outcome = notReached + r.legs.back().message;
+        }
+        else if (!ended.empty())
+        {
+            r.failure = follow::FailureReason::LogEnded;
+            r.outcome = notReached + ended;
+        }
+        else
+        {
+            r.failure = follow::FailureReason::TimeLimit;
+            r.outcome = "goal " + std::to_string(reached + 1) + " not reached in the time limit (" +
+                        core::formatNumber(spec.time_limit_s, 1) + " s)";
+        }
     }
     say(r.outcome);
     return r;

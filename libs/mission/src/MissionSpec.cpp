@@ -52,8 +52,9 @@ const std::vector<std::string> kMissionKeys{"map",
                                             "cycle_ms",
                                             "activity_instruction_limit",
                                             "activity_memory_mb"};
-const std::vector<std::string> kOtherSections{
-    "planner", "robot", "roadmap", "search", "smoothing", "raster", "follow", "reactive", "sim"};
+const std::vector<std::string> kOtherSections{"planner",   "robot",  "roadmap", "search",
+                                              "smoothing", "raster", "follow",  "reactive",
+                                              "navigator", "sim"};
 
 class Reader
 {
@@ -482,6 +483,7 @@ MissionSpec loadMission(const std::string& path, core::Diagnostics& warnings)
     in.params(m.raster, "raster", warnings);
     in.params(m.follow, "follow", warnings);
     in.params(m.reactive, "reactive", warnings);
+    in.params(m.navigator, "navigator", warnings);
     in.params(m.sim, "sim", warnings);
     m.speed_mmps = in.number(S, "speed_mmps", m.follow.speed_mmps, 1, 1200);  // follow_path's range
     m.follow.speed_mmps = m.speed_mmps;

@@ -8,10 +8,79 @@
 
 namespace marco::navigator
 {
-ControlLoop::ControlLoop(robot::Robot& robot, std::function<void(const std::string&)> log,
-                         const activity::ActivityParams& activity_params)
-    : m_robot(robot), m_activities(robot, std::move(log), activity_params)
+std::string driverName(Driver d)
 {
+    switch (d)
+    {
+        case Driver::Nobody:
+            return "nobody";
+        case Driver::Behaviours:
+            return "behaviours";
+        case Driver::Hand:
+            return "hand";
+        case Driver::Navigator:
+            return "navigator";
+        case Driver::Stopped:
+            return "stopped";
+    }
+    return "unknown";
+}
+
+ControlLoop::ControlLoop(robot::Robot& robot, std::function<void(const std::string&)> log,
+                         const activity::ActivityParams& activity_params,
+                         const ControlLoopParams& params)
+    : m_robot(robot), m_params(params), m_activities(robot, std::move(log), activity_params)
+{
+    if (!(params.hold_timeout_s >= 0) || !std::isfinite(params.hold_timeout_s))
+    {
+        throw std::invalid_argument("hold_timeout_s: 0 or more seconds");
+    }
+}
+
+void ControlLoop::addBehaviour(std::unique_ptr<behaviour::Behaviour> b)
+{
+    if (!b)
+    {
+        throw std::invalid_argument("addBehaviour: no behaviour");
+    }
+    if (b->name() == "follow_path")
+    {
+        throw std::invalid_argument("follow_path comes with a path: follow one instead");
+    }
+    m_engine.add(std::move(b));
+}
+
+void ControlLoop::activate(const std::string& name)
+{
+    m_engine.activate(name, m_robot.state().time);
+}
+
+void ControlLoop::deactivate(const std::string& name)
+{
+    m_engine.deactivate(name);
+}
+
+void ControlLoop::setParameter(const std::string& name, const std::string& parameter, double value)
+{
+    m_engine.get(name).set(parameter, value);
+}
+
+void ControlLoop::setPriority(const std::string& name, int priority)
+{
+    if (priority < 0 || priority > 9)
+    {
+        throw std::invalid_argument(name + ".priority: a whole number 0 to 9");
+    }
+    m_engine.get(name).priority = priority;
+}
+
+void ControlLoop::setTimeout(const std::string& name, double timeout_ms)
+{
+    if (!(timeout_ms >= 0) || !std::isfinite(timeout_ms))
+    {
+        throw std::invalid_argument(name + ".timeout: 0 or more milliseconds");
+    }
+    m_engine.get(name).timeout_ms = timeout_ms;
 }
 
 void ControlLoop::exposeBehavioursToActivities()
@@ -70,7 +139,7 @@ void ControlLoop::exposeBehavioursToActivities()
                 return std::vector<double>{before};
             });
         std::vector<std::string> parameters;
-        if (name == "follow_path" && !m_path)
+        if (name == "follow_path" && !path())
         {
             parameters = {
                 "speed_mmps"};  // FollowPath's one parameter; the behaviour comes with a path
@@ -109,27 +178,132 @@ void ControlLoop::followPath(std::unique_ptr<follow::Follower> follower, double 
 {
     auto b = std::make_unique<follow::FollowPath>(std::move(follower), cruise_mmps);
     b->priority = priority;
-    m_path = b.get();
     m_engine.add(std::move(b));
-    m_engine.activate("follow_path", m_robot.state().time);
+    activate("follow_path");
 }
 
 void ControlLoop::cancelPath()
 {
-    if (m_path)
+    if (path())
     {
         m_engine.deactivate("follow_path");
     }
 }
 
+const follow::FollowPath* ControlLoop::path() const
+{
+    // only followPath() puts a behaviour of that name in the engine (addBehaviour refuses it)
+    return static_cast<const follow::FollowPath*>(m_engine.find("follow_path"));
+}
+
 bool ControlLoop::following() const
 {
-    return m_path && m_engine.isActive("follow_path") && !m_path->done();
+    const follow::FollowPath* p = path();
+    return p && m_engine.isActive("follow_path") && !p->done();
 }
 
 bool ControlLoop::pathDone() const
 {
-    return m_path && m_path->done();
+    const follow::FollowPath* p = path();
+    return p && p->done();
+}
+
+bool ControlLoop::hold(Channel channel, double value, Driver by)
+{
+    if (by != Driver::Hand && by != Driver::Navigator)
+    {
+        throw std::invalid_argument("a channel is held by hand or by the navigator");
+    }
+    if (!std::isfinite(value))
+    {
+        return false;
+    }
+    Hold& h = hold(channel);
+    const bool same = h.by == by && h.value == value && !h.release;
+    h.by = by;
+    h.since = m_robot.state().time;
+    h.release = false;
+    if (!same)
+    {
+        h.value = value;
+        h.sent = false;
+    }
+    return true;
+}
+
+void ControlLoop::release(Channel channel)
+{
+    Hold& h = hold(channel);
+    if (h.by != Driver::Nobody)
+    {
+        h = Hold{};
+        h.release = true;
+    }
+}
+
+Driver ControlLoop::holder(Channel channel) const
+{
+    const Hold& h = m_holds[static_cast<int>(channel)];
+    return h.by;
+}
+
+void ControlLoop::send(Channel channel, double value)
+{
+    if (channel == Channel::Translation)
+    {
+        m_robot.setVelocity(value);
+    }
+    else
+    {
+        m_robot.setRotationalVelocity(value);
+    }
+}
+
+Driver ControlLoop::command(Channel channel, const std::optional<double>& behaviours, bool stopped,
+                            double now)
+{
+    Hold& h = hold(channel);
+    Driver& last = m_last[static_cast<int>(channel)];
+    if (h.by != Driver::Nobody && m_params.hold_timeout_s > 0 &&
+        now - h.since > m_params.hold_timeout_s)
+    {
+        h = Hold{};
+        h.release = true;
+    }
+    Driver now_driving = Driver::Nobody;
+    if (h.by != Driver::Nobody)
+    {
+        if (channel == Channel::Translation && stopped)
+        {
+            if (last != Driver::Stopped)
+            {
+                send(channel, 0);
+            }
+            h.sent = false;  // drives off again when stop is switched off
+            now_driving = Driver::Stopped;
+        }
+        else
+        {
+            if (!h.sent)  // velocity control: a command when it changes, not every cycle
+            {
+                send(channel, h.value);
+                h.sent = true;
+            }
+            now_driving = h.by;
+        }
+    }
+    else if (behaviours)
+    {
+        send(channel, *behaviours);
+        now_driving = Driver::Behaviours;
+    }
+    else if (last != Driver::Nobody || h.release)
+    {
+        send(channel, 0);  // whoever drove it last stops once, then it is left alone
+    }
+    h.release = false;
+    last = now_driving;
+    return now_driving;
 }
 
 ControlLoop::Cycle ControlLoop::step(double dt)
@@ -138,24 +312,13 @@ ControlLoop::Cycle ControlLoop::step(double dt)
     c.state = m_robot.update(dt);
     m_activities.step(c.state.time);
     c.output = m_engine.step(c.state, c.state.time);
-    if (c.output.speed_mmps)
-    {
-        m_robot.setVelocity(*c.output.speed_mmps / 1000.0);
-    }
-    else if (m_speedCommanded)
-    {
-        m_robot.setVelocity(0);
-    }
-    if (c.output.turn_dps)
-    {
-        m_robot.setRotationalVelocity(mrpt::DEG2RAD(*c.output.turn_dps));
-    }
-    else if (m_turnCommanded)
-    {
-        m_robot.setRotationalVelocity(0);
-    }
-    m_speedCommanded = c.output.speed_mmps.has_value();
-    m_turnCommanded = c.output.turn_dps.has_value();
+    const bool stopped = m_engine.isActive("stop");
+    const auto speed =
+        c.output.speed_mmps ? std::optional<double>(*c.output.speed_mmps / 1000.0) : std::nullopt;
+    const auto turn =
+        c.output.turn_dps ? std::optional<double>(mrpt::DEG2RAD(*c.output.turn_dps)) : std::nullopt;
+    c.drivers.translation = command(Channel::Translation, speed, stopped, c.state.time);
+    c.drivers.rotation = command(Channel::Rotation, turn, stopped, c.state.time);
     return c;
 }
 

@@ -4,7 +4,7 @@
 // Simulated time throughout.
 #include <gtest/gtest.h>
 #include <marco/follow/PurePursuit.h>
-#include <marco/follow/Trial.h>
+#include <marco/follow/SpeedProfile.h>
 #include <marco/navigator/ControlLoop.h>
 #include <marco/robot/RecordingRobot.h>
 #include <marco/sim/Simulator.h>
@@ -17,12 +17,12 @@ using mrpt::math::TPoint2D;
 
 namespace
 {
-void addBehaviours(behaviour::Engine& e, const std::vector<std::string>& names, double now)
+void addBehaviours(navigator::ControlLoop& loop, const std::vector<std::string>& names)
 {
     for (const auto& n : names)
     {
-        e.add(behaviour::makeBehaviour(n));
-        e.activate(n, now);
+        loop.addBehaviour(behaviour::makeBehaviour(n));
+        loop.activate(n);
     }
 }
 
@@ -44,7 +44,7 @@ TEST(ControlLoop, TheBlankMapDetourGoesRoundAnUnmappedCrateAndBackOntoThePath)
     const std::vector<TPoint2D> path{{1.0, 2.5}, {9.0, 2.5}};
     std::vector<std::string> log;
     navigator::ControlLoop loop(sim, [&](const std::string& l) { log.push_back(l); });
-    addBehaviours(loop.engine(), {"keep_off", "avoid_collision"}, 0);
+    addBehaviours(loop, {"keep_off", "avoid_collision"});
     follow::FollowParams fp;
     fp.speed_mmps = 200;
     loop.followPath(std::make_unique<follow::PurePursuit>(path, fp), fp.speed_mmps);
@@ -70,8 +70,8 @@ TEST(ControlLoop, ActivitiesSwitchBehavioursAndTuneThemWithinTheirRanges)
     robot::RecordingRobot robot;
     std::vector<std::string> log;
     navigator::ControlLoop loop(robot, [&](const std::string& l) { log.push_back(l); });
-    loop.engine().add(behaviour::makeBehaviour("constant_velocity"));
-    loop.engine().add(behaviour::makeBehaviour("keep_off"));
+    loop.addBehaviour(behaviour::makeBehaviour("constant_velocity"));
+    loop.addBehaviour(behaviour::makeBehaviour("keep_off"));
     loop.exposeBehavioursToActivities();
     loop.activities().load(script("tune.lua",
                                   "constant_velocity.on()\n"
@@ -116,4 +116,106 @@ TEST(ControlLoop, ActivitiesSwitchBehavioursAndTuneThemWithinTheirRanges)
     EXPECT_TRUE(failed) << "an out-of-range parameter is a script error";
     EXPECT_DOUBLE_EQ(loop.engine().get("keep_off").get("caution_speed_mmps"), 30)
         << "and changes nothing";
+}
+
+TEST(ControlLoop, AHeldChannelIsTheHandsUntilReleasedTheOtherStaysTheBehaviours)
+{
+    robot::RecordingRobot robot;
+    navigator::ControlLoop loop(robot, [](const std::string&) {});
+    addBehaviours(loop, {"constant_velocity", "turn_to"});  // an opinion on both channels
+    loop.setParameter("turn_to", "heading_deg", 90);
+    loop.setPriority("turn_to", 3);  // (below constant velocity: its speed is the one)
+    auto c = loop.step(0.1);
+    ASSERT_EQ(c.drivers.translation, navigator::Driver::Behaviours);
+    ASSERT_EQ(c.drivers.rotation, navigator::Driver::Behaviours);
+    EXPECT_NEAR(robot.last("velocity"), 0.1, 0.003) << "constant velocity's 100 mm/s";
+
+    ASSERT_TRUE(loop.hold(navigator::Channel::Translation, 0.4));
+    c = loop.step(0.1);
+    EXPECT_EQ(c.drivers.translation, navigator::Driver::Hand);
+    EXPECT_EQ(c.drivers.rotation, navigator::Driver::Behaviours);
+    EXPECT_DOUBLE_EQ(robot.last("velocity"), 0.4);
+    const auto velocities = robot.count("velocity");
+    for (int k = 0; k < 20; ++k)
+    {
+        EXPECT_EQ(loop.step(0.1).drivers.translation, navigator::Driver::Hand);
+    }
+    EXPECT_EQ(robot.count("velocity"), velocities)
+        << "velocity control: the hand's speed is sent when it changes, not every cycle";
+
+    loop.release(navigator::Channel::Translation);
+    c = loop.step(0.1);
+    EXPECT_EQ(c.drivers.translation, navigator::Driver::Behaviours);
+    EXPECT_NEAR(robot.last("velocity"), 0.1, 0.003) << "the behaviours have it again";
+    EXPECT_FALSE(loop.hold(navigator::Channel::Rotation, std::nan("")))
+        << "a speed that is not a number is refused";
+    EXPECT_EQ(loop.holder(navigator::Channel::Rotation), navigator::Driver::Nobody);
+}
+
+TEST(ControlLoop, StopBlocksTranslationButTheHandMayStillTurn)
+{
+    robot::RecordingRobot robot;
+    navigator::ControlLoop loop(robot, [](const std::string&) {});
+    addBehaviours(loop, {"stop"});
+    loop.hold(navigator::Channel::Translation, 0.3);
+    loop.hold(navigator::Channel::Rotation, 0.5);
+    auto c = loop.step(0.1);
+    EXPECT_EQ(c.drivers.translation, navigator::Driver::Stopped);
+    EXPECT_EQ(c.drivers.rotation, navigator::Driver::Hand);
+    EXPECT_DOUBLE_EQ(robot.last("velocity"), 0) << "no translation while stop is on";
+    EXPECT_DOUBLE_EQ(robot.last("rotational_velocity"), 0.5) << "but it turns";
+    for (int k = 0; k < 10; ++k)
+    {
+        EXPECT_EQ(loop.step(0.1).drivers.translation, navigator::Driver::Stopped);
+    }
+    EXPECT_DOUBLE_EQ(robot.last("velocity"), 0);
+
+    loop.deactivate("stop");
+    c = loop.step(0.1);
+    EXPECT_EQ(c.drivers.translation, navigator::Driver::Hand);
+    EXPECT_DOUBLE_EQ(robot.last("velocity"), 0.3) << "stop off: the key still held drives";
+}
+
+TEST(ControlLoop, AHoldNotRenewedWithinTheTimeoutIsGivenBack)
+{
+    robot::RecordingRobot robot;
+    navigator::ControlLoopParams params;
+    params.hold_timeout_s = 0.5;  // a joystick that went quiet
+    navigator::ControlLoop loop(
+        robot, [](const std::string&) {}, {}, params);
+    addBehaviours(loop, {"constant_velocity"});
+    loop.hold(navigator::Channel::Translation, 0.5);
+    for (int k = 0; k < 4; ++k)
+    {
+        EXPECT_EQ(loop.step(0.1).drivers.translation, navigator::Driver::Hand) << k;
+    }
+    loop.hold(navigator::Channel::Translation, 0.5);  // renewed
+    for (int k = 0; k < 4; ++k)
+    {
+        EXPECT_EQ(loop.step(0.1).drivers.translation, navigator::Driver::Hand) << k;
+    }
+    loop.step(0.1);  // (0.5 s: on the edge)
+    EXPECT_EQ(loop.step(0.1).drivers.translation, navigator::Driver::Behaviours)
+        << "more than 0.5 s after the last command the behaviours have it back";
+    EXPECT_NEAR(robot.last("velocity"), 0.1, 0.003);
+}
+
+TEST(ControlLoop, FollowPathComesOnlyWithAPathAndIsAlwaysTheCurrentOne)
+{
+    robot::RecordingRobot robot;
+    navigator::ControlLoop loop(robot, [](const std::string&) {});
+    const std::vector<TPoint2D> shortPath{{0, 0}, {1, 0}}, longPath{{0, 0}, {2, 0}};
+    loop.followPath(std::make_unique<follow::PurePursuit>(shortPath), 300);
+    loop.followPath(std::make_unique<follow::PurePursuit>(longPath), 300);
+    const follow::FollowPath* current = loop.path();
+    ASSERT_NE(current, nullptr);
+    EXPECT_TRUE(loop.following());
+    EXPECT_THROW(loop.addBehaviour(std::make_unique<follow::FollowPath>(
+                     std::make_unique<follow::PurePursuit>(shortPath), 300)),
+                 std::invalid_argument)
+        << "follow_path comes with a path, not as a behaviour of its own";
+    EXPECT_EQ(loop.path(), current) << "the path followed stays";
+    loop.cancelPath();
+    EXPECT_FALSE(loop.following());
+    EXPECT_EQ(loop.path(), current) << "and is still there to ask about";
 }

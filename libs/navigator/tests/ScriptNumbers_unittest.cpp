@@ -35,9 +35,9 @@ TEST(ScriptNumbers, NoBehaviourTakesANonFiniteOrHugeValueFromAScript)
                 robot::RecordingRobot robot;
                 std::vector<std::string> log;
                 navigator::ControlLoop loop(robot, [&](const std::string& l) { log.push_back(l); });
-                loop.engine().add(behaviour::makeBehaviour(name));
+                loop.addBehaviour(behaviour::makeBehaviour(name));
                 loop.exposeBehavioursToActivities();
-                auto& b = loop.engine().get(name);
+                const auto& b = loop.engine().get(name);
                 const int priority = b.priority;
                 std::vector<double> before;
                 for (const auto& p : b.parameters())

@@ -191,6 +191,7 @@ robot::RobotState ReplayRobot::update(double dt)
         ++m_next;
     }
     m_state.time = std::min(m_clock, m_log.duration);
+    m_state.ended = finished();
     return m_state;
 }
 

@@ -623,6 +623,7 @@ robot::RobotState Simulator::state() const
     st.sonars_enabled = m_sonarsOn;
     st.connection = robot::ConnectionState::Connected;
     st.ground_truth = groundTruth();
+    st.collisions = m_collisions;
     return st;
 }
 

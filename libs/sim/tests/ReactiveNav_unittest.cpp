@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// MRPT's reactive navigator drives the simulator through robot::NavInterface, seeing only the
+// MRPT's reactive navigator drives the simulator through follow::NavInterface, seeing only the
 // sonars: the Robot interface is shaped for it. Simulated time throughout.
 #include <gtest/gtest.h>
-#include <marco/robot/NavInterface.h>
+#include <marco/follow/NavInterface.h>
 #include <marco/sim/Simulator.h>
 #include <mrpt/config/CConfigFile.h>
 #include <mrpt/nav/reactive/CReactiveNavigationSystem.h>
@@ -30,7 +30,7 @@ Outcome navigate(const std::string& ini, std::uint64_t seed)
     p.resolution_mm = 20;
     p.seed = seed;
     sim::Simulator sim(w, p, mrpt::math::TPose2D(1.0, 2.0, 0));
-    robot::NavInterface robot(sim);
+    follow::NavInterface robot(sim);
     robot.setMinLoggingLevel(mrpt::system::LVL_ERROR);
     mrpt::nav::CReactiveNavigationSystem nav(robot, /*enableConsoleOutput=*/false,
                                              /*enableLogFile=*/false);

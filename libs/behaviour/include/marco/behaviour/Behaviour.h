@@ -24,8 +24,7 @@ struct Perception
     double front{1e9}, front_left{1e9}, front_right{1e9}, left{1e9}, right{1e9}, back{1e9};
     double speed{0};           //!< m/s, now
     mrpt::math::TPose2D pose;  //!< the robot's odometry (goals are in its frame)
-    const robot::RobotState* state{
-        nullptr};  //!< what it was made from (for behaviours that need more)
+    robot::RobotState state;   //!< what it was made from, a copy (for behaviours that need more)
     static Perception from(const robot::RobotState& s);
 };
 

@@ -24,6 +24,9 @@ public:
     /** For its parameters, priority and timeout. Throws std::invalid_argument for an unknown name.
      */
     Behaviour& get(const std::string& name);
+    const Behaviour& get(const std::string& name) const;
+    /** The behaviour of that name, or nullptr. */
+    const Behaviour* find(const std::string& name) const;
     std::vector<std::string> names() const;
 
     struct Output

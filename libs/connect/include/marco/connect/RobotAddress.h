@@ -12,6 +12,7 @@
 #include <marco/pioneer/Client.h>
 #include <marco/robot/Robot.h>
 #include <marco/sim/SimParams.h>
+#include <mrpt/maps/COccupancyGridMap2D.h>
 
 #include <memory>
 #include <optional>
@@ -50,10 +51,18 @@ struct OpenOptions
     pioneer::ClientParams client;
 };
 
+struct OpenedRobot
+{
+    std::unique_ptr<robot::Robot> robot;
+    /** A simulator in this process: the grid its world is simulated on, to measure a run
+     *  against the world as simulated; none for other robots. */
+    std::shared_ptr<const mrpt::maps::COccupancyGridMap2D> simulated_world;
+};
+
 /** The Robot at an address. Bad maps and rawlogs throw core::InputError naming the file, and
  *  a map's warnings go to `warnings`; a network robot is returned unconnected (update()
  *  connects). */
-std::unique_ptr<robot::Robot> openRobot(const RobotAddress& address, const OpenOptions& options,
-                                        core::Diagnostics* warnings = nullptr);
+OpenedRobot openRobot(const RobotAddress& address, const OpenOptions& options,
+                      core::Diagnostics* warnings = nullptr);
 
 }  // namespace marco::connect

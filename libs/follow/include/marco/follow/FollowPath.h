@@ -24,8 +24,8 @@ public:
 
     /** The follower said it is at the end of the path (the behaviour then has no opinion). */
     bool done() const { return m_done; }
-    /** The follower gave up (see Follower::failure); empty while it has not. */
-    std::string failure() const { return m_follower->failure(); }
+    /** The follower gave up (see Follower::failure); FailureReason::None while it has not. */
+    Failure failure() const { return m_follower->failure(); }
     /** The last command before scaling and blending. */
     const FollowCommand& lastCommand() const { return m_last; }
 

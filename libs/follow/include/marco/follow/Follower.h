@@ -3,6 +3,7 @@
 // odometric pose, speeds and sonars) and answers with the speeds to command.
 #pragma once
 
+#include <marco/follow/Failure.h>
 #include <marco/robot/Robot.h>
 
 #include <string>
@@ -24,8 +25,9 @@ class Follower
 public:
     virtual ~Follower() = default;
     virtual FollowCommand step(const robot::RobotState& state) = 0;
-    /** Why it gave up, for good (it then commands a standstill); empty while it has not. */
-    virtual std::string failure() const { return {}; }
+    /** Why it gave up, for good (it then commands a standstill): FailureReason::FollowerGaveUp
+     *  and a message; FailureReason::None while it has not. */
+    virtual Failure failure() const { return {}; }
 };
 
 }  // namespace marco::follow

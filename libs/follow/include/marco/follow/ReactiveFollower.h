@@ -6,7 +6,7 @@
 // round what the plan did not know about, at the price of a looser track than pure pursuit.
 //
 // The navigator is stepped on the robot's clock: every MRPT timestamp comes from the state
-// given to step() (robot::NavInterface, which also keeps the sonar echo memory). MRPT's own
+// given to step() (follow::NavInterface, which also keeps the sonar echo memory). MRPT's own
 // "not approaching the target" alarm runs on the wall clock and is switched off; stuck_timeout_s
 // replaces it on the robot's clock. MRPT takes its speeds as reached at once, and picks among
 // its trajectories afresh every cycle: the commanded speed dips often (braking), and the track
@@ -116,7 +116,10 @@ public:
     bool failed() const { return !m_error.empty(); }
     /** Why it failed; empty while it has not. */
     const std::string& errorMessage() const { return m_error; }
-    std::string failure() const override { return m_error; }
+    Failure failure() const override
+    {
+        return m_error.empty() ? Failure{} : Failure{FailureReason::FollowerGaveUp, m_error};
+    }
     /** The waypoints handed to MRPT (m), the last one the path's end. */
     const std::vector<mrpt::math::TPoint2D>& waypoints() const { return m_waypoints; }
     /** The folder MRPT's PTG grids are cached in. */

@@ -19,6 +19,12 @@ struct PathProjection
 };
 PathProjection projectOntoPath(const std::vector<mrpt::math::TPoint2D>& path,
                                const mrpt::math::TPoint2D& p);
+/** Distance from p to a polyline, m. */
+inline double distanceToPath(const std::vector<mrpt::math::TPoint2D>& path,
+                             const mrpt::math::TPoint2D& p)
+{
+    return projectOntoPath(path, p).distance;
+}
 
 /** The speed a path allows, whoever follows it: sqrt(lateral_accel / curvature) in its bends
  *  (curvature from the turn over a 0.2 m window), at most `cap`, and no faster than lets a

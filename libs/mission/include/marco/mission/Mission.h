@@ -7,6 +7,8 @@
 #pragma once
 
 #include <marco/core/Progress.h>
+#include <marco/evaluation/Measures.h>
+#include <marco/follow/Failure.h>
 #include <marco/mission/MissionSpec.h>
 #include <nlohmann/json_fwd.hpp>
 
@@ -15,38 +17,26 @@
 
 namespace marco::mission
 {
-struct TrajectorySample
-{
-    double t;                  //!< s, robot clock
-    mrpt::math::TPose2D pose;  //!< m, m, rad: ground truth when simulated
-};
-
-/** How one behaviour took part: the time it was on, and the spells it was engaged (its
- *  activity above 0.1: avoid-collision actually turning, keep-off actually slowing). */
-struct BehaviourStats
-{
-    std::string name;
-    double active_s{0};
-    double max_activity{0};
-    double mean_activity{0};                         //!< over the time it was on
-    std::vector<std::pair<double, double>> engaged;  //!< [from, to] s
-};
+using evaluation::BehaviourStats;
+using evaluation::TrajectorySample;
 
 struct Leg
 {
     mrpt::math::TPoint2D goal;
     bool planned{false}, reached{false};
-    std::string message;                      //!< the planner's, when it failed
-    std::vector<mrpt::math::TPoint2D> curve;  //!< the planned, smoothed path (m)
+    std::string message;                      //!< the planner's; why it failed, when it did
+    std::vector<mrpt::math::TPoint2D> curve;  //!< the planned, smoothed path (m): the last plan
     double planned_length_mm{0};
     double time_s{0};  //!< when reached
+    int replans{0};    //!< times it was planned again around what blocked it
 };
 
 struct MissionReport
 {
     bool done{false};     //!< goals reached, or (no goals) the behaviours ran without collision
     bool reached{false};  //!< every goal reached (false with no goals)
-    std::string outcome;  //!< one line for people
+    follow::FailureReason failure{follow::FailureReason::None};  //!< why it is not done
+    std::string outcome;                                         //!< one line for people
     double time_s{0};
     double path_length_mm{0};  //!< travelled
     double max_deviation_mm{0},

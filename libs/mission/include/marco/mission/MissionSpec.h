@@ -20,6 +20,7 @@
 #include <marco/follow/PurePursuit.h>
 #include <marco/follow/ReactiveFollower.h>
 #include <marco/map/Rasterizer.h>
+#include <marco/navigator/Navigator.h>
 #include <marco/planner/PlannerParams.h>
 #include <marco/sim/SimParams.h>
 #include <mrpt/math/TPoint2D.h>
@@ -62,7 +63,8 @@ struct MissionSpec
     planner::PlannerParams planner;
     map::RasterParams raster;
     follow::FollowParams follow;
-    follow::ReactiveParams reactive;  //!< for follower = reactive
+    follow::ReactiveParams reactive;       //!< for follower = reactive
+    navigator::NavigatorParams navigator;  //!< replanning; goal_tolerance_m is [follow]'s
     sim::SimParams sim;
 };
 

@@ -3,6 +3,14 @@
 // passes, the activities take their step, the behaviour engine blends the active behaviours
 // (a path being followed is one of them: follow_path) and its speeds go to the robot. The GUI,
 // the missions and the tests all drive a robot through this one loop.
+//
+// Who drives (arbitration). The robot has two channels, translation and rotation. A channel
+// held by hand (a key, a joystick; or the navigator backing away from an obstacle) is the
+// hand's: the behaviours do not command it until it is released, or until
+// ControlLoopParams::hold_timeout_s passes without a new command on it. While the behaviour
+// stop is on, nothing translates: a hand may still turn the robot, not drive it. A channel
+// nobody holds is the behaviours' when one of them has an opinion about it; otherwise it is
+// left alone (to the activities' own commands), after being stopped once.
 #pragma once
 
 #include <marco/activity/Activity.h>
@@ -12,20 +20,68 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace marco::navigator
 {
+enum class Channel
+{
+    Translation,
+    Rotation
+};
+
+/** Who commands a channel this cycle. */
+enum class Driver
+{
+    Nobody,      //!< no command from the loop (an activity may command the robot itself)
+    Behaviours,  //!< the blended behaviours (following a path among them)
+    Hand,        //!< direct driving: keys, a joystick
+    Navigator,   //!< the navigator's own manoeuvre (backing away before replanning)
+    Stopped      //!< held at rest: the behaviour stop is on (translation only)
+};
+
+std::string driverName(Driver d);  //!< "nobody", "behaviours", "hand", "navigator", "stopped"
+
+struct Drivers
+{
+    Driver translation{Driver::Nobody}, rotation{Driver::Nobody};
+};
+
+struct ControlLoopParams
+{
+    /** s: a channel held by hand or by the navigator is given back to the behaviours after
+     *  this long without a new command on it (0: only when released). A joystick sends its
+     *  axes every cycle; a key sends once on press, so keys want 0. */
+    double hold_timeout_s{0};
+};
+
 class ControlLoop
 {
 public:
     /** log gets the activities' lines and errors. */
     ControlLoop(robot::Robot& robot, std::function<void(const std::string&)> log,
-                const activity::ActivityParams& activity_params = {});
+                const activity::ActivityParams& activity_params = {},
+                const ControlLoopParams& params = {});
 
     robot::Robot& robot() { return m_robot; }
-    behaviour::Engine& engine() { return m_engine; }
+    const robot::Robot& robot() const { return m_robot; }
     activity::Activities& activities() { return m_activities; }
+    const activity::Activities& activities() const { return m_activities; }
+    /** The behaviours as they are; change them through the commands below. */
+    const behaviour::Engine& engine() const { return m_engine; }
+
+    // ---- behaviours (every command throws std::invalid_argument or core::ParamError for an
+    //      unknown name or a value out of range, changing nothing) ----
+    /** Adds (or replaces) a behaviour, switched off. follow_path is refused: it comes with a
+     *  path (followPath()). */
+    void addBehaviour(std::unique_ptr<behaviour::Behaviour> b);
+    /** Switches it on at the robot's time now (its timeout counts from there). */
+    void activate(const std::string& name);
+    void deactivate(const std::string& name);
+    void setParameter(const std::string& name, const std::string& parameter, double value);
+    void setPriority(const std::string& name, int priority);      //!< 0 (first) to 9
+    void setTimeout(const std::string& name, double timeout_ms);  //!< 0: none
 
     /** Makes every behaviour the engine has now (and follow_path) scriptable, for the
      *  activities loaded afterwards: NAME.on(), NAME.off(), NAME.active() -> 1 or 0,
@@ -33,6 +89,7 @@ public:
      *  bad value is a script error naming the parameter and its range). */
     void exposeBehavioursToActivities();
 
+    // ---- following a path ----
     /** Follows a path: the follower becomes the behaviour follow_path (replacing the one
      *  before), switched on at the robot's time now. cruise_mmps: the speed it was made for. */
     void followPath(std::unique_ptr<follow::Follower> follower, double cruise_mmps,
@@ -44,25 +101,49 @@ public:
     bool following() const;
     /** The path's follower said it is at the end. */
     bool pathDone() const;
-    /** The follow_path behaviour, while there is one. */
-    const follow::FollowPath* path() const { return m_path; }
+    /** The follow_path behaviour, while there is one (looked up in the engine: never stale). */
+    const follow::FollowPath* path() const;
+
+    // ---- direct driving ----
+    /** Takes a channel: the translation at value m/s, or the rotation at value rad/s
+     *  (anticlockwise), from the behaviours, commanded at the next step. `by` is Hand or
+     *  Navigator. A refused value (not finite) changes nothing and returns false. */
+    bool hold(Channel channel, double value, Driver by = Driver::Hand);
+    /** Gives a channel back: it is stopped once, then the behaviours have it again. */
+    void release(Channel channel);
+    /** Who holds the channel by hand or for the navigator (Nobody when nobody does). */
+    Driver holder(Channel channel) const;
 
     struct Cycle
     {
         robot::RobotState state;           //!< after the robot's update
         behaviour::Engine::Output output;  //!< what the engine made of it
+        Drivers drivers;                   //!< who commanded each channel
     };
-    /** One control cycle of dt seconds of the robot's time. A channel (speed, turn) the engine
-     *  has an opinion about is commanded; one it stops having an opinion about is stopped
-     *  once, then left to the activities and the user. */
+    /** One control cycle of dt seconds of the robot's time. */
     Cycle step(double dt);
 
 private:
+    struct Hold
+    {
+        Driver by{Driver::Nobody};
+        double value{0};
+        double since{0};      //!< s, robot clock, of the last command
+        bool sent{false};     //!< the robot has been given value
+        bool release{false};  //!< released: stop the channel once at the next step
+    };
+    Hold& hold(Channel channel) { return m_holds[static_cast<int>(channel)]; }
+    /** Commands a channel for this cycle; returns who drove it. */
+    Driver command(Channel channel, const std::optional<double>& behaviours, bool stopped,
+                   double now);
+    void send(Channel channel, double value);
+
     robot::Robot& m_robot;
+    ControlLoopParams m_params;
     behaviour::Engine m_engine;
     activity::Activities m_activities;
-    follow::FollowPath* m_path{nullptr};  //!< owned by the engine
-    bool m_speedCommanded{false}, m_turnCommanded{false};
+    Hold m_holds[2];
+    Driver m_last[2]{Driver::Nobody, Driver::Nobody};  //!< who drove each channel last cycle
 };
 
 }  // namespace marco::navigator

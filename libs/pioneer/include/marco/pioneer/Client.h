@@ -44,6 +44,13 @@ public:
     ~Client() override;
 
     robot::RobotInfo info() const override;
+    /** A simulator (MobileSim, marco-sim: it sends SIMSTAT) is simulated and placeable; a
+     *  real robot is only driven. Known once connected. */
+    robot::RobotCapabilities capabilities() const override
+    {
+        return {/*simulated=*/m_simulator, /*placeable=*/m_simulator, /*driven=*/true,
+                /*ends=*/false, /*counts_collisions=*/false};
+    }
     void setVelocity(double mps) override;
     void move(double distance_m) override;
     void setRotationalVelocity(double radps) override;

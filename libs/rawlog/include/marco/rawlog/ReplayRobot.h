@@ -29,6 +29,12 @@ public:
     ReplayRobot(ReadResult log, double speed = 1.0, double max_gap_s = kDefaultMaxGap);
 
     robot::RobotInfo info() const override;
+    /** Not driven, and it ends: state().ended once the whole log has played. */
+    robot::RobotCapabilities capabilities() const override
+    {
+        return {/*simulated=*/false, /*placeable=*/false, /*driven=*/false, /*ends=*/true,
+                /*counts_collisions=*/false};
+    }
     void setVelocity(double) override { ++m_ignored; }
     void move(double) override { ++m_ignored; }
     void setRotationalVelocity(double) override { ++m_ignored; }

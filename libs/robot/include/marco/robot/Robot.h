@@ -67,6 +67,21 @@ struct RobotState
     /** Simulators only: where it really is, in the world's frame (in process, or from a
      *  simulator's SIMSTAT over the Pioneer protocol). */
     std::optional<mrpt::math::TPose2D> ground_truth;
+    /** Simulators that count them: the body's contacts with the world so far. */
+    std::optional<std::uint64_t> collisions;
+    /** A replay has played all of its recording: nothing more will happen. */
+    bool ended{false};
+};
+
+/** What a robot can do beyond the commands every robot takes: asked instead of finding out
+ *  what kind of robot it is. */
+struct RobotCapabilities
+{
+    bool simulated{false};          //!< a simulator: state().ground_truth is where it really is
+    bool placeable{false};          //!< placeAt() can put it elsewhere
+    bool driven{true};              //!< commands move it (a replay only plays what was recorded)
+    bool ends{false};               //!< it comes to an end by itself (a replay): state().ended
+    bool counts_collisions{false};  //!< state().collisions counts its body's contacts
 };
 
 /** Speed and acceleration limits the robot's own controller applies (SI). */
@@ -136,6 +151,8 @@ public:
     virtual ~Robot() = default;
 
     virtual RobotInfo info() const = 0;
+    /** A real robot's by default: driven, nothing more. */
+    virtual RobotCapabilities capabilities() const { return {}; }
 
     // translation channel
     virtual void setVelocity(double mps) = 0;

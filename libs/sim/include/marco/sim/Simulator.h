@@ -46,6 +46,12 @@ public:
     ~Simulator() override;
 
     robot::RobotInfo info() const override;
+    /** Simulated, placeable, counting its collisions. */
+    robot::RobotCapabilities capabilities() const override
+    {
+        return {/*simulated=*/true, /*placeable=*/true, /*driven=*/true, /*ends=*/false,
+                /*counts_collisions=*/true};
+    }
     void setVelocity(double mps) override;
     void move(double distance_m) override;
     void setRotationalVelocity(double radps) override;

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// What runTrial counts as braking: dips of the commanded speed that the path's bends and the
+// What the braking counter counts: dips of the commanded speed that the path's bends and the
 // goal do not explain, once per dip, however gradual.
 #include <gtest/gtest.h>
-#include <marco/follow/Trial.h>
+#include <marco/follow/Braking.h>
 
 #include <cmath>
 

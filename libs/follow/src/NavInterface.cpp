@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include <marco/robot/NavInterface.h>
+#include <marco/follow/NavInterface.h>
 #include <mrpt/core/Clock.h>
 #include <mrpt/kinematics/CVehicleVelCmd_DiffDriven.h>
 #include <mrpt/maps/CSimplePointsMap.h>
@@ -7,8 +7,12 @@
 #include <algorithm>
 #include <cmath>
 
-namespace marco::robot
+namespace marco::follow
 {
+using robot::ConnectionState;
+using robot::Robot;
+using robot::RobotState;
+
 NavInterface::NavInterface(Robot& robot, int arc_points, double arc_width, double memory)
     : m_robot(robot),
       m_arcPoints(std::max(1, arc_points)),
@@ -135,4 +139,4 @@ std::vector<mrpt::math::TPoint2D> sonarEchoPoints(const RobotState& state, doubl
     return points;
 }
 
-}  // namespace marco::robot
+}  // namespace marco::follow

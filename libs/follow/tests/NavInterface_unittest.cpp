@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <gtest/gtest.h>
-#include <marco/robot/NavInterface.h>
+#include <marco/follow/NavInterface.h>
 #include <marco/robot/Pioneer2DX.h>
 #include <marco/robot/RecordingRobot.h>
 #include <mrpt/core/Clock.h>
@@ -8,6 +8,8 @@
 #include <mrpt/maps/CSimplePointsMap.h>
 
 using namespace marco::robot;
+using marco::follow::NavInterface;
+using marco::follow::sonarEchoPoints;
 
 TEST(Pioneer2DX, SonarRingMatchesThePublishedGeometry)
 {

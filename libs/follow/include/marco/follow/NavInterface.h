@@ -11,7 +11,7 @@
 #include <marco/robot/Robot.h>
 #include <mrpt/nav/reactive/CRobot2NavInterface.h>
 
-namespace marco::robot
+namespace marco::follow
 {
 class NavInterface : public mrpt::nav::CRobot2NavInterface
 {
@@ -19,7 +19,7 @@ public:
     /** arc_points: points per echo, spread evenly over arc_width of the cone's width about
      *  its axis (1 point: the axis only); memory: s an echo is kept, carried along with the
      *  odometry (a ring of sonars takes 0.32 s to go round). */
-    explicit NavInterface(Robot& robot, int arc_points = 5, double arc_width = 1.0,
+    explicit NavInterface(robot::Robot& robot, int arc_points = 5, double arc_width = 1.0,
                           double memory = 1.0);
 
     bool getCurrentPoseAndSpeeds(mrpt::math::TPose2D& pose, mrpt::math::TTwist2D& velocity_global,
@@ -36,7 +36,7 @@ public:
     void resetNavigationTimer() override;
 
 private:
-    Robot& m_robot;
+    robot::Robot& m_robot;
     int m_arcPoints;
     double m_arcWidth;
     double m_memory;
@@ -52,7 +52,7 @@ private:
 
 /** The sonar echoes of a state as points in the robot's frame (m): arc_points per echo,
  *  across a cone `cone` rad wide at the echo's range. */
-std::vector<mrpt::math::TPoint2D> sonarEchoPoints(const RobotState& state, double cone = 0,
+std::vector<mrpt::math::TPoint2D> sonarEchoPoints(const robot::RobotState& state, double cone = 0,
                                                   int arc_points = 1);
 
-}  // namespace marco::robot
+}  // namespace marco::follow

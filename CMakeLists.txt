@@ -29,6 +29,7 @@ find_package(Boost 1.74 REQUIRED)          # header-only Boost.Geometry
 find_package(nlohmann_json 3 REQUIRED)
 find_package(ompl REQUIRED)             # benchmarks: OMPL's PRM side by side
 find_path(TCLAP_INCLUDE_DIR tclap/CmdLine.h REQUIRED)
+find_package(Threads REQUIRED)             # the pacing runner's stop signal
 find_package(Lua 5.4 EXACT REQUIRED)       # activities (Debian liblua5.4-dev)
 find_package(wxWidgets 3.2 COMPONENTS gl core base)  # the navigator GUI; not needed by the headless tools
 if(MARCO_BUILD_TESTS)
@@ -40,6 +41,7 @@ endif()
 include(cmake/MarcoHelpers.cmake)
 
 add_subdirectory(libs/core)
+add_subdirectory(libs/pacing)
 add_subdirectory(libs/map)
 add_subdirectory(libs/planner)
 add_subdirectory(libs/render)

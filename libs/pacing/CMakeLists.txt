@@ -1,0 +1,10 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# marco::pacing — real-time pacing of fixed-period loops: the simulator server, rawlog replay and
+# the navigator's control loop, on an injected clock.
+marco_add_library(pacing
+  SOURCES src/RealTimeRunner.cpp
+  PUBLIC_DEPS marco::core Threads::Threads)
+
+marco_add_tests(pacing
+  SOURCES tests/RealTimeRunner_unittest.cpp
+  DEPS marco::pacing)

@@ -7,7 +7,7 @@ add_executable(marco
   cmd_bench_follow.cpp cmd_run.cpp TerminalProgress.cpp
   bench/OmplPrm.cpp bench/MrptSimple2D.cpp)
 target_include_directories(marco SYSTEM PRIVATE ${TCLAP_INCLUDE_DIR} ${OMPL_INCLUDE_DIRS})
-target_link_libraries(marco PRIVATE marco_cli_common marco::map marco::planner marco::render marco::connect marco::control marco::follow marco::mission nlohmann_json::nlohmann_json
+target_link_libraries(marco PRIVATE marco_cli_common marco::pacing marco::map marco::planner marco::render marco::connect marco::control marco::follow marco::mission nlohmann_json::nlohmann_json
                       mrpt::config mrpt::nav ${OMPL_LIBRARIES} marco_warnings)
 target_compile_definitions(marco PRIVATE MARCO_VERSION="${PROJECT_VERSION}"
   MARCO_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps" MARCO_MRPT_DATASETS_DIR="/usr/share/mrpt/datasets")

@@ -6,6 +6,7 @@
 
 #include <marco/core/TextParse.h>
 #include <marco/map/MapLoader.h>
+#include <marco/pacing/RealTimeRunner.h>
 #include <marco/rawlog/ReplayRobot.h>
 #include <marco/render/MapCanvas.h>
 #include <mrpt/obs/CActionRobotMovement2D.h>
@@ -13,13 +14,11 @@
 #include <tclap/CmdLine.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <ctime>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
-#include <thread>
 
 namespace marco::cli
 {
@@ -210,7 +209,8 @@ int replay(const Invocation& inv)
             const bool odometry = hasOdometry(log);
             const std::size_t entries = log.entries.size();
             const double speed = speedArg.getValue();
-            rawlog::ReplayRobot robot(std::move(log), speed > 0 ? speed : 1.0, gapArg.getValue());
+            // update() time is recorded time: the runner below plays it at --speed
+            rawlog::ReplayRobot robot(std::move(log), 1.0, gapArg.getValue());
             for (const auto& g : robot.gaps())
             {
                 inv.err << "warning: " << file.getValue() << ": nothing recorded for "
@@ -220,28 +220,26 @@ int replay(const Invocation& inv)
             }
 
             auto progress = TerminalProgress::forStderr(quiet.getValue());
-            using Clock = std::chrono::steady_clock;
-            const double tick = 0.05;  // s of played time per step
-            auto next = Clock::now();
+            pacing::RunnerParams pace;
+            pace.period_s = 0.05;  // s of played time per step
+            pace.speed = speed;    // 0: as fast as possible
+            pacing::RealTimeRunner runner(pace);
             std::vector<mrpt::math::TPose2D> trajectory;
-            while (!robot.finished())
-            {
-                const robot::RobotState s = robot.update(tick);
-                if (odometry &&
-                    (trajectory.empty() || std::hypot(s.odometry.x - trajectory.back().x,
-                                                      s.odometry.y - trajectory.back().y) >= 0.01))
+            runner.run(
+                [&](const pacing::CycleTiming&)
                 {
-                    trajectory.push_back(s.odometry);
-                }
-                progress.report("replay",
-                                entries == 0 ? 1.0 : static_cast<double>(robot.played()) / entries);
-                if (speed > 0)
-                {
-                    next += std::chrono::duration_cast<Clock::duration>(
-                        std::chrono::duration<double>(tick / speed));
-                    std::this_thread::sleep_until(next);
-                }
-            }
+                    const robot::RobotState s = robot.update(pace.period_s);
+                    if (odometry && (trajectory.empty() ||
+                                     std::hypot(s.odometry.x - trajectory.back().x,
+                                                s.odometry.y - trajectory.back().y) >= 0.01))
+                    {
+                        trajectory.push_back(s.odometry);
+                    }
+                    progress.report("replay", entries == 0
+                                                  ? 1.0
+                                                  : static_cast<double>(robot.played()) / entries);
+                },
+                [&] { return robot.finished(); });
             progress.finish();
 
             const robot::RobotState s = robot.state();

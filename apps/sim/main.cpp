@@ -10,12 +10,13 @@
 #include <marco/core/Paths.h>
 #include <marco/core/TextParse.h>
 #include <marco/map/MapLoader.h>
+#include <marco/pacing/RealTimeRunner.h>
 #include <marco/pioneer/TcpServer.h>
 #include <marco/sim/Simulator.h>
 #include <tclap/CmdLine.h>
 
+#include <algorithm>
 #include <atomic>
-#include <chrono>
 #include <cmath>
 #include <csignal>
 #include <iostream>
@@ -165,38 +166,36 @@ int simulate(const cli::Invocation& inv)
     std::signal(SIGTERM, onSignal);
 
     // real-time pacing: the sockets are watched while waiting for the next step. When the
-    // steps fall behind the wall clock (a slow machine, a stall), the lost time is dropped
-    // rather than made up in a burst of steps: a burst would run the sessions' timers (on
-    // simulated time) past a client that speaks on wall-clock time
-    using Clock = std::chrono::steady_clock;
-    constexpr double kMaxLag = 0.1;  //!< s behind the wall clock before the schedule restarts
-    const double step = params.step_ms / 1000.0;
-    auto t0 = Clock::now();
-    double simTime = 0, simTime0 = 0;
-    while (!g_stop && (durationArg.getValue() == 0 || simTime < durationArg.getValue() - 1e-9))
+    // steps fall behind the wall clock by more than 0.1 s (a slow machine, a stall), the
+    // missed steps are dropped rather than made up in a burst: a burst would run the sessions'
+    // timers (on simulated time) past a client that speaks on wall-clock time
+    pacing::RunnerParams pace;
+    pace.period_s = params.step_ms / 1000.0;
+    pace.speed = speedArg.getValue();
+    pace.overrun = pacing::Overrun::Skip;
+    pace.max_lag_s = 0.1;
+    double simTime = 0;
+    const auto pollSockets = [&](double deadline, pacing::StopSignal&)
     {
-        simTime += step;
-        for (int i = 0; i < robots; ++i)
+        const double left = deadline - pacing::RealTimeRunner::steadyNow();
+        for (auto& s : servers)
         {
-            sims[static_cast<std::size_t>(i)]->update(step);
-            servers[static_cast<std::size_t>(i)]->tick(simTime);
+            s->poll(std::max(0.0, left) / robots, simTime);
         }
-        auto due = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
-                            (simTime - simTime0) / speedArg.getValue()));
-        if (std::chrono::duration<double>(Clock::now() - due).count() > kMaxLag)
+    };
+    pacing::RealTimeRunner runner(pace, &pacing::RealTimeRunner::steadyNow, pollSockets);
+    const double duration = durationArg.getValue();
+    runner.run(
+        [&](const pacing::CycleTiming&)
         {
-            t0 = due = Clock::now();
-            simTime0 = simTime;
-        }
-        do
-        {
-            const double left = std::chrono::duration<double>(due - Clock::now()).count();
-            for (auto& s : servers)
+            simTime += pace.period_s;
+            for (int i = 0; i < robots; ++i)
             {
-                s->poll(std::max(0.0, left) / robots, simTime);
+                sims[static_cast<std::size_t>(i)]->update(pace.period_s);
+                servers[static_cast<std::size_t>(i)]->tick(simTime);
             }
-        } while (Clock::now() < due && !g_stop);
-    }
+        },
+        [&] { return g_stop || (duration != 0 && simTime >= duration - 1e-9); });
     for (int i = 0; i < robots; ++i)
     {
         const auto stats = servers[static_cast<std::size_t>(i)]->totalParseStats();

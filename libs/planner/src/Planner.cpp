@@ -8,6 +8,7 @@
 #include <cmath>
 #include <future>
 #include <random>
+#include <tuple>
 
 namespace marco::planner
 {
@@ -91,16 +92,77 @@ void requireWithinBudget(int nx, int ny, double resolution_m, const PreparationP
     }
 }
 
+bool PreparationKey::Passages::operator==(const Passages& o) const
+{
+    return std::tie(width, spacing) == std::tie(o.width, o.spacing);
+}
+
+bool PreparationKey::Base::operator==(const Base& o) const
+{
+    return std::tie(passages, axis_spacing, grid_step, min_connection, max_connection, k_neighbours,
+                    max_connections, method) ==
+           std::tie(o.passages, o.axis_spacing, o.grid_step, o.min_connection, o.max_connection,
+                    o.k_neighbours, o.max_connections, o.method);
+}
+
+bool PreparationKey::operator==(const PreparationKey& o) const
+{
+    return std::tie(radius, roomy_radius, base) == std::tie(o.radius, o.roomy_radius, o.base);
+}
+
+PreparationKey PreparationKey::of(const PlannerParams& params)
+{
+    const RoadmapParams& rp = params.roadmap;
+    const SmoothingParams& sp = params.smoothing;
+    PreparationKey k;
+    k.radius = mm2m(params.robot.safety_radius_mm);
+    if (sp.shorten && sp.clearance_mm > 0)
+    {
+        k.roomy_radius = k.radius + mm2m(sp.clearance_mm);
+    }
+    if (rp.passage_nodes)
+    {
+        k.base.passages = Passages{mm2m(rp.passage_width_mm), 0.5 * mm2m(rp.max_connection_mm)};
+    }
+    if (rp.medial_axis_nodes)
+    {
+        k.base.axis_spacing = mm2m(rp.medial_axis_spacing_mm);
+    }
+    if (rp.grid_step_mm > 0)
+    {
+        k.base.grid_step = mm2m(rp.grid_step_mm);
+    }
+    k.base.min_connection = mm2m(rp.min_connection_mm);
+    k.base.max_connection = mm2m(rp.max_connection_mm);
+    k.base.k_neighbours = rp.k_neighbours;
+    k.base.max_connections = rp.max_connections;
+    k.base.method = rp.method;
+    return k;
+}
+
 Planner::Planner(std::shared_ptr<const mrpt::maps::COccupancyGridMap2D> grid)
     : m_grid(std::move(grid))
 {
 }
 
+void Planner::clear()
+{
+    // the empty passages and axis are those of "switched off", as their keys say
+    m_map.reset();
+    m_roomy.reset();
+    m_passages.clear();
+    m_passagesFor.reset();
+    m_axis = MedialAxis{};
+    m_axisFor.reset();
+    m_base = Roadmap{};
+    m_baseFor.reset();
+    m_lastCached = false;
+}
+
 const CollisionMap& Planner::prepared(const PlannerParams& params, double* prepare_ms,
                                       const core::Progress& progress)
 {
-    const RoadmapParams& rp = params.roadmap;
-    const double radius = mm2m(params.robot.safety_radius_mm);
+    const PreparationKey key = PreparationKey::of(params);
     const auto t0 = Clock::now();
     bool built = false;
     auto cancelPoint = [&]
@@ -110,53 +172,42 @@ const CollisionMap& Planner::prepared(const PlannerParams& params, double* prepa
             throw PreparationCancelled{};
         }
     };
-    if (!m_map || radius != m_preparedRadius)
+    if (!m_map || m_map->safetyRadius() != key.radius)
     {
         requireWithinBudget(static_cast<int>(m_grid->getSizeX()),
                             static_cast<int>(m_grid->getSizeY()), m_grid->getResolution(),
                             params.planner);
-        m_map.reset();  // the old map's memory is free before the new one is built
-        m_roomy.reset();
-        m_passageKey.reset();
-        m_axisKey.reset();
-        m_baseKey.clear();
-        m_map = std::make_unique<CollisionMap>(*m_grid, radius, 0.75f, progress.part(0.0, 0.35));
-        m_preparedRadius = radius;
+        clear();  // everything is derived from the map; its memory is free before the new one
+        m_map =
+            std::make_unique<CollisionMap>(*m_grid, key.radius, 0.75f, progress.part(0.0, 0.35));
         built = true;
     }
     // The roomy map and the passages on a second thread while the medial axis is found on
     // this one: all three only read the prepared map, and each one's result is kept as soon
     // as it is whole (a cancelled preparation keeps what was finished). Progress is the
     // axis'; the other thread only asks whether to stop.
-    const double roomy = radius + mm2m(params.smoothing.clearance_mm);
-    const bool roomyWanted = params.smoothing.shorten && params.smoothing.clearance_mm > 0 &&
-                             (!m_roomy || roomy != m_roomyRadius);
-    const double width = rp.passage_nodes ? mm2m(rp.passage_width_mm) : -1;
-    const double passageSpacing = 0.5 * mm2m(rp.max_connection_mm);
-    const bool passagesWanted = m_passageKey != std::pair{width, passageSpacing};
-    const double spacing = rp.medial_axis_nodes ? mm2m(rp.medial_axis_spacing_mm) : -1;
-    const bool axisWanted = m_axisKey != spacing;
+    const auto& passages = key.base.passages;
+    const auto& spacing = key.base.axis_spacing;
+    const bool roomyWanted =
+        key.roomy_radius && (!m_roomy || m_roomy->safetyRadius() != *key.roomy_radius);
+    const bool passagesWanted = m_passagesFor != passages;
+    const bool axisWanted = m_axisFor != spacing;
     cancelPoint();
     progress.report("passages", 0.4);
     const auto sideWork = [&, cancelOnly = core::Progress{{}, progress.should_cancel}]
     {
         if (roomyWanted)
         {
-            m_roomy = std::make_unique<CollisionMap>(*m_map, roomy);
-            m_roomyRadius = roomy;
+            m_roomy = std::make_unique<CollisionMap>(*m_map, *key.roomy_radius);
         }
         if (passagesWanted)
         {
-            m_passages = width < 0 ? std::vector<Passage>{}
-                                   : findPassages(*m_map, width, /*extension=*/radius,
-                                                  passageSpacing, cancelOnly);
-            m_passageKey = std::pair{width, passageSpacing};
+            m_passages = passages ? findPassages(*m_map, passages->width, /*extension=*/key.radius,
+                                                 passages->spacing, cancelOnly)
+                                  : std::vector<Passage>{};
+            m_passagesFor = passages;
         }
     };
-    if (passagesWanted || axisWanted)
-    {
-        m_baseKey.clear();  // (the base roadmap is built on both)
-    }
     std::future<void> side;
     if (roomyWanted || passagesWanted)
     {
@@ -168,8 +219,8 @@ const CollisionMap& Planner::prepared(const PlannerParams& params, double* prepa
     {
         try
         {
-            m_axis = spacing < 0 ? MedialAxis{}
-                                 : findMedialAxis(*m_map, spacing, progress.part(0.55, 0.9));
+            m_axis =
+                spacing ? findMedialAxis(*m_map, *spacing, progress.part(0.55, 0.9)) : MedialAxis{};
         }
         catch (...)
         {
@@ -179,27 +230,20 @@ const CollisionMap& Planner::prepared(const PlannerParams& params, double* prepa
             }
             throw;
         }
-        m_axisKey = spacing;
+        m_axisFor = spacing;
         built = true;
     }
     if (side.valid())
     {
         side.get();  // (rethrows what stopped it)
     }
-    // the base roadmap depends on these (and on the passages and the axis above)
-    std::string key;
-    for (const double v : {width, spacing, rp.grid_step_mm, rp.min_connection_mm,
-                           rp.max_connection_mm, static_cast<double>(rp.k_neighbours),
-                           static_cast<double>(rp.max_connections), static_cast<double>(rp.method)})
-    {
-        key += core::formatNumber(v, 9) + " ";
-    }
-    if (key != m_baseKey)
+    // built on the passages and the axis above: their keys are part of its own
+    if (m_baseFor != key.base)
     {
         cancelPoint();
         progress.report("roadmap", 0.9);
-        m_base = buildBaseRoadmap(*m_map, m_passages, m_axis, m_map->frame(), rp);
-        m_baseKey = key;
+        m_base = buildBaseRoadmap(*m_map, m_passages, m_axis, m_map->frame(), params.roadmap);
+        m_baseFor = key.base;
         built = true;
     }
     progress.report("ready", 1.0);

@@ -12,7 +12,6 @@
 #include <memory>
 #include <optional>
 #include <string>
-#include <utility>
 #include <vector>
 
 namespace marco::planner
@@ -70,7 +69,50 @@ double preparationBytes(int nx, int ny);
  *  asks it before preparing; tools ask it before they rasterise, with map::rasterFrame. */
 void requireWithinBudget(int nx, int ny, double resolution_m, const PreparationParams& params);
 
-/** One map, many queries. Preparation for a safety radius is cached between queries. */
+/** What a Planner's preparation is built for, taken from PlannerParams. "Switched off" is an
+ *  empty optional, never a value of the setting. The parts are compared whole; each prepared
+ *  product remembers the part it was built for and is rebuilt when that part differs, and a
+ *  new radius rebuilds everything. */
+struct PreparationKey
+{
+    /** The narrow passages' (RoadmapParams::passage_width_mm, and half the longest link for the
+     *  spacing of their nodes). */
+    struct Passages
+    {
+        double width{0};    //!< m
+        double spacing{0};  //!< m
+        bool operator==(const Passages& o) const;
+        bool operator!=(const Passages& o) const { return !(*this == o); }
+    };
+    /** The base roadmap's: the structure it is built on and how its links are made. */
+    struct Base
+    {
+        std::optional<Passages> passages;    //!< none: passage_nodes is off
+        std::optional<double> axis_spacing;  //!< m; none: medial_axis_nodes is off
+        std::optional<double> grid_step;     //!< m; none: grid_step_mm is 0
+        double min_connection{0};            //!< m
+        double max_connection{0};            //!< m
+        int k_neighbours{0};
+        int max_connections{0};
+        ConnectionMethod method{ConnectionMethod::PointByPoint};
+        bool operator==(const Base& o) const;
+        bool operator!=(const Base& o) const { return !(*this == o); }
+    };
+
+    double radius{0};  //!< m, the safety radius: the prepared map
+    /** m, the safety radius plus SmoothingParams::clearance_mm: the roomy map the shortening
+     *  uses; none when it does not (shorten off, or no clearance). */
+    std::optional<double> roomy_radius;
+    Base base;
+
+    static PreparationKey of(const PlannerParams& params);
+    bool operator==(const PreparationKey& o) const;
+    bool operator!=(const PreparationKey& o) const { return !(*this == o); }
+};
+
+/** One map, many queries (OMPL's multi-query planners: setup once, solve many times, clear to
+ *  start over). The first query prepares the map for its parameters (PreparationKey); later
+ *  ones reuse what their parameters share with it and rebuild the rest. */
 class Planner
 {
 public:
@@ -86,29 +128,30 @@ public:
     PlanResult plan(const mrpt::math::TPoint2D& start, const mrpt::math::TPoint2D& goal,
                     const PlannerParams& params, const core::Progress& progress);
 
-    /** The prepared map for a safety radius (m), built on first use. Throws core::InputError
-     *  when the map is over params.planner.memory_budget_mb, PreparationCancelled when
-     *  progress says cancel. */
+    /** The prepared map for the parameters, built or completed as needed (OMPL's setup; plan()
+     *  calls it). Throws core::InputError when the map is over params.planner.memory_budget_mb,
+     *  PreparationCancelled when progress says cancel. */
     const CollisionMap& prepared(const PlannerParams& params, double* prepare_ms = nullptr,
                                  const core::Progress& progress = {});
+    /** Drops everything prepared (OMPL's clear()): the next query prepares again, as on a new
+     *  Planner of the same map. A map prepared() returned before is no longer valid. */
+    void clear();
     const std::vector<Passage>& passages() const { return m_passages; }
     const MedialAxis& medialAxis() const { return m_axis; }
 
 private:
     std::shared_ptr<const mrpt::maps::COccupancyGridMap2D> m_grid;
-    std::unique_ptr<CollisionMap> m_map;
-    std::unique_ptr<CollisionMap> m_roomy;  //!< the same map for a disc larger by clearance_mm
-    double m_roomyRadius{-1};
-    double m_preparedRadius{-1};
-    std::vector<Passage> m_passages;
-    /** (width, spacing) m_passages were found with for m_map (width -1: switched off); none
-     *  when they are not for the current map. */
-    std::optional<std::pair<double, double>> m_passageKey;
-    MedialAxis m_axis;
-    std::optional<double> m_axisKey;  //!< spacing of m_axis (-1: switched off), as m_passageKey
-    Roadmap m_base;
-    std::string m_baseKey;     //!< the parameters m_base was built with
-    bool m_lastCached{false};  //!< the last prepared() built nothing
+    // Each product and the part of the key it was built for.
+    std::unique_ptr<CollisionMap> m_map;  //!< for its safetyRadius(); none: nothing prepared
+    /** m_map for a larger disc, for its safetyRadius(); none: not built. */
+    std::unique_ptr<CollisionMap> m_roomy;
+    std::vector<Passage> m_passages;  //!< on m_map, for m_passagesFor (off: empty)
+    std::optional<PreparationKey::Passages> m_passagesFor;
+    MedialAxis m_axis;  //!< on m_map, for m_axisFor (off: empty)
+    std::optional<double> m_axisFor;
+    Roadmap m_base;                                 //!< on m_map, for m_baseFor
+    std::optional<PreparationKey::Base> m_baseFor;  //!< none: not built
+    bool m_lastCached{false};                       //!< the last prepared() built nothing
 };
 
 }  // namespace marco::planner

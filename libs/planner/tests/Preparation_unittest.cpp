@@ -14,8 +14,12 @@
 
 #include <atomic>
 #include <cstdlib>
+#include <functional>
+#include <map>
 #include <new>
 #include <random>
+#include <set>
+#include <sstream>
 
 using namespace marco;
 using namespace marco::planner;
@@ -305,6 +309,226 @@ TEST(Preparation, AnAxisSwitchedOffWithANewRadiusIsNotTheOldOne)
     p.roadmap.medial_axis_nodes = false;
     planner.prepared(p);
     EXPECT_TRUE(planner.medialAxis().nodes.empty()) << "the axis of the old radius was kept";
+}
+
+namespace
+{
+/** "section.key" -> value, from the parameters' INI text. */
+std::map<std::string, std::string> iniValues(const PlannerParams& p)
+{
+    std::map<std::string, std::string> out;
+    std::istringstream in(p.toIni());
+    std::string line, section;
+    while (std::getline(in, line))
+    {
+        const auto eq = line.find(" = ");
+        if (!line.empty() && line.front() == '[')
+        {
+            section = line.substr(1, line.find(']') - 1);
+        }
+        else if (!line.empty() && line.front() != '#' && eq != std::string::npos)
+        {
+            out[section + "." + line.substr(0, eq)] = line.substr(eq + 3);
+        }
+    }
+    return out;
+}
+
+/** A query of wallWithAGap whose straight line is blocked by the wall. Off the cell
+ *  boundaries at 20 mm: map::forEachSegmentCell's closed traversal of a segment that runs
+ *  along a row boundary and crosses it by a rounding error also emits cells of the row
+ *  beyond, far past the segment's ends, and the reference check then rejects it. */
+std::pair<TPoint2D, TPoint2D> acrossTheWall()
+{
+    return {{1.01, 0.51}, {7.01, 0.51}};
+}
+}  // namespace
+
+TEST(PreparationKey, SwitchedOffIsNoValueAndOnlyPreparationSettingsCount)
+{
+    PlannerParams p;
+    const PreparationKey defaults = PreparationKey::of(p);
+    ASSERT_TRUE(defaults.base.passages && defaults.base.axis_spacing && defaults.roomy_radius);
+    EXPECT_FALSE(defaults.base.grid_step) << "grid_step_mm 0 is off";
+    p.roadmap.seed = 9;
+    p.roadmap.nodes = 30;
+    p.search.method = SearchMethod::Backtracking;
+    p.smoothing.method = SmoothingMethod::CornerArcs;
+    EXPECT_EQ(PreparationKey::of(p), defaults) << "the queries' settings are not the key's";
+    p.roadmap.medial_axis_nodes = false;
+    const PreparationKey off = PreparationKey::of(p);
+    EXPECT_FALSE(off.base.axis_spacing);
+    EXPECT_NE(off, defaults);
+    p.roadmap.medial_axis_spacing_mm = 1000;
+    EXPECT_EQ(PreparationKey::of(p), off) << "the spacing of an axis switched off does not count";
+    p.roadmap.passage_nodes = false;
+    EXPECT_FALSE(PreparationKey::of(p).base.passages);
+    p.smoothing.clearance_mm = 0;
+    EXPECT_FALSE(PreparationKey::of(p).roomy_radius) << "no clearance: no roomy map";
+    p.robot.safety_radius_mm = 250;
+    EXPECT_NEAR(PreparationKey::of(p).radius, 0.25, 1e-12);
+}
+
+TEST(Preparation, EveryParameterChangedInTurnPlansAsAFreshPlanner)
+{
+    // one planner through a sequence of changes, each of one setting (and two of the radius
+    // with a part switched off at once); after each, its plan is the one a fresh planner makes
+    // with the same parameters, and the paths pass the reference check of the right radius.
+    // The gap fits a robot of 250 mm (6.3 m through it) but not one of 350 mm (8.4 m round).
+    const auto grid = gridOf(wallWithAGap(0.6), 20);
+    const auto [start, goal] = acrossTheWall();
+    using Change = std::function<void(PlannerParams&)>;
+    const std::vector<std::pair<std::string, Change>> steps{
+        {"safety_radius_mm 250", [](PlannerParams& p) { p.robot.safety_radius_mm = 250; }},
+        {"memory_budget_mb", [](PlannerParams& p) { p.planner.memory_budget_mb = 1024; }},
+        {"nodes", [](PlannerParams& p) { p.roadmap.nodes = 60; }},
+        {"grid_step_mm on", [](PlannerParams& p) { p.roadmap.grid_step_mm = 700; }},
+        {"min_connection_mm", [](PlannerParams& p) { p.roadmap.min_connection_mm = 800; }},
+        {"pre_generation",
+         [](PlannerParams& p) { p.roadmap.method = ConnectionMethod::PreGeneration; }},
+        {"k_neighbours", [](PlannerParams& p) { p.roadmap.k_neighbours = 8; }},
+        {"max_connections", [](PlannerParams& p) { p.roadmap.max_connections = 6; }},
+        {"window_enabled on", [](PlannerParams& p) { p.roadmap.window_enabled = true; }},
+        {"window_x_mm", [](PlannerParams& p) { p.roadmap.window_x_mm = 4000; }},
+        {"window_y_mm", [](PlannerParams& p) { p.roadmap.window_y_mm = 1500; }},
+        {"window_width_mm", [](PlannerParams& p) { p.roadmap.window_width_mm = 1500; }},
+        {"window_height_mm", [](PlannerParams& p) { p.roadmap.window_height_mm = 1200; }},
+        {"window_angle_deg", [](PlannerParams& p) { p.roadmap.window_angle_deg = 20; }},
+        {"window_percent", [](PlannerParams& p) { p.roadmap.window_percent = 50; }},
+        {"passage_nodes off", [](PlannerParams& p) { p.roadmap.passage_nodes = false; }},
+        {"max_connection_mm", [](PlannerParams& p) { p.roadmap.max_connection_mm = 1200; }},
+        {"safety_radius_mm 350", [](PlannerParams& p) { p.robot.safety_radius_mm = 350; }},
+        {"clearance_mm", [](PlannerParams& p) { p.smoothing.clearance_mm = 100; }},
+        {"medial_axis_nodes off", [](PlannerParams& p) { p.roadmap.medial_axis_nodes = false; }},
+        {"safety_radius_mm 250", [](PlannerParams& p) { p.robot.safety_radius_mm = 250; }},
+        {"passage_nodes on", [](PlannerParams& p) { p.roadmap.passage_nodes = true; }},
+        {"passage_width_mm", [](PlannerParams& p) { p.roadmap.passage_width_mm = 200; }},
+        {"medial_axis_nodes on", [](PlannerParams& p) { p.roadmap.medial_axis_nodes = true; }},
+        {"medial_axis_spacing_mm",
+         [](PlannerParams& p) { p.roadmap.medial_axis_spacing_mm = 1500; }},
+        {"safety_radius_mm 350 and the axis off at once",
+         [](PlannerParams& p)
+         {
+             p.robot.safety_radius_mm = 350;
+             p.roadmap.medial_axis_nodes = false;
+         }},
+        {"safety_radius_mm 250 and the passages off at once",
+         [](PlannerParams& p)
+         {
+             p.robot.safety_radius_mm = 250;
+             p.roadmap.passage_nodes = false;
+         }},
+        {"the axis and the passages on",
+         [](PlannerParams& p) { p.roadmap.medial_axis_nodes = p.roadmap.passage_nodes = true; }},
+        {"try_direct off", [](PlannerParams& p) { p.roadmap.try_direct = false; }},
+        {"try_direct on", [](PlannerParams& p) { p.roadmap.try_direct = true; }},
+        {"lazy_checks off", [](PlannerParams& p) { p.roadmap.lazy_checks = false; }},
+        {"lazy_checks on", [](PlannerParams& p) { p.roadmap.lazy_checks = true; }},
+        {"max_growth", [](PlannerParams& p) { p.roadmap.max_growth = 4; }},
+        {"densify_after_growth off",
+         [](PlannerParams& p) { p.roadmap.densify_after_growth = false; }},
+        {"densify_after_growth on",
+         [](PlannerParams& p) { p.roadmap.densify_after_growth = true; }},
+        {"seed", [](PlannerParams& p) { p.roadmap.seed = 7; }},
+        {"window_enabled off", [](PlannerParams& p) { p.roadmap.window_enabled = false; }},
+        {"grid_step_mm off", [](PlannerParams& p) { p.roadmap.grid_step_mm = 0; }},
+        {"point_by_point",
+         [](PlannerParams& p) { p.roadmap.method = ConnectionMethod::PointByPoint; }},
+        // limits by count only: no wall clock in tests
+        {"max_time_ms", [](PlannerParams& p) { p.search.max_time_ms = 1e9; }},
+        {"backtracking", [](PlannerParams& p) { p.search.method = SearchMethod::Backtracking; }},
+        {"max_paths", [](PlannerParams& p) { p.search.max_paths = 3; }},
+        {"max_iterations", [](PlannerParams& p) { p.search.max_iterations = 50000; }},
+        {"astar", [](PlannerParams& p) { p.search.method = SearchMethod::AStar; }},
+        {"corner_arcs", [](PlannerParams& p) { p.smoothing.method = SmoothingMethod::CornerArcs; }},
+        {"corner_radius_mm", [](PlannerParams& p) { p.smoothing.corner_radius_mm = 200; }},
+        {"no smoothing", [](PlannerParams& p) { p.smoothing.method = SmoothingMethod::None; }},
+        {"bspline", [](PlannerParams& p) { p.smoothing.method = SmoothingMethod::BSpline; }},
+        {"bspline_spacing_mm", [](PlannerParams& p) { p.smoothing.bspline_spacing_mm = 0; }},
+        {"shorten off", [](PlannerParams& p) { p.smoothing.shorten = false; }},
+        {"shorten on", [](PlannerParams& p) { p.smoothing.shorten = true; }},
+        {"clearance_mm off", [](PlannerParams& p) { p.smoothing.clearance_mm = 0; }},
+        {"safety_radius_mm 350", [](PlannerParams& p) { p.robot.safety_radius_mm = 350; }},
+        {"clearance_mm on", [](PlannerParams& p) { p.smoothing.clearance_mm = 80; }},
+        {"sample_step_mm", [](PlannerParams& p) { p.smoothing.sample_step_mm = 30; }},
+        {"control_spacing_mm", [](PlannerParams& p) { p.smoothing.control_spacing_mm = 300; }},
+    };
+    Planner planner(grid);
+    PlannerParams p;
+    std::set<std::string> changed;
+    int throughTheGap = 0, roundTheWall = 0;
+    for (const auto& [what, change] : steps)
+    {
+        const auto before = iniValues(p);
+        change(p);
+        p.planner.validate();
+        p.robot.validate();
+        p.roadmap.validate();
+        p.search.validate();
+        p.smoothing.validate();
+        const auto after = iniValues(p);
+        for (const auto& [key, value] : after)
+        {
+            if (before.at(key) != value)
+            {
+                changed.insert(key);
+            }
+        }
+        const PlanResult r = planner.plan(start, goal, p);
+        Planner fresh(grid);
+        const PlanResult expected = fresh.plan(start, goal, p);
+        ASSERT_EQ(r.status, expected.status) << what << ": " << r.message;
+        ASSERT_TRUE(r.found()) << what << ": " << r.message;
+        EXPECT_NEAR(r.search_length, expected.search_length, 1e-9) << what;
+        EXPECT_NEAR(r.smoothed_length, expected.smoothed_length, 1e-9) << what;
+        // the same roadmap (the prepared base is part of it) and the same curve
+        EXPECT_EQ(r.roadmap.nodes, expected.roadmap.nodes) << what;
+        EXPECT_EQ(r.roadmap.edges, expected.roadmap.edges) << what;
+        EXPECT_EQ(r.smoothed_path, expected.smoothed_path) << what;
+        const CollisionMap& cm = fresh.prepared(p);
+        EXPECT_TRUE(referenceFree(cm, r.search_path)) << what;
+        EXPECT_TRUE(referenceFree(cm, r.pruned_path)) << what;
+        EXPECT_TRUE(referenceFree(cm, r.smoothed_path)) << what;
+        (r.smoothed_length < 7.0 ? throughTheGap : roundTheWall) += 1;
+    }
+    for (const auto& [key, value] : iniValues(p))
+    {
+        EXPECT_EQ(changed.count(key), 1u) << key << " was never changed";
+    }
+    EXPECT_GT(throughTheGap, 0) << "the small robot never took the gap: the map shows little";
+    EXPECT_GT(roundTheWall, 0) << "the large robot never went round: the map shows little";
+}
+
+TEST(Preparation, ClearDropsEverythingPrepared)
+{
+    const auto grid = gridOf(wallWithAGap(0.6), 20);
+    PlannerParams p;
+    p.robot.safety_radius_mm = 250;
+    const auto [start, goal] = acrossTheWall();
+    Planner planner(grid);
+    const PlanResult first = planner.plan(start, goal, p);
+    ASSERT_TRUE(first.found()) << first.message;
+    ASSERT_FALSE(planner.passages().empty());
+    ASSERT_FALSE(planner.medialAxis().nodes.empty());
+    EXPECT_TRUE(planner.plan(start, goal, p).time_ms.prepare_cached);
+
+    planner.clear();
+    EXPECT_TRUE(planner.passages().empty());
+    EXPECT_TRUE(planner.medialAxis().nodes.empty());
+    const PlanResult again = planner.plan(start, goal, p);
+    EXPECT_FALSE(again.time_ms.prepare_cached) << "prepared again after clear()";
+    EXPECT_EQ(again.smoothed_path, first.smoothed_path);
+    EXPECT_TRUE(planner.plan(start, goal, p).time_ms.prepare_cached);
+
+    // cleared, then a new radius with the axis switched off: nothing of before is left
+    planner.clear();
+    p.robot.safety_radius_mm = 350;
+    p.roadmap.medial_axis_nodes = false;
+    const PlanResult other = planner.plan(start, goal, p);
+    EXPECT_TRUE(planner.medialAxis().nodes.empty());
+    ASSERT_TRUE(other.found()) << other.message;
+    EXPECT_TRUE(referenceFree(planner.prepared(p), other.smoothed_path));
+    EXPECT_EQ(other.smoothed_path, Planner(grid).plan(start, goal, p).smoothed_path);
 }
 
 TEST(Preparation, PathsOnGeneratedBuildingsPassTheReferenceCheck)

@@ -38,4 +38,16 @@ inline map::World twoRooms(double door, double door_y = 2.0)
     return w;
 }
 
+/** An 8 x 4 m room split at x = 4 m by a 150 mm wall that stops 1 m short of the top, with a
+ *  gap of `gap` metres centred at y = 1.5 m: a robot that fits the gap takes it, one that
+ *  does not goes round the wall's end. */
+inline map::World wallWithAGap(double gap)
+{
+    map::World w;
+    w.outline = room(8.15, 4.0);
+    w.objects.push_back(box(4.0, 0.0, 0.15, 1.5 - gap / 2));
+    w.objects.push_back(box(4.0, 1.5 + gap / 2, 0.15, 1.5 - gap / 2));
+    return w;
+}
+
 }  // namespace marco::planner::test

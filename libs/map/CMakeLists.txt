@@ -5,6 +5,7 @@ set(MARCO_MAP_PARSER_SOURCES
   src/Conversion.cpp)
 marco_add_library(map
   SOURCES ${MARCO_MAP_PARSER_SOURCES} src/GridFiles.cpp src/MapLoader.cpp src/Rasterizer.cpp
+          src/DistanceField.cpp
   PUBLIC_DEPS marco::core mrpt::maps mrpt::math mrpt::poses
   PRIVATE_DEPS mrpt::io mrpt::serialization opencv_core opencv_imgproc opencv_imgcodecs Boost::boost)
 target_include_directories(marco_map SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
@@ -21,7 +22,11 @@ marco_add_tests(map
     tests/ThesisLimits_unittest.cpp
     tests/GridLimits_unittest.cpp
     tests/AriaWriter_unittest.cpp
-  DEPS marco::map mrpt::io mrpt::serialization opencv_core opencv_imgcodecs)
+    tests/DistanceField_unittest.cpp
+  DEPS marco::map mrpt::io mrpt::serialization opencv_core opencv_imgproc opencv_imgcodecs)
+if(TARGET marco_map_tests)
+  target_include_directories(marco_map_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+endif()
 
 if(MARCO_BUILD_FUZZERS AND MARCO_BUILD_TESTS)
   add_subdirectory(fuzz)

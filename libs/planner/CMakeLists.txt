@@ -14,4 +14,5 @@ marco_add_tests(planner
 if(TARGET marco_planner_tests)
   # OpenCV is the reference the grid transforms are held to
   target_include_directories(marco_planner_tests SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  target_include_directories(marco_planner_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 endif()

@@ -7,5 +7,5 @@ marco_add_library(robot
   PRIVATE_DEPS marco::core)
 
 marco_add_tests(robot
-  SOURCES tests/NavInterface_unittest.cpp
+  SOURCES tests/NavInterface_unittest.cpp tests/Pioneer2DX_unittest.cpp tests/Robot_unittest.cpp
   DEPS marco::robot)

@@ -4,8 +4,7 @@
 marco_add_library(sim
   SOURCES src/SimParams.cpp src/MotionControl.cpp src/Simulator.cpp src/SimulatedPanTilt.cpp
   PUBLIC_DEPS marco::robot marco::map marco::core mrpt::kinematics mrpt::obs mrpt::maps
-  PRIVATE_DEPS opencv_core opencv_imgproc)
-target_include_directories(marco_sim SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  PRIVATE_DEPS mrpt::poses)
 
 marco_add_tests(sim
   SOURCES tests/MotionControl_unittest.cpp tests/Simulator_unittest.cpp tests/ReactiveNav_unittest.cpp

@@ -85,10 +85,8 @@ FollowCommand PurePursuit::track(const mrpt::math::TPose2D& pose)
             break;
         }
     }
-    const double dx = goal.x - pose.x, dy = goal.y - pose.y;
-    const double lx = std::cos(pose.phi) * dx + std::sin(pose.phi) * dy;
-    const double ly = -std::sin(pose.phi) * dx + std::cos(pose.phi) * dy;
-    const double bearing = std::atan2(ly, lx);
+    const TPoint2D local = pose.inverseComposePoint(goal);
+    const double bearing = std::atan2(local.y, local.x);
     const double maxTurn = mrpt::DEG2RAD(m_params.max_turn_dps);
     // facing away: turn on the spot first. At the start it turns until nearly facing the curve;
     // once under way only when further off than align_deg, so that a robot pushed aside (by
@@ -100,8 +98,8 @@ FollowCommand PurePursuit::track(const mrpt::math::TPose2D& pose)
         return c;
     }
     m_underway = true;
-    const double l2 = lx * lx + ly * ly;
-    const double curvature = l2 > 1e-9 ? 2.0 * ly / l2 : 0.0;
+    const double l2 = local.sqrNorm();
+    const double curvature = l2 > 1e-9 ? 2.0 * local.y / l2 : 0.0;
     c.v = v;
     c.w = std::clamp(v * curvature, -maxTurn, maxTurn);
     return c;

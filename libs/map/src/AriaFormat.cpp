@@ -477,8 +477,8 @@ std::optional<FromTo> fromToOf(const MapObject& o)
         return std::nullopt;
     }
     // world = R(phi)·p + t = R(phi)·(p + R(-phi)·t): shift the corners by R(-phi)·t
-    const double c = std::cos(o.pose.phi), s = std::sin(o.pose.phi);
-    const mrpt::math::TPoint2D shift{c * o.pose.x + s * o.pose.y, -s * o.pose.x + c * o.pose.y};
+    const mrpt::math::TPoint2D shift =
+        mrpt::math::TPose2D(0, 0, o.pose.phi).inverseComposePoint(o.pose.translation());
     return FromTo{corners->first + shift, corners->second + shift, o.pose.phi};
 }
 

@@ -152,8 +152,7 @@ TEST(AriaBoxObstacle, IsAMovableRectangleTurnedAboutTheOrigin)
     const Polygon p = box.worldPolygon();
     const double th = DEG2RAD(-20.0);
     const double cx = 3.3, cy = 1.2;
-    const mrpt::math::TPoint2D centre{std::cos(th) * cx - std::sin(th) * cy,
-                                      std::sin(th) * cx + std::cos(th) * cy};
+    const mrpt::math::TPoint2D centre = mrpt::math::TPose2D(0, 0, th).composePoint({cx, cy});
     const mrpt::math::TPoint2D mean = (p[0] + p[1] + p[2] + p[3]) * 0.25;
     EXPECT_NEAR(mean.x, centre.x, 1e-9);
     EXPECT_NEAR(mean.y, centre.y, 1e-9);

@@ -51,11 +51,6 @@ int wrapDelta(unsigned now, unsigned before)
     return d;
 }
 
-mrpt::math::TPose2D compose(const mrpt::math::TPose2D& a, const mrpt::math::TPose2D& b)
-{
-    const double c = std::cos(a.phi), s = std::sin(a.phi);
-    return {a.x + c * b.x - s * b.y, a.y + s * b.x + c * b.y, mrpt::math::wrapToPi(a.phi + b.phi)};
-}
 }  // namespace
 
 Client::Client(std::unique_ptr<ByteStream> stream, const ClientParams& params,
@@ -285,11 +280,8 @@ void Client::resetOdometry(const mrpt::math::TPose2D& pose)
     {
         return;
     }
-    const double phi = mrpt::math::wrapToPi(pose.phi - m_robotOdometry.phi);
-    const double c = std::cos(phi), s = std::sin(phi);
-    m_frame = {pose.x - (c * m_robotOdometry.x - s * m_robotOdometry.y),
-               pose.y - (s * m_robotOdometry.x + c * m_robotOdometry.y), phi};
-    m_state.odometry = compose(m_frame, m_robotOdometry);
+    m_frame = robot::odometryFrame(pose, m_robotOdometry);
+    m_state.odometry = m_frame + m_robotOdometry;
 }
 
 bool Client::placeAt(const mrpt::math::TPose2D& pose)
@@ -317,7 +309,7 @@ void Client::onSip(const StandardSip& s)
     m_lastX = s.x;
     m_lastY = s.y;
     m_robotOdometry.phi = mrpt::math::wrapToPi(s.heading * m_conv.angle);
-    m_state.odometry = compose(m_frame, m_robotOdometry);
+    m_state.odometry = m_frame + m_robotOdometry;
     m_state.left_wheel = s.left_velocity * m_conv.velocity / 1000.0;
     m_state.right_wheel = s.right_velocity * m_conv.velocity / 1000.0;
     m_state.velocity = 0.5 * (m_state.left_wheel + m_state.right_wheel);

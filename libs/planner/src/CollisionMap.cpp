@@ -2,6 +2,7 @@
 #include <marco/planner/CollisionMap.h>
 
 #include <marco/core/BigBuffers.h>
+#include <marco/map/DistanceField.h>
 #include <marco/planner/GridTransforms.h>
 
 #include <algorithm>
@@ -27,25 +28,25 @@ CollisionMap::CollisionMap(const mrpt::maps::COccupancyGridMap2D& grid, double s
     {
         isObstacle[v + 128] = !(Grid::l2p(static_cast<Grid::cellType>(v)) > free_above);
     }
-    auto obstacle = std::make_shared<std::vector<std::uint8_t>>();
-    core::resizeBig(*obstacle, n);
+    std::vector<std::uint8_t> obstacle;
+    core::resizeBig(obstacle, n);
     const auto& raw = grid.getRawMap();
     for (int j = 0; j < ny; ++j)
     {
         throwIfCancelled(progress, j);
         for (std::size_t k = index(0, j), end = k + static_cast<std::size_t>(nx); k < end; ++k)
         {
-            (*obstacle)[k] = isObstacle[static_cast<int>(raw[k]) + 128];
+            obstacle[k] = isObstacle[static_cast<int>(raw[k]) + 128];
         }
     }
     progress.report("dilating", 0.1);
 
-    // Exact Euclidean distance of every cell centre to the nearest obstacle centre.
-    auto distance = std::make_shared<std::vector<float>>();
-    euclideanDistances(obstacle->data(), nx, ny, *distance, progress);
+    // Exact Euclidean distance of every cell centre to the nearest obstacle centre (only the
+    // grid's own: beyond it, pointFree and segmentFree refuse every point anyway).
+    m_field = std::make_shared<const map::DistanceField>(
+        m_frame, std::move(obstacle), map::Beyond::Free,
+        [&progress](int row) { throwIfCancelled(progress, row); });
     progress.report("dilating", 0.6);
-    m_obstacle = std::move(obstacle);
-    m_distance = std::move(distance);
     threshold(safety_radius_m, progress);
     progress.report("regions", 0.8);
 
@@ -55,7 +56,7 @@ CollisionMap::CollisionMap(const mrpt::maps::COccupancyGridMap2D& grid, double s
 }
 
 CollisionMap::CollisionMap(const CollisionMap& base, double safety_radius_m)
-    : m_frame(base.m_frame), m_obstacle(base.m_obstacle), m_distance(base.m_distance)
+    : m_frame(base.m_frame), m_field(base.m_field)
 {
     if (!(safety_radius_m >= 0))
     {
@@ -84,7 +85,7 @@ void CollisionMap::threshold(double safety_radius_m, const core::Progress& progr
     constexpr std::int64_t kDistinctRoots = std::int64_t{1} << 22;
     const float rootLimit = std::sqrt(static_cast<float>(m_discCells2));
     const double limit = static_cast<double>(m_discCells2) + 0.5;
-    const std::vector<float>& distance = *m_distance;
+    const std::vector<float>& distance = m_field->cellDistances();
     for (int j = 0; j < ny; ++j)
     {
         throwIfCancelled(progress, j);
@@ -205,7 +206,7 @@ bool CollisionMap::segmentFree(const mrpt::math::TPoint2D& a, const mrpt::math::
     // that from being blocked, so is every cell of the segment.
     const double length = std::hypot(b.x - a.x, b.y - a.y) / m_frame.res;
     const int ai = static_cast<int>(m_frame.u(a.x)), aj = static_cast<int>(m_frame.v(a.y));
-    if (static_cast<double>((*m_distance)[index(ai, aj)]) - (length + std::sqrt(2.0) + 0.01) >
+    if (static_cast<double>(m_field->cells(ai, aj)) - (length + std::sqrt(2.0) + 0.01) >
         m_discRootCells)
     {
         return true;
@@ -283,7 +284,7 @@ bool CollisionMap::segmentFreeReference(const mrpt::math::TPoint2D& a,
         for (int i = imin; i <= imax; ++i)
         {
             if (swept[static_cast<std::size_t>(j - jmin) * w + (i - imin)] &&
-                (*m_obstacle)[index(i, j)])
+                m_field->obstacle(i, j))
             {
                 return false;
             }

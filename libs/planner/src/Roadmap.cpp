@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <marco/core/Units.h>
 #include <marco/planner/Roadmap.h>
+#include <mrpt/poses/CPose2D.h>
 
 #include <algorithm>
 #include <cmath>
@@ -494,15 +495,15 @@ Roadmap buildRoadmap(const ValidityChecker& checker, const FreeSpaceSampler& sam
     {
         // the window: uniform over the rotated box, free points only
         std::uniform_real_distribution<double> u(-0.5, 0.5);
-        const double c = std::cos(DEG2RAD(p.window_angle_deg)),
-                     s = std::sin(DEG2RAD(p.window_angle_deg));
+        // (from a TPose2D: the angle as given, its cosine and sine once)
+        const mrpt::poses::CPose2D window(mrpt::math::TPose2D(
+            mm2m(p.window_x_mm), mm2m(p.window_y_mm), DEG2RAD(p.window_angle_deg)));
         for (std::size_t attempt = 0;
              placed < inWindow && attempt < 100u * static_cast<std::size_t>(inWindow); ++attempt)
         {
             const double lx = u(rng) * mm2m(p.window_width_mm),
                          ly = u(rng) * mm2m(p.window_height_mm);
-            const mrpt::math::TPoint2D q(mm2m(p.window_x_mm) + c * lx - s * ly,
-                                         mm2m(p.window_y_mm) + s * lx + c * ly);
+            const mrpt::math::TPoint2D q = window + mrpt::math::TPoint2D(lx, ly);
             if (checker.pointFree(q))
             {
                 rm.addNode(q, NodeKind::Window);

@@ -255,7 +255,7 @@ TEST(Planner, PreGenerationGridAndWindow)
     const PlanResult r = planner.plan({1.0, 1.0}, {7.4, 5.4}, p);
     ASSERT_TRUE(r.found()) << r.message;
     std::size_t grid = 0, window = 0;
-    const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);
+    const mrpt::math::TPose2D windowFrame(6.5, 4.5, M_PI / 6);
     for (std::size_t i = 0; i < r.roadmap.nodes.size(); ++i)
     {
         if (r.roadmap.kinds[i] == NodeKind::Grid)
@@ -267,9 +267,9 @@ TEST(Planner, PreGenerationGridAndWindow)
         if (r.roadmap.kinds[i] == NodeKind::Window)
         {
             ++window;
-            const double dx = r.roadmap.nodes[i].x - 6.5, dy = r.roadmap.nodes[i].y - 4.5;
-            EXPECT_LE(std::abs(c * dx + s * dy), 0.75 + 1e-9);
-            EXPECT_LE(std::abs(-s * dx + c * dy), 0.4 + 1e-9);
+            const TPoint2D local = windowFrame.inverseComposePoint(r.roadmap.nodes[i]);
+            EXPECT_LE(std::abs(local.x), 0.75 + 1e-9);
+            EXPECT_LE(std::abs(local.y), 0.4 + 1e-9);
         }
     }
     EXPECT_GE(grid, 15u) << "a 1 m grid over the office's free space";

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <marco/rawlog/ReplayRobot.h>
 #include <marco/robot/Pioneer2DX.h>
+#include <marco/robot/Robot.h>
 #include <mrpt/math/wrap2pi.h>
 #include <mrpt/obs/CActionRobotMovement2D.h>
 #include <mrpt/obs/CObservationBatteryState.h>
@@ -14,15 +15,6 @@
 
 namespace marco::rawlog
 {
-namespace
-{
-mrpt::math::TPose2D compose(const mrpt::math::TPose2D& a, const mrpt::math::TPose2D& b)
-{
-    const double c = std::cos(a.phi), s = std::sin(a.phi);
-    return {a.x + c * b.x - s * b.y, a.y + s * b.x + c * b.y, mrpt::math::wrapToPi(a.phi + b.phi)};
-}
-}  // namespace
-
 ReplayRobot::ReplayRobot(ReadResult log, double speed, double max_gap_s)
     : m_log(std::move(log)), m_speed(speed)
 {
@@ -76,12 +68,8 @@ robot::RobotInfo ReplayRobot::info() const
 
 void ReplayRobot::resetOdometry(const mrpt::math::TPose2D& pose)
 {
-    // our frame ⊕ recorded = pose
-    const double phi = mrpt::math::wrapToPi(pose.phi - m_recorded.phi);
-    const double c = std::cos(phi), s = std::sin(phi);
-    m_frame = {pose.x - (c * m_recorded.x - s * m_recorded.y),
-               pose.y - (s * m_recorded.x + c * m_recorded.y), phi};
-    m_state.odometry = compose(m_frame, m_recorded);
+    m_frame = robot::odometryFrame(pose, m_recorded);
+    m_state.odometry = m_frame + m_recorded;
 }
 
 std::vector<robot::RobotEvent> ReplayRobot::takeEvents()
@@ -101,7 +89,7 @@ void ReplayRobot::apply(const Entry& e)
         }
         m_haveOdometry = true;
         m_recorded = recorded;
-        m_state.odometry = compose(m_frame, m_recorded);
+        m_state.odometry = m_frame + m_recorded;
     };
     if (e.action)
     {
@@ -115,7 +103,7 @@ void ReplayRobot::apply(const Entry& e)
             {
                 step = move->poseChange->getMeanVal().asTPose();
             }
-            moveTo(compose(m_recorded, step));
+            moveTo(m_recorded + step);
         }
         return;
     }

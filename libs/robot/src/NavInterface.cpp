@@ -3,6 +3,7 @@
 #include <mrpt/core/Clock.h>
 #include <mrpt/kinematics/CVehicleVelCmd_DiffDriven.h>
 #include <mrpt/maps/CSimplePointsMap.h>
+#include <mrpt/poses/CPose2D.h>
 
 #include <algorithm>
 #include <cmath>
@@ -69,7 +70,7 @@ bool NavInterface::senseObstacles(mrpt::maps::CSimplePointsMap& obstacles,
                                   mrpt::system::TTimeStamp& timestamp)
 {
     const RobotState s = m_robot.state();
-    const double c = std::cos(s.odometry.phi), sn = std::sin(s.odometry.phi);
+    const mrpt::poses::CPose2D odometry(s.odometry);  // (its cosine and sine once, for every echo)
     // new firings into the memory, in the odometric frame
     m_seen.resize(s.sonars.size(), -1e300);
     RobotState fresh;
@@ -84,8 +85,7 @@ bool NavInterface::senseObstacles(mrpt::maps::CSimplePointsMap& obstacles,
     for (const auto& p :
          sonarEchoPoints(fresh, m_arcWidth * m_robot.info().sonar_cone, m_arcPoints))
     {
-        m_echoes.push_back(
-            {s.time, {s.odometry.x + c * p.x - sn * p.y, s.odometry.y + sn * p.x + c * p.y}});
+        m_echoes.push_back({s.time, odometry + p});
     }
     m_echoes.erase(std::remove_if(m_echoes.begin(), m_echoes.end(),
                                   [&](const Echo& e)
@@ -95,9 +95,8 @@ bool NavInterface::senseObstacles(mrpt::maps::CSimplePointsMap& obstacles,
     obstacles.clear();
     for (const auto& e : m_echoes)
     {
-        const double dx = e.point.x - s.odometry.x, dy = e.point.y - s.odometry.y;
-        obstacles.insertPoint(static_cast<float>(c * dx + sn * dy),
-                              static_cast<float>(-sn * dx + c * dy));
+        const mrpt::math::TPoint2D local = odometry.inverseComposePoint(e.point);
+        obstacles.insertPoint(static_cast<float>(local.x), static_cast<float>(local.y));
     }
     timestamp = mrpt::Clock::fromDouble(s.time);
     return true;

@@ -3,8 +3,12 @@
 #include <marco/robot/Pioneer2DX.h>
 #include <marco/robot/Robot.h>
 #include <mrpt/core/bits_math.h>
+#include <mrpt/math/wrap2pi.h>
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace marco::robot
 {
@@ -76,6 +80,17 @@ std::string refusal(const std::string& command, const mrpt::math::TPose2D& pose)
     return why;
 }
 
+mrpt::math::TPose2D odometryFrame(const mrpt::math::TPose2D& pose,
+                                  const mrpt::math::TPose2D& odometry)
+{
+    // F turns by the difference of the headings, and moves by what puts the odometry's
+    // position, so turned, onto the pose's
+    const double phi = mrpt::math::wrapToPi(pose.phi - odometry.phi);
+    const mrpt::math::TPoint2D turned =
+        mrpt::math::TPose2D(0, 0, phi).composePoint(odometry.translation());
+    return {pose.x - turned.x, pose.y - turned.y, phi};
+}
+
 namespace pioneer2dx
 {
 std::vector<mrpt::math::TPose2D> sonarPoses()
@@ -92,6 +107,30 @@ std::vector<mrpt::math::TPose2D> sonarPoses()
         poses.emplace_back(s[0] / 1000.0, s[1] / 1000.0, mrpt::DEG2RAD(s[2]));
     }
     return poses;
+}
+
+std::vector<mrpt::math::TPoint2D> bodyOutline(double spacing_m)
+{
+    if (!(spacing_m > 0))
+    {
+        throw std::invalid_argument("the body outline's point spacing must be positive, not " +
+                                    core::formatNumber(spacing_m) + " m");
+    }
+    using mrpt::math::TPoint2D;
+    const double hw = kWidth / 2;
+    const TPoint2D corners[] = {
+        {kBodyFront, hw}, {kBodyRear, hw}, {kBodyRear, -hw}, {kBodyFront, -hw}};
+    std::vector<TPoint2D> out;
+    for (int c = 0; c < 4; ++c)
+    {
+        const TPoint2D a = corners[c], b = corners[(c + 1) % 4];
+        const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / spacing_m)));
+        for (int k = 0; k < n; ++k)
+        {
+            out.push_back(a + (b - a) * (static_cast<double>(k) / n));
+        }
+    }
+    return out;
 }
 }  // namespace pioneer2dx
 

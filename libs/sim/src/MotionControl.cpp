@@ -102,8 +102,7 @@ MotionControl::Speeds MotionControl::step(const mrpt::math::TPose2D& odometry,
     {
         // distance still to go: the distance actually travelled (forward positive) is taken off,
         // so a turn during the move does not change how far it goes
-        const double c = std::cos(m_lastPose.phi), s = std::sin(m_lastPose.phi);
-        m_moveLeft -= (odometry.x - m_lastPose.x) * c + (odometry.y - m_lastPose.y) * s;
+        m_moveLeft -= m_lastPose.inverseComposePoint(odometry.translation()).x;
         m_lastPose = odometry;
         // done when there, or past it (then brake rather than back up)
         if (m_moveLeft * std::copysign(1.0, m_moveDistance) < kDistanceTolerance)

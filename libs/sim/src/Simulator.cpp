@@ -6,8 +6,6 @@
 #include <mrpt/math/wrap2pi.h>
 #include <mrpt/poses/CPose2D.h>
 
-#include <opencv2/imgproc.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -20,7 +18,8 @@ using mrpt::math::TPose2D;
 
 namespace
 {
-constexpr float kObstacleBelow = 0.5f;  //!< a cell whose free probability is lower is an obstacle
+/** A cell whose free probability is lower is an obstacle: to the body and to the sonars. */
+constexpr float kObstacleBelow = map::DistanceField::kObstacleBelow;
 /** MRPT 2.5.8's grid ray casting (simulateScanRay, and sonarSimulator through it) stops at 80 %
  *  of the range it is given, and a sonar that hears nothing reads 0: ask for the range / 0.8
  *  and take 0 or anything beyond the range as no echo (measured: 5 m gave 4 m). */
@@ -76,33 +75,7 @@ void Simulator::rasterizeWorld()
     map::RasterParams rp;
     rp.resolution_mm = m_params.resolution_mm;
     m_raster = map::rasterize(m_world, rp);
-    const auto& g = m_raster.grid;
-    m_obstacle.assign(static_cast<std::size_t>(g.getSizeX()) * g.getSizeY(), 0);
-    cv::Mat free(static_cast<int>(g.getSizeY()), static_cast<int>(g.getSizeX()), CV_8UC1);
-    for (unsigned j = 0; j < g.getSizeY(); ++j)
-    {
-        for (unsigned i = 0; i < g.getSizeX(); ++i)
-        {
-            const bool obstacle = g.getCell(i, j) < kObstacleBelow;
-            m_obstacle[static_cast<std::size_t>(j) * g.getSizeX() + i] = obstacle ? 1 : 0;
-            // (the grid's edge counts as an obstacle for the distances: beyond it is one too)
-            const bool edge = i == 0 || j == 0 || i + 1 == g.getSizeX() || j + 1 == g.getSizeY();
-            free.at<std::uint8_t>(static_cast<int>(j), static_cast<int>(i)) =
-                obstacle || edge ? 0 : 1;
-        }
-    }
-    // distance of every cell to the nearest obstacle: far from everything, no contact test
-    cv::Mat dist;
-    cv::distanceTransform(free, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
-    m_clearance.assign(m_obstacle.size(), 0.0f);
-    for (unsigned j = 0; j < g.getSizeY(); ++j)
-    {
-        const float* d = dist.ptr<float>(static_cast<int>(j));
-        for (unsigned i = 0; i < g.getSizeX(); ++i)
-        {
-            m_clearance[static_cast<std::size_t>(j) * g.getSizeX() + i] = d[i] * g.getResolution();
-        }
-    }
+    m_field = std::make_shared<const map::DistanceField>(m_raster, kObstacleBelow);
 }
 
 robot::RobotInfo Simulator::info() const
@@ -288,14 +261,13 @@ std::vector<TPoint2D> Simulator::contacts(const TPose2D& pose, bool first_only) 
         {
             const double reach =
                 std::hypot(std::max(dx::kBodyFront, -dx::kBodyRear), 0.5 * dx::kWidth) + 2 * res;
-            if (m_clearance[static_cast<std::size_t>(cj) * g.getSizeX() +
-                            static_cast<std::size_t>(ci)] > reach)
+            if (m_field->metres(ci, cj) > reach)
             {
                 return {};
             }
         }
     }
-    const double c = std::cos(pose.phi), s = std::sin(pose.phi);
+    const mrpt::poses::CPose2D at(pose);  // (its cosine and sine once, for every point)
     // the body grown by half a cell's diagonal: a cell that overlaps it at all, however the
     // robot is turned, has its centre in there
     const double grow = 0.5 * std::sqrt(2.0) * res;
@@ -306,35 +278,47 @@ std::vector<TPoint2D> Simulator::contacts(const TPose2D& pose, bool first_only) 
     {
         for (const double ly : {y0, y1})
         {
-            const double wx = pose.x + c * lx - s * ly, wy = pose.y + s * lx + c * ly;
+            double wx = 0, wy = 0;
+            at.composePoint(lx, ly, wx, wy);
             wx0 = std::min(wx0, wx);
             wx1 = std::max(wx1, wx);
             wy0 = std::min(wy0, wy);
             wy1 = std::max(wy1, wy);
         }
     }
-    const int nx = static_cast<int>(g.getSizeX()), ny = static_cast<int>(g.getSizeY());
     const int i0 = static_cast<int>(std::floor((wx0 - g.getXMin()) / res));
     const int i1 = static_cast<int>(std::floor((wx1 - g.getXMin()) / res));
     const int j0 = static_cast<int>(std::floor((wy0 - g.getYMin()) / res));
     const int j1 = static_cast<int>(std::floor((wy1 - g.getYMin()) / res));
+    // a cell centre in the robot's frame is the sum of the points level with the robot in the
+    // cell's column and in its row, in that frame: one composition per column and per row
+    // rather than per cell
+    std::vector<TPoint2D> columnParts(static_cast<std::size_t>(i1 - i0 + 1)),
+        rowParts(static_cast<std::size_t>(j1 - j0 + 1));
+    for (int i = i0; i <= i1; ++i)
+    {
+        columnParts[static_cast<std::size_t>(i - i0)] =
+            at.inverseComposePoint(TPoint2D(g.getXMin() + (i + 0.5) * res, pose.y));
+    }
+    for (int j = j0; j <= j1; ++j)
+    {
+        rowParts[static_cast<std::size_t>(j - j0)] =
+            at.inverseComposePoint(TPoint2D(pose.x, g.getYMin() + (j + 0.5) * res));
+    }
     std::vector<TPoint2D> out;
     for (int j = j0; j <= j1; ++j)
     {
+        const TPoint2D& row = rowParts[static_cast<std::size_t>(j - j0)];
         for (int i = i0; i <= i1; ++i)
         {
-            const double cx = g.getXMin() + (i + 0.5) * res - pose.x,
-                         cy = g.getYMin() + (j + 0.5) * res - pose.y;
-            const double lx = c * cx + s * cy, ly = -s * cx + c * cy;
+            const TPoint2D& column = columnParts[static_cast<std::size_t>(i - i0)];
+            const double lx = column.x + row.x, ly = column.y + row.y;
             if (lx < x0 || lx > x1 || ly < y0 || ly > y1)
             {
                 continue;
             }
             // beyond the grid is an obstacle too
-            const bool obstacle =
-                i < 0 || j < 0 || i >= nx || j >= ny ||
-                m_obstacle[static_cast<std::size_t>(j) * static_cast<std::size_t>(nx) +
-                           static_cast<std::size_t>(i)] != 0;
+            const bool obstacle = !m_field->insideGrid(i, j) || m_field->obstacle(i, j);
             if (obstacle)
             {
                 out.emplace_back(lx, ly);
@@ -368,9 +352,8 @@ void Simulator::fireSonar(int id)
     // the cone: a fan of MRPT's grid rays at most 1 degree apart, the nearest hit answering.
     // (MRPT's own sonarSimulator keeps a reading only when the cone's first ray hits, so a
     // post straight ahead in an open room read "no echo".)
-    const double c = std::cos(gt.phi), s = std::sin(gt.phi);
-    const double sx = gt.x + c * sp.x - s * sp.y, sy = gt.y + s * sp.x + c * sp.y,
-                 heading = gt.phi + sp.phi;
+    const TPoint2D sensor = gt.composePoint({sp.x, sp.y});
+    const double sx = sensor.x, sy = sensor.y, heading = gt.phi + sp.phi;
     const double half = 0.5 * mrpt::DEG2RAD(m_params.sonar_cone_deg);
     const int rays =
         std::max(3, static_cast<int>(std::ceil(m_params.sonar_cone_deg / kConeRayStepDeg)) + 1);
@@ -535,8 +518,7 @@ void Simulator::stepOnce(double h)
     }
 
     // odometry: the true wheel motion, measured with a scale error and random walks
-    const double c = std::cos(before.phi), s = std::sin(before.phi);
-    const double forward = c * (after.x - before.x) + s * (after.y - before.y);
+    const double forward = before.inverseComposePoint(after.translation()).x;
     const double turn = mrpt::math::wrapToPi(after.phi - before.phi);
     double measured = forward * (1.0 + m_params.odometry_distance_bias_percent / 100.0);
     double measuredTurn = turn * (1.0 + m_params.odometry_turn_bias_percent / 100.0);

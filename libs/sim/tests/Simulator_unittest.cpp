@@ -219,6 +219,51 @@ TEST(Simulator, MovableObjectsMoveWhileItRuns)
     EXPECT_NEAR(s.sonars[3].range, 6.0 - 1.5 - 0.166, 0.1) << "now the far wall";
 }
 
+TEST(Simulator, SharesTheDistanceFieldItsContactTestUses)
+{
+    map::World w = room(6, 4);
+    w.objects.push_back(
+        map::rectangleObject("cardboard", map::ObjectCode::Movable, 3.0, 1.0, 0.1, 2.0));
+    Simulator sim(w, {}, TPose2D(2.0, 2.0, 0));
+    const auto field = sim.distanceField();
+    ASSERT_TRUE(field);
+    EXPECT_EQ(field, sim.distanceField()) << "one field, not one per call";
+    const auto& g = sim.grid();
+    ASSERT_EQ(field->frame().nx, static_cast<int>(g.getSizeX()));
+    ASSERT_EQ(field->frame().ny, static_cast<int>(g.getSizeY()));
+    EXPECT_EQ(field->beyond(), map::Beyond::Obstacle);
+    int differ = 0, obstacles = 0;
+    for (int j = 0; j < field->frame().ny; ++j)
+    {
+        for (int i = 0; i < field->frame().nx; ++i)
+        {
+            differ += field->obstacle(i, j) != (g.getCell(i, j) < 0.5f);
+            obstacles += field->obstacle(i, j);
+        }
+    }
+    EXPECT_EQ(differ, 0) << "the grid's cells below 0.5 free";
+    EXPECT_GT(obstacles, 1000);
+
+    // the cardboard 3.0 - (2.0 + front) ahead; driven up to it, no clearance left
+    namespace dx = robot::pioneer2dx;
+    const auto outline = dx::bodyOutline();
+    EXPECT_NEAR(field->bodyClearance(sim.groundTruth(), outline), 3.0 - 2.0 - dx::kBodyFront, 0.02);
+    sim.setVelocity(0.3);
+    for (int k = 0; k < 60; ++k)
+    {
+        sim.update(0.1);
+    }
+    ASSERT_EQ(sim.collisions(), 1u);
+    const TPose2D touching = sim.groundTruth();
+    EXPECT_LT(field->bodyClearance(touching, outline), 0.015);
+
+    // moved away: a new field, and the one handed out before as it was
+    ASSERT_TRUE(sim.moveObject("cardboard", TPose2D(5.8, 0.5, 0)));
+    EXPECT_NE(sim.distanceField(), field);
+    EXPECT_LT(field->bodyClearance(touching, outline), 0.015);
+    EXPECT_GT(sim.distanceField()->bodyClearance(touching, outline), 1.0);
+}
+
 TEST(Simulator, RefusesAStartInsideAnObstacleAndBadParameters)
 {
     EXPECT_THROW(Simulator(room(4, 4), {}, TPose2D(0.1, 2.0, 0)), std::invalid_argument);

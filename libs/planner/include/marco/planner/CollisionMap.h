@@ -10,7 +10,7 @@
 // - Reference (the thesis' morphological check): draw the swept area — a disc of R around
 //   the centre of every cell of the segment — in a buffer at the map's scale, and reject the
 //   link if any obstacle cell lies inside.
-// - Fast check: obstacles dilated once by R (an exact Euclidean distance transform), then only
+// - Fast check: obstacles dilated once by R (map::DistanceField, beyond the grid free), then only
 //   the segment's cells are looked up, first on 8 x 8 cell blocks known to be entirely clear;
 //   and none at all when the whole segment lies in the clear disc round its start's cell.
 // Both compare the same integer squared distances, so they give the same answer; a seeded
@@ -19,6 +19,7 @@
 
 #include <marco/core/Progress.h>
 #include <marco/map/CellRaster.h>
+#include <marco/map/DistanceField.h>
 #include <mrpt/maps/COccupancyGridMap2D.h>
 #include <mrpt/math/TPoint2D.h>
 
@@ -85,10 +86,12 @@ public:
     const std::vector<std::int32_t>& regionCells(int region) const;
 
     bool insideGrid(const mrpt::math::TPoint2D& p) const;
-    bool obstacleCell(int i, int j) const { return (*m_obstacle)[index(i, j)] != 0; }
+    bool obstacleCell(int i, int j) const { return m_field->obstacle(i, j); }
     bool blockedCell(int i, int j) const { return m_blocked[index(i, j)] != 0; }
     /** Distance from the cell's centre to the nearest obstacle cell's centre, in cells. */
-    float obstacleDistance(int i, int j) const { return (*m_distance)[index(i, j)]; }
+    float obstacleDistance(int i, int j) const { return m_field->cells(i, j); }
+    /** The obstacle cells and their distances, shared by every map made from this one. */
+    const std::shared_ptr<const map::DistanceField>& distanceField() const { return m_field; }
     const std::vector<std::uint8_t>& blockedMask() const { return m_blocked; }
 
     /** Segment checks done so far (fast ones). Every check of the map is safe from several
@@ -118,9 +121,8 @@ private:
     double m_discRadius{0};
     std::int64_t m_discCells2{0};  //!< floor((R / res)²): the disc in squared cells
     double m_discRootCells{0};     //!< √m_discCells2: a cell nearer an obstacle is blocked
-    std::shared_ptr<const std::vector<std::uint8_t>> m_obstacle;
+    std::shared_ptr<const map::DistanceField> m_field;
     std::vector<std::uint8_t> m_blocked;
-    std::shared_ptr<const std::vector<float>> m_distance;
     std::vector<std::uint8_t> m_blockClear;
     std::vector<std::int32_t> m_region;
     std::vector<std::vector<std::int32_t>> m_regionCells;

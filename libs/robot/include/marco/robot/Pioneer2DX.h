@@ -3,6 +3,7 @@
 // sonar ring geometry.
 #pragma once
 
+#include <mrpt/math/TPoint2D.h>
 #include <mrpt/math/TPose2D.h>
 
 #include <cmath>
@@ -24,5 +25,11 @@ constexpr int kBumperSegments = 5;                   //!< per ring, front and re
 /** Sonar poses on the robot (x forward, y left, m; heading, rad), index = sonar number: the
  *  front ring 0-7 from left to right, the rear ring 8-15 from right to left. */
 std::vector<mrpt::math::TPose2D> sonarPoses();
+
+/** Points round the body's outline (the kBodyRear..kBodyFront x kWidth rectangle, robot frame,
+ *  m), at most spacing_m apart: each side from its first corner on, counterclockwise from the
+ *  front left corner. For measuring the body's clearance (map::DistanceField::bodyClearance).
+ *  Throws std::invalid_argument unless spacing_m > 0. */
+std::vector<mrpt::math::TPoint2D> bodyOutline(double spacing_m = 0.02);
 
 }  // namespace marco::robot::pioneer2dx

@@ -117,6 +117,12 @@ std::string refusal(const std::string& command, std::initializer_list<double> va
 /** As refusal(), for a pose: also refused beyond kMaxCoordinate. */
 std::string refusal(const std::string& command, const mrpt::math::TPose2D& pose);
 
+/** For a robot whose own odometry reads `odometry`: the frame F with F ⊕ odometry = pose. What
+ *  resetOdometry(pose) keeps, so that the robot's later readings, composed onto F, count on
+ *  from `pose`. */
+mrpt::math::TPose2D odometryFrame(const mrpt::math::TPose2D& pose,
+                                  const mrpt::math::TPose2D& odometry);
+
 std::string eventKindName(RobotEventKind k);
 
 struct RobotEvent

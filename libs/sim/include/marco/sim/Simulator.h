@@ -19,6 +19,7 @@
 //   commanded. Movable objects (code 003) can be moved while it runs.
 #pragma once
 
+#include <marco/map/DistanceField.h>
 #include <marco/map/Rasterizer.h>
 #include <marco/map/World.h>
 #include <marco/robot/Robot.h>
@@ -72,6 +73,11 @@ public:
     bool moveObject(const std::string& name, const mrpt::math::TPose2D& pose);
     const map::World& world() const { return m_world; }
     const mrpt::maps::COccupancyGridMap2D& grid() const { return m_raster.grid; }
+    /** The grid's obstacle cells (free probability below map::DistanceField::kObstacleBelow;
+     *  beyond the grid is an obstacle) and every cell's distance to them: the field the
+     *  contact test uses, for measuring clearance by the same obstacles. Moving an object
+     *  makes a new one; a field handed out before stays as it was. */
+    std::shared_ptr<const map::DistanceField> distanceField() const { return m_field; }
     /** Steps that ended in contact, and how many separate contacts began. */
     std::uint64_t contactSteps() const { return m_contactSteps; }
     std::uint64_t collisions() const { return m_collisions; }
@@ -93,8 +99,7 @@ private:
     map::World m_world;
     SimParams m_params;
     map::Raster m_raster;
-    std::vector<std::uint8_t> m_obstacle;  //!< per grid cell
-    std::vector<float> m_clearance;        //!< per grid cell: m to the nearest obstacle cell
+    std::shared_ptr<const map::DistanceField> m_field;  //!< of m_raster.grid
     std::unique_ptr<mrpt::kinematics::CVehicleSimul_DiffDriven> m_vehicle;
     MotionControl m_control;
     std::mt19937_64 m_rng;

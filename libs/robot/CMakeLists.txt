@@ -5,3 +5,7 @@ marco_add_library(robot
   SOURCES src/Robot.cpp
   PUBLIC_DEPS mrpt::poses mrpt::math
   PRIVATE_DEPS marco::core)
+
+marco_add_tests(robot
+  SOURCES tests/Pioneer2DX_unittest.cpp tests/Robot_unittest.cpp
+  DEPS marco::robot)

@@ -2,11 +2,21 @@
 // The only translation unit that includes Boost.Geometry (it is heavy to compile).
 #include <marco/map/Geometry.h>
 
+// GCC 12 inlines Boost.Geometry's envelope of a multi-polygon and warns that the box it grows may
+// be read uninitialized. It is not: the box is read only after a flag says the first polygon's
+// envelope has set it. The warning points into Boost's headers, so it is off for them alone.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <boost/geometry.hpp>
 #include <boost/geometry/geometries/multi_polygon.hpp>
 #include <boost/geometry/geometries/point_xy.hpp>
 #include <boost/geometry/geometries/polygon.hpp>
 #include <boost/geometry/index/rtree.hpp>
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 #include <cmath>
 #include <numeric>
 #include <vector>

@@ -179,12 +179,18 @@ double FreeSpaceSampler::area() const
     return static_cast<double>(m_cells.size()) * m_map.frame().res * m_map.frame().res;
 }
 
+namespace
+{
+// A GCC and Clang extension (ISO C++ has no 128-bit integer); __extension__ says it is meant.
+__extension__ using Uint128 = unsigned __int128;
+}  // namespace
+
 mrpt::math::TPoint2D FreeSpaceSampler::sample(std::mt19937_64& rng) const
 {
     // (by hand rather than with the standard distributions, whose libstdc++ versions take a
     // long-double logarithm per number: this is the roadmap's inner loop)
     const auto pick =
-        static_cast<std::size_t>((static_cast<unsigned __int128>(rng()) * m_cells.size()) >> 64);
+        static_cast<std::size_t>((static_cast<Uint128>(rng()) * m_cells.size()) >> 64);
     const auto within = [&rng] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };  // [0, 1)
     const std::int32_t k = m_cells[pick];
     const auto& f = m_map.frame();

@@ -28,12 +28,17 @@ std::vector<std::uint8_t> encode(const Packet& p)
         throw std::length_error("a Pioneer packet carries at most " + std::to_string(kMaxData) +
                                 " data bytes, not " + std::to_string(p.data.size()));
     }
-    std::vector<std::uint8_t> frame = {kHeader1, kHeader2,
-                                       static_cast<std::uint8_t>(p.data.size() + 3), p.id};
-    frame.insert(frame.end(), p.data.begin(), p.data.end());
-    const std::uint16_t sum = checksum(frame.data() + 3, frame.size() - 3);
-    frame.push_back(static_cast<std::uint8_t>(sum >> 8));
-    frame.push_back(static_cast<std::uint8_t>(sum & 0xFF));
+    // header, byte count, id, data, checksum: allocated once at its final size
+    const std::size_t n = p.data.size();
+    std::vector<std::uint8_t> frame(n + 6);
+    frame[0] = kHeader1;
+    frame[1] = kHeader2;
+    frame[2] = static_cast<std::uint8_t>(n + 3);
+    frame[3] = p.id;
+    std::copy(p.data.begin(), p.data.end(), frame.begin() + 4);
+    const std::uint16_t sum = checksum(frame.data() + 3, n + 1);
+    frame[n + 4] = static_cast<std::uint8_t>(sum >> 8);
+    frame[n + 5] = static_cast<std::uint8_t>(sum & 0xFF);
     return frame;
 }
 

@@ -24,10 +24,17 @@ map::World room()
     return w;
 }
 
+// A function rather than an initializer of Server's member: GCC 12 takes the temporaries of the
+// inline initializer for pointers left dangling when it inlines Server's constructor.
+sim::Simulator makeSimulator()
+{
+    return sim::Simulator(room(), {}, TPose2D(2, 3, 0));
+}
+
 /** The server session and what it sent back, parsed. */
 struct Server
 {
-    sim::Simulator sim{room(), {}, TPose2D(2, 3, 0)};
+    sim::Simulator sim = makeSimulator();
     ServerSession session;
     PacketParser parser;
     std::vector<Packet> received;
@@ -86,7 +93,7 @@ struct Server
 /** A client talking to a simulator's session through memory, its clock the simulated time. */
 struct Link
 {
-    sim::Simulator sim{room(), {}, TPose2D(2, 3, 0)};
+    sim::Simulator sim = makeSimulator();
     test::SessionStream* stream;
     Client client;
 

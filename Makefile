@@ -1,19 +1,23 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # The README's two commands:
 #   make run    install missing Debian packages, build, and run the main job on the default map
-#   make test   the same set-up, then every test (ctest), then the unit tests again built with
-#               AddressSanitizer and UndefinedBehaviorSanitizer ($(BUILD_DIR)-asan)
+#   make test   the same set-up; a check that the sources are formatted (make format formats
+#               them); every test (ctest); the unit tests again built with AddressSanitizer and
+#               UndefinedBehaviorSanitizer ($(BUILD_DIR)-asan); and everything built with GCC
+#               and its unit tests run ($(BUILD_DIR)-gcc)
 BUILD_DIR ?= build
 # The unit tests again under AddressSanitizer + UndefinedBehaviorSanitizer (any report fails).
 # alloc_dealloc_mismatch is off for Debian's libsimpleini (MRPT's INI reader), which frees with
 # free() what it allocated with new[]; leaks are not checked (MRPT's and OpenCV's statics).
 ASAN_DIR ?= $(BUILD_DIR)-asan
 SANITIZE_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+# Everything again with GCC (the build machine's default compiler), warnings as errors.
+GCC_DIR ?= $(BUILD_DIR)-gcc
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 MARCO := $(BUILD_DIR)/apps/marco/marco
 
-.PHONY: all deps configure build build-asan run test clean
+.PHONY: all deps configure build build-asan build-gcc format format-check run test clean
 
 all: build
 
@@ -36,6 +40,18 @@ build-asan: deps
 	  || (cat $(ASAN_DIR).configure.log; exit 1)
 	@cmake --build $(ASAN_DIR) -j $(JOBS) --target marco_unit_tests
 
+build-gcc: deps
+	@cmake -S . -B $(GCC_DIR) -G Ninja -DCMAKE_CXX_COMPILER=g++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DMARCO_BUILD_FUZZERS=OFF -DMARCO_WERROR=ON $(CMAKE_FLAGS) > $(GCC_DIR).configure.log \
+	  || (cat $(GCC_DIR).configure.log; exit 1)
+	@cmake --build $(GCC_DIR) -j $(JOBS)
+
+format: deps
+	@bash scripts/format.sh
+
+format-check: deps
+	@bash scripts/format.sh --check
+
 run: build
 	$(MARCO) map info maps/office/office.map
 	$(MARCO) map render maps/office/office.map --out $(BUILD_DIR)/office.png
@@ -44,10 +60,12 @@ run: build
 	  --image $(BUILD_DIR)/office_follow.png
 	@echo "A mission across it: $(abspath $(BUILD_DIR))/office_follow.png and .json"
 
-test: build build-asan
+test: format-check build build-asan build-gcc
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 	@cd $(ASAN_DIR) && ASAN_OPTIONS=detect_leaks=0:alloc_dealloc_mismatch=0:strict_string_checks=1 \
 	  UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS) -L unit
+	@cd $(GCC_DIR) && ctest --output-on-failure -j $(JOBS) -L unit
 
 clean:
-	rm -rf $(BUILD_DIR) $(BUILD_DIR).configure.log $(ASAN_DIR) $(ASAN_DIR).configure.log
+	rm -rf $(BUILD_DIR) $(BUILD_DIR).configure.log $(ASAN_DIR) $(ASAN_DIR).configure.log \
+	  $(GCC_DIR) $(GCC_DIR).configure.log

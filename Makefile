@@ -2,7 +2,8 @@
 # The README's two commands:
 #   make run    install missing Debian packages, build, and run the main job on the default map
 #   make test   the same set-up; a check that the sources are formatted (make format formats
-#               them); every test (ctest); the unit tests again built with AddressSanitizer and
+#               them) and clang-tidy on the .cpp files the last commit changed; every test
+#               (ctest); the unit tests again built with AddressSanitizer and
 #               UndefinedBehaviorSanitizer ($(BUILD_DIR)-asan); and everything built with GCC
 #               and its unit tests run ($(BUILD_DIR)-gcc)
 BUILD_DIR ?= build
@@ -13,11 +14,13 @@ ASAN_DIR ?= $(BUILD_DIR)-asan
 SANITIZE_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 # Everything again with GCC (the build machine's default compiler), warnings as errors.
 GCC_DIR ?= $(BUILD_DIR)-gcc
+# clang-tidy looks at the .cpp files changed since $(TIDY_BASE), default HEAD~1 (make test
+# TIDY_BASE=origin/main; scripts/tidy-changed.sh).
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 MARCO := $(BUILD_DIR)/apps/marco/marco
 
-.PHONY: all deps configure build build-asan build-gcc format format-check run test clean
+.PHONY: all deps configure build build-asan build-gcc format format-check tidy run test clean
 
 all: build
 
@@ -52,6 +55,9 @@ format: deps
 format-check: deps
 	@bash scripts/format.sh --check
 
+tidy: configure
+	@bash scripts/tidy-changed.sh $(BUILD_DIR)
+
 run: build
 	$(MARCO) map info maps/office/office.map
 	$(MARCO) map render maps/office/office.map --out $(BUILD_DIR)/office.png
@@ -60,7 +66,7 @@ run: build
 	  --image $(BUILD_DIR)/office_follow.png
 	@echo "A mission across it: $(abspath $(BUILD_DIR))/office_follow.png and .json"
 
-test: format-check build build-asan build-gcc
+test: format-check tidy build build-asan build-gcc
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 	@cd $(ASAN_DIR) && ASAN_OPTIONS=detect_leaks=0:alloc_dealloc_mismatch=0:strict_string_checks=1 \
 	  UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS) -L unit

@@ -6,7 +6,6 @@
 
 using namespace marco;
 using marco::control::DirectControl;
-using marco::control::Keys;
 using marco::robot::Axis;
 
 TEST(DirectControl, ActsOnlyWhenAKeyChanges)

@@ -4,8 +4,7 @@
 # follow benchmark).
 marco_add_library(evaluation
   SOURCES src/Measures.cpp src/Trial.cpp
-  PUBLIC_DEPS marco::follow marco::robot mrpt::maps mrpt::math mrpt::poses
-  PRIVATE_DEPS marco::planner)
+  PUBLIC_DEPS marco::follow marco::map marco::robot mrpt::math mrpt::poses)
 
 marco_add_tests(evaluation
   SOURCES tests/Measures_unittest.cpp

@@ -131,8 +131,8 @@ OpenedRobot openRobot(const RobotAddress& address, const OpenOptions& options,
             }
             auto sim =
                 std::make_unique<sim::Simulator>(std::move(world), options.sim, options.start);
-            auto grid = std::make_shared<const mrpt::maps::COccupancyGridMap2D>(sim->grid());
-            return {std::move(sim), std::move(grid)};
+            auto field = sim->distanceField();
+            return {std::move(sim), std::move(field)};
         }
         case RobotAddress::Kind::Tcp:
             return {std::make_unique<pioneer::Client>(

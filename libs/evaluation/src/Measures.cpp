@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <marco/evaluation/Measures.h>
 #include <marco/follow/SpeedProfile.h>
-#include <marco/planner/CollisionMap.h>
 #include <marco/robot/Pioneer2DX.h>
 
 #include <algorithm>
@@ -12,52 +11,9 @@ namespace marco::evaluation
 using mrpt::math::TPoint2D;
 using mrpt::math::TPose2D;
 
-BodyClearance::BodyClearance(const mrpt::maps::COccupancyGridMap2D& grid)
-    : m_map(std::make_unique<planner::CollisionMap>(grid, 0.0))
+RunMeasures::RunMeasures(std::shared_ptr<const map::DistanceField> world, MeasureParams params)
+    : m_params(params), m_world(std::move(world)), m_outline(robot::pioneer2dx::bodyOutline(0.02))
 {
-    using namespace robot::pioneer2dx;
-    const double hw = kWidth / 2;
-    const TPoint2D corners[] = {
-        {kBodyFront, hw}, {kBodyRear, hw}, {kBodyRear, -hw}, {kBodyFront, -hw}};
-    for (int c = 0; c < 4; ++c)
-    {
-        const TPoint2D a = corners[c], b = corners[(c + 1) % 4];
-        const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / 0.02)));
-        for (int k = 0; k < n; ++k)
-        {
-            m_outline.push_back(a + (b - a) * (static_cast<double>(k) / n));
-        }
-    }
-}
-
-BodyClearance::~BodyClearance() = default;
-BodyClearance::BodyClearance(BodyClearance&&) noexcept = default;
-
-double BodyClearance::at(const TPose2D& pose) const
-{
-    const auto& f = m_map->frame();
-    double best = 1e9;
-    for (const auto& p : m_outline)
-    {
-        const TPoint2D w = pose.composePoint(p);
-        const int i = static_cast<int>(std::floor(f.u(w.x)));
-        const int j = static_cast<int>(std::floor(f.v(w.y)));
-        if (i < 0 || j < 0 || i >= f.nx || j >= f.ny)
-        {
-            return 0;  // off the grid: as good as touching its edge
-        }
-        best = std::min(best, std::max(0.0, (m_map->obstacleDistance(i, j) - 0.5) * f.res));
-    }
-    return best;
-}
-
-RunMeasures::RunMeasures(const mrpt::maps::COccupancyGridMap2D* world, MeasureParams params)
-    : m_params(params)
-{
-    if (world)
-    {
-        m_clearance.emplace(*world);
-    }
 }
 
 void RunMeasures::startLeg(const std::vector<TPoint2D>& curve)
@@ -82,9 +38,9 @@ void RunMeasures::add(const RunSample& s)
     {
         m_trajectory.push_back({s.t, here});
     }
-    if (m_clearance)
+    if (m_world)
     {
-        m_minClearance = std::min(m_minClearance, m_clearance->at(here));
+        m_minClearance = std::min(m_minClearance, m_world->bodyClearance(here, m_outline));
     }
     if (s.activity)
     {
@@ -137,9 +93,9 @@ Measurements RunMeasures::result(double t, const TPose2D& final_pose) const
     m.mean_deviation_m = m_deviationSamples ? m_deviationSum / m_deviationSamples : 0;
     m.max_tracking_m = m_maxTracking;
     m.braking_events = m_brakingBefore + (m_braking ? m_braking->count() : 0);
-    if (m_clearance)
+    if (m_world)
     {
-        m.min_clearance_m = m_last ? m_minClearance : m_clearance->at(final_pose);
+        m.min_clearance_m = m_last ? m_minClearance : m_world->bodyClearance(final_pose, m_outline);
     }
     m.behaviours = m_behaviours;
     for (auto& b : m.behaviours)

@@ -11,12 +11,13 @@ using mrpt::math::TPose2D;
 
 namespace
 {
-/** 5 m x 5 m of free cells at 20 mm, with a wall column at x = 4 m. */
+/** Free cells at 20 mm from -3 m to 8 m each way (beyond the grid is an obstacle), with a
+ *  wall column at x = 4 m. */
 mrpt::maps::COccupancyGridMap2D roomWithWall()
 {
-    mrpt::maps::COccupancyGridMap2D g(0, 5, 0, 5, 0.02);
+    mrpt::maps::COccupancyGridMap2D g(-3, 8, -3, 8, 0.02);
     g.fill(1.0f);
-    for (double y = 0.01; y < 5; y += 0.02)
+    for (double y = -2.99; y < 8; y += 0.02)
     {
         g.setCell(g.x2idx(4.01), g.y2idx(y), 0.0f);
     }
@@ -24,18 +25,25 @@ mrpt::maps::COccupancyGridMap2D roomWithWall()
 }
 }  // namespace
 
-TEST(BodyClearance, IsTheGapBetweenTheBodysNearestSideAndTheWall)
+TEST(RunMeasures, ClearanceIsTheGapBetweenTheBodysNearestSideAndTheWall)
 {
-    const auto grid = roomWithWall();
-    const evaluation::BodyClearance clearance(grid);
+    const auto world = std::make_shared<const map::DistanceField>(roomWithWall());
+    const auto minClearance = [&](const TPose2D& pose)
+    {
+        evaluation::RunMeasures measures(world);
+        evaluation::RunSample s;
+        s.truth = s.odometry = pose;
+        measures.add(s);
+        return measures.result(0, pose).min_clearance_m.value();
+    };
     // facing the wall from x = 2: the front of the body is nearest
     const double front = 4.0 - (2.0 + robot::pioneer2dx::kBodyFront);
-    EXPECT_NEAR(clearance.at(TPose2D(2.0, 2.5, 0)), front, 0.03);
+    EXPECT_NEAR(minClearance(TPose2D(2.0, 2.5, 0)), front, 0.03);
     // backing onto it: the rear is nearest (kBodyRear is negative)
     const double rear = 4.0 - (2.0 - robot::pioneer2dx::kBodyRear);
-    EXPECT_NEAR(clearance.at(TPose2D(2.0, 2.5, M_PI)), rear, 0.03);
+    EXPECT_NEAR(minClearance(TPose2D(2.0, 2.5, M_PI)), rear, 0.03);
     // off the grid: touching its edge
-    EXPECT_EQ(clearance.at(TPose2D(0.05, 2.5, 0)), 0.0);
+    EXPECT_EQ(minClearance(TPose2D(-2.95, 2.5, 0)), 0.0);
 }
 
 TEST(RunMeasures, DeviationCountsAfterTheStartStretchAndBehaviourSpellsAreKept)

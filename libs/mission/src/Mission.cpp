@@ -302,8 +302,10 @@ MissionReport runMission(const MissionSpec& spec,
     evaluation::MeasureParams measureParams;
     measureParams.lateral_accel_mps2 = spec.follow.lateral_accel_mmps2 / 1000.0;
     measureParams.deceleration_mps2 = spec.follow.deceleration_mmps2 / 1000.0;
-    evaluation::RunMeasures measures(
-        opened.simulated_world ? opened.simulated_world.get() : &raster.grid, measureParams);
+    evaluation::RunMeasures measures(opened.simulated_world
+                                         ? opened.simulated_world
+                                         : std::make_shared<const map::DistanceField>(raster),
+                                     measureParams);
     const std::uint64_t collisionsBefore = state.collisions.value_or(0);
     std::uint64_t bumps = 0;
     const auto truth = [&](const robot::RobotState& s)

@@ -9,10 +9,10 @@
 #pragma once
 
 #include <marco/core/Diagnostic.h>
+#include <marco/map/DistanceField.h>
 #include <marco/pioneer/Client.h>
 #include <marco/robot/Robot.h>
 #include <marco/sim/SimParams.h>
-#include <mrpt/maps/COccupancyGridMap2D.h>
 
 #include <memory>
 #include <optional>
@@ -54,9 +54,9 @@ struct OpenOptions
 struct OpenedRobot
 {
     std::unique_ptr<robot::Robot> robot;
-    /** A simulator in this process: the grid its world is simulated on, to measure a run
-     *  against the world as simulated; none for other robots. */
-    std::shared_ptr<const mrpt::maps::COccupancyGridMap2D> simulated_world;
+    /** A simulator in this process: the distance field of the world it simulates (its own,
+     *  shared), to measure a run against the world as simulated; none for other robots. */
+    std::shared_ptr<const map::DistanceField> simulated_world;
 };
 
 /** The Robot at an address. Bad maps and rawlogs throw core::InputError naming the file, and

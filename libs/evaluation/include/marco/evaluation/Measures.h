@@ -2,12 +2,13 @@
 // What a run of the robot is measured by, cycle by cycle: the trajectory, the distance
 // travelled, the deviation from the planned curves (on the true pose when simulated), the
 // follower's own tracking error (on the odometry), braking events the path does not explain,
-// the body's clearance from the obstacles, and each behaviour's share. The missions and the
+// the body's clearance from the obstacles (the Pioneer 2-DX's outline, 20 mm apart), and
+// each behaviour's share. The missions and the
 // follow benchmark measure with this one class.
 #pragma once
 
 #include <marco/follow/Braking.h>
-#include <mrpt/maps/COccupancyGridMap2D.h>
+#include <marco/map/DistanceField.h>
 #include <mrpt/math/TPoint2D.h>
 #include <mrpt/math/TPose2D.h>
 
@@ -17,11 +18,6 @@
 #include <string>
 #include <utility>
 #include <vector>
-
-namespace marco::planner
-{
-class CollisionMap;
-}
 
 namespace marco::evaluation
 {
@@ -53,22 +49,6 @@ struct MeasureParams
     double lateral_accel_mps2{0.4}, deceleration_mps2{0.3};
 };
 
-/** The body's clearance from the obstacles of a grid: the distance from the nearest obstacle
- *  cell to points 20 mm apart round the Pioneer 2-DX body's outline. */
-class BodyClearance
-{
-public:
-    explicit BodyClearance(const mrpt::maps::COccupancyGridMap2D& grid);
-    ~BodyClearance();
-    BodyClearance(BodyClearance&&) noexcept;
-    /** m; 0 where any point of the outline is off the grid. */
-    double at(const mrpt::math::TPose2D& pose) const;
-
-private:
-    std::unique_ptr<planner::CollisionMap> m_map;
-    std::vector<mrpt::math::TPoint2D> m_outline;  //!< on the robot, m
-};
-
 /** One cycle of a run. */
 struct RunSample
 {
@@ -96,8 +76,10 @@ struct Measurements
 class RunMeasures
 {
 public:
-    /** world: the grid clearance is measured on (nullptr: none). */
-    explicit RunMeasures(const mrpt::maps::COccupancyGridMap2D* world, MeasureParams params = {});
+    /** world: the obstacles the body's clearance is measured from (the simulator's own field
+     *  when simulated in this process; nullptr: no clearance). */
+    explicit RunMeasures(std::shared_ptr<const map::DistanceField> world,
+                         MeasureParams params = {});
 
     /** A new leg: deviation counts again after its first skip_m metres; braking along its
      *  curve (m). */
@@ -109,7 +91,8 @@ public:
 
 private:
     MeasureParams m_params;
-    std::optional<BodyClearance> m_clearance;
+    std::shared_ptr<const map::DistanceField> m_world;
+    std::vector<mrpt::math::TPoint2D> m_outline;  //!< the Pioneer 2-DX's body, 20 mm apart
     std::vector<mrpt::math::TPoint2D> m_curve;
     std::optional<mrpt::math::TPose2D> m_last;
     std::vector<TrajectorySample> m_trajectory;

@@ -5,22 +5,28 @@
 #               them) and clang-tidy on the .cpp files the last commit changed; every test
 #               (ctest); the unit tests again built with AddressSanitizer and
 #               UndefinedBehaviorSanitizer ($(BUILD_DIR)-asan); and everything built with GCC
-#               and its unit tests run ($(BUILD_DIR)-gcc)
+#               and its unit tests run ($(BUILD_DIR)-gcc); and the tests of the threaded parts
+#               (session, navigator, pacing) under ThreadSanitizer ($(BUILD_DIR)-tsan)
 BUILD_DIR ?= build
 # The unit tests again under AddressSanitizer + UndefinedBehaviorSanitizer (any report fails).
 # alloc_dealloc_mismatch is off for Debian's libsimpleini (MRPT's INI reader), which frees with
 # free() what it allocated with new[]; leaks are not checked (MRPT's and OpenCV's statics).
 ASAN_DIR ?= $(BUILD_DIR)-asan
 SANITIZE_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
-# Everything again with GCC (the build machine's default compiler), warnings as errors.
+# Everything again with GCC (the build machine's default compiler), warnings as errors; no
+# debug information (it is only built and unit-tested: that keeps CI's time down).
 GCC_DIR ?= $(BUILD_DIR)-gcc
+# The tests of what runs on threads of its own, under ThreadSanitizer (any report fails).
+TSAN_DIR ?= $(BUILD_DIR)-tsan
+TSAN_FLAGS := -fsanitize=thread -fno-omit-frame-pointer
+TSAN_TESTS := session navigator pacing
 # clang-tidy looks at the .cpp files changed since $(TIDY_BASE), default HEAD~1 (make test
 # TIDY_BASE=origin/main; scripts/tidy-changed.sh).
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 MARCO := $(BUILD_DIR)/apps/marco/marco
 
-.PHONY: all deps configure build build-asan build-gcc format format-check tidy run test clean
+.PHONY: all deps configure build build-asan build-gcc build-tsan format format-check tidy run test clean
 
 all: build
 
@@ -35,19 +41,28 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD_DIR) -j $(JOBS)
 
+# $(call sanitized,DIR,FLAGS): configures DIR with clang and the sanitizer FLAGS, at -O1.
+define sanitized
+	@cmake -S . -B $(1) -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_CXX_FLAGS="$(2)" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
+	  -DCMAKE_EXE_LINKER_FLAGS="$(2)" -DCMAKE_SHARED_LINKER_FLAGS="$(2)" \
+	  -DMARCO_BUILD_FUZZERS=OFF -DMARCO_WERROR=ON $(CMAKE_FLAGS) > $(1).configure.log \
+	  || (cat $(1).configure.log; exit 1)
+endef
+
 build-asan: deps
-	@cmake -S . -B $(ASAN_DIR) -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-	  -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
-	  -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE_FLAGS)" -DCMAKE_SHARED_LINKER_FLAGS="$(SANITIZE_FLAGS)" \
-	  -DMARCO_BUILD_FUZZERS=OFF -DMARCO_WERROR=ON $(CMAKE_FLAGS) > $(ASAN_DIR).configure.log \
-	  || (cat $(ASAN_DIR).configure.log; exit 1)
+	$(call sanitized,$(ASAN_DIR),$(SANITIZE_FLAGS))
 	@cmake --build $(ASAN_DIR) -j $(JOBS) --target marco_unit_tests
 
 build-gcc: deps
 	@cmake -S . -B $(GCC_DIR) -G Ninja -DCMAKE_CXX_COMPILER=g++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-	  -DMARCO_BUILD_FUZZERS=OFF -DMARCO_WERROR=ON $(CMAKE_FLAGS) > $(GCC_DIR).configure.log \
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -DNDEBUG" -DMARCO_BUILD_FUZZERS=OFF -DMARCO_WERROR=ON $(CMAKE_FLAGS) > $(GCC_DIR).configure.log \
 	  || (cat $(GCC_DIR).configure.log; exit 1)
 	@cmake --build $(GCC_DIR) -j $(JOBS)
+
+build-tsan: deps
+	$(call sanitized,$(TSAN_DIR),$(TSAN_FLAGS))
+	@cmake --build $(TSAN_DIR) -j $(JOBS) --target $(foreach t,$(TSAN_TESTS),marco_$(t)_tests)
 
 format: deps
 	@bash scripts/format.sh
@@ -66,12 +81,14 @@ run: build
 	  --image $(BUILD_DIR)/office_follow.png
 	@echo "A mission across it: $(abspath $(BUILD_DIR))/office_follow.png and .json"
 
-test: format-check tidy build build-asan build-gcc
+test: format-check tidy build build-asan build-gcc build-tsan
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 	@cd $(ASAN_DIR) && ASAN_OPTIONS=detect_leaks=0:alloc_dealloc_mismatch=0:strict_string_checks=1 \
 	  UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS) -L unit
 	@cd $(GCC_DIR) && ctest --output-on-failure -j $(JOBS) -L unit
+	@$(foreach t,$(TSAN_TESTS),TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
+	  $(TSAN_DIR)/libs/$(t)/marco_$(t)_tests --gtest_brief=1 &&) true
 
 clean:
 	rm -rf $(BUILD_DIR) $(BUILD_DIR).configure.log $(ASAN_DIR) $(ASAN_DIR).configure.log \
-	  $(GCC_DIR) $(GCC_DIR).configure.log
+	  $(GCC_DIR) $(GCC_DIR).configure.log $(TSAN_DIR) $(TSAN_DIR).configure.log

@@ -26,6 +26,7 @@ int plan(const Invocation& inv);
 int benchPlan(const Invocation& inv);
 int benchSim(const Invocation& inv);
 int benchFollow(const Invocation& inv);
+int benchSession(const Invocation& inv);
 int record(const Invocation& inv);
 int replay(const Invocation& inv);
 int run(const Invocation& inv);

@@ -38,6 +38,8 @@ constexpr Command kCommands[] = {
      "simulator speed and the Pioneer protocol's loopback round trip"},
     {"bench", "follow", marco::cli::benchFollow,
      "the path followers at 100 to 700 mm/s in the simulator"},
+    {"bench", "session", marco::cli::benchSession,
+     "the session's control loop: period and work at 10 and 50 Hz, snapshot cost"},
 };
 
 void usage(std::ostream& o, const char* group = nullptr)

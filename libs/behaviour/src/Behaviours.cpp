@@ -306,10 +306,20 @@ std::unique_ptr<Behaviour> makeBehaviour(const std::string& name)
     {
         return std::make_unique<Stop>();
     }
-    throw std::invalid_argument("no behaviour called '" + name +
-                                "' (there are constant_velocity, avoid_collision, keep_off, stop, "
-                                "stop_collision, go_to_pos, "
-                                "attend_at_pos, turn_to)");
+    std::string known;
+    for (const auto& n : behaviourNames())
+    {
+        known += (known.empty() ? "" : ", ") + n;
+    }
+    throw std::invalid_argument("no behaviour called '" + name + "' (there are " + known + ")");
+}
+
+const std::vector<std::string>& behaviourNames()
+{
+    static const std::vector<std::string> names{
+        "constant_velocity", "avoid_collision", "keep_off",      "stop",
+        "stop_collision",    "go_to_pos",       "attend_at_pos", "turn_to"};
+    return names;
 }
 
 }  // namespace marco::behaviour

@@ -76,5 +76,7 @@ private:
  *  (constant_velocity, avoid_collision, keep_off, stop) and Saphira's stop_collision,
  *  go_to_pos, attend_at_pos and turn_to. Throws std::invalid_argument for another name. */
 std::unique_ptr<Behaviour> makeBehaviour(const std::string& name);
+/** Every name makeBehaviour() knows, the navigator's four first. */
+const std::vector<std::string>& behaviourNames();
 
 }  // namespace marco::behaviour

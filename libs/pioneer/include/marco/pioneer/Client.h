@@ -48,8 +48,12 @@ public:
      *  real robot is only driven. Known once connected. */
     robot::RobotCapabilities capabilities() const override
     {
-        return {/*simulated=*/m_simulator, /*placeable=*/m_simulator, /*driven=*/true,
-                /*ends=*/false, /*counts_collisions=*/false};
+        return {/*simulated=*/m_simulator,
+                /*placeable=*/m_simulator,
+                /*driven=*/true,
+                /*ends=*/false,
+                /*counts_collisions=*/false,
+                /*clock_stepped=*/false};
     }
     void setVelocity(double mps) override;
     void move(double distance_m) override;

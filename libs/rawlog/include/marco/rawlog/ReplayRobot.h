@@ -32,8 +32,12 @@ public:
     /** Not driven, and it ends: state().ended once the whole log has played. */
     robot::RobotCapabilities capabilities() const override
     {
-        return {/*simulated=*/false, /*placeable=*/false, /*driven=*/false, /*ends=*/true,
-                /*counts_collisions=*/false};
+        return {/*simulated=*/false,
+                /*placeable=*/false,
+                /*driven=*/false,
+                /*ends=*/true,
+                /*counts_collisions=*/false,
+                /*clock_stepped=*/true};
     }
     void setVelocity(double) override { ++m_ignored; }
     void move(double) override { ++m_ignored; }

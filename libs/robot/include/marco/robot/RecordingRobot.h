@@ -23,6 +23,13 @@ public:
     RobotInfo i;
 
     RobotInfo info() const override { return i; }
+    /** Driven, and its clock is update()'s dt added up. */
+    RobotCapabilities capabilities() const override
+    {
+        RobotCapabilities c;
+        c.clock_stepped = true;
+        return c;
+    }
     void setVelocity(double mps) override { commands.push_back({"velocity", mps}); }
     void move(double m) override { commands.push_back({"move", m}); }
     void setRotationalVelocity(double radps) override

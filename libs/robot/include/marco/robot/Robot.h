@@ -82,6 +82,9 @@ struct RobotCapabilities
     bool driven{true};              //!< commands move it (a replay only plays what was recorded)
     bool ends{false};               //!< it comes to an end by itself (a replay): state().ended
     bool counts_collisions{false};  //!< state().collisions counts its body's contacts
+    /** Its clock moves by update()'s dt and nothing else (a simulator in this process, a
+     *  replay), so it runs as fast as it is stepped; a connection's moves with the wall. */
+    bool clock_stepped{false};
 };
 
 /** Speed and acceleration limits the robot's own controller applies (SI). */

@@ -50,8 +50,12 @@ public:
     /** Simulated, placeable, counting its collisions. */
     robot::RobotCapabilities capabilities() const override
     {
-        return {/*simulated=*/true, /*placeable=*/true, /*driven=*/true, /*ends=*/false,
-                /*counts_collisions=*/true};
+        return {/*simulated=*/true,
+                /*placeable=*/true,
+                /*driven=*/true,
+                /*ends=*/false,
+                /*counts_collisions=*/true,
+                /*clock_stepped=*/true};
     }
     void setVelocity(double mps) override;
     void move(double distance_m) override;

@@ -1,0 +1,12 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# marco::session — a navigator session on its own thread: the robot connection, the control
+# loop, the navigator and a planning worker; commands in, snapshots and events out.
+find_package(Threads REQUIRED)
+marco_add_library(session
+  SOURCES src/PlanningWorker.cpp src/Session.cpp
+  PUBLIC_DEPS marco::navigator marco::connect marco::pacing marco::planner marco::map Threads::Threads
+  PRIVATE_DEPS marco::rawlog marco::core)
+
+marco_add_tests(session
+  SOURCES tests/Session_unittest.cpp
+  DEPS marco::session marco::sim)

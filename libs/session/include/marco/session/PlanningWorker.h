@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Planning on a thread of its own, behind navigator::PathPlanning: request() hands the
+// request over and returns at once, poll() gives the result once there. A newer request, a
+// cancel() or a new map stops the plan being made (the planner is asked to cancel between and
+// inside its phases). The map's preparation is cached between requests, as Planner does.
+#pragma once
+
+#include <marco/navigator/PathPlanning.h>
+
+#include <condition_variable>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+namespace marco::session
+{
+class PlanningWorker final : public navigator::PathPlanning
+{
+public:
+    explicit PlanningWorker(planner::PlannerParams params);
+    /** Stops the plan being made and joins the thread. */
+    ~PlanningWorker() override;
+    PlanningWorker(const PlanningWorker&) = delete;
+    PlanningWorker& operator=(const PlanningWorker&) = delete;
+
+    /** The map to plan on (nullptr: none; a request is then answered "no map"). */
+    void setMap(std::shared_ptr<const mrpt::maps::COccupancyGridMap2D> grid);
+    void request(navigator::PlanRequest request) override;
+    std::optional<planner::PlanResult> poll() override;
+    void cancel() override;
+    /** A plan is being made or waits to be. */
+    bool busy() const;
+
+private:
+    void run();
+
+    planner::PlannerParams m_params;
+    mutable std::mutex m_mutex;
+    std::condition_variable m_wake;
+    std::shared_ptr<const mrpt::maps::COccupancyGridMap2D> m_grid;  //!< guarded
+    std::optional<navigator::PlanRequest> m_request;                //!< guarded: to do
+    std::optional<planner::PlanResult> m_result;                    //!< guarded: done
+    std::uint64_t m_generation{0};  //!< guarded: bumped by every request, cancel and map
+    bool m_working{false};          //!< guarded
+    bool m_stop{false};             //!< guarded
+    std::thread m_thread;
+};
+
+}  // namespace marco::session

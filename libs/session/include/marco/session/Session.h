@@ -1,0 +1,223 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// A navigator session: the robot connection, the control loop with its behaviours and
+// activities, the navigator and a planning worker, run on a thread of their own at a fixed
+// rate (10 Hz by default, ARIA's 100 ms cycle; up to 50 Hz). Anything (a window, a ROS node,
+// a script, a test) talks to it in two ways only:
+//   - commands, through one thread-safe queue (post()), carried out at the start of the next
+//     cycle, in the order posted; what they did, or why not, comes back as messages;
+//   - what it sees: an immutable Snapshot published every cycle (snapshot(), a shared pointer
+//     any number of readers hold as long as they like, never blocking the loop), and events
+//     (robot events, navigation events, messages) fanned out to every listener's own queue.
+// A robot whose clock is stepped (the simulator in this process, a replay) runs in its own
+// time: each cycle is one period of it, paced against the wall clock at RunnerParams::speed
+// (0: as fast as it goes, for tests and batch runs). A connection runs on the wall clock.
+#pragma once
+
+#include <marco/connect/RobotAddress.h>
+#include <marco/follow/PurePursuit.h>
+#include <marco/map/Rasterizer.h>
+#include <marco/navigator/Navigator.h>
+#include <marco/pacing/RealTimeRunner.h>
+#include <marco/session/Snapshot.h>
+
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <variant>
+#include <vector>
+
+namespace marco::session
+{
+struct SessionParams
+{
+    double rate_hz{10};  //!< control cycles a second, 1 to 50
+    /** Pacing against the wall clock (speed 0: unpaced; the period is 1 / rate_hz). */
+    double speed{1.0};
+    double drive_speed{0.2};  //!< m/s a drive key commands
+    double turn_speed{0.35};  //!< rad/s a turn key commands (20 deg/s)
+    navigator::ControlLoopParams control;
+    navigator::NavigatorParams navigator;
+    activity::ActivityParams activities;
+    planner::PlannerParams planner;
+    map::RasterParams raster;
+    follow::FollowParams follow;     //!< pure pursuit, at follow.speed_mmps
+    connect::OpenOptions open;       //!< how robots are opened (the simulator's parameters, ...)
+    std::size_t trail_points{2000};  //!< the trail keeps this many poses, 50 mm apart
+    std::size_t message_lines{200};  //!< the snapshot keeps this many messages
+    std::size_t event_queue{1000};   //!< events a listener's queue holds before the oldest go
+    /** Cycles whose timing is kept for timing()'s spreads (a benchmark's jitter; 0: none). */
+    std::size_t keep_timings{0};
+
+    /** Throws core::ParamError naming the field. */
+    void validate() const;
+};
+
+// ---- commands ----
+namespace command
+{
+struct Connect
+{
+    std::string address;  //!< sim, sim:MAP, tcp://HOST:PORT, serial://DEV, rawlog:FILE
+};
+/** A robot made elsewhere (tests, tools): the session owns it from now on. */
+struct Attach
+{
+    std::shared_ptr<robot::Robot> robot;
+    std::string name;
+};
+struct Disconnect
+{
+};
+struct LoadMap
+{
+    std::string path;  //!< any map format marco reads
+};
+/** A drive key pressed (direction +1 forward / anticlockwise, -1 back / clockwise) or
+ *  released (0): the channel is the hand's while pressed. */
+struct Drive
+{
+    navigator::Channel channel{navigator::Channel::Translation};
+    int direction{0};
+};
+struct SetDriveSpeeds
+{
+    double drive{0.2}, turn{0.35};  //!< m/s, rad/s
+};
+struct SwitchBehaviour
+{
+    std::string name;
+    bool on{true};
+};
+struct SetBehaviourParameter
+{
+    std::string name, parameter;
+    double value{0};
+};
+struct SetBehaviourPriority
+{
+    std::string name;
+    int priority{0};
+};
+struct LoadActivity
+{
+    std::string path;
+};
+enum class ActivityAction
+{
+    Pause,
+    Resume,
+    Remove
+};
+struct ControlActivity
+{
+    std::string name;
+    ActivityAction action{ActivityAction::Pause};
+};
+/** Plans from where the robot is to the goal and shows the path, without driving. */
+struct PlanTo
+{
+    mrpt::math::TPoint2D goal;
+};
+/** Drives to the goal last planned (planning again from where the robot is then). */
+struct Follow
+{
+};
+struct NavigateTo
+{
+    std::vector<mrpt::math::TPoint2D> goals;
+};
+struct CancelNavigation
+{
+};
+struct PauseNavigation
+{
+};
+struct ResumeNavigation
+{
+};
+struct StartRecording
+{
+    std::string path;  //!< an MRPT rawlog
+};
+struct StopRecording
+{
+};
+}  // namespace command
+
+using Command =
+    std::variant<command::Connect, command::Attach, command::Disconnect, command::LoadMap,
+                 command::Drive, command::SetDriveSpeeds, command::SwitchBehaviour,
+                 command::SetBehaviourParameter, command::SetBehaviourPriority,
+                 command::LoadActivity, command::ControlActivity, command::PlanTo, command::Follow,
+                 command::NavigateTo, command::CancelNavigation, command::PauseNavigation,
+                 command::ResumeNavigation, command::StartRecording, command::StopRecording>;
+
+// ---- events ----
+struct SessionEvent
+{
+    enum class Kind
+    {
+        Robot,       //!< robot: what the robot said
+        Navigation,  //!< navigation: what the navigator did
+        Message      //!< text: a command's outcome, an activity's line, an error
+    };
+    Kind kind{Kind::Message};
+    double time{0};    //!< s, robot clock
+    std::string text;  //!< for people, whatever the kind
+    std::optional<robot::RobotEvent> robot;
+    std::optional<navigator::NavEvent> navigation;
+};
+
+/** One listener's events, oldest first; take() from any thread. */
+class EventQueue
+{
+public:
+    explicit EventQueue(std::size_t capacity) : m_capacity(capacity) {}
+    std::vector<SessionEvent> take();
+    std::uint64_t dropped() const;  //!< the oldest, dropped when the queue was full
+    void push(const SessionEvent& e);
+
+private:
+    mutable std::mutex m_mutex;
+    std::size_t m_capacity;
+    std::deque<SessionEvent> m_events;
+    std::uint64_t m_dropped{0};
+};
+
+class PlanningWorker;
+
+class Session
+{
+public:
+    /** Starts the thread. Throws core::ParamError for bad params. */
+    explicit Session(SessionParams params = {});
+    /** Stops the thread (a plan being made is cancelled), closes the activities and the
+     *  recording, stops the robot. */
+    ~Session();
+    Session(const Session&) = delete;
+    Session& operator=(const Session&) = delete;
+
+    /** From any thread; carried out at the start of the next cycle. */
+    void post(Command command);
+    /** The latest snapshot (never null: before the first cycle, an empty one). */
+    std::shared_ptr<const Snapshot> snapshot() const;
+    /** A queue that gets every event from now on, until the listener drops it. */
+    std::shared_ptr<EventQueue> listen();
+    /** Cycles run so far. */
+    std::uint64_t cycles() const;
+    /** Stops the loop's thread for good (commands posted later are not carried out). */
+    void stop();
+    /** The loop's timing (cycles, overruns, and with keep_timings the spreads of the period
+     *  and of the work), once stopped. */
+    pacing::RunStats timing() const;
+
+    struct Impl;
+
+private:
+    std::unique_ptr<Impl> m;
+};
+
+}  // namespace marco::session

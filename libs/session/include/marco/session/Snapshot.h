@@ -1,0 +1,50 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// What a session shows at one cycle: an immutable value, published whole every cycle. The
+// parts that change seldom and are large (the path, the trail, the messages) are shared
+// between snapshots, so a copy costs little.
+#pragma once
+
+#include <marco/activity/Activity.h>
+#include <marco/behaviour/Behaviour.h>
+#include <marco/navigator/ControlLoop.h>
+#include <marco/navigator/Navigator.h>
+#include <marco/robot/Robot.h>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace marco::session
+{
+struct BehaviourView
+{
+    std::string name;
+    bool active{false};
+    double activity{0};  //!< 0 to 1, this cycle (0 when off)
+    int priority{0};
+    double timeout_ms{0};
+    std::vector<behaviour::Parameter> parameters;
+};
+
+struct Snapshot
+{
+    std::uint64_t cycle{0};  //!< 0: before the first
+    std::string robot_name;  //!< the address connected to ("" with no robot)
+    /** Pose (odometry), speeds, sonar readings with their times, bumpers, battery, motors,
+     *  the connection's state, and the true pose when simulated. */
+    robot::RobotState robot;
+    navigator::Drivers drivers;  //!< who drove each channel this cycle
+    navigator::NavigatorStatus navigation;
+    std::shared_ptr<const std::vector<mrpt::math::TPoint2D>> path;  //!< planned (m), or null
+    std::shared_ptr<const std::vector<mrpt::math::TPose2D>> trail;  //!< where it went, oldest first
+    std::vector<BehaviourView> behaviours;
+    std::vector<activity::Activities::Info> activities;
+    std::shared_ptr<const std::vector<std::string>> messages;  //!< the latest, oldest first
+    std::uint64_t messages_total{0};  //!< every message so far (the list keeps the latest)
+    std::string map;                  //!< the map planned on ("" without one)
+    std::string recording;            //!< the rawlog being written ("" when not)
+    double work_s{0};                 //!< what the last cycle took, s of wall time
+};
+
+}  // namespace marco::session

@@ -1,0 +1,618 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <marco/core/Params.h>
+#include <marco/core/TextParse.h>
+#include <marco/follow/PurePursuit.h>
+#include <marco/map/MapLoader.h>
+#include <marco/rawlog/Rawlog.h>
+#include <marco/session/PlanningWorker.h>
+#include <marco/session/Session.h>
+
+#include <atomic>
+#include <cmath>
+#include <map>
+
+namespace marco::session
+{
+using mrpt::math::TPoint2D;
+using mrpt::math::TPose2D;
+
+void SessionParams::validate() const
+{
+    using core::requireParam;
+    requireParam(rate_hz >= 1 && rate_hz <= 50, "rate_hz", "1 to 50 cycles a second");
+    requireParam(speed >= 0 && std::isfinite(speed), "speed", "0 (unpaced) or more");
+    requireParam(drive_speed > 0 && drive_speed <= 1.2, "drive_speed", "above 0 to 1.2 m/s");
+    requireParam(turn_speed > 0 && turn_speed <= 2.1, "turn_speed", "above 0 to 2.1 rad/s");
+    requireParam(trail_points >= 2, "trail_points", "2 or more");
+    requireParam(message_lines >= 1, "message_lines", "1 or more");
+    requireParam(event_queue >= 1, "event_queue", "1 or more");
+    navigator.validate();
+    follow.validate();
+}
+
+// ---- events ----
+std::vector<SessionEvent> EventQueue::take()
+{
+    std::lock_guard<std::mutex> lock(m_mutex);
+    std::vector<SessionEvent> out(std::make_move_iterator(m_events.begin()),
+                                  std::make_move_iterator(m_events.end()));
+    m_events.clear();
+    return out;
+}
+
+std::uint64_t EventQueue::dropped() const
+{
+    std::lock_guard<std::mutex> lock(m_mutex);
+    return m_dropped;
+}
+
+void EventQueue::push(const SessionEvent& e)
+{
+    std::lock_guard<std::mutex> lock(m_mutex);
+    if (m_events.size() == m_capacity)
+    {
+        m_events.pop_front();
+        ++m_dropped;
+    }
+    m_events.push_back(e);
+}
+
+namespace
+{
+/** What the user set of a behaviour, kept across robots (a reconnection rebuilds the loop). */
+struct BehaviourSetting
+{
+    bool on{false};
+    std::optional<int> priority;
+    std::map<std::string, double> parameters;
+};
+
+constexpr double kTrailSpacing = 0.05;  //!< m between the trail's poses
+}  // namespace
+
+struct Session::Impl
+{
+    explicit Impl(SessionParams p)
+        : params((p.validate(), std::move(p))),
+          runner(runnerParams(params)),
+          planning(params.planner),
+          driveSpeed(params.drive_speed),
+          turnSpeed(params.turn_speed),
+          published(std::make_shared<const Snapshot>())
+    {
+        if (params.keep_timings > 0)
+        {
+            runner.keepTimings(true, params.keep_timings);
+        }
+    }
+
+    static pacing::RunnerParams runnerParams(const SessionParams& p)
+    {
+        pacing::RunnerParams r;
+        r.period_s = 1.0 / p.rate_hz;
+        r.speed = p.speed;
+        r.overrun = pacing::Overrun::Skip;  // a late cycle is not made up: it is simply late
+        return r;
+    }
+    double period() const { return 1.0 / params.rate_hz; }
+
+    // ---- reporting ----
+    void fanOut(const SessionEvent& e)
+    {
+        std::lock_guard<std::mutex> lock(listenersMutex);
+        for (auto it = listeners.begin(); it != listeners.end();)
+        {
+            if (auto q = it->lock())
+            {
+                q->push(e);
+                ++it;
+            }
+            else
+            {
+                it = listeners.erase(it);
+            }
+        }
+    }
+    void message(const std::string& text)
+    {
+        messages.push_back(text);
+        while (messages.size() > params.message_lines)
+        {
+            messages.pop_front();
+        }
+        ++messagesTotal;
+        messagesChanged = true;
+        SessionEvent e;
+        e.kind = SessionEvent::Kind::Message;
+        e.time = robot ? robot->state().time : 0;
+        e.text = text;
+        fanOut(e);
+    }
+
+    // ---- the robot and what stands on it ----
+    void attach(std::shared_ptr<robot::Robot> r, const std::string& name)
+    {
+        detach();
+        robot = std::move(r);
+        robotName = name;
+        lastConnection = robot->state().connection;
+        loop = std::make_unique<navigator::ControlLoop>(
+            *robot, [this](const std::string& l) { message(l); }, params.activities,
+            params.control);
+        for (const auto& b : behaviour::behaviourNames())
+        {
+            loop->addBehaviour(behaviour::makeBehaviour(b));
+            const auto s = settings.find(b);
+            if (s == settings.end())
+            {
+                continue;
+            }
+            if (s->second.priority)
+            {
+                loop->setPriority(b, *s->second.priority);
+            }
+            for (const auto& [k, v] : s->second.parameters)
+            {
+                loop->setParameter(b, k, v);
+            }
+            if (s->second.on)
+            {
+                loop->activate(b);
+            }
+        }
+        loop->exposeBehavioursToActivities();
+        navigator::FollowSetup f;
+        f.make = [follow = params.follow](const planner::PlanResult& plan)
+        { return std::make_unique<follow::PurePursuit>(plan.smoothed_path, follow); };
+        f.cruise_mmps = params.follow.speed_mmps;
+        nav = std::make_unique<navigator::Navigator>(*loop, planning, f, params.navigator);
+        robot->enableMotors(true);
+        robot->enableSonars(true);
+        trail = std::make_shared<std::vector<TPose2D>>();
+        message("connected to " + name);
+    }
+    void detach()
+    {
+        if (!robot)
+        {
+            return;
+        }
+        nav.reset();
+        if (loop)
+        {
+            loop->activities().closeAll();
+        }
+        loop.reset();
+        recorder.reset();
+        robot->stop();
+        robot->update(0);
+        robot.reset();
+        path.reset();
+        message("disconnected from " + robotName);
+        robotName.clear();
+    }
+    navigator::ControlLoop& needLoop(const char* what)
+    {
+        if (!loop)
+        {
+            throw std::invalid_argument(std::string(what) + ": no robot is connected");
+        }
+        return *loop;
+    }
+
+    // ---- commands ----
+    void carryOut(Command& c)
+    {
+        std::visit([this](auto& cmd) { carryOut(cmd); }, c);
+    }
+    void carryOut(command::Connect& c)
+    {
+        connect::OpenOptions o = params.open;
+        if (o.map.empty())
+        {
+            o.map = mapPath;
+        }
+        core::Diagnostics warnings;
+        auto opened = connect::openRobot(connect::parseRobotAddress(c.address), o, &warnings);
+        for (const auto& w : warnings)
+        {
+            message(w.str());
+        }
+        attach(std::shared_ptr<robot::Robot>(std::move(opened.robot)), c.address);
+    }
+    void carryOut(command::Attach& c)
+    {
+        if (!c.robot)
+        {
+            throw std::invalid_argument("attach: no robot");
+        }
+        attach(std::move(c.robot), c.name.empty() ? "a robot" : c.name);
+    }
+    void carryOut(command::Disconnect&) { detach(); }
+    void carryOut(command::LoadMap& c)
+    {
+        core::Diagnostics warnings;
+        const map::World world = map::loadMapOrThrow(c.path, {}, warnings);
+        for (const auto& w : warnings)
+        {
+            message(w.str());
+        }
+        const map::CellFrame cells = map::rasterFrame(world, params.raster);
+        planner::requireWithinBudget(cells.nx, cells.ny, cells.res, params.planner.planner);
+        auto grid = std::make_shared<const mrpt::maps::COccupancyGridMap2D>(
+            map::rasterize(world, params.raster).grid);
+        if (nav)
+        {
+            nav->cancel();
+        }
+        planning.setMap(std::move(grid));
+        preview = false;
+        path.reset();
+        mapPath = c.path;
+        message("map " + c.path);
+    }
+    void carryOut(command::Drive& c)
+    {
+        auto& l = needLoop("drive");
+        if (c.direction == 0)
+        {
+            l.release(c.channel);
+            return;
+        }
+        const double sign = c.direction > 0 ? 1.0 : -1.0;
+        l.hold(c.channel,
+               sign * (c.channel == navigator::Channel::Translation ? driveSpeed : turnSpeed));
+    }
+    void carryOut(command::SetDriveSpeeds& c)
+    {
+        SessionParams checked = params;
+        checked.drive_speed = c.drive;
+        checked.turn_speed = c.turn;
+        checked.validate();
+        driveSpeed = c.drive;
+        turnSpeed = c.turn;
+    }
+    void carryOut(command::SwitchBehaviour& c)
+    {
+        (void)behaviour::makeBehaviour(c.name);  // (throws naming the known ones)
+        if (loop)
+        {
+            c.on ? loop->activate(c.name) : loop->deactivate(c.name);
+        }
+        settings[c.name].on = c.on;
+        message(c.name + (c.on ? " on" : " off"));
+    }
+    void carryOut(command::SetBehaviourParameter& c)
+    {
+        behaviour::makeBehaviour(c.name)->set(c.parameter, c.value);  // (throws naming the range)
+        if (loop)
+        {
+            loop->setParameter(c.name, c.parameter, c.value);
+        }
+        settings[c.name].parameters[c.parameter] = c.value;
+    }
+    void carryOut(command::SetBehaviourPriority& c)
+    {
+        if (loop)
+        {
+            loop->setPriority(c.name, c.priority);
+        }
+        else if (c.priority < 0 || c.priority > 9)
+        {
+            throw std::invalid_argument(c.name + ".priority: a whole number 0 to 9");
+        }
+        settings[c.name].priority = c.priority;
+    }
+    void carryOut(command::LoadActivity& c)
+    {
+        const std::string name = needLoop("load activity").activities().load(c.path);
+        message("activity " + name + " started");
+    }
+    void carryOut(command::ControlActivity& c)
+    {
+        auto& a = needLoop("activity").activities();
+        const bool done = c.action == command::ActivityAction::Pause    ? a.pause(c.name)
+                          : c.action == command::ActivityAction::Resume ? a.resume(c.name)
+                                                                        : a.remove(c.name);
+        if (!done)
+        {
+            throw std::invalid_argument("no activity called '" + c.name + "' to " +
+                                        (c.action == command::ActivityAction::Pause    ? "pause"
+                                         : c.action == command::ActivityAction::Resume ? "resume"
+                                                                                       : "remove"));
+        }
+    }
+    void carryOut(command::PlanTo& c)
+    {
+        needLoop("plan");
+        nav->cancel();
+        const TPose2D here = robot->state().odometry;
+        planning.request({TPoint2D(here.x, here.y), c.goal, {}});
+        preview = true;
+        plannedGoal = c.goal;
+    }
+    void carryOut(command::Follow&)
+    {
+        if (!plannedGoal)
+        {
+            throw std::invalid_argument("follow: plan a path first");
+        }
+        needLoop("follow");
+        preview = false;
+        nav->navigate({*plannedGoal});
+    }
+    void carryOut(command::NavigateTo& c)
+    {
+        needLoop("navigate");
+        preview = false;
+        nav->navigate(c.goals);
+    }
+    void carryOut(command::CancelNavigation&)
+    {
+        preview = false;
+        planning.cancel();
+        if (nav)
+        {
+            nav->cancel();
+        }
+    }
+    void carryOut(command::PauseNavigation&)
+    {
+        needLoop("pause");
+        nav->pause();
+    }
+    void carryOut(command::ResumeNavigation&)
+    {
+        needLoop("resume");
+        nav->resume();
+    }
+    void carryOut(command::StartRecording& c)
+    {
+        needLoop("record");
+        rawlog::RecorderParams p;
+        p.sonar_max_range = robot->info().sonar_max_range;
+        p.sonar_cone = robot->info().sonar_cone;
+        recorder = std::make_unique<rawlog::Recorder>(c.path, p);
+        message("recording to " + c.path);
+    }
+    void carryOut(command::StopRecording&)
+    {
+        if (recorder)
+        {
+            message("recorded " + std::to_string(recorder->records()) + " record(s) to " +
+                    recorder->path());
+            recorder.reset();
+        }
+    }
+
+    // ---- one cycle ----
+    void cycle()
+    {
+        const auto started = std::chrono::steady_clock::now();
+        std::vector<Command> todo;
+        {
+            std::lock_guard<std::mutex> lock(commandsMutex);
+            todo.swap(commands);
+        }
+        for (Command& c : todo)
+        {
+            try
+            {
+                carryOut(c);
+            }
+            catch (const std::exception& e)  // bad input from whoever posted it: said, not fatal
+            {
+                message(e.what());
+            }
+        }
+        auto snap = std::make_shared<Snapshot>();
+        snap->cycle = ++cycleCount;
+        if (robot)
+        {
+            stepRobot(*snap);
+        }
+        if (preview)
+        {
+            if (auto result = planning.poll())
+            {
+                preview = false;
+                message(result->message);
+                path = result->found()
+                           ? std::make_shared<const std::vector<TPoint2D>>(result->smoothed_path)
+                           : nullptr;
+            }
+        }
+        snap->robot_name = robotName;
+        snap->path = path;
+        snap->trail = trailView;
+        if (messagesChanged)
+        {
+            messagesView =
+                std::make_shared<const std::vector<std::string>>(messages.begin(), messages.end());
+            messagesChanged = false;
+        }
+        snap->messages = messagesView;
+        snap->messages_total = messagesTotal;
+        snap->map = mapPath;
+        snap->recording = recorder ? recorder->path() : "";
+        snap->work_s = lastWork;
+        std::atomic_store(&published, std::shared_ptr<const Snapshot>(std::move(snap)));
+        cycles.store(cycleCount);
+        lastWork =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    }
+
+    void stepRobot(Snapshot& snap)
+    {
+        const double dt = robot->capabilities().clock_stepped ? period() : 0.0;
+        const navigator::Navigator::Step step = nav->step(dt);
+        const robot::RobotState& s = step.cycle.state;
+        for (const auto& e : robot->takeEvents())
+        {
+            SessionEvent out;
+            out.kind = SessionEvent::Kind::Robot;
+            out.time = e.time;
+            out.text = robot::eventKindName(e.kind) + (e.message.empty() ? "" : ": " + e.message);
+            out.robot = e;
+            fanOut(out);
+        }
+        for (const auto& e : step.events)
+        {
+            if (e.kind == navigator::NavEventKind::Planned && e.plan && e.plan->found())
+            {
+                path = std::make_shared<const std::vector<TPoint2D>>(e.plan->smoothed_path);
+            }
+            SessionEvent out;
+            out.kind = SessionEvent::Kind::Navigation;
+            out.time = e.time;
+            out.text = e.message;
+            out.navigation = e;
+            fanOut(out);
+            messages.push_back(e.message);
+            ++messagesTotal;
+            messagesChanged = true;
+        }
+        while (messages.size() > params.message_lines)
+        {
+            messages.pop_front();
+        }
+        if (s.connection != lastConnection)
+        {
+            message("the robot's connection is " + robot::connectionStateName(s.connection));
+            lastConnection = s.connection;
+        }
+        if (recorder)
+        {
+            recorder->record(s);
+        }
+        if (trail->empty() || std::hypot(s.odometry.x - trail->back().x,
+                                         s.odometry.y - trail->back().y) >= kTrailSpacing)
+        {
+            // copied on change: snapshots already out keep the trail they had
+            auto next = std::make_shared<std::vector<TPose2D>>(*trail);
+            next->push_back(s.odometry);
+            if (next->size() > params.trail_points)
+            {
+                next->erase(next->begin(),
+                            next->begin() + static_cast<long>(next->size() - params.trail_points));
+            }
+            trail = next;
+            trailView = next;
+        }
+        snap.robot = s;
+        snap.drivers = step.cycle.drivers;
+        snap.navigation = step.status;
+        const behaviour::Engine& engine = loop->engine();
+        for (const auto& name : engine.names())
+        {
+            const behaviour::Behaviour& b = engine.get(name);
+            BehaviourView v{name,       engine.isActive(name), 0,
+                            b.priority, b.timeout_ms,          b.parameters()};
+            for (const auto& [n, a] : step.cycle.output.activity)
+            {
+                if (n == name)
+                {
+                    v.activity = a;
+                }
+            }
+            snap.behaviours.push_back(std::move(v));
+        }
+        snap.activities = loop->activities().list();
+    }
+
+    SessionParams params;
+    pacing::RealTimeRunner runner;
+    // commands and listeners: any thread
+    std::mutex commandsMutex;
+    std::vector<Command> commands;
+    bool stopped{false};  //!< guarded by commandsMutex
+    std::mutex listenersMutex;
+    std::vector<std::weak_ptr<EventQueue>> listeners;
+    std::atomic<std::uint64_t> cycles{0};
+    // the loop's thread only (declared so that the navigator goes before the planning worker,
+    // the loop before the robot)
+    PlanningWorker planning;
+    std::shared_ptr<robot::Robot> robot;
+    std::string robotName;
+    robot::ConnectionState lastConnection{robot::ConnectionState::Disconnected};
+    std::unique_ptr<navigator::ControlLoop> loop;
+    std::unique_ptr<navigator::Navigator> nav;
+    std::unique_ptr<rawlog::Recorder> recorder;
+    std::map<std::string, BehaviourSetting> settings;
+    std::optional<TPoint2D> plannedGoal;
+    bool preview{false};
+    std::shared_ptr<const std::vector<TPoint2D>> path;
+    std::shared_ptr<std::vector<TPose2D>> trail{std::make_shared<std::vector<TPose2D>>()};
+    std::shared_ptr<const std::vector<TPose2D>> trailView;
+    std::deque<std::string> messages;
+    std::shared_ptr<const std::vector<std::string>> messagesView;
+    std::uint64_t messagesTotal{0};
+    bool messagesChanged{false};
+    std::string mapPath;
+    double driveSpeed, turnSpeed;
+    std::uint64_t cycleCount{0};
+    double lastWork{0};
+    // published: read by any thread with std::atomic_load
+    std::shared_ptr<const Snapshot> published;
+    std::thread thread;
+};
+
+Session::Session(SessionParams params) : m(std::make_unique<Impl>(std::move(params)))
+{
+    m->thread =
+        std::thread([this] { m->runner.run([this](const pacing::CycleTiming&) { m->cycle(); }); });
+}
+
+Session::~Session()
+{
+    stop();
+    m->detach();
+}
+
+void Session::stop()
+{
+    {
+        std::lock_guard<std::mutex> lock(m->commandsMutex);
+        m->stopped = true;
+    }
+    m->runner.requestStop();
+    m->planning.cancel();  // (a plan being made stops at its next check)
+    if (m->thread.joinable())
+    {
+        m->thread.join();
+    }
+}
+
+void Session::post(Command command)
+{
+    std::lock_guard<std::mutex> lock(m->commandsMutex);
+    if (!m->stopped)
+    {
+        m->commands.push_back(std::move(command));
+    }
+}
+
+std::shared_ptr<const Snapshot> Session::snapshot() const
+{
+    return std::atomic_load(&m->published);
+}
+
+std::shared_ptr<EventQueue> Session::listen()
+{
+    auto q = std::make_shared<EventQueue>(m->params.event_queue);
+    std::lock_guard<std::mutex> lock(m->listenersMutex);
+    m->listeners.push_back(q);
+    return q;
+}
+
+std::uint64_t Session::cycles() const
+{
+    return m->cycles.load();
+}
+
+pacing::RunStats Session::timing() const
+{
+    return m->runner.stats();
+}
+
+}  // namespace marco::session

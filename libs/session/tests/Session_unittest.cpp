@@ -1,0 +1,279 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The session with its thread: commands from another thread, snapshots read while it runs,
+// keys against an active behaviour, a connection lost and back, events to every listener,
+// shutdown while planning. Unpaced (speed 0): the simulator's time runs as fast as the loop,
+// and the tests wait for cycles, never for the wall clock.
+#include <gtest/gtest.h>
+#include <marco/map/MapLoader.h>
+#include <marco/session/Session.h>
+#include <marco/sim/Simulator.h>
+
+#include <atomic>
+#include <thread>
+
+using namespace marco;
+using mrpt::math::TPoint2D;
+using session::Session;
+namespace cmd = session::command;
+
+namespace
+{
+const std::string kOffice = MARCO_MAPS_DIR "/office/office.map";
+
+session::SessionParams unpaced()
+{
+    session::SessionParams p;
+    p.speed = 0;  // as fast as it goes
+    return p;
+}
+
+/** Waits (yielding, never sleeping) until pred holds for a snapshot, for at most `cycles`
+ *  more cycles of the loop; returns the snapshot it held for, or the last one. */
+template <class Pred>
+std::shared_ptr<const session::Snapshot> waitFor(const Session& s, Pred pred,
+                                                 std::uint64_t cycles = 20000)
+{
+    const std::uint64_t until = s.cycles() + cycles;
+    auto snap = s.snapshot();
+    while (!pred(*snap) && s.cycles() < until)
+    {
+        std::this_thread::yield();
+        snap = s.snapshot();
+    }
+    return snap;
+}
+
+bool connected(const session::Snapshot& s)
+{
+    return s.robot.connection == robot::ConnectionState::Connected;
+}
+
+/** The simulator behind a switch the test throws: connected or lost. */
+class Flaky final : public robot::Robot
+{
+public:
+    explicit Flaky(std::unique_ptr<sim::Simulator> sim) : m_sim(std::move(sim)) {}
+    std::atomic<bool> up{true};
+    robot::RobotInfo info() const override { return m_sim->info(); }
+    robot::RobotCapabilities capabilities() const override { return m_sim->capabilities(); }
+    void setVelocity(double v) override { m_sim->setVelocity(v); }
+    void move(double d) override { m_sim->move(d); }
+    void setRotationalVelocity(double w) override { m_sim->setRotationalVelocity(w); }
+    void setHeading(double h) override { m_sim->setHeading(h); }
+    void setDeltaHeading(double h) override { m_sim->setDeltaHeading(h); }
+    void setWheelVelocities(double l, double r) override { m_sim->setWheelVelocities(l, r); }
+    void stop() override { m_sim->stop(); }
+    void emergencyStop() override { m_sim->emergencyStop(); }
+    void setLimits(const robot::MotionLimits& l) override { m_sim->setLimits(l); }
+    void enableMotors(bool on) override { m_sim->enableMotors(on); }
+    void enableSonars(bool on) override { m_sim->enableSonars(on); }
+    void resetOdometry(const mrpt::math::TPose2D& p) override { m_sim->resetOdometry(p); }
+    robot::RobotState update(double dt) override { return mark(m_sim->update(dt)); }
+    robot::RobotState state() const override { return mark(m_sim->state()); }
+    std::vector<robot::RobotEvent> takeEvents() override { return m_sim->takeEvents(); }
+
+private:
+    robot::RobotState mark(robot::RobotState s) const
+    {
+        s.connection = up ? robot::ConnectionState::Connected : robot::ConnectionState::Lost;
+        return s;
+    }
+    std::unique_ptr<sim::Simulator> m_sim;
+};
+}  // namespace
+
+TEST(Session, CommandsFromAnotherThreadDriveTheSimulatorAndSnapshotsShowIt)
+{
+    Session s(unpaced());
+    std::thread commander(
+        [&]
+        {
+            s.post(cmd::LoadMap{kOffice});
+            s.post(cmd::Connect{"sim"});
+            s.post(cmd::SwitchBehaviour{"constant_velocity", true});
+            s.post(cmd::SetBehaviourParameter{"constant_velocity", "speed_mmps", 200});
+        });
+    commander.join();
+    const auto snap = waitFor(s, [](const auto& x) { return connected(x) && x.robot.time > 3; });
+    ASSERT_TRUE(connected(*snap)) << "connected to the simulator";
+    EXPECT_EQ(snap->robot_name, "sim");
+    EXPECT_NEAR(snap->robot.velocity, 0.2, 0.01) << "constant velocity at 200 mm/s";
+    EXPECT_EQ(snap->drivers.translation, navigator::Driver::Behaviours);
+    bool on = false;
+    for (const auto& b : snap->behaviours)
+    {
+        on |= b.name == "constant_velocity" && b.active;
+    }
+    EXPECT_TRUE(on);
+    ASSERT_TRUE(snap->trail);
+    EXPECT_GT(snap->trail->size(), 5u) << "it went somewhere";
+    EXPECT_FALSE(snap->robot.sonars.empty());
+}
+
+TEST(Session, SnapshotsAreReadWhileItRunsAndStayWhole)
+{
+    Session s(unpaced());
+    s.post(cmd::LoadMap{kOffice});
+    s.post(cmd::Connect{"sim"});
+    s.post(cmd::SwitchBehaviour{"keep_off", true});
+    s.post(cmd::SwitchBehaviour{"avoid_collision", true});
+    s.post(cmd::SwitchBehaviour{"constant_velocity", true});
+    std::atomic<bool> done{false};
+    std::atomic<int> bad{0};
+    std::vector<std::thread> readers;
+    for (int r = 0; r < 3; ++r)
+    {
+        readers.emplace_back(
+            [&]
+            {
+                std::uint64_t last = 0;
+                double lastTime = -1;
+                while (!done)
+                {
+                    const auto snap = s.snapshot();
+                    if (snap->cycle < last || (snap->cycle > last && snap->robot.time < lastTime))
+                    {
+                        ++bad;  // time or cycles went back
+                    }
+                    if (snap->trail && snap->trail->size() > 2000)
+                    {
+                        ++bad;
+                    }
+                    last = snap->cycle;
+                    lastTime = snap->robot.time;
+                    std::this_thread::yield();
+                }
+            });
+    }
+    const auto snap = waitFor(s, [](const auto& x) { return x.robot.time > 20; });
+    done = true;
+    for (auto& t : readers)
+    {
+        t.join();
+    }
+    EXPECT_GT(snap->robot.time, 20);
+    EXPECT_EQ(bad, 0);
+}
+
+TEST(Session, AKeyTakesTheChannelFromTheBehavioursUntilReleasedAndStopBlocksIt)
+{
+    Session s(unpaced());
+    s.post(cmd::LoadMap{kOffice});
+    s.post(cmd::Connect{"sim"});
+    s.post(cmd::SwitchBehaviour{"constant_velocity", true});
+    auto snap = waitFor(s, [](const auto& x) { return x.robot.velocity > 0.09; });
+    ASSERT_EQ(snap->drivers.translation, navigator::Driver::Behaviours);
+
+    s.post(cmd::Drive{navigator::Channel::Translation, -1});  // back
+    snap = waitFor(s, [](const auto& x) { return x.robot.velocity < -0.15; });
+    EXPECT_EQ(snap->drivers.translation, navigator::Driver::Hand);
+    EXPECT_NEAR(snap->robot.velocity, -0.2, 0.01) << "the key's speed, not the behaviour's";
+
+    s.post(cmd::Drive{navigator::Channel::Translation, 0});  // released
+    snap = waitFor(s, [](const auto& x) { return x.robot.velocity > 0.09; });
+    EXPECT_EQ(snap->drivers.translation, navigator::Driver::Behaviours);
+
+    s.post(cmd::SwitchBehaviour{"stop", true});
+    s.post(cmd::Drive{navigator::Channel::Translation, 1});
+    s.post(cmd::Drive{navigator::Channel::Rotation, 1});
+    snap = waitFor(s,
+                   [](const auto& x)
+                   {
+                       return x.drivers.translation == navigator::Driver::Stopped &&
+                              std::abs(x.robot.velocity) < 1e-3 &&
+                              x.robot.rotational_velocity > 0.3;
+                   });
+    EXPECT_EQ(snap->drivers.translation, navigator::Driver::Stopped);
+    EXPECT_EQ(snap->drivers.rotation, navigator::Driver::Hand);
+    EXPECT_NEAR(snap->robot.velocity, 0, 1e-3) << "stop: no translation";
+    EXPECT_NEAR(snap->robot.rotational_velocity, 0.35, 0.01) << "but the hand turns it";
+}
+
+TEST(Session, NavigatesToAGoalAndEveryListenerHearsOfIt)
+{
+    Session s(unpaced());
+    auto first = s.listen();
+    auto second = s.listen();
+    s.post(cmd::LoadMap{kOffice});
+    s.post(cmd::Connect{"sim"});
+    s.post(cmd::NavigateTo{{TPoint2D(7.4, 5.4)}});
+    const auto snap = waitFor(
+        s, [](const auto& x) { return x.navigation.state == navigator::NavState::Arrived; });
+    ASSERT_EQ(snap->navigation.state, navigator::NavState::Arrived)
+        << snap->navigation.failure.message;
+    ASSERT_TRUE(snap->path) << "the path followed is shown";
+    EXPECT_GT(snap->path->size(), 2u);
+    for (const auto& q : {first, second})
+    {
+        bool arrived = false;
+        for (const auto& e : q->take())
+        {
+            arrived |= e.kind == session::SessionEvent::Kind::Navigation &&
+                       e.navigation->kind == navigator::NavEventKind::Arrived;
+        }
+        EXPECT_TRUE(arrived) << "each listener gets every event";
+    }
+}
+
+TEST(Session, ARobotLostAndBackIsShownAndFailsTheNavigationNotTheSession)
+{
+    Session s(unpaced());
+    s.post(cmd::LoadMap{kOffice});
+    core::Diagnostics warnings;
+    const map::World office = map::loadMapOrThrow(kOffice, {}, warnings);
+    auto flaky = std::make_shared<Flaky>(std::make_unique<sim::Simulator>(office));
+    s.post(cmd::Attach{flaky, "flaky"});
+    s.post(cmd::NavigateTo{{TPoint2D(7.4, 5.4)}});
+    waitFor(s, [](const auto& x) { return x.navigation.state == navigator::NavState::Following; });
+    flaky->up = false;
+    auto snap =
+        waitFor(s, [](const auto& x) { return x.navigation.state == navigator::NavState::Failed; });
+    EXPECT_EQ(snap->robot.connection, robot::ConnectionState::Lost);
+    EXPECT_EQ(snap->navigation.failure.reason, follow::FailureReason::RobotLost);
+    flaky->up = true;
+    snap = waitFor(s, [](const auto& x) { return connected(x); });
+    ASSERT_TRUE(connected(*snap));
+    s.post(cmd::NavigateTo{{TPoint2D(7.4, 5.4)}});
+    snap = waitFor(
+        s, [](const auto& x) { return x.navigation.state == navigator::NavState::Arrived; });
+    EXPECT_EQ(snap->navigation.state, navigator::NavState::Arrived) << "back, it goes on";
+    bool lostSaid = false;
+    for (const auto& m : *snap->messages)
+    {
+        lostSaid |= m.find("connection is Lost") != std::string::npos ||
+                    m.find("connection is lost") != std::string::npos;
+    }
+    EXPECT_TRUE(lostSaid) << ::testing::PrintToString(*snap->messages);
+}
+
+TEST(Session, BadCommandsAreMessagesAndChangeNothing)
+{
+    Session s(unpaced());
+    s.post(cmd::SwitchBehaviour{"no_such_behaviour", true});
+    s.post(cmd::Drive{navigator::Channel::Translation, 1});  // no robot
+    s.post(cmd::LoadMap{"/no/such.map"});
+    s.post(cmd::SetBehaviourParameter{"keep_off", "caution_speed_mmps", 9000});
+    const auto snap = waitFor(s, [](const auto& x) { return x.messages_total >= 4; });
+    ASSERT_TRUE(snap->messages);
+    ASSERT_EQ(snap->messages->size(), 4u) << ::testing::PrintToString(*snap->messages);
+    EXPECT_NE((*snap->messages)[0].find("no_such_behaviour"), std::string::npos);
+    EXPECT_NE((*snap->messages)[1].find("no robot"), std::string::npos);
+    EXPECT_NE((*snap->messages)[2].find("/no/such.map"), std::string::npos);
+    EXPECT_NE((*snap->messages)[3].find("caution_speed_mmps"), std::string::npos);
+    EXPECT_TRUE(snap->map.empty());
+}
+
+TEST(Session, ShutsDownWhilePlanning)
+{
+    for (int k = 0; k < 3; ++k)
+    {
+        Session s(unpaced());
+        s.post(cmd::LoadMap{kOffice});
+        s.post(cmd::Connect{"sim"});
+        s.post(cmd::NavigateTo{{TPoint2D(7.4, 5.4)}});
+        waitFor(s,
+                [](const auto& x) { return x.navigation.state == navigator::NavState::Planning; });
+        // destroyed here, the worker maybe in the middle of preparing the map
+    }
+    SUCCEED();
+}

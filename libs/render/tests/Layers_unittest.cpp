@@ -6,6 +6,7 @@
 #include <marco/render/MapCanvas.h>
 #include <marco/render/PlanImage.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -65,28 +66,31 @@ bool near(const cv::Vec3b& a, const cv::Vec3b& b, int tolerance = 3)
     return true;
 }
 
+/** The pixels of a CV_8UC3 image for which `is` holds. Counted in one thread: cv::Mat::forEach
+ *  calls its functor from several threads at once, so a counter shared by them would race. */
+template <typename Predicate>
+int countPixels(const cv::Mat& img, Predicate is)
+{
+    const cv::Mat_<cv::Vec3b> pixels(img);
+    return static_cast<int>(std::count_if(pixels.begin(), pixels.end(), is));
+}
+
 int count(const cv::Mat& img, const cv::Scalar& colour)
 {
-    int n = 0;
     const cv::Vec3b c = bgr(colour);
-    img.forEach<cv::Vec3b>([&](const cv::Vec3b& p, const int*) { n += p == c; });
-    return n;
+    return countPixels(img, [&](const cv::Vec3b& p) { return p == c; });
 }
 
 /** Pixels of text: dark ones (the text colour and its anti-aliased edge). */
 int darkPixels(const cv::Mat& img)
 {
-    int n = 0;
-    img.forEach<cv::Vec3b>([&](const cv::Vec3b& p, const int*) { n += p[0] + p[1] + p[2] < 300; });
-    return n;
+    return countPixels(img, [](const cv::Vec3b& p) { return p[0] + p[1] + p[2] < 300; });
 }
 
 /** Pixels much lighter than a goal's green: the number written on it. */
 int lightPixels(const cv::Mat& img)
 {
-    int n = 0;
-    img.forEach<cv::Vec3b>([&](const cv::Vec3b& p, const int*) { n += p[0] > 150 && p[2] > 150; });
-    return n;
+    return countPixels(img, [](const cv::Vec3b& p) { return p[0] > 150 && p[2] > 150; });
 }
 
 bool hasLegend(const render::MapCanvas& c, const std::string& label)

@@ -94,6 +94,7 @@ int benchSession(const Invocation& inv)
             std::size_t sink = 0;
             for (int k = 0; k < kCopies; ++k)
             {
+                // NOLINTNEXTLINE(performance-unnecessary-copy-initialization): the copy is measured
                 const session::Snapshot copy = *last;
                 sink += copy.behaviours.size() + copy.robot.sonars.size();
             }

@@ -41,6 +41,7 @@ nlohmann::json reportJson(const MissionReport& r)
     j["done"] = r.done;
     j["reached"] = r.reached;
     j["outcome"] = r.outcome;
+    j["failure"] = follow::failureKey(r.failure);
     j["time_s"] = round3(r.time_s);
     j["path_length_mm"] = round1(r.path_length_mm);
     j["max_deviation_mm"] = round1(r.max_deviation_mm);
@@ -63,6 +64,7 @@ nlohmann::json reportJson(const MissionReport& r)
                          {"reached", leg.reached},
                          {"planned_length_mm", round1(leg.planned_length_mm)},
                          {"time_s", round3(leg.time_s)},
+                         {"replans", leg.replans},
                          {"message", leg.message}});
     }
     auto& behaviours = j["behaviours"] = nlohmann::json::object();

@@ -324,6 +324,13 @@ TEST(Missions, GoalsAreVisitedInOrderAndAnUnreachableOneEndsTheMission)
     EXPECT_TRUE(r.legs[0].reached);
     EXPECT_FALSE(r.legs[1].planned);
     EXPECT_NE(r.outcome.find("goal 2 not reached"), std::string::npos) << r.outcome;
+    EXPECT_EQ(r.failure, follow::FailureReason::GoalBlocked) << "the reason, besides the words";
+    EXPECT_EQ(mission::reportJson(r)["failure"], "goal_blocked");
+
+    spec.goals = {{7.4, 5.4}};
+    spec.time_limit_s = 2;
+    r = mission::runMission(spec);
+    EXPECT_EQ(r.failure, follow::FailureReason::TimeLimit) << r.outcome;
 }
 
 TEST(MissionFiles, AnyMangledFileIsAcceptedOrRefusedWithAMessageNeverAnotherError)

@@ -40,8 +40,8 @@ planner::PlanResult planRequest(planner::Planner& base,
 
 PlanNow::PlanNow(planner::Planner& planner,
                  std::shared_ptr<const mrpt::maps::COccupancyGridMap2D> grid,
-                 planner::PlannerParams params)
-    : m_planner(planner), m_grid(std::move(grid)), m_params(std::move(params))
+                 const planner::PlannerParams& params)
+    : m_planner(planner), m_grid(std::move(grid)), m_params(params)
 {
 }
 

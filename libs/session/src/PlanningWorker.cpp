@@ -3,8 +3,8 @@
 
 namespace marco::session
 {
-PlanningWorker::PlanningWorker(planner::PlannerParams params)
-    : m_params(std::move(params)), m_thread([this] { run(); })
+PlanningWorker::PlanningWorker(const planner::PlannerParams& params)
+    : m_params(params), m_thread([this] { run(); })
 {
 }
 

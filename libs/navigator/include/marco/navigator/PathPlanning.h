@@ -49,7 +49,7 @@ class PlanNow final : public PathPlanning
 public:
     /** planner: on `grid` (shared by both); kept by reference, it must outlive this. */
     PlanNow(planner::Planner& planner, std::shared_ptr<const mrpt::maps::COccupancyGridMap2D> grid,
-            planner::PlannerParams params);
+            const planner::PlannerParams& params);
     void request(PlanRequest request) override;
     std::optional<planner::PlanResult> poll() override;
     void cancel() override { m_result.reset(); }

@@ -19,7 +19,7 @@ namespace marco::session
 class PlanningWorker final : public navigator::PathPlanning
 {
 public:
-    explicit PlanningWorker(planner::PlannerParams params);
+    explicit PlanningWorker(const planner::PlannerParams& params);
     /** Stops the plan being made and joins the thread. */
     ~PlanningWorker() override;
     PlanningWorker(const PlanningWorker&) = delete;

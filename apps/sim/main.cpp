@@ -43,7 +43,8 @@ std::vector<mrpt::math::TPose2D> startPoses(const map::World& world, const sim::
     std::vector<mrpt::math::TPose2D> poses = {first};
     for (int k = 1; static_cast<int>(poses.size()) < robots && k < 200; ++k)
     {
-        const double side = (k % 2 ? 1.0 : -1.0) * 0.6 * ((k + 1) / 2);
+        const int rank = (k + 1) / 2;  // 1, 1, 2, 2, ...: the k-th robot's place on its side
+        const double side = (k % 2 ? 1.0 : -1.0) * 0.6 * rank;
         const mrpt::math::TPoint2D beside = first.composePoint({0, side});
         const mrpt::math::TPose2D p(beside.x, beside.y, first.phi);
         if (!probe.bodyCollides(p))

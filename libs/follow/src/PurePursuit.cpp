@@ -34,7 +34,7 @@ const FollowParams& validated(const FollowParams& p)
 }
 }  // namespace
 
-PurePursuit::PurePursuit(std::vector<TPoint2D> curve, const FollowParams& params)
+PurePursuit::PurePursuit(const std::vector<TPoint2D>& curve, const FollowParams& params)
     : m_params(validated(params)),
       // the speed profile: the cruising speed, lower in bends, braking for the end
       m_profile(curve, m_params.lateral_accel_mmps2 / 1000.0, m_params.deceleration_mmps2 / 1000.0,

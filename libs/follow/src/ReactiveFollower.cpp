@@ -333,7 +333,7 @@ struct ReactiveFollower::Impl
     Navigator nav;
 };
 
-ReactiveFollower::ReactiveFollower(std::vector<TPoint2D> path, const FollowParams& follow,
+ReactiveFollower::ReactiveFollower(const std::vector<TPoint2D>& path, const FollowParams& follow,
                                    robot::RobotInfo info, const ReactiveParams& params)
     : m_follow(follow), m_params(params)
 {

@@ -175,7 +175,7 @@ std::vector<std::uint8_t> obstaclesBelow(const mrpt::maps::COccupancyGridMap2D& 
 {
     using Grid = mrpt::maps::COccupancyGridMap2D;
     using Cell = Grid::cellType;
-    constexpr int lowest = std::numeric_limits<Cell>::min();
+    constexpr Cell lowest = std::numeric_limits<Cell>::min();
     constexpr int values = std::numeric_limits<Cell>::max() - lowest + 1;
     std::uint8_t isObstacle[values];
     for (int v = 0; v < values; ++v)
@@ -187,7 +187,7 @@ std::vector<std::uint8_t> obstaclesBelow(const mrpt::maps::COccupancyGridMap2D& 
     core::resizeBig(out, raw.size());
     for (std::size_t k = 0; k < raw.size(); ++k)
     {
-        out[k] = isObstacle[static_cast<int>(raw[k]) - lowest];
+        out[k] = isObstacle[raw[k] - lowest];
     }
     return out;
 }

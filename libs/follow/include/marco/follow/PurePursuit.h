@@ -48,7 +48,7 @@ class PurePursuit final : public Follower
 public:
     /** curve: points in m, at least two, in the frame of the poses given to step(). Throws
      *  std::invalid_argument for a curve of fewer than two distinct points. */
-    PurePursuit(std::vector<mrpt::math::TPoint2D> curve, const FollowParams& params = {});
+    PurePursuit(const std::vector<mrpt::math::TPoint2D>& curve, const FollowParams& params = {});
 
     using Command = FollowCommand;
     FollowCommand step(const robot::RobotState& state) override;

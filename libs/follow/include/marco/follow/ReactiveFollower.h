@@ -102,7 +102,7 @@ public:
      *  is the final waypoint's tolerance. info: the sonar cone. Builds the PTGs (cached in
      *  params.ptg_cache_dir). Throws std::invalid_argument for a bad path, core::ParamError
      *  for bad parameters. */
-    ReactiveFollower(std::vector<mrpt::math::TPoint2D> path, const FollowParams& follow = {},
+    ReactiveFollower(const std::vector<mrpt::math::TPoint2D>& path, const FollowParams& follow = {},
                      robot::RobotInfo info = {}, const ReactiveParams& params = {});
     ~ReactiveFollower() override;
     ReactiveFollower(const ReactiveFollower&) = delete;

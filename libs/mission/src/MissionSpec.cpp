@@ -122,10 +122,10 @@ public:
     {
         const fs::path p(value);
         const fs::path beside = fs::path(m_path).parent_path() / p;
-        const std::string found = p.is_absolute()      ? (fs::exists(p) ? value : std::string{})
-                                  : fs::exists(beside) ? beside.lexically_normal().string()
-                                  : fs::exists(p)      ? value
-                                                       : std::string{};
+        std::string found = p.is_absolute()      ? (fs::exists(p) ? value : std::string{})
+                            : fs::exists(beside) ? beside.lexically_normal().string()
+                            : fs::exists(p)      ? value
+                                                 : std::string{};
         if (found.empty())
         {
             fail(section, key,

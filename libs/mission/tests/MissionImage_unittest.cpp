@@ -6,6 +6,7 @@
 #include <marco/render/MapCanvas.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
@@ -24,9 +25,10 @@ int countColour(const cv::Mat& img, const cv::Scalar& colour)
 {
     const cv::Vec3b c(static_cast<uchar>(colour[0]), static_cast<uchar>(colour[1]),
                       static_cast<uchar>(colour[2]));
-    int n = 0;
-    img.forEach<cv::Vec3b>([&](const cv::Vec3b& p, const int*) { n += p == c; });
-    return n;
+    // counted in one thread: cv::Mat::forEach calls its functor from several at once
+    const cv::Mat_<cv::Vec3b> pixels(img);
+    return static_cast<int>(
+        std::count_if(pixels.begin(), pixels.end(), [&](const cv::Vec3b& p) { return p == c; }));
 }
 
 std::string head(const std::filesystem::path& p)

@@ -11,7 +11,6 @@ namespace marco::navigator
 {
 using follow::FailureReason;
 using mrpt::math::TPoint2D;
-using mrpt::math::TPose2D;
 
 std::string navStateName(NavState s)
 {

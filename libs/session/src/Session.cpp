@@ -9,6 +9,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <future>
 #include <map>
 
 namespace marco::session
@@ -205,6 +206,9 @@ struct Session::Impl
     {
         std::visit([this](auto& cmd) { carryOut(cmd); }, c);
     }
+    /** Opens the robot on a thread of its own (a simulator rasterises its world, a replay
+     *  reads its log: that takes longer than a cycle); the loop goes on meanwhile, and the
+     *  commands posted after this one wait for it (see cycle()). */
     void carryOut(command::Connect& c)
     {
         connect::OpenOptions o = params.open;
@@ -212,13 +216,46 @@ struct Session::Impl
         {
             o.map = mapPath;
         }
-        core::Diagnostics warnings;
-        auto opened = connect::openRobot(connect::parseRobotAddress(c.address), o, &warnings);
-        for (const auto& w : warnings)
+        const connect::RobotAddress address = connect::parseRobotAddress(c.address);
+        opening = Opening{c.address, std::async(std::launch::async,
+                                                [address, o]
+                                                {
+                                                    Opened out;
+                                                    out.robot = connect::openRobot(address, o,
+                                                                                   &out.warnings);
+                                                    return out;
+                                                })};
+    }
+    /** The robot being opened, once it is: attached, and the commands that waited for it
+     *  carried out. */
+    void finishOpening()
+    {
+        if (!opening)
         {
-            message(w.str());
+            return;
         }
-        attach(std::shared_ptr<robot::Robot>(std::move(opened.robot)), c.address);
+        // unpaced (tests, batch runs) the loop waits for it: spinning would gain nothing, and
+        // the commands after it keep their place in the robot's time
+        if (params.speed > 0 &&
+            opening->result.wait_for(std::chrono::seconds(0)) != std::future_status::ready)
+        {
+            return;
+        }
+        const std::string address = opening->address;
+        try
+        {
+            Opened opened = opening->result.get();
+            for (const auto& w : opened.warnings)
+            {
+                message(w.str());
+            }
+            attach(std::shared_ptr<robot::Robot>(std::move(opened.robot.robot)), address);
+        }
+        catch (const std::exception& e)  // a map that does not load, a bad start pose, ...
+        {
+            message("could not connect to " + address + ": " + e.what());
+        }
+        opening.reset();
     }
     void carryOut(command::Attach& c)
     {
@@ -228,7 +265,15 @@ struct Session::Impl
         }
         attach(std::move(c.robot), c.name.empty() ? "a robot" : c.name);
     }
-    void carryOut(command::Disconnect&) { detach(); }
+    void carryOut(command::Disconnect&)
+    {
+        if (opening)
+        {
+            opening->result.wait();  // (a robot being opened is closed as soon as it is)
+            opening.reset();
+        }
+        detach();
+    }
     void carryOut(command::LoadMap& c)
     {
         core::Diagnostics warnings;
@@ -389,13 +434,22 @@ struct Session::Impl
     void cycle()
     {
         const auto started = std::chrono::steady_clock::now();
-        std::vector<Command> todo;
         {
             std::lock_guard<std::mutex> lock(commandsMutex);
-            todo.swap(commands);
+            for (Command& c : commands)
+            {
+                waiting.push_back(std::move(c));
+            }
+            commands.clear();
         }
-        for (Command& c : todo)
+        finishOpening();
+        // in the order posted; while a robot is being opened, what comes after waits for it
+        // (a disconnect does not: it gives up the robot being opened)
+        while (!waiting.empty() &&
+               (!opening || std::holds_alternative<command::Disconnect>(waiting.front())))
         {
+            Command c = std::move(waiting.front());
+            waiting.pop_front();
             try
             {
                 carryOut(c);
@@ -539,6 +593,18 @@ struct Session::Impl
     std::unique_ptr<navigator::Navigator> nav;
     std::unique_ptr<rawlog::Recorder> recorder;
     std::map<std::string, BehaviourSetting> settings;
+    struct Opened
+    {
+        connect::OpenedRobot robot;
+        core::Diagnostics warnings;
+    };
+    struct Opening
+    {
+        std::string address;
+        std::future<Opened> result;
+    };
+    std::optional<Opening> opening;  //!< a robot being opened
+    std::deque<Command> waiting;     //!< commands not carried out yet, oldest first
     std::optional<TPoint2D> plannedGoal;
     bool preview{false};
     std::shared_ptr<const std::vector<TPoint2D>> path;

@@ -58,6 +58,8 @@ struct SessionParams
 // ---- commands ----
 namespace command
 {
+/** Opens the robot on a thread of its own (the loop goes on); the commands posted after it
+ *  are carried out once it is attached, or once opening it failed (said in a message). */
 struct Connect
 {
     std::string address;  //!< sim, sim:MAP, tcp://HOST:PORT, serial://DEV, rawlog:FILE

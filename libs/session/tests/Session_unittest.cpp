@@ -164,8 +164,8 @@ TEST(Session, AKeyTakesTheChannelFromTheBehavioursUntilReleasedAndStopBlocksIt)
     auto snap = waitFor(s, [](const auto& x) { return x.robot.velocity > 0.09; });
     ASSERT_EQ(snap->drivers.translation, navigator::Driver::Behaviours);
 
-    s.post(cmd::Drive{navigator::Channel::Translation, -1});  // back
-    snap = waitFor(s, [](const auto& x) { return x.robot.velocity < -0.15; });
+    s.post(cmd::Drive{navigator::Channel::Translation, -1});                     // back
+    snap = waitFor(s, [](const auto& x) { return x.robot.velocity < -0.195; });  // (at speed)
     EXPECT_EQ(snap->drivers.translation, navigator::Driver::Hand);
     EXPECT_NEAR(snap->robot.velocity, -0.2, 0.01) << "the key's speed, not the behaviour's";
 

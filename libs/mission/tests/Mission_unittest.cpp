@@ -588,3 +588,24 @@ TEST(MissionFiles, AFolderGivenAsAnInputIsRefusedAtItsLine)
                   "[mission] map: '" MARCO_MAPS_DIR "/office' is a folder: give a file");
     }
 }
+
+// The navigator's section is read and checked like the others: a value out of range names
+// the file, the line and the key.
+TEST(MissionFiles, ABadNavigatorValueIsRefusedAtItsLine)
+{
+    const auto path =
+        (std::filesystem::path(::testing::TempDir()) / "marco_bad_navigator.ini").string();
+    std::ofstream(path) << "[mission]\nmap = " << MARCO_MAPS_DIR << "/office/office.map\n"
+                        << "goals = 4000 2000\n[navigator]\nmax_replans = -1\n";
+    core::Diagnostics warnings;
+    try
+    {
+        mission::loadMission(path, warnings);
+        FAIL() << "accepted max_replans = -1";
+    }
+    catch (const core::InputError& e)
+    {
+        EXPECT_EQ(e.diagnostic().line, 5) << e.what();
+        EXPECT_NE(std::string(e.what()).find("max_replans"), std::string::npos) << e.what();
+    }
+}

@@ -114,7 +114,8 @@ struct Session::Impl
             }
         }
     }
-    void message(const std::string& text)
+    /** Into the snapshot's list of messages (the latest message_lines of them). */
+    void keep(const std::string& text)
     {
         messages.push_back(text);
         while (messages.size() > params.message_lines)
@@ -123,6 +124,11 @@ struct Session::Impl
         }
         ++messagesTotal;
         messagesChanged = true;
+    }
+    /** Kept, and told to every listener. */
+    void message(const std::string& text)
+    {
+        keep(text);
         SessionEvent e;
         e.kind = SessionEvent::Kind::Message;
         e.time = robot ? robot->state().time : 0;
@@ -522,13 +528,7 @@ struct Session::Impl
             out.text = e.message;
             out.navigation = e;
             fanOut(out);
-            messages.push_back(e.message);
-            ++messagesTotal;
-            messagesChanged = true;
-        }
-        while (messages.size() > params.message_lines)
-        {
-            messages.pop_front();
+            keep(e.message);  // (told as a navigation event already)
         }
         if (s.connection != lastConnection)
         {

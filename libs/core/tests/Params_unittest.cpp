@@ -226,3 +226,75 @@ TEST(FindIniLine, KeysInTheirSectionAndTheSectionLineItself)
     EXPECT_EQ(marco::core::findIniLine(path, "c", ""), 0);
     EXPECT_EQ(marco::core::findIniLine(path, "a", "y"), 0);
 }
+
+namespace
+{
+/** SI inside, the thesis' units in the file. */
+struct MotionParams
+{
+    double speed{0.3};       //!< m/s; file: mm/s
+    double heading{0.0};     //!< rad; file: deg
+    double period{0.1};      //!< s; file: ms
+    double noise{0.02};      //!< fraction; file: percent
+    int cycles{5};           //!< no unit
+
+    template <class Self, class V>
+    static void forEachField(Self& s, V& v)
+    {
+        using namespace file_unit;
+        v("speed_mmps", s.speed, "Speed, mm/s", mm);
+        v("heading_deg", s.heading, "Heading, deg", deg);
+        v("period_ms", s.period, "Period, ms", ms);
+        v("noise_percent", s.noise, "Noise, %", percent);
+        v("cycles", s.cycles, "Cycles");
+    }
+    void validate() const
+    {
+        requireParam(speed <= 1.2, "speed_mmps", "must be at most 1200 mm/s");
+    }
+};
+}  // namespace
+
+TEST(Params, FieldsWithAFileUnitAreConvertedOnceAtLoadAndBackAtSave)
+{
+    MotionParams p;
+    const mrpt::config::CConfigFileMemory cfg(
+        "[motion]\nspeed_mmps = 450\nheading_deg = 90\nperiod_ms = 50\nnoise_percent = 5\n"
+        "cycles = 7\n");
+    loadParams(p, cfg, "motion");
+    EXPECT_EQ(p.speed, 0.45);  // divided, so round file values stay round
+    EXPECT_NEAR(p.heading, M_PI / 2, 1e-15);
+    EXPECT_EQ(p.period, 0.05);
+    EXPECT_EQ(p.noise, 0.05);
+    EXPECT_EQ(p.cycles, 7);
+
+    const std::string ini = paramsToIni(p, "motion");
+    EXPECT_NE(ini.find("speed_mmps = 450\n"), std::string::npos) << ini;
+    EXPECT_NE(ini.find("heading_deg = 90\n"), std::string::npos) << ini;
+    EXPECT_NE(ini.find("period_ms = 50\n"), std::string::npos) << ini;
+    EXPECT_NE(ini.find("noise_percent = 5\n"), std::string::npos) << ini;
+
+    mrpt::config::CConfigFileMemory saved;
+    saveParams(p, saved, "motion");
+    EXPECT_EQ(saved.read_string("motion", "speed_mmps", ""), "450");
+    MotionParams again;
+    loadParams(again, saved, "motion");
+    EXPECT_EQ(again.speed, p.speed);
+    EXPECT_EQ(again.heading, p.heading);
+
+    // validate() sees SI and its message speaks the file's unit
+    MotionParams q;
+    const mrpt::config::CConfigFileMemory fast("[motion]\nspeed_mmps = 1500\n");
+    try
+    {
+        loadParams(q, fast, "motion");
+        FAIL() << "1500 mm/s was accepted";
+    }
+    catch (const InputError& e)
+    {
+        EXPECT_NE(std::string(e.what()).find("speed_mmps: must be at most 1200 mm/s"),
+                  std::string::npos)
+            << e.what();
+    }
+    EXPECT_EQ(q.speed, 0.3);  // a refused load changes nothing
+}

@@ -13,6 +13,12 @@
 //
 // and loadParams / saveParams / paramsToIni do the rest. Field types: double, float, int,
 // unsigned, std::uint64_t, bool, std::string and enums registered with MRPT_ENUM_TYPE_BEGIN.
+//
+// Structs hold SI (metres, radians, seconds); files keep the thesis' millimetres and degrees.
+// A field whose file unit differs names it, and is converted once, at load and at save:
+//
+//       double resolution{0.010};  //!< m (Default=10 mm)
+//       ... v("resolution_mm", self.resolution, "Cell size of the occupancy grid, mm", mm); ...
 #pragma once
 
 #include <marco/core/Diagnostic.h>
@@ -62,8 +68,51 @@ inline void requireParam(bool ok, const char* key, const std::string& message)
  *  when key is empty), or 0 when not found. */
 int findIniLine(const std::string& ini_path, const std::string& section, const std::string& key);
 
+/** How a parameter file writes a quantity that the struct holds in SI:
+ *  file value = SI value × in_file. */
+struct FileUnit
+{
+    double in_file{1.0};
+};
+namespace file_unit
+{
+inline constexpr FileUnit si{1.0};
+inline constexpr FileUnit mm{1e3};  //!< m in the struct; the same for mm/s and mm/s²
+inline constexpr FileUnit deg{180.0 / 3.14159265358979323846};  //!< rad; the same for deg/s
+inline constexpr FileUnit ms{1e3};                              //!< s in the struct
+inline constexpr FileUnit percent{100.0};                       //!< a fraction in the struct
+}  // namespace file_unit
+
 namespace detail
 {
+/** The value as the file writes it. */
+template <class T>
+T toFile(const T& v, FileUnit unit)
+{
+    if constexpr (std::is_floating_point_v<std::remove_cv_t<T>>)
+    {
+        return unit.in_file == 1.0 ? v : static_cast<T>(v * unit.in_file);
+    }
+    else
+    {
+        return v;
+    }
+}
+
+/** The value as the struct holds it. Dividing keeps round numbers round: 300 mm is 0.3 m. */
+template <class T>
+T fromFile(const T& v, FileUnit unit)
+{
+    if constexpr (std::is_floating_point_v<std::remove_cv_t<T>>)
+    {
+        return unit.in_file == 1.0 ? v : static_cast<T>(v / unit.in_file);
+    }
+    else
+    {
+        return v;
+    }
+}
+
 template <class E>
 std::map<std::string, E> enumNames()
 {
@@ -184,7 +233,7 @@ public:
     }
 
     template <class T>
-    void operator()(const char* key, T& value, const char* /*doc*/)
+    void operator()(const char* key, T& value, const char* /*doc*/, FileUnit unit = {})
     {
         m_keys.emplace_back(key);
         if (!m_cfg.keyExists(m_section, key))
@@ -192,13 +241,13 @@ public:
             return;
         }
         const std::string text = m_cfg.read_string(m_section, key, "");
-        T parsed = value;
+        T parsed = toFile(value, unit);
         const std::string problem = textToValue(text, parsed);
         if (!problem.empty())
         {
             fail(key, problem);
         }
-        value = parsed;
+        value = fromFile(parsed, unit);
     }
 
     [[noreturn]] void fail(const std::string& key, const std::string& problem) const
@@ -221,9 +270,9 @@ struct TextVisitor
 {
     std::ostringstream out;
     template <class T>
-    void operator()(const char* key, const T& value, const char* doc)
+    void operator()(const char* key, const T& value, const char* doc, FileUnit unit = {})
     {
-        out << "# " << doc << "\n" << key << " = " << valueToText(value) << "\n";
+        out << "# " << doc << "\n" << key << " = " << valueToText(toFile(value, unit)) << "\n";
     }
 };
 
@@ -232,9 +281,9 @@ struct SaveVisitor
     mrpt::config::CConfigFileBase& cfg;
     const std::string& section;
     template <class T>
-    void operator()(const char* key, const T& value, const char* doc)
+    void operator()(const char* key, const T& value, const char* doc, FileUnit unit = {})
     {
-        cfg.write(section, key, valueToText(value), -1, -1, doc);
+        cfg.write(section, key, valueToText(toFile(value, unit)), -1, -1, doc);
     }
 };
 
@@ -242,7 +291,7 @@ struct KeyListVisitor
 {
     std::vector<std::string> keys;
     template <class T>
-    void operator()(const char* key, const T& /*value*/, const char* /*doc*/)
+    void operator()(const char* key, const T& /*value*/, const char* /*doc*/, FileUnit /*unit*/ = {})
     {
         keys.emplace_back(key);
     }

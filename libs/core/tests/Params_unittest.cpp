@@ -232,11 +232,11 @@ namespace
 /** SI inside, the thesis' units in the file. */
 struct MotionParams
 {
-    double speed{0.3};       //!< m/s; file: mm/s
-    double heading{0.0};     //!< rad; file: deg
-    double period{0.1};      //!< s; file: ms
-    double noise{0.02};      //!< fraction; file: percent
-    int cycles{5};           //!< no unit
+    double speed{0.3};    //!< m/s; file: mm/s
+    double heading{0.0};  //!< rad; file: deg
+    double period{0.1};   //!< s; file: ms
+    double noise{0.02};   //!< fraction; file: percent
+    int cycles{5};        //!< no unit
 
     template <class Self, class V>
     static void forEachField(Self& s, V& v)
@@ -248,10 +248,7 @@ struct MotionParams
         v("noise_percent", s.noise, "Noise, %", percent);
         v("cycles", s.cycles, "Cycles");
     }
-    void validate() const
-    {
-        requireParam(speed <= 1.2, "speed_mmps", "must be at most 1200 mm/s");
-    }
+    void validate() const { requireParam(speed <= 1.2, "speed_mmps", "must be at most 1200 mm/s"); }
 };
 }  // namespace
 

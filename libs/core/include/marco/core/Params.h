@@ -291,7 +291,8 @@ struct KeyListVisitor
 {
     std::vector<std::string> keys;
     template <class T>
-    void operator()(const char* key, const T& /*value*/, const char* /*doc*/, FileUnit /*unit*/ = {})
+    void operator()(const char* key, const T& /*value*/, const char* /*doc*/,
+                    FileUnit /*unit*/ = {})
     {
         keys.emplace_back(key);
     }

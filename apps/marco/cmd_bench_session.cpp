@@ -9,6 +9,7 @@
 #include <marco/session/Session.h>
 #include <tclap/CmdLine.h>
 
+#include <algorithm>
 #include <chrono>
 #include <iomanip>
 #include <iostream>
@@ -58,10 +59,12 @@ int benchSession(const Invocation& inv)
             o << "marco bench session: the office, sim, keep_off + avoid_collision, following "
                  "(1000, 1000) to (7400, 5400) mm; "
               << core::formatNumber(seconds, 0) << " s of wall clock per rate.\n"
-              << "period and work in ms (min / median / max); overruns: cycles that ended after "
-                 "the next was due.\n\n"
+              << "period and work in ms (min / median / max); work: wall clock from the cycle's "
+                 "start to its end; cpu: the loop thread's CPU time in it (work less waits for a "
+                 "core or a lock); overruns: cycles that ended after the next was due.\n\n"
               << std::left << std::setw(6) << "Hz" << std::right << std::setw(8) << "cycles"
-              << std::setw(26) << "period" << std::setw(26) << "work" << std::setw(10) << "overruns"
+              << std::setw(28) << "period" << std::setw(26) << "work" << std::setw(26) << "cpu"
+              << std::setw(10) << "overruns"
               << "\n";
             std::shared_ptr<const session::Snapshot> last;
             for (const double hz : {10.0, 50.0})
@@ -82,9 +85,20 @@ int benchSession(const Invocation& inv)
                 const auto spread = [](const pacing::Spread& x)
                 { return ms(x.min) + " / " + ms(x.median) + " / " + ms(x.max); };
                 o << std::left << std::setw(6) << core::formatNumber(hz, 0) << std::right
-                  << std::setw(8) << t.cycles << std::setw(26) << spread(t.period) << std::setw(26)
-                  << spread(t.work) << std::setw(10) << t.overruns << "\n";
-                o << "      navigation: " << navigator::navStateName(last->navigation.state)
+                  << std::setw(8) << t.cycles << std::setw(28) << spread(t.period) << std::setw(26)
+                  << spread(t.work) << std::setw(26) << spread(t.work_cpu) << std::setw(10)
+                  << t.overruns << "\n";
+                auto cycles = s.cycleTimings();
+                std::sort(cycles.begin(), cycles.end(),
+                          [](const pacing::CycleTiming& a, const pacing::CycleTiming& b)
+                          { return a.work > b.work; });
+                o << "      slowest cycles:";
+                for (std::size_t k = 0; k < std::min<std::size_t>(5, cycles.size()); ++k)
+                {
+                    o << " #" << cycles[k].index << " " << ms(cycles[k].work) << " ms (cpu "
+                      << ms(cycles[k].work_cpu) << ")";
+                }
+                o << "\n      navigation: " << navigator::navStateName(last->navigation.state)
                   << ", robot at " << core::formatNumber(last->robot.odometry.x * 1000, 0) << ", "
                   << core::formatNumber(last->robot.odometry.y * 1000, 0) << " mm\n";
             }

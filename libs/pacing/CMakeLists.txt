@@ -2,9 +2,9 @@
 # marco::pacing — real-time pacing of fixed-period loops: the simulator server, rawlog replay and
 # the navigator's control loop, on an injected clock.
 marco_add_library(pacing
-  SOURCES src/RealTimeRunner.cpp
+  SOURCES src/RealTimeRunner.cpp src/ThreadPriority.cpp
   PUBLIC_DEPS marco::core Threads::Threads)
 
 marco_add_tests(pacing
-  SOURCES tests/RealTimeRunner_unittest.cpp
+  SOURCES tests/RealTimeRunner_unittest.cpp tests/ThreadPriority_unittest.cpp
   DEPS marco::pacing)

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ctime>
 #include <stdexcept>
 #include <utility>
 
@@ -94,6 +95,13 @@ void RealTimeRunner::sleepOnSteadyClock(double deadline, StopSignal& stop)
         std::chrono::duration<double>(deadline))));
 }
 
+double RealTimeRunner::threadCpuNow()
+{
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);  // POSIX: std::chrono has no thread clock
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 void RealTimeRunner::keepTimings(bool on, std::size_t reserve)
 {
     m_keep = on;
@@ -115,9 +123,11 @@ RunStats RealTimeRunner::run(const Step& step, const std::function<bool()>& shou
         c.start = m_clock();
         // cycle k is due k periods after the first: rounding does not add up over a long run
         c.scheduled = period > 0 ? origin + static_cast<double>(slot) * period : c.start;
+        const double cpuStart = m_keep ? threadCpuNow() : 0.0;
         step(c);
         const double end = m_clock();
         c.work = end - c.start;
+        c.work_cpu = m_keep ? threadCpuNow() - cpuStart : 0.0;
         ++m_counts.cycles;
         m_counts.worst_lag = std::max(m_counts.worst_lag, c.start - c.scheduled);
         if (m_keep)
@@ -176,6 +186,12 @@ RunStats RealTimeRunner::stats() const
         values.push_back(c.work);
     }
     s.work = spreadOf(values);
+    values.clear();
+    for (const auto& c : m_timings)
+    {
+        values.push_back(c.work_cpu);
+    }
+    s.work_cpu = spreadOf(values);
     values.clear();
     for (const auto& c : m_timings)
     {

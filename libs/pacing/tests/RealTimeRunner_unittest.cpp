@@ -285,6 +285,35 @@ TEST(RealTimeRunner, TimingsAreKeptOnlyOnRequest)
     EXPECT_EQ(s.period.max, 0.0);  // spreads need the timings
 }
 
+TEST(RealTimeRunner, CpuWorkCountsTheThreadsComputingNotItsWaiting)
+{
+    FakeTime time;
+    auto runner = time.runner(params(1.0));
+    runner.keepTimings(true, 2);
+    int done = 0;
+    runner.run(
+        [&](const CycleTiming&)
+        {
+            if (done++ == 0)
+            {
+                time.now += 0.5;  // a step that waits half a second on the clock, computing nothing
+                return;
+            }
+            const double from = RealTimeRunner::threadCpuNow();
+            while (RealTimeRunner::threadCpuNow() - from < 0.002)
+            {
+                // computing: 2 ms of this thread's CPU time
+            }
+        },
+        [&] { return done == 2; });
+    const auto& cycles = runner.timings();
+    ASSERT_EQ(cycles.size(), 2u);
+    EXPECT_NEAR(cycles[0].work, 0.5, kTol);
+    EXPECT_LT(cycles[0].work_cpu, 0.25);  // the wait is not CPU time
+    EXPECT_GE(cycles[1].work_cpu, 0.002);
+    EXPECT_EQ(runner.stats().work_cpu.max, std::max(cycles[0].work_cpu, cycles[1].work_cpu));
+}
+
 TEST(RealTimeRunner, TheMedianOfAnEvenCountIsTheMeanOfTheMiddleTwo)
 {
     FakeTime time;

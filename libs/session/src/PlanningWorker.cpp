@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
+#include <marco/pacing/ThreadPriority.h>
 #include <marco/session/PlanningWorker.h>
 
 namespace marco::session
@@ -64,6 +65,7 @@ bool PlanningWorker::busy() const
 
 void PlanningWorker::run()
 {
+    pacing::lowerThisThreadPriority();  // a long plan gives way to the control loop's cycle
     std::shared_ptr<const mrpt::maps::COccupancyGridMap2D> plannedOn;
     std::unique_ptr<planner::Planner> planner;  // (its preparation is kept between requests)
     std::unique_lock<std::mutex> lock(m_mutex);

@@ -3,6 +3,7 @@
 #include <marco/core/TextParse.h>
 #include <marco/follow/PurePursuit.h>
 #include <marco/map/MapLoader.h>
+#include <marco/pacing/ThreadPriority.h>
 #include <marco/rawlog/Rawlog.h>
 #include <marco/session/PlanningWorker.h>
 #include <marco/session/Session.h>
@@ -212,9 +213,21 @@ struct Session::Impl
     {
         std::visit([this](auto& cmd) { carryOut(cmd); }, c);
     }
-    /** Opens the robot on a thread of its own (a simulator rasterises its world, a replay
-     *  reads its log: that takes longer than a cycle); the loop goes on meanwhile, and the
-     *  commands posted after this one wait for it (see cycle()). */
+    /** Work longer than a cycle, on a thread of its own: the task returns what to do with its
+     *  result on the loop's thread. The loop goes on meanwhile, and the commands posted after
+     *  it wait for it (see cycle()). The task sees copies only, never the session. */
+    void startPending(std::string failure, bool opens_robot,
+                      std::function<std::function<void()>()> task)
+    {
+        pending = Pending{std::move(failure), opens_robot,
+                          std::async(std::launch::async,
+                                     [task = std::move(task)]
+                                     {
+                                         pacing::lowerThisThreadPriority();  // below the loop
+                                         return task();
+                                     })};
+    }
+    /** Opens the robot (a simulator rasterises its world, a replay reads its log). */
     void carryOut(command::Connect& c)
     {
         connect::OpenOptions o = params.open;
@@ -223,45 +236,78 @@ struct Session::Impl
             o.map = mapPath;
         }
         const connect::RobotAddress address = connect::parseRobotAddress(c.address);
-        opening = Opening{c.address, std::async(std::launch::async,
-                                                [address, o]
-                                                {
-                                                    Opened out;
-                                                    out.robot = connect::openRobot(address, o,
-                                                                                   &out.warnings);
-                                                    return out;
-                                                })};
+        startPending("could not connect to " + c.address + ": ", true,
+                     [this, address, o, name = c.address]() -> std::function<void()>
+                     {
+                         core::Diagnostics warnings;
+                         auto opened = std::make_shared<connect::OpenedRobot>(
+                             connect::openRobot(address, o, &warnings));
+                         return [this, opened, warnings, name]
+                         {
+                             for (const auto& w : warnings)
+                             {
+                                 message(w.str());
+                             }
+                             attach(std::shared_ptr<robot::Robot>(std::move(opened->robot)), name);
+                         };
+                     });
     }
-    /** The robot being opened, once it is: attached, and the commands that waited for it
-     *  carried out. */
-    void finishOpening()
+    /** Loads and rasterises a map (a large building takes a good part of a second). */
+    void carryOut(command::LoadMap& c)
     {
-        if (!opening)
+        startPending("", false,
+                     [this, path = c.path, raster = params.raster,
+                      budget = params.planner.planner]() -> std::function<void()>
+                     {
+                         core::Diagnostics warnings;
+                         const map::World world = map::loadMapOrThrow(path, {}, warnings);
+                         const map::CellFrame cells = map::rasterFrame(world, raster);
+                         planner::requireWithinBudget(cells.nx, cells.ny, cells.res, budget);
+                         auto grid = std::make_shared<const mrpt::maps::COccupancyGridMap2D>(
+                             map::rasterize(world, raster).grid);
+                         return [this, path, grid = std::move(grid), warnings]() mutable
+                         {
+                             for (const auto& w : warnings)
+                             {
+                                 message(w.str());
+                             }
+                             if (nav)
+                             {
+                                 nav->cancel();
+                             }
+                             planning.setMap(std::move(grid));
+                             preview = false;
+                             this->path.reset();
+                             mapPath = path;
+                             message("map " + path);
+                         };
+                     });
+    }
+    /** The pending work, once done: its result applied (or its failure said), and the commands
+     *  that waited for it carried out. */
+    void finishPending()
+    {
+        if (!pending)
         {
             return;
         }
         // unpaced (tests, batch runs) the loop waits for it: spinning would gain nothing, and
         // the commands after it keep their place in the robot's time
         if (params.speed > 0 &&
-            opening->result.wait_for(std::chrono::seconds(0)) != std::future_status::ready)
+            pending->result.wait_for(std::chrono::seconds(0)) != std::future_status::ready)
         {
             return;
         }
-        const std::string address = opening->address;
+        Pending done = std::move(*pending);
+        pending.reset();
         try
         {
-            Opened opened = opening->result.get();
-            for (const auto& w : opened.warnings)
-            {
-                message(w.str());
-            }
-            attach(std::shared_ptr<robot::Robot>(std::move(opened.robot.robot)), address);
+            done.result.get()();
         }
         catch (const std::exception& e)  // a map that does not load, a bad start pose, ...
         {
-            message("could not connect to " + address + ": " + e.what());
+            message(done.failure + e.what());
         }
-        opening.reset();
     }
     void carryOut(command::Attach& c)
     {
@@ -273,34 +319,12 @@ struct Session::Impl
     }
     void carryOut(command::Disconnect&)
     {
-        if (opening)
+        if (pending && pending->opens_robot)
         {
-            opening->result.wait();  // (a robot being opened is closed as soon as it is)
-            opening.reset();
+            pending->result.wait();  // (a robot being opened is closed as soon as it is)
+            pending.reset();
         }
         detach();
-    }
-    void carryOut(command::LoadMap& c)
-    {
-        core::Diagnostics warnings;
-        const map::World world = map::loadMapOrThrow(c.path, {}, warnings);
-        for (const auto& w : warnings)
-        {
-            message(w.str());
-        }
-        const map::CellFrame cells = map::rasterFrame(world, params.raster);
-        planner::requireWithinBudget(cells.nx, cells.ny, cells.res, params.planner.planner);
-        auto grid = std::make_shared<const mrpt::maps::COccupancyGridMap2D>(
-            map::rasterize(world, params.raster).grid);
-        if (nav)
-        {
-            nav->cancel();
-        }
-        planning.setMap(std::move(grid));
-        preview = false;
-        path.reset();
-        mapPath = c.path;
-        message("map " + c.path);
     }
     void carryOut(command::Drive& c)
     {
@@ -448,11 +472,12 @@ struct Session::Impl
             }
             commands.clear();
         }
-        finishOpening();
-        // in the order posted; while a robot is being opened, what comes after waits for it
-        // (a disconnect does not: it gives up the robot being opened)
+        finishPending();
+        // in the order posted; while work is pending, what comes after waits for it (a
+        // disconnect does not wait for a robot being opened: it gives that robot up)
         while (!waiting.empty() &&
-               (!opening || std::holds_alternative<command::Disconnect>(waiting.front())))
+               (!pending || (pending->opens_robot &&
+                             std::holds_alternative<command::Disconnect>(waiting.front()))))
         {
             Command c = std::move(waiting.front());
             waiting.pop_front();
@@ -593,17 +618,13 @@ struct Session::Impl
     std::unique_ptr<navigator::Navigator> nav;
     std::unique_ptr<rawlog::Recorder> recorder;
     std::map<std::string, BehaviourSetting> settings;
-    struct Opened
+    struct Pending
     {
-        connect::OpenedRobot robot;
-        core::Diagnostics warnings;
+        std::string failure;  //!< what a failure's message starts with
+        bool opens_robot{false};
+        std::future<std::function<void()>> result;
     };
-    struct Opening
-    {
-        std::string address;
-        std::future<Opened> result;
-    };
-    std::optional<Opening> opening;  //!< a robot being opened
+    std::optional<Pending> pending;  //!< a robot being opened, a map being loaded
     std::deque<Command> waiting;     //!< commands not carried out yet, oldest first
     std::optional<TPoint2D> plannedGoal;
     bool preview{false};
@@ -679,6 +700,11 @@ std::uint64_t Session::cycles() const
 pacing::RunStats Session::timing() const
 {
     return m->runner.stats();
+}
+
+std::vector<pacing::CycleTiming> Session::cycleTimings() const
+{
+    return m->runner.timings();
 }
 
 }  // namespace marco::session

@@ -277,3 +277,26 @@ TEST(Session, ShutsDownWhilePlanning)
     }
     SUCCEED();
 }
+
+TEST(Session, MapsLoadOffTheLoopAndWhatFollowsWaitsForThem)
+{
+    Session s(unpaced());
+    // a map that fails, then one that loads, a disconnect (which gives up a robot being
+    // opened, but not a map being loaded) and a robot that needs the map
+    s.post(cmd::LoadMap{"/no/such.map"});
+    s.post(cmd::LoadMap{kOffice});
+    s.post(cmd::Disconnect{});
+    s.post(cmd::Connect{"sim"});
+    const auto snap = waitFor(s, connected);
+    ASSERT_TRUE(connected(*snap));
+    EXPECT_EQ(snap->map, kOffice);
+    EXPECT_EQ(snap->robot_name, "sim");
+    ASSERT_TRUE(snap->messages);
+    const auto& m = *snap->messages;
+    ASSERT_GE(m.size(), 3u) << ::testing::PrintToString(m);
+    EXPECT_NE(m[0].find("/no/such.map"), std::string::npos) << m[0];
+    EXPECT_EQ(m[1], "map " + kOffice);
+    EXPECT_EQ(m.back(), "connected to sim");
+    // the simulator stands on the map loaded before it: the robot is where the map starts it
+    EXPECT_GT(snap->robot.odometry.x, 0.0);
+}

@@ -94,6 +94,9 @@ struct CycleTiming
     double scheduled{0};  //!< when the cycle was due to start (its start when unpaced)
     double start{0};      //!< when it started: scheduled or later
     double work{0};       //!< how long the step took (0 while the step runs)
+    /** The CPU time the runner's thread spent in the step, s (kept timings only): work less
+     *  the time the thread waited, for a lock or for a core another process held. */
+    double work_cpu{0};
 };
 
 /** Smallest, median and largest of a set of durations, s (all 0 for an empty set). */
@@ -111,9 +114,10 @@ struct RunStats
     std::uint64_t skipped{0};   //!< cycles dropped by Overrun::Skip
     double worst_lag{0};        //!< s, the most a cycle started after it was due
     // from the kept timings only (RealTimeRunner::keepTimings); 0 without them
-    Spread period;  //!< s from a cycle's start to the next one's: the jitter of the loop
-    Spread work;    //!< s a step took
-    Spread lag;     //!< s a cycle started after it was due
+    Spread period;    //!< s from a cycle's start to the next one's: the jitter of the loop
+    Spread work;      //!< s a step took
+    Spread work_cpu;  //!< s of the thread's CPU time a step took
+    Spread lag;       //!< s a cycle started after it was due
 };
 
 /** Runs a step once per period (RunnerParams) until told to stop. The first cycle starts at
@@ -143,6 +147,8 @@ public:
 
     /** The steady clock in seconds: the default Clock. */
     static double steadyNow();
+    /** The calling thread's CPU time in seconds, from any epoch. */
+    static double threadCpuNow();
     /** Waits on stop until steadyNow() reads deadline: the default Sleeper. */
     static void sleepOnSteadyClock(double deadline, StopSignal& stop);
 

@@ -215,6 +215,9 @@ public:
     /** The loop's timing (cycles, overruns, and with keep_timings the spreads of the period
      *  and of the work), once stopped. */
     pacing::RunStats timing() const;
+    /** Every cycle's timing, with keep_timings, once stopped (the slowest ones say which work
+     *  was slow). */
+    std::vector<pacing::CycleTiming> cycleTimings() const;
 
     struct Impl;
 

@@ -5,6 +5,7 @@
 #include <marco/map/MapLoader.h>
 #include <marco/pioneer/ByteStream.h>
 #include <marco/rawlog/ReplayRobot.h>
+#include <marco/sim/SimulatedPanTilt.h>
 #include <marco/sim/Simulator.h>
 
 #include <stdexcept>
@@ -132,22 +133,22 @@ OpenedRobot openRobot(const RobotAddress& address, const OpenOptions& options,
             auto sim =
                 std::make_unique<sim::Simulator>(std::move(world), options.sim, options.start);
             auto field = sim->distanceField();
-            return {std::move(sim), std::move(field)};
+            return {std::move(sim), std::move(field), std::make_unique<sim::SimulatedPanTilt>()};
         }
         case RobotAddress::Kind::Tcp:
             return {std::make_unique<pioneer::Client>(
                         std::make_unique<pioneer::TcpStream>(address.host, address.port),
                         options.client),
-                    nullptr};
+                    nullptr, nullptr};
         case RobotAddress::Kind::Serial:
             return {std::make_unique<pioneer::Client>(
                         std::make_unique<pioneer::SerialStream>(address.device, address.baud),
                         options.client),
-                    nullptr};
+                    nullptr, nullptr};
         case RobotAddress::Kind::Rawlog:
             return {std::make_unique<rawlog::ReplayRobot>(rawlog::readRawlog(address.file),
                                                           options.replay_speed),
-                    nullptr};
+                    nullptr, nullptr};
     }
     throw std::logic_error("unknown robot address kind");
 }

@@ -8,10 +8,12 @@
 #include <marco/session/PlanningWorker.h>
 #include <marco/session/Session.h>
 
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <future>
 #include <map>
+#include <utility>
 
 namespace marco::session
 {
@@ -25,6 +27,8 @@ void SessionParams::validate() const
     requireParam(speed >= 0 && std::isfinite(speed), "speed", "0 (unpaced) or more");
     requireParam(drive_speed > 0 && drive_speed <= 1.2, "drive_speed", "above 0 to 1.2 m/s");
     requireParam(turn_speed > 0 && turn_speed <= 2.1, "turn_speed", "above 0 to 2.1 rad/s");
+    requireParam(pan_speed > 0 && pan_speed <= 2.62, "pan_speed", "above 0 to 2.62 rad/s");
+    requireParam(tilt_speed > 0 && tilt_speed <= 2.62, "tilt_speed", "above 0 to 2.62 rad/s");
     requireParam(trail_points >= 2, "trail_points", "2 or more");
     requireParam(message_lines >= 1, "message_lines", "1 or more");
     requireParam(event_queue >= 1, "event_queue", "1 or more");
@@ -181,6 +185,7 @@ struct Session::Impl
     }
     void detach()
     {
+        detachHead();
         if (!robot)
         {
             return;
@@ -199,6 +204,63 @@ struct Session::Impl
         message("disconnected from " + robotName);
         robotName.clear();
     }
+    // ---- the head ----
+    void attachHead(std::shared_ptr<robot::PanTilt> h, const std::string& name)
+    {
+        detachHead();
+        head = std::move(h);
+        headName = name;
+        message("head: " + name);
+    }
+    void detachHead()
+    {
+        if (!head)
+        {
+            return;
+        }
+        head->halt();
+        head.reset();
+        headKeySince = {};
+        message("head detached: " + std::exchange(headName, {}));
+    }
+    robot::PanTilt& needHead(const char* what)
+    {
+        if (!head)
+        {
+            throw std::invalid_argument(std::string(what) + ": there is no head");
+        }
+        return *head;
+    }
+    double headSpeed(robot::Axis a) const
+    {
+        return a == robot::Axis::Pan ? params.pan_speed : params.tilt_speed;
+    }
+    /** Session time, s: cycles times the period (for the head keys' timeout). */
+    double sessionTime() const { return static_cast<double>(cycleCount) * period(); }
+    /** Time passes for the head; a key not repeated within the hold timeout lets go. */
+    void stepHead(Snapshot& snap)
+    {
+        for (const robot::Axis a : {robot::Axis::Pan, robot::Axis::Tilt})
+        {
+            auto& since = headKeySince[static_cast<int>(a)];
+            if (since && params.control.hold_timeout_s > 0 &&
+                sessionTime() - *since > params.control.hold_timeout_s)
+            {
+                head->setVelocity(a, 0);
+                since.reset();
+            }
+        }
+        head->update(period());
+        HeadView v;
+        v.name = headName;
+        v.pan = head->position(robot::Axis::Pan);
+        v.tilt = head->position(robot::Axis::Tilt);
+        v.pan_rate = head->velocity(robot::Axis::Pan);
+        v.tilt_rate = head->velocity(robot::Axis::Tilt);
+        v.limits = head->limits();
+        snap.head = v;
+    }
+
     navigator::ControlLoop& needLoop(const char* what)
     {
         if (!loop)
@@ -249,10 +311,46 @@ struct Session::Impl
                                  message(w.str());
                              }
                              attach(std::shared_ptr<robot::Robot>(std::move(opened->robot)), name);
+                             if (opened->head)
+                             {
+                                 attachHead(std::move(opened->head), name + " head");
+                             }
                          };
                      });
     }
     /** Loads and rasterises a map (a large building takes a good part of a second). */
+    void carryOut(command::AttachHead& c)
+    {
+        if (!c.head)
+        {
+            throw std::invalid_argument("attach head: no head");
+        }
+        attachHead(std::move(c.head), c.name.empty() ? "a head" : c.name);
+    }
+    void carryOut(command::DriveHead& c)
+    {
+        auto& h = needHead("head key");
+        auto& since = headKeySince[static_cast<int>(c.axis)];
+        if (c.direction == 0)
+        {
+            h.setVelocity(c.axis, 0);
+            since.reset();
+            return;
+        }
+        h.setVelocity(c.axis, (c.direction > 0 ? 1.0 : -1.0) * headSpeed(c.axis));
+        since = sessionTime();
+    }
+    void carryOut(command::PointHead& c)
+    {
+        auto& h = needHead("point head");
+        if (!std::isfinite(c.pan) || !std::isfinite(c.tilt))
+        {
+            throw std::invalid_argument("point head: the angles must be numbers");
+        }
+        h.moveTo(robot::Axis::Pan, c.pan, params.pan_speed);
+        h.moveTo(robot::Axis::Tilt, c.tilt, params.tilt_speed);
+        headKeySince = {};
+    }
     void carryOut(command::LoadMap& c)
     {
         startPending("", false,
@@ -496,6 +594,10 @@ struct Session::Impl
         {
             stepRobot(*snap);
         }
+        if (head)
+        {
+            stepHead(*snap);
+        }
         if (preview)
         {
             if (auto result = planning.poll())
@@ -624,6 +726,9 @@ struct Session::Impl
         bool opens_robot{false};
         std::future<std::function<void()>> result;
     };
+    std::shared_ptr<robot::PanTilt> head;
+    std::string headName;
+    std::array<std::optional<double>, 2> headKeySince;  //!< per axis: when its key was pressed
     std::optional<Pending> pending;  //!< a robot being opened, a map being loaded
     std::deque<Command> waiting;     //!< commands not carried out yet, oldest first
     std::optional<TPoint2D> plannedGoal;

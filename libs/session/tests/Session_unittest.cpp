@@ -296,7 +296,63 @@ TEST(Session, MapsLoadOffTheLoopAndWhatFollowsWaitsForThem)
     ASSERT_GE(m.size(), 3u) << ::testing::PrintToString(m);
     EXPECT_NE(m[0].find("/no/such.map"), std::string::npos) << m[0];
     EXPECT_EQ(m[1], "map " + kOffice);
-    EXPECT_EQ(m.back(), "connected to sim");
+    EXPECT_EQ(m[m.size() - 2], "connected to sim");
+    EXPECT_EQ(m.back(), "head: sim head");  // a simulated robot brings a simulated head
     // the simulator stands on the map loaded before it: the robot is where the map starts it
     EXPECT_GT(snap->robot.odometry.x, 0.0);
+}
+
+TEST(Session, HeadKeysMoveTheSimulatedHeadWhilePressed)
+{
+    Session s(unpaced());
+    s.post(cmd::DriveHead{robot::Axis::Pan, 1});  // no head yet
+    s.post(cmd::LoadMap{kOffice});
+    s.post(cmd::Connect{"sim"});
+    auto snap = waitFor(s, [](const auto& x) { return x.head.has_value(); });
+    ASSERT_TRUE(snap->head);
+    ASSERT_TRUE(snap->messages);
+    EXPECT_NE((*snap->messages)[0].find("there is no head"), std::string::npos);
+    EXPECT_EQ(snap->head->name, "sim head");
+    EXPECT_EQ(snap->head->pan, 0.0);
+
+    s.post(cmd::DriveHead{robot::Axis::Pan, 1});
+    s.post(cmd::DriveHead{robot::Axis::Tilt, -1});
+    snap = waitFor(s, [](const auto& x) { return x.head && x.head->pan > 0.3; });
+    ASSERT_GT(snap->head->pan, 0.3);
+    EXPECT_NEAR(snap->head->pan_rate, session::SessionParams{}.pan_speed, 1e-9);
+    EXPECT_LT(snap->head->tilt, 0.0);  // down
+    s.post(cmd::DriveHead{robot::Axis::Pan, 0});
+    snap = waitFor(s, [](const auto& x) { return x.head && x.head->pan_rate == 0.0; });
+    const double released = snap->head->pan;
+    snap = waitFor(s, [&](const auto& x) { return x.cycle > snap->cycle + 20; });
+    EXPECT_EQ(snap->head->pan, released);  // halted where the key was let go
+    // the tilt key is still pressed: down to the tilt limit and no further
+    snap =
+        waitFor(s, [](const auto& x) { return x.head && x.head->tilt <= x.head->limits.tilt_min; });
+    EXPECT_NEAR(snap->head->tilt, snap->head->limits.tilt_min, 1e-9);
+
+    s.post(cmd::PointHead{0.2, 0.1});
+    snap = waitFor(
+        s, [](const auto& x) { return x.head && x.head->pan == 0.2 && x.head->tilt == 0.1; });
+    EXPECT_DOUBLE_EQ(snap->head->pan, 0.2);
+    EXPECT_DOUBLE_EQ(snap->head->tilt, 0.1);
+
+    s.post(cmd::Disconnect{});
+    snap = waitFor(s, [](const auto& x) { return !x.head; });
+    EXPECT_FALSE(snap->head);  // the head went with the robot
+}
+
+TEST(Session, AHeadKeyNotRepeatedWithinTheHoldTimeoutLetsGo)
+{
+    session::SessionParams p = unpaced();
+    p.control.hold_timeout_s = 0.5;  // a joystick's: it repeats its axes every cycle
+    Session s(p);
+    s.post(cmd::LoadMap{kOffice});
+    s.post(cmd::Connect{"sim"});
+    s.post(cmd::DriveHead{robot::Axis::Pan, -1});
+    auto snap = waitFor(s, [](const auto& x) { return x.head && x.head->pan < 0; });
+    ASSERT_TRUE(snap->head);
+    snap = waitFor(s, [](const auto& x) { return x.head && x.head->pan_rate == 0.0; });
+    // half a second at the pan speed, give or take the cycle (0.1 s) the timeout is seen in
+    EXPECT_NEAR(snap->head->pan, -0.5 * p.pan_speed, 0.1 * p.pan_speed + 1e-9);
 }

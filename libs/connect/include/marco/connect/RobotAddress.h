@@ -11,6 +11,7 @@
 #include <marco/core/Diagnostic.h>
 #include <marco/map/DistanceField.h>
 #include <marco/pioneer/Client.h>
+#include <marco/robot/PanTilt.h>
 #include <marco/robot/Robot.h>
 #include <marco/sim/SimParams.h>
 
@@ -57,6 +58,9 @@ struct OpenedRobot
     /** A simulator in this process: the distance field of the world it simulates (its own,
      *  shared), to measure a run against the world as simulated; none for other robots. */
     std::shared_ptr<const map::DistanceField> simulated_world;
+    /** The pan-tilt head that comes with it: a simulated one with the simulator; none for
+     *  the others (a real head is opened on a port of its own). */
+    std::unique_ptr<robot::PanTilt> head;
 };
 
 /** The Robot at an address. Bad maps and rawlogs throw core::InputError naming the file, and

@@ -36,8 +36,10 @@ struct SessionParams
     double rate_hz{10};  //!< control cycles a second, 1 to 50
     /** Pacing against the wall clock (speed 0: unpaced; the period is 1 / rate_hz). */
     double speed{1.0};
-    double drive_speed{0.2};  //!< m/s a drive key commands
-    double turn_speed{0.35};  //!< rad/s a turn key commands (20 deg/s)
+    double drive_speed{0.2};    //!< m/s a drive key commands
+    double turn_speed{0.35};    //!< rad/s a turn key commands (20 deg/s)
+    double pan_speed{0.5236};   //!< rad/s a pan key commands, and pointing pans at (30 deg/s)
+    double tilt_speed{0.3491};  //!< rad/s a tilt key commands, and pointing tilts at (20 deg/s)
     navigator::ControlLoopParams control;
     navigator::NavigatorParams navigator;
     activity::ActivityParams activities;
@@ -70,8 +72,28 @@ struct Attach
     std::shared_ptr<robot::Robot> robot;
     std::string name;
 };
+/** Gives up the robot and its head. */
 struct Disconnect
 {
+};
+/** A pan-tilt head made elsewhere (a PTU on a port of its own, tests): the session owns it
+ *  from now on, in place of the head it had. A simulated robot brings its own. */
+struct AttachHead
+{
+    std::shared_ptr<robot::PanTilt> head;
+    std::string name;
+};
+/** A head key pressed (direction +1 left / up, -1 right / down) or released (0): the axis
+ *  moves at the session's pan or tilt speed while pressed, and halts when released. */
+struct DriveHead
+{
+    robot::Axis axis{robot::Axis::Pan};
+    int direction{0};
+};
+/** Points the head (rad; clamped to its limits) at the session's pan and tilt speeds. */
+struct PointHead
+{
+    double pan{0}, tilt{0};
 };
 struct LoadMap
 {
@@ -150,12 +172,13 @@ struct StopRecording
 }  // namespace command
 
 using Command =
-    std::variant<command::Connect, command::Attach, command::Disconnect, command::LoadMap,
-                 command::Drive, command::SetDriveSpeeds, command::SwitchBehaviour,
-                 command::SetBehaviourParameter, command::SetBehaviourPriority,
-                 command::LoadActivity, command::ControlActivity, command::PlanTo, command::Follow,
-                 command::NavigateTo, command::CancelNavigation, command::PauseNavigation,
-                 command::ResumeNavigation, command::StartRecording, command::StopRecording>;
+    std::variant<command::Connect, command::Attach, command::Disconnect, command::AttachHead,
+                 command::DriveHead, command::PointHead, command::LoadMap, command::Drive,
+                 command::SetDriveSpeeds, command::SwitchBehaviour, command::SetBehaviourParameter,
+                 command::SetBehaviourPriority, command::LoadActivity, command::ControlActivity,
+                 command::PlanTo, command::Follow, command::NavigateTo, command::CancelNavigation,
+                 command::PauseNavigation, command::ResumeNavigation, command::StartRecording,
+                 command::StopRecording>;
 
 // ---- events ----
 struct SessionEvent

@@ -8,10 +8,12 @@
 #include <marco/behaviour/Behaviour.h>
 #include <marco/navigator/ControlLoop.h>
 #include <marco/navigator/Navigator.h>
+#include <marco/robot/PanTilt.h>
 #include <marco/robot/Robot.h>
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +29,15 @@ struct BehaviourView
     std::vector<behaviour::Parameter> parameters;
 };
 
+/** The pan-tilt head, as it was this cycle. */
+struct HeadView
+{
+    std::string name;
+    double pan{0}, tilt{0};            //!< rad, positive left and up
+    double pan_rate{0}, tilt_rate{0};  //!< rad/s
+    robot::PanTiltLimits limits;
+};
+
 struct Snapshot
 {
     std::uint64_t cycle{0};  //!< 0: before the first
@@ -34,7 +45,8 @@ struct Snapshot
     /** Pose (odometry), speeds, sonar readings with their times, bumpers, battery, motors,
      *  the connection's state, and the true pose when simulated. */
     robot::RobotState robot;
-    navigator::Drivers drivers;  //!< who drove each channel this cycle
+    navigator::Drivers drivers;    //!< who drove each channel this cycle
+    std::optional<HeadView> head;  //!< none without a head
     navigator::NavigatorStatus navigation;
     std::shared_ptr<const std::vector<mrpt::math::TPoint2D>> path;  //!< planned (m), or null
     std::shared_ptr<const std::vector<mrpt::math::TPose2D>> trail;  //!< where it went, oldest first

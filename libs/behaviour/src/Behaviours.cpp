@@ -11,15 +11,17 @@
 
 namespace marco::behaviour
 {
+using namespace mrpt::literals;  // _deg: degrees (and deg/s) to radians (rad/s)
+
 const Domain& speedDomain()
 {
-    static const Domain d{-300, 1200, 301};  // 5 mm/s apart
+    static const Domain d{-0.3, 1.2, 301};  // 5 mm/s apart
     return d;
 }
 
 const Domain& turnDomain()
 {
-    static const Domain d{-120, 120, 241};  // 1 deg/s apart
+    static const Domain d{-120.0_deg, 120.0_deg, 241};  // 1 deg/s apart
     return d;
 }
 
@@ -35,32 +37,69 @@ Perception Perception::from(const robot::RobotState& s)
         {
             continue;
         }
-        const double bearing =
-            mrpt::RAD2DEG(r.sensor_pose.phi);  // the sensor's heading on the robot
+        const double bearing = r.sensor_pose.phi;  // the sensor's heading on the robot
         double* sector = &p.back;
-        if (std::abs(bearing) <= 20)
+        if (std::abs(bearing) <= 20.0_deg)
         {
             sector = &p.front;
         }
-        else if (bearing > 20 && bearing <= 60)
+        else if (bearing > 20.0_deg && bearing <= 60.0_deg)
         {
             sector = &p.front_left;
         }
-        else if (bearing < -20 && bearing >= -60)
+        else if (bearing < -20.0_deg && bearing >= -60.0_deg)
         {
             sector = &p.front_right;
         }
-        else if (bearing > 60 && bearing <= 120)
+        else if (bearing > 60.0_deg && bearing <= 120.0_deg)
         {
             sector = &p.left;
         }
-        else if (bearing < -60 && bearing >= -120)
+        else if (bearing < -60.0_deg && bearing >= -120.0_deg)
         {
             sector = &p.right;
         }
         *sector = std::min(*sector, r.range);
     }
     return p;
+}
+
+namespace
+{
+/** Units per SI unit, as the parameter files have them. */
+double unitsPerSI(const std::string& unit)
+{
+    if (unit == "mm" || unit == "mm/s")
+    {
+        return core::file_unit::mm.in_file;
+    }
+    if (unit == "deg" || unit == "deg/s")
+    {
+        return core::file_unit::deg.in_file;
+    }
+    if (unit.empty())
+    {
+        return core::file_unit::si.in_file;
+    }
+    throw std::invalid_argument(
+        "a behaviour parameter's unit is mm, mm/s, deg, deg/s or none, not '" + unit + "'");
+}
+}  // namespace
+
+Parameter::Parameter(std::string name_, double value_, double min_, double max_, std::string unit_)
+    : name(std::move(name_)),
+      value(value_),
+      min(min_),
+      max(max_),
+      unit(std::move(unit_)),
+      in_unit(unitsPerSI(unit)),
+      si(value / in_unit)
+{
+    if (!(value >= min && value <= max))
+    {
+        throw std::invalid_argument("behaviour parameter " + name + ": the default " +
+                                    core::formatNumber(value, 3) + " is outside its range");
+    }
 }
 
 void Behaviour::set(const std::string& parameter, double value)
@@ -74,6 +113,7 @@ void Behaviour::set(const std::string& parameter, double value)
                 core::formatNumber(value, 3) + " is outside " + core::formatNumber(p.min, 3) +
                     " to " + core::formatNumber(p.max, 3) + (p.unit.empty() ? "" : " " + p.unit));
             p.value = value;
+            p.si = value / p.in_unit;
             return;
         }
     }
@@ -103,7 +143,7 @@ public:
     Desire evaluate(const Perception&) override
     {
         Desire d;
-        d.speed.addRule(1, FuzzySet::triangle(speedDomain(), param(0), 20));
+        d.speed.addRule(1, FuzzySet::triangle(speedDomain(), si(0), 0.020));
         d.speed_activity = 1;
         return d;
     }
@@ -126,9 +166,9 @@ public:
     std::string name() const override { return "avoid_collision"; }
     Desire evaluate(const Perception& p) override
     {
-        const double r = param(3) / 1000.0;
-        const double frontReach = r + param(0) * 0.4, sideReach = r + param(1) * 0.4;
-        const double turn = param(2) * 8.0;  // deg/s at full truth
+        const double r = si(3);
+        const double frontReach = r + si(0) * 0.4, sideReach = r + si(1) * 0.4;
+        const double turn = si(2) * 8.0_deg;  // rad/s at full truth: 8 deg/s per unit of gain
         const double ahead = near(p.front, r, frontReach);
         const double fl = near(p.front_left, r, frontReach),
                      fr = near(p.front_right, r, frontReach);
@@ -141,7 +181,7 @@ public:
         const bool leftFreer = std::min(p.front_left, p.left) >= std::min(p.front_right, p.right);
         d.turn.addRule(ahead,
                        FuzzySet::triangle(turnDomain(), leftFreer ? turn : -turn, 0.5 * turn));
-        d.speed.addRule(ahead, FuzzySet::triangle(speedDomain(), 0, 40));
+        d.speed.addRule(ahead, FuzzySet::triangle(speedDomain(), 0, 0.040));
         d.turn_activity = std::max({ahead, fl, fr, 0.5 * sl, 0.5 * sr});
         d.speed_activity = ahead;
         return d;
@@ -163,9 +203,9 @@ public:
     Desire evaluate(const Perception& p) override
     {
         const double nearest = std::min({p.front, p.front_left, p.front_right});
-        const double truth = near(nearest, 0.3, 0.3 + param(1) * 1.0);
+        const double truth = near(nearest, 0.3, 0.3 + si(1) * 1.0);
         Desire d;
-        d.speed.addRule(truth, FuzzySet::triangle(speedDomain(), param(0), 15));
+        d.speed.addRule(truth, FuzzySet::triangle(speedDomain(), si(0), 0.015));
         d.speed_activity = truth;
         return d;
     }
@@ -181,7 +221,7 @@ public:
     Desire evaluate(const Perception&) override
     {
         Desire d;
-        d.speed.addRule(1, FuzzySet::triangle(speedDomain(), 0, 10));
+        d.speed.addRule(1, FuzzySet::triangle(speedDomain(), 0, 0.010));
         d.speed_activity = 1;
         return d;
     }
@@ -194,11 +234,11 @@ public:
     std::string name() const override { return "stop_collision"; }
     Desire evaluate(const Perception& p) override
     {
-        const double stop = param(0) / 1000.0;
+        const double stop = si(0);
         const double truth =
             near(std::min({p.front, p.front_left, p.front_right}), stop, stop + 0.3);
         Desire d;
-        d.speed.addRule(truth, FuzzySet::triangle(speedDomain(), 0, 10));
+        d.speed.addRule(truth, FuzzySet::triangle(speedDomain(), 0, 0.010));
         d.speed_activity = truth;
         return d;
     }
@@ -220,27 +260,27 @@ public:
     std::string name() const override { return m_attend ? "attend_at_pos" : "go_to_pos"; }
     Desire evaluate(const Perception& p) override
     {
-        const double dx = param(0) / 1000.0 - p.pose.x, dy = param(1) / 1000.0 - p.pose.y;
+        const double dx = si(0) - p.pose.x, dy = si(1) - p.pose.y;
         const double distance = std::hypot(dx, dy);
-        const double error = mrpt::RAD2DEG(mrpt::math::wrapToPi(std::atan2(dy, dx) - p.pose.phi));
+        const double error = mrpt::math::wrapToPi(std::atan2(dy, dx) - p.pose.phi);
         Desire d;
-        const double arrived =
-            near(distance, param(3) / 1000.0, 2 * param(3) / 1000.0);  // 1 when there
+        const double arrived = near(distance, si(3), 2 * si(3));  // 1 when there
         if (arrived >= 1)
         {
             if (m_attend)
             {
-                d.speed.addRule(1, FuzzySet::triangle(speedDomain(), 0, 10));
+                d.speed.addRule(1, FuzzySet::triangle(speedDomain(), 0, 0.010));
                 d.speed_activity = 1;
             }
             return d;
         }
         // facing it: full speed; sideways or behind: turn first; the last 0.5 m: slower
-        const double facing = 1 - std::min(1.0, std::abs(error) / 60.0);
+        const double facing = 1 - std::min(1.0, std::abs(error) / 60.0_deg);
         const double slow = std::min(1.0, distance / 0.5);
-        d.speed.addRule(1, FuzzySet::triangle(speedDomain(), param(2) * facing * slow, 20));
-        d.turn.addRule(1,
-                       FuzzySet::triangle(turnDomain(), std::clamp(1.5 * error, -60.0, 60.0), 10));
+        d.speed.addRule(1, FuzzySet::triangle(speedDomain(), si(2) * facing * slow, 0.020));
+        d.turn.addRule(
+            1, FuzzySet::triangle(turnDomain(), std::clamp(1.5 * error, -60.0_deg, 60.0_deg),
+                                  10.0_deg));
         d.speed_activity = d.turn_activity = 1 - arrived;
         return d;
     }
@@ -260,16 +300,15 @@ public:
     std::string name() const override { return "turn_to"; }
     Desire evaluate(const Perception& p) override
     {
-        const double error =
-            mrpt::RAD2DEG(mrpt::math::wrapToPi(mrpt::DEG2RAD(param(0)) - p.pose.phi));
+        const double error = mrpt::math::wrapToPi(si(0) - p.pose.phi);
         Desire d;
-        if (std::abs(error) < 1.0)
+        if (std::abs(error) < 1.0_deg)
         {
             return d;  // there
         }
         d.turn.addRule(
-            1, FuzzySet::triangle(turnDomain(), std::clamp(2.0 * error, -param(1), param(1)), 5));
-        d.speed.addRule(1, FuzzySet::triangle(speedDomain(), 0, 10));
+            1, FuzzySet::triangle(turnDomain(), std::clamp(2.0 * error, -si(1), si(1)), 5.0_deg));
+        d.speed.addRule(1, FuzzySet::triangle(speedDomain(), 0, 0.010));
         d.turn_activity = d.speed_activity = 1;
         return d;
     }

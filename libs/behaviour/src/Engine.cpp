@@ -158,8 +158,8 @@ Engine::Output Engine::step(const robot::RobotState& state, double now)
         turn[s.behaviour->priority].emplace_back(d.turn_activity, &d.turn);
         out.activity.emplace_back(s.behaviour->name(), std::max(d.speed_activity, d.turn_activity));
     }
-    out.speed_mmps = blend(speed, speedDomain());
-    out.turn_dps = blend(turn, turnDomain());
+    out.speed = blend(speed, speedDomain());
+    out.turn = blend(turn, turnDomain());
     return out;
 }
 

@@ -7,6 +7,7 @@
 
 using namespace marco;
 using namespace marco::behaviour;
+using namespace mrpt::literals;  // _deg: degrees (deg/s) to radians (rad/s)
 
 namespace
 {
@@ -61,45 +62,45 @@ TEST(Engine, ConstantVelocityAloneDrivesStraightAtItsSpeed)
 {
     Engine e = engineWith({"constant_velocity"});
     const auto out = e.step(hearing({}), 0);
-    ASSERT_TRUE(out.speed_mmps);
-    EXPECT_NEAR(*out.speed_mmps, 100, 0.5);
-    EXPECT_FALSE(out.turn_dps) << "no opinion on turning";
+    ASSERT_TRUE(out.speed);
+    EXPECT_NEAR(*out.speed, 0.100, 0.0005);
+    EXPECT_FALSE(out.turn) << "no opinion on turning";
 }
 
 TEST(Engine, StopTakesPrecedenceButLeavesTurning)
 {
     Engine e = engineWith({"constant_velocity", "stop", "avoid_collision"});
     const auto out = e.step(hearing({{1, 0.4}}), 0);  // something to the front left
-    ASSERT_TRUE(out.speed_mmps);
-    EXPECT_NEAR(*out.speed_mmps, 0, 1.0);
-    ASSERT_TRUE(out.turn_dps);
-    EXPECT_LT(*out.turn_dps, -5) << "avoid-collision still turns it away, to the right";
+    ASSERT_TRUE(out.speed);
+    EXPECT_NEAR(*out.speed, 0, 0.001);
+    ASSERT_TRUE(out.turn);
+    EXPECT_LT(*out.turn, -5.0_deg) << "avoid-collision still turns it away, to the right";
 }
 
 TEST(Engine, AvoidCollisionTurnsAwayAndSlowsBeforeWhatIsAhead)
 {
     Engine e = engineWith({"constant_velocity", "avoid_collision"});
     auto out = e.step(hearing({{2, 0.5}}), 0);  // front left
-    EXPECT_LT(*out.turn_dps, -5);
+    EXPECT_LT(*out.turn, -5.0_deg);
     out = e.step(hearing({{5, 0.5}}), 0);  // front right
-    EXPECT_GT(*out.turn_dps, 5);
+    EXPECT_GT(*out.turn, 5.0_deg);
     out = e.step(hearing({{3, 0.3}, {4, 0.3}, {6, 0.6}}), 0);  // ahead, the right less free
-    EXPECT_LT(*out.speed_mmps, 50) << "slows";
-    EXPECT_GT(*out.turn_dps, 5) << "to the freer side: left";
+    EXPECT_LT(*out.speed, 0.050) << "slows";
+    EXPECT_GT(*out.turn, 5.0_deg) << "to the freer side: left";
     out = e.step(hearing({{3, 4.0}}), 0);  // far away: no concern
-    EXPECT_NEAR(*out.speed_mmps, 100, 0.5);
-    EXPECT_FALSE(out.turn_dps);
+    EXPECT_NEAR(*out.speed, 0.100, 0.0005);
+    EXPECT_FALSE(out.turn);
 }
 
 TEST(Engine, KeepOffSlowsToTheCautionSpeedNearObstacles)
 {
     Engine e = engineWith({"constant_velocity", "keep_off"});
-    EXPECT_NEAR(*e.step(hearing({}), 0).speed_mmps, 100, 0.5);
+    EXPECT_NEAR(*e.step(hearing({}), 0).speed, 0.100, 0.0005);
     const auto out = e.step(hearing({{3, 0.3}}), 0);  // near, ahead: fully cautious
-    EXPECT_NEAR(*out.speed_mmps, 30, 1.0);
-    const double partly = *e.step(hearing({{3, 1.3}}), 0).speed_mmps;  // half near
-    EXPECT_GT(partly, 30);
-    EXPECT_LT(partly, 100);
+    EXPECT_NEAR(*out.speed, 0.030, 0.001);
+    const double partly = *e.step(hearing({{3, 1.3}}), 0).speed;  // half near
+    EXPECT_GT(partly, 0.030);
+    EXPECT_LT(partly, 0.100);
 }
 
 TEST(Engine, ParametersAreCheckedAndChangeOnlyTheirBehaviour)
@@ -126,9 +127,29 @@ TEST(Engine, ParametersAreCheckedAndChangeOnlyTheirBehaviour)
     }
     EXPECT_THROW(e.get("keep_off").set("speed", 1), core::ParamError);
     e.get("constant_velocity").set("speed_mmps", 250);
-    EXPECT_NEAR(*e.step(hearing({}), 0).speed_mmps, 250, 0.5) << "live";
+    EXPECT_NEAR(*e.step(hearing({}), 0).speed, 0.250, 0.0005) << "live";
     EXPECT_DOUBLE_EQ(e.get("keep_off").get("caution_speed_mmps"), 30) << "the other untouched";
     EXPECT_THROW(makeBehaviour("dance"), std::invalid_argument);
+}
+
+TEST(Behaviour, ParametersAreSetInTheirUnitAndHeldInSI)
+{
+    auto go = makeBehaviour("go_to_pos");
+    const auto& p = go->parameters();
+    ASSERT_EQ(p[2].name, "speed_mmps");
+    EXPECT_DOUBLE_EQ(p[2].si, 0.2) << "the default, 200 mm/s, in m/s";
+    go->set("x_mm", 5000);
+    EXPECT_DOUBLE_EQ(go->get("x_mm"), 5000) << "read back as set";
+    EXPECT_DOUBLE_EQ(p[0].si, 5.0);
+    auto turn = makeBehaviour("turn_to");
+    turn->set("heading_deg", -120);
+    EXPECT_DOUBLE_EQ(turn->parameters()[0].si, -120.0_deg);
+    EXPECT_DOUBLE_EQ(turn->parameters()[1].si, 30.0_deg) << "turn_dps' default, 30 deg/s";
+    auto keep = makeBehaviour("keep_off");
+    keep->set("sensitivity", 0.5);
+    EXPECT_DOUBLE_EQ(keep->parameters()[1].si, 0.5) << "no unit: as set";
+    EXPECT_THROW(Parameter("length_in", 1, 0, 2, "in"), std::invalid_argument);
+    EXPECT_THROW(Parameter("speed_mmps", 2000, 0, 1200, "mm/s"), std::invalid_argument);
 }
 
 TEST(Engine, TimeoutsSwitchABehaviourOff)
@@ -139,11 +160,11 @@ TEST(Engine, TimeoutsSwitchABehaviourOff)
     e.get("stop").timeout_ms = 500;
     e.activate("constant_velocity", 0);
     e.activate("stop", 0);
-    EXPECT_NEAR(*e.step(hearing({}), 0.4).speed_mmps, 0, 1.0);
-    EXPECT_NEAR(*e.step(hearing({}), 0.5).speed_mmps, 100, 0.5) << "stop's 500 ms are over";
+    EXPECT_NEAR(*e.step(hearing({}), 0.4).speed, 0, 0.001);
+    EXPECT_NEAR(*e.step(hearing({}), 0.5).speed, 0.100, 0.0005) << "stop's 500 ms are over";
     EXPECT_FALSE(e.isActive("stop"));
     e.deactivate("constant_velocity");
-    EXPECT_FALSE(e.step(hearing({}), 1).speed_mmps) << "nothing active, no opinion";
+    EXPECT_FALSE(e.step(hearing({}), 1).speed) << "nothing active, no opinion";
 }
 
 TEST(Engine, WandersACorridorWithoutTouchingIt)
@@ -159,8 +180,8 @@ TEST(Engine, WandersACorridorWithoutTouchingIt)
     {
         const auto s = sim.update(0.1);
         const auto out = e.step(s, s.time);
-        sim.setVelocity(out.speed_mmps.value_or(0) / 1000.0);
-        sim.setRotationalVelocity(mrpt::DEG2RAD(out.turn_dps.value_or(0)));
+        sim.setVelocity(out.speed.value_or(0));
+        sim.setRotationalVelocity(out.turn.value_or(0));
     }
     EXPECT_EQ(sim.collisions(), 0u);
     EXPECT_GT(sim.groundTruth().x, 6.6)
@@ -176,8 +197,8 @@ void drive(sim::Simulator& sim, Engine& e, double seconds)
     {
         const auto s = sim.update(0.1);
         const auto out = e.step(s, s.time);
-        sim.setVelocity(out.speed_mmps.value_or(0) / 1000.0);
-        sim.setRotationalVelocity(mrpt::DEG2RAD(out.turn_dps.value_or(0)));
+        sim.setVelocity(out.speed.value_or(0));
+        sim.setRotationalVelocity(out.turn.value_or(0));
     }
 }
 

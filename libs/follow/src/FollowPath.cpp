@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
+#include <marco/core/Units.h>
 #include <marco/follow/FollowPath.h>
-#include <mrpt/core/bits_math.h>
 
 #include <algorithm>
 #include <stdexcept>
@@ -9,18 +9,27 @@ namespace marco::follow
 {
 using behaviour::FuzzySet;
 
-FollowPath::FollowPath(std::unique_ptr<Follower> follower, double cruise_mmps)
-    : Behaviour(2, {{"speed_mmps", std::clamp(cruise_mmps, 1.0, 1200.0), 1, 1200, "mm/s"}}),
+namespace
+{
+double positive(double cruise)
+{
+    if (!(cruise > 0))
+    {
+        throw std::invalid_argument("follow_path needs a cruising speed above 0 mm/s");
+    }
+    return cruise;
+}
+}  // namespace
+
+FollowPath::FollowPath(std::unique_ptr<Follower> follower, double cruise)
+    : Behaviour(2,
+                {{"speed_mmps", std::clamp(m2mm(positive(cruise)), 1.0, 1200.0), 1, 1200, "mm/s"}}),
       m_follower(std::move(follower)),
-      m_cruise(cruise_mmps)
+      m_cruise(cruise)
 {
     if (!m_follower)
     {
         throw std::invalid_argument("follow_path needs a follower");
-    }
-    if (!(cruise_mmps > 0))
-    {
-        throw std::invalid_argument("follow_path needs a cruising speed above 0 mm/s");
     }
 }
 
@@ -37,13 +46,13 @@ behaviour::Desire FollowPath::evaluate(const behaviour::Perception& p)
         m_done = true;
         return d;
     }
-    const double scale = param(0) / m_cruise;
+    const double scale = si(0) / m_cruise;
     const auto& speeds = behaviour::speedDomain();
     const auto& turns = behaviour::turnDomain();
-    const double v = std::clamp(m_last.v * 1000 * scale, speeds.lo, speeds.hi);
-    const double w = std::clamp(mrpt::RAD2DEG(m_last.w) * scale, turns.lo, turns.hi);
-    d.speed.addRule(1, FuzzySet::triangle(speeds, v, 20));
-    d.turn.addRule(1, FuzzySet::triangle(turns, w, 4));
+    const double v = std::clamp(m_last.v * scale, speeds.lo, speeds.hi);
+    const double w = std::clamp(m_last.w * scale, turns.lo, turns.hi);
+    d.speed.addRule(1, FuzzySet::triangle(speeds, v, 0.020));
+    d.turn.addRule(1, FuzzySet::triangle(turns, w, DEG2RAD(4.0)));
     d.speed_activity = d.turn_activity = 1;
     return d;
 }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <marco/connect/RobotAddress.h>
 #include <marco/core/TextParse.h>
+#include <marco/core/Units.h>
 #include <marco/evaluation/Measures.h>
 #include <marco/follow/PurePursuit.h>
 #include <marco/follow/ReactiveFollower.h>
@@ -111,7 +112,7 @@ navigator::FollowSetup followSetup(const MissionSpec& spec, const robot::RobotIn
     navigator::FollowSetup f;
     f.make = [&spec, info](const planner::PlanResult& plan)
     { return makeFollower(spec, plan, info); };
-    f.cruise_mmps = spec.speed_mmps;
+    f.cruise = mm2m(spec.speed_mmps);
     const auto s = spec.behaviour_settings.find("follow_path");
     if (s != spec.behaviour_settings.end())
     {
@@ -456,7 +457,7 @@ MissionReport runMission(const MissionSpec& spec,
         sample.t = state.time - t0;
         sample.truth = truth(state);
         sample.odometry = state.odometry;
-        sample.commanded_speed = step.cycle.output.speed_mmps.value_or(0) / 1000.0;
+        sample.commanded_speed = step.cycle.output.speed.value_or(0);
         sample.following = loop.following();
         sample.activity = &step.cycle.output.activity;
         sample.dt = dt;

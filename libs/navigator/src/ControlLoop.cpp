@@ -1,6 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <marco/navigator/ControlLoop.h>
-#include <mrpt/core/bits_math.h>
 
 #include <algorithm>
 #include <cmath>
@@ -173,10 +172,10 @@ void ControlLoop::exposeBehavioursToActivities()
     }
 }
 
-void ControlLoop::followPath(std::unique_ptr<follow::Follower> follower, double cruise_mmps,
+void ControlLoop::followPath(std::unique_ptr<follow::Follower> follower, double cruise,
                              int priority)
 {
-    auto b = std::make_unique<follow::FollowPath>(std::move(follower), cruise_mmps);
+    auto b = std::make_unique<follow::FollowPath>(std::move(follower), cruise);
     b->priority = priority;
     m_engine.add(std::move(b));
     activate("follow_path");
@@ -313,12 +312,8 @@ ControlLoop::Cycle ControlLoop::step(double dt)
     m_activities.step(c.state.time);
     c.output = m_engine.step(c.state, c.state.time);
     const bool stopped = m_engine.isActive("stop");
-    const auto speed =
-        c.output.speed_mmps ? std::optional<double>(*c.output.speed_mmps / 1000.0) : std::nullopt;
-    const auto turn =
-        c.output.turn_dps ? std::optional<double>(mrpt::DEG2RAD(*c.output.turn_dps)) : std::nullopt;
-    c.drivers.translation = command(Channel::Translation, speed, stopped, c.state.time);
-    c.drivers.rotation = command(Channel::Rotation, turn, stopped, c.state.time);
+    c.drivers.translation = command(Channel::Translation, c.output.speed, stopped, c.state.time);
+    c.drivers.rotation = command(Channel::Rotation, c.output.turn, stopped, c.state.time);
     return c;
 }
 

@@ -251,7 +251,7 @@ void Navigator::beforeCycle(const robot::RobotState& state, std::vector<NavEvent
     }
     try
     {
-        m_loop.followPath(m_follow.make(*plan), m_follow.cruise_mmps, m_follow.priority);
+        m_loop.followPath(m_follow.make(*plan), m_follow.cruise, m_follow.priority);
         m_loop.setTimeout("follow_path", m_follow.timeout_ms);
         for (const auto& [name, value] : m_follow.parameters)
         {

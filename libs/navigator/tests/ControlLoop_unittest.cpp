@@ -3,6 +3,7 @@
 // experiment 7.5, the blank-map detour), behaviours from scripts, channels handed back.
 // Simulated time throughout.
 #include <gtest/gtest.h>
+#include <marco/core/Units.h>
 #include <marco/follow/PurePursuit.h>
 #include <marco/follow/SpeedProfile.h>
 #include <marco/navigator/ControlLoop.h>
@@ -47,7 +48,7 @@ TEST(ControlLoop, TheBlankMapDetourGoesRoundAnUnmappedCrateAndBackOntoThePath)
     addBehaviours(loop, {"keep_off", "avoid_collision"});
     follow::FollowParams fp;
     fp.speed_mmps = 200;
-    loop.followPath(std::make_unique<follow::PurePursuit>(path, fp), fp.speed_mmps);
+    loop.followPath(std::make_unique<follow::PurePursuit>(path, fp), mm2m(fp.speed_mmps));
     double widest = 0, lastDeviation = 0;
     for (int k = 0; k < 4000 && loop.following(); ++k)
     {
@@ -205,13 +206,13 @@ TEST(ControlLoop, FollowPathComesOnlyWithAPathAndIsAlwaysTheCurrentOne)
     robot::RecordingRobot robot;
     navigator::ControlLoop loop(robot, [](const std::string&) {});
     const std::vector<TPoint2D> shortPath{{0, 0}, {1, 0}}, longPath{{0, 0}, {2, 0}};
-    loop.followPath(std::make_unique<follow::PurePursuit>(shortPath), 300);
-    loop.followPath(std::make_unique<follow::PurePursuit>(longPath), 300);
+    loop.followPath(std::make_unique<follow::PurePursuit>(shortPath), 0.3);
+    loop.followPath(std::make_unique<follow::PurePursuit>(longPath), 0.3);
     const follow::FollowPath* current = loop.path();
     ASSERT_NE(current, nullptr);
     EXPECT_TRUE(loop.following());
     EXPECT_THROW(loop.addBehaviour(std::make_unique<follow::FollowPath>(
-                     std::make_unique<follow::PurePursuit>(shortPath), 300)),
+                     std::make_unique<follow::PurePursuit>(shortPath), 0.3)),
                  std::invalid_argument)
         << "follow_path comes with a path, not as a behaviour of its own";
     EXPECT_EQ(loop.path(), current) << "the path followed stays";

@@ -3,6 +3,7 @@
 // sequence, replanning around an object moved into the way, cancel, pause and resume, and
 // every way a navigation can fail.
 #include <gtest/gtest.h>
+#include <marco/core/Units.h>
 #include <marco/follow/PurePursuit.h>
 #include <marco/navigator/Navigator.h>
 #include <marco/robot/RecordingRobot.h>
@@ -49,7 +50,7 @@ navigator::FollowSetup pursuit()
     navigator::FollowSetup s;
     s.make = [](const planner::PlanResult& plan)
     { return std::make_unique<follow::PurePursuit>(plan.smoothed_path, followParams()); };
-    s.cruise_mmps = followParams().speed_mmps;
+    s.cruise = mm2m(followParams().speed_mmps);
     return s;
 }
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <marco/core/Params.h>
 #include <marco/core/TextParse.h>
+#include <marco/core/Units.h>
 #include <marco/follow/PurePursuit.h>
 #include <marco/map/MapLoader.h>
 #include <marco/rawlog/Rawlog.h>
@@ -171,7 +172,7 @@ struct Session::Impl
         navigator::FollowSetup f;
         f.make = [follow = params.follow](const planner::PlanResult& plan)
         { return std::make_unique<follow::PurePursuit>(plan.smoothed_path, follow); };
-        f.cruise_mmps = params.follow.speed_mmps;
+        f.cruise = mm2m(params.follow.speed_mmps);
         nav = std::make_unique<navigator::Navigator>(*loop, planning, f, params.navigator);
         robot->enableMotors(true);
         robot->enableSonars(true);

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Fuzzy behaviours, as Saphira had them: each a set of rules "if context then
 // control" over sonar-derived contexts, giving a desirability over the translational speed
-// (mm/s) and over the turn rate (deg/s, positive anticlockwise), and how active it is.
+// (m/s) and over the turn rate (rad/s, positive anticlockwise), and how active it is.
+// Their parameters are set and read in the thesis' units (mm, mm/s, deg, deg/s); the
+// behaviours work with them in SI.
 #pragma once
 
 #include <marco/behaviour/Fuzzy.h>
@@ -14,8 +16,8 @@
 namespace marco::behaviour
 {
 /** The control variables' domains. */
-const Domain& speedDomain();  //!< -300 to 1200 mm/s
-const Domain& turnDomain();   //!< -120 to 120 deg/s
+const Domain& speedDomain();  //!< -0.3 to 1.2 m/s (-300 to 1200 mm/s), 5 mm/s apart
+const Domain& turnDomain();   //!< -120 to 120 deg/s in rad/s, 1 deg/s apart
 
 /** What the sonars say, by sector round the robot: the nearest echo's range from its sensor
  *  (m; infinity when nothing answered). */
@@ -36,12 +38,18 @@ struct Desire
     double speed_activity{0}, turn_activity{0};  //!< how strongly it holds each opinion, 0 to 1
 };
 
-/** A behaviour parameter, with its default and range. */
+/** A behaviour parameter, with its default and range, in the unit users set it in. */
 struct Parameter
 {
+    /** unit: "mm", "mm/s", "deg", "deg/s" or "" (none). Throws std::invalid_argument for
+     *  another unit or a default outside the range. */
+    Parameter(std::string name, double value, double min, double max, std::string unit);
+
     std::string name;
-    double value, min, max;
+    double value, min, max;  //!< in unit
     std::string unit;
+    double in_unit;  //!< units per SI unit: 1000 (mm), 180/π (deg), or 1
+    double si;       //!< value in SI (m, m/s, rad, rad/s): value / in_unit
 };
 
 class Behaviour
@@ -53,8 +61,10 @@ public:
      *  progress along its path). */
     virtual Desire evaluate(const Perception& p) = 0;
 
-    /** Throws core::ParamError naming the parameter and its range when out of range. */
+    /** value in the parameter's unit (mm, deg, ...); throws core::ParamError naming the
+     *  parameter and its range when out of range. */
     void set(const std::string& parameter, double value);
+    /** In the parameter's unit, as set. */
     double get(const std::string& parameter) const;
     const std::vector<Parameter>& parameters() const { return m_params; }
 
@@ -66,7 +76,8 @@ protected:
         : priority(default_priority), m_params(std::move(params))
     {
     }
-    double param(std::size_t i) const { return m_params[i].value; }
+    /** Parameter i in SI (m, m/s, rad, rad/s; as set when it has no unit). */
+    double si(std::size_t i) const { return m_params[i].si; }
 
 private:
     std::vector<Parameter> m_params;

@@ -31,8 +31,8 @@ public:
 
     struct Output
     {
-        std::optional<double> speed_mmps;  //!< none: no active behaviour has an opinion
-        std::optional<double> turn_dps;
+        std::optional<double> speed;  //!< m/s; none: no active behaviour has an opinion
+        std::optional<double> turn;   //!< rad/s, anticlockwise; none: no opinion
         std::vector<std::pair<std::string, double>> activity;  //!< per active behaviour, 0 to 1
     };
     Output step(const robot::RobotState& state, double now);

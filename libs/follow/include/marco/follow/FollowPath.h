@@ -15,10 +15,10 @@ namespace marco::follow
 class FollowPath final : public behaviour::Behaviour
 {
 public:
-    /** cruise_mmps: the speed the follower was made for. The parameter speed_mmps (default
-     *  that speed) scales the follower's speeds, turn rates with them, so the path's geometry
-     *  stays as planned at any speed. Priority 2, like constant velocity. */
-    FollowPath(std::unique_ptr<Follower> follower, double cruise_mmps);
+    /** cruise: the speed the follower was made for, m/s. The parameter speed_mmps (default
+     *  that speed, in mm/s) scales the follower's speeds, turn rates with them, so the path's
+     *  geometry stays as planned at any speed. Priority 2, like constant velocity. */
+    FollowPath(std::unique_ptr<Follower> follower, double cruise);
     std::string name() const override { return "follow_path"; }
     behaviour::Desire evaluate(const behaviour::Perception& p) override;
 
@@ -31,7 +31,7 @@ public:
 
 private:
     std::unique_ptr<Follower> m_follower;
-    double m_cruise;
+    double m_cruise;  //!< m/s
     FollowCommand m_last;
     bool m_done{false};
 };

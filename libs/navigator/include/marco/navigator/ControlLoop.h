@@ -91,9 +91,8 @@ public:
 
     // ---- following a path ----
     /** Follows a path: the follower becomes the behaviour follow_path (replacing the one
-     *  before), switched on at the robot's time now. cruise_mmps: the speed it was made for. */
-    void followPath(std::unique_ptr<follow::Follower> follower, double cruise_mmps,
-                    int priority = 2);
+     *  before), switched on at the robot's time now. cruise: the speed it was made for, m/s. */
+    void followPath(std::unique_ptr<follow::Follower> follower, double cruise, int priority = 2);
     /** Switches following off: follow_path is deactivated (path() and pathDone() still tell
      *  about the last path until the next followPath()). */
     void cancelPath();

@@ -82,7 +82,7 @@ struct FollowSetup
 {
     /** Throws (std::exception) when the follower cannot start on the plan. */
     std::function<std::unique_ptr<follow::Follower>(const planner::PlanResult&)> make;
-    double cruise_mmps{250};                   //!< the speed the followers are made for
+    double cruise{0.25};                       //!< m/s the followers are made for (250 mm/s)
     int priority{2};                           //!< follow_path's
     double timeout_ms{0};                      //!< follow_path's (0: none)
     std::map<std::string, double> parameters;  //!< follow_path's (speed_mmps)

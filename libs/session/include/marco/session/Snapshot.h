@@ -24,6 +24,8 @@ struct BehaviourView
     double activity{0};  //!< 0 to 1, this cycle (0 when off)
     int priority{0};
     double timeout_ms{0};
+    /** As users set them (value, min and max in each one's unit, mm, deg, ...), each with
+     *  its value in SI. */
     std::vector<behaviour::Parameter> parameters;
 };
 

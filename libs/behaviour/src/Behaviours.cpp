@@ -66,20 +66,20 @@ Perception Perception::from(const robot::RobotState& s)
 
 namespace
 {
-/** Units per SI unit, as the parameter files have them. */
-double unitsPerSI(const std::string& unit)
+/** The unit, as the parameter files have it. */
+core::FileUnit fileUnit(const std::string& unit)
 {
     if (unit == "mm" || unit == "mm/s")
     {
-        return core::file_unit::mm.in_file;
+        return core::file_unit::mm;
     }
     if (unit == "deg" || unit == "deg/s")
     {
-        return core::file_unit::deg.in_file;
+        return core::file_unit::deg;
     }
     if (unit.empty())
     {
-        return core::file_unit::si.in_file;
+        return core::file_unit::si;
     }
     throw std::invalid_argument(
         "a behaviour parameter's unit is mm, mm/s, deg, deg/s or none, not '" + unit + "'");
@@ -92,8 +92,8 @@ Parameter::Parameter(std::string name_, double value_, double min_, double max_,
       min(min_),
       max(max_),
       unit(std::move(unit_)),
-      in_unit(unitsPerSI(unit)),
-      si(value / in_unit)
+      in_unit(fileUnit(unit)),
+      si(in_unit.toSI(value))
 {
     if (!(value >= min && value <= max))
     {
@@ -113,7 +113,7 @@ void Behaviour::set(const std::string& parameter, double value)
                 core::formatNumber(value, 3) + " is outside " + core::formatNumber(p.min, 3) +
                     " to " + core::formatNumber(p.max, 3) + (p.unit.empty() ? "" : " " + p.unit));
             p.value = value;
-            p.si = value / p.in_unit;
+            p.si = p.in_unit.toSI(value);
             return;
         }
     }

@@ -259,8 +259,8 @@ TEST(Params, FieldsWithAFileUnitAreConvertedOnceAtLoadAndBackAtSave)
         "[motion]\nspeed_mmps = 450\nheading_deg = 90\nperiod_ms = 50\nnoise_percent = 5\n"
         "cycles = 7\n");
     loadParams(p, cfg, "motion");
-    EXPECT_EQ(p.speed, 0.45);  // divided, so round file values stay round
-    EXPECT_NEAR(p.heading, M_PI / 2, 1e-15);
+    EXPECT_EQ(p.speed, 0.45);                   // divided, so round file values stay round
+    EXPECT_EQ(p.heading, mrpt::DEG2RAD(90.0));  // as MRPT converts, to the last bit
     EXPECT_EQ(p.period, 0.05);
     EXPECT_EQ(p.noise, 0.05);
     EXPECT_EQ(p.cycles, 7);

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <marco/behaviour/Fuzzy.h>
+#include <marco/core/Params.h>
 #include <marco/robot/Robot.h>
 
 #include <memory>
@@ -48,8 +49,8 @@ struct Parameter
     std::string name;
     double value, min, max;  //!< in unit
     std::string unit;
-    double in_unit;  //!< units per SI unit: 1000 (mm), 180/π (deg), or 1
-    double si;       //!< value in SI (m, m/s, rad, rad/s): value / in_unit
+    core::FileUnit in_unit;  //!< what one unit is in SI: mm (and mm/s), deg (and deg/s), or 1
+    double si;               //!< value in SI (m, m/s, rad, rad/s), converted as files are
 };
 
 class Behaviour

@@ -15,7 +15,8 @@
 // unsigned, std::uint64_t, bool, std::string and enums registered with MRPT_ENUM_TYPE_BEGIN.
 //
 // Structs hold SI (metres, radians, seconds); files keep the thesis' millimetres and degrees.
-// A field whose file unit differs names it, and is converted once, at load and at save:
+// A field whose file unit differs names it (FileUnit), and is converted once, at load and at
+// save:
 //
 //       double resolution{0.010};  //!< m (Default=10 mm)
 //       ... v("resolution_mm", self.resolution, "Cell size of the occupancy grid, mm", mm); ...
@@ -68,19 +69,23 @@ inline void requireParam(bool ok, const char* key, const std::string& message)
  *  when key is empty), or 0 when not found. */
 int findIniLine(const std::string& ini_path, const std::string& section, const std::string& key);
 
-/** How a parameter file writes a quantity that the struct holds in SI:
- *  file value = SI value × in_file. */
+/** How a parameter file writes a quantity that the struct holds in SI: one file unit is
+ *  si_num / si_den SI units. Converting multiplies by the numerator before dividing by the
+ *  denominator, as mrpt::DEG2RAD does, so 300 mm is exactly 0.3 m and 90 deg is DEG2RAD(90). */
 struct FileUnit
 {
-    double in_file{1.0};
+    double si_num{1.0}, si_den{1.0};
+    constexpr double toSI(double file) const { return file * si_num / si_den; }
+    constexpr double toFile(double si) const { return si * si_den / si_num; }
+    constexpr bool isSI() const { return si_num == si_den; }
 };
 namespace file_unit
 {
-inline constexpr FileUnit si{1.0};
-inline constexpr FileUnit mm{1e3};  //!< m in the struct; the same for mm/s and mm/s²
-inline constexpr FileUnit deg{180.0 / 3.14159265358979323846};  //!< rad; the same for deg/s
-inline constexpr FileUnit ms{1e3};                              //!< s in the struct
-inline constexpr FileUnit percent{100.0};                       //!< a fraction in the struct
+inline constexpr FileUnit si{1.0, 1.0};
+inline constexpr FileUnit mm{1.0, 1e3};  //!< m in the struct; also mm/s, mm/s²
+inline constexpr FileUnit deg{3.14159265358979323846, 180.0};  //!< rad; also deg/s
+inline constexpr FileUnit ms{1.0, 1e3};                        //!< s in the struct
+inline constexpr FileUnit percent{1.0, 100.0};                 //!< a fraction in the struct
 }  // namespace file_unit
 
 namespace detail
@@ -91,7 +96,7 @@ T toFile(const T& v, FileUnit unit)
 {
     if constexpr (std::is_floating_point_v<std::remove_cv_t<T>>)
     {
-        return unit.in_file == 1.0 ? v : static_cast<T>(v * unit.in_file);
+        return unit.isSI() ? v : static_cast<T>(unit.toFile(static_cast<double>(v)));
     }
     else
     {
@@ -99,13 +104,13 @@ T toFile(const T& v, FileUnit unit)
     }
 }
 
-/** The value as the struct holds it. Dividing keeps round numbers round: 300 mm is 0.3 m. */
+/** The value as the struct holds it. */
 template <class T>
 T fromFile(const T& v, FileUnit unit)
 {
     if constexpr (std::is_floating_point_v<std::remove_cv_t<T>>)
     {
-        return unit.in_file == 1.0 ? v : static_cast<T>(v / unit.in_file);
+        return unit.isSI() ? v : static_cast<T>(unit.toSI(static_cast<double>(v)));
     }
     else
     {

@@ -6,9 +6,10 @@
 
 namespace marco
 {
+/** Divides, as the parameter files' loader does: 700 mm is exactly 0.7 m. */
 constexpr double mm2m(double mm) noexcept
 {
-    return mm * 1e-3;
+    return mm / 1e3;
 }
 constexpr double m2mm(double m) noexcept
 {

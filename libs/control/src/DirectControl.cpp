@@ -1,16 +1,18 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <marco/control/DirectControl.h>
 
+#include <cmath>
+
 namespace marco::control
 {
 using core::requireParam;
 
 void DirectControlParams::validate() const
 {
-    requireParam(speed_mmps >= 0 && speed_mmps <= 1600, "speed_mmps", "must be between 0 and 1600");
-    requireParam(turn_dps >= 0 && turn_dps <= 360, "turn_dps", "must be between 0 and 360");
-    requireParam(pan_dps >= 0 && pan_dps <= 150, "pan_dps", "must be between 0 and 150");
-    requireParam(tilt_dps >= 0 && tilt_dps <= 150, "tilt_dps", "must be between 0 and 150");
+    requireParam(speed >= 0 && speed <= 1.6, "speed_mmps", "must be between 0 and 1600");
+    requireParam(turn >= 0 && turn <= 2 * M_PI, "turn_dps", "must be between 0 and 360");
+    requireParam(pan >= 0 && pan <= DEG2RAD(150.0), "pan_dps", "must be between 0 and 150");
+    requireParam(tilt >= 0 && tilt <= DEG2RAD(150.0), "tilt_dps", "must be between 0 and 150");
     requireParam(robot_rate_hz > 0 && robot_rate_hz <= 100, "robot_rate_hz",
                  "must be above 0 and at most 100");
     requireParam(pan_tilt_rate_hz > 0 && pan_tilt_rate_hz <= 100, "pan_tilt_rate_hz",
@@ -100,13 +102,13 @@ void DirectControl::apply(const Keys& k)
         const int allowed = m_stop ? 0 : forward;  // Stop: no translation
         if (allowed != wasForward)
         {
-            m_robot.setVelocity(allowed * m_params.speed_mmps / 1000.0);
+            m_robot.setVelocity(allowed * m_params.speed);
             acting.up = allowed > 0;
             acting.down = allowed < 0;
         }
         if (turn != wasTurn)
         {
-            m_robot.setRotationalVelocity(turn * mrpt::DEG2RAD(m_params.turn_dps));
+            m_robot.setRotationalVelocity(turn * m_params.turn);
             acting.left = turn > 0;
             acting.right = turn < 0;
         }
@@ -116,13 +118,13 @@ void DirectControl::apply(const Keys& k)
         if (forward != wasForward)
         {
             // up tilts down, down tilts up
-            m_head->setVelocity(robot::Axis::Tilt, -forward * mrpt::DEG2RAD(m_params.tilt_dps));
+            m_head->setVelocity(robot::Axis::Tilt, -forward * m_params.tilt);
             acting.up = forward > 0;
             acting.down = forward < 0;
         }
         if (turn != wasTurn)
         {
-            m_head->setVelocity(robot::Axis::Pan, turn * mrpt::DEG2RAD(m_params.pan_dps));
+            m_head->setVelocity(robot::Axis::Pan, turn * m_params.pan);
             acting.left = turn > 0;
             acting.right = turn < 0;
         }

@@ -3,6 +3,7 @@
 #include <marco/control/DirectControl.h>
 #include <marco/robot/RecordingRobot.h>
 #include <marco/sim/SimulatedPanTilt.h>
+#include <mrpt/config/CConfigFileMemory.h>
 
 using namespace marco;
 using marco::control::DirectControl;
@@ -126,11 +127,11 @@ TEST(DirectControl, JoystickAndParameters)
     EXPECT_DOUBLE_EQ(r.last("velocity"), 0.2);
     EXPECT_EQ(r.count("rotational_velocity"), 0u);
     control::DirectControlParams p;
-    p.speed_mmps = 400;
+    p.speed = 0.4;
     dc.setParams(p);
     dc.tick(1);
     EXPECT_DOUBLE_EQ(r.last("velocity"), 0.4) << "a new speed applies to the held key";
-    p.turn_dps = 1000;
+    p.turn = mrpt::DEG2RAD(1000.0);
     try
     {
         dc.setParams(p);
@@ -140,4 +141,26 @@ TEST(DirectControl, JoystickAndParameters)
     {
         EXPECT_EQ(e.key(), "turn_dps");
     }
+}
+
+TEST(DirectControl, ParametersLoadFromMillimetresAndDegrees)
+{
+    control::DirectControlParams p;
+    core::loadParams(p,
+                     mrpt::config::CConfigFileMemory("[direct_control]\nspeed_mmps = 1600\n"
+                                                     "turn_dps = 360\npan_dps = 150\n"),
+                     "direct_control");
+    EXPECT_EQ(p.speed, 1.6) << "the limits themselves are accepted";
+    EXPECT_EQ(p.turn, 2 * M_PI);
+    EXPECT_EQ(p.pan, mrpt::DEG2RAD(150.0));
+    EXPECT_EQ(p.tilt, mrpt::DEG2RAD(20.0)) << "the default";
+    robot::RecordingRobot r;
+    DirectControl dc(r, nullptr, p);
+    dc.setKeys({true, false, true, false});
+    dc.tick(0);
+    EXPECT_EQ(r.last("velocity"), 1.6);
+    EXPECT_EQ(r.last("rotational_velocity"), 2 * M_PI);
+    EXPECT_NE(
+        core::paramsToIni(control::DirectControlParams{}, "direct_control").find("turn_dps = 30\n"),
+        std::string::npos);
 }

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <marco/core/Params.h>
+#include <marco/core/Units.h>
 #include <marco/robot/PanTilt.h>
 #include <marco/robot/Robot.h>
 
@@ -21,10 +22,10 @@ namespace marco::control
 {
 struct DirectControlParams
 {
-    double speed_mmps{200.0};        //!< (Default=200 mm/s) forward and back
-    double turn_dps{30.0};           //!< (Default=30 deg/s) turning
-    double pan_dps{30.0};            //!< (Default=30 deg/s) the head's pan
-    double tilt_dps{20.0};           //!< (Default=20 deg/s) the head's tilt
+    double speed{0.2};               //!< m/s (Default=200 mm/s) forward and back
+    double turn{DEG2RAD(30.0)};      //!< rad/s (Default=30 deg/s) turning
+    double pan{DEG2RAD(30.0)};       //!< rad/s (Default=30 deg/s) the head's pan
+    double tilt{DEG2RAD(20.0)};      //!< rad/s (Default=20 deg/s) the head's tilt
     double robot_rate_hz{10.0};      //!< (Default=10 Hz) control ticks while driving the robot
     double pan_tilt_rate_hz{5.0};    //!< (Default=5 Hz) control ticks while driving the head
     double joystick_dead_zone{0.3};  //!< (Default=0.3) of full deflection, ignored
@@ -32,10 +33,11 @@ struct DirectControlParams
     template <class Self, class V>
     static void forEachField(Self& s, V& v)
     {
-        v("speed_mmps", s.speed_mmps, "Forward and back speed, mm/s");
-        v("turn_dps", s.turn_dps, "Turn rate, deg/s");
-        v("pan_dps", s.pan_dps, "Pan speed of the head, deg/s");
-        v("tilt_dps", s.tilt_dps, "Tilt speed of the head, deg/s");
+        using namespace core::file_unit;
+        v("speed_mmps", s.speed, "Forward and back speed, mm/s", mm);
+        v("turn_dps", s.turn, "Turn rate, deg/s", deg);
+        v("pan_dps", s.pan, "Pan speed of the head, deg/s", deg);
+        v("tilt_dps", s.tilt, "Tilt speed of the head, deg/s", deg);
         v("robot_rate_hz", s.robot_rate_hz, "Control ticks per second while driving the robot");
         v("pan_tilt_rate_hz", s.pan_tilt_rate_hz,
           "Control ticks per second while driving the head");

@@ -78,15 +78,15 @@ int benchFollow(const Invocation& inv)
             std::vector<std::string> notes;
             for (const char* kind : {"pure_pursuit", "control_points", "reactive"})
             {
-                for (const double speed : {100.0, 200.0, 300.0, 700.0})
+                for (const double speed : {0.1, 0.2, 0.3, 0.7})  // m/s
                 {
                     sim::SimParams sp;
                     sp.seed = seedArg.getValue();
-                    sp.max_velocity_mmps = 1000;
+                    sp.max_velocity = 1.0;
                     sim::Simulator sim(world, sp,
                                        mrpt::math::TPose2D(1.0, 1.0, std::atan2(d.y, d.x)));
                     follow::FollowParams fp;
-                    fp.speed_mmps = speed;
+                    fp.speed = speed;
                     std::unique_ptr<follow::Follower> f;
                     if (std::string(kind) == "pure_pursuit")
                     {
@@ -102,15 +102,16 @@ int benchFollow(const Invocation& inv)
                     }
                     const evaluation::TrialResult r = evaluation::runTrial(sim, *f, curve);
                     o << std::left << std::setw(16) << kind << std::right << std::setw(7)
-                      << core::formatNumber(speed, 0) << std::setw(9) << (r.done ? "yes" : "no")
-                      << std::setw(9) << core::formatNumber(r.time, 1) << std::setw(12)
-                      << core::formatNumber(r.max_deviation * 1000, 0) << std::setw(13)
-                      << core::formatNumber(r.mean_deviation * 1000, 0) << std::setw(14)
-                      << core::formatNumber(r.max_tracking * 1000, 0) << std::setw(9) << r.braking
-                      << std::setw(10) << r.contacts << "\n";
+                      << core::formatNumber(m2mm(speed), 0) << std::setw(9)
+                      << (r.done ? "yes" : "no") << std::setw(9) << core::formatNumber(r.time, 1)
+                      << std::setw(12) << core::formatNumber(r.max_deviation * 1000, 0)
+                      << std::setw(13) << core::formatNumber(r.mean_deviation * 1000, 0)
+                      << std::setw(14) << core::formatNumber(r.max_tracking * 1000, 0)
+                      << std::setw(9) << r.braking << std::setw(10) << r.contacts << "\n";
                     if (const follow::Failure failure = f->failure())
                     {
-                        notes.push_back(std::string(kind) + " at " + core::formatNumber(speed, 0) +
+                        notes.push_back(std::string(kind) + " at " +
+                                        core::formatNumber(m2mm(speed), 0) +
                                         " mm/s: " + failure.message);
                     }
                 }

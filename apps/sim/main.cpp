@@ -149,9 +149,9 @@ int simulate(const cli::Invocation& inv)
         sp.client_timeout *= speedArg.getValue();
         sp.frame_timeout *= speedArg.getValue();
         sp.simulator = !asRobotArg.getValue();
-        sp.sim_interval_ms = static_cast<unsigned>(std::lround(params.step_ms));
+        sp.sim_interval_ms = static_cast<unsigned>(std::lround(m2mm(params.step)));
         sp.real_interval_ms =
-            static_cast<unsigned>(std::lround(params.step_ms / speedArg.getValue()));
+            static_cast<unsigned>(std::lround(m2mm(params.step) / speedArg.getValue()));
         servers.push_back(std::make_unique<pioneer::TcpServer>(
             *sims.back(), static_cast<unsigned short>(portArg.getValue() + i), bindArg.getValue(),
             sp));
@@ -171,7 +171,7 @@ int simulate(const cli::Invocation& inv)
     // missed steps are dropped rather than made up in a burst: a burst would run the sessions'
     // timers (on simulated time) past a client that speaks on wall-clock time
     pacing::RunnerParams pace;
-    pace.period_s = params.step_ms / 1000.0;
+    pace.period_s = params.step;
     pace.speed = speedArg.getValue();
     pace.overrun = pacing::Overrun::Skip;
     pace.max_lag_s = 0.1;

@@ -1,6 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <marco/follow/PurePursuit.h>
-#include <mrpt/core/bits_math.h>
 #include <mrpt/math/wrap2pi.h>
 
 #include <algorithm>
@@ -14,15 +13,14 @@ using mrpt::math::TPoint2D;
 
 void FollowParams::validate() const
 {
-    requireParam(speed_mmps > 0 && speed_mmps <= 1600, "speed_mmps",
-                 "must be above 0 and at most 1600");
-    requireParam(lookahead_mm > 0, "lookahead_mm", "must be positive");
+    requireParam(speed > 0 && speed <= 1.6, "speed_mmps", "must be above 0 and at most 1600");
+    requireParam(lookahead > 0, "lookahead_mm", "must be positive");
     requireParam(lookahead_time_s >= 0, "lookahead_time_s", "cannot be negative");
-    requireParam(lateral_accel_mmps2 > 0, "lateral_accel_mmps2", "must be positive");
-    requireParam(deceleration_mmps2 > 0, "deceleration_mmps2", "must be positive");
-    requireParam(goal_tolerance_mm > 0, "goal_tolerance_mm", "must be positive");
-    requireParam(align_deg > 0 && align_deg <= 180, "align_deg", "must be above 0 and at most 180");
-    requireParam(max_turn_dps > 0, "max_turn_dps", "must be positive");
+    requireParam(lateral_accel > 0, "lateral_accel_mmps2", "must be positive");
+    requireParam(deceleration > 0, "deceleration_mmps2", "must be positive");
+    requireParam(goal_tolerance > 0, "goal_tolerance_mm", "must be positive");
+    requireParam(align > 0 && align <= M_PI, "align_deg", "must be above 0 and at most 180");
+    requireParam(max_turn > 0, "max_turn_dps", "must be positive");
 }
 
 namespace
@@ -37,8 +35,7 @@ const FollowParams& validated(const FollowParams& p)
 PurePursuit::PurePursuit(const std::vector<TPoint2D>& curve, const FollowParams& params)
     : m_params(validated(params)),
       // the speed profile: the cruising speed, lower in bends, braking for the end
-      m_profile(curve, m_params.lateral_accel_mmps2 / 1000.0, m_params.deceleration_mmps2 / 1000.0,
-                m_params.speed_mmps / 1000.0)
+      m_profile(curve, m_params.lateral_accel, m_params.deceleration, m_params.speed)
 {
 }
 
@@ -65,15 +62,14 @@ FollowCommand PurePursuit::track(const mrpt::math::TPose2D& pose)
     const auto& curve = m_profile.points();
     const auto& arc = m_profile.arcLengths();
     const double toGo = m_profile.length() - bestS;
-    if (toGo <= m_params.goal_tolerance_mm / 1000.0 ||
-        (here - curve.back()).norm() <= m_params.goal_tolerance_mm / 1000.0)
+    if (toGo <= m_params.goal_tolerance || (here - curve.back()).norm() <= m_params.goal_tolerance)
     {
         c.done = true;
         return c;
     }
     const double v = profileSpeed(bestS);
     // the lookahead point, further at speed
-    const double lookahead = m_params.lookahead_mm / 1000.0 + v * m_params.lookahead_time_s;
+    const double lookahead = m_params.lookahead + v * m_params.lookahead_time_s;
     const double target = std::min(m_profile.length(), bestS + lookahead);
     TPoint2D goal = curve.back();
     for (std::size_t i = bestSeg; i + 1 < curve.size(); ++i)
@@ -87,27 +83,26 @@ FollowCommand PurePursuit::track(const mrpt::math::TPose2D& pose)
     }
     const TPoint2D local = pose.inverseComposePoint(goal);
     const double bearing = std::atan2(local.y, local.x);
-    const double maxTurn = mrpt::DEG2RAD(m_params.max_turn_dps);
     // facing away: turn on the spot first. At the start it turns until nearly facing the curve;
-    // once under way only when further off than align_deg, so that a robot pushed aside (by
+    // once under way only when further off than align, so that a robot pushed aside (by
     // avoid-collision, round an obstacle) keeps driving back instead of turning into it.
-    const double align = mrpt::DEG2RAD(m_params.align_deg);
+    const double align = m_params.align;
     if (std::abs(bearing) > align || (!m_underway && std::abs(bearing) > 0.5 * align))
     {
-        c.w = std::clamp(2.0 * bearing, -maxTurn, maxTurn);
+        c.w = std::clamp(2.0 * bearing, -m_params.max_turn, m_params.max_turn);
         return c;
     }
     m_underway = true;
     const double l2 = local.sqrNorm();
     const double curvature = l2 > 1e-9 ? 2.0 * local.y / l2 : 0.0;
     c.v = v;
-    c.w = std::clamp(v * curvature, -maxTurn, maxTurn);
+    c.w = std::clamp(v * curvature, -m_params.max_turn, m_params.max_turn);
     return c;
 }
 
 ControlPointFollower::ControlPointFollower(std::vector<mrpt::math::TPose2D> points,
-                                           const FollowParams& params, double reach_mm)
-    : m_points(std::move(points)), m_params(params), m_reach(reach_mm / 1000.0)
+                                           const FollowParams& params, double reach)
+    : m_points(std::move(points)), m_params(params), m_reach(reach)
 {
     m_params.validate();
     if (m_points.empty())
@@ -143,21 +138,19 @@ FollowCommand ControlPointFollower::track(const mrpt::math::TPose2D& pose)
     const auto& t = m_points[m_next];
     const double dx = t.x - pose.x, dy = t.y - pose.y, distance = std::hypot(dx, dy);
     c.cross_track = distance;
-    if (m_next + 1 == m_points.size() && distance <= m_params.goal_tolerance_mm / 1000.0)
+    if (m_next + 1 == m_points.size() && distance <= m_params.goal_tolerance)
     {
         c.done = true;
         return c;
     }
     const double bearing = mrpt::math::wrapToPi(std::atan2(dy, dx) - pose.phi);
-    const double maxTurn = mrpt::DEG2RAD(m_params.max_turn_dps);
-    c.w = std::clamp(2.0 * bearing, -maxTurn, maxTurn);
-    if (std::abs(bearing) > mrpt::DEG2RAD(m_params.align_deg))
+    c.w = std::clamp(2.0 * bearing, -m_params.max_turn, m_params.max_turn);
+    if (std::abs(bearing) > m_params.align)
     {
         return c;  // face it first
     }
     // attend-at-pos: arrive at each point ready to stop there
-    const double decel = m_params.deceleration_mmps2 / 1000.0;
-    c.v = std::min(m_params.speed_mmps / 1000.0, std::sqrt(2 * decel * distance)) *
+    c.v = std::min(m_params.speed, std::sqrt(2 * m_params.deceleration * distance)) *
           std::max(0.0, std::cos(bearing));
     return c;
 }

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
+#include <marco/core/Units.h>
 #include <marco/follow/NavInterface.h>
 #include <marco/follow/ReactiveFollower.h>
 #include <marco/follow/SpeedProfile.h>
 #include <mrpt/config/CConfigFileMemory.h>
-#include <mrpt/core/bits_math.h>
 #include <mrpt/core/format.h>
 #include <mrpt/nav/reactive/CReactiveNavigationSystem.h>
 #include <mrpt/nav/reactive/TWaypoint.h>
@@ -92,17 +92,16 @@ constexpr double kTurningRadiusReference = 0.18;
 struct Limits
 {
     double v;         //!< m/s: the cruising speed
-    double w_dps;     //!< deg/s: the largest turn rate
+    double w;         //!< rad/s: the largest turn rate
     double stopping;  //!< m to stop from v at the robot's deceleration
 };
 
 Limits limitsFor(const FollowParams& f, const robot::RobotInfo& info)
 {
     Limits l{};
-    l.v = f.speed_mmps / 1000.0;
-    l.w_dps = f.max_turn_dps;
-    const double decel =
-        info.limits.deceleration > 0 ? info.limits.deceleration : f.deceleration_mmps2 / 1000.0;
+    l.v = f.speed;
+    l.w = f.max_turn;
+    const double decel = info.limits.deceleration > 0 ? info.limits.deceleration : f.deceleration;
     l.stopping = l.v * l.v / (2 * decel);
     return l;
 }
@@ -128,7 +127,7 @@ void writeConfig(mrpt::config::CConfigFileBase& c, const Limits& l, const Reacti
 
     const std::string ptg = "CAbstractPTGBasedReactive";
     c.write(ptg, "robotMax_V_mps", l.v);
-    c.write(ptg, "robotMax_W_degps", l.w_dps);
+    c.write(ptg, "robotMax_W_degps", RAD2DEG(l.w));
     c.write(ptg, "holonomic_method", p.holonomic_method);
     c.write(ptg, "motion_decider_method", std::string("CMultiObjMotionOpt_Scalarization"));
     c.write(ptg, "ref_distance", p.ref_distance_m);
@@ -236,7 +235,7 @@ void writePtgConfig(mrpt::config::CConfigFileBase& c, const Limits& l, const Rea
         c.write(rn, key("refDistance"), p.ref_distance_m);
         c.write(rn, key("num_paths"), p.ptg_paths);
         c.write(rn, key("v_max_mps"), l.v);
-        c.write(rn, key("w_max_dps"), l.w_dps);
+        c.write(rn, key("w_max_dps"), RAD2DEG(l.w));
         c.write(rn, key("score_priority"), ptgs[i].priority);
         c.write(rn, key("turningRadiusReference"), kTurningRadiusReference);
         if (std::string(ptgs[i].type) == "CPTG_DiffDrive_C")
@@ -419,7 +418,7 @@ FollowCommand ReactiveFollower::step(const robot::RobotState& state)
     {
         return c;
     }
-    if ((here - m_path.back()).norm() <= m_follow.goal_tolerance_mm / 1000.0)
+    if ((here - m_path.back()).norm() <= m_follow.goal_tolerance)
     {
         if (m.nav.getCurrentState() == Nav::NAVIGATING)
         {
@@ -436,7 +435,7 @@ FollowCommand ReactiveFollower::step(const robot::RobotState& state)
             const bool last = i + 1 == m_waypoints.size();
             seq.waypoints.emplace_back(
                 m_waypoints[i].x, m_waypoints[i].y,
-                last ? std::max(m_follow.goal_tolerance_mm / 1000.0, m_params.final_reach_m)
+                last ? std::max(m_follow.goal_tolerance, m_params.final_reach_m)
                      : m_params.waypoint_reach_m,
                 /*allow_skip=*/!last);
         }

@@ -7,6 +7,7 @@
 #include <marco/map/MapLoader.h>
 #include <marco/planner/Planner.h>
 #include <marco/sim/Simulator.h>
+#include <mrpt/config/CConfigFileMemory.h>
 
 using namespace marco;
 using mrpt::math::TPoint2D;
@@ -14,9 +15,9 @@ using mrpt::math::TPose2D;
 
 namespace
 {
-/** The office curve, followed at a speed by a follower; exact_odometry: a simulator whose
+/** The office curve, followed at a speed (m/s) by a follower; exact_odometry: a simulator whose
  *  odometry does not drift, to see the follower's own error. */
-evaluation::TrialResult followAt(double speed_mmps, bool exact_odometry = false,
+evaluation::TrialResult followAt(double speed, bool exact_odometry = false,
                                  bool control_points = false)
 {
     core::Diagnostics warnings;
@@ -28,15 +29,15 @@ evaluation::TrialResult followAt(double speed_mmps, bool exact_odometry = false,
     const auto& curve = plan.smoothed_path;
     const TPoint2D d = curve[1] - curve[0];
     sim::SimParams sp;
-    sp.max_velocity_mmps = 1000;
+    sp.max_velocity = 1.0;
     if (exact_odometry)
     {
-        sp.odometry_distance_noise_mm = sp.odometry_heading_noise_deg = 0;
-        sp.odometry_distance_bias_percent = sp.odometry_turn_bias_percent = 0;
+        sp.odometry_distance_noise = sp.odometry_heading_noise = 0;
+        sp.odometry_distance_bias = sp.odometry_turn_bias = 0;
     }
     sim::Simulator sim(world, sp, TPose2D(1.0, 1.0, std::atan2(d.y, d.x)));
     follow::FollowParams fp;
-    fp.speed_mmps = speed_mmps;
+    fp.speed = speed;
     std::unique_ptr<follow::Follower> f;
     if (control_points)
     {
@@ -52,13 +53,13 @@ evaluation::TrialResult followAt(double speed_mmps, bool exact_odometry = false,
 
 TEST(PurePursuit, FollowsTheOfficeCurveAtEverySpeed)
 {
-    for (const double speed : {100.0, 200.0, 300.0, 700.0})
+    for (const double speed : {0.1, 0.2, 0.3, 0.7})
     {
         const evaluation::TrialResult r = followAt(speed);
         std::printf(
             "  %4.0f mm/s: %s in %.1f s, deviation max %.0f mm mean %.0f mm, %d braking, %llu "
             "contacts\n",
-            speed, r.done ? "arrived" : "NOT arrived", r.time, r.max_deviation * 1000,
+            m2mm(speed), r.done ? "arrived" : "NOT arrived", r.time, r.max_deviation * 1000,
             r.mean_deviation * 1000, r.braking, static_cast<unsigned long long>(r.contacts));
         EXPECT_TRUE(r.done) << speed;
         EXPECT_EQ(r.contacts, 0u) << speed;
@@ -71,11 +72,11 @@ TEST(PurePursuit, FollowsTheOfficeCurveAtEverySpeed)
 TEST(PurePursuit, TracksTheCurveWithinTheTargetsOnExactOdometry)
 {
     // the follower's own error, without the odometry's drift: the targets
-    for (const auto& [speed, limit] : {std::pair{100.0, 0.030}, std::pair{200.0, 0.040},
-                                       std::pair{300.0, 0.050}, std::pair{700.0, 0.080}})
+    for (const auto& [speed, limit] : {std::pair{0.1, 0.030}, std::pair{0.2, 0.040},
+                                       std::pair{0.3, 0.050}, std::pair{0.7, 0.080}})
     {
         const evaluation::TrialResult r = followAt(speed, /*exact_odometry=*/true);
-        std::printf("  %4.0f mm/s on exact odometry: max %.0f mm, mean %.0f mm\n", speed,
+        std::printf("  %4.0f mm/s on exact odometry: max %.0f mm, mean %.0f mm\n", m2mm(speed),
                     r.max_deviation * 1000, r.mean_deviation * 1000);
         EXPECT_TRUE(r.done);
         EXPECT_LE(r.max_deviation, limit) << speed;
@@ -86,12 +87,12 @@ TEST(ControlPointFollower, ArrivesButSlowsAtEveryPoint)
 {
     // the thesis' method, kept for comparison: it gets there, but at 700 mm/s slowing for
     // every point it makes the trip far longer than pure pursuit's
-    const evaluation::TrialResult slow = followAt(100, true, true);
+    const evaluation::TrialResult slow = followAt(0.1, true, true);
     EXPECT_TRUE(slow.done);
     EXPECT_EQ(slow.contacts, 0u);
-    const evaluation::TrialResult fast = followAt(700, true, true);
+    const evaluation::TrialResult fast = followAt(0.7, true, true);
     EXPECT_TRUE(fast.done);
-    const evaluation::TrialResult pursuit = followAt(700, true, false);
+    const evaluation::TrialResult pursuit = followAt(0.7, true, false);
     EXPECT_GT(fast.time, 1.3 * pursuit.time) << fast.time << " s against " << pursuit.time << " s";
     EXPECT_THROW(follow::ControlPointFollower({}), std::invalid_argument);
 }
@@ -113,11 +114,12 @@ TEST(ControlPointFollower, BrakesAtTheControlPointsOnlyWhenItMustSlowForThem)
             .plan({1.0, 1.0}, {7.4, 5.4}, planner::PlannerParams{})
             .control_points.size();
     }();
-    for (const double speed : {100.0, 200.0, 300.0, 700.0})
+    for (const double speed : {0.1, 0.2, 0.3, 0.7})
     {
         const evaluation::TrialResult r = followAt(speed, true, true);
-        std::printf("  %4.0f mm/s: %d braking at %zu control points\n", speed, r.braking, points);
-        if (speed < 700)
+        std::printf("  %4.0f mm/s: %d braking at %zu control points\n", m2mm(speed), r.braking,
+                    points);
+        if (speed < 0.7)
         {
             EXPECT_EQ(r.braking, 0) << speed;
         }
@@ -134,7 +136,7 @@ TEST(PurePursuit, RefusesBadCurvesAndParameters)
 {
     EXPECT_THROW(follow::PurePursuit({{1, 1}, {1, 1}}), std::invalid_argument);
     follow::FollowParams p;
-    p.speed_mmps = 0;
+    p.speed = 0;
     EXPECT_THROW(follow::PurePursuit({{0, 0}, {1, 0}}, p), core::ParamError);
     follow::PurePursuit straight({{0, 0}, {2, 0}});
     EXPECT_NEAR(straight.profileSpeed(0.5), 0.3, 1e-9) << "cruising";
@@ -152,4 +154,32 @@ TEST(ControlPointFollower, VisitsAHairpinsCornerInsteadOfCuttingIt)
     const auto c = f.step(s);
     EXPECT_GT(c.v, 0.1) << "driving on along x";
     EXPECT_LT(std::abs(c.w), 0.05) << "not turning back for the last point";
+}
+
+TEST(FollowParams, LoadsMillimetresAndDegreesAsSI)
+{
+    follow::FollowParams p;
+    const mrpt::config::CConfigFileMemory cfg(
+        "[follow]\nspeed_mmps = 1600\nlookahead_mm = 250\nalign_deg = 180\nmax_turn_dps = 90\n");
+    core::loadParams(p, cfg, "follow");
+    EXPECT_EQ(p.speed, 1.6) << "the top speed is accepted";
+    EXPECT_EQ(p.lookahead, 0.25);
+    EXPECT_EQ(p.align, M_PI) << "so is the widest angle";
+    EXPECT_EQ(p.max_turn, M_PI / 2);
+    EXPECT_EQ(p.goal_tolerance, 0.04) << "absent keys keep the default";
+    const std::string ini = core::paramsToIni(follow::FollowParams{}, "follow");
+    EXPECT_NE(ini.find("speed_mmps = 300\n"), std::string::npos) << ini;
+    EXPECT_NE(ini.find("align_deg = 60\n"), std::string::npos) << ini;
+    try
+    {
+        core::loadParams(p, mrpt::config::CConfigFileMemory("[follow]\nspeed_mmps = 1700\n"),
+                         "follow");
+        FAIL() << "1700 mm/s was accepted";
+    }
+    catch (const core::InputError& e)
+    {
+        EXPECT_NE(std::string(e.what()).find("speed_mmps: must be above 0 and at most 1600"),
+                  std::string::npos)
+            << e.what();
+    }
 }

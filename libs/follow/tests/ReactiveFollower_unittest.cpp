@@ -60,10 +60,10 @@ TEST(ReactiveFollower, FollowsTheOfficeCurveAt300WithoutContact)
     {
         sim::SimParams sp;
         sp.seed = seed;
-        sp.max_velocity_mmps = 1000;
+        sp.max_velocity = 1.0;
         sim::Simulator sim(world, sp, TPose2D(1.0, 1.0, std::atan2(d.y, d.x)));
         follow::FollowParams fp;
-        fp.speed_mmps = 300;
+        fp.speed = 0.3;
         follow::ReactiveFollower f(curve, fp, sim.info(), testParams());
         const evaluation::TrialResult r = evaluation::runTrial(sim, f, curve);
         print("office, seed " + std::to_string(seed), r, f);
@@ -89,11 +89,11 @@ TEST(ReactiveFollower, GetsRoundACrateThePlanDidNotKnow)
     for (const std::uint64_t seed : {1u, 2u, 3u})
     {
         sim::SimParams sp;
-        sp.resolution_mm = 20;
+        sp.resolution = 0.02;
         sp.seed = seed;
         sim::Simulator sim(w, sp, TPose2D(1.0, 2.0, 0));
         follow::FollowParams fp;
-        fp.speed_mmps = 300;
+        fp.speed = 0.3;
         follow::ReactiveFollower f(line, fp, sim.info(), testParams());
         const evaluation::TrialResult r = evaluation::runTrial(sim, f, line, {0.5, 0.05, 60});
         print("crate, seed " + std::to_string(seed), r, f);
@@ -174,7 +174,7 @@ TEST(ReactiveFollower, RefusesBadPathsAndParameters)
     p.body_rear_m = 0.3;
     EXPECT_THROW(follow::ReactiveFollower({{0, 0}, {1, 0}}, {}, {}, p), core::ParamError);
     follow::FollowParams fp;
-    fp.speed_mmps = 0;
+    fp.speed = 0;
     EXPECT_THROW(follow::ReactiveFollower({{0, 0}, {1, 0}}, fp, {}, testParams()),
                  core::ParamError);
 }

@@ -291,7 +291,7 @@ MissionReport runMission(const MissionSpec& spec,
     }
     navigator::PlanNow planning(planner, planningGrid, spec.planner);
     navigator::NavigatorParams navParams = spec.navigator;
-    navParams.goal_tolerance_m = spec.follow.goal_tolerance_mm / 1000.0;
+    navParams.goal_tolerance_m = spec.follow.goal_tolerance;
     navigator::Navigator nav(loop, planning, followSetup(spec, robot.info()), navParams);
 
     std::unique_ptr<rawlog::Recorder> recorder;
@@ -300,8 +300,8 @@ MissionReport runMission(const MissionSpec& spec,
         recorder = std::make_unique<rawlog::Recorder>(spec.rawlog);
     }
     evaluation::MeasureParams measureParams;
-    measureParams.lateral_accel_mps2 = spec.follow.lateral_accel_mmps2 / 1000.0;
-    measureParams.deceleration_mps2 = spec.follow.deceleration_mmps2 / 1000.0;
+    measureParams.lateral_accel_mps2 = spec.follow.lateral_accel;
+    measureParams.deceleration_mps2 = spec.follow.deceleration;
     evaluation::RunMeasures measures(opened.simulated_world
                                          ? opened.simulated_world
                                          : std::make_shared<const map::DistanceField>(raster),

@@ -485,8 +485,9 @@ MissionSpec loadMission(const std::string& path, core::Diagnostics& warnings)
     in.params(m.reactive, "reactive", warnings);
     in.params(m.navigator, "navigator", warnings);
     in.params(m.sim, "sim", warnings);
-    m.speed_mmps = in.number(S, "speed_mmps", m.follow.speed_mmps, 1, 1200);  // follow_path's range
-    m.follow.speed_mmps = m.speed_mmps;
+    m.speed_mmps =
+        in.number(S, "speed_mmps", m2mm(m.follow.speed), 1, 1200);  // follow_path's range
+    m.follow.speed = mm2m(m.speed_mmps);
     if (!in.has("sim", "seed"))
     {
         m.sim.seed = m.seed;

@@ -142,7 +142,8 @@ TEST(Missions, FollowingArrivesWithoutCollisionAtTheThesisSpeeds)
     for (const double speed : {100.0, 200.0, 300.0, 700.0})
     {
         auto spec = load("office_follow.ini");
-        spec.speed_mmps = spec.follow.speed_mmps = speed;
+        spec.speed_mmps = speed;
+        spec.follow.speed = mm2m(speed);
         const auto r = mission::runMission(spec);
         EXPECT_TRUE(r.reached) << speed << " mm/s: " << where(r);
         EXPECT_EQ(r.collisions, 0u) << speed << " mm/s";

@@ -46,8 +46,8 @@ TEST(ControlLoop, TheBlankMapDetourGoesRoundAnUnmappedCrateAndBackOntoThePath)
     navigator::ControlLoop loop(sim, [&](const std::string& l) { log.push_back(l); });
     addBehaviours(loop, {"keep_off", "avoid_collision"});
     follow::FollowParams fp;
-    fp.speed_mmps = 200;
-    loop.followPath(std::make_unique<follow::PurePursuit>(path, fp), fp.speed_mmps);
+    fp.speed = 0.2;
+    loop.followPath(std::make_unique<follow::PurePursuit>(path, fp), m2mm(fp.speed));
     double widest = 0, lastDeviation = 0;
     for (int k = 0; k < 4000 && loop.following(); ++k)
     {

@@ -40,7 +40,7 @@ const TPose2D kBoxInTheLowerDoor(4.9, 0.9, 0);
 follow::FollowParams followParams()
 {
     follow::FollowParams f;
-    f.speed_mmps = 300;
+    f.speed = 0.3;
     return f;
 }
 
@@ -49,7 +49,7 @@ navigator::FollowSetup pursuit()
     navigator::FollowSetup s;
     s.make = [](const planner::PlanResult& plan)
     { return std::make_unique<follow::PurePursuit>(plan.smoothed_path, followParams()); };
-    s.cruise_mmps = followParams().speed_mmps;
+    s.cruise_mmps = m2mm(followParams().speed);
     return s;
 }
 

@@ -171,7 +171,7 @@ struct Session::Impl
         navigator::FollowSetup f;
         f.make = [follow = params.follow](const planner::PlanResult& plan)
         { return std::make_unique<follow::PurePursuit>(plan.smoothed_path, follow); };
-        f.cruise_mmps = params.follow.speed_mmps;
+        f.cruise_mmps = m2mm(params.follow.speed);
         nav = std::make_unique<navigator::Navigator>(*loop, planning, f, params.navigator);
         robot->enableMotors(true);
         robot->enableSonars(true);

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <marco/core/TextParse.h>
+#include <marco/core/Units.h>
 #include <marco/robot/Pioneer2DX.h>
 #include <marco/sim/Simulator.h>
 #include <mrpt/kinematics/CVehicleSimul_DiffDriven.h>
@@ -24,12 +25,13 @@ constexpr float kObstacleBelow = map::DistanceField::kObstacleBelow;
  *  of the range it is given, and a sonar that hears nothing reads 0: ask for the range / 0.8
  *  and take 0 or anything beyond the range as no echo (measured: 5 m gave 4 m). */
 constexpr double kRayReach = 0.8;
-constexpr double kNoiseChunk = 0.01;     //!< m of travel per draw of the odometry's error rates
-constexpr double kConeRayStepDeg = 1.0;  //!< rays across a sonar's cone at most this far apart
+constexpr double kNoiseChunk = 0.01;  //!< m of travel per draw of the odometry's error rates
+/** rad: rays across a sonar's cone at most this far apart. */
+constexpr double kConeRayStep = DEG2RAD(1.0);
 
 std::string mm(double m)
 {
-    return core::formatNumber(m * 1000.0, 0);
+    return core::formatNumber(m2mm(m), 0);
 }
 }  // namespace
 
@@ -60,8 +62,7 @@ Simulator::Simulator(map::World world, const SimParams& params, std::optional<TP
     for (int id = 0; id < dx::kSonarCount; ++id)
     {
         m_sonars.push_back({id, m_sonarPoses[static_cast<std::size_t>(id)],
-                            m_params.sonar_max_range_mm / 1000.0, false,
-                            -1.0});  // (time -1: not fired yet)
+                            m_params.sonar_max_range, false, -1.0});  // (time -1: not fired yet)
     }
     m_motors = m_params.motors_enabled;
     m_sonarsOn = m_params.sonars_enabled;
@@ -73,7 +74,7 @@ Simulator::~Simulator() = default;
 void Simulator::rasterizeWorld()
 {
     map::RasterParams rp;
-    rp.resolution_mm = m_params.resolution_mm;
+    rp.resolution_mm = m2mm(m_params.resolution);
     m_raster = map::rasterize(m_world, rp);
     m_field = std::make_shared<const map::DistanceField>(m_raster, kObstacleBelow);
 }
@@ -85,8 +86,8 @@ robot::RobotInfo Simulator::info() const
     i.type = "Pioneer";
     i.subtype = "p2dx";
     i.sonar_poses = m_sonarPoses;
-    i.sonar_max_range = m_params.sonar_max_range_mm / 1000.0;
-    i.sonar_cone = mrpt::DEG2RAD(m_params.sonar_cone_deg);
+    i.sonar_max_range = m_params.sonar_max_range;
+    i.sonar_cone = m_params.sonar_cone;
     i.limits = m_control.limits();
     i.top_velocity = dx::kTopVelocity;
     return i;
@@ -346,17 +347,17 @@ void Simulator::fireSonar(int id)
 {
     const TPose2D gt = groundTruth();
     const TPose2D& sp = m_sonarPoses[static_cast<std::size_t>(id)];
-    const double minRange = m_params.sonar_min_range_mm / 1000.0,
-                 maxRange = m_params.sonar_max_range_mm / 1000.0;
+    const double minRange = m_params.sonar_min_range, maxRange = m_params.sonar_max_range;
 
     // the cone: a fan of MRPT's grid rays at most 1 degree apart, the nearest hit answering.
     // (MRPT's own sonarSimulator keeps a reading only when the cone's first ray hits, so a
     // post straight ahead in an open room read "no echo".)
     const TPoint2D sensor = gt.composePoint({sp.x, sp.y});
     const double sx = sensor.x, sy = sensor.y, heading = gt.phi + sp.phi;
-    const double half = 0.5 * mrpt::DEG2RAD(m_params.sonar_cone_deg);
+    const double half = 0.5 * m_params.sonar_cone;
+    // (less a hair: a whole number of degrees, in radians, may come out a last bit above it)
     const int rays =
-        std::max(3, static_cast<int>(std::ceil(m_params.sonar_cone_deg / kConeRayStepDeg)) + 1);
+        std::max(3, static_cast<int>(std::ceil(m_params.sonar_cone / kConeRayStep - 1e-9)) + 1);
     m_fanHits.resize(static_cast<std::size_t>(rays));
     m_fanRanges.assign(static_cast<std::size_t>(rays), -1.0);
     int best = -1;
@@ -402,22 +403,21 @@ void Simulator::fireSonar(int id)
             if (len > 1e-9)
             {
                 const double along = std::abs(std::cos(angle) * d.x + std::sin(angle) * d.y) / len;
-                if (std::acos(std::min(1.0, along)) <= mrpt::DEG2RAD(m_params.sonar_grazing_deg))
+                if (std::acos(std::min(1.0, along)) <= m_params.sonar_grazing)
                 {
                     echo = false;
                 }
             }
         }
     }
-    if (echo && unit(m_rng) < m_params.sonar_multibounce_percent / 100.0)
+    if (echo && unit(m_rng) < m_params.sonar_multibounce)
     {
         range *= 1.5 + 1.5 * unit(m_rng);  // back over a longer, multi-bounce path
         echo = range < maxRange;
     }
     if (echo)
     {
-        range += normal(m_rng) *
-                 (m_params.sonar_noise_mm / 1000.0 + m_params.sonar_noise_percent / 100.0 * range);
+        range += normal(m_rng) * (m_params.sonar_noise + m_params.sonar_noise_relative * range);
         range = std::max(range, minRange);
         echo = range < maxRange;
     }
@@ -520,8 +520,8 @@ void Simulator::stepOnce(double h)
     // odometry: the true wheel motion, measured with a scale error and random walks
     const double forward = before.inverseComposePoint(after.translation()).x;
     const double turn = mrpt::math::wrapToPi(after.phi - before.phi);
-    double measured = forward * (1.0 + m_params.odometry_distance_bias_percent / 100.0);
-    double measuredTurn = turn * (1.0 + m_params.odometry_turn_bias_percent / 100.0);
+    double measured = forward * (1.0 + m_params.odometry_distance_bias);
+    double measuredTurn = turn * (1.0 + m_params.odometry_turn_bias);
     // random walks in distance and heading: variance grows with the distance travelled. The
     // error rates are drawn afresh every kNoiseChunk of travel and applied in proportion to
     // each step's motion, so a creeping robot's odometry does not jitter (a walk drawn per
@@ -532,10 +532,8 @@ void Simulator::stepOnce(double h)
         {
             std::normal_distribution<double> normal(0.0, 1.0);
             const double perChunk = 1.0 / std::sqrt(kNoiseChunk);
-            m_distanceErrorRate =
-                normal(m_rng) * m_params.odometry_distance_noise_mm / 1000.0 * perChunk;
-            m_headingErrorRate =
-                normal(m_rng) * mrpt::DEG2RAD(m_params.odometry_heading_noise_deg) * perChunk;
+            m_distanceErrorRate = normal(m_rng) * m_params.odometry_distance_noise * perChunk;
+            m_headingErrorRate = normal(m_rng) * m_params.odometry_heading_noise * perChunk;
             m_noiseChunkLeft = kNoiseChunk;
         }
         const double part = std::min(left, m_noiseChunkLeft);
@@ -552,7 +550,7 @@ void Simulator::stepOnce(double h)
     m_time += h;
     if (m_sonarsOn)
     {
-        const double period = m_params.sonar_period_ms / 1000.0;
+        const double period = m_params.sonar_period;
         while (m_time + 1e-12 >= m_nextFiring)
         {
             // both rings together, each in ring order
@@ -562,7 +560,7 @@ void Simulator::stepOnce(double h)
             m_nextFiring += period;
         }
     }
-    m_battery -= m_params.battery_drain_v_per_hour / 3600.0 * h;
+    m_battery -= m_params.battery_drain * h;
     if (m_battery < m_params.battery_low_v && !m_lowBatteryReported)
     {
         m_lowBatteryReported = true;
@@ -577,7 +575,7 @@ robot::RobotState Simulator::update(double dt)
     {
         throw std::invalid_argument("the simulator steps a finite, non-negative time");
     }
-    const double h = m_params.step_ms / 1000.0;
+    const double h = m_params.step;
     m_pending += dt;
     const auto steps = static_cast<long long>(std::floor(m_pending / h + 1e-9));
     for (long long k = 0; k < steps; ++k)

@@ -27,7 +27,7 @@ Outcome navigate(const std::string& ini, std::uint64_t seed)
     w.outline = map::rectangleObject("room", map::ObjectCode::Outline, 0, 0, 8, 4);
     w.objects.push_back(map::rectangleObject("crate", map::ObjectCode::Fixed, 3.5, 1.5, 0.4, 1.0));
     sim::SimParams p;
-    p.resolution_mm = 20;
+    p.resolution = 0.02;
     p.seed = seed;
     sim::Simulator sim(w, p, mrpt::math::TPose2D(1.0, 2.0, 0));
     follow::NavInterface robot(sim);

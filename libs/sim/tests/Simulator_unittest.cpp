@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <marco/robot/Pioneer2DX.h>
 #include <marco/sim/Simulator.h>
+#include <mrpt/config/CConfigFileMemory.h>
 #include <mrpt/math/wrap2pi.h>
 
 #include <cmath>
@@ -25,9 +26,9 @@ map::World room(double w, double h)
 SimParams exactSonars()
 {
     SimParams p;
-    p.sonar_noise_mm = 0;
-    p.sonar_noise_percent = 0;
-    p.sonar_multibounce_percent = 0;
+    p.sonar_noise = 0;
+    p.sonar_noise_relative = 0;
+    p.sonar_multibounce = 0;
     return p;
 }
 
@@ -140,7 +141,7 @@ TEST(Simulator, GrazingEchoesAreLost)
     // a long corridor 1.2 m wide: the sonars pointing 10 degrees off its axis meet the walls
     // at a grazing angle and hear nothing; the side sonars face the walls squarely
     SimParams p;
-    p.sonar_multibounce_percent = 0;
+    p.sonar_multibounce = 0;
     Simulator sim(room(30, 1.2), p, TPose2D(3.0, 0.6, 0));
     const auto s = sim.update(0.32);
     EXPECT_FALSE(s.sonars[3].echo) << s.sonars[3].range;
@@ -153,7 +154,7 @@ TEST(Simulator, GrazingEchoesAreLost)
 TEST(Simulator, MultiBounceReadingsComeBackTooLong)
 {
     SimParams p = exactSonars();
-    p.sonar_multibounce_percent = 100;
+    p.sonar_multibounce = 1;
     Simulator sim(room(4, 4), p, TPose2D(2.0, 2.0, 0));
     // every echo took the long way: 1.5 to 3 times the 1.83 m to the wall, or lost beyond 5 m;
     // over many cycles some do come back (a sonar that never echoed passed before)
@@ -268,7 +269,7 @@ TEST(Simulator, RefusesAStartInsideAnObstacleAndBadParameters)
 {
     EXPECT_THROW(Simulator(room(4, 4), {}, TPose2D(0.1, 2.0, 0)), std::invalid_argument);
     SimParams p;
-    p.sonar_cone_deg = 0;
+    p.sonar_cone = 0;
     try
     {
         Simulator sim(room(4, 4), p, TPose2D(2.0, 2.0, 0));
@@ -288,7 +289,7 @@ TEST(Simulator, CannotSpinThroughAThinPost)
     w.objects.push_back(
         map::rectangleObject("post", map::ObjectCode::Fixed, 2.0 - 0.30, 2.0 + 0.05, 0.01, 0.01));
     SimParams p;
-    p.step_ms = 100;
+    p.step = 0.1;
     p.sonars_enabled = false;
     Simulator sim(w, p, TPose2D(2.0, 2.0, 0));
     robot::MotionLimits fast = sim.info().limits;
@@ -361,4 +362,41 @@ TEST(Simulator, SonarsHearAPostInOpenSpace)
         EXPECT_NEAR(s.sonars[static_cast<std::size_t>(id)].range, 2.0 - 0.166, 0.08) << id;
     }
     EXPECT_FALSE(s.sonars[0].echo) << "the side ones hear nothing within 5 m";
+}
+
+TEST(SimParams, LoadsTheFileUnitsAsSI)
+{
+    SimParams p;
+    core::loadParams(p,
+                     mrpt::config::CConfigFileMemory(
+                         "[sim]\nstep_ms = 100\nsonar_cone_deg = 30\nsonar_noise_percent = 2\n"
+                         "sonar_max_range_mm = 4000\nmax_velocity_mmps = 1600\n"
+                         "battery_drain_v_per_hour = 3.6\nsonar_multibounce_percent = 100\n"),
+                     "sim");
+    EXPECT_EQ(p.step, 0.1) << "the longest step is accepted";
+    EXPECT_EQ(p.sonar_cone, mrpt::DEG2RAD(30.0));
+    EXPECT_EQ(p.sonar_noise_relative, 0.02);
+    EXPECT_EQ(p.sonar_max_range, 4.0);
+    EXPECT_EQ(p.max_velocity, 1.6);
+    EXPECT_EQ(p.battery_drain, 0.001) << "V/s";
+    EXPECT_EQ(p.sonar_multibounce, 1.0);
+    EXPECT_EQ(p.limits().max_velocity, 1.6);
+    EXPECT_EQ(p.limits().max_rotational_velocity, mrpt::DEG2RAD(100.0)) << "the default";
+    const std::string ini = core::paramsToIni(SimParams{}, "sim");
+    for (const char* line : {"step_ms = 10\n", "sonar_cone_deg = 25\n", "sonar_noise_percent = 1\n",
+                             "battery_drain_v_per_hour = 0.5\n", "max_velocity_mmps = 750\n"})
+    {
+        EXPECT_NE(ini.find(line), std::string::npos) << line << ini;
+    }
+    try
+    {
+        core::loadParams(p, mrpt::config::CConfigFileMemory("[sim]\nstep_ms = 101\n"), "sim");
+        FAIL() << "a 101 ms step was accepted";
+    }
+    catch (const core::InputError& e)
+    {
+        EXPECT_NE(std::string(e.what()).find("step_ms: must be more than 0 and at most 100"),
+                  std::string::npos)
+            << e.what();
+    }
 }

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <marco/core/Params.h>
+#include <marco/core/Units.h>
 #include <marco/follow/Follower.h>
 #include <marco/follow/SpeedProfile.h>
 #include <mrpt/math/TPoint2D.h>
@@ -17,28 +18,30 @@ namespace marco::follow
 {
 struct FollowParams
 {
-    double speed_mmps{300.0};      //!< (Default=300 mm/s) cruising speed
-    double lookahead_mm{300.0};    //!< (Default=300 mm) at rest; grows with speed
-    double lookahead_time_s{0.6};  //!< (Default=0.6 s) lookahead = lookahead_mm + speed × this
-    double lateral_accel_mmps2{400.0};  //!< (Default=400 mm/s²) in bends: v ≤ sqrt(a / curvature)
-    double deceleration_mmps2{300.0};   //!< (Default=300 mm/s²) braking for the goal
-    double goal_tolerance_mm{40.0};     //!< (Default=40 mm) done this close to the end
-    double align_deg{60.0};      //!< (Default=60 deg) further off the curve's direction: turn first
-    double max_turn_dps{100.0};  //!< (Default=100 deg/s)
+    double speed{0.3};             //!< m/s (Default=300 mm/s) cruising speed
+    double lookahead{0.3};         //!< m (Default=300 mm) at rest; grows with speed
+    double lookahead_time_s{0.6};  //!< (Default=0.6 s) lookahead = lookahead + speed × this
+    double lateral_accel{0.4};  //!< m/s² (Default=400 mm/s²) in bends: v ≤ sqrt(a / curvature)
+    double deceleration{0.3};   //!< m/s² (Default=300 mm/s²) braking for the goal
+    double goal_tolerance{0.04};  //!< m (Default=40 mm) done this close to the end
+    /** rad (Default=60 deg) further off the curve's direction: turn first */
+    double align{DEG2RAD(60.0)};
+    double max_turn{DEG2RAD(100.0)};  //!< rad/s (Default=100 deg/s)
 
     template <class Self, class V>
     static void forEachField(Self& s, V& v)
     {
-        v("speed_mmps", s.speed_mmps, "Cruising speed, mm/s");
-        v("lookahead_mm", s.lookahead_mm, "Lookahead distance at rest, mm");
+        using namespace core::file_unit;
+        v("speed_mmps", s.speed, "Cruising speed, mm/s", mm);
+        v("lookahead_mm", s.lookahead, "Lookahead distance at rest, mm", mm);
         v("lookahead_time_s", s.lookahead_time_s, "Lookahead grows by the speed times this, s");
-        v("lateral_accel_mmps2", s.lateral_accel_mmps2,
-          "Largest lateral acceleration in bends, mm/s2");
-        v("deceleration_mmps2", s.deceleration_mmps2, "Braking for the goal, mm/s2");
-        v("goal_tolerance_mm", s.goal_tolerance_mm, "Done this close to the end of the curve, mm");
-        v("align_deg", s.align_deg,
-          "Further than this off the curve's direction, turn on the spot first, deg");
-        v("max_turn_dps", s.max_turn_dps, "Largest turn rate, deg/s");
+        v("lateral_accel_mmps2", s.lateral_accel, "Largest lateral acceleration in bends, mm/s2",
+          mm);
+        v("deceleration_mmps2", s.deceleration, "Braking for the goal, mm/s2", mm);
+        v("goal_tolerance_mm", s.goal_tolerance, "Done this close to the end of the curve, mm", mm);
+        v("align_deg", s.align,
+          "Further than this off the curve's direction, turn on the spot first, deg", deg);
+        v("max_turn_dps", s.max_turn, "Largest turn rate, deg/s", deg);
     }
     void validate() const;
 };
@@ -72,9 +75,10 @@ private:
 class ControlPointFollower final : public Follower
 {
 public:
-    /** Throws std::invalid_argument for no control points. */
+    /** reach: m, a control point counts as reached this close. Throws std::invalid_argument
+     *  for no control points. */
     ControlPointFollower(std::vector<mrpt::math::TPose2D> points, const FollowParams& params = {},
-                         double reach_mm = 150.0);
+                         double reach = 0.15);
     FollowCommand step(const robot::RobotState& state) override;
     /** The same, from a pose alone. */
     FollowCommand track(const mrpt::math::TPose2D& pose);
@@ -82,7 +86,7 @@ public:
 private:
     std::vector<mrpt::math::TPose2D> m_points;
     FollowParams m_params;
-    double m_reach;
+    double m_reach;  //!< m
     std::size_t m_next{0};
 };
 

@@ -97,8 +97,8 @@ class ReactiveFollower final : public Follower
 {
 public:
     /** path: the planner's control points or its smoothed curve, m, in the odometric frame
-     *  (at least two distinct points). follow.speed_mmps caps the speed (MRPT's absolute
-     *  limits and every PTG's v_max), follow.max_turn_dps the turn rate; follow.goal_tolerance_mm
+     *  (at least two distinct points). follow.speed caps the speed (MRPT's absolute
+     *  limits and every PTG's v_max), follow.max_turn the turn rate; follow.goal_tolerance
      *  is the final waypoint's tolerance. info: the sonar cone. Builds the PTGs (cached in
      *  params.ptg_cache_dir). Throws std::invalid_argument for a bad path, core::ParamError
      *  for bad parameters. */

@@ -43,7 +43,7 @@ struct SessionParams
     activity::ActivityParams activities;
     planner::PlannerParams planner;
     map::RasterParams raster;
-    follow::FollowParams follow;     //!< pure pursuit, at follow.speed_mmps
+    follow::FollowParams follow;     //!< pure pursuit, at follow.speed
     connect::OpenOptions open;       //!< how robots are opened (the simulator's parameters, ...)
     std::size_t trail_points{2000};  //!< the trail keeps this many poses, 50 mm apart
     std::size_t message_lines{200};  //!< the snapshot keeps this many messages

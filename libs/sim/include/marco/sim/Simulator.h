@@ -7,7 +7,7 @@
 //   MotionControl turns commands into speeds.
 // - Odometry: dead reckoning of the true wheel motion with a systematic scale error on
 //   distance and turn and random walks on both (SimParams), kept apart from the ground truth.
-// - Sonars: the 16 of the 2-DX ring; every sonar_period_ms one transducer of each ring fires,
+// - Sonars: the 16 of the 2-DX ring; every sonar_period one transducer of each ring fires,
 //   in ring order (a ring's cycle: 8 periods). The cone: a fan of MRPT's grid rays
 //   (COccupancyGridMap2D::simulateScanRay) at most 1 degree apart, the nearest hit answering
 //   (MRPT's sonarSimulator drops a reading whose first ray misses), then range noise, lost

@@ -41,7 +41,7 @@ const TPose2D kBoxInTheLowerDoor(4.9, 0.9, 0);
 follow::FollowParams followParams()
 {
     follow::FollowParams f;
-    f.speed_mmps = 300;
+    f.speed = 0.3;
     return f;
 }
 
@@ -50,7 +50,7 @@ navigator::FollowSetup pursuit()
     navigator::FollowSetup s;
     s.make = [](const planner::PlanResult& plan)
     { return std::make_unique<follow::PurePursuit>(plan.smoothed_path, followParams()); };
-    s.cruise = mm2m(followParams().speed_mmps);
+    s.cruise = followParams().speed;
     return s;
 }
 

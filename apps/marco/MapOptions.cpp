@@ -61,7 +61,7 @@ void MapOptions::resolve(const Invocation& inv)
     }
     if (resolutionGiven())
     {
-        m_raster.resolution_mm = m_resolution->getValue();
+        m_raster.resolution = mm2m(m_resolution->getValue());
         m_raster.native_resolution = false;
         m_raster.auto_resolution_cells = 0;  // the cell size asked for
         try
@@ -75,13 +75,13 @@ void MapOptions::resolve(const Invocation& inv)
     }
     if (m_imageResolution.isSet())
     {
-        m_load.image.resolution_mm = m_imageResolution.getValue();
+        m_load.image.resolution = mm2m(m_imageResolution.getValue());
     }
     if (m_imageOrigin.isSet())
     {
         const auto p = parsePointMm(m_imageOrigin.getValue(), "--image-origin");
-        m_load.image.origin_x_mm = m2mm(p.x);
-        m_load.image.origin_y_mm = m2mm(p.y);
+        m_load.image.origin_x = p.x;
+        m_load.image.origin_y = p.y;
     }
     try
     {

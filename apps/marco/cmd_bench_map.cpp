@@ -153,7 +153,7 @@ int benchMap(const Invocation& inv)
             const double writeMs = msSince(tGen);
 
             map::RasterParams rp;
-            rp.resolution_mm = resolution.getValue();
+            rp.resolution = mm2m(resolution.getValue());
             Stats parse, area, raster;
             double freeM2 = 0;
             std::size_t cells = 0, freeCells = 0;

@@ -386,7 +386,7 @@ int benchPlan(const Invocation& inv)
                 o << "\n";
             }
             o << "marco bench plan: " << seeds.getValue() << " seeds per query; safety radius "
-              << defaults.robot.safety_radius_mm
+              << m2mm(defaults.robot.safety_radius)
               << " mm; lengths are % over the any-angle reference\n\n";
             o << std::left << std::setw(15) << "map" << std::setw(3) << "q" << std::right
               << std::setw(8) << "prep ms" << std::setw(9) << "ours ok" << std::setw(9) << "ours ms"

@@ -20,7 +20,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     {
         w = map::parseAriaMap(input, "fuzz.map", warnings);
         map::RasterParams p;
-        p.resolution_mm = 50;
+        p.resolution = 0.05;
         p.max_cells = 2'000'000;
         (void)map::rasterize(w, p);
     }

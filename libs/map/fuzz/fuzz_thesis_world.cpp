@@ -44,7 +44,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     {
         const map::World w = map::parseThesisWorld(parts[0], "fuzz.map", resolver, warnings);
         map::RasterParams p;
-        p.resolution_mm = 50;
+        p.resolution = 0.05;
         p.max_cells = 2'000'000;
         const map::Raster r = map::rasterize(w, p);
         (void)r.count(map::CellClass::Free);

@@ -27,14 +27,13 @@ namespace fs = std::filesystem;
 
 void ImageImportParams::validate() const
 {
-    core::requireParam(
-        resolution_mm >= m2mm(kMinResolutionM) && resolution_mm <= m2mm(kMaxResolutionM),
-        "resolution_mm",
-        "must be between " + core::formatNumber(m2mm(kMinResolutionM)) + " and " +
-            core::formatNumber(m2mm(kMaxResolutionM)) + " mm");
-    core::requireParam(std::abs(origin_x_mm) <= m2mm(kMaxOriginM), "origin_x_mm",
+    core::requireParam(resolution >= kMinResolutionM && resolution <= kMaxResolutionM,
+                       "resolution_mm",
+                       "must be between " + core::formatNumber(m2mm(kMinResolutionM)) + " and " +
+                           core::formatNumber(m2mm(kMaxResolutionM)) + " mm");
+    core::requireParam(std::abs(origin_x) <= kMaxOriginM, "origin_x_mm",
                        "must be within 100 km of 0");
-    core::requireParam(std::abs(origin_y_mm) <= m2mm(kMaxOriginM), "origin_y_mm",
+    core::requireParam(std::abs(origin_y) <= kMaxOriginM, "origin_y_mm",
                        "must be within 100 km of 0");
     core::requireParam(occupied_thresh > 0 && occupied_thresh <= 1, "occupied_thresh",
                        "must be between 0 and 1");
@@ -663,10 +662,9 @@ GridPtr loadImageMap(const std::string& path, const ImageImportParams& params)
 {
     params.validate();
     const ImageSize size = probeImage(path);
-    const double res = mm2m(params.resolution_mm);
-    checkGridPlacement(mm2m(params.origin_x_mm), mm2m(params.origin_y_mm), res, size, path, 0);
+    checkGridPlacement(params.origin_x, params.origin_y, params.resolution, size, path, 0);
     const cv::Mat img = decodeImage(path, size);
-    return gridFromImage(img, res, mm2m(params.origin_x_mm), mm2m(params.origin_y_mm),
+    return gridFromImage(img, params.resolution, params.origin_x, params.origin_y,
                          params.occupied_thresh, params.free_thresh, params.negate,
                          RosMapMetadata::Mode::Trinary);
 }

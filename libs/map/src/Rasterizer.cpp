@@ -11,10 +11,10 @@ namespace marco::map
 void RasterParams::validate() const
 {
     core::requireParam(
-        resolution_mm > 0 && resolution_mm <= 10000, "resolution_mm",
-        "must be between 0 and 10000 mm (got " + core::formatNumber(resolution_mm) + ")");
-    core::requireParam(margin_mm >= 0, "margin_mm", "cannot be negative");
-    core::requireParam(blank_size_mm > 0, "blank_size_mm", "must be positive");
+        resolution > 0 && resolution <= 10, "resolution_mm",
+        "must be between 0 and 10000 mm (got " + core::formatNumber(m2mm(resolution)) + ")");
+    core::requireParam(margin >= 0, "margin_mm", "cannot be negative");
+    core::requireParam(blank_size > 0, "blank_size_mm", "must be positive");
     core::requireParam(raster_occupied_below >= 0 && raster_occupied_below <= 1,
                        "raster_occupied_below", "must be between 0 and 1");
     core::requireParam(raster_free_above >= raster_occupied_below && raster_free_above <= 1,
@@ -69,7 +69,7 @@ private:
 CellFrame rasterFrame(const World& world, const RasterParams& params)
 {
     params.validate();
-    double res = mm2m(params.resolution_mm);
+    double res = params.resolution;
     if (world.raster && params.native_resolution)
     {
         res = world.raster->getResolution();
@@ -83,7 +83,7 @@ CellFrame rasterFrame(const World& world, const RasterParams& params)
     Bounds b;
     if (vectorObstacles)
     {
-        const double m = mm2m(params.margin_mm);
+        const double m = params.margin;
         b = Bounds{vb.xmin - m, vb.ymin - m, vb.xmax + m, vb.ymax + m, true};
     }
     if (world.raster)
@@ -95,7 +95,7 @@ CellFrame rasterFrame(const World& world, const RasterParams& params)
     {
         const mrpt::math::TPoint2D c =
             world.start ? world.start->translation() : mrpt::math::TPoint2D(0, 0);
-        const double h = 0.5 * mm2m(params.blank_size_mm);
+        const double h = 0.5 * params.blank_size;
         b = Bounds{c.x - h, c.y - h, c.x + h, c.y + h, true};
     }
     b.merge(vb);

@@ -191,9 +191,9 @@ TEST(ImageMap, ResolutionAndOriginPlaceThePixels)
     TempDir dir("image");
     cv::imwrite(dir.file("m.png"), testImage());
     ImageImportParams p;
-    p.resolution_mm = 20;
-    p.origin_x_mm = -100;
-    p.origin_y_mm = 500;
+    p.resolution = 0.02;
+    p.origin_x = -0.1;
+    p.origin_y = 0.5;
     const GridPtr g = loadImageMap(dir.file("m.png"), p);
     EXPECT_NEAR(g->getResolution(), 0.02, 1e-7);
     EXPECT_NEAR(g->getXMin(), -0.1, 1e-6);
@@ -210,7 +210,7 @@ TEST(ImageMap, SaveThenLoadRoundTrips)
     g.setCell(2, 5, 0.0f);
     saveImageMap(g, dir.file("g.png"));
     ImageImportParams p;
-    p.resolution_mm = 100;
+    p.resolution = 0.1;
     const GridPtr back = loadImageMap(dir.file("g.png"), p);
     ASSERT_EQ(back->getSizeX(), g.getSizeX());
     ASSERT_EQ(back->getSizeY(), g.getSizeY());
@@ -230,18 +230,18 @@ TEST(ImageMap, NotAnImage)
 TEST(ImageImportParams, IniRoundTrip)
 {
     ImageImportParams p;
-    p.resolution_mm = 25;
-    p.origin_x_mm = -1250.5;
-    p.origin_y_mm = 3;
+    p.resolution = 0.025;
+    p.origin_x = -1.2505;
+    p.origin_y = 0.003;
     p.occupied_thresh = 0.7;
     p.free_thresh = 0.1;
     p.negate = true;
     ImageImportParams q;
     core::loadParams(q, mrpt::config::CConfigFileMemory(core::paramsToIni(p, "image_import")),
                      "image_import");
-    EXPECT_EQ(q.resolution_mm, p.resolution_mm);
-    EXPECT_EQ(q.origin_x_mm, p.origin_x_mm);
-    EXPECT_EQ(q.origin_y_mm, p.origin_y_mm);
+    EXPECT_EQ(q.resolution, p.resolution);
+    EXPECT_EQ(q.origin_x, p.origin_x);
+    EXPECT_EQ(q.origin_y, p.origin_y);
     EXPECT_EQ(q.occupied_thresh, p.occupied_thresh);
     EXPECT_EQ(q.free_thresh, p.free_thresh);
     EXPECT_EQ(q.negate, p.negate);

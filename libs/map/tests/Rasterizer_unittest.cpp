@@ -40,7 +40,7 @@ MapObject outline(const Polygon& p)
 RasterParams at(double mm)
 {
     RasterParams p;
-    p.resolution_mm = mm;
+    p.resolution = mm2m(mm);
     return p;
 }
 
@@ -90,7 +90,7 @@ TEST(Rasterizer, BlankMapIsABlankSquareAroundTheStart)
     World w;
     w.start = mrpt::math::TPose2D(2.0, -1.0, 0);
     RasterParams p = at(100);
-    p.blank_size_mm = 4000;
+    p.blank_size = 4.0;
     const Raster r = rasterize(w, p);
     EXPECT_EQ(r.width(), 40u);
     EXPECT_EQ(r.height(), 40u);
@@ -317,20 +317,20 @@ TEST(Rasterizer, RefusesAbsurdGrids)
 TEST(RasterParams, IniRoundTripAndValidation)
 {
     RasterParams p;
-    p.resolution_mm = 25;
+    p.resolution = 0.025;
     p.native_resolution = false;
-    p.margin_mm = 0;
-    p.blank_size_mm = 20000;
+    p.margin = 0.0;
+    p.blank_size = 20.0;
     p.movable_as_obstacles = false;
     p.raster_occupied_below = 0.2;
     p.raster_free_above = 0.8;
     p.max_cells = 1000;
     RasterParams q;
     core::loadParams(q, mrpt::config::CConfigFileMemory(core::paramsToIni(p, "raster")), "raster");
-    EXPECT_EQ(q.resolution_mm, p.resolution_mm);
+    EXPECT_EQ(q.resolution, p.resolution);
     EXPECT_EQ(q.native_resolution, p.native_resolution);
-    EXPECT_EQ(q.margin_mm, p.margin_mm);
-    EXPECT_EQ(q.blank_size_mm, p.blank_size_mm);
+    EXPECT_EQ(q.margin, p.margin);
+    EXPECT_EQ(q.blank_size, p.blank_size);
     EXPECT_EQ(q.movable_as_obstacles, p.movable_as_obstacles);
     EXPECT_EQ(q.raster_occupied_below, p.raster_occupied_below);
     EXPECT_EQ(q.raster_free_above, p.raster_free_above);

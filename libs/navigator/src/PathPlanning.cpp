@@ -11,7 +11,7 @@ planner::PlanResult planRequest(planner::Planner& base,
                                 const planner::PlannerParams& params, const PlanRequest& request,
                                 const std::function<bool()>& cancelled)
 {
-    const double radius = params.robot.safety_radius_mm / 1000.0;
+    const double radius = params.robot.safety_radius;
     std::vector<std::pair<int, int>> cells;
     for (const auto& p : request.obstacles)
     {

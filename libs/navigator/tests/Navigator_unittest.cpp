@@ -77,13 +77,13 @@ struct Rig
     static map::RasterParams rasterParams()
     {
         map::RasterParams p;
-        p.resolution_mm = 50;
+        p.resolution = 0.05;
         return p;
     }
     static planner::PlannerParams plannerParams()
     {
         planner::PlannerParams p;
-        p.robot.safety_radius_mm = 300;
+        p.robot.safety_radius = 0.3;
         return p;
     }
     /** Steps until the navigator is no longer planning or following (or time_s passes). */

@@ -67,7 +67,7 @@ SearchResult aStar(const Roadmap& rm, int start, int goal,
 }
 
 SearchResult backtrack(const Roadmap& rm, int start, int goal, const SearchParams& limits,
-                       const std::function<double()>& elapsed_ms)
+                       const std::function<double()>& elapsed)
 {
     SearchResult best;
     best.length = std::numeric_limits<double>::infinity();
@@ -89,7 +89,7 @@ SearchResult backtrack(const Roadmap& rm, int start, int goal, const SearchParam
     while (!path.empty())
     {
         if (++iterations > static_cast<std::size_t>(limits.max_iterations) ||
-            (iterations % 64 == 0 && elapsed_ms() > limits.max_time_ms))
+            (iterations % 64 == 0 && elapsed() > limits.max_time))
         {
             best.stopped_by_limit = true;
             break;

@@ -19,6 +19,10 @@ double msSince(Clock::time_point t0)
 {
     return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
+double secondsSince(Clock::time_point t0)
+{
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 std::string mm(double m)
 {
     return core::formatNumber(m2mm(m), 0);
@@ -115,25 +119,25 @@ PreparationKey PreparationKey::of(const PlannerParams& params)
     const RoadmapParams& rp = params.roadmap;
     const SmoothingParams& sp = params.smoothing;
     PreparationKey k;
-    k.radius = mm2m(params.robot.safety_radius_mm);
-    if (sp.shorten && sp.clearance_mm > 0)
+    k.radius = params.robot.safety_radius;
+    if (sp.shorten && sp.clearance > 0)
     {
-        k.roomy_radius = k.radius + mm2m(sp.clearance_mm);
+        k.roomy_radius = k.radius + sp.clearance;
     }
     if (rp.passage_nodes)
     {
-        k.base.passages = Passages{mm2m(rp.passage_width_mm), 0.5 * mm2m(rp.max_connection_mm)};
+        k.base.passages = Passages{rp.passage_width, 0.5 * rp.max_connection};
     }
     if (rp.medial_axis_nodes)
     {
-        k.base.axis_spacing = mm2m(rp.medial_axis_spacing_mm);
+        k.base.axis_spacing = rp.medial_axis_spacing;
     }
-    if (rp.grid_step_mm > 0)
+    if (rp.grid_step > 0)
     {
-        k.base.grid_step = mm2m(rp.grid_step_mm);
+        k.base.grid_step = rp.grid_step;
     }
-    k.base.min_connection = mm2m(rp.min_connection_mm);
-    k.base.max_connection = mm2m(rp.max_connection_mm);
+    k.base.min_connection = rp.min_connection;
+    k.base.max_connection = rp.max_connection;
     k.base.k_neighbours = rp.k_neighbours;
     k.base.max_connections = rp.max_connections;
     k.base.method = rp.method;
@@ -269,7 +273,7 @@ PlanResult Planner::plan(const mrpt::math::TPoint2D& start, const mrpt::math::TP
     PlanResult r;
     r.start = start;
     r.goal = goal;
-    r.safety_radius = mm2m(params.robot.safety_radius_mm);
+    r.safety_radius = params.robot.safety_radius;
     const auto tPrepare = Clock::now();
     try
     {
@@ -370,7 +374,7 @@ PlanResult Planner::plan(const mrpt::math::TPoint2D& start, const mrpt::math::TP
                 }
                 r.roadmap.keepCheckedEdges();
                 r.search = backtrack(r.roadmap, 0, 1, params.search,
-                                     [&] { return isCancelled() ? 1e300 : msSince(ts); });
+                                     [&] { return isCancelled() ? 1e300 : secondsSince(ts); });
             }
             // lazy checking: the links of the path found are checked now; a blocked one is
             // dropped and the search runs again
@@ -446,7 +450,7 @@ PlanResult Planner::plan(const mrpt::math::TPoint2D& start, const mrpt::math::TP
         // keep the extra clearance where the whole path allows it (not through a door only
         // a little wider than the robot)
         const bool roomy =
-            params.smoothing.clearance_mm > 0 && m_roomy && pathFree(r.pruned_path, *m_roomy);
+            params.smoothing.clearance > 0 && m_roomy && pathFree(r.pruned_path, *m_roomy);
         r.pruned_path =
             shortenPath(r.pruned_path, roomy ? *m_roomy : map, std::max(2 * map.frame().res, 0.05));
     }
@@ -455,19 +459,18 @@ PlanResult Planner::plan(const mrpt::math::TPoint2D& start, const mrpt::math::TP
 
     // smooth
     t0 = Clock::now();
-    const double step = mm2m(params.smoothing.sample_step_mm);
+    const double step = params.smoothing.sample_step;
     SmoothResult s;
     switch (params.smoothing.method)
     {
         case SmoothingMethod::BSpline:
-            s = smoothBSpline(
-                params.smoothing.bspline_spacing_mm > 0
-                    ? subdivide(r.pruned_path, mm2m(params.smoothing.bspline_spacing_mm))
-                    : r.pruned_path,
-                map, step);
+            s = smoothBSpline(params.smoothing.bspline_spacing > 0
+                                  ? subdivide(r.pruned_path, params.smoothing.bspline_spacing)
+                                  : r.pruned_path,
+                              map, step);
             break;
         case SmoothingMethod::CornerArcs:
-            s = smoothCornerArcs(r.pruned_path, map, mm2m(params.smoothing.corner_radius_mm), step);
+            s = smoothCornerArcs(r.pruned_path, map, params.smoothing.corner_radius, step);
             break;
         case SmoothingMethod::None:
             s.curve = r.pruned_path;
@@ -487,7 +490,7 @@ PlanResult Planner::plan(const mrpt::math::TPoint2D& start, const mrpt::math::TP
         r.warnings.push_back("smoothing fell back to the straight path");
     }
     r.smoothed_length = pathLength(r.smoothed_path);
-    r.control_points = controlPoints(r.smoothed_path, mm2m(params.smoothing.control_spacing_mm));
+    r.control_points = controlPoints(r.smoothed_path, params.smoothing.control_spacing);
     r.time_ms.smooth = msSince(t0);
     return finish(PlanStatus::Found,
                   "path found: " + core::formatNumber(r.smoothed_length, 2) + " m");

@@ -13,7 +13,7 @@ void PreparationParams::validate() const
 
 void RobotParams::validate() const
 {
-    requireParam(safety_radius_mm > 0 && safety_radius_mm < 100000, "safety_radius_mm",
+    requireParam(safety_radius > 0 && safety_radius < 100, "safety_radius_mm",
                  "must be between 0 and 100000 mm");
 }
 
@@ -21,18 +21,18 @@ void RoadmapParams::validate() const
 {
     requireParam(nodes >= 2 && nodes <= 1000000, "nodes",
                  "must be at least 2 (the start and the goal) and at most 1000000");
-    requireParam(max_connection_mm > 0, "max_connection_mm", "must be positive");
-    requireParam(min_connection_mm >= 0 && min_connection_mm < max_connection_mm,
-                 "min_connection_mm", "must be between 0 and max_connection_mm");
+    requireParam(max_connection > 0, "max_connection_mm", "must be positive");
+    requireParam(min_connection >= 0 && min_connection < max_connection, "min_connection_mm",
+                 "must be between 0 and max_connection_mm");
     requireParam(k_neighbours >= 1, "k_neighbours", "must be at least 1");
     requireParam(max_connections >= 1, "max_connections", "must be at least 1");
-    requireParam(grid_step_mm >= 0, "grid_step_mm", "cannot be negative (0 turns the grid off)");
-    requireParam(window_width_mm > 0, "window_width_mm", "must be positive");
-    requireParam(window_height_mm > 0, "window_height_mm", "must be positive");
-    requireParam(window_percent >= 0 && window_percent <= 100, "window_percent",
+    requireParam(grid_step >= 0, "grid_step_mm", "cannot be negative (0 turns the grid off)");
+    requireParam(window_width > 0, "window_width_mm", "must be positive");
+    requireParam(window_height > 0, "window_height_mm", "must be positive");
+    requireParam(window_share >= 0 && window_share <= 1, "window_percent",
                  "must be between 0 and 100");
-    requireParam(passage_width_mm >= 0, "passage_width_mm", "cannot be negative");
-    requireParam(medial_axis_spacing_mm > 0, "medial_axis_spacing_mm", "must be positive");
+    requireParam(passage_width >= 0, "passage_width_mm", "cannot be negative");
+    requireParam(medial_axis_spacing > 0, "medial_axis_spacing_mm", "must be positive");
     requireParam(max_growth >= 0 && max_growth <= 100, "max_growth", "must be between 0 and 100");
 }
 
@@ -40,16 +40,16 @@ void SearchParams::validate() const
 {
     requireParam(max_paths >= 1, "max_paths", "must be at least 1");
     requireParam(max_iterations >= 1, "max_iterations", "must be at least 1");
-    requireParam(max_time_ms > 0, "max_time_ms", "must be positive");
+    requireParam(max_time > 0, "max_time_ms", "must be positive");
 }
 
 void SmoothingParams::validate() const
 {
-    requireParam(corner_radius_mm >= 0, "corner_radius_mm", "cannot be negative");
-    requireParam(clearance_mm >= 0, "clearance_mm", "cannot be negative");
-    requireParam(bspline_spacing_mm >= 0, "bspline_spacing_mm", "cannot be negative (0 = off)");
-    requireParam(sample_step_mm > 0, "sample_step_mm", "must be positive");
-    requireParam(control_spacing_mm > 0, "control_spacing_mm", "must be positive");
+    requireParam(corner_radius >= 0, "corner_radius_mm", "cannot be negative");
+    requireParam(clearance >= 0, "clearance_mm", "cannot be negative");
+    requireParam(bspline_spacing >= 0, "bspline_spacing_mm", "cannot be negative (0 = off)");
+    requireParam(sample_step > 0, "sample_step_mm", "must be positive");
+    requireParam(control_spacing > 0, "control_spacing_mm", "must be positive");
 }
 
 const std::vector<std::string>& PlannerParams::sections()

@@ -1,5 +1,4 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include <marco/core/Units.h>
 #include <marco/planner/Roadmap.h>
 #include <mrpt/poses/CPose2D.h>
 
@@ -304,7 +303,7 @@ double bucketSize(double free_area, const RoadmapParams& p, std::size_t nodes, d
     // and never so small that the grid of buckets gets huge
     const double side = std::sqrt(bounds_area);
     return std::clamp(2.0 * std::sqrt(area / std::max<std::size_t>(1, nodes)),
-                      std::max(0.05, side / 1000), std::max(0.05, mm2m(p.max_connection_mm)));
+                      std::max(0.05, side / 1000), std::max(0.05, p.max_connection));
 }
 
 /** Tries to join node i to its K nearest among the nodes of the grid that `visible` admits. */
@@ -313,13 +312,13 @@ void connectNode(Roadmap& rm, int i, const NodeGrid& grid, Visible&& visible,
                  const ValidityChecker& checker, const RoadmapParams& p, RoadmapStats& stats,
                  std::vector<std::pair<double, int>>& scratch)
 {
-    const double maxD2 = std::pow(mm2m(p.max_connection_mm), 2);
-    const double minD2 = std::pow(mm2m(p.min_connection_mm), 2);
+    const double maxD2 = std::pow(p.max_connection, 2);
+    const double minD2 = std::pow(p.min_connection, 2);
     const auto& a = rm.nodes[static_cast<std::size_t>(i)];
     const auto k0 = static_cast<std::size_t>(p.k_neighbours);
     scratch.clear();
     grid.forNear(
-        a, mm2m(p.max_connection_mm),
+        a, p.max_connection,
         [&](int j)
         {
             if (j == i || !visible(j))
@@ -444,9 +443,9 @@ Roadmap buildBaseRoadmap(const ValidityChecker& checker, const std::vector<Passa
     {
         rm.addNode(q, NodeKind::MedialAxis);
     }
-    if (p.grid_step_mm > 0)
+    if (p.grid_step > 0)
     {
-        const double step = mm2m(p.grid_step_mm);
+        const double step = p.grid_step;
         const double x1 = bounds.x0 + bounds.nx * bounds.res,
                      y1 = bounds.y0 + bounds.ny * bounds.res;
         for (double y = bounds.y0 + 0.5 * step; y < y1; y += step)
@@ -492,9 +491,8 @@ Roadmap buildRoadmap(const ValidityChecker& checker, const FreeSpaceSampler& sam
     rm.nodes[1] = goal;
 
     const int randomCount = p.nodes - 2;
-    const int inWindow = p.window_enabled
-                             ? static_cast<int>(std::lround(randomCount * p.window_percent / 100.0))
-                             : 0;
+    const int inWindow =
+        p.window_enabled ? static_cast<int>(std::lround(randomCount * p.window_share)) : 0;
     const int first = static_cast<int>(rm.nodes.size());
     int placed = 0;
     if (!sampler.empty())
@@ -502,13 +500,12 @@ Roadmap buildRoadmap(const ValidityChecker& checker, const FreeSpaceSampler& sam
         // the window: uniform over the rotated box, free points only
         std::uniform_real_distribution<double> u(-0.5, 0.5);
         // (from a TPose2D: the angle as given, its cosine and sine once)
-        const mrpt::poses::CPose2D window(mrpt::math::TPose2D(
-            mm2m(p.window_x_mm), mm2m(p.window_y_mm), DEG2RAD(p.window_angle_deg)));
+        const mrpt::poses::CPose2D window(
+            mrpt::math::TPose2D(p.window_x, p.window_y, p.window_angle));
         for (std::size_t attempt = 0;
              placed < inWindow && attempt < 100u * static_cast<std::size_t>(inWindow); ++attempt)
         {
-            const double lx = u(rng) * mm2m(p.window_width_mm),
-                         ly = u(rng) * mm2m(p.window_height_mm);
+            const double lx = u(rng) * p.window_width, ly = u(rng) * p.window_height;
             const mrpt::math::TPoint2D q = window + mrpt::math::TPoint2D(lx, ly);
             if (checker.pointFree(q))
             {

@@ -1,6 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <marco/core/TextParse.h>
-#include <marco/core/Units.h>
 #include <marco/planner/SyntheticBuilding.h>
 
 #include <algorithm>
@@ -70,7 +69,7 @@ private:
 map::World syntheticBuilding(const SyntheticBuildingParams& params)
 {
     Builder b(params.seed);
-    const double W = params.width_m, L = params.length_m;
+    const double W = params.width, L = params.length;
     const double cx0 = 0.5 * W - 1.1, cx1 = 0.5 * W + 1.1;  // the corridor down the length
     const double yc0 = 0.5 * L - 1.0, yc1 = 0.5 * L + 1.0;  // the cross corridor
     const double door = 1.0;
@@ -151,7 +150,7 @@ map::World syntheticBuilding(const SyntheticBuildingParams& params)
     }
     const int chairPoints = params.points / 10;
     const int wallPoints = params.points - chairPoints;
-    const double sigma = mm2m(params.noise_mm);
+    const double sigma = params.noise;
     std::vector<TPoint2D>& points = b.world.points;
     points.reserve(static_cast<std::size_t>(params.points));
     std::discrete_distribution<std::size_t> pick(lengths.begin(), lengths.end());

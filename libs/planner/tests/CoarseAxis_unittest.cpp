@@ -80,7 +80,7 @@ TEST(CoarseAxis, JoinsWhatTheFineAxisJoinsOnSeededMaps)
         {
             w.objects.push_back(box(x(rng), y(rng), side(rng), side(rng)));
         }
-        const auto grid = gridOf(w, 20);
+        const auto grid = gridOf(w, 0.02);
         const CollisionMap cm(*grid, 0.3);
         const MedialAxis coarse = findMedialAxis(cm, 2.5);
         const MedialAxis fine = findMedialAxis(cm, 2.5, {}, 1);
@@ -106,7 +106,7 @@ TEST(CoarseAxis, KeepsAGapNarrowerThanACoarseCell)
 {
     // a 700 mm door for a 300 mm radius (656 mm disc): about 2 map cells of free width, no
     // whole 40 mm coarse cell in it
-    const auto grid = gridOf(twoRooms(0.7), 20);
+    const auto grid = gridOf(twoRooms(0.7), 0.02);
     const CollisionMap cm(*grid, 0.3);
     const int region = cm.region({1.0, 2.0});
     ASSERT_GE(region, 0);

@@ -106,7 +106,7 @@ TEST(CollisionMap, TheOldSixPointCheckMissesWhatOursCatches)
     // keep it a 20 cm disc-like square centred on the path, rotated along it
     w.objects.back().pose = mrpt::math::TPose2D(mid.x, mid.y, M_PI / 6);
     w.objects.back().shape = {{-0.07, -0.07}, {0.07, -0.07}, {0.07, 0.07}, {-0.07, 0.07}};
-    const auto grid = gridOf(w, 10);
+    const auto grid = gridOf(w, 0.01);
     const CollisionMap cm(*grid, 0.25);
     EXPECT_TRUE(sixRimPointsFree(cm, a, b, 0.25)) << "the old method misses the object";
     EXPECT_FALSE(cm.segmentFree(a, b)) << "ours does not";
@@ -138,9 +138,9 @@ TEST(CollisionMap, NeverJoinsTwoNodesNearTableLegs)
     Planner planner(grid);
     PlannerParams p;
     p.roadmap.nodes = 200;
-    p.roadmap.max_connection_mm = 1000;
+    p.roadmap.max_connection = 1.0;
     p.roadmap.method = ConnectionMethod::PointByPoint;
-    p.robot.safety_radius_mm = 300;
+    p.robot.safety_radius = 0.3;
     p.roadmap.lazy_checks = false;  // every link checked as it is made, as in the thesis
     p.roadmap.try_direct = false;
     const PlanResult r = planner.plan({1.2, 1.1}, {5.25, 3.9}, p);  // under two tables

@@ -65,7 +65,7 @@ TEST(MedialAxis, CorridorSkeletonRunsDownTheMiddle)
 {
     map::World w;
     w.outline = room(10.0, 2.0);
-    const auto grid = gridOf(w, 20);
+    const auto grid = gridOf(w, 0.02);
     const CollisionMap cm(*grid, 0.3);
     const auto skeleton = freeSpaceSkeleton(cm, 0.5);
     const auto& f = cm.frame();
@@ -105,7 +105,7 @@ TEST(MedialAxis, LoopsRoundAnIsland)
     map::World w;
     w.outline = room(6.0, 6.0);
     w.objects.push_back(box(2.0, 2.0, 2.0, 2.0));
-    const auto grid = gridOf(w, 20);
+    const auto grid = gridOf(w, 0.02);
     const CollisionMap cm(*grid, 0.3);
     const MedialAxis axis = findMedialAxis(cm, 2.0);
     expectSoundAxis(cm, axis, 2.0 * 1.3);
@@ -152,7 +152,7 @@ TEST(MedialAxis, JoinsALongSerpentineWithoutGrowingTheRoadmap)
         const double x = 4.0 * k;
         w.objects.push_back(k % 2 ? box(x, 0.0, 0.15, 10.5) : box(x, 1.5, 0.15, 10.5));
     }
-    Planner planner(gridOf(w, 50));
+    Planner planner(gridOf(w, 0.05));
     const TPoint2D start(2.0, 2.0), goal(38.0, 2.0);
     PlannerParams withAxis;
     const PlanResult r = planner.plan(start, goal, withAxis);

@@ -22,7 +22,7 @@ struct BlockRoom : ::testing::Test
         map::World w;
         w.outline = room(6.0, 4.0);
         w.objects.push_back(box(2.0, 1.0, 2.0, 2.0));
-        grid = gridOf(w, 20);
+        grid = gridOf(w, 0.02);
         cm = std::make_unique<CollisionMap>(*grid, 0.3);
     }
 };

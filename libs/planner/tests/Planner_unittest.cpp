@@ -189,7 +189,7 @@ TEST(Planner, BacktrackingFindsAPathAndHonoursItsLimits)
     p.search.method = SearchMethod::Backtracking;
     p.search.max_paths = 5;
     p.search.max_iterations = 200000;
-    p.search.max_time_ms = 1e9;  // limits by count only: no wall clock in tests
+    p.search.max_time = 1e6;  // limits by count only: no wall clock in tests
     const PlanResult r = planner.plan({1.0, 1.0}, {7.4, 5.4}, p);
     ASSERT_TRUE(r.found()) << r.message;
     EXPECT_GE(r.search.paths_found, 1u);
@@ -228,7 +228,7 @@ TEST(GraphSearch, BacktrackingTimeLimitKeepsTheBestSoFar)
     rm.addEdge(21, 1);
     SearchParams limits;
     limits.max_paths = 1000000;
-    limits.max_time_ms = 5;
+    limits.max_time = 5;  // s of the injected clock, which ticks 1 s a call
     double clock = 0;
     const SearchResult r = backtrack(rm, 0, 1, limits, [&] { return clock += 1.0; });
     EXPECT_TRUE(r.stopped_by_limit);
@@ -244,14 +244,14 @@ TEST(Planner, PreGenerationGridAndWindow)
     Planner planner(office());
     PlannerParams p;
     p.roadmap.method = ConnectionMethod::PreGeneration;
-    p.roadmap.grid_step_mm = 1000;
+    p.roadmap.grid_step = 1.0;
     p.roadmap.window_enabled = true;
-    p.roadmap.window_x_mm = 6500;
-    p.roadmap.window_y_mm = 4500;
-    p.roadmap.window_width_mm = 1500;
-    p.roadmap.window_height_mm = 800;
-    p.roadmap.window_angle_deg = 30;
-    p.roadmap.window_percent = 50;
+    p.roadmap.window_x = 6.5;
+    p.roadmap.window_y = 4.5;
+    p.roadmap.window_width = 1.5;
+    p.roadmap.window_height = 0.8;
+    p.roadmap.window_angle = DEG2RAD(30.0);
+    p.roadmap.window_share = 0.5;
     const PlanResult r = planner.plan({1.0, 1.0}, {7.4, 5.4}, p);
     ASSERT_TRUE(r.found()) << r.message;
     std::size_t grid = 0, window = 0;
@@ -280,33 +280,33 @@ TEST(Planner, PreGenerationGridAndWindow)
 TEST(PlannerParams, IniRoundTripOfEverySection)
 {
     PlannerParams p;
-    p.robot.safety_radius_mm = 250;
+    p.robot.safety_radius = 0.25;
     p.roadmap.nodes = 200;
-    p.roadmap.max_connection_mm = 2000;
-    p.roadmap.min_connection_mm = 5;
+    p.roadmap.max_connection = 2.0;
+    p.roadmap.min_connection = 0.005;
     p.roadmap.method = ConnectionMethod::PreGeneration;
     p.roadmap.k_neighbours = 9;
     p.roadmap.max_connections = 6;
-    p.roadmap.grid_step_mm = 500;
+    p.roadmap.grid_step = 0.5;
     p.roadmap.window_enabled = true;
-    p.roadmap.window_x_mm = -100;
-    p.roadmap.window_y_mm = 200;
-    p.roadmap.window_width_mm = 300;
-    p.roadmap.window_height_mm = 400;
-    p.roadmap.window_angle_deg = 12.5;
-    p.roadmap.window_percent = 70;
+    p.roadmap.window_x = -0.1;
+    p.roadmap.window_y = 0.2;
+    p.roadmap.window_width = 0.3;
+    p.roadmap.window_height = 0.4;
+    p.roadmap.window_angle = DEG2RAD(12.5);
+    p.roadmap.window_share = 0.7;
     p.roadmap.passage_nodes = false;
-    p.roadmap.passage_width_mm = 99;
+    p.roadmap.passage_width = 0.099;
     p.roadmap.seed = 1234567890123ull;
     p.search.method = SearchMethod::Backtracking;
     p.search.max_paths = 3;
     p.search.max_iterations = 77;
-    p.search.max_time_ms = 12.5;
+    p.search.max_time = 0.0125;
     p.smoothing.method = SmoothingMethod::CornerArcs;
-    p.smoothing.corner_radius_mm = 150;
+    p.smoothing.corner_radius = 0.15;
     p.smoothing.shorten = false;
-    p.smoothing.sample_step_mm = 5;
-    p.smoothing.control_spacing_mm = 100;
+    p.smoothing.sample_step = 0.005;
+    p.smoothing.control_spacing = 0.1;
     PlannerParams q;
     const auto warnings = q.load(mrpt::config::CConfigFileMemory(p.toIni()));
     EXPECT_TRUE(warnings.empty());
@@ -314,7 +314,7 @@ TEST(PlannerParams, IniRoundTripOfEverySection)
     EXPECT_EQ(q.roadmap.seed, p.roadmap.seed);
     EXPECT_EQ(q.roadmap.method, ConnectionMethod::PreGeneration);
     EXPECT_EQ(q.smoothing.method, SmoothingMethod::CornerArcs);
-    EXPECT_EQ(q.search.max_time_ms, 12.5);
+    EXPECT_EQ(q.search.max_time, 0.0125);
 
     for (const char* bad :
          {"[roadmap]\nnodes = 1\n", "[roadmap]\nmethod = random\n",
@@ -325,6 +325,21 @@ TEST(PlannerParams, IniRoundTripOfEverySection)
         EXPECT_THROW(r.load(mrpt::config::CConfigFileMemory(std::string(bad))), core::InputError)
             << bad;
     }
+}
+
+TEST(PlannerParams, FilesInMillimetresAndDegreesLoadAsSI)
+{
+    PlannerParams p;
+    p.load(mrpt::config::CConfigFileMemory(
+        std::string("[robot]\nsafety_radius_mm = 350\n[roadmap]\nmax_connection_mm = 1200\n"
+                    "window_angle_deg = 90\nwindow_percent = 25\n[search]\nmax_time_ms = 250\n"
+                    "[smoothing]\nsample_step_mm = 15\n")));
+    EXPECT_EQ(p.robot.safety_radius, 0.35);
+    EXPECT_EQ(p.roadmap.max_connection, 1.2);
+    EXPECT_NEAR(p.roadmap.window_angle, M_PI / 2, 1e-15);
+    EXPECT_EQ(p.roadmap.window_share, 0.25);
+    EXPECT_EQ(p.search.max_time, 0.25);
+    EXPECT_EQ(p.smoothing.sample_step, 0.015);
 }
 
 TEST(Planner, StraightLineWhenTheGoalIsInSight)

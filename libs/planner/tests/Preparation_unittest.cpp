@@ -101,15 +101,15 @@ bool referenceFree(const CollisionMap& cm, const Path& p)
 }
 
 /** A small building of the generated kind, rasterised like `marco plan` does. */
-std::shared_ptr<mrpt::maps::COccupancyGridMap2D> building(std::uint64_t seed, double res_mm)
+std::shared_ptr<mrpt::maps::COccupancyGridMap2D> building(std::uint64_t seed, double res)
 {
     SyntheticBuildingParams b;
-    b.width_m = 12;
-    b.length_m = 18;
+    b.width = 12;
+    b.length = 18;
     b.points = 12000;
     b.seed = seed;
     map::RasterParams r;
-    r.resolution_mm = res_mm;
+    r.resolution = res;
     return std::make_shared<mrpt::maps::COccupancyGridMap2D>(
         map::rasterize(syntheticBuilding(b), r).grid);
 }
@@ -170,7 +170,7 @@ TEST(ResolutionPolicy, LargeVectorMapsGetCoarserCells)
               map::RasterParams{}.auto_resolution_cells);
     map::RasterParams asked;
     asked.auto_resolution_cells = 0;  // what --resolution does
-    asked.resolution_mm = 50;
+    asked.resolution = 0.05;
     EXPECT_NEAR(map::rasterize(w, asked).resolution(), 0.05, 1e-9);
     // a small map keeps the default 10 mm
     EXPECT_NEAR(map::rasterize(twoRooms(1.0)).resolution(), 0.01, 1e-9);
@@ -180,8 +180,8 @@ TEST(MemoryBudget, OverBudgetIsRefusedBeforeAllocatingWithAResolutionThatFits)
 {
     // two rooms at 2 mm: 8.8 million cells, about 300 MB to prepare
     map::RasterParams fine;
-    fine.resolution_mm = 2;
-    fine.margin_mm = 100;
+    fine.resolution = 0.002;
+    fine.margin = 0.1;
     fine.auto_resolution_cells = 0;
     const auto grid =
         std::make_shared<mrpt::maps::COccupancyGridMap2D>(map::rasterize(twoRooms(1.0), fine).grid);
@@ -209,7 +209,7 @@ TEST(MemoryBudget, OverBudgetIsRefusedBeforeAllocatingWithAResolutionThatFits)
     // the resolution suggested fits the budget, and plans
     const int suggested = std::stoi(message.substr(message.find("--resolution ") + 13));
     EXPECT_GT(suggested, 2);
-    fine.resolution_mm = suggested;
+    fine.resolution = mm2m(suggested);
     const map::Raster coarser = map::rasterize(twoRooms(1.0), fine);
     EXPECT_LE(
         preparationBytes(static_cast<int>(coarser.width()), static_cast<int>(coarser.height())),
@@ -222,7 +222,7 @@ TEST(MemoryBudget, TheEstimateBoundsWhatPreparationAllocates)
 {
     // counted here: every buffer the preparation allocates (`marco bench plan` measures the
     // peak resident memory too)
-    const auto grid = building(3, 20);
+    const auto grid = building(3, 0.02);
     PlannerParams p;
     Planner planner(grid);
     const std::int64_t held = g_held.load();
@@ -237,7 +237,7 @@ TEST(MemoryBudget, TheEstimateBoundsWhatPreparationAllocates)
 
 TEST(Preparation, CancelledAfterAnyReportThenPlansAsAFreshPlanner)
 {
-    const auto grid = building(2, 50);
+    const auto grid = building(2, 0.05);
     PlannerParams p;
     Planner fresh(grid);
     const auto [start, goal] = queries(fresh.prepared(p), 1, 5).front();
@@ -292,9 +292,9 @@ TEST(Preparation, CachedOnlyWhenNothingWasBuilt)
     PlannerParams p;
     EXPECT_FALSE(planner.plan({1.0, 1.0}, {7.0, 3.0}, p).time_ms.prepare_cached);
     EXPECT_TRUE(planner.plan({1.0, 1.0}, {7.0, 3.0}, p).time_ms.prepare_cached);
-    p.roadmap.medial_axis_spacing_mm = 2000;
+    p.roadmap.medial_axis_spacing = 2.0;
     EXPECT_FALSE(planner.plan({1.0, 1.0}, {7.0, 3.0}, p).time_ms.prepare_cached);
-    p.robot.safety_radius_mm = 250;
+    p.robot.safety_radius = 0.25;
     EXPECT_FALSE(planner.plan({1.0, 1.0}, {7.0, 3.0}, p).time_ms.prepare_cached);
     EXPECT_TRUE(planner.plan({1.0, 1.0}, {7.0, 3.0}, p).time_ms.prepare_cached);
 }
@@ -305,7 +305,7 @@ TEST(Preparation, AnAxisSwitchedOffWithANewRadiusIsNotTheOldOne)
     PlannerParams p;
     planner.prepared(p);
     ASSERT_FALSE(planner.medialAxis().nodes.empty());
-    p.robot.safety_radius_mm = 250;
+    p.robot.safety_radius = 0.25;
     p.roadmap.medial_axis_nodes = false;
     planner.prepared(p);
     EXPECT_TRUE(planner.medialAxis().nodes.empty()) << "the axis of the old radius was kept";
@@ -349,7 +349,7 @@ TEST(PreparationKey, SwitchedOffIsNoValueAndOnlyPreparationSettingsCount)
     PlannerParams p;
     const PreparationKey defaults = PreparationKey::of(p);
     ASSERT_TRUE(defaults.base.passages && defaults.base.axis_spacing && defaults.roomy_radius);
-    EXPECT_FALSE(defaults.base.grid_step) << "grid_step_mm 0 is off";
+    EXPECT_FALSE(defaults.base.grid_step) << "grid_step 0 is off";
     p.roadmap.seed = 9;
     p.roadmap.nodes = 30;
     p.search.method = SearchMethod::Backtracking;
@@ -359,13 +359,13 @@ TEST(PreparationKey, SwitchedOffIsNoValueAndOnlyPreparationSettingsCount)
     const PreparationKey off = PreparationKey::of(p);
     EXPECT_FALSE(off.base.axis_spacing);
     EXPECT_NE(off, defaults);
-    p.roadmap.medial_axis_spacing_mm = 1000;
+    p.roadmap.medial_axis_spacing = 1.0;
     EXPECT_EQ(PreparationKey::of(p), off) << "the spacing of an axis switched off does not count";
     p.roadmap.passage_nodes = false;
     EXPECT_FALSE(PreparationKey::of(p).base.passages);
-    p.smoothing.clearance_mm = 0;
+    p.smoothing.clearance = 0.0;
     EXPECT_FALSE(PreparationKey::of(p).roomy_radius) << "no clearance: no roomy map";
-    p.robot.safety_radius_mm = 250;
+    p.robot.safety_radius = 0.25;
     EXPECT_NEAR(PreparationKey::of(p).radius, 0.25, 1e-12);
 }
 
@@ -375,47 +375,46 @@ TEST(Preparation, EveryParameterChangedInTurnPlansAsAFreshPlanner)
     // with a part switched off at once); after each, its plan is the one a fresh planner makes
     // with the same parameters, and the paths pass the reference check of the right radius.
     // The gap fits a robot of 250 mm (6.3 m through it) but not one of 350 mm (8.4 m round).
-    const auto grid = gridOf(wallWithAGap(0.6), 20);
+    const auto grid = gridOf(wallWithAGap(0.6), 0.02);
     const auto [start, goal] = acrossTheWall();
     using Change = std::function<void(PlannerParams&)>;
     const std::vector<std::pair<std::string, Change>> steps{
-        {"safety_radius_mm 250", [](PlannerParams& p) { p.robot.safety_radius_mm = 250; }},
+        {"safety_radius 0.25", [](PlannerParams& p) { p.robot.safety_radius = 0.25; }},
         {"memory_budget_mb", [](PlannerParams& p) { p.planner.memory_budget_mb = 1024; }},
         {"nodes", [](PlannerParams& p) { p.roadmap.nodes = 60; }},
-        {"grid_step_mm on", [](PlannerParams& p) { p.roadmap.grid_step_mm = 700; }},
-        {"min_connection_mm", [](PlannerParams& p) { p.roadmap.min_connection_mm = 800; }},
+        {"grid_step on", [](PlannerParams& p) { p.roadmap.grid_step = 0.7; }},
+        {"min_connection", [](PlannerParams& p) { p.roadmap.min_connection = 0.8; }},
         {"pre_generation",
          [](PlannerParams& p) { p.roadmap.method = ConnectionMethod::PreGeneration; }},
         {"k_neighbours", [](PlannerParams& p) { p.roadmap.k_neighbours = 8; }},
         {"max_connections", [](PlannerParams& p) { p.roadmap.max_connections = 6; }},
         {"window_enabled on", [](PlannerParams& p) { p.roadmap.window_enabled = true; }},
-        {"window_x_mm", [](PlannerParams& p) { p.roadmap.window_x_mm = 4000; }},
-        {"window_y_mm", [](PlannerParams& p) { p.roadmap.window_y_mm = 1500; }},
-        {"window_width_mm", [](PlannerParams& p) { p.roadmap.window_width_mm = 1500; }},
-        {"window_height_mm", [](PlannerParams& p) { p.roadmap.window_height_mm = 1200; }},
-        {"window_angle_deg", [](PlannerParams& p) { p.roadmap.window_angle_deg = 20; }},
-        {"window_percent", [](PlannerParams& p) { p.roadmap.window_percent = 50; }},
+        {"window_x", [](PlannerParams& p) { p.roadmap.window_x = 4.0; }},
+        {"window_y", [](PlannerParams& p) { p.roadmap.window_y = 1.5; }},
+        {"window_width", [](PlannerParams& p) { p.roadmap.window_width = 1.5; }},
+        {"window_height", [](PlannerParams& p) { p.roadmap.window_height = 1.2; }},
+        {"window_angle", [](PlannerParams& p) { p.roadmap.window_angle = DEG2RAD(20.0); }},
+        {"window_share", [](PlannerParams& p) { p.roadmap.window_share = 0.5; }},
         {"passage_nodes off", [](PlannerParams& p) { p.roadmap.passage_nodes = false; }},
-        {"max_connection_mm", [](PlannerParams& p) { p.roadmap.max_connection_mm = 1200; }},
-        {"safety_radius_mm 350", [](PlannerParams& p) { p.robot.safety_radius_mm = 350; }},
-        {"clearance_mm", [](PlannerParams& p) { p.smoothing.clearance_mm = 100; }},
+        {"max_connection", [](PlannerParams& p) { p.roadmap.max_connection = 1.2; }},
+        {"safety_radius 0.35", [](PlannerParams& p) { p.robot.safety_radius = 0.35; }},
+        {"clearance", [](PlannerParams& p) { p.smoothing.clearance = 0.1; }},
         {"medial_axis_nodes off", [](PlannerParams& p) { p.roadmap.medial_axis_nodes = false; }},
-        {"safety_radius_mm 250", [](PlannerParams& p) { p.robot.safety_radius_mm = 250; }},
+        {"safety_radius 0.25", [](PlannerParams& p) { p.robot.safety_radius = 0.25; }},
         {"passage_nodes on", [](PlannerParams& p) { p.roadmap.passage_nodes = true; }},
-        {"passage_width_mm", [](PlannerParams& p) { p.roadmap.passage_width_mm = 200; }},
+        {"passage_width", [](PlannerParams& p) { p.roadmap.passage_width = 0.2; }},
         {"medial_axis_nodes on", [](PlannerParams& p) { p.roadmap.medial_axis_nodes = true; }},
-        {"medial_axis_spacing_mm",
-         [](PlannerParams& p) { p.roadmap.medial_axis_spacing_mm = 1500; }},
-        {"safety_radius_mm 350 and the axis off at once",
+        {"medial_axis_spacing", [](PlannerParams& p) { p.roadmap.medial_axis_spacing = 1.5; }},
+        {"safety_radius 0.35 and the axis off at once",
          [](PlannerParams& p)
          {
-             p.robot.safety_radius_mm = 350;
+             p.robot.safety_radius = 0.35;
              p.roadmap.medial_axis_nodes = false;
          }},
-        {"safety_radius_mm 250 and the passages off at once",
+        {"safety_radius 0.25 and the passages off at once",
          [](PlannerParams& p)
          {
-             p.robot.safety_radius_mm = 250;
+             p.robot.safety_radius = 0.25;
              p.roadmap.passage_nodes = false;
          }},
         {"the axis and the passages on",
@@ -431,27 +430,27 @@ TEST(Preparation, EveryParameterChangedInTurnPlansAsAFreshPlanner)
          [](PlannerParams& p) { p.roadmap.densify_after_growth = true; }},
         {"seed", [](PlannerParams& p) { p.roadmap.seed = 7; }},
         {"window_enabled off", [](PlannerParams& p) { p.roadmap.window_enabled = false; }},
-        {"grid_step_mm off", [](PlannerParams& p) { p.roadmap.grid_step_mm = 0; }},
+        {"grid_step off", [](PlannerParams& p) { p.roadmap.grid_step = 0.0; }},
         {"point_by_point",
          [](PlannerParams& p) { p.roadmap.method = ConnectionMethod::PointByPoint; }},
         // limits by count only: no wall clock in tests
-        {"max_time_ms", [](PlannerParams& p) { p.search.max_time_ms = 1e9; }},
+        {"max_time", [](PlannerParams& p) { p.search.max_time = 1e6; }},
         {"backtracking", [](PlannerParams& p) { p.search.method = SearchMethod::Backtracking; }},
         {"max_paths", [](PlannerParams& p) { p.search.max_paths = 3; }},
         {"max_iterations", [](PlannerParams& p) { p.search.max_iterations = 50000; }},
         {"astar", [](PlannerParams& p) { p.search.method = SearchMethod::AStar; }},
         {"corner_arcs", [](PlannerParams& p) { p.smoothing.method = SmoothingMethod::CornerArcs; }},
-        {"corner_radius_mm", [](PlannerParams& p) { p.smoothing.corner_radius_mm = 200; }},
+        {"corner_radius", [](PlannerParams& p) { p.smoothing.corner_radius = 0.2; }},
         {"no smoothing", [](PlannerParams& p) { p.smoothing.method = SmoothingMethod::None; }},
         {"bspline", [](PlannerParams& p) { p.smoothing.method = SmoothingMethod::BSpline; }},
-        {"bspline_spacing_mm", [](PlannerParams& p) { p.smoothing.bspline_spacing_mm = 0; }},
+        {"bspline_spacing", [](PlannerParams& p) { p.smoothing.bspline_spacing = 0.0; }},
         {"shorten off", [](PlannerParams& p) { p.smoothing.shorten = false; }},
         {"shorten on", [](PlannerParams& p) { p.smoothing.shorten = true; }},
-        {"clearance_mm off", [](PlannerParams& p) { p.smoothing.clearance_mm = 0; }},
-        {"safety_radius_mm 350", [](PlannerParams& p) { p.robot.safety_radius_mm = 350; }},
-        {"clearance_mm on", [](PlannerParams& p) { p.smoothing.clearance_mm = 80; }},
-        {"sample_step_mm", [](PlannerParams& p) { p.smoothing.sample_step_mm = 30; }},
-        {"control_spacing_mm", [](PlannerParams& p) { p.smoothing.control_spacing_mm = 300; }},
+        {"clearance off", [](PlannerParams& p) { p.smoothing.clearance = 0.0; }},
+        {"safety_radius 0.35", [](PlannerParams& p) { p.robot.safety_radius = 0.35; }},
+        {"clearance on", [](PlannerParams& p) { p.smoothing.clearance = 0.08; }},
+        {"sample_step", [](PlannerParams& p) { p.smoothing.sample_step = 0.03; }},
+        {"control_spacing", [](PlannerParams& p) { p.smoothing.control_spacing = 0.3; }},
     };
     Planner planner(grid);
     PlannerParams p;
@@ -501,9 +500,9 @@ TEST(Preparation, EveryParameterChangedInTurnPlansAsAFreshPlanner)
 
 TEST(Preparation, ClearDropsEverythingPrepared)
 {
-    const auto grid = gridOf(wallWithAGap(0.6), 20);
+    const auto grid = gridOf(wallWithAGap(0.6), 0.02);
     PlannerParams p;
-    p.robot.safety_radius_mm = 250;
+    p.robot.safety_radius = 0.25;
     const auto [start, goal] = acrossTheWall();
     Planner planner(grid);
     const PlanResult first = planner.plan(start, goal, p);
@@ -522,7 +521,7 @@ TEST(Preparation, ClearDropsEverythingPrepared)
 
     // cleared, then a new radius with the axis switched off: nothing of before is left
     planner.clear();
-    p.robot.safety_radius_mm = 350;
+    p.robot.safety_radius = 0.35;
     p.roadmap.medial_axis_nodes = false;
     const PlanResult other = planner.plan(start, goal, p);
     EXPECT_TRUE(planner.medialAxis().nodes.empty());
@@ -538,7 +537,7 @@ TEST(Preparation, PathsOnGeneratedBuildingsPassTheReferenceCheck)
     // thesis' swept-area check
     for (std::uint64_t seed = 1; seed <= 3; ++seed)
     {
-        Planner planner(building(seed, 20));
+        Planner planner(building(seed, 0.02));
         PlannerParams p;
         const CollisionMap& cm = planner.prepared(p);
         for (const auto& [a, b] : queries(cm, 6, seed))
@@ -558,7 +557,7 @@ TEST(Preparation, ASuccessfulSmoothingRepairIsANoteNotAWarning)
     Planner planner(gridOf(twoRooms(1.0)));
     PlannerParams p;
     p.smoothing.shorten = false;
-    p.smoothing.bspline_spacing_mm = 0;
+    p.smoothing.bspline_spacing = 0.0;
     int repaired = 0;
     for (std::uint64_t seed = 1; seed <= 30; ++seed)
     {
@@ -595,7 +594,7 @@ TEST(Passages, PinchedCellsAreThoseOfTheRunsThroughThem)
             w.objects.push_back(box(0.2 + 3.4 * u(rng), 0.2 + 2.4 * u(rng), 0.05 + 0.4 * u(rng),
                                     0.05 + 0.4 * u(rng)));
         }
-        const CollisionMap cm(*gridOf(w, 20), 0.1 + 0.1 * u(rng));
+        const CollisionMap cm(*gridOf(w, 0.02), 0.1 + 0.1 * u(rng));
         const double width = 0.08 + 0.3 * u(rng);
         const auto pinched = pinchedCells(cm, width);
         const auto& f = cm.frame();

@@ -19,11 +19,11 @@ inline map::MapObject room(double w, double h)
 }
 
 inline std::shared_ptr<mrpt::maps::COccupancyGridMap2D> gridOf(const map::World& w,
-                                                               double res_mm = 10)
+                                                               double res = 0.01)
 {
     map::RasterParams p;
-    p.resolution_mm = res_mm;
-    p.margin_mm = 100;
+    p.resolution = res;
+    p.margin = 0.1;
     return std::make_shared<mrpt::maps::COccupancyGridMap2D>(map::rasterize(w, p).grid);
 }
 

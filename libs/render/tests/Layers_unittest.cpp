@@ -29,11 +29,11 @@ map::World room(double w, double h)
     return world;
 }
 
-map::Raster raster(const map::World& w, double resolution_mm = 10)
+map::Raster raster(const map::World& w, double resolution = 0.01)
 {
     map::RasterParams p;
-    p.resolution_mm = resolution_mm;
-    p.margin_mm = 100;
+    p.resolution = resolution;
+    p.margin = 0.1;
     return map::rasterize(w, p);
 }
 
@@ -167,7 +167,7 @@ TEST(Layers, TheScaleBarIsARoundLengthDrawnToScale)
     for (const double side : {3.0, 12.0, 50.0})
     {
         const map::World w = room(side, side / 2);
-        const map::Raster r = raster(w, side > 20 ? 50 : 10);
+        const map::Raster r = raster(w, side > 20 ? 0.05 : 0.01);
         const render::MapCanvas c(r, 900, 500);
         const render::ScaleBar bar = c.scaleBar();
         // a round length: 1, 2 or 5 times a power of ten

@@ -28,8 +28,8 @@ map::World room()
 map::RasterParams coarse()
 {
     map::RasterParams p;
-    p.resolution_mm = 10;
-    p.margin_mm = 100;
+    p.resolution = 0.01;
+    p.margin = 0.1;
     return p;
 }
 

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <marco/core/TextParse.h>
+#include <marco/core/Units.h>
 #include <marco/robot/Pioneer2DX.h>
 #include <marco/sim/Simulator.h>
 #include <mrpt/kinematics/CVehicleSimul_DiffDriven.h>
@@ -73,7 +74,7 @@ Simulator::~Simulator() = default;
 void Simulator::rasterizeWorld()
 {
     map::RasterParams rp;
-    rp.resolution_mm = m_params.resolution_mm;
+    rp.resolution = mm2m(m_params.resolution_mm);
     m_raster = map::rasterize(m_world, rp);
     m_field = std::make_shared<const map::DistanceField>(m_raster, kObstacleBelow);
 }

@@ -17,12 +17,12 @@ using GridPtr = std::shared_ptr<mrpt::maps::COccupancyGridMap2D>;
 /** How a plain image becomes a map. Dark is occupied, as in the thesis' drawings. */
 struct ImageImportParams
 {
-    /** (Default=50 mm) size of one pixel on the floor. */
-    double resolution_mm{50.0};
-    /** (Default=0 mm) world x of the image's lower-left corner. */
-    double origin_x_mm{0.0};
-    /** (Default=0 mm) world y of the image's lower-left corner. */
-    double origin_y_mm{0.0};
+    /** m (Default=50 mm) size of one pixel on the floor. */
+    double resolution{0.05};
+    /** m (Default=0 mm) world x of the image's lower-left corner. */
+    double origin_x{0.0};
+    /** m (Default=0 mm) world y of the image's lower-left corner. */
+    double origin_y{0.0};
     /** (Default=0.65) darkness above which a pixel is occupied (ROS occupied_thresh). */
     double occupied_thresh{0.65};
     /** (Default=0.196) darkness below which a pixel is free (ROS free_thresh). */
@@ -33,9 +33,10 @@ struct ImageImportParams
     template <class Self, class V>
     static void forEachField(Self& s, V& v)
     {
-        v("resolution_mm", s.resolution_mm, "Size of one image pixel on the floor, mm");
-        v("origin_x_mm", s.origin_x_mm, "World x of the image's lower-left corner, mm");
-        v("origin_y_mm", s.origin_y_mm, "World y of the image's lower-left corner, mm");
+        using namespace core::file_unit;
+        v("resolution_mm", s.resolution, "Size of one image pixel on the floor, mm", mm);
+        v("origin_x_mm", s.origin_x, "World x of the image's lower-left corner, mm", mm);
+        v("origin_y_mm", s.origin_y, "World y of the image's lower-left corner, mm", mm);
         v("occupied_thresh", s.occupied_thresh,
           "Darkness (0 white - 1 black) above which a pixel is an obstacle");
         v("free_thresh", s.free_thresh, "Darkness (0 white - 1 black) below which a pixel is free");

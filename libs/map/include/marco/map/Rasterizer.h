@@ -27,14 +27,14 @@ enum class CellClass : std::uint8_t
 
 struct RasterParams
 {
-    /** (Default=10 mm) cell size of the occupancy grid. */
-    double resolution_mm{10.0};
+    /** m (Default=10 mm) cell size of the occupancy grid. */
+    double resolution{0.01};
     /** (Default=true) grid maps (gridmap, ROS, image) keep their own cell size. */
     bool native_resolution{true};
-    /** (Default=500 mm) border added around the vector geometry. */
-    double margin_mm{500.0};
-    /** (Default=10000 mm) side of the square drawn for a map with nothing in it. */
-    double blank_size_mm{10000.0};
+    /** m (Default=500 mm) border added around the vector geometry. */
+    double margin{0.5};
+    /** m (Default=10000 mm) side of the square drawn for a map with nothing in it. */
+    double blank_size{10.0};
     /** (Default=true) movable objects (003) are obstacles in the occupancy grid. */
     bool movable_as_obstacles{true};
     /** (Default=0.35) an imported grid's cell with a lower free probability is an obstacle. */
@@ -42,9 +42,9 @@ struct RasterParams
     /** (Default=0.65) an imported grid's cell with a higher free probability is free. */
     double raster_free_above{0.65};
     /** (Default=4000000) a vector map (thesis, ARIA) that would have more cells than this at
-     *  resolution_mm gets the smallest whole multiple of resolution_mm, up to ten times it,
+     *  resolution gets the smallest whole multiple of resolution, up to ten times it,
      *  that keeps it within them (AriaCoda's 25 x 52 m columbia.map: 20 mm), as ROS costmaps of
-     * large buildings use 50 mm; 0 = always resolution_mm. --resolution switches it off. */
+     * large buildings use 50 mm; 0 = always resolution. --resolution switches it off. */
     std::uint64_t auto_resolution_cells{4'000'000};
     /** (Default=200000000) refuse to allocate grids larger than this many cells. */
     std::uint64_t max_cells{200'000'000};
@@ -52,11 +52,12 @@ struct RasterParams
     template <class Self, class V>
     static void forEachField(Self& s, V& v)
     {
-        v("resolution_mm", s.resolution_mm, "Cell size of the occupancy grid, mm");
+        using namespace core::file_unit;
+        v("resolution_mm", s.resolution, "Cell size of the occupancy grid, mm", mm);
         v("native_resolution", s.native_resolution,
           "Grid maps (gridmap, ROS, image) keep their own cell size (true/false)");
-        v("margin_mm", s.margin_mm, "Border added around the map's vector geometry, mm");
-        v("blank_size_mm", s.blank_size_mm, "Side of the square drawn for an empty map, mm");
+        v("margin_mm", s.margin, "Border added around the map's vector geometry, mm", mm);
+        v("blank_size_mm", s.blank_size, "Side of the square drawn for an empty map, mm", mm);
         v("movable_as_obstacles", s.movable_as_obstacles,
           "Movable objects (code 003) are obstacles in the grid (true/false)");
         v("raster_occupied_below", s.raster_occupied_below,

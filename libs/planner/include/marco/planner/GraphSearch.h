@@ -27,9 +27,9 @@ SearchResult aStar(const Roadmap& rm, int start, int goal,
 
 /** The thesis' search: enumerate simple paths depth first from the start (children nearest
  *  the goal first), keep the shortest that reaches the goal, stop after max_paths paths,
- * max_iterations steps or max_time_ms, returning the best path so far. `now` is injected so tests
- * control time. */
+ *  max_iterations steps or max_time, returning the best path so far. `elapsed` (s since the
+ *  search began) is injected so tests control time. */
 SearchResult backtrack(const Roadmap& rm, int start, int goal, const SearchParams& limits,
-                       const std::function<double()>& elapsed_ms);
+                       const std::function<double()>& elapsed);
 
 }  // namespace marco::planner

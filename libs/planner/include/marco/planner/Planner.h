@@ -75,7 +75,7 @@ void requireWithinBudget(int nx, int ny, double resolution_m, const PreparationP
  *  new radius rebuilds everything. */
 struct PreparationKey
 {
-    /** The narrow passages' (RoadmapParams::passage_width_mm, and half the longest link for the
+    /** The narrow passages' (RoadmapParams::passage_width, and half the longest link for the
      *  spacing of their nodes). */
     struct Passages
     {
@@ -89,7 +89,7 @@ struct PreparationKey
     {
         std::optional<Passages> passages;    //!< none: passage_nodes is off
         std::optional<double> axis_spacing;  //!< m; none: medial_axis_nodes is off
-        std::optional<double> grid_step;     //!< m; none: grid_step_mm is 0
+        std::optional<double> grid_step;     //!< m; none: grid_step is 0
         double min_connection{0};            //!< m
         double max_connection{0};            //!< m
         int k_neighbours{0};
@@ -100,7 +100,7 @@ struct PreparationKey
     };
 
     double radius{0};  //!< m, the safety radius: the prepared map
-    /** m, the safety radius plus SmoothingParams::clearance_mm: the roomy map the shortening
+    /** m, the safety radius plus SmoothingParams::clearance: the roomy map the shortening
      *  uses; none when it does not (shorten off, or no clearance). */
     std::optional<double> roomy_radius;
     Base base;

@@ -33,13 +33,14 @@ enum class SmoothingMethod
 
 struct RobotParams
 {
-    /** (Default=300 mm) radius of the robot's safety disc: the thesis' experiments. */
-    double safety_radius_mm{300.0};
+    /** m (Default=300 mm) radius of the robot's safety disc: the thesis' experiments. */
+    double safety_radius{0.3};
 
     template <class Self, class V>
     static void forEachField(Self& s, V& v)
     {
-        v("safety_radius_mm", s.safety_radius_mm, "Radius of the robot's safety disc, mm");
+        using namespace core::file_unit;
+        v("safety_radius_mm", s.safety_radius, "Radius of the robot's safety disc, mm", mm);
     }
     void validate() const;
 };
@@ -49,11 +50,11 @@ struct RoadmapParams
     /** (Default=100) nodes, the start and the goal included: N - 2 are random. The thesis'
      *  examples used 50, 70 and 200. */
     int nodes{100};
-    /** (Default=5000 mm) longest link (the thesis' examples: 1000 and 2000 mm; links are
+    /** m (Default=5000 mm) longest link (the thesis' examples: 1000 and 2000 mm; links are
      *  checked lazily, so long candidates cost little, and large maps need them). */
-    double max_connection_mm{5000.0};
-    /** (Default=2 mm) shortest link. */
-    double min_connection_mm{2.0};
+    double max_connection{5.0};
+    /** m (Default=2 mm) shortest link. */
+    double min_connection{0.002};
     /** (Default=point_by_point) when nodes try to join. */
     ConnectionMethod method{ConnectionMethod::PointByPoint};
     /** (Default=10; the thesis: 6) nearest nodes tried per node. Checked lazily, a candidate
@@ -65,28 +66,28 @@ struct RoadmapParams
      *  200 nodes disconnected in one run in two). Lazy checking caps nothing: unchecked
      *  candidates may turn out blocked. */
     int max_connections{10};
-    /** (Default=0 = off) step of an extra regular grid of nodes, mm. */
-    double grid_step_mm{0.0};
+    /** m (Default=0 mm = off) step of an extra regular grid of nodes. */
+    double grid_step{0.0};
     /** (Default=false) the resolution window is on. */
     bool window_enabled{false};
-    double window_x_mm{0.0};  //!< window centre, mm
-    double window_y_mm{0.0};  //!< window centre, mm
-    double window_width_mm{1000.0};
-    double window_height_mm{1000.0};
-    double window_angle_deg{0.0};  //!< rotation of the window about its centre
-    /** (Default=30 %) share of the random nodes placed inside the window. */
-    double window_percent{30.0};
+    double window_x{0.0};       //!< m (Default=0 mm) window centre
+    double window_y{0.0};       //!< m (Default=0 mm) window centre
+    double window_width{1.0};   //!< m (Default=1000 mm)
+    double window_height{1.0};  //!< m (Default=1000 mm)
+    double window_angle{0.0};   //!< rad (Default=0 deg) rotation of the window about its centre
+    /** fraction, 0 to 1 (Default=30 %) share of the random nodes placed inside the window. */
+    double window_share{0.3};
     /** (Default=true) add nodes in narrow passages found on the map (a deterministic
      *  detector: free cells pinched between obstacles, grouped, nodes along their axis). */
     bool passage_nodes{true};
-    /** (Default=150 mm) free gaps (after dilation) narrower than this are passages. */
-    double passage_width_mm{150.0};
+    /** m (Default=150 mm) free gaps (after dilation) narrower than this are passages. */
+    double passage_width{0.15};
     /** (Default=true) add nodes along the medial axis of the free space (its skeleton, with
      *  the links along it): the corridors of a large map are joined without thousands of
      *  random nodes. Prepared once per map and radius. */
     bool medial_axis_nodes{true};
-    /** (Default=2500 mm) spacing of the medial-axis nodes along the axis, mm. */
-    double medial_axis_spacing_mm{2500.0};
+    /** m (Default=2500 mm) spacing of the medial-axis nodes along the axis. */
+    double medial_axis_spacing{2.5};
     /** (Default=true) when the robot can go straight from the start to the goal, skip the
      *  roadmap: that line is the shortest path. */
     bool try_direct{true};
@@ -107,27 +108,29 @@ struct RoadmapParams
     template <class Self, class V>
     static void forEachField(Self& s, V& v)
     {
+        using namespace core::file_unit;
         v("nodes", s.nodes, "Number of nodes, start and goal included (N - 2 are random)");
-        v("max_connection_mm", s.max_connection_mm, "Longest link between two nodes, mm");
-        v("min_connection_mm", s.min_connection_mm, "Shortest link between two nodes, mm");
+        v("max_connection_mm", s.max_connection, "Longest link between two nodes, mm", mm);
+        v("min_connection_mm", s.min_connection, "Shortest link between two nodes, mm", mm);
         v("method", s.method, "When nodes join: point_by_point or pre_generation");
         v("k_neighbours", s.k_neighbours, "Nearest nodes each node tries to join");
         v("max_connections", s.max_connections, "Links per node at most");
-        v("grid_step_mm", s.grid_step_mm, "Step of an extra regular grid of nodes, mm (0 = off)");
+        v("grid_step_mm", s.grid_step, "Step of an extra regular grid of nodes, mm (0 = off)", mm);
         v("window_enabled", s.window_enabled, "Use the resolution window (true/false)");
-        v("window_x_mm", s.window_x_mm, "Resolution window centre x, mm");
-        v("window_y_mm", s.window_y_mm, "Resolution window centre y, mm");
-        v("window_width_mm", s.window_width_mm, "Resolution window width, mm");
-        v("window_height_mm", s.window_height_mm, "Resolution window height, mm");
-        v("window_angle_deg", s.window_angle_deg, "Resolution window rotation, degrees");
-        v("window_percent", s.window_percent, "Share of the random nodes inside the window, %");
+        v("window_x_mm", s.window_x, "Resolution window centre x, mm", mm);
+        v("window_y_mm", s.window_y, "Resolution window centre y, mm", mm);
+        v("window_width_mm", s.window_width, "Resolution window width, mm", mm);
+        v("window_height_mm", s.window_height, "Resolution window height, mm", mm);
+        v("window_angle_deg", s.window_angle, "Resolution window rotation, degrees", deg);
+        v("window_percent", s.window_share, "Share of the random nodes inside the window, %",
+          percent);
         v("passage_nodes", s.passage_nodes,
           "Add nodes in narrow passages found on the map (true/false)");
-        v("passage_width_mm", s.passage_width_mm, "Free gaps narrower than this are passages, mm");
+        v("passage_width_mm", s.passage_width, "Free gaps narrower than this are passages, mm", mm);
         v("medial_axis_nodes", s.medial_axis_nodes,
           "Add nodes along the medial axis of the free space (true/false)");
-        v("medial_axis_spacing_mm", s.medial_axis_spacing_mm,
-          "Spacing of the medial-axis nodes along the axis, mm");
+        v("medial_axis_spacing_mm", s.medial_axis_spacing,
+          "Spacing of the medial-axis nodes along the axis, mm", mm);
         v("try_direct", s.try_direct, "Skip the roadmap when the start sees the goal (true/false)");
         v("lazy_checks", s.lazy_checks,
           "Check links only when the search wants them (true), or each as it is made (false)");
@@ -148,17 +151,18 @@ struct SearchParams
     int max_paths{1};
     /** (Default=100000) backtracking: safety bound on steps. */
     int max_iterations{100000};
-    /** (Default=1000 ms) backtracking: time limit; the best path so far is returned. */
-    double max_time_ms{1000.0};
+    /** s (Default=1000 ms) backtracking: time limit; the best path so far is returned. */
+    double max_time{1.0};
 
     template <class Self, class V>
     static void forEachField(Self& s, V& v)
     {
+        using namespace core::file_unit;
         v("method", s.method, "Graph search: astar (optimal) or backtracking (the thesis')");
         v("max_paths", s.max_paths, "Backtracking: stop after this many paths (1 = the first)");
         v("max_iterations", s.max_iterations, "Backtracking: most steps");
-        v("max_time_ms", s.max_time_ms,
-          "Backtracking: time limit, ms (the best path so far is kept)");
+        v("max_time_ms", s.max_time, "Backtracking: time limit, ms (the best path so far is kept)",
+          ms);
     }
     void validate() const;
 };
@@ -167,35 +171,36 @@ struct SmoothingParams
 {
     /** (Default=bspline) */
     SmoothingMethod method{SmoothingMethod::BSpline};
-    /** (Default=300 mm) corner_arcs: radius of each corner's arc. */
-    double corner_radius_mm{300.0};
-    /** (Default=200 mm) bspline: the path is cut into pieces no longer than this first, so a
+    /** m (Default=300 mm) corner_arcs: radius of each corner's arc. */
+    double corner_radius{0.3};
+    /** m (Default=200 mm) bspline: the path is cut into pieces no longer than this first, so a
      *  corner rounds off within a short distance of it (0: the path's nodes only, as the
      *  thesis did, which cuts corners by up to a sixth of the pieces' length). */
-    double bspline_spacing_mm{200.0};
+    double bspline_spacing{0.2};
     /** (Default=true) tighten the pruned path towards the shortest one before smoothing. */
     bool shorten{true};
-    /** (Default=50 mm) tighten it keeping this much more clearance where the path allows, so
+    /** m (Default=50 mm) tighten it keeping this much more clearance where the path allows, so
      *  that the smoothed curve has room to round the corners (0: hug the obstacles). */
-    double clearance_mm{50.0};
-    /** (Default=20 mm) spacing of the points the smoothed curve is checked and returned at. */
-    double sample_step_mm{20.0};
-    /** (Default=200 mm) spacing of the control points for the path follower. */
-    double control_spacing_mm{200.0};
+    double clearance{0.05};
+    /** m (Default=20 mm) spacing of the points the smoothed curve is checked and returned at. */
+    double sample_step{0.02};
+    /** m (Default=200 mm) spacing of the control points for the path follower. */
+    double control_spacing{0.2};
 
     template <class Self, class V>
     static void forEachField(Self& s, V& v)
     {
+        using namespace core::file_unit;
         v("method", s.method, "Smoothing: bspline, corner_arcs or none");
-        v("corner_radius_mm", s.corner_radius_mm, "corner_arcs: arc radius, mm");
-        v("bspline_spacing_mm", s.bspline_spacing_mm,
-          "bspline: longest piece of the path before smoothing, mm (0 = its nodes only)");
+        v("corner_radius_mm", s.corner_radius, "corner_arcs: arc radius, mm", mm);
+        v("bspline_spacing_mm", s.bspline_spacing,
+          "bspline: longest piece of the path before smoothing, mm (0 = its nodes only)", mm);
         v("shorten", s.shorten, "Tighten the pruned path towards the shortest one (true/false)");
-        v("clearance_mm", s.clearance_mm,
-          "Extra clearance kept when tightening, so smoothing can round corners, mm");
-        v("sample_step_mm", s.sample_step_mm, "Spacing of the points of the smoothed curve, mm");
-        v("control_spacing_mm", s.control_spacing_mm,
-          "Spacing of the follower's control points, mm");
+        v("clearance_mm", s.clearance,
+          "Extra clearance kept when tightening, so smoothing can round corners, mm", mm);
+        v("sample_step_mm", s.sample_step, "Spacing of the points of the smoothed curve, mm", mm);
+        v("control_spacing_mm", s.control_spacing, "Spacing of the follower's control points, mm",
+          mm);
     }
     void validate() const;
 };

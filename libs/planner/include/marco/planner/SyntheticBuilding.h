@@ -15,14 +15,14 @@ namespace marco::planner
 {
 struct SyntheticBuildingParams
 {
-    /** (Default=25 m) building width (x). */
-    double width_m{25.0};
-    /** (Default=52 m) building length (y). */
-    double length_m{52.0};
+    /** m (Default=25 m) building width (x). */
+    double width{25.0};
+    /** m (Default=52 m) building length (y). */
+    double length{52.0};
     /** (Default=60000) laser points along the walls and furniture. */
     int points{60000};
-    /** (Default=15 mm) standard deviation of the points' noise, across the wall. */
-    double noise_mm{15.0};
+    /** m (Default=15 mm) standard deviation of the points' noise, across the wall. */
+    double noise{0.015};
     /** (Default=1) random seed: the same seed gives the same building. */
     std::uint64_t seed{1};
 };

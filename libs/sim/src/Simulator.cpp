@@ -74,7 +74,7 @@ Simulator::~Simulator() = default;
 void Simulator::rasterizeWorld()
 {
     map::RasterParams rp;
-    rp.resolution_mm = m2mm(m_params.resolution);
+    rp.resolution = m_params.resolution;
     m_raster = map::rasterize(m_world, rp);
     m_field = std::make_shared<const map::DistanceField>(m_raster, kObstacleBelow);
 }

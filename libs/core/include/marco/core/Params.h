@@ -4,10 +4,15 @@
 // A Params struct describes its fields once:
 //
 //   struct RasterParams {
-//       double resolution_mm{10.0};  //!< (Default=10 mm) cell size
+//       double resolution{0.010};  //!< m (Default=10 mm) cell size
+//       int nodes{50};
 //       template <class Self, class Visitor>
 //       static void forEachField(Self& self, Visitor& v)
-//       { v("resolution_mm", self.resolution_mm, "Cell size of the occupancy grid, mm"); }
+//       {
+//           using namespace core::file_unit;
+//           v("resolution_mm", self.resolution, "Cell size of the occupancy grid, mm", mm);
+//           v("nodes", self.nodes, "Number of nodes");
+//       }
 //       void validate() const;   // throws ParamError naming the field
 //   };
 //
@@ -15,11 +20,8 @@
 // unsigned, std::uint64_t, bool, std::string and enums registered with MRPT_ENUM_TYPE_BEGIN.
 //
 // Structs hold SI (metres, radians, seconds); files keep the thesis' millimetres and degrees.
-// A field whose file unit differs names it (FileUnit), and is converted once, at load and at
-// save:
-//
-//       double resolution{0.010};  //!< m (Default=10 mm)
-//       ... v("resolution_mm", self.resolution, "Cell size of the occupancy grid, mm", mm); ...
+// A field whose file unit differs names it (a FileUnit, the fourth argument), and is converted
+// once, at load and at save; the code that reads the struct never converts.
 #pragma once
 
 #include <marco/core/Diagnostic.h>

@@ -5,7 +5,7 @@
 //
 //   [mission]  map robot start goals activity behaviours follower speed_mmps time_limit_s seed
 //              report image rawlog cycle_ms activity_instruction_limit activity_memory_mb
-//   [behaviour.NAME]  priority timeout_ms and the behaviour's parameters (SPEC 5)
+//   [behaviour.NAME]  priority, timeout_ms and the behaviour's parameters
 //   [robot] [roadmap] [search] [smoothing]  the planner's (config/planner.ini), [raster]
 //   [follow]  the follower's (config/follow.ini), [reactive]  MRPT's reactive navigator's,
 //   [sim]  the simulator's (config/sim.ini)

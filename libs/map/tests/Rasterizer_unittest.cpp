@@ -413,9 +413,13 @@ TEST(CellRaster, SegmentTraversalIsExact)
                 {
                     const double r = q[k] / p[k];
                     if (p[k] < 0)
+                    {
                         t0 = std::max(t0, r);
+                    }
                     else
+                    {
                         t1 = std::min(t1, r);
+                    }
                 }
             }
             ASSERT_TRUE(meets && t0 <= t1 + 1e-9) << "trial " << trial << " cell " << i << "," << j;

@@ -143,8 +143,7 @@ Engine::Output Engine::step(const robot::RobotState& state, double now)
     std::map<int, std::vector<std::pair<double, const FuzzySet*>>> speed, turn;
     for (auto& s : m_slots)
     {
-        if (s.on && s.behaviour->timeout_ms > 0 &&
-            (now - s.since) * 1000 >= s.behaviour->timeout_ms)
+        if (s.on && s.behaviour->timeout > 0 && now - s.since >= s.behaviour->timeout)
         {
             s.on = false;  // its time is up
         }

@@ -157,7 +157,7 @@ TEST(Engine, TimeoutsSwitchABehaviourOff)
     Engine e;
     e.add(makeBehaviour("constant_velocity"));
     e.add(makeBehaviour("stop"));
-    e.get("stop").timeout_ms = 500;
+    e.get("stop").timeout = 0.5;
     e.activate("constant_velocity", 0);
     e.activate("stop", 0);
     EXPECT_NEAR(*e.step(hearing({}), 0.4).speed, 0, 0.001);

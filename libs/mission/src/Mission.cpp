@@ -74,9 +74,9 @@ void applySettings(navigator::ControlLoop& loop, const std::string& name, const 
     {
         loop.setPriority(name, *s.priority);
     }
-    if (s.timeout_ms)
+    if (s.timeout)
     {
-        loop.setTimeout(name, *s.timeout_ms);
+        loop.setTimeout(name, *s.timeout);
     }
     for (const auto& [k, v] : s.parameters)
     {
@@ -117,7 +117,7 @@ navigator::FollowSetup followSetup(const MissionSpec& spec, const robot::RobotIn
     if (s != spec.behaviour_settings.end())
     {
         f.priority = s->second.priority.value_or(f.priority);
-        f.timeout_ms = s->second.timeout_ms.value_or(f.timeout_ms);
+        f.timeout = s->second.timeout.value_or(f.timeout);
         for (const auto& [k, v] : s->second.parameters)
         {
             f.parameters[k] = v;

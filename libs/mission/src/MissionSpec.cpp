@@ -189,7 +189,7 @@ void loadBehaviourSection(const Reader& in, const std::string& section, MissionS
         }
         else if (key == "timeout_ms")
         {
-            s.timeout_ms = in.number(section, key, 0, 0, 1e9);
+            s.timeout = core::file_unit::ms.toSI(in.number(section, key, 0, 0, 1e9));
         }
         else
         {

@@ -73,13 +73,13 @@ void ControlLoop::setPriority(const std::string& name, int priority)
     m_engine.get(name).priority = priority;
 }
 
-void ControlLoop::setTimeout(const std::string& name, double timeout_ms)
+void ControlLoop::setTimeout(const std::string& name, double timeout)
 {
-    if (!(timeout_ms >= 0) || !std::isfinite(timeout_ms))
+    if (!(timeout >= 0) || !std::isfinite(timeout))
     {
-        throw std::invalid_argument(name + ".timeout: 0 or more milliseconds");
+        throw std::invalid_argument(name + ".timeout: 0 or more seconds");
     }
-    m_engine.get(name).timeout_ms = timeout_ms;
+    m_engine.get(name).timeout = timeout;
 }
 
 void ControlLoop::exposeBehavioursToActivities()

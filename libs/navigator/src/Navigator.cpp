@@ -252,7 +252,7 @@ void Navigator::beforeCycle(const robot::RobotState& state, std::vector<NavEvent
     try
     {
         m_loop.followPath(m_follow.make(*plan), m_follow.cruise, m_follow.priority);
-        m_loop.setTimeout("follow_path", m_follow.timeout_ms);
+        m_loop.setTimeout("follow_path", m_follow.timeout);
         for (const auto& [name, value] : m_follow.parameters)
         {
             m_loop.setParameter("follow_path", name, value);

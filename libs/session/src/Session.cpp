@@ -688,8 +688,7 @@ struct Session::Impl
         for (const auto& name : engine.names())
         {
             const behaviour::Behaviour& b = engine.get(name);
-            BehaviourView v{name,       engine.isActive(name), 0,
-                            b.priority, b.timeout_ms,          b.parameters()};
+            BehaviourView v{name, engine.isActive(name), 0, b.priority, b.timeout, b.parameters()};
             for (const auto& [n, a] : step.cycle.output.activity)
             {
                 if (n == name)

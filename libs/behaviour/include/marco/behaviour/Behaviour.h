@@ -69,8 +69,8 @@ public:
     double get(const std::string& parameter) const;
     const std::vector<Parameter>& parameters() const { return m_params; }
 
-    int priority{0};       //!< lower = higher priority
-    double timeout_ms{0};  //!< 0: active until deactivated
+    int priority{0};    //!< lower = higher priority
+    double timeout{0};  //!< s active before it switches itself off (0: until deactivated)
 
 protected:
     Behaviour(int default_priority, std::vector<Parameter> params)

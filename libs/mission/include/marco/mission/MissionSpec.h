@@ -38,7 +38,7 @@ namespace marco::mission
 struct BehaviourSetting
 {
     std::optional<int> priority;
-    std::optional<double> timeout_ms;
+    std::optional<double> timeout;  //!< s (the file's timeout_ms, converted at load)
     std::vector<std::pair<std::string, double>> parameters;
 };
 

@@ -80,8 +80,8 @@ public:
     void activate(const std::string& name);
     void deactivate(const std::string& name);
     void setParameter(const std::string& name, const std::string& parameter, double value);
-    void setPriority(const std::string& name, int priority);      //!< 0 (first) to 9
-    void setTimeout(const std::string& name, double timeout_ms);  //!< 0: none
+    void setPriority(const std::string& name, int priority);   //!< 0 (first) to 9
+    void setTimeout(const std::string& name, double timeout);  //!< s (0: none)
 
     /** Makes every behaviour the engine has now (and follow_path) scriptable, for the
      *  activities loaded afterwards: NAME.on(), NAME.off(), NAME.active() -> 1 or 0,

@@ -84,7 +84,7 @@ struct FollowSetup
     std::function<std::unique_ptr<follow::Follower>(const planner::PlanResult&)> make;
     double cruise{0.25};                       //!< m/s the followers are made for (250 mm/s)
     int priority{2};                           //!< follow_path's
-    double timeout_ms{0};                      //!< follow_path's (0: none)
+    double timeout{0};                         //!< s, follow_path's (0: none)
     std::map<std::string, double> parameters;  //!< follow_path's (speed_mmps)
 };
 

@@ -25,7 +25,7 @@ struct BehaviourView
     bool active{false};
     double activity{0};  //!< 0 to 1, this cycle (0 when off)
     int priority{0};
-    double timeout_ms{0};
+    double timeout{0};  //!< s (0: none)
     /** As users set them (value, min and max in each one's unit, mm, deg, ...), each with
      *  its value in SI. */
     std::vector<behaviour::Parameter> parameters;

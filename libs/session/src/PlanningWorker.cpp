@@ -97,10 +97,7 @@ void PlanningWorker::run()
                 plannedOn = grid;
             }
             const auto superseded = [this, generation]
-            {
-                std::lock_guard<std::mutex> l(m_mutex);
-                return m_generation != generation;
-            };
+            { return m_generation.load() != generation; };
             try
             {
                 result = navigator::planRequest(*planner, grid, m_params, request, superseded);

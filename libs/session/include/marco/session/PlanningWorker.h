@@ -7,6 +7,7 @@
 
 #include <marco/navigator/PathPlanning.h>
 
+#include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <memory>
@@ -42,9 +43,12 @@ private:
     std::shared_ptr<const mrpt::maps::COccupancyGridMap2D> m_grid;  //!< guarded
     std::optional<navigator::PlanRequest> m_request;                //!< guarded: to do
     std::optional<planner::PlanResult> m_result;                    //!< guarded: done
-    std::uint64_t m_generation{0};  //!< guarded: bumped by every request, cancel and map
-    bool m_working{false};          //!< guarded
-    bool m_stop{false};             //!< guarded
+    /** Bumped, under the mutex, by every request, cancel and map; read without it by the
+     *  plan's cancellation check, which runs often: through the mutex it would keep the
+     *  loop's thread waiting for it. */
+    std::atomic<std::uint64_t> m_generation{0};
+    bool m_working{false};  //!< guarded
+    bool m_stop{false};     //!< guarded
     std::thread m_thread;
 };
 

@@ -2,6 +2,7 @@
 #include <marco/pacing/ThreadPriority.h>
 
 #ifdef __linux__
+#include <sched.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -19,9 +20,21 @@ bool lowerThisThreadPriority(int niceness)
     }
     // on Linux a thread id names one thread to setpriority (POSIX would say the process)
     const auto self = static_cast<id_t>(gettid());
-    return setpriority(PRIO_PROCESS, self, thisThreadNiceness() + niceness) == 0;
+    // batch: a thread that wakes does not preempt the one running (it waits for its turn)
+    const sched_param none{};
+    const bool batch = sched_setscheduler(static_cast<pid_t>(self), SCHED_BATCH, &none) == 0;
+    return setpriority(PRIO_PROCESS, self, thisThreadNiceness() + niceness) == 0 && batch;
 #else
     (void)niceness;
+    return false;
+#endif
+}
+
+bool thisThreadIsBatch()
+{
+#ifdef __linux__
+    return sched_getscheduler(static_cast<pid_t>(gettid())) == SCHED_BATCH;
+#else
     return false;
 #endif
 }

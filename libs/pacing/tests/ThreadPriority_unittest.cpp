@@ -6,6 +6,7 @@
 #include <thread>
 
 using marco::pacing::lowerThisThreadPriority;
+using marco::pacing::thisThreadIsBatch;
 using marco::pacing::thisThreadNiceness;
 
 #ifdef __linux__
@@ -13,17 +14,20 @@ TEST(ThreadPriority, LoweringAThreadLeavesTheOthersAsTheyWere)
 {
     const int before = thisThreadNiceness();
     int inside = before;
-    bool lowered = false;
+    bool lowered = false, batch = false;
     std::thread background(
         [&]
         {
             lowered = lowerThisThreadPriority(5);
             inside = thisThreadNiceness();
+            batch = thisThreadIsBatch();
         });
     background.join();
     EXPECT_TRUE(lowered);
     EXPECT_EQ(inside, std::min(19, before + 5));
+    EXPECT_TRUE(batch);
     EXPECT_EQ(thisThreadNiceness(), before);  // this thread's own is untouched
+    EXPECT_FALSE(thisThreadIsBatch());
 }
 #endif
 

@@ -92,30 +92,19 @@ inline constexpr FileUnit percent{1.0, 100.0};                 //!< a fraction i
 
 namespace detail
 {
-/** The value as the file writes it. */
+/** v converted by one of FileUnit's directions (&FileUnit::toFile, &FileUnit::toSI); only
+ *  real numbers carry a unit, the other types pass as they are. */
 template <class T>
-T toFile(const T& v, FileUnit unit)
+T converted(const T& v, FileUnit unit, double (FileUnit::*direction)(double) const)
 {
     if constexpr (std::is_floating_point_v<std::remove_cv_t<T>>)
     {
-        return unit.isSI() ? v : static_cast<T>(unit.toFile(static_cast<double>(v)));
+        return unit.isSI() ? v : static_cast<T>((unit.*direction)(static_cast<double>(v)));
     }
     else
     {
-        return v;
-    }
-}
-
-/** The value as the struct holds it. */
-template <class T>
-T fromFile(const T& v, FileUnit unit)
-{
-    if constexpr (std::is_floating_point_v<std::remove_cv_t<T>>)
-    {
-        return unit.isSI() ? v : static_cast<T>(unit.toSI(static_cast<double>(v)));
-    }
-    else
-    {
+        (void)unit;
+        (void)direction;
         return v;
     }
 }
@@ -248,13 +237,13 @@ public:
             return;
         }
         const std::string text = m_cfg.read_string(m_section, key, "");
-        T parsed = toFile(value, unit);
+        T parsed = converted(value, unit, &FileUnit::toFile);
         const std::string problem = textToValue(text, parsed);
         if (!problem.empty())
         {
             fail(key, problem);
         }
-        value = fromFile(parsed, unit);
+        value = converted(parsed, unit, &FileUnit::toSI);
     }
 
     [[noreturn]] void fail(const std::string& key, const std::string& problem) const
@@ -279,7 +268,8 @@ struct TextVisitor
     template <class T>
     void operator()(const char* key, const T& value, const char* doc, FileUnit unit = {})
     {
-        out << "# " << doc << "\n" << key << " = " << valueToText(toFile(value, unit)) << "\n";
+        out << "# " << doc << "\n"
+            << key << " = " << valueToText(converted(value, unit, &FileUnit::toFile)) << "\n";
     }
 };
 
@@ -290,7 +280,8 @@ struct SaveVisitor
     template <class T>
     void operator()(const char* key, const T& value, const char* doc, FileUnit unit = {})
     {
-        cfg.write(section, key, valueToText(toFile(value, unit)), -1, -1, doc);
+        cfg.write(section, key, valueToText(converted(value, unit, &FileUnit::toFile)), -1, -1,
+                  doc);
     }
 };
 

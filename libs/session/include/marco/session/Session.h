@@ -19,6 +19,7 @@
 #include <marco/navigator/Navigator.h>
 #include <marco/pacing/RealTimeRunner.h>
 #include <marco/session/Snapshot.h>
+#include <mrpt/core/bits_math.h>
 
 #include <cstdint>
 #include <deque>

@@ -40,5 +40,6 @@ int ptu(const Invocation& inv);
 int benchHead(const Invocation& inv);
 int benchRender(const Invocation& inv);
 int benchLocalize(const Invocation& inv);
+int localizeRawlog(const Invocation& inv);
 
 }  // namespace marco::cli

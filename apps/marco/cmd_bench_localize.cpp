@@ -9,7 +9,7 @@
 #include <marco/core/TextParse.h>
 #include <marco/evaluation/Measures.h>
 #include <marco/follow/PurePursuit.h>
-#include <marco/localize/Localizer.h>
+#include <marco/localize/OfflineLocalization.h>
 #include <marco/map/MapLoader.h>
 #include <marco/map/Rasterizer.h>
 #include <marco/planner/Planner.h>
@@ -46,33 +46,8 @@ struct Office
     std::vector<TPoint2D> there, back;
 };
 
-/** Errors of a pose against the truth, gathered sample by sample. */
-struct ErrorStats
-{
-    double max{0}, sum_sq{0};
-    std::size_t n{0};
-    void add(double e)
-    {
-        max = std::max(max, e);
-        sum_sq += e * e;
-        ++n;
-    }
-    double rms() const { return n > 0 ? std::sqrt(sum_sq / static_cast<double>(n)) : 0.0; }
-};
-
-struct UpdateTimes
-{
-    double sum{0}, max{0};
-    std::size_t n{0}, particles{0};
-    void add(const localize::UpdateStats& s)
-    {
-        sum += s.cpu_s;
-        max = std::max(max, s.cpu_s);
-        particles += s.particles;
-        ++n;
-    }
-    double mean() const { return n > 0 ? sum / static_cast<double>(n) : 0.0; }
-};
+using localize::ErrorStats;
+using localize::UpdateTimes;
 
 /** One drive: the simulator, and the filter tracking from the true start. */
 struct Drive

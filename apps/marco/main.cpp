@@ -29,6 +29,8 @@ constexpr Command kCommands[] = {
      "run an INI mission headless: plan, follow, behaviours; report, image, rawlog"},
     {"record", "", marco::cli::record,
      "record a robot as an MRPT rawlog (marco record --robot ADDR --out F)"},
+    {"localize", "", marco::cli::localizeRawlog,
+     "localise a recorded run on a map with the sonars (marco localize F.rawlog --map MAP)"},
     {"replay", "", marco::cli::replay, "play a rawlog as a robot and summarise it"},
     {"camera", "", marco::cli::camera,
      "grab frames from a camera source into PNG files (marco camera SOURCE --frames N --out D)"},

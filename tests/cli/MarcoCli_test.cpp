@@ -604,7 +604,8 @@ TEST_F(MarcoCli, RunsAMissionOnARecordingUntilItEnds)
         << "\nbehaviours = keep_off\ntime_limit_s = 60\n";
     const CliRun r = marco("run " + tmp("replay.ini"));
     EXPECT_EQ(r.code, 0) << r.out << r.err;
-    EXPECT_NE(r.out.find("the rawlog ended at 2.9 s"), std::string::npos) << r.out;
+    // 2.99 s recorded: from the first sonar firing, 10 ms in, to the last odometry at 3 s
+    EXPECT_NE(r.out.find("the rawlog ended at 3 s"), std::string::npos) << r.out;
 }
 
 // An installed marco-sim finds its data under the prefix it is installed in

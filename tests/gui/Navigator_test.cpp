@@ -285,7 +285,8 @@ TEST_F(Navigator, AReplayIsPausedAndPlayedWithTheReplayBar)
     EXPECT_TRUE(p["zones"]["replay"]["shown"].get<bool>());
     EXPECT_EQ(p["replay"]["play_label"], "Pause");
     EXPECT_EQ(p["replay"]["speed"], "1x");
-    EXPECT_NE(replayTime(p).find("/ 60.0 s"), std::string::npos) << replayTime(p);
+    // a minute of states, and the sonars that fired in the 90 ms before the first one
+    EXPECT_NE(replayTime(p).find("/ 60.1 s"), std::string::npos) << replayTime(p);
     const std::string started = replayTime(p);
     p = waitFor([&](const Json& j) { return replayTime(j) != started; }, 20);
     ASSERT_NE(replayTime(p), started) << "the time plays on";

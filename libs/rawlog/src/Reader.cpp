@@ -6,9 +6,11 @@
 #include <mrpt/obs/CSensoryFrame.h>
 #include <mrpt/serialization/CArchive.h>
 
+#include <chrono>
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <optional>
 #include <stdexcept>
 
 namespace marco::rawlog
@@ -66,6 +68,7 @@ ReadResult readRawlog(const std::string& path)
     StrictInput strict(file);
     auto arch = mrpt::serialization::archiveFrom(strict);
     double first = std::numeric_limits<double>::quiet_NaN(), last = first;
+    std::optional<mrpt::Clock::time_point> firstPoint, lastPoint;  //!< the stamps' span, exactly
     std::vector<std::pair<mrpt::Clock::time_point, Entry>> stamped;
     std::map<std::pair<std::string, std::string>, SensorStats> sensors;
     const auto add = [&](mrpt::Clock::time_point t, Entry e)
@@ -79,6 +82,8 @@ ReadResult readRawlog(const std::string& path)
         if (t != mrpt::Clock::time_point{})
         {
             first = std::isnan(first) ? s : std::min(first, s);
+            firstPoint = firstPoint ? std::min(*firstPoint, t) : t;
+            lastPoint = lastPoint ? std::max(*lastPoint, t) : t;
             last = std::isnan(last) ? s : std::max(last, s);
             st.first = st.stamped == 0 ? s : std::min(st.first, s);
             st.last = st.stamped == 0 ? s : std::max(st.last, s);
@@ -138,17 +143,19 @@ ReadResult readRawlog(const std::string& path)
                       ", not an observation or an action; it is skipped";
         }
     }
-    // times from the first timestamp; an entry without one takes its predecessor's
+    // times from the first timestamp, in the clock's own ticks (a UNIX time as a double is
+    // only good to a quarter of a microsecond, which would jitter records stamped together);
+    // an entry without one takes its predecessor's
     double previous = 0;
     for (auto& [t, e] : stamped)
     {
-        e.time = t == mrpt::Clock::time_point{} || std::isnan(first)
+        e.time = t == mrpt::Clock::time_point{} || !firstPoint
                      ? previous
-                     : mrpt::Clock::toDouble(t) - first;
+                     : std::chrono::duration<double>(t - *firstPoint).count();
         previous = e.time;
         r.entries.push_back(std::move(e));
     }
-    r.duration = std::isnan(first) ? 0 : last - first;
+    r.duration = firstPoint ? std::chrono::duration<double>(*lastPoint - *firstPoint).count() : 0.0;
     r.first_time = std::isnan(first) ? 0 : first;
     r.last_time = std::isnan(last) ? 0 : last;
     for (auto& [key, st] : sensors)

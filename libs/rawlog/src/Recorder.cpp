@@ -10,8 +10,11 @@
 #include <mrpt/obs/CObservationRobotPose.h>
 #include <mrpt/serialization/CArchive.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <stdexcept>
 
 namespace marco::rawlog
@@ -46,7 +49,7 @@ mrpt::Clock::time_point Recorder::stamp(double robot_time)
     }
     const double since = robot_time - *m_firstTime;
     return m_start +
-           std::chrono::duration_cast<mrpt::Clock::duration>(std::chrono::duration<double>(since));
+           std::chrono::round<mrpt::Clock::duration>(std::chrono::duration<double>(since));
 }
 
 void Recorder::write(const mrpt::serialization::CSerializable& obj)
@@ -87,29 +90,36 @@ void Recorder::record(const robot::RobotState& s)
         }
     }
 
-    // the sonars that fired since the last record
+    // the sonars that fired since the last record, one record per firing time: a reading is
+    // stamped when its sonar fired, so a replay places it where the robot was then
     m_sonarTimes.resize(s.sonars.size(), -1.0);
-    mrpt::obs::CObservationRange sonar;
-    sonar.sensorLabel = "SONAR";
-    sonar.timestamp = t;
-    sonar.minSensorDistance = static_cast<float>(dx::kSonarMinRange);
-    sonar.maxSensorDistance = static_cast<float>(m_params.sonar_max_range);
-    sonar.sensorConeApperture = static_cast<float>(m_params.sonar_cone);
+    std::map<double, mrpt::obs::CObservationRange> byTime;
     for (std::size_t i = 0; i < s.sonars.size(); ++i)
     {
         const auto& r = s.sonars[i];
-        if (r.time > m_sonarTimes[i])
+        if (!(r.time > m_sonarTimes[i]))
         {
-            m_sonarTimes[i] = r.time;
-            mrpt::obs::CObservationRange::TMeasurement m;
-            m.sensorID = static_cast<std::uint16_t>(r.id);
-            m.sensorPose =
-                mrpt::math::TPose3D(r.sensor_pose.x, r.sensor_pose.y, 0, r.sensor_pose.phi, 0, 0);
-            m.sensedDistance = static_cast<float>(r.echo ? r.range : m_params.sonar_max_range);
-            sonar.sensedData.push_back(m);
+            continue;
         }
+        m_sonarTimes[i] = r.time;
+        auto [it, fresh] = byTime.try_emplace(std::min(r.time, s.time));
+        auto& sonar = it->second;
+        if (fresh)
+        {
+            sonar.sensorLabel = "SONAR";
+            sonar.timestamp = stamp(it->first);
+            sonar.minSensorDistance = static_cast<float>(dx::kSonarMinRange);
+            sonar.maxSensorDistance = static_cast<float>(m_params.sonar_max_range);
+            sonar.sensorConeApperture = static_cast<float>(m_params.sonar_cone);
+        }
+        mrpt::obs::CObservationRange::TMeasurement m;
+        m.sensorID = static_cast<std::uint16_t>(r.id);
+        m.sensorPose =
+            mrpt::math::TPose3D(r.sensor_pose.x, r.sensor_pose.y, 0, r.sensor_pose.phi, 0, 0);
+        m.sensedDistance = static_cast<float>(r.echo ? r.range : m_params.sonar_max_range);
+        sonar.sensedData.push_back(m);
     }
-    if (!sonar.sensedData.empty())
+    for (const auto& [time, sonar] : byTime)
     {
         write(sonar);
     }

@@ -49,6 +49,21 @@ ReplayRobot::ReplayRobot(ReadResult log, double speed, double max_gap_s)
         m_state.sonars.push_back({id, poses[static_cast<std::size_t>(id)],
                                   robot::pioneer2dx::kSonarMaxRange, false, -1});
     }
+    for (const Entry& e : entries)
+    {
+        if (e.action && std::dynamic_pointer_cast<mrpt::obs::CActionRobotMovement2D>(e.action))
+        {
+            break;  // increments start from zero
+        }
+        if (const auto odo =
+                std::dynamic_pointer_cast<mrpt::obs::CObservationOdometry>(e.observation))
+        {
+            m_firstRecorded = odo->odometry.asTPose();
+            break;
+        }
+    }
+    m_recorded = m_firstRecorded;
+    m_state.odometry = m_recorded;
     m_initial = m_state;
     if (m_log.error)
     {
@@ -206,8 +221,8 @@ void ReplayRobot::seek(double t_s)
     {
         // from the first record again: everything that playing gathered, undone
         m_state = m_initial;
-        m_state.odometry = m_frame;
-        m_recorded = {};
+        m_recorded = m_firstRecorded;
+        m_state.odometry = m_frame + m_recorded;
         m_haveOdometry = false;
         m_scan.reset();
         m_image.reset();

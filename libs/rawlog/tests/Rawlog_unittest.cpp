@@ -53,10 +53,10 @@ TEST(Rawlog, RecordsEveryStreamAndReadsItBack)
     EXPECT_FALSE(r.error) << *r.error;
     EXPECT_EQ(r.counts.at("mrpt::obs::CObservationOdometry"), 50u) << "every 100 ms";
     EXPECT_EQ(r.counts.at("mrpt::obs::CObservationRobotPose"), 50u) << "the ground truth beside it";
-    EXPECT_GE(r.counts.at("mrpt::obs::CObservationRange"), 51u)
-        << "sonars each update, and the bumpers once";
+    EXPECT_EQ(r.counts.at("mrpt::obs::CObservationRange"), 127u)
+        << "the sonars at each of their firing times (every 40 ms), and the bumpers once";
     EXPECT_EQ(r.counts.at("mrpt::obs::CObservationBatteryState"), 5u);
-    EXPECT_NEAR(r.duration, 4.9, 1e-3);
+    EXPECT_NEAR(r.duration, 4.99, 1e-3) << "from the first firing, 10 ms after the start";
 
     rawlog::ReplayRobot replay(r, 0);
     const robot::RobotState back = replay.update(0);
@@ -177,7 +177,7 @@ TEST(Rawlog, MrptsRawlogEditReadsOurFiles)
     {
         EXPECT_NE(text.str().find(label), std::string::npos) << label << "\n" << text.str();
     }
-    EXPECT_NE(text.str().find("Overall number of objects         : 156"), std::string::npos)
+    EXPECT_NE(text.str().find("Overall number of objects         : 232"), std::string::npos)
         << text.str();
 }
 

@@ -6,9 +6,9 @@
 // (wall clock) plus the robot's time since its first recorded state:
 // - "ODOMETRY": CObservationOdometry, every odometry_period: pose, and wheel velocities as the
 //   local twist (hasVelocities).
-// - "SONAR": CObservationRange, one per update with every sonar that fired since the last
-//   (sensorID = sonar number, sensorPose on the robot, sensedDistance; a reading with no echo
-//   has sensedDistance = maxSensorDistance).
+// - "SONAR": CObservationRange, one per firing time with the sonars that fired then, stamped
+//   with it (sensorID = sonar number, sensorPose on the robot, sensedDistance; a reading with
+//   no echo has sensedDistance = maxSensorDistance).
 // - "GROUND_TRUTH": CObservationRobotPose (simulators only), with the odometry.
 // - "BUMPERS": CObservationRange written when contact changes: measurements 0-4 are the front
 //   bumper's segments and 5-9 the rear's (left to right), placed on the body's edge pointing

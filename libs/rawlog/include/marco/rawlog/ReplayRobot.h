@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // A robot that plays a rawlog: its odometry (CObservationOdometry, or the odometry increments
 // of the older action / sensory-frame format), its sonars and its laser scans, in recorded
-// time at any speed, paused, resumed and sought like a player. Commands are accepted and
+// time at any speed, paused, resumed and sought like a player. Before its first record the
+// robot is where the recording's first odometry says it is. Commands are accepted and
 // ignored: a recording cannot be driven.
 #pragma once
 
@@ -104,6 +105,9 @@ private:
     robot::RobotState m_initial;     //!< the state before the first record, for seek()
     mrpt::math::TPose2D m_frame;     //!< resetOdometry's frame on the recorded odometry
     mrpt::math::TPose2D m_recorded;  //!< the recorded odometry
+    /** The recorded odometry before the first record: the first CObservationOdometry's pose
+     *  (a robot is where it first says it is), or zero for odometry increments. */
+    mrpt::math::TPose2D m_firstRecorded;
     bool m_haveOdometry{false};
     mrpt::obs::CObservation2DRangeScan::Ptr m_scan;
     mrpt::obs::CObservationImage::Ptr m_image;

@@ -22,7 +22,7 @@ function(marco_add_cli_tests name)
                        PROPERTIES LABELS cli)
 endfunction()
 
-marco_add_cli_tests(marco_cli_tests SOURCES cli/MarcoCli_test.cpp cli/MapsCli_test.cpp
+marco_add_cli_tests(marco_cli_tests SOURCES cli/MarcoCli_test.cpp cli/MapsCli_test.cpp cli/SonarCli_test.cpp
                     DEPS opencv_core opencv_imgcodecs)
 
 # What a new user meets: help, progress, replay, exit codes, missions' INI rules and outputs.

@@ -6,6 +6,8 @@
 #include <marco/core/TextParse.h>
 #include <marco/render/MapCanvas.h>
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 
 namespace marco::cli
@@ -31,6 +33,13 @@ void checkImageOutput(const std::string& path, const std::string& flag,
                 "", 0, flag + " '" + path + "' is an input: writing it would destroy it");
         }
     }
+}
+
+bool endsWithNoCase(const std::string& s, const std::string& suffix)
+{
+    return s.size() >= suffix.size() && std::equal(suffix.rbegin(), suffix.rend(), s.rbegin(),
+                                                   [](unsigned char a, unsigned char b)
+                                                   { return std::tolower(a) == std::tolower(b); });
 }
 
 std::pair<int, int> parseImageSize(const std::string& text, const std::string& flag)

@@ -16,6 +16,9 @@ namespace marco::cli
 void checkImageOutput(const std::string& path, const std::string& flag,
                       const std::vector<std::string>& inputs);
 
+/** s ends in suffix, letters compared without case (".PNG" ends in ".png"). */
+bool endsWithNoCase(const std::string& s, const std::string& suffix);
+
 /** "WIDTHxHEIGHT" in pixels, each 1 to 20000. Throws core::InputError naming the flag. */
 std::pair<int, int> parseImageSize(const std::string& text, const std::string& flag);
 
@@ -24,6 +27,7 @@ int mapInfo(const Invocation& inv);
 int mapCheck(const Invocation& inv);
 int mapRender(const Invocation& inv);
 int mapConvert(const Invocation& inv);
+int mapBuild(const Invocation& inv);
 int configWrite(const Invocation& inv);
 int benchMap(const Invocation& inv);
 int plan(const Invocation& inv);

@@ -202,8 +202,7 @@ int localizeRawlog(const Invocation& inv)
             }
             for (const auto& input : {file.getValue(), mapArg.getValue()})
             {
-                if (outArg.isSet() &&
-                    core::canonicalPath(outArg.getValue()) == core::canonicalPath(input))
+                if (outArg.isSet() && core::samePath(outArg.getValue(), input))
                 {
                     throw core::InputError(outArg.getValue(), 0,
                                            "--out is an input: it would be overwritten");

@@ -18,17 +18,6 @@
 
 namespace marco::cli
 {
-namespace
-{
-bool endsWith(std::string s, const std::string& suffix)
-{
-    std::transform(s.begin(), s.end(), s.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    return s.size() >= suffix.size() &&
-           s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-}  // namespace
-
 int mapConvert(const Invocation& inv)
 {
     return guarded(
@@ -58,11 +47,11 @@ int mapConvert(const Invocation& inv)
                 return code;
             }
             const std::string& outPath = to.getValue();
-            const bool toThesis = endsWith(outPath, ".map");
+            const bool toThesis = endsWithNoCase(outPath, ".map");
             const bool toGridmap =
-                endsWith(outPath, ".gridmap") || endsWith(outPath, ".gridmap.gz");
-            const bool toRos = endsWith(outPath, ".yaml") || endsWith(outPath, ".yml");
-            const bool toImage = endsWith(outPath, ".png");
+                endsWithNoCase(outPath, ".gridmap") || endsWithNoCase(outPath, ".gridmap.gz");
+            const bool toRos = endsWithNoCase(outPath, ".yaml") || endsWithNoCase(outPath, ".yml");
+            const bool toImage = endsWithNoCase(outPath, ".png");
             if (!toThesis && !toGridmap && !toRos && !toImage)
             {
                 inv.err << inv.name << ": cannot tell the output format from " << outPath

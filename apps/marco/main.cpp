@@ -23,6 +23,8 @@ constexpr Command kCommands[] = {
      "exit 0 if a map is valid, 2 with file:line: message if not"},
     {"map", "render", marco::cli::mapRender, "draw a map to an image"},
     {"map", "convert", marco::cli::mapConvert, "convert between map formats"},
+    {"map", "build", marco::cli::mapBuild,
+     "build an occupancy grid from a recording's sonars (marco map build F.rawlog --out M)"},
     {"plan", "", marco::cli::plan,
      "plan a collision-free smooth path (marco plan WORLD --goal X,Y)"},
     {"run", "", marco::cli::run,

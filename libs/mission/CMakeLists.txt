@@ -3,7 +3,7 @@
 # the image and the rawlog [5, 6].
 marco_add_library(mission
   SOURCES src/MissionSpec.cpp src/Mission.cpp src/HeadCamera.cpp src/Report.cpp
-  PUBLIC_DEPS marco::core marco::camera marco::activity marco::map marco::planner marco::follow marco::evaluation marco::navigator marco::sim marco::localize nlohmann_json::nlohmann_json
+  PUBLIC_DEPS marco::core marco::camera marco::activity marco::map marco::planner marco::follow marco::evaluation marco::navigator marco::sim marco::localize marco::mapping nlohmann_json::nlohmann_json
   PRIVATE_DEPS marco::connect marco::rawlog marco::render mrpt::config)
 
 marco_add_tests(mission

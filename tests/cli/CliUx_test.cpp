@@ -490,7 +490,7 @@ TEST_F(CliUx, HelpListsRequiredFirstHidesIgnoreRestAndStatesDefaults)
     for (const std::string sub :
          {"map info", "map check", "map render", "map convert", "plan", "run", "record", "replay",
           "config write", "bench map", "bench plan", "bench sim", "bench follow", "bench render",
-          "bench localize", "localize"})
+          "bench localize", "localize", "map build"})
     {
         const CliRun r = marco(sub + " --help");
         EXPECT_EQ(r.code, 0) << sub;

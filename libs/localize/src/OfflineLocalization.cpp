@@ -29,6 +29,28 @@ void UpdateTimes::add(const UpdateStats& s)
     ++n;
 }
 
+void PlayProgress::at(double t)
+{
+    if (!m_report || !(m_duration > 0))
+    {
+        return;
+    }
+    const int percent = static_cast<int>(std::clamp((t - m_t0) / m_duration, 0.0, 1.0) * 100);
+    if (percent != m_lastPercent)
+    {
+        m_lastPercent = percent;
+        m_report(percent / 100.0);
+    }
+}
+
+void PlayProgress::done()
+{
+    if (m_report)
+    {
+        m_report(1.0);
+    }
+}
+
 namespace
 {
 double distance(const mrpt::math::TPose2D& a, const mrpt::math::TPose2D& b)
@@ -55,7 +77,7 @@ OfflineResult localizeOffline(robot::Robot& replay, Localizer& localizer, double
     OfflineResult r;
     const double t0 = replay.state().time;
     double nextSample = t0;
-    int lastPercent = -1;
+    PlayProgress played(progress, t0, duration_s);
     // a recording ends; the bound only keeps a robot that never says so from running forever
     const auto maxSteps = static_cast<std::size_t>(std::max(0.0, duration_s) / options.step) + 10;
     for (std::size_t k = 0; k < maxSteps; ++k)
@@ -81,25 +103,13 @@ OfflineResult localizeOffline(robot::Robot& replay, Localizer& localizer, double
             }
             r.samples.push_back(e);
         }
-        if (progress && duration_s > 0)
-        {
-            const int percent =
-                static_cast<int>(std::clamp((s.time - t0) / duration_s, 0.0, 1.0) * 100);
-            if (percent != lastPercent)
-            {
-                lastPercent = percent;
-                progress(percent / 100.0);
-            }
-        }
+        played.at(s.time);
         if (s.ended)
         {
             break;
         }
     }
-    if (progress)
-    {
-        progress(1.0);
-    }
+    played.done();
     return r;
 }
 

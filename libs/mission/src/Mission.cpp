@@ -9,6 +9,7 @@
 #include <marco/follow/ReactiveFollower.h>
 #include <marco/localize/LocalizedRobot.h>
 #include <marco/map/MapLoader.h>
+#include <marco/mapping/RawlogMapping.h>
 #include <marco/mission/Mission.h>
 #include <marco/navigator/ControlLoop.h>
 #include <marco/navigator/Navigator.h>
@@ -292,6 +293,13 @@ MissionReport runMission(const MissionSpec& spec,
         say("localisation on: the robot steers by the sonar localiser's estimate");
     }
     robot::Robot& robot = localized ? static_cast<robot::Robot&>(*localized) : wheels;
+    std::optional<mapping::SonarMapper> mapper;
+    if (spec.mapping.enabled)
+    {
+        mapper.emplace(spec.mapping);
+        say("mapping on: a map is built from the sonars, placed by " +
+            mapping::poseSourceName(spec.mapping.poses));
+    }
     double poseErrorMax = 0, poseErrorSum = 0, poseErrorSq = 0;
     std::size_t poseErrors = 0;
     state = robot.update(dt);
@@ -473,6 +481,13 @@ MissionReport runMission(const MissionSpec& spec,
         {
             recorder->record(state);
         }
+        if (mapper)
+        {
+            if (const auto pose = mapping::poseOf(state, spec.mapping.poses))
+            {
+                mapper->addState(state, *pose);
+            }
+        }
         headCamera.step(dt, state.time - t0, state.time, truth(state), recorder.get());
         for (const auto& e : robot.takeEvents())
         {
@@ -517,6 +532,46 @@ MissionReport runMission(const MissionSpec& spec,
     robot.update(dt);
     headCamera.finish(dt, r);
 
+    if (mapper)
+    {
+        mapper->flush();
+        BuiltMapReport built;
+        built.grid = std::make_shared<const mrpt::maps::COccupancyGridMap2D>(mapper->grid());
+        built.echoes = mapper->echoesInserted();
+        if (built.echoes == 0)
+        {
+            say("mapping: no echo was placed (no " + mapping::poseSourceName(spec.mapping.poses) +
+                " poses?): the built map is empty");
+        }
+        else if (address.kind == connect::RobotAddress::Kind::Sim)
+        {
+            // scored against the world as simulated, from where the robot started
+            std::shared_ptr<const map::Raster> simulated = r.map;
+            if (!address.map.empty())
+            {
+                core::Diagnostics ignored;  // the simulator said them already
+                simulated = std::make_shared<const map::Raster>(
+                    map::rasterize(map::loadMapOrThrow(address.map, {}, ignored), spec.raster));
+            }
+            try
+            {
+                built.score = mapping::scoreMap(*built.grid, *simulated, start->translation());
+            }
+            catch (const std::invalid_argument& e)
+            {
+                say(std::string("built map: not scored: ") + e.what());
+            }
+        }
+        if (built.score)
+        {
+            say("built map: walls found " + core::formatNumber(built.score->wallShare() * 100, 1) +
+                " %, free floor marked "
+                "occupied " +
+                core::formatNumber(built.score->falseShare() * 100, 1) + " %, floor explored " +
+                core::formatNumber(built.score->exploredShare() * 100, 1) + " %");
+        }
+        r.built_map = std::move(built);
+    }
     const std::size_t reached = nav.status().goal;
     r.time_s = state.time - t0;
     r.final_pose = truth(state);

@@ -8,6 +8,7 @@
 #include <marco/core/TextParse.h>
 #include <marco/map/GridFiles.h>
 #include <marco/map/MapLoader.h>
+#include <marco/mission/Mission.h>
 #include <marco/mission/MissionSpec.h>
 #include <mrpt/core/bits_math.h>
 
@@ -52,13 +53,14 @@ const std::vector<std::string> kMissionKeys{"map",
                                             "report",
                                             "image",
                                             "rawlog",
+                                            "built_map",
                                             "time_limit_s",
                                             "cycle_ms",
                                             "activity_instruction_limit",
                                             "activity_memory_mb"};
 const std::vector<std::string> kOtherSections{"planner", "robot", "roadmap", "search", "smoothing",
                                               "raster", "follow", "reactive", "navigator", "sim",
-                                              "camera", "localization",
+                                              "camera", "localization", "mapping",
                                               // the navigator window's own (marco::ui)
                                               "window", "direct_control"};
 
@@ -563,6 +565,23 @@ MissionSpec loadMission(const std::string& path, core::Diagnostics& warnings)
     in.params(m.navigator, "navigator", warnings);
     in.params(m.sim, "sim", warnings);
     in.params(m.localization, "localization", warnings);
+    in.params(m.mapping, "mapping", warnings);
+    if (m.mapping.enabled && m.mapping.poses == mapping::PoseSource::Localized &&
+        !m.localization.enabled)
+    {
+        throw core::InputError(path, core::findIniLine(path, "mapping", "poses"),
+                               "[mapping] poses: localized needs [localization] enabled = true");
+    }
+    if (m.mapping.enabled && m.built_map.empty())
+    {
+        if (m.report.empty())
+        {
+            throw core::InputError(path, core::findIniLine(path, "mapping", "enabled"),
+                                   "[mapping] enabled: give [mission] built_map (or a report, "
+                                   "to write the built map beside it)");
+        }
+        m.built_map = (fs::path(m.report).replace_extension("").string()) + ".gridmap.gz";
+    }
     m.speed_mmps =
         in.number(S, "speed_mmps", m2mm(m.follow.speed), 1, 1200);  // follow_path's range
     m.follow.speed = mm2m(m.speed_mmps);
@@ -655,12 +674,18 @@ void checkOutputs(const MissionSpec& spec)
         }
     }
     std::vector<std::pair<std::string, std::string>> outputs;  // key, path
-    for (const auto& [key, path] :
-         {std::pair{"report", spec.report}, {"image", spec.image}, {"rawlog", spec.rawlog}})
+    for (const auto& [key, path] : {std::pair{"report", spec.report},
+                                    {"image", spec.image},
+                                    {"rawlog", spec.rawlog},
+                                    {"built_map", spec.built_map}})
     {
         if (!path.empty())
         {
             outputs.emplace_back(key, path);
+        }
+        if (key == std::string("built_map") && !path.empty())  // and its picture
+        {
+            outputs.emplace_back(key, builtMapPicture(path));
         }
         if (key == std::string("image") && !path.empty())  // written in both formats
         {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The mission's outputs: the report JSON and the thesis' saved image.
 #include <marco/core/TextParse.h>
+#include <marco/map/GridFiles.h>
 #include <marco/map/MapLoader.h>
 #include <marco/mission/Mission.h>
 #include <marco/render/MapCanvas.h>
@@ -114,6 +115,20 @@ nlohmann::json reportJson(const MissionReport& r)
         {
             estimated.push_back(sample(s));
         }
+    }
+    if (r.built_map)
+    {
+        nlohmann::json b = {
+            {"echoes", r.built_map->echoes},
+            {"cells", {r.built_map->grid->getSizeX(), r.built_map->grid->getSizeY()}},
+            {"resolution_mm", round1(r.built_map->grid->getResolution() * 1000)}};
+        if (const auto& s = r.built_map->score)
+        {
+            b["walls_found_pct"] = round1(s->wallShare() * 100);
+            b["free_marked_occupied_pct"] = round1(s->falseShare() * 100);
+            b["explored_pct"] = round1(s->exploredShare() * 100);
+        }
+        j["built_map"] = b;
     }
     if (r.pose_error)
     {
@@ -229,6 +244,16 @@ void writeMissionImage(const MissionSpec& spec, const MissionReport& r, const st
     canvas.save(other.string());
 }
 
+std::string builtMapPicture(const std::string& built_map)
+{
+    std::filesystem::path p(built_map);
+    if (p.extension() == ".gz")
+    {
+        p.replace_extension("");
+    }
+    return p.string() + ".png";
+}
+
 void writeOutputs(const MissionSpec& spec, const MissionReport& report)
 {
     if (!spec.report.empty())
@@ -243,6 +268,11 @@ void writeOutputs(const MissionSpec& spec, const MissionReport& report)
     if (!spec.image.empty())
     {
         writeMissionImage(spec, report, spec.image);
+    }
+    if (report.built_map && !spec.built_map.empty())
+    {
+        map::saveGridmap(*report.built_map->grid, spec.built_map);
+        map::saveImageMap(*report.built_map->grid, builtMapPicture(spec.built_map));
     }
 }
 

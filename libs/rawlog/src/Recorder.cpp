@@ -10,11 +10,9 @@
 #include <mrpt/obs/CObservationRobotPose.h>
 #include <mrpt/serialization/CArchive.h>
 
-#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <map>
 #include <stdexcept>
 
 namespace marco::rawlog
@@ -92,35 +90,23 @@ void Recorder::record(const robot::RobotState& s)
 
     // the sonars that fired since the last record, one record per firing time: a reading is
     // stamped when its sonar fired, so a replay places it where the robot was then
-    m_sonarTimes.resize(s.sonars.size(), -1.0);
-    std::map<double, mrpt::obs::CObservationRange> byTime;
-    for (std::size_t i = 0; i < s.sonars.size(); ++i)
+    for (const auto& [time, readings] : m_freshSonars.take(s))
     {
-        const auto& r = s.sonars[i];
-        if (!(r.time > m_sonarTimes[i]))
+        mrpt::obs::CObservationRange sonar;
+        sonar.sensorLabel = "SONAR";
+        sonar.timestamp = stamp(time);
+        sonar.minSensorDistance = static_cast<float>(dx::kSonarMinRange);
+        sonar.maxSensorDistance = static_cast<float>(m_params.sonar_max_range);
+        sonar.sensorConeApperture = static_cast<float>(m_params.sonar_cone);
+        for (const auto& r : readings)
         {
-            continue;
+            mrpt::obs::CObservationRange::TMeasurement m;
+            m.sensorID = static_cast<std::uint16_t>(r.id);
+            m.sensorPose =
+                mrpt::math::TPose3D(r.sensor_pose.x, r.sensor_pose.y, 0, r.sensor_pose.phi, 0, 0);
+            m.sensedDistance = static_cast<float>(r.echo ? r.range : m_params.sonar_max_range);
+            sonar.sensedData.push_back(m);
         }
-        m_sonarTimes[i] = r.time;
-        auto [it, fresh] = byTime.try_emplace(std::min(r.time, s.time));
-        auto& sonar = it->second;
-        if (fresh)
-        {
-            sonar.sensorLabel = "SONAR";
-            sonar.timestamp = stamp(it->first);
-            sonar.minSensorDistance = static_cast<float>(dx::kSonarMinRange);
-            sonar.maxSensorDistance = static_cast<float>(m_params.sonar_max_range);
-            sonar.sensorConeApperture = static_cast<float>(m_params.sonar_cone);
-        }
-        mrpt::obs::CObservationRange::TMeasurement m;
-        m.sensorID = static_cast<std::uint16_t>(r.id);
-        m.sensorPose =
-            mrpt::math::TPose3D(r.sensor_pose.x, r.sensor_pose.y, 0, r.sensor_pose.phi, 0, 0);
-        m.sensedDistance = static_cast<float>(r.echo ? r.range : m_params.sonar_max_range);
-        sonar.sensedData.push_back(m);
-    }
-    for (const auto& [time, sonar] : byTime)
-    {
         write(sonar);
     }
 

@@ -37,6 +37,26 @@ struct UpdateTimes
     double mean() const { return n > 0 ? sum / static_cast<double>(n) : 0.0; }  //!< s
 };
 
+/** The share of a recording played, reported to a callback once per whole percent. */
+class PlayProgress
+{
+public:
+    /** report may be empty (nothing is reported); t0 and duration_s in the recording's clock. */
+    PlayProgress(std::function<void(double)> report, double t0, double duration_s)
+        : m_report(std::move(report)), m_t0(t0), m_duration(duration_s)
+    {
+    }
+    /** Played up to t (s). */
+    void at(double t);
+    /** All played: reports 1. */
+    void done();
+
+private:
+    std::function<void(double)> m_report;
+    double m_t0, m_duration;
+    int m_lastPercent{-1};
+};
+
 /** One sample of a run localised offline. */
 struct EstimateSample
 {

@@ -9,6 +9,7 @@
 #include <marco/core/Progress.h>
 #include <marco/evaluation/Measures.h>
 #include <marco/follow/Failure.h>
+#include <marco/mapping/MapScore.h>
 #include <marco/mission/MissionSpec.h>
 #include <nlohmann/json_fwd.hpp>
 
@@ -63,6 +64,15 @@ struct PoseErrorReport
     double max_mm{0}, mean_mm{0}, rms_mm{0};
 };
 
+/** With [mapping] enabled: the map built from the sonars, and its score against the world
+ *  simulated (an in-process simulator's). */
+struct BuiltMapReport
+{
+    std::shared_ptr<const mrpt::maps::COccupancyGridMap2D> grid;
+    std::size_t echoes{0};  //!< inserted
+    std::optional<mapping::MapScore> score;
+};
+
 struct MissionReport
 {
     bool done{false};     //!< goals reached, or (no goals) the behaviours ran without collision
@@ -90,6 +100,7 @@ struct MissionReport
     std::optional<PoseErrorReport> pose_error;
     /** With [localization] enabled: the estimate at 10 Hz, as `trajectory` is the truth. */
     std::vector<TrajectorySample> estimated_trajectory;
+    std::optional<BuiltMapReport> built_map;
     std::shared_ptr<const map::Raster> map;  //!< the mission's map as planned on, for the image
     std::shared_ptr<const map::World>
         world;  //!< the map as loaded, for the image's forbidden zones
@@ -114,7 +125,11 @@ nlohmann::json reportJson(const MissionReport& report);
 void writeMissionImage(const MissionSpec& spec, const MissionReport& report,
                        const std::string& path);
 
-/** Writes the outputs the spec names (report, image; the rawlog is written while running). */
+/** The picture written beside a built map: "out/x.gridmap.gz" -> "out/x.gridmap.png". */
+std::string builtMapPicture(const std::string& built_map);
+
+/** Writes the outputs the spec names (report, image, the built map and its picture,
+ *  builtMapPicture(); the rawlog is written while running). */
 void writeOutputs(const MissionSpec& spec, const MissionReport& report);
 
 }  // namespace marco::mission

@@ -4,15 +4,16 @@
 // tools write these files, so the section and key names are an interface:
 //
 //   [mission]  map robot ptu camera start goals activity behaviours follower speed_mmps
-//              time_limit_s seed report image rawlog cycle_ms activity_instruction_limit
-//              activity_memory_mb
+//              time_limit_s seed report image rawlog built_map cycle_ms
+//              activity_instruction_limit activity_memory_mb
 //   [behaviour.NAME]  priority, timeout_ms and the behaviour's parameters
 //   [camera]  the camera's image (camera::CameraParams: width height hfov_deg fx fy cx cy fps
 //             segmentation), head_config = a head.ini (its [head], [camera] and [sim_camera];
 //             the keys here override its [camera]), segmented = true to segment every frame
 //   [robot] [roadmap] [search] [smoothing]  the planner's (config/planner.ini), [raster]
 //   [follow]  the follower's (config/follow.ini), [reactive]  MRPT's reactive navigator's,
-//   [sim]  the simulator's (config/sim.ini)
+//   [sim]  the simulator's (config/sim.ini), [localization]  the sonar localiser's
+//   (config/localize.ini), [mapping]  the sonar map's (config/mapping.ini)
 //
 // The camera head: `ptu = ADDRESS` (marco::connect::HeadAddress; with a simulated robot, sim is
 // the simulator's head) is updated every cycle in the mission's time and driven by the
@@ -34,6 +35,7 @@
 #include <marco/follow/ReactiveFollower.h>
 #include <marco/localize/LocalizeParams.h>
 #include <marco/map/Rasterizer.h>
+#include <marco/mapping/MappingParams.h>
 #include <marco/navigator/Navigator.h>
 #include <marco/planner/PlannerParams.h>
 #include <marco/sim/SimParams.h>
@@ -90,6 +92,10 @@ struct MissionSpec
     /** [localization]: with enabled = true, the followers and behaviours steer by the sonar
      *  localiser's estimate, not the odometry. */
     localize::LocalizeParams localization;
+    /** [mapping]: with enabled = true, an occupancy grid built from the sonars as the mission
+     *  runs, written to built_map (by default beside the report, as REPORT.gridmap.gz). */
+    mapping::MappingParams mapping;
+    std::string built_map;  //!< [mission] built_map, an output
 };
 
 /** The followers a mission can use. */

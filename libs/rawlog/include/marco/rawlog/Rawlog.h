@@ -27,6 +27,7 @@
 // file up to there and says so.
 #pragma once
 
+#include <marco/robot/FreshSonars.h>
 #include <marco/robot/PanTilt.h>
 #include <marco/robot/Robot.h>
 #include <mrpt/img/CImage.h>
@@ -85,7 +86,7 @@ private:
     std::optional<double> m_firstTime;  //!< the robot's clock at the first record
     std::size_t m_records{0};
     double m_lastOdometry{-1e9}, m_lastBattery{-1e9};
-    std::vector<double> m_sonarTimes;
+    robot::FreshSonars m_freshSonars;
     std::optional<std::pair<robot::Bumpers, std::pair<bool, bool>>> m_contact;
     double m_lastHead{-1e9};
     std::optional<std::array<double, 4>> m_head;  //!< pan, tilt and their rates, last recorded

@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// A map built from the sonars: which poses place the echoes, the grid's cell, how far echoes
+// are trusted, and how strongly one echo moves a cell (MRPT's sonar cone insertion,
+// COccupancyGridMap2D::insertObservation of a CObservationRange). INI section [mapping]
+// (config/mapping.ini).
+#pragma once
+
+#include <marco/core/Params.h>
+#include <marco/core/Units.h>
+#include <mrpt/typemeta/TEnumType.h>
+
+namespace marco::mapping
+{
+/** Where the robot was when an echo came back. */
+enum class PoseSource
+{
+    Odometry,     //!< the wheels' dead reckoning (what a real robot has)
+    GroundTruth,  //!< a simulator's true pose (the best a map can be)
+    Localized     //!< the sonar localiser's estimate on a known map
+};
+
+struct MappingParams
+{
+    /** (Default=false) a mission builds a map from its sonars. */
+    bool enabled{false};
+    /** (Default=odometry) the poses that place the echoes. */
+    PoseSource poses{PoseSource::Odometry};
+    /** m (Default=50 mm) the built grid's cell. */
+    double resolution{0.05};
+    /** m (Default=3 m) echoes farther than this are left out: a far echo is more often a
+     *  reflection than the nearest wall. */
+    double max_range{3.0};
+    /** rad (Default=15 deg) the cone's full width as inserted: narrower than the transducer's
+     *  25 deg, since an echo comes from the nearest surface in the cone and the arc across the
+     *  whole of it falls mostly on free floor. */
+    double cone_width{DEG2RAD(15.0)};
+    /** (Default=0.7) how far one echo moves a cell on its arc towards occupied (MRPT's
+     *  maxOccupancyUpdateCertainty, 0.5 to 1). */
+    double occupied_certainty{0.7};
+    /** (Default=0.8) how far one echo moves a cell inside its cone towards free (MRPT's
+     *  maxFreenessUpdateCertainty, 0.5 to 1): more than towards occupied, so that the arcs
+     *  an oblique echo lays on free floor are worn away by the beams that cross it. */
+    double free_certainty{0.8};
+
+    template <class Self, class V>
+    static void forEachField(Self& s, V& v)
+    {
+        using namespace core::file_unit;
+        using core::Range;
+        v("enabled", s.enabled, "Missions build a map from their sonars (true/false)");
+        v("poses", s.poses,
+          "The poses that place the echoes: odometry, ground_truth (a simulator's) or localized "
+          "(the sonar localiser's, on the mission's map)");
+        v("resolution_mm", s.resolution, "Cell of the built grid, mm", mm, Range{10, 1000});
+        v("max_range_mm", s.max_range, "Echoes farther than this are left out, mm", mm,
+          Range::aboveTo(0, 100000));
+        v("cone_width_deg", s.cone_width, "The sonar cone's full width as inserted, deg", deg,
+          Range::aboveTo(0, 180));
+        v("occupied_certainty", s.occupied_certainty,
+          "How far one echo moves a cell on its arc towards occupied", Range::aboveTo(0.5, 1));
+        v("free_certainty", s.free_certainty,
+          "How far one echo moves a cell inside its cone towards free", Range::aboveTo(0.5, 1));
+    }
+    /** Throws core::ParamError for a value out of its range. */
+    void validate() const;
+};
+
+/** "odometry", "ground_truth" or "localized". */
+std::string poseSourceName(PoseSource p);
+
+}  // namespace marco::mapping
+
+MRPT_ENUM_TYPE_BEGIN(marco::mapping::PoseSource)
+MRPT_FILL_ENUM_CUSTOM_NAME(marco::mapping::PoseSource::Odometry, "odometry");
+MRPT_FILL_ENUM_CUSTOM_NAME(marco::mapping::PoseSource::GroundTruth, "ground_truth");
+MRPT_FILL_ENUM_CUSTOM_NAME(marco::mapping::PoseSource::Localized, "localized");
+MRPT_ENUM_TYPE_END()

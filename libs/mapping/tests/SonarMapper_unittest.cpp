@@ -1,0 +1,115 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The sonar map: echoes placed where the robot was when they fired, a wall seen from a drive
+// along it marked where it is with free floor before it, the truth scored against itself as
+// perfect, and bad parameters refused by name.
+#include <gtest/gtest.h>
+#include <marco/map/World.h>
+#include <marco/mapping/MapScore.h>
+#include <marco/mapping/SonarMapper.h>
+#include <marco/sim/Simulator.h>
+
+using namespace marco;
+using mrpt::math::TPose2D;
+
+namespace
+{
+robot::SonarReading ahead(double range, double t)
+{
+    robot::SonarReading r;
+    r.id = 3;
+    r.sensor_pose = {0, 0, 0};
+    r.range = range;
+    r.echo = true;
+    r.time = t;
+    return r;
+}
+
+bool occupied(const mrpt::maps::COccupancyGridMap2D& g, double x, double y)
+{
+    return g.getPos(static_cast<float>(x), static_cast<float>(y)) < 0.35f;
+}
+}  // namespace
+
+TEST(SonarMapper, AnEchoIsPlacedWhereTheRobotWasWhenItsSonarFired)
+{
+    mapping::SonarMapper mapper;
+    mapper.addPose(0.0, TPose2D(0, 0, 0));
+    for (int k = 0; k < 5; ++k)
+    {
+        mapper.addReadings(0.5, std::vector{ahead(1.0, 0.5)});  // fired halfway: at x = 1 m
+    }
+    EXPECT_EQ(mapper.echoesInserted(), 0u) << "it waits for a pose after it";
+    mapper.addPose(1.0, TPose2D(2, 0, 0));
+    EXPECT_EQ(mapper.echoesInserted(), 5u);
+    const auto& g = mapper.grid();
+    // (MRPT marks the cell that ends at the range read)
+    EXPECT_TRUE(occupied(g, 1.98, 0.0)) << g.getPos(1.98f, 0.0f) << ": 1 m ahead of x = 1 m";
+    EXPECT_FALSE(occupied(g, 1.0, 0.0));
+    EXPECT_FALSE(occupied(g, 3.0, 0.0));
+    EXPECT_GT(g.getPos(1.5f, 0.0f), 0.65f) << "the cone before the echo is free";
+}
+
+TEST(SonarMapper, AWallDrivenAlongIsMarkedWhereItIsWithFreeFloorBeforeIt)
+{
+    map::World w;
+    w.outline = map::rectangleObject("room", map::ObjectCode::Outline, 0, 0, 8, 6);
+    sim::Simulator sim(w, {}, TPose2D(1.5, 1.0, 0));  // 1 m from the wall at y = 0
+    mapping::SonarMapper mapper;
+    sim.setVelocity(0.3);
+    for (int k = 0; k < 160; ++k)  // 16 s: to x = 6.3 m
+    {
+        const robot::RobotState s = sim.update(0.1);
+        mapper.addState(s, sim.groundTruth());
+    }
+    mapper.flush();
+    ASSERT_GT(mapper.echoesInserted(), 100u);
+    const auto& g = mapper.grid();
+    int wall = 0, floor = 0;
+    for (double x = 2.5; x <= 5.5; x += 0.1)
+    {
+        // the wall's cells, within a cell of its face, and the floor half way to it
+        wall += occupied(g, x, -0.02) || occupied(g, x, 0.03) ? 1 : 0;
+        floor += g.getPos(static_cast<float>(x), 0.5f) > 0.65f ? 1 : 0;
+    }
+    EXPECT_GE(wall, 28) << "of 31 points along the wall";
+    EXPECT_GE(floor, 28) << "of 31 points on the floor before it";
+}
+
+TEST(SonarMapper, TheTrueMapScoresPerfectAndAnEmptyOneNothing)
+{
+    map::World w;
+    w.outline = map::rectangleObject("room", map::ObjectCode::Outline, 0, 0, 4, 3);
+    map::RasterParams rp;
+    rp.resolution = 0.05;
+    const map::Raster truth = map::rasterize(w, rp);
+    const auto perfect = mapping::scoreMap(truth.grid, truth, {1, 1});
+    EXPECT_GT(perfect.wall_cells, 100u);
+    EXPECT_EQ(perfect.walls_found, perfect.wall_cells);
+    EXPECT_EQ(perfect.free_marked_occupied, 0u);
+    EXPECT_EQ(perfect.explored_cells, perfect.reachable_cells);
+    const mapping::SonarMapper nothing;
+    const auto empty = mapping::scoreMap(nothing.grid(), truth, {1, 1});
+    EXPECT_EQ(empty.walls_found, 0u);
+    EXPECT_EQ(empty.exploredShare(), 0.0);
+    EXPECT_EQ(empty.reachable_cells, perfect.reachable_cells);
+    EXPECT_THROW(mapping::scoreMap(truth.grid, truth, {-5, 1}), std::invalid_argument)
+        << "scored from off the floor";
+}
+
+TEST(SonarMapper, BadParametersAreRefusedByName)
+{
+    mapping::MappingParams p;
+    p.resolution = 0;
+    try
+    {
+        mapping::SonarMapper m(p);
+        FAIL() << "a cell of 0 mm was accepted";
+    }
+    catch (const core::ParamError& e)
+    {
+        EXPECT_EQ(e.key(), "resolution_mm");
+    }
+    p = {};
+    p.occupied_certainty = 0.4;
+    EXPECT_THROW(mapping::SonarMapper{p}, core::ParamError);
+}

@@ -4,6 +4,7 @@
 
 #include "CommandLine.h"
 
+#include <iosfwd>
 #include <string>
 #include <utility>
 #include <vector>
@@ -45,5 +46,8 @@ int benchHead(const Invocation& inv);
 int benchRender(const Invocation& inv);
 int benchLocalize(const Invocation& inv);
 int localizeRawlog(const Invocation& inv);
+int benchMapping(const Invocation& inv);
+/** The sonar mapping benchmark's table (marco bench mapping), for seeds 1 to seeds. */
+void benchMappingTable(std::ostream& o, int seeds);
 
 }  // namespace marco::cli

@@ -2,7 +2,9 @@
 // marco bench localize: sonar localisation on the office against the simulator's ground truth.
 // The planner's office curve followed by the estimate and by the odometry at 100 and 700 mm/s
 // over seeds; a long drive of the office loops (the estimate's error against the odometry's);
-// global localisation's convergence over seeds; the time of a filter update.
+// global localisation's convergence over seeds; the time of a filter update; MRPT's
+// pf-localization beside ours on recordings of the curve (--no-pf: not); sonar mapping of the
+// office after the shipped exploration (marco bench mapping's table; --mapping-seeds 0: not).
 #include "Cli.h"
 
 #include <marco/core/Paths.h>
@@ -10,14 +12,19 @@
 #include <marco/evaluation/Measures.h>
 #include <marco/follow/PurePursuit.h>
 #include <marco/localize/OfflineLocalization.h>
+#include <marco/localize/PfLocalization.h>
 #include <marco/map/MapLoader.h>
 #include <marco/map/Rasterizer.h>
 #include <marco/planner/Planner.h>
+#include <marco/rawlog/ReplayRobot.h>
 #include <marco/sim/Simulator.h>
 #include <tclap/CmdLine.h>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -137,6 +144,52 @@ std::string ms(double s, int width = 8)
     o << std::right << std::setw(width) << core::formatNumber(s * 1000, 2);
     return o.str();
 }
+
+/** A folder of this process's own under the system's temporary folder, removed with it. */
+struct ScratchFolder
+{
+    std::filesystem::path path;
+    explicit ScratchFolder(const std::string& name)
+        : path(std::filesystem::temp_directory_path() /
+               (name + "_" + std::to_string(static_cast<long>(::getpid()))))
+    {
+        std::filesystem::remove_all(path);
+        std::filesystem::create_directories(path);
+    }
+    ~ScratchFolder()
+    {
+        std::error_code ec;
+        std::filesystem::remove_all(path, ec);
+    }
+    ScratchFolder(const ScratchFolder&) = delete;
+    ScratchFolder& operator=(const ScratchFolder&) = delete;
+};
+
+/** The curve driven at speed by the odometry (no filter alongside), recorded to file. */
+rawlog::ReadResult recordCurve(const Office& office, std::uint64_t seed, const TPose2D& start,
+                               double speed, const std::string& file)
+{
+    sim::Simulator sim(office.world, Drive::simParams(seed), start);
+    {
+        rawlog::Recorder recorder(file);
+        follow::FollowParams fp;
+        fp.speed = speed;
+        follow::PurePursuit pp(office.there, fp);
+        for (int k = 0; k < 20000; ++k)
+        {
+            const robot::RobotState s = sim.update(kDt);
+            recorder.record(s);
+            const follow::FollowCommand c = pp.track(s.odometry);
+            if (c.done)
+            {
+                break;
+            }
+            sim.setVelocity(c.v);
+            sim.setRotationalVelocity(c.w);
+        }
+    }
+    return rawlog::readRawlog(file);
+}
 }  // namespace
 
 int benchLocalize(const Invocation& inv)
@@ -149,7 +202,9 @@ int benchLocalize(const Invocation& inv)
                 "Benchmark: sonar localisation on the office against the simulator's ground "
                 "truth: the planner's curve followed by the estimate and by the odometry at 100 "
                 "and 700 mm/s over seeds, a long drive of the office loops, global "
-                "localisation's convergence over seeds, and the time of a filter update.",
+                "localisation's convergence over seeds, the time of a filter update, and MRPT's "
+                "pf-localization beside ours on recordings of the curve (--no-pf: not), and sonar "
+                "maps of the office after the shipped exploration (--mapping-seeds 0: not).",
                 ' ', MARCO_VERSION);
             TCLAP::ValueArg<int> seedsArg("", "seeds", "Seeds 1 to N of the curve (default 5)",
                                           false, 5, "N", cmd);
@@ -158,10 +213,24 @@ int benchLocalize(const Invocation& inv)
                                            false, 10, "N", cmd);
             TCLAP::ValueArg<double> loopArg(
                 "", "loop-m", "Length of the loop drive, m (default 200)", false, 200, "M", cmd);
+            TCLAP::SwitchArg noPfArg("", "no-pf",
+                                     "Leave out MRPT's pf-localization on the same recordings "
+                                     "(table 5)",
+                                     cmd);
+            TCLAP::ValueArg<int> mappingArg(
+                "", "mapping-seeds",
+                "Seeds 1 to N of the exploration mapped (table 6, as marco bench mapping; "
+                "default 3, 0: none)",
+                false, 3, "N", cmd);
             int code = kOk;
             if (!parse(cmd, inv, code))
             {
                 return code;
+            }
+            if (mappingArg.getValue() < 0 || mappingArg.getValue() > 100)
+            {
+                inv.err << inv.name << ": --mapping-seeds 0 to 100\n";
+                return kBadInput;
             }
             const int seeds = seedsArg.getValue(), globalSeeds = globalArg.getValue();
             const double loopM = loopArg.getValue();
@@ -352,6 +421,85 @@ int benchLocalize(const Invocation& inv)
                   ")")
               << ms(loop.times.mean()) << ms(loop.times.max) << std::right << std::setw(10)
               << loop.times.n << "   (the loops of table 2)\n";
+
+            // 5. MRPT's pf-localization beside ours, on recordings of the curve
+            if (!noPfArg.getValue())
+            {
+                const localize::PfLocalizationParams pp;
+                o << "\n5. MRPT pf-localization on the same recordings: the office curve at 300 "
+                     "mm/s steered by the odometry, recorded, then localised offline by ours and "
+                     "by pf-localization (its likelihood field, a lead ray before each echo; "
+                     "our particles, KLD and motion noise; seeds 1 to "
+                  << seeds
+                  << "): error against the truth at the same updates, mm; time per update, ms "
+                     "(ours the thread's CPU time, its wall clock); particles per update "
+                     "(mean, ours/its); the odometry's error at the same updates\n"
+                  << std::left << std::setw(6) << "seed" << std::right << std::setw(8) << "upd"
+                  << std::setw(9) << "our rms" << std::setw(8) << "max" << std::setw(9) << "our ms"
+                  << std::setw(8) << "max" << std::setw(9) << "pf rms" << std::setw(8) << "max"
+                  << std::setw(9) << "pf ms" << std::setw(8) << "max" << std::setw(12)
+                  << "particles" << std::setw(10) << "odo rms"
+                  << "\n";
+                const ScratchFolder scratch("marco_bench_pf_localization");
+                ErrorStats oursAll, theirsAll, odoAll;  // over the seeds' updates
+                const auto merge = [](ErrorStats& all, const ErrorStats& one)
+                {
+                    all.max = std::max(all.max, one.max);
+                    all.sum += one.sum;
+                    all.sum_sq += one.sum_sq;
+                    all.n += one.n;
+                };
+                for (int seed = 1; seed <= seeds; ++seed)
+                {
+                    const std::string base =
+                        (scratch.path / ("seed" + std::to_string(seed))).string();
+                    const rawlog::ReadResult log = recordCurve(
+                        office, static_cast<std::uint64_t>(seed), start, 0.3, base + ".rawlog");
+                    const localize::LocalizeParams seeded =
+                        Drive::seeded(lp, static_cast<std::uint64_t>(seed));
+                    rawlog::ReplayRobot replay(log);
+                    localize::Localizer ours(office.raster, seeded);
+                    ours.track(replay.state().odometry);
+                    const localize::OfflineResult r =
+                        localize::localizeOffline(replay, ours, replay.duration());
+                    const localize::PfInputs in =
+                        localize::writePfLocalizationInputs(log, office.raster, base, seeded, pp);
+                    const localize::PfRun pf = localize::runPfLocalization(in, pp);
+                    const ErrorStats mine =
+                        localize::scoreAgainstTruth(log, localize::estimatesAt(r, in.scan_times));
+                    const ErrorStats theirs = localize::scoreAgainstTruth(log, pf.estimates);
+                    localize::OfflineResult byOdometry = r;  // (the odometry's poses instead)
+                    for (auto& sample : byOdometry.samples)
+                    {
+                        sample.estimate = sample.odometry;
+                    }
+                    const ErrorStats odo = localize::scoreAgainstTruth(
+                        log, localize::estimatesAt(byOdometry, in.scan_times));
+                    merge(oursAll, mine);
+                    merge(theirsAll, theirs);
+                    merge(odoAll, odo);
+                    o << std::left << std::setw(6) << seed << std::right << std::setw(8)
+                      << in.scans() << mm(mine.rms(), 9) << mm(mine.max) << ms(r.times.mean(), 9)
+                      << ms(r.times.max) << mm(theirs.rms(), 9) << mm(theirs.max)
+                      << ms(pf.meanUpdate(), 9) << ms(pf.maxUpdate()) << std::setw(12)
+                      << (core::formatNumber(
+                              static_cast<double>(r.times.particles) /
+                                  static_cast<double>(std::max<std::size_t>(1, r.times.n)),
+                              0) +
+                          "/" + core::formatNumber(pf.meanParticles(), 0))
+                      << mm(odo.rms(), 10) << "\n";
+                }
+                o << std::left << std::setw(6) << "all" << std::right << std::setw(8) << oursAll.n
+                  << mm(oursAll.rms(), 9) << mm(oursAll.max) << std::setw(26)
+                  << mm(theirsAll.rms(), 9) << mm(theirsAll.max) << std::setw(39)
+                  << mm(odoAll.rms(), 10) << "\n";
+            }
+            // 6. sonar mapping after the shipped exploration
+            if (mappingArg.getValue() > 0)
+            {
+                o << "\n";
+                benchMappingTable(o, mappingArg.getValue());
+            }
             return kOk;
         });
 }

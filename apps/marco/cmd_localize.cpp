@@ -43,12 +43,10 @@ std::string deg(double rad)
 /** What a recording must hold to be localised: odometry, and sonar echoes. */
 void requireOdometryAndSonars(const rawlog::ReadResult& log, const std::string& path)
 {
-    bool odometry = false, echoes = false;
+    const bool odometry = rawlog::hasOdometry(log);
+    bool echoes = false;
     for (const auto& e : log.entries)
     {
-        odometry = odometry ||
-                   std::dynamic_pointer_cast<mrpt::obs::CObservationOdometry>(e.observation) ||
-                   std::dynamic_pointer_cast<mrpt::obs::CActionRobotMovement2D>(e.action);
         if (const auto r = std::dynamic_pointer_cast<mrpt::obs::CObservationRange>(e.observation);
             r && r->sensorLabel != "BUMPERS")
         {

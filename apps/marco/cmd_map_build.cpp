@@ -16,13 +16,55 @@
 #include <marco/rawlog/ReplayRobot.h>
 #include <tclap/CmdLine.h>
 
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
 #include <algorithm>
+#include <cmath>
 #include <iostream>
 
 namespace marco::cli
 {
 namespace
 {
+
+/** The built map in grey (black obstacle, white free), the truth's walls over it green where
+ *  found and red where missed, and the floor it wrongly made an obstacle orange; north up,
+ *  4 pixels a cell. */
+void writeScoreImage(const std::string& path, const mapping::ScoreCells& c)
+{
+    constexpr int kScale = 4;
+    cv::Mat image(c.ny * kScale, c.nx * kScale, CV_8UC3);
+    for (int j = 0; j < c.ny; ++j)
+    {
+        for (int i = 0; i < c.nx; ++i)
+        {
+            const std::size_t k = static_cast<std::size_t>(j) * c.nx + i;
+            const auto grey = static_cast<unsigned char>(std::lround(c.built[k] * 255));
+            cv::Vec3b colour(grey, grey, grey);
+            switch (c.verdicts[k])
+            {
+                case mapping::CellVerdict::WallFound:
+                    colour = {0, 170, 0};
+                    break;
+                case mapping::CellVerdict::WallMissed:
+                    colour = {0, 0, 230};
+                    break;
+                case mapping::CellVerdict::FloorOccupied:
+                    colour = {0, 140, 255};
+                    break;
+                default:
+                    break;
+            }
+            const int row = (c.ny - 1 - j) * kScale;
+            image(cv::Rect(i * kScale, row, kScale, kScale)).setTo(cv::Scalar(colour));
+        }
+    }
+    if (!cv::imwrite(path, image))
+    {
+        throw core::InputError(path, 0, "--score-image: cannot write the image");
+    }
+}
 
 std::string percent(double share)
 {
@@ -73,6 +115,11 @@ int mapBuild(const Invocation& inv)
             TCLAP::ValueArg<std::string> imageArg(
                 "", "image", "Also draw the built map (black obstacles, white free, grey unknown)",
                 false, "", "IMG.png", cmd);
+            TCLAP::ValueArg<std::string> scoreImage(
+                "", "score-image",
+                "With --truth: draw the score (the truth's walls green where found, red where "
+                "missed; floor marked occupied orange) over the built map",
+                false, "", "IMG.png", cmd);
             TCLAP::SwitchArg quiet("q", "quiet", "No progress bar", cmd);
             MapOptions options(cmd, /*with_resolution=*/false,
                                "INI file: [mapping] (see config/mapping.ini), [localization] and "
@@ -101,6 +148,16 @@ int mapBuild(const Invocation& inv)
             if (imageArg.isSet())
             {
                 checkImageOutput(imageArg.getValue(), "--image", {file.getValue(), out});
+            }
+            if (scoreImage.isSet())
+            {
+                if (!truthArg.isSet())
+                {
+                    inv.err << inv.name << ": --score-image draws the score: give --truth too\n";
+                    return kBadInput;
+                }
+                checkImageOutput(scoreImage.getValue(), "--score-image",
+                                 {file.getValue(), out, imageArg.getValue()});
             }
             options.resolve(inv);
             mapping::MappingParams params;
@@ -212,7 +269,14 @@ int mapBuild(const Invocation& inv)
             if (truth)
             {
                 const mapping::ScoreParams sp;
-                printMapScore(o, mapping::scoreMap(grid, *truth, start.translation(), sp), sp);
+                const mapping::MapScore score =
+                    mapping::scoreMap(grid, *truth, start.translation(), sp, scoreImage.isSet());
+                printMapScore(o, score, sp);
+                if (score.cells)
+                {
+                    writeScoreImage(scoreImage.getValue(), *score.cells);
+                    o << "score image: " << scoreImage.getValue() << "\n";
+                }
             }
             return kOk;
         });

@@ -63,17 +63,6 @@ std::string span(double s)
     return core::formatNumber(s, 1) + " s";
 }
 
-bool hasOdometry(const rawlog::ReadResult& log)
-{
-    return std::any_of(
-        log.entries.begin(), log.entries.end(),
-        [](const rawlog::Entry& e)
-        {
-            return std::dynamic_pointer_cast<mrpt::obs::CObservationOdometry>(e.observation) ||
-                   std::dynamic_pointer_cast<mrpt::obs::CActionRobotMovement2D>(e.action);
-        });
-}
-
 /** The camera frames of a log in the order a ReplayRobot plays them (by time, file order where
  *  they tie). */
 std::vector<mrpt::obs::CObservationImage::Ptr> imagesInPlayOrder(const rawlog::ReadResult& log)
@@ -284,7 +273,7 @@ int replay(const Invocation& inv)
             summary.first_time = log.first_time;
             summary.last_time = log.last_time;
             summary.sensors = log.sensors;
-            const bool odometry = hasOdometry(log);
+            const bool odometry = rawlog::hasOdometry(log);
             const std::size_t entries = log.entries.size();
             const auto images =
                 frames ? imagesInPlayOrder(log) : std::vector<mrpt::obs::CObservationImage::Ptr>{};

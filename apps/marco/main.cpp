@@ -54,6 +54,8 @@ constexpr Command kCommands[] = {
      "the pan-tilt protocol's loopback round trip and the camera against 60 FPS"},
     {"bench", "render", marco::cli::benchRender,
      "the navigation map's redraws per second against the sonar readings drawn"},
+    {"bench", "mapping", marco::cli::benchMapping,
+     "sonar maps of the office from the shipped exploration, scored against the truth"},
     {"bench", "localize", marco::cli::benchLocalize,
      "sonar localisation on the office against the simulator's ground truth"},
 };

@@ -12,6 +12,7 @@
 #include <mrpt/poses/CPose3D.h>
 #include <mrpt/random/RandomGenerators.h>
 #include <mrpt/slam/CMonteCarloLocalization2D.h>
+#include "CoarseGrid.h"
 
 #include <algorithm>
 #include <cmath>
@@ -33,40 +34,6 @@ void LocalizeParams::validate() const
 
 namespace
 {
-/** The raster's grid at a coarser cell: each cell the least free of the fine cells in it. */
-std::shared_ptr<mrpt::maps::COccupancyGridMap2D> coarseGrid(const map::Raster& raster,
-                                                            double resolution)
-{
-    const auto& fine = raster.grid;
-    auto grid = std::make_shared<mrpt::maps::COccupancyGridMap2D>(
-        fine.getXMin(), fine.getXMax(), fine.getYMin(), fine.getYMax(),
-        static_cast<float>(std::max(resolution, static_cast<double>(fine.getResolution()))));
-    std::vector<float> least(static_cast<std::size_t>(grid->getSizeX()) * grid->getSizeY(), 1.0f);
-    for (unsigned cy = 0; cy < fine.getSizeY(); ++cy)
-    {
-        for (unsigned cx = 0; cx < fine.getSizeX(); ++cx)
-        {
-            const int gx = grid->x2idx(fine.idx2x(cx)), gy = grid->y2idx(fine.idx2y(cy));
-            if (gx < 0 || gy < 0 || gx >= static_cast<int>(grid->getSizeX()) ||
-                gy >= static_cast<int>(grid->getSizeY()))
-            {
-                continue;
-            }
-            float& l = least[static_cast<std::size_t>(gy) * grid->getSizeX() +
-                             static_cast<std::size_t>(gx)];
-            l = std::min(l, fine.getCell(cx, cy));
-        }
-    }
-    for (unsigned gy = 0; gy < grid->getSizeY(); ++gy)
-    {
-        for (unsigned gx = 0; gx < grid->getSizeX(); ++gx)
-        {
-            grid->setCell(static_cast<int>(gx), static_cast<int>(gy),
-                          least[static_cast<std::size_t>(gy) * grid->getSizeX() + gx]);
-        }
-    }
-    return grid;
-}
 
 /** The sonar cone model: each echo an arc of points across its cone at the range read, in
  *  the robot's frame; at a particle's pose, the distance from the arc to the map's nearest
@@ -180,7 +147,7 @@ Localizer::Localizer(const map::Raster& raster, const LocalizeParams& params)
       m_ring(params.scan_rays, params.max_range)
 {
     Filter& f = *m_filter;
-    f.grid = coarseGrid(raster, m_params.map_resolution);
+    f.grid = detail::coarseGrid(raster, m_params.map_resolution);
     auto& lo = f.grid->likelihoodOptions;
     lo.likelihoodMethod = mrpt::maps::COccupancyGridMap2D::lmLikelihoodField_Thrun;
     lo.LF_stdHit = static_cast<float>(m_params.field_sigma);
@@ -295,6 +262,11 @@ bool Localizer::update(const robot::RobotState& state)
         m_filter->pdf.cone = m_filter->cone.get();
     }
     auto scan = std::make_shared<mrpt::obs::CObservation2DRangeScan>(m_ring.take());
+    if (m_params.likelihood == Likelihood::ScanField)
+    {
+        // every echo kept by MRPT's likelihood field (see scanForLikelihoodField)
+        scan = std::make_shared<mrpt::obs::CObservation2DRangeScan>(scanForLikelihoodField(*scan));
+    }
     std::size_t echoes = 0;
     for (std::size_t i = 0; i < scan->getScanSize(); ++i)
     {

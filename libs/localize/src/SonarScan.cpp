@@ -158,4 +158,40 @@ mrpt::obs::CObservation2DRangeScan SonarScanBuilder::take()
     return scan;
 }
 
+mrpt::obs::CObservation2DRangeScan scanForLikelihoodField(
+    const mrpt::obs::CObservation2DRangeScan& sparse)
+{
+    // a new scan with the same geometry (a copy would share the points MRPT caches in one)
+    mrpt::obs::CObservation2DRangeScan scan;
+    scan.sensorLabel = sparse.sensorLabel;
+    scan.timestamp = sparse.timestamp;
+    scan.aperture = sparse.aperture;
+    scan.rightToLeft = sparse.rightToLeft;
+    scan.maxRange = sparse.maxRange;
+    scan.sensorPose = sparse.sensorPose;
+    scan.stdError = sparse.stdError;
+    scan.beamAperture = sparse.beamAperture;
+    scan.deltaPitch = sparse.deltaPitch;
+    const std::size_t n = sparse.getScanSize();
+    scan.resizeScanAndAssign(n, sparse.maxRange, false);
+    bool first = true;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (!sparse.getScanRangeValidity(i))
+        {
+            continue;
+        }
+        scan.setScanRange(i, sparse.getScanRange(i));
+        scan.setScanRangeValidity(i, true);
+        // (the first valid ray is always kept: a lead there would be kept too, beside it)
+        if (!first && !sparse.getScanRangeValidity(i - 1))
+        {
+            scan.setScanRange(i - 1, sparse.getScanRange(i));
+            scan.setScanRangeValidity(i - 1, true);
+        }
+        first = false;
+    }
+    return scan;
+}
+
 }  // namespace marco::localize

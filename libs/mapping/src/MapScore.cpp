@@ -41,7 +41,7 @@ std::vector<std::uint8_t> reachable(const map::Raster& truth, int sx, int sy)
 }  // namespace
 
 MapScore scoreMap(const mrpt::maps::COccupancyGridMap2D& built_in, const map::Raster& truth,
-                  const mrpt::math::TPoint2D& start, const ScoreParams& params)
+                  const mrpt::math::TPoint2D& start, const ScoreParams& params, bool keep_cells)
 {
     const auto& tg = truth.grid;
     const int sx = tg.x2idx(start.x), sy = tg.y2idx(start.y);
@@ -104,24 +104,50 @@ MapScore scoreMap(const mrpt::maps::COccupancyGridMap2D& built_in, const map::Ra
     const map::DistanceField near(built, static_cast<float>(params.occupied_below),
                                   map::Beyond::Free);
     MapScore s;
+    ScoreCells cells;
+    if (keep_cells)
+    {
+        cells.nx = bx;
+        cells.ny = by;
+        cells.x0 = built.getXMin();
+        cells.y0 = built.getYMin();
+        cells.resolution = built.getResolution();
+        cells.verdicts.assign(inside.size(), CellVerdict::Other);
+        cells.built.resize(inside.size());
+    }
     for (int cj = 0; cj < by; ++cj)
     {
         for (int ci = 0; ci < bx; ++ci)
         {
-            const std::uint8_t c = inside[static_cast<std::size_t>(cj) * bx + ci];
+            const std::size_t k = static_cast<std::size_t>(cj) * bx + ci;
+            const std::uint8_t c = inside[k];
+            const float p = built.getCell(ci, cj);
+            CellVerdict v = CellVerdict::Other;
             if ((c & 4) != 0)
             {
                 ++s.wall_cells;
-                s.walls_found += near.metres(ci, cj) <= params.wall_tolerance + 1e-9 ? 1 : 0;
+                const bool found = near.metres(ci, cj) <= params.wall_tolerance + 1e-9;
+                s.walls_found += found ? 1 : 0;
+                v = found ? CellVerdict::WallFound : CellVerdict::WallMissed;
             }
             else if (c == 1)  // floor only: a free cell
             {
                 ++s.reachable_cells;
-                const float p = built.getCell(ci, cj);
-                s.free_marked_occupied += p < params.occupied_below ? 1 : 0;
+                const bool occupied = p < params.occupied_below;
+                s.free_marked_occupied += occupied ? 1 : 0;
                 s.explored_cells += std::abs(p - 0.5f) > params.seen_beyond ? 1 : 0;
+                v = occupied ? CellVerdict::FloorOccupied : CellVerdict::Floor;
+            }
+            if (keep_cells)
+            {
+                cells.verdicts[k] = v;
+                cells.built[k] = p;
             }
         }
+    }
+    if (keep_cells)
+    {
+        s.cells = std::move(cells);
     }
     return s;
 }

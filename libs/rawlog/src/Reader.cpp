@@ -3,9 +3,12 @@
 #include <marco/rawlog/Rawlog.h>
 #include <mrpt/io/CFileGZInputStream.h>
 #include <mrpt/obs/CActionCollection.h>
+#include <mrpt/obs/CActionRobotMovement2D.h>
+#include <mrpt/obs/CObservationOdometry.h>
 #include <mrpt/obs/CSensoryFrame.h>
 #include <mrpt/serialization/CArchive.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <limits>
@@ -170,6 +173,17 @@ ReadResult readRawlog(const std::string& path)
 double SensorStats::rate() const
 {
     return stamped >= 2 && last > first ? static_cast<double>(stamped - 1) / (last - first) : 0.0;
+}
+
+bool hasOdometry(const ReadResult& log)
+{
+    return std::any_of(
+        log.entries.begin(), log.entries.end(),
+        [](const Entry& e)
+        {
+            return std::dynamic_pointer_cast<mrpt::obs::CObservationOdometry>(e.observation) ||
+                   std::dynamic_pointer_cast<mrpt::obs::CActionRobotMovement2D>(e.action);
+        });
 }
 
 }  // namespace marco::rawlog

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Monte Carlo localisation on a known map with MRPT's particle filter
 // (mrpt::slam::CMonteCarloLocalization2D driven by mrpt::bayes::CParticleFilter): the
-// odometry's increments as CActionRobotMovement2D with a Gaussian noise model, a ring of sonar
-// echoes as a sparse 2D scan weighed by the grid's likelihood field. The filter updates after
+// odometry's increments as CActionRobotMovement2D with a Gaussian noise model, the newest echo
+// of each sonar weighed as an arc across its cone against the map's distance field
+// (Likelihood::SonarCone; or as a sparse 2D scan through MRPT's likelihood field,
+// Likelihood::ScanField). The filter updates after
 // update_distance of travel or update_angle of turn; between updates the estimate follows the
 // odometry from the last one.
 //

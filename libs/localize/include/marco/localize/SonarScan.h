@@ -73,4 +73,13 @@ private:
     std::vector<Echo> m_echoes;       //!< in the odometry frame
 };
 
+/** A sparse scan (a few valid rays among many, as SonarScanBuilder::take() makes) as MRPT's
+ *  likelihood field can weigh it. The field turns a scan into points with a minimum distance
+ *  between consecutive ones (half a map cell), and MRPT then drops every valid ray that
+ *  follows an invalid one, the first valid ray excepted: of a ring's echoes one would be
+ *  left. So each echo but the first gets a lead: the invalid ray before it made valid, at the
+ *  same range; the lead is the ray dropped, and the echo's own ray is kept. */
+mrpt::obs::CObservation2DRangeScan scanForLikelihoodField(
+    const mrpt::obs::CObservation2DRangeScan& sparse);
+
 }  // namespace marco::localize

@@ -8,6 +8,9 @@
 #include <mrpt/math/TPoint2D.h>
 
 #include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <vector>
 
 namespace marco::mapping
 {
@@ -25,6 +28,25 @@ struct ScoreParams
 /** Counted on the built grid's cells, the truth resampled onto them: a cell is a wall when
  *  it holds an obstacle cell of the truth next to floor the robot could reach (8-neighbours,
  *  at the truth's cell), and free when all it holds is such floor. */
+/** What the score made of one cell of the built grid (grown to hold the truth). */
+enum class CellVerdict : std::uint8_t
+{
+    Other,          //!< neither a wall nor reachable floor in the truth
+    WallFound,      //!< a wall with a built obstacle within the tolerance
+    WallMissed,     //!< a wall without
+    Floor,          //!< reachable floor, not marked an obstacle
+    FloorOccupied,  //!< reachable floor marked an obstacle
+};
+
+/** The verdict of every cell, for a picture: row by row from (x0, y0), the lower-left corner. */
+struct ScoreCells
+{
+    int nx{0}, ny{0};
+    double x0{0}, y0{0}, resolution{0};  //!< m
+    std::vector<CellVerdict> verdicts;   //!< [j * nx + i]
+    std::vector<float> built;            //!< the built grid's free probability, same cells
+};
+
 struct MapScore
 {
     std::size_t wall_cells{0};   //!< the truth's walls
@@ -34,6 +56,8 @@ struct MapScore
     std::size_t reachable_cells{0};
     std::size_t free_marked_occupied{0};  //!< of them an obstacle in the built map
     std::size_t explored_cells{0};        //!< of them seen in the built map
+    /** Filled when asked (scoreMap's cells argument). */
+    std::optional<ScoreCells> cells;
 
     double wallShare() const { return share(walls_found, wall_cells); }
     double falseShare() const { return share(free_marked_occupied, reachable_cells); }
@@ -47,9 +71,10 @@ private:
 };
 
 /** built against truth (both in the world's frame), the reachable floor flooded from start;
- *  beyond the built grid is unknown.
+ *  beyond the built grid is unknown. keep_cells: the result carries every cell's verdict.
  *  Throws std::invalid_argument when start is not on a free cell of the truth. */
 MapScore scoreMap(const mrpt::maps::COccupancyGridMap2D& built, const map::Raster& truth,
-                  const mrpt::math::TPoint2D& start, const ScoreParams& params = {});
+                  const mrpt::math::TPoint2D& start, const ScoreParams& params = {},
+                  bool keep_cells = false);
 
 }  // namespace marco::mapping

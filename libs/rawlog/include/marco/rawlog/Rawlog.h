@@ -127,6 +127,9 @@ struct ReadResult
     std::optional<std::string> error;
 };
 
+/** The log holds odometry: CObservationOdometry records or CActionRobotMovement2D increments. */
+bool hasOdometry(const ReadResult& log);
+
 /** Reads a rawlog of either format, plain or gzipped. Throws core::InputError when the file
  *  cannot be opened; a damaged tail is reported in the result, not thrown. */
 ReadResult readRawlog(const std::string& path);

@@ -1,0 +1,124 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// marco bench mapping: the shipped exploration (share/missions/office_explore.ini: a blank map,
+// the office simulated, explore.lua with keep_off and avoid_collision, five minutes) for each
+// seed, recorded, and mapped from its rawlog with the echoes placed by the odometry, the
+// ground truth and the sonar localiser on the office; each map scored against the office.
+// Also run by `marco bench localize` (the targets are there).
+#include "Cli.h"
+
+#include <marco/core/Paths.h>
+#include <marco/core/TextParse.h>
+#include <marco/map/MapLoader.h>
+#include <marco/mapping/MapScore.h>
+#include <marco/mapping/RawlogMapping.h>
+#include <marco/mission/Mission.h>
+#include <marco/rawlog/ReplayRobot.h>
+#include <tclap/CmdLine.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <optional>
+#include <sstream>
+
+namespace marco::cli
+{
+namespace
+{
+std::string pct(double share, int width = 9)
+{
+    std::ostringstream o;
+    o << std::setw(width) << core::formatNumber(share * 100, 1) + " %";
+    return o.str();
+}
+}  // namespace
+
+void benchMappingTable(std::ostream& o, int seeds)
+{
+    const std::string missionPath =
+        core::dataPath("missions", "office_explore.ini", MARCO_MISSIONS_DIR);
+    core::Diagnostics warnings;
+    mission::MissionSpec base = mission::loadMission(missionPath, warnings);
+    const std::string officePath = core::dataPath("maps", "office/office.map", MARCO_MAPS_DIR);
+    const map::Raster office = map::rasterize(map::loadMapOrThrow(officePath, {}, warnings));
+    const auto scratch = std::filesystem::temp_directory_path() /
+                         ("marco_bench_mapping_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(scratch);
+
+    o << "sonar mapping: " << missionPath << " (" << core::formatNumber(base.time_limit_s, 0)
+      << " s of exploration), the map built offline from its rawlog, scored against the office "
+         "on 50 mm cells\n"
+      << "targets: walls found within 150 mm >= 85 %, free floor marked occupied <= 5 %\n"
+      << std::left << std::setw(6) << "seed" << std::setw(14) << "poses" << std::right
+      << std::setw(11) << "travelled" << std::setw(9) << "echoes" << std::setw(9) << "walls"
+      << std::setw(9) << "false" << std::setw(10) << "explored"
+      << "   targets\n";
+    for (int seed = 1; seed <= seeds; ++seed)
+    {
+        mission::MissionSpec spec = base;
+        spec.seed = static_cast<std::uint64_t>(seed);
+        spec.sim.seed = spec.seed;
+        spec.report.clear();
+        spec.image.clear();
+        spec.mapping.enabled = false;  // built offline below, once per pose source
+        spec.built_map.clear();
+        spec.rawlog = (scratch / ("explore_" + std::to_string(seed) + ".rawlog")).string();
+        const mission::MissionReport report = mission::runMission(spec);
+        for (const auto source : {mapping::PoseSource::Odometry, mapping::PoseSource::GroundTruth,
+                                  mapping::PoseSource::Localized})
+        {
+            rawlog::ReplayRobot replay(rawlog::readRawlog(spec.rawlog));
+            const mrpt::math::TPose2D start = replay.state().odometry;
+            mapping::MappingParams mp = spec.mapping;
+            mp.poses = source;
+            mapping::SonarMapper mapper(mp);
+            std::optional<localize::Localizer> localizer;
+            if (source == mapping::PoseSource::Localized)
+            {
+                localizer.emplace(office, spec.localization);
+                localizer->track(start);
+            }
+            const auto built = mapping::buildFromRecording(replay, replay.duration(), mapper,
+                                                           localizer ? &*localizer : nullptr);
+            const mapping::MapScore s =
+                mapping::scoreMap(mapper.grid(), office, start.translation());
+            const bool met = s.wallShare() >= 0.85 && s.falseShare() <= 0.05;
+            o << std::left << std::setw(6) << seed << std::setw(14)
+              << mapping::poseSourceName(source) << std::right << std::setw(9)
+              << core::formatNumber(report.path_length_mm / 1000, 1) << " m" << std::setw(9)
+              << built.echoes << pct(s.wallShare()) << pct(s.falseShare())
+              << pct(s.exploredShare(), 10) << "   " << (met ? "met" : "NOT met") << "\n";
+        }
+    }
+    std::filesystem::remove_all(scratch);
+}
+
+int benchMapping(const Invocation& inv)
+{
+    return guarded(
+        inv,
+        [&]
+        {
+            TCLAP::CmdLine cmd(
+                "Sonar mapping: the shipped exploration of the office on a blank map, for each "
+                "seed, mapped from its rawlog with the odometry, the ground truth and the sonar "
+                "localiser's poses, each map scored against the office.",
+                ' ', MARCO_VERSION);
+            TCLAP::ValueArg<int> seeds("", "seeds", "Seeds 1 to N (default 3)", false, 3, "N", cmd);
+            int code = kOk;
+            if (!parse(cmd, inv, code))
+            {
+                return code;
+            }
+            if (seeds.getValue() < 1 || seeds.getValue() > 100)
+            {
+                inv.err << inv.name << ": --seeds must be 1 to 100\n";
+                return kBadInput;
+            }
+            benchMappingTable(inv.out, seeds.getValue());
+            return kOk;
+        });
+}
+
+}  // namespace marco::cli

@@ -5,10 +5,11 @@
 find_package(Threads REQUIRED)
 marco_add_library(session
   SOURCES src/PlanningWorker.cpp src/Session.cpp src/SessionOutput.cpp
-  PUBLIC_DEPS marco::control marco::navigator marco::connect marco::camera marco::pacing marco::planner marco::map Threads::Threads
+  PUBLIC_DEPS marco::control marco::navigator marco::localize marco::connect marco::camera marco::pacing marco::planner marco::map Threads::Threads
   PRIVATE_DEPS marco::rawlog marco::core)
 
 marco_add_tests(session
   SOURCES tests/Session_unittest.cpp tests/SessionMap_unittest.cpp tests/SessionOutput_unittest.cpp
           tests/ParamRanges_unittest.cpp tests/SessionReplay_unittest.cpp
+          tests/SessionLocalization_unittest.cpp
   DEPS marco::session marco::sim marco::ptu marco::control marco::rawlog)

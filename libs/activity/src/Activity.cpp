@@ -425,6 +425,20 @@ int luaPose(lua_State* L)
     lua_pushnumber(L, mrpt::RAD2DEG(p.phi));
     return 3;
 }
+int luaEstimate(lua_State* L)
+{
+    const auto s = robotOf(L).state();
+    if (!s.wheel_odometry)  // (no localiser: no estimate)
+    {
+        lua_pushnil(L);
+        return 1;
+    }
+    lua_pushnumber(L, s.odometry.x * 1000);
+    lua_pushnumber(L, s.odometry.y * 1000);
+    lua_pushnumber(L, mrpt::RAD2DEG(s.odometry.phi));
+    lua_pushboolean(L, s.estimate_converged.value_or(false) ? 1 : 0);
+    return 4;
+}
 int luaTime(lua_State* L)
 {
     lua_pushnumber(L, robotOf(L).state().time);
@@ -931,7 +945,7 @@ int setUp(lua_State* L)
                                  {"move", luaMove},         {"stop", luaStop},
                                  {"pose", luaPose},         {"time", luaTime},
                                  {"sonar", luaSonar},       {"bumped", luaBumped},
-                                 {nullptr, nullptr}};
+                                 {"estimate", luaEstimate}, {nullptr, nullptr}};
     luaL_newlib(L, robotFns);
     lua_setglobal(L, "robot");
     for (std::size_t k = 0; k < m.functions.size(); ++k)

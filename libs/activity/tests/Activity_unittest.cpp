@@ -4,6 +4,9 @@
 #include <marco/core/Diagnostic.h>
 #include <marco/robot/RecordingRobot.h>
 
+#include <cmath>
+#include <fstream>
+
 using namespace marco;
 using marco::activity::Activities;
 using marco::activity::ActivityState;
@@ -161,4 +164,30 @@ TEST(Activities, TheShippedExamplesLoadAndRun)
             << r.activities.list().front().error;
         EXPECT_FALSE(r.robot.commands.empty()) << name << " commands the robot";
     }
+}
+
+TEST(Activities, TheEstimateIsTheLocalisersOrNilWithoutOne)
+{
+    Rig r;
+    const std::string script = ::testing::TempDir() + "/estimate.lua";
+    {
+        std::ofstream(script) << "while true do\n"
+                                 "  local x, y, h, localised = robot.estimate()\n"
+                                 "  print(x and string.format('%.0f %.0f %.0f %s', x, y, h, "
+                                 "tostring(localised)) or 'none')\n"
+                                 "  wait(1)\n"
+                                 "end\n";
+    }
+    r.activities.load(script);
+    r.activities.step(0.0);
+    r.robot.s.wheel_odometry = mrpt::math::TPose2D(1.0, 2.0, 0.0);
+    r.robot.s.odometry = mrpt::math::TPose2D(1.5, 2.25, M_PI / 2);  // the estimate
+    r.robot.s.estimate_converged = true;
+    r.activities.step(1.0);
+    r.robot.s.estimate_converged = false;
+    r.activities.step(2.0);
+    ASSERT_EQ(r.log.size(), 3u);
+    EXPECT_EQ(r.log[0], "estimate: none") << "no localiser";
+    EXPECT_EQ(r.log[1], "estimate: 1500 2250 90 true");
+    EXPECT_EQ(r.log[2], "estimate: 1500 2250 90 false") << "lost";
 }

@@ -216,6 +216,9 @@ void Localizer::track(const TPose2D& pose)
                     mrpt::math::wrapToPi(pose.phi + rng.drawGaussian1D(0, m_params.start_std_phi)));
         p.log_w = 0;
     }
+    m_cluster = mainCluster();
+    m_converged = false;
+    judgeConvergence();
     m_estimateAtUpdate = pose;
     m_odometryAtUpdate.reset();  // (the next state's odometry is at this pose)
     m_fitSlow = m_fitFast = 0;
@@ -226,6 +229,9 @@ void Localizer::global()
     mrpt::random::getRandomGenerator().randomize(static_cast<unsigned>(m_params.seed));
     m_filter->pdf.resetUniformFreeSpace(m_filter->grid.get(), 0.7,
                                         static_cast<int>(m_params.global_particles));
+    m_cluster = mainCluster();
+    m_converged = false;
+    judgeConvergence();
     m_estimateAtUpdate = m_filter->pdf.getMeanVal().asTPose();
     m_odometryAtUpdate.reset();
     m_fitSlow = m_fitFast = 0;
@@ -279,7 +285,9 @@ bool Localizer::update(const robot::RobotState& state)
     mrpt::bayes::CParticleFilter::TParticleFilterStats pfStats;
     m_filter->pf.executeOn(m_filter->pdf, &actions, &sf, &pfStats);
     m_odometryAtUpdate = state.odometry;
-    m_estimateAtUpdate = mainClusterMean();
+    m_cluster = mainCluster();
+    judgeConvergence();
+    m_estimateAtUpdate = m_cluster.mean;
     ++m_stats.updates;
     m_stats.particles = m_filter->pdf.size();
     m_stats.echoes = echoes;
@@ -328,14 +336,14 @@ void Localizer::recover(std::size_t echoes)
     m_stats.thrown = thrown;
 }
 
-TPose2D Localizer::mainClusterMean() const
+Localizer::Cluster Localizer::mainCluster() const
 {
-    // the particles' weight by cell of kCluster m; the heaviest 3 x 3 cells' particles' mean
+    // the particles' weight by cell of kCluster m; the heaviest 3 x 3 cells' particles
     constexpr double kCluster = 0.25;
     const auto& particles = m_filter->pdf.m_particles;
     if (particles.empty())
     {
-        return m_estimateAtUpdate;
+        return {m_estimateAtUpdate, 0, 0, 0, 0};
     }
     double top = -HUGE_VAL;
     for (const auto& p : particles)
@@ -348,9 +356,12 @@ TPose2D Localizer::mainClusterMean() const
                          static_cast<long>(std::floor(d.y / kCluster)));
     };
     std::map<std::pair<long, long>, double> weight;
+    double total = 0;
     for (const auto& p : particles)
     {
-        weight[cellOf(p.d)] += std::exp(p.log_w - top);
+        const double w = std::exp(p.log_w - top);
+        weight[cellOf(p.d)] += w;
+        total += w;
     }
     std::pair<long, long> best{};
     double bestWeight = -1;
@@ -371,11 +382,15 @@ TPose2D Localizer::mainClusterMean() const
             best = cell;
         }
     }
+    const auto inBest = [&](const TPose2D& d)
+    {
+        const auto c = cellOf(d);
+        return std::abs(c.first - best.first) <= 1 && std::abs(c.second - best.second) <= 1;
+    };
     double sw = 0, sx = 0, sy = 0, sc = 0, ss = 0;
     for (const auto& p : particles)
     {
-        const auto c = cellOf(p.d);
-        if (std::abs(c.first - best.first) <= 1 && std::abs(c.second - best.second) <= 1)
+        if (inBest(p.d))
         {
             const double w = std::exp(p.log_w - top);
             sw += w;
@@ -385,7 +400,25 @@ TPose2D Localizer::mainClusterMean() const
             ss += w * std::sin(p.d.phi);
         }
     }
-    return {sx / sw, sy / sw, std::atan2(ss, sc)};
+    Cluster c;
+    c.mean = {sx / sw, sy / sw, std::atan2(ss, sc)};
+    c.share = total > 0 ? sw / total : 0;
+    double vx = 0, vy = 0, vphi = 0;
+    for (const auto& p : particles)
+    {
+        if (inBest(p.d))
+        {
+            const double w = std::exp(p.log_w - top) / sw;
+            vx += w * (p.d.x - c.mean.x) * (p.d.x - c.mean.x);
+            vy += w * (p.d.y - c.mean.y) * (p.d.y - c.mean.y);
+            const double dphi = mrpt::math::wrapToPi(p.d.phi - c.mean.phi);
+            vphi += w * dphi * dphi;
+        }
+    }
+    c.std_x = std::sqrt(vx);
+    c.std_y = std::sqrt(vy);
+    c.std_phi = std::sqrt(vphi);
+    return c;
 }
 
 TPose2D Localizer::estimate() const
@@ -405,10 +438,20 @@ mrpt::math::CMatrixDouble33 Localizer::covariance() const
 
 bool Localizer::converged() const
 {
+    return m_converged;
+}
+
+void Localizer::judgeConvergence()
+{
+    // to become converged the whole cloud must be tight; to stay so, its main cluster
     const auto c = covariance();
-    return std::sqrt(c(0, 0)) < m_params.converged_xy &&
-           std::sqrt(c(1, 1)) < m_params.converged_xy &&
-           std::sqrt(c(2, 2)) < m_params.converged_phi;
+    const bool cloud = std::sqrt(c(0, 0)) < m_params.converged_xy &&
+                       std::sqrt(c(1, 1)) < m_params.converged_xy &&
+                       std::sqrt(c(2, 2)) < m_params.converged_phi;
+    const Cluster& k = m_cluster;
+    const bool cluster = k.share >= kStayConvergedShare && k.std_x < m_params.converged_xy &&
+                         k.std_y < m_params.converged_xy && k.std_phi < m_params.converged_phi;
+    m_converged = cloud || (m_converged && cluster);
 }
 
 std::vector<TPose2D> Localizer::particles() const

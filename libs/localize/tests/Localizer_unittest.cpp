@@ -237,11 +237,45 @@ TEST(LocalizedRobot, ReportsTheEstimateAsItsOdometryAndKeepsTheWheels)
     }
     ASSERT_TRUE(s.wheel_odometry);
     EXPECT_EQ(s.wheel_odometry->x, sim.state().odometry.x) << "the wheels' own, unchanged";
-    EXPECT_EQ(s.odometry.x, robot.localizer().estimate().x) << "odometry is the estimate";
+    EXPECT_EQ(s.odometry.x, robot.localizer()->estimate().x) << "odometry is the estimate";
     const double byWheels = distance(*s.wheel_odometry, sim.groundTruth());
     const double byEstimate = distance(s.odometry, sim.groundTruth());
     EXPECT_GT(byWheels, 0.05);
     EXPECT_LT(byEstimate, byWheels / 2);
     EXPECT_EQ(robot.state().odometry.x, s.odometry.x);
+    EXPECT_TRUE(s.estimate_converged.value_or(false)) << "tracking, localised";
     EXPECT_TRUE(robot.capabilities().simulated);
+}
+
+TEST(LocalizedRobot, IsSwitchedOnAtAPoseAndOffWhileItRuns)
+{
+    core::Diagnostics warnings;
+    const map::World world = map::loadMapOrThrow(MARCO_MAPS_DIR "/office/office.map", {}, warnings);
+    const map::Raster raster = map::rasterize(world);
+    sim::Simulator sim(world, {}, TPose2D(1.0, 1.0, 0.5));
+    localize::LocalizedRobot robot(sim);
+    robot.setVelocity(0.2);
+    robot::RobotState s = robot.update(0.1);
+    EXPECT_FALSE(robot.localizing());
+    EXPECT_FALSE(s.wheel_odometry) << "off: the simulator's state as it is";
+    EXPECT_EQ(s.odometry.x, sim.state().odometry.x);
+
+    // "set pose here": the estimate starts where the user says, the wheels where they were
+    const TPose2D here(1.3, 1.1, 0.4);
+    robot.localize(raster, {}, here);
+    ASSERT_TRUE(robot.localizing());
+    s = robot.update(0.1);
+    ASSERT_TRUE(s.wheel_odometry);
+    EXPECT_LT(distance(s.odometry, here), 0.05) << "(it moved 20 mm since)";
+    EXPECT_GT(distance(*s.wheel_odometry, here), 0.2);
+
+    localize::LocalizeParams bad;
+    bad.particles = 0;
+    EXPECT_THROW(robot.localize(raster, bad, here), core::ParamError);
+    EXPECT_TRUE(robot.localizing()) << "a refused start leaves it as it was";
+
+    robot.stopLocalizing();
+    s = robot.update(0.1);
+    EXPECT_FALSE(s.wheel_odometry);
+    EXPECT_EQ(s.odometry.x, sim.state().odometry.x);
 }

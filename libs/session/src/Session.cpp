@@ -5,6 +5,7 @@
 #include <marco/core/TextParse.h>
 #include <marco/core/Units.h>
 #include <marco/follow/PurePursuit.h>
+#include <marco/localize/LocalizedRobot.h>
 #include <marco/map/MapLoader.h>
 #include <marco/pacing/ThreadPriority.h>
 #include <marco/rawlog/Rawlog.h>
@@ -68,6 +69,8 @@ void SessionParams::validate() const
     requireParam(trail_points >= 2, "trail_points", "2 or more");
     requireParam(message_lines >= 1, "message_lines", "1 or more");
     requireParam(event_queue >= 1, "event_queue", "1 or more");
+    requireParam(particles_shown >= 1, "particles_shown", "1 or more");
+    localization.validate();
     navigator.validate();
     follow.validate();
     heads.unit.validate();
@@ -190,8 +193,10 @@ struct Session::Impl
         robot = std::move(r);
         robotName = name;
         lastConnection = robot->state().connection;
+        // what steers reads the robot through the localiser, which stands off until started
+        localized = std::make_unique<localize::LocalizedRobot>(*robot);
         loop = std::make_unique<navigator::ControlLoop>(
-            *robot, [this](const std::string& l) { message(l); }, params.activities,
+            *localized, [this](const std::string& l) { message(l); }, params.activities,
             params.control);
         loop->setHead(head.get());
         for (const auto& b : behaviour::behaviourNames())
@@ -228,6 +233,10 @@ struct Session::Impl
         alignOdometry = !robot->capabilities().clock_stepped && mapWorld && mapWorld->start;
         trail = std::make_shared<std::vector<TPose2D>>();
         message("connected to " + name);
+        if (params.localization.enabled && mapRaster)
+        {
+            startLocalizing(robot->state().odometry);
+        }
     }
     void detach()
     {
@@ -245,6 +254,8 @@ struct Session::Impl
             loop->activities().closeAll();
         }
         loop.reset();
+        localized.reset();
+        particlesView.reset();
         recorder.reset();
         robot->stop();
         robot->update(0);
@@ -626,6 +637,12 @@ struct Session::Impl
         planning.setMap(
             cells ? std::shared_ptr<const mrpt::maps::COccupancyGridMap2D>(cells, &cells->grid)
                   : nullptr);
+        if (localized && localized->localizing())
+        {
+            localized->stopLocalizing();
+            particlesView.reset();
+            message("localisation stopped: the map changed");
+        }
         mapWorld = std::move(world);
         mapRaster = std::move(cells);
         preview = false;
@@ -770,7 +787,7 @@ struct Session::Impl
     {
         needLoop("plan");
         nav->cancel();
-        const TPose2D here = robot->state().odometry;
+        const TPose2D here = localized->state().odometry;  // (the estimate, when localising)
         planning.request({TPoint2D(here.x, here.y), c.goal, {}, c.seed});
         preview = true;
         plannedGoal = c.goal;
@@ -818,6 +835,69 @@ struct Session::Impl
         p.sonar_cone = robot->info().sonar_cone;
         recorder = std::make_unique<rawlog::Recorder>(c.path, p);
         message("recording to " + c.path);
+    }
+    /** The localiser on the map, tracking from pose (none: global). */
+    void startLocalizing(const std::optional<TPose2D>& pose)
+    {
+        localized->localize(*mapRaster, params.localization, pose);  // (ParamError: as it was)
+        particlesView.reset();
+        particlesAt = ~std::uint64_t{0};
+        message(pose ? "localising from (" + core::formatNumber(pose->x * 1000, 0) + ", " +
+                           core::formatNumber(pose->y * 1000, 0) + ") mm, " +
+                           core::formatNumber(mrpt::RAD2DEG(pose->phi), 1) + " deg"
+                     : std::string("localising globally: particles over the free space"));
+    }
+    void carryOut(command::Localize& c)
+    {
+        needLoop("localise");
+        if (!mapRaster)
+        {
+            throw std::invalid_argument("localise: load a map first, to localise on");
+        }
+        startLocalizing(c.pose);
+    }
+    void carryOut(command::StopLocalizing&)
+    {
+        if (localized && localized->localizing())
+        {
+            localized->stopLocalizing();
+            particlesView.reset();
+            message("localisation stopped: the robot's pose is its odometry");
+        }
+    }
+    /** The localiser's part of the snapshot (its particles anew after each update only). */
+    void showLocalization(Snapshot& snap, const robot::RobotState& s)
+    {
+        const localize::Localizer* loc = localized ? localized->localizer() : nullptr;
+        if (!loc)
+        {
+            return;
+        }
+        const localize::UpdateStats& stats = loc->stats();
+        if (!particlesView || particlesAt != stats.updates)
+        {
+            const std::vector<TPose2D> all = loc->particles();
+            const std::size_t every =
+                std::max<std::size_t>(1, (all.size() + params.particles_shown - 1) /
+                                             std::max<std::size_t>(1, params.particles_shown));
+            auto shown = std::make_shared<std::vector<TPose2D>>();
+            for (std::size_t i = 0; i < all.size(); i += every)
+            {
+                shown->push_back(all[i]);
+            }
+            particlesView = std::move(shown);
+            particlesAt = stats.updates;
+            particleCount = all.size();
+        }
+        LocalizationView v;
+        v.estimate = s.odometry;
+        v.wheels = s.wheel_odometry.value_or(s.odometry);
+        v.converged = loc->converged();
+        v.particles = particlesView;
+        v.particle_count = particleCount;
+        v.updates = stats.updates;
+        v.update_ms = stats.cpu_s * 1000;
+        snap.localization = std::move(v);
     }
     /** The robot, when it replays a rawlog. */
     rawlog::ReplayRobot* replayRobot() const
@@ -983,7 +1063,7 @@ struct Session::Impl
                 mapWorld->start)
             {
                 alignOdometry = false;
-                robot->resetOdometry(*mapWorld->start);
+                localized->resetOdometry(*mapWorld->start);  // (and tracking starts there)
                 const TPose2D& p = *mapWorld->start;
                 message("odometry set to the map's start pose (" +
                         core::formatNumber(p.x * 1000, 0) + ", " +
@@ -1010,6 +1090,7 @@ struct Session::Impl
             trailView = next;
         }
         snap.robot = s;
+        showLocalization(snap, s);
         snap.drivers = step.cycle.drivers;
         snap.navigation = step.status;
         const behaviour::Engine& engine = loop->engine();
@@ -1047,6 +1128,11 @@ struct Session::Impl
     // the loop before the robot)
     PlanningWorker planning;
     std::shared_ptr<robot::Robot> robot;
+    /** The robot as the loop reads it: through the sonar localiser (off until started). */
+    std::unique_ptr<localize::LocalizedRobot> localized;
+    std::shared_ptr<const std::vector<TPose2D>> particlesView;  //!< shown, after an update
+    std::uint64_t particlesAt{0};                               //!< the update they are of
+    std::size_t particleCount{0};
     std::string robotName;
     robot::ConnectionState lastConnection{robot::ConnectionState::Disconnected};
     std::unique_ptr<navigator::ControlLoop> loop;

@@ -11,6 +11,8 @@
 //   robot.velocity(mm/s)   robot.turn(deg/s)   robot.heading(deg)   robot.delta_heading(deg)
 //   robot.move(mm)         robot.stop()
 //   robot.pose() -> x mm, y mm, heading deg     robot.time() -> s
+//   robot.estimate() -> x mm, y mm, heading deg, localised (bool): the sonar localiser's
+//                       estimate (which robot.pose() then is too), or nil without one
 //   robot.sonar(i) -> range mm, or nil when sonar i hears nothing     robot.bumped() -> bool
 // and whatever the program adds with Activities::addFunction (behaviours, parameters, and the
 // control loop's ptu.* for the camera head).

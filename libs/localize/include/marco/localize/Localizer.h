@@ -66,7 +66,13 @@ public:
     mrpt::math::TPose2D estimate() const;
     /** The particles' covariance at the latest update (x, y in m, heading in rad). */
     mrpt::math::CMatrixDouble33 covariance() const;
-    /** The particles' spread is within converged_xy and converged_phi. */
+    /** (Default=0.5) the share of the particles' weight the main cluster must keep for the
+     *  filter to stay converged. */
+    static constexpr double kStayConvergedShare = 0.5;
+    /** Localised, with a hysteresis: it becomes converged when the whole cloud's spread is
+     *  within converged_xy and converged_phi, and stays so while its main cluster (where
+     *  estimate() is) keeps kStayConvergedShare of the weight within that spread, so the
+     *  particles the recovery throws anew do not make a tracked robot lost. */
     bool converged() const;
     /** The particles (in the map's frame), for drawing. */
     std::vector<mrpt::math::TPose2D> particles() const;
@@ -76,9 +82,17 @@ public:
 private:
     /** Augmented MCL: while the fit falls, a share of the particles thrown anew. */
     void recover(std::size_t echoes);
-    /** The weighted mean of the particles of the heaviest cluster (3 x 3 cells of 0.25 m): the
+    /** The heaviest cluster of particles (3 x 3 cells of 0.25 m): its weighted mean is the
      *  estimate, which particles elsewhere (thrown anew, a second guess) do not pull away. */
-    mrpt::math::TPose2D mainClusterMean() const;
+    struct Cluster
+    {
+        mrpt::math::TPose2D mean;
+        double share{0};                        //!< of the particles' weight
+        double std_x{0}, std_y{0}, std_phi{0};  //!< m, m, rad: its spread
+    };
+    Cluster mainCluster() const;
+    /** converged() anew, after an update (or a start). */
+    void judgeConvergence();
 
     struct Filter;
     LocalizeParams m_params;
@@ -87,6 +101,8 @@ private:
     /** The odometry pose at the latest update (none before the first state). */
     std::optional<mrpt::math::TPose2D> m_odometryAtUpdate;
     mrpt::math::TPose2D m_estimateAtUpdate;
+    Cluster m_cluster;  //!< at the latest update (track() and global() set it)
+    bool m_converged{false};
     mrpt::math::TPose2D m_odometryNow;
     UpdateStats m_stats;
     double m_fitSlow{0}, m_fitFast{0};  //!< the fit's slow and fast averages (0: none yet)

@@ -57,6 +57,9 @@ struct RobotState
     /** When `odometry` is a localiser's estimate (localize::LocalizedRobot): the wheels' own
      *  dead reckoning, which rawlogs record. */
     std::optional<mrpt::math::TPose2D> wheel_odometry;
+    /** With wheel_odometry: the localiser's particles have converged (it is localised) rather
+     *  than spread (it is lost). */
+    std::optional<bool> estimate_converged;
     double velocity{0};                    //!< m/s forward, from the wheels
     double rotational_velocity{0};         //!< rad/s anticlockwise, from the wheels
     double left_wheel{0}, right_wheel{0};  //!< m/s

@@ -18,6 +18,7 @@
 #include <marco/connect/HeadAddress.h>
 #include <marco/connect/RobotAddress.h>
 #include <marco/follow/PurePursuit.h>
+#include <marco/localize/LocalizeParams.h>
 #include <marco/map/Rasterizer.h>
 #include <marco/navigator/Navigator.h>
 #include <marco/pacing/RealTimeRunner.h>
@@ -54,6 +55,11 @@ struct SessionParams
     connect::HeadOptions heads;   //!< how heads are opened (the unit driver's parameters, ...)
     /** The head's geometry, the camera's image and rate, the simulated camera's scene. */
     camera::HeadConfig camera;
+    /** The sonar localiser's: with enabled, it starts tracking from the robot's odometry when
+     *  a robot is connected on a map (command::Localize starts it at any time). */
+    localize::LocalizeParams localization;
+    /** (Default=2000) the snapshot shows at most this many of its particles. */
+    std::size_t particles_shown{2000};
     std::size_t trail_points{2000};  //!< the trail keeps this many poses, 50 mm apart
     std::size_t message_lines{200};  //!< the snapshot keeps this many messages
     std::size_t event_queue{1000};   //!< events a listener's queue holds before the oldest go
@@ -259,6 +265,18 @@ struct StartRecording
 struct StopRecording
 {
 };
+/** The sonar localiser on the map, from now on: tracking from `pose` (the map's frame; "set
+ *  pose here"), or globally (none: particles over the free space). Whatever steers by the
+ *  robot's pose (keys aside: the navigator, the behaviours, the activities) steers by its
+ *  estimate. Refused, in a message, without a robot or a map. */
+struct Localize
+{
+    std::optional<mrpt::math::TPose2D> pose;
+};
+/** The localiser off: the robot's pose is its odometry again. */
+struct StopLocalizing
+{
+};
 enum class ReplayAction
 {
     Play,
@@ -286,7 +304,8 @@ using Command =
                  command::SetBehaviourPriority, command::LoadActivity, command::ControlActivity,
                  command::PlanTo, command::Follow, command::NavigateTo, command::CancelNavigation,
                  command::PauseNavigation, command::ResumeNavigation, command::StartRecording,
-                 command::StopRecording, command::ControlReplay>;
+                 command::StopRecording, command::ControlReplay, command::Localize,
+                 command::StopLocalizing>;
 
 // ---- events ----
 struct SessionEvent

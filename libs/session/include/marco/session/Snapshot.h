@@ -64,6 +64,20 @@ struct ReplayView
     bool ended{false};  //!< played to its end
 };
 
+/** The sonar localiser, as it was this cycle. */
+struct LocalizationView
+{
+    mrpt::math::TPose2D estimate;  //!< in the map's frame (also the robot's odometry now)
+    mrpt::math::TPose2D wheels;    //!< the wheels' own odometry
+    bool converged{false};         //!< localised (else lost: the particles are spread)
+    /** Some of its particles (at most SessionParams::particles_shown), shared: a new list
+     *  after each filter update only. */
+    std::shared_ptr<const std::vector<mrpt::math::TPose2D>> particles;
+    std::size_t particle_count{0};  //!< all of them
+    std::uint64_t updates{0};       //!< filter updates so far
+    double update_ms{0};            //!< CPU time the latest one took
+};
+
 struct Snapshot
 {
     std::uint64_t cycle{0};  //!< 0: before the first
@@ -71,10 +85,11 @@ struct Snapshot
     /** Pose (odometry), speeds, sonar readings with their times, bumpers, battery, motors,
      *  the connection's state, and the true pose when simulated. */
     robot::RobotState robot;
-    navigator::Drivers drivers;        //!< who drove each channel this cycle
-    std::optional<HeadView> head;      //!< none without a head
-    std::optional<CameraView> camera;  //!< none without a camera
-    std::optional<ReplayView> replay;  //!< none unless the robot replays a rawlog
+    navigator::Drivers drivers;                    //!< who drove each channel this cycle
+    std::optional<HeadView> head;                  //!< none without a head
+    std::optional<CameraView> camera;              //!< none without a camera
+    std::optional<ReplayView> replay;              //!< none unless the robot replays a rawlog
+    std::optional<LocalizationView> localization;  //!< none while the localiser is off
     navigator::NavigatorStatus navigation;
     std::shared_ptr<const std::vector<mrpt::math::TPoint2D>> path;  //!< planned (m), or null
     /** The latest plan made (its roadmap, search, pruned and smoothed paths), found or not;

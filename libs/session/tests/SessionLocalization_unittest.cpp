@@ -52,20 +52,20 @@ TEST(SessionLocalization, SetPoseHereStartsItAndTheNavigatorSteersByItsEstimate)
 
     s.post(cmd::NavigateTo{{TPoint2D(7.4, 5.4)}});
     double worstEstimate = 0, worstWheels = 0;
-    snap = waitFor(s,
-                   [&](const auto& x)
-                   {
-                       if (x.localization && x.robot.ground_truth)
-                       {
-                           worstEstimate = std::max(
-                               worstEstimate,
-                               distance(x.localization->estimate, *x.robot.ground_truth));
-                           worstWheels = std::max(
-                               worstWheels, distance(x.localization->wheels, *x.robot.ground_truth));
-                       }
-                       return x.navigation.state == navigator::NavState::Arrived ||
-                              x.navigation.state == navigator::NavState::Failed;
-                   });
+    snap = waitFor(
+        s,
+        [&](const auto& x)
+        {
+            if (x.localization && x.robot.ground_truth)
+            {
+                worstEstimate = std::max(worstEstimate,
+                                         distance(x.localization->estimate, *x.robot.ground_truth));
+                worstWheels =
+                    std::max(worstWheels, distance(x.localization->wheels, *x.robot.ground_truth));
+            }
+            return x.navigation.state == navigator::NavState::Arrived ||
+                   x.navigation.state == navigator::NavState::Failed;
+        });
     ASSERT_EQ(snap->navigation.state, navigator::NavState::Arrived)
         << snap->navigation.failure.message;
     ASSERT_TRUE(snap->localization);
@@ -74,8 +74,7 @@ TEST(SessionLocalization, SetPoseHereStartsItAndTheNavigatorSteersByItsEstimate)
     EXPECT_GT(snap->localization->updates, 30u);
     EXPECT_GT(worstWheels, 0.15) << "the wheels drift";
     EXPECT_LT(worstEstimate, 0.08) << "the estimate does not (wheels " << worstWheels << " m off)";
-    EXPECT_LT(distance(*snap->robot.ground_truth, TPose2D(7.4, 5.4, 0)), 0.2)
-        << "it truly arrived";
+    EXPECT_LT(distance(*snap->robot.ground_truth, TPose2D(7.4, 5.4, 0)), 0.2) << "it truly arrived";
 }
 
 TEST(SessionLocalization, GlobalShowsItsParticlesLostUntilTheyConvergeAndStopGivesTheOdometryBack)
@@ -84,7 +83,8 @@ TEST(SessionLocalization, GlobalShowsItsParticlesLostUntilTheyConvergeAndStopGiv
     p.particles_shown = 500;
     Session s(p);
     s.post(cmd::Localize{});
-    auto snap = waitFor(s, [](const auto& x) { return said(x, "no robot is connected"); }, 50);
+    auto snap = waitFor(
+        s, [](const auto& x) { return said(x, "no robot is connected"); }, 50);
     EXPECT_TRUE(said(*snap, "localise: no robot is connected"));
 
     s.post(cmd::LoadMap{kOffice});

@@ -45,7 +45,8 @@ marco_add_cli_tests(marco_head_cli_tests SOURCES cli/HeadCli_test.cpp
 
 # The window in a real X server (Xvfb), driven with xdotool; screenshots kept in the build tree.
 if(TARGET marco-navigator)
-  add_executable(marco_gui_tests gui/Navigator_test.cpp gui/Dialogs_test.cpp)
+  add_executable(marco_gui_tests gui/Navigator_test.cpp gui/Dialogs_test.cpp
+                 gui/Localization_test.cpp)
   target_link_libraries(marco_gui_tests PRIVATE GTest::gtest GTest::gtest_main
                         nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs opencv_imgproc
                         marco_warnings)

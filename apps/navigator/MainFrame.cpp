@@ -72,6 +72,9 @@ enum Id
     ID_CANCEL,
     ID_KEYS_HELP,
     ID_TOOL_CONNECT,
+    ID_POSE_TOOL,
+    ID_LOCALIZE_GLOBAL,
+    ID_LOCALIZE_STOP,
 };
 
 }  // namespace
@@ -98,13 +101,14 @@ MainFrame::MainFrame(StartUp start)
     SetName("marco_navigator");
     session::SessionParams p;
     p.planner = m_settings.planner;
+    p.localization = m_settings.localization;
     m_session = std::make_unique<session::Session>(p);
     m_output = std::make_unique<session::SessionOutput>(*m_session);
     m_control = std::make_unique<control::DirectControl>(*m_output, m_settings.control);
     buildMenus();
     buildToolBar();
     buildZones();
-    CreateStatusBar(3);
+    CreateStatusBar(4);
     Bind(wxEVT_TIMER, &MainFrame::onTimer, this);
     Bind(wxEVT_CHAR_HOOK, &MainFrame::onCharHook, this);
     Bind(wxEVT_CLOSE_WINDOW, &MainFrame::onClose, this);
@@ -173,6 +177,15 @@ void MainFrame::buildMenus()
     planning->Append(ID_PLANNING, "&Path planning...\tCtrl+P", "The planner's settings");
     planning->Append(ID_CANCEL, "&Cancel navigation\tEsc", "Stop planning or following");
 
+    auto* localisation = new wxMenu;
+    localisation->AppendCheckItem(ID_POSE_TOOL, "&Set pose here",
+                                  "The next left drag on the map gives the robot's pose to the "
+                                  "sonar localiser: where you press, heading where you release");
+    localisation->Append(ID_LOCALIZE_GLOBAL, "Localise &globally",
+                         "The sonar localiser's particles over the whole free space");
+    localisation->Append(ID_LOCALIZE_STOP, "S&top localising",
+                         "The robot's pose is its odometry again");
+
     auto* settings = new wxMenu;
     settings->Append(ID_SETTINGS, "&Settings...\tCtrl+E", "Connection and navigator settings");
 
@@ -197,6 +210,7 @@ void MainFrame::buildMenus()
     bar->Append(connection, "&Connection");
     bar->Append(behaviours, "&Behaviours");
     bar->Append(planning, "&Path planning");
+    bar->Append(localisation, "&Localisation");
     bar->Append(settings, "&Settings");
     bar->Append(view, "&View");
     bar->Append(help, "&Help");
@@ -244,6 +258,9 @@ void MainFrame::buildMenus()
     on(ID_VIEW_3D, [this](wxCommandEvent&)
        { m_notebook->SetSelection(m_notebook->GetSelection() == 1 ? 0 : 1); });
     on(ID_WINDOW_TOOL, [this](wxCommandEvent&) { m_map->setWindowTool(!m_map->windowTool()); });
+    on(ID_POSE_TOOL, [this](wxCommandEvent&) { m_map->setPoseTool(!m_map->poseTool()); });
+    on(ID_LOCALIZE_GLOBAL, [this](wxCommandEvent&) { post(cmd::Localize{}); });
+    on(ID_LOCALIZE_STOP, [this](wxCommandEvent&) { post(cmd::StopLocalizing{}); });
     on(ID_KEYS_HELP, [this](wxCommandEvent&) { showKeysHelp(); });
     on(ID_PLANNING, [this](wxCommandEvent&) { openPlanning(); });
     on(ID_SETTINGS, [this](wxCommandEvent&) { openSettings(); });
@@ -266,6 +283,9 @@ void MainFrame::buildToolBar()
     m_toolbar->AddTool(ID_FIT, "Fit", art(wxART_FULL_SCREEN), "The whole map");
     m_toolbar->AddCheckTool(ID_WINDOW_TOOL, "Window", art(wxART_CROSS_MARK), wxNullBitmap,
                             "Resolution window: Ctrl + left drag draws it");
+    m_toolbar->AddCheckTool(ID_POSE_TOOL, "Pose", art(wxART_GO_DOWN), wxNullBitmap,
+                            "Set pose here: drag on the map from the robot's place towards its "
+                            "heading, and the sonar localiser starts there");
     m_toolbar->AddSeparator();
     m_toolbar->AddCheckTool(ID_STOP, "Stop", art(wxART_ERROR), wxNullBitmap,
                             "The Stop behaviour: the robot halts and only turns");
@@ -290,7 +310,8 @@ void MainFrame::buildZones()
     m_notebook = new wxNotebook(top, wxID_ANY);
     m_map = new MapPanel(m_notebook,
                          {[this](const mrpt::math::TPoint2D& g) { onGoal(g); },
-                          [this](const render::ResolutionWindow& w) { onResolutionWindow(w); }});
+                          [this](const render::ResolutionWindow& w) { onResolutionWindow(w); },
+                          [this](const mrpt::math::TPose2D& p) { onPose(p); }});
     m_view3d = new View3DPanel(m_notebook);
     m_notebook->AddPage(m_map, "Map", true);
     m_notebook->AddPage(m_view3d, "3D");
@@ -337,6 +358,17 @@ void MainFrame::post(const std::vector<session::Command>& commands)
     {
         m_session->post(c);
     }
+}
+
+void MainFrame::onPose(const mrpt::math::TPose2D& pose)
+{
+    if (!m_state.can_localize)
+    {
+        m_messages->append(m_state.robot_connected ? "set pose: there is no map to localise on"
+                                                   : "set pose: connect the robot first");
+        return;
+    }
+    post(cmd::Localize{pose});
 }
 
 void MainFrame::onGoal(const mrpt::math::TPoint2D& goal)
@@ -619,6 +651,7 @@ void MainFrame::applySettings(bool first)
     m_map->setMode(robotCentred ? render::ViewMode::RobotCentred : render::ViewMode::WorldCentred);
     GetMenuBar()->Check(robotCentred ? ID_VIEW_ROBOT : ID_VIEW_WORLD, true);
     post(cmd::SetPlannerParams{m_settings.planner});
+    post(cmd::SetLocalizeParams{m_settings.localization});
     for (const auto& [name, parameters] : m_settings.behaviour_parameters)
     {
         for (const auto& [key, value] : parameters)
@@ -803,6 +836,13 @@ void MainFrame::showState(const session::Snapshot& snap, const ui::WindowState& 
     SetStatusText(wxString::FromUTF8(w.status_robot), 0);
     SetStatusText(wxString::FromUTF8(w.status_map), 1);
     SetStatusText(wxString::FromUTF8(w.status_navigation + (w.recording ? ", recording" : "")), 2);
+    SetStatusText(wxString::FromUTF8(w.status_localization), 3);
+    bar->Check(ID_POSE_TOOL, m_map->poseTool());
+    bar->Enable(ID_POSE_TOOL, w.can_localize);
+    bar->Enable(ID_LOCALIZE_GLOBAL, w.can_localize);
+    bar->Enable(ID_LOCALIZE_STOP, w.localizing);
+    m_toolbar->ToggleTool(ID_POSE_TOOL, m_map->poseTool());
+    m_toolbar->EnableTool(ID_POSE_TOOL, w.can_localize);
     const bool head = m_control->target() == control::Target::PanTilt;
     m_map->show(snap, {head ? render::KeysTarget::PanTilt : render::KeysTarget::Robot,
                        m_settings.window.toggle_key});
@@ -990,7 +1030,17 @@ void MainFrame::writeProbe(const session::Snapshot& snap)
                  {"load_map_enabled", bar->IsEnabled(ID_LOAD_MAP)}};
     j["status"] = {GetStatusBar()->GetStatusText(0).utf8_string(),
                    GetStatusBar()->GetStatusText(1).utf8_string(),
-                   GetStatusBar()->GetStatusText(2).utf8_string()};
+                   GetStatusBar()->GetStatusText(2).utf8_string(),
+                   GetStatusBar()->GetStatusText(3).utf8_string()};
+    j["pose_tool"] = m_map->poseTool();
+    if (snap.localization)
+    {
+        const auto& l = *snap.localization;
+        j["localization"] = {{"converged", l.converged},
+                             {"estimate", {l.estimate.x, l.estimate.y, l.estimate.phi}},
+                             {"particles", l.particle_count},
+                             {"particles_shown", l.particles ? l.particles->size() : 0}};
+    }
     j["messages"] = m_messages->lines();
     j["asking"] = m_asking;
     j["tab"] = m_notebook->GetSelection() == 1 ? "3d" : "map";

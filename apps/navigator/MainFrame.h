@@ -69,6 +69,8 @@ private:
     void post(const session::Command& c);
     void post(const std::vector<session::Command>& commands);
     void onGoal(const mrpt::math::TPoint2D& goal);
+    /** "Set pose here": the sonar localiser started at pose. */
+    void onPose(const mrpt::math::TPose2D& pose);
     void onResolutionWindow(const render::ResolutionWindow& w);
     void onCharHook(wxKeyEvent& e);
     void onClose(wxCloseEvent& e);

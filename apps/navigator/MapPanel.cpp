@@ -63,6 +63,7 @@ void MapPanel::show(const session::Snapshot& snap, const render::ModeBox& keys)
     m_scene.goal = snap.plan ? std::optional(snap.plan->goal) : std::nullopt;
     m_scene.head_pan = snap.head ? std::optional(snap.head->state.pan.position) : std::nullopt;
     m_scene.keys = keys;
+    m_scene.particles = snap.localization ? snap.localization->particles : nullptr;
     if (m_drag != Drag::Window)
     {
         m_scene.window = m_resolutionWindow;
@@ -113,6 +114,17 @@ void MapPanel::setWindowTool(bool on)
     if (!on && m_drag == Drag::Window)
     {
         m_drag = Drag::None;
+    }
+    redraw();
+}
+
+void MapPanel::setPoseTool(bool on)
+{
+    m_poseTool = on;
+    if (!on && m_drag == Drag::Pose)
+    {
+        m_drag = Drag::None;
+        m_scene.pose_arrow.reset();
     }
     redraw();
 }
@@ -171,7 +183,16 @@ void MapPanel::onMouse(wxMouseEvent& e)
         m_from = m_last = at;
         if (e.LeftDown())
         {
-            m_drag = e.ControlDown() && m_windowTool ? Drag::Window : Drag::Click;
+            m_drag = m_poseTool                        ? Drag::Pose
+                     : e.ControlDown() && m_windowTool ? Drag::Window
+                                                       : Drag::Click;
+            if (m_drag == Drag::Pose)
+            {
+                const mrpt::math::TPoint2D p = m_drawn.toWorld(here);
+                m_scene.pose_arrow =
+                    mrpt::math::TPose2D(p.x, p.y, m_scene.robot ? m_scene.robot->phi : 0.0);
+                redraw();
+            }
         }
         else
         {
@@ -206,6 +227,14 @@ void MapPanel::onMouse(wxMouseEvent& e)
                 m_scene.window = w;
                 break;
             }
+            case Drag::Pose:
+            {
+                const mrpt::math::TPoint2D a = m_drawn.toWorld(cv::Point2d(m_from.x, m_from.y));
+                const mrpt::math::TPoint2D b = m_drawn.toWorld(here);
+                m_scene.pose_arrow =
+                    mrpt::math::TPose2D(a.x, a.y, std::atan2(b.y - a.y, b.x - a.x));
+                break;
+            }
             case Drag::Click:
             case Drag::None:
                 break;
@@ -226,6 +255,16 @@ void MapPanel::onMouse(wxMouseEvent& e)
         if (was == Drag::Click && still && m_callbacks.goal)
         {
             m_callbacks.goal(m_drawn.toWorld(here));
+        }
+        else if (was == Drag::Pose && m_scene.pose_arrow)
+        {
+            const mrpt::math::TPose2D pose = *m_scene.pose_arrow;
+            m_scene.pose_arrow.reset();
+            m_poseTool = false;  // (one pose a time, as the tool is meant)
+            if (m_callbacks.pose)
+            {
+                m_callbacks.pose(pose);
+            }
         }
         else if (was == Drag::Window && m_scene.window && !still && m_callbacks.window)
         {

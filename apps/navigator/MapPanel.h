@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The navigation map zone: the session's snapshot drawn by the renderer the command line uses
 // (render::NavView), composed off-screen and blitted, so it never flickers. The mouse: left
-// click sets the goal; Ctrl + left drag draws the resolution window; right drag pans; Ctrl +
+// click sets the goal; Ctrl + left drag draws the resolution window; with the pose tool, a left
+// drag gives the robot's pose to the localiser ("set pose here": where the press was, heading
+// towards the release; a click keeps the heading); right drag pans; Ctrl +
 // right drag rotates (away from the centre turns clockwise); the wheel zooms. Pan and rotate
 // are off in the robot-centred view.
 #pragma once
@@ -28,6 +30,7 @@ public:
     {
         std::function<void(const mrpt::math::TPoint2D&)> goal;        //!< left click
         std::function<void(const render::ResolutionWindow&)> window;  //!< Ctrl + left drag
+        std::function<void(const mrpt::math::TPose2D&)> pose;         //!< the pose tool's drag
     };
     MapPanel(wxWindow* parent, Callbacks callbacks);
 
@@ -42,6 +45,9 @@ public:
     /** Draws (Ctrl + left drag) and shows the resolution window. */
     void setWindowTool(bool on);
     bool windowTool() const { return m_windowTool; }
+    /** The next left drag gives the robot's pose (then the tool is off again). */
+    void setPoseTool(bool on);
+    bool poseTool() const { return m_poseTool; }
     /** The resolution window as the planner has it (none: off). */
     void setResolutionWindow(const std::optional<render::ResolutionWindow>& w);
     void setSonarCapacity(std::size_t n);
@@ -72,6 +78,7 @@ private:
     render::NavScene m_scene;
     std::shared_ptr<const map::Raster> m_fittedFor;  //!< the map last fitted to the screen
     bool m_windowTool{false};
+    bool m_poseTool{false};
     std::optional<render::ResolutionWindow> m_resolutionWindow;
     pacing::FrameRate m_paints;
     wxBitmap m_bitmap;  //!< the picture as painted, kept from paint to paint
@@ -81,6 +88,7 @@ private:
         Pan,
         Rotate,
         Window,
+        Pose,
         Click
     };
     Drag m_drag{Drag::None};

@@ -4,7 +4,7 @@
 # The window (apps/navigator) draws these and posts the commands they return.
 marco_add_library(ui
   SOURCES src/GoalFlow.cpp src/KeysHelp.cpp src/NavigatorSettings.cpp src/WindowState.cpp
-  PUBLIC_DEPS marco::session marco::control marco::planner marco::core
+  PUBLIC_DEPS marco::session marco::control marco::planner marco::localize marco::core
   PRIVATE_DEPS marco::behaviour marco::camera)
 
 marco_add_tests(ui

@@ -73,6 +73,9 @@ void NavViewParams::validate() const
     };
     require(sonar_px >= 1 && sonar_px <= 64, "sonar_px must be 1 to 64 px");
     require(trail_px >= 1 && trail_px <= 64, "trail_px must be 1 to 64 px");
+    require(particle_px >= 1 && particle_px <= 64, "particle_px must be 1 to 64 px");
+    require(pose_arrow_length > 0 && std::isfinite(pose_arrow_length),
+            "pose_arrow_length must be above 0 m");
     require(grid_spacing_px >= 2 && std::isfinite(grid_spacing_px),
             "grid_spacing_px must be at least 2 px");
     require(goal_px >= 0 && std::isfinite(goal_px), "goal_px must be at least 0 px");
@@ -169,6 +172,23 @@ const cv::Mat& NavView::draw(const NavScene& scene, const ViewTransform& transfo
     if (scene.robot)
     {
         drawRobot(scene, t);
+    }
+    if (scene.particles)  // (over the body: a tracked robot's particles are under it)
+    {
+        drawSquares(
+            *scene.particles, [](const mrpt::math::TPose2D& p) { return p.translation(); },
+            m_params.particle_px, m_params.colours.particles, t);
+    }
+    if (scene.pose_arrow)
+    {
+        const mrpt::math::TPose2D& p = *scene.pose_arrow;
+        const double l = m_params.pose_arrow_length;
+        const cv::Point a = fixedPoint(t.toScreen(p.translation()));
+        const cv::Point b =
+            fixedPoint(t.toScreen({p.x + l * std::cos(p.phi), p.y + l * std::sin(p.phi)}));
+        cv::arrowedLine(m_frame, a, b, m_params.colours.pose_arrow, 2, cv::LINE_AA, kShift, 0.25);
+        cv::circle(m_frame, a, 4 << kShift, m_params.colours.pose_arrow, cv::FILLED, cv::LINE_AA,
+                   kShift);
     }
     m_modeBoxRect = {};
     if (scene.keys)

@@ -856,6 +856,11 @@ struct Session::Impl
         }
         startLocalizing(c.pose);
     }
+    void carryOut(command::SetLocalizeParams& c)
+    {
+        c.params.validate();
+        params.localization = c.params;
+    }
     void carryOut(command::StopLocalizing&)
     {
         if (localized && localized->localizing())

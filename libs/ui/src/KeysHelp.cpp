@@ -15,6 +15,8 @@ std::vector<std::pair<std::string, std::string>> keysAndMouse(const std::string&
         {toggle_key, "switch the keys between the robot and the pan-tilt"},
         {"Left click", "set the goal: plan a path there"},
         {"Ctrl + left drag", "draw the planner's resolution window (Window tool on)"},
+        {"Left drag (Pose tool)",
+         "set pose here: the localiser starts where pressed, heading where released"},
         {"Right drag", "pan the map (world-centred view)"},
         {"Ctrl + right drag",
          "rotate the map: away from the centre clockwise, towards it "

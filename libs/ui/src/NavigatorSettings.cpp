@@ -58,6 +58,7 @@ void NavigatorSettings::validate() const
     window.validate();
     control.validate();
     planner.validate();
+    localization.validate();
     camera::validateFps(connection.camera_fps);
 }
 
@@ -149,6 +150,7 @@ NavigatorSettings NavigatorSettings::load(const std::string& path)
     }
     core::loadParams(s.window, cfg, kWindow, path);
     core::loadParams(s.control, cfg, kControl, path);
+    core::loadParams(s.localization, cfg, "localization", path);
     s.planner.load(cfg, path);
     return s;
 }
@@ -181,6 +183,7 @@ void NavigatorSettings::save(const std::string& path) const
     }
     out << core::paramsToIni(window, kWindow) << "\n"
         << core::paramsToIni(control, kControl) << "\n"
+        << core::paramsToIni(localization, "localization") << "\n"
         << planner.toIni();
     try
     {

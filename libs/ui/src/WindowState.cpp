@@ -41,6 +41,11 @@ WindowState windowState(const session::Snapshot& snap)
             ? "no robot"
             : snap.robot_name + " (" + robot::connectionStateName(snap.robot.connection) + ")";
     w.status_map = w.map_loaded ? "map: " + fileName(snap.map) : "no map";
+    w.can_localize = w.robot_connected && w.map_loaded;
+    w.localizing = snap.localization.has_value();
+    w.status_localization = !snap.localization             ? ""
+                            : snap.localization->converged ? "localised"
+                                                           : "lost";
     w.status_navigation = snap.planning ? "planning" : navigator::navStateName(s);
     w.title = "MARCO Navigator";
     if (w.map_loaded)

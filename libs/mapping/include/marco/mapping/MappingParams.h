@@ -27,19 +27,20 @@ struct MappingParams
     PoseSource poses{PoseSource::Odometry};
     /** m (Default=50 mm) the built grid's cell. */
     double resolution{0.05};
-    /** m (Default=2 m) echoes farther than this are left out: a far echo is more often a
+    /** m (Default=2.5 m) echoes farther than this are left out: a far echo is more often a
      *  reflection than the nearest wall, its arc is wide and its noise large, and the cone it
-     *  clears runs through walls seen better from near (on the office's exploration, 2 m found
-     *  more walls than 1.5 or 3 m for the same free floor marked occupied). */
-    double max_range{2.0};
+     *  clears runs through walls better seen from near (on the office's exploration 2 m found
+     *  a few more walls for the same free floor marked occupied, but left more floor unseen,
+     *  and 3 m found fewer). */
+    double max_range{2.5};
     /** rad (Default=10 deg) the cone's full width as inserted: much narrower than the
      *  transducer's 25 deg, since an echo comes from the nearest surface in the cone and the
      *  arc across the whole of it falls mostly on free floor. */
     double cone_width{DEG2RAD(10.0)};
-    /** (Default=0.6) how far one echo moves a cell on its arc towards occupied (MRPT's
+    /** (Default=0.62) how far one echo moves a cell on its arc towards occupied (MRPT's
      *  maxOccupancyUpdateCertainty, 0.5 to 1): low, so that a wall is marked by the echoes
      *  that agree on it, not by one stray arc. */
-    double occupied_certainty{0.6};
+    double occupied_certainty{0.62};
     /** (Default=0.7) how far one echo moves a cell inside its cone towards free (MRPT's
      *  maxFreenessUpdateCertainty, 0.5 to 1): more than towards occupied, so that the arcs
      *  an oblique echo lays on free floor are worn away by the beams that cross it. */

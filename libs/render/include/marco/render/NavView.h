@@ -69,6 +69,10 @@ struct NavScene
     std::shared_ptr<const std::vector<mrpt::math::TPoint2D>> body;
     std::optional<double> head_pan;  //!< rad, anticlockwise from the robot's heading
     std::optional<ModeBox> keys;
+    /** The sonar localiser's particles (world frame), dots over the robot. */
+    std::shared_ptr<const std::vector<mrpt::math::TPose2D>> particles;
+    /** A pose being given with the mouse ("set pose here"), an arrow. */
+    std::optional<mrpt::math::TPose2D> pose_arrow;
 };
 
 struct NavViewColours
@@ -83,6 +87,8 @@ struct NavViewColours
     cv::Scalar heading{255, 255, 255};     //!< the heading line on the body
     cv::Scalar mode_box{255, 255, 255};    //!< the mode box's fill
     cv::Scalar mode_box_edge{90, 90, 90};  //!< and its border
+    cv::Scalar particles{220, 200, 0};     //!< the localiser's particles: cyan
+    cv::Scalar pose_arrow{0, 140, 255};    //!< a pose being given: orange
 };
 
 struct NavViewParams
@@ -95,6 +101,10 @@ struct NavViewParams
     int sonar_px{3};
     /** px (Default=3) side of a trail dot. */
     int trail_px{3};
+    /** px (Default=2) side of a particle's dot. */
+    int particle_px{2};
+    /** m (Default=600 mm) length of the pose arrow. */
+    double pose_arrow_length{0.6};
     /** px (Default=50) the grid's lines are 1, 2 or 5 times a power of ten metres apart, at
      *  least this far apart on the screen. */
     double grid_spacing_px{50};

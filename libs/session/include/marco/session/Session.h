@@ -277,6 +277,12 @@ struct Localize
 struct StopLocalizing
 {
 };
+/** The localiser's parameters from its next start (throws core::ParamError naming the field:
+ *  said in a message, the old ones kept). */
+struct SetLocalizeParams
+{
+    localize::LocalizeParams params;
+};
 enum class ReplayAction
 {
     Play,
@@ -305,7 +311,7 @@ using Command =
                  command::PlanTo, command::Follow, command::NavigateTo, command::CancelNavigation,
                  command::PauseNavigation, command::ResumeNavigation, command::StartRecording,
                  command::StopRecording, command::ControlReplay, command::Localize,
-                 command::StopLocalizing>;
+                 command::StopLocalizing, command::SetLocalizeParams>;
 
 // ---- events ----
 struct SessionEvent

@@ -4,11 +4,13 @@
 // sections, with two sections of the window's own that missions accept and leave alone:
 //   [window]          the view, the input device, the key that switches, the sonar readings
 //   [direct_control]  the speeds the keys drive at and the control rates (config/control.ini)
+// and the sonar localiser's [localization] (config/localize.ini), which missions read too.
 // The last settings are remembered between runs in the user's configuration folder.
 #pragma once
 
 #include <marco/control/DirectControl.h>
 #include <marco/core/Params.h>
+#include <marco/localize/LocalizeParams.h>
 #include <marco/planner/PlannerParams.h>
 
 #include <map>
@@ -83,6 +85,8 @@ struct NavigatorSettings
     std::vector<std::string> behaviours;
     /** [behaviour.NAME] parameters (as users set them: mm/s, ...). */
     std::map<std::string, std::map<std::string, double>> behaviour_parameters;
+    /** [localization]: the sonar localiser's (enabled: it tracks from each connection). */
+    localize::LocalizeParams localization;
 
     /** Reads an INI file: the sections above, the others' keys left alone (a mission's
      *  goals, report, ...). Throws core::InputError naming the file, the line and the key. */

@@ -26,11 +26,14 @@ struct WindowState
     bool can_drive{false};   //!< keys drive the robot
     bool can_record{false};  //!< a robot to record
     bool recording{false};
-    bool navigating{false};   //!< planning or following: Cancel and Pause apply
-    bool stop_active{false};  //!< the Stop behaviour is on
-    bool replaying{false};    //!< the robot is a recording played back
-    /** The status bar's fields: the robot and its link, the map, the navigation. */
-    std::string status_robot, status_map, status_navigation;
+    bool navigating{false};    //!< planning or following: Cancel and Pause apply
+    bool stop_active{false};   //!< the Stop behaviour is on
+    bool replaying{false};     //!< the robot is a recording played back
+    bool can_localize{false};  //!< a robot on a map: the localiser can be started
+    bool localizing{false};    //!< and it runs
+    /** The status bar's fields: the robot and its link, the map, the navigation, and the
+     *  localiser ("localised", "lost", or "" when off). */
+    std::string status_robot, status_map, status_navigation, status_localization;
     std::string title;  //!< "MARCO Navigator — office.map"
 };
 

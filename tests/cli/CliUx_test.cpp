@@ -317,7 +317,8 @@ TEST_F(CliUx, MissionLinesReachAFileAsTheyHappen)
     EXPECT_NE(r.code, 0) << "killed by the limit: " << r.out << r.err;
     EXPECT_EQ(r.out.find("reached 2 goal(s)"), std::string::npos)
         << "killed before the end: " << r.out;
-    EXPECT_EQ(r.out.rfind("reached goal 1 at ", 0), 0u) << r.out;
+    EXPECT_NE(r.out.find("\nreached goal 1 at "), std::string::npos)
+        << r.out;  // (after "localisation on: ...")
 }
 
 // ---- replay ----

@@ -61,9 +61,11 @@ protected:
     }
 };
 
+// (the robot truly faces 90 degrees where this start says 0: the odometry's frame is the
+// start's, and the sonar localiser, whose echoes would not fit it, is off)
 const std::string kDriveTwoSeconds =
     "start = 1000 1000 0\nbehaviours = constant_velocity\ntime_limit_s = 2\n"
-    "[behaviour.constant_velocity]\nspeed_mmps = 200\n";
+    "[behaviour.constant_velocity]\nspeed_mmps = 200\n[localization]\nenabled = false\n";
 }  // namespace
 
 // marco-sim's robot stands at the map's start, (1000, 1000) facing 90 degrees. The mission

@@ -286,7 +286,6 @@ bool Localizer::update(const robot::RobotState& state)
     m_filter->pf.executeOn(m_filter->pdf, &actions, &sf, &pfStats);
     m_odometryAtUpdate = state.odometry;
     m_cluster = mainCluster();
-    judgeConvergence();
     m_estimateAtUpdate = m_cluster.mean;
     ++m_stats.updates;
     m_stats.particles = m_filter->pdf.size();
@@ -296,6 +295,7 @@ bool Localizer::update(const robot::RobotState& state)
     {
         recover(echoes);
     }
+    judgeConvergence();  // (after the recovery: the particles it threw count in the cloud)
     m_stats.cpu_s = pacing::RealTimeRunner::threadCpuNow() - cpu0;
     return true;
 }

@@ -92,6 +92,41 @@ TEST(Localizer, TracksTheOfficeCurveThereAndBackNearTheTruthWhileTheOdometryDrif
     EXPECT_TRUE(loc.converged());
 }
 
+TEST(Localizer, TracksTheCorridorAndThroughTheDoorNearTheTruth)
+{
+    // a long corridor (the walls alike along it: only its ends and the door fix where along
+    // it the robot is), then the door into the room
+    core::Diagnostics warnings;
+    const map::World world =
+        map::loadMapOrThrow(MARCO_MAPS_DIR "/corridor/corridor.map", {}, warnings);
+    const map::Raster raster = map::rasterize(world);
+    planner::Planner planner(std::make_shared<mrpt::maps::COccupancyGridMap2D>(raster.grid));
+    const auto path = planner.plan({1.0, 1.0}, {7.0, 4.5}, planner::PlannerParams{});
+    ASSERT_TRUE(path.found()) << path.message;
+    const TPoint2D d = path.smoothed_path[1] - path.smoothed_path[0];
+    for (const std::uint64_t seed : {1, 2})
+    {
+        sim::SimParams sp;
+        sp.seed = seed;
+        sp.odometry_distance_bias = 0.03;
+        sp.odometry_turn_bias = 0.03;
+        sim::Simulator sim(world, sp, TPose2D(1.0, 1.0, std::atan2(d.y, d.x)));
+        localize::LocalizeParams lp;
+        lp.seed = seed;
+        localize::Localizer loc(raster, lp);
+        loc.track(sim.groundTruth());
+        const Leg leg = driveAlong(sim, loc, path.smoothed_path);
+        EXPECT_GT(leg.updates, 40u) << "seed " << seed;
+        // (seeds 1 and 2: at most 79 and 97 mm off, 75 and 81 mm at the end, where the
+        // odometry was 170 and 199 mm off: the corridor is the harder place)
+        EXPECT_GT(leg.final_odometry_error, 0.1) << "seed " << seed << ": the odometry drifted";
+        EXPECT_LT(leg.max_error, 0.15) << "seed " << seed;
+        EXPECT_LT(leg.final_error, 0.1) << "seed " << seed;
+        EXPECT_LT(leg.final_error, 0.6 * leg.final_odometry_error) << "seed " << seed;
+        EXPECT_TRUE(loc.converged()) << "seed " << seed;
+    }
+}
+
 TEST(Localizer, GlobalLocalisationConvergesOnTheTruthWithinAFewMetres)
 {
     core::Diagnostics warnings;

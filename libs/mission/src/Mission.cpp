@@ -286,7 +286,15 @@ MissionReport runMission(const MissionSpec& spec,
     }
     // with localisation, whatever steers reads the estimate as the robot's odometry
     std::unique_ptr<localize::LocalizedRobot> localized;
-    if (spec.localization.enabled)
+    const bool landmarks =
+        raster.count(map::CellClass::Obstacle) + raster.count(map::CellClass::Outside) +
+            raster.count(map::CellClass::Fixed) + raster.count(map::CellClass::Movable) >
+        0;
+    if (spec.localization.enabled && !landmarks)
+    {
+        say("localisation off: the map has no obstacle to localise against");
+    }
+    if (spec.localization.enabled && landmarks)
     {
         localized = std::make_unique<localize::LocalizedRobot>(wheels, raster, spec.localization);
         localized->resetOdometry(wheels.state().odometry);  // (tracking from the start)

@@ -161,8 +161,10 @@ TEST(Missions, WithLocalisationTheRobotSteersByTheEstimateAndTheReportSaysHowNea
         auto spec = load("office_follow.ini");
         spec.speed_mmps = speed;
         spec.follow.speed = mm2m(speed);
+        ASSERT_TRUE(spec.localization.enabled) << "on by default";
+        spec.localization.enabled = false;
         const auto byOdometry = mission::runMission(spec);
-        ASSERT_FALSE(byOdometry.pose_error) << "off by default";
+        ASSERT_FALSE(byOdometry.pose_error);
         spec.localization.enabled = true;
         const auto r = mission::runMission(spec);
         EXPECT_TRUE(r.reached) << speed << " mm/s: " << where(r);

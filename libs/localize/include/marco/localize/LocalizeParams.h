@@ -27,9 +27,9 @@ enum class Likelihood
 
 struct LocalizeParams
 {
-    /** (Default=false) missions steer by the estimate (off until the benchmark's figures are
-     *  met). */
-    bool enabled{false};
+    /** (Default=true) missions steer by the estimate (on since `marco bench localize` meets
+     *  issue 14's figures; a map with no obstacle to localise against leaves it off). */
+    bool enabled{true};
     /** (Default=1000) particles when tracking from a known pose. */
     std::size_t particles{1000};
     /** (Default=20000) particles spread over the free space for global localisation. */
@@ -182,6 +182,14 @@ struct LocalizeParams
     }
     /** Throws core::ParamError for a value out of its range or kld_max below kld_min. */
     void validate() const;
+    /** The defaults with enabled off: the navigator window's, whose user starts the
+     *  localiser (Set pose here) unless its settings say otherwise. */
+    static LocalizeParams switchedOff()
+    {
+        LocalizeParams p;
+        p.enabled = false;
+        return p;
+    }
 };
 
 }  // namespace marco::localize

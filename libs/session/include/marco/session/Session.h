@@ -55,9 +55,10 @@ struct SessionParams
     connect::HeadOptions heads;   //!< how heads are opened (the unit driver's parameters, ...)
     /** The head's geometry, the camera's image and rate, the simulated camera's scene. */
     camera::HeadConfig camera;
-    /** The sonar localiser's: with enabled, it starts tracking from the robot's odometry when
+    /** The sonar localiser's: with enabled (off by default here, unlike missions: the window's
+     *  user starts it, or its settings do), it starts tracking from the robot's odometry when
      *  a robot is connected on a map (command::Localize starts it at any time). */
-    localize::LocalizeParams localization;
+    localize::LocalizeParams localization = localize::LocalizeParams::switchedOff();
     /** (Default=2000) the snapshot shows at most this many of its particles. */
     std::size_t particles_shown{2000};
     std::size_t trail_points{2000};  //!< the trail keeps this many poses, 50 mm apart

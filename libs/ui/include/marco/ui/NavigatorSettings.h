@@ -85,8 +85,9 @@ struct NavigatorSettings
     std::vector<std::string> behaviours;
     /** [behaviour.NAME] parameters (as users set them: mm/s, ...). */
     std::map<std::string, std::map<std::string, double>> behaviour_parameters;
-    /** [localization]: the sonar localiser's (enabled: it tracks from each connection). */
-    localize::LocalizeParams localization;
+    /** [localization]: the sonar localiser's (enabled: it tracks from each connection; off
+     *  by default in the window, whose user starts it with Set pose here). */
+    localize::LocalizeParams localization = localize::LocalizeParams::switchedOff();
 
     /** Reads an INI file: the sections above, the others' keys left alone (a mission's
      *  goals, report, ...). Throws core::InputError naming the file, the line and the key. */

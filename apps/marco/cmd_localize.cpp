@@ -77,7 +77,9 @@ void requireStartOnFreeCell(const map::Raster& raster, const mrpt::math::TPose2D
         throw core::InputError(map_path, 0,
                                what + " " + off + ": is this the map the run was recorded on?");
     }
-    const int cx = raster.grid.x2idx(start.x), cy = raster.grid.y2idx(start.y);
+    // (a point on the grid's far edge is in its last cell)
+    const int cx = std::clamp(raster.grid.x2idx(start.x), 0, static_cast<int>(raster.width()) - 1);
+    const int cy = std::clamp(raster.grid.y2idx(start.y), 0, static_cast<int>(raster.height()) - 1);
     if (raster.at(static_cast<unsigned>(cx), static_cast<unsigned>(cy)) != map::CellClass::Free)
     {
         throw core::InputError(map_path, 0,

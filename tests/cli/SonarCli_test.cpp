@@ -161,4 +161,15 @@ TEST_F(SonarCli, MapBuildRefusesWhatItCannotDoByName)
     EXPECT_EQ(r.code, 2) << r.err;
     EXPECT_NE(r.err.find("bad.rawlog"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(tmp("b.gridmap"))) << "nothing written from nothing";
+
+    // MRPT's own dataset: laser scans and odometry, no sonar, no ground truth
+    const std::string mrpt = std::string("'") + MARCO_MRPT_DATASETS_DIR +
+                             "/2006-01ENE-21-SENA_Telecom Faculty_one_loop_only.rawlog'";
+    r = marco("map build -q " + mrpt + " --out " + tmp("b.gridmap") + " --poses ground_truth");
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find("no ground truth"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("one_loop_only.rawlog"), std::string::npos) << "the file named: " << r.err;
+    r = marco("localize -q " + mrpt + " --map " + kOffice);
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find("no sonar echo"), std::string::npos) << r.err;
 }

@@ -96,6 +96,11 @@ TEST_F(SonarCli, LocalizeRefusesAMapThatIsNotTheRunsADamagedRawlogAndZeroParticl
     EXPECT_EQ(r.code, 2) << r.out << r.err;
     EXPECT_NE(r.err.find("bad.rawlog"), std::string::npos) << r.err;
 
+    r = marco("localize -q " + tmp("r.rawlog") + " --map " + kOffice +
+              " --global --start 1000,1000,45");
+    EXPECT_EQ(r.code, 2) << r.out << r.err;
+    EXPECT_NE(r.err.find("--global and --start exclude each other"), std::string::npos) << r.err;
+
     std::ofstream(tmp("zero.ini")) << "[localization]\nparticles = 0\n";
     r = marco("localize -q " + tmp("r.rawlog") + " --map " + kOffice + " --config " +
               tmp("zero.ini"));

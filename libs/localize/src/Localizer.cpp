@@ -24,6 +24,13 @@ namespace marco::localize
 using mrpt::math::TPose2D;
 using mrpt::poses::CPose2D;
 
+bool hasLandmarks(const map::Raster& raster)
+{
+    return std::any_of(raster.classes.begin(), raster.classes.end(),
+                       [](map::CellClass c)
+                       { return c != map::CellClass::Free && c != map::CellClass::Unknown; });
+}
+
 void LocalizeParams::validate() const
 {
     core::checkRanges(*this);

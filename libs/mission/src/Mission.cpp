@@ -286,10 +286,7 @@ MissionReport runMission(const MissionSpec& spec,
     }
     // with localisation, whatever steers reads the estimate as the robot's odometry
     std::unique_ptr<localize::LocalizedRobot> localized;
-    const bool landmarks =
-        raster.count(map::CellClass::Obstacle) + raster.count(map::CellClass::Outside) +
-            raster.count(map::CellClass::Fixed) + raster.count(map::CellClass::Movable) >
-        0;
+    const bool landmarks = localize::hasLandmarks(raster);
     if (spec.localization.enabled && !landmarks)
     {
         say("localisation off: the map has no obstacle to localise against");

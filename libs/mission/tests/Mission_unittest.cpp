@@ -244,6 +244,47 @@ TEST(MissionFiles, AParameterOutOfRangeNamesTheFileLineParameterAndRange)
     }
 }
 
+TEST(MissionFiles, MappingWithoutWhereToWriteOrLocalisedWithoutTheLocaliserIsRefused)
+{
+    const auto dir = std::filesystem::path(::testing::TempDir()) / "marco_mission_mapping";
+    std::filesystem::create_directories(dir);
+    const auto write = [&](const std::string& name, const std::string& text)
+    {
+        std::ofstream(dir / name) << "[mission]\nmap = " << MARCO_MAPS_DIR << "/office/office.map\n"
+                                  << text;
+        return (dir / name).string();
+    };
+    const auto refused = [&](const std::string& name, const std::string& text)
+    {
+        core::Diagnostics warnings;
+        try
+        {
+            mission::loadMission(write(name, text), warnings);
+            ADD_FAILURE() << name << " accepted";
+            return std::string();
+        }
+        catch (const core::InputError& e)
+        {
+            return std::string(e.what());
+        }
+    };
+    std::string m = refused("nowhere.ini", "[mapping]\nenabled = true\n");
+    EXPECT_NE(m.find("nowhere.ini:4"), std::string::npos) << m;
+    EXPECT_NE(m.find("give [mission] built_map"), std::string::npos) << m;
+    m = refused("unlocalised.ini",
+                "report = r.json\n[localization]\nenabled = false\n"
+                "[mapping]\nenabled = true\nposes = localized\n");
+    EXPECT_NE(m.find("unlocalised.ini:8"), std::string::npos) << m;
+    EXPECT_NE(m.find("[mapping] poses: localized needs [localization] enabled = true"),
+              std::string::npos)
+        << m;
+    // with a report, the map goes beside it
+    core::Diagnostics warnings;
+    const auto spec = mission::loadMission(
+        write("beside.ini", "report = out/r.json\n[mapping]\nenabled = true\n"), warnings);
+    EXPECT_EQ(spec.built_map, "out/r.gridmap.gz");
+}
+
 TEST(MissionFiles, BadGoalsAndUnknownBehavioursAreRefusedWithTheirLine)
 {
     core::Diagnostics warnings;

@@ -233,7 +233,7 @@ struct Session::Impl
         alignOdometry = !robot->capabilities().clock_stepped && mapWorld && mapWorld->start;
         trail = std::make_shared<std::vector<TPose2D>>();
         message("connected to " + name);
-        if (params.localization.enabled && mapRaster)
+        if (params.localization.enabled && mapRaster && localize::hasLandmarks(*mapRaster))
         {
             startLocalizing(robot->state().odometry);
         }
@@ -853,6 +853,10 @@ struct Session::Impl
         if (!mapRaster)
         {
             throw std::invalid_argument("localise: load a map first, to localise on");
+        }
+        if (!localize::hasLandmarks(*mapRaster))
+        {
+            throw std::invalid_argument("localise: the map has no obstacle to localise against");
         }
         startLocalizing(c.pose);
     }

@@ -87,6 +87,14 @@ TEST(SessionLocalization, GlobalShowsItsParticlesLostUntilTheyConvergeAndStopGiv
         s, [](const auto& x) { return said(x, "no robot is connected"); }, 50);
     EXPECT_TRUE(said(*snap, "localise: no robot is connected"));
 
+    // connected without a map: a blank one, with nothing to localise against
+    s.post(cmd::Connect{"sim"});
+    s.post(cmd::Localize{});
+    snap = waitFor(s, [](const auto& x) { return said(x, "no obstacle to localise against"); });
+    EXPECT_TRUE(said(*snap, "localise: the map has no obstacle to localise against"));
+    EXPECT_FALSE(snap->localization);
+    s.post(cmd::Disconnect{});
+
     s.post(cmd::LoadMap{kOffice});
     s.post(cmd::Connect{"sim"});
     s.post(cmd::Localize{});

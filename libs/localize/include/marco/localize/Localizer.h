@@ -41,6 +41,10 @@ struct UpdateStats
     std::size_t thrown{0};     //!< particles thrown anew over the free space (recovery)
 };
 
+/** The map has something to localise against: an obstacle cell of any kind (a blank map has
+ *  none, and a localiser on it would only follow the odometry with noise). */
+bool hasLandmarks(const map::Raster& raster);
+
 class Localizer
 {
 public:

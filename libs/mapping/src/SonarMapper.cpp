@@ -34,7 +34,8 @@ mrpt::math::TPose2D interpolate(const mrpt::math::TPose2D& a, const mrpt::math::
 SonarMapper::SonarMapper(const MappingParams& params) : m_params(params)
 {
     m_params.validate();
-    m_grid.insertionOptions.maxDistanceInsertion = static_cast<float>(m_params.max_range + 0.1);
+    m_grid.insertionOptions.maxDistanceInsertion =
+        static_cast<float>(m_params.max_range + m_params.echo_offset + 0.1);
     m_grid.insertionOptions.maxOccupancyUpdateCertainty =
         static_cast<float>(m_params.occupied_certainty);
     m_grid.insertionOptions.maxFreenessUpdateCertainty =
@@ -152,18 +153,22 @@ void SonarMapper::flush()
 void SonarMapper::insert(const Pending& p, const mrpt::math::TPose2D& robot_pose)
 {
     cover(robot_pose);
+    const mrpt::poses::CPose3D robot{mrpt::poses::CPose2D(robot_pose)};
+    // One observation per echo: MRPT 2.5.8 inserts every measurement of a CObservationRange
+    // from the first one's sensor pose (getSensorPose), so the rear sonar's echo would be laid
+    // along the front one's cone.
     mrpt::obs::CObservationRange obs;
     obs.minSensorDistance = 0;
-    obs.maxSensorDistance = static_cast<float>(m_params.max_range + 0.1);
+    obs.maxSensorDistance = static_cast<float>(m_params.max_range + m_params.echo_offset + 0.1);
     obs.sensorConeApperture = static_cast<float>(m_params.cone_width);
+    obs.sensedData.resize(1);
     for (const auto& [sensor, range] : p.echoes)
     {
-        mrpt::obs::CObservationRange::TMeasurement m;
+        auto& m = obs.sensedData.front();
         m.sensorPose = mrpt::math::TPose3D(sensor.x, sensor.y, 0, sensor.phi, 0, 0);
-        m.sensedDistance = static_cast<float>(range);
-        obs.sensedData.push_back(m);
+        m.sensedDistance = static_cast<float>(range + m_params.echo_offset);
+        m_grid.insertObservation(obs, robot);
     }
-    m_grid.insertObservation(obs, mrpt::poses::CPose3D(mrpt::poses::CPose2D(robot_pose)));
     m_inserted += p.echoes.size();
 }
 

@@ -42,11 +42,36 @@ TEST(SonarMapper, AnEchoIsPlacedWhereTheRobotWasWhenItsSonarFired)
     mapper.addPose(1.0, TPose2D(2, 0, 0));
     EXPECT_EQ(mapper.echoesInserted(), 5u);
     const auto& g = mapper.grid();
-    // (MRPT marks the cell that ends at the range read)
-    EXPECT_TRUE(occupied(g, 1.98, 0.0)) << g.getPos(1.98f, 0.0f) << ": 1 m ahead of x = 1 m";
+    // (MRPT marks the cell the range falls in: here the one ending echo_offset beyond it)
+    const double beyond = mapper.params().echo_offset;
+    EXPECT_TRUE(occupied(g, 1.98 + beyond, 0.0))
+        << g.getPos(static_cast<float>(1.98 + beyond), 0.0f) << ": 1 m ahead of x = 1 m";
     EXPECT_FALSE(occupied(g, 1.0, 0.0));
     EXPECT_FALSE(occupied(g, 3.0, 0.0));
     EXPECT_GT(g.getPos(1.5f, 0.0f), 0.65f) << "the cone before the echo is free";
+}
+
+TEST(SonarMapper, EchoesFiredTogetherAreEachLaidAlongTheirOwnSonar)
+{
+    // the two rings fire together: the front sonar looks ahead, the rear one behind (MRPT
+    // 2.5.8 inserts all of a CObservationRange's measurements from its first sensor's pose)
+    mapping::SonarMapper mapper;
+    mapper.addPose(0.0, TPose2D(0, 0, 0));
+    robot::SonarReading front = ahead(1.0, 0.5), rear = ahead(2.0, 0.5);
+    rear.id = 11;
+    rear.sensor_pose = {-0.2, 0, M_PI};
+    for (int k = 0; k < 5; ++k)
+    {
+        mapper.addReadings(0.5, std::vector{front, rear});
+    }
+    mapper.addPose(1.0, TPose2D(0, 0, 0));
+    ASSERT_EQ(mapper.echoesInserted(), 10u);
+    const auto& g = mapper.grid();
+    const double beyond = mapper.params().echo_offset;
+    EXPECT_TRUE(occupied(g, 0.98 + beyond, 0.0)) << "the front echo, 1 m ahead";
+    EXPECT_TRUE(occupied(g, -2.18 - beyond, 0.0)) << "the rear echo, 2 m behind its sonar";
+    EXPECT_NEAR(g.getPos(1.5f, 0.0f), 0.5f, 0.01f) << "unseen: nothing of the rear echo ahead";
+    EXPECT_GT(g.getPos(-1.0f, 0.0f), 0.65f) << "the rear cone is free";
 }
 
 TEST(SonarMapper, AWallDrivenAlongIsMarkedWhereItIsWithFreeFloorBeforeIt)
@@ -67,8 +92,8 @@ TEST(SonarMapper, AWallDrivenAlongIsMarkedWhereItIsWithFreeFloorBeforeIt)
     int wall = 0, floor = 0;
     for (double x = 2.5; x <= 5.5; x += 0.1)
     {
-        // the wall's cells, within a cell of its face, and the floor half way to it
-        wall += occupied(g, x, -0.02) || occupied(g, x, 0.03) ? 1 : 0;
+        // the wall's cells, within a cell behind its face, and the floor half way to it
+        wall += occupied(g, x, -0.02) || occupied(g, x, -0.07) ? 1 : 0;
         floor += g.getPos(static_cast<float>(x), 0.5f) > 0.65f ? 1 : 0;
     }
     EXPECT_GE(wall, 28) << "of 31 points along the wall";

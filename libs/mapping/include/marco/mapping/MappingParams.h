@@ -33,14 +33,20 @@ struct MappingParams
      *  a few more walls for the same free floor marked occupied, but left more floor unseen,
      *  and 3 m found fewer). */
     double max_range{2.5};
-    /** rad (Default=10 deg) the cone's full width as inserted: much narrower than the
-     *  transducer's 25 deg, since an echo comes from the nearest surface in the cone and the
-     *  arc across the whole of it falls mostly on free floor. */
-    double cone_width{DEG2RAD(10.0)};
-    /** (Default=0.62) how far one echo moves a cell on its arc towards occupied (MRPT's
+    /** rad (Default=15 deg) the cone's full width as inserted: narrower than the transducer's
+     *  25 deg, since an echo comes from the nearest surface in the cone and the arc across the
+     *  whole of it falls mostly on free floor. */
+    double cone_width{DEG2RAD(15.0)};
+    /** m (Default=50 mm) the echo's arc is laid this far beyond the range read. MRPT frees the
+     *  cone up to one cell short of the range and marks the cell the range falls in, so an
+     *  echo read short by its noise (10 mm + 1 % of the range on the Pioneer's ring) marks the
+     *  floor cell in front of a wall; laid a cell beyond, the face it marks is where the floor
+     *  ends, up to a cell deep into what the echo came off. */
+    double echo_offset{0.05};
+    /** (Default=0.6) how far one echo moves a cell on its arc towards occupied (MRPT's
      *  maxOccupancyUpdateCertainty, 0.5 to 1): low, so that a wall is marked by the echoes
      *  that agree on it, not by one stray arc. */
-    double occupied_certainty{0.62};
+    double occupied_certainty{0.6};
     /** (Default=0.7) how far one echo moves a cell inside its cone towards free (MRPT's
      *  maxFreenessUpdateCertainty, 0.5 to 1): more than towards occupied, so that the arcs
      *  an oblique echo lays on free floor are worn away by the beams that cross it. */
@@ -60,6 +66,8 @@ struct MappingParams
           Range::aboveTo(0, 100000));
         v("cone_width_deg", s.cone_width, "The sonar cone's full width as inserted, deg", deg,
           Range::aboveTo(0, 180));
+        v("echo_offset_mm", s.echo_offset,
+          "The echo's arc is laid this far beyond the range read, mm", mm, Range{0, 1000});
         v("occupied_certainty", s.occupied_certainty,
           "How far one echo moves a cell on its arc towards occupied", Range::aboveTo(0.5, 1));
         v("free_certainty", s.free_certainty,

@@ -61,8 +61,9 @@ void benchMappingTable(std::ostream& o, int seeds)
         spec.sim.seed = spec.seed;
         spec.report.clear();
         spec.image.clear();
-        spec.mapping.enabled = false;  // built offline below, once per pose source
-        spec.built_map.clear();
+        // (the mission's live map, by odometry, is the one its explorer plans its trips on; the
+        // maps scored are built offline below, once per pose source)
+        spec.built_map = (scratch / ("explore_" + std::to_string(seed) + ".gridmap.gz")).string();
         spec.rawlog = (scratch / ("explore_" + std::to_string(seed) + ".rawlog")).string();
         const mission::MissionReport report = mission::runMission(spec);
         for (const auto source : {mapping::PoseSource::Odometry, mapping::PoseSource::GroundTruth,

@@ -1,5 +1,6 @@
 -- Explore: drive over the whole floor so that the sonars see every wall square and near, for
--- a map built from them ([mapping] in a mission). Only the sonars and the odometry are used.
+-- a map built from them ([mapping] in a mission). It uses the sonars, the odometry and, when
+-- the mission builds a map, the way to that map's frontier (mapping.frontier()).
 --
 -- The robot follows what is on its right at about FOLLOW_AT from its centre, where the side
 -- sonars read it square at half a metre, and goes round the corners of walls and furniture
@@ -7,9 +8,11 @@
 -- the odometry's frame of where it has been (each cell it passes, and those beside it) and of
 -- where the sonars heard obstacles. It leaves what it follows when it has gone right round it
 -- (an island, or a bay of the room), when it has been following for a while over ground it
--- had been over before, or when it has lost the wall and only circles; it then turns towards
--- the heading with the most unvisited floor before the next obstacle the grid knows, and
--- crosses there to follow whatever it meets next. Too near something, or making no headway,
+-- had been over before, or when it has lost the wall and only circles; it then drives the way
+-- to the nearest floor the map has not seen (a frontier), and crosses on from there into the
+-- unseen to follow whatever it meets next. Without a map, or with no frontier left, it turns
+-- instead towards the heading with the most unvisited floor before the next obstacle its grid
+-- knows, and crosses there. Too near something, or making no headway,
 -- it backs out the way it came and turns to the freer side. The choices are made by a fixed
 -- rule (ties by a seeded generator): the same readings, the same run.
 -- Run it with keep_off and avoid_collision, tuned to step in only when something is nearer
@@ -143,8 +146,42 @@ local function escape()
   wait(2.5)
 end
 
+-- ---- trips to the frontier ----
+-- In a mission that builds a map ([mapping]), mapping.frontier() gives the way to the nearest
+-- floor not seen yet, with room for the robot; the explorer drives it, replanned every
+-- TRIP_REPLAN_S, and then crosses on into the unseen. Without it, it crosses by its own grid.
+local TRIP_REPLAN_S = 2
+local TRIP_MAX_S = 60
+local LOOKAHEAD = 500  -- mm along the way
+
+local function frontierWay()
+  if not (mapping and mapping.frontier) then return nil end
+  local xy = {mapping.frontier()}
+  if #xy < 4 then return nil end
+  local way = {}
+  for k = 1, #xy - 1, 2 do way[#way + 1] = {xy[k], xy[k + 1]} end
+  return way
+end
+
+-- the point of the way to steer for: the first LOOKAHEAD or more from the robot, else its end
+local function steerPoint(way, x, y)
+  for _, p in ipairs(way) do
+    if math.sqrt((p[1] - x) ^ 2 + (p[2] - y) ^ 2) >= LOOKAHEAD then return p end
+  end
+  return way[#way]
+end
+
 -- ---- the main loop ----
 local mode = "follow"
+local trip = {}  -- way, since, planned
+local function startTrip(now)
+  local way = frontierWay()
+
+  if not way then return false end
+  mode = "goto"
+  trip = {way = way, since = now, planned = now}
+  return true
+end
 local follow = {}  -- since, turned (deg, anticlockwise), lastHeading, staleSince
 local function startFollow(now, h)
   mode = "follow"
@@ -228,9 +265,41 @@ while true do
       or (follow.stale and now - follow.stale > STALE_S)        -- old ground
       or now - follow.since > FOLLOW_MAX_S
       or (follow.lostSince and now - follow.lostSince > 8)    -- circling in the open
-    if leave and ahead > CORNER then
+    if leave and ahead > CORNER and not startTrip(now) then
       turnTo(chooseHeading(x, y, h))
       mode = "cross"
+    end
+  end
+
+  if mode == "goto" then
+    if now - trip.planned > TRIP_REPLAN_S then
+      trip.way = frontierWay()
+      trip.planned = now
+    end
+    local way = trip.way
+    local last = way and way[#way]
+    if not way or now - trip.since > TRIP_MAX_S
+      or math.sqrt((last[1] - x) ^ 2 + (last[2] - y) ^ 2) < 300 then
+      -- there, or nowhere left to go: cross on, into the unseen beyond the frontier
+      local heading = chooseHeading(x, y, h)
+      if way and #way >= 2 then
+        local a, b = way[#way - 1], way[#way]
+        heading = math.deg(math.atan(b[2] - a[2], b[1] - a[1]))
+      end
+      turnTo(heading)
+      mode = "cross"
+    elseif ahead < 450 then
+      startFollow(now, h)  -- something the map did not have: round it as round a wall
+    else
+      local p = steerPoint(way, x, y)
+      local err = wrap(math.deg(math.atan(p[2] - y, p[1] - x)) - h)
+      if math.abs(err) > 40 then
+        robot.velocity(0)
+        robot.turn(err > 0 and 45 or -45)
+      else
+        robot.velocity(SPEED * (1 - math.abs(err) / 60))
+        robot.turn(clamp(1.5 * err, -45, 45))
+      end
     end
   end
 

@@ -497,6 +497,14 @@ int luaAdded(lua_State* L)
             lua_pushstring(L, e.what());  // the message waits on the stack
             failed = true;
         }
+        // (Lua's stack holds LUA_MINSTACK values unless asked for more)
+        constexpr std::size_t kMaxResults = 100000;
+        if (!failed &&
+            (results.size() > kMaxResults || !lua_checkstack(L, static_cast<int>(results.size()))))
+        {
+            lua_pushfstring(L, "%s: too many results (%d)", full, static_cast<int>(results.size()));
+            failed = true;
+        }
         if (!failed)
         {
             for (const double r : results)

@@ -9,6 +9,7 @@
 #include <marco/follow/ReactiveFollower.h>
 #include <marco/localize/LocalizedRobot.h>
 #include <marco/map/MapLoader.h>
+#include <marco/mapping/Frontier.h>
 #include <marco/mapping/RawlogMapping.h>
 #include <marco/mission/Mission.h>
 #include <marco/navigator/ControlLoop.h>
@@ -17,6 +18,7 @@
 #include <marco/rawlog/Rawlog.h>
 #include <mrpt/core/bits_math.h>
 #include <mrpt/math/wrap2pi.h>
+#include <mrpt/poses/CPose2D.h>
 
 #include <algorithm>
 #include <cmath>
@@ -331,6 +333,41 @@ MissionReport runMission(const MissionSpec& spec,
     loop.setHead(headCamera.head());
     setUpBehaviours(loop, spec);
     loop.exposeBehavioursToActivities();
+    if (mapper)
+    {
+        // mapping.frontier(): the way to the nearest unseen floor on the map being built, as
+        // x1, y1, x2, y2... (mm) in the frame of robot.pose(); nothing when there is none
+        loop.activities().addFunction(
+            "mapping", "frontier",
+            [&](const std::vector<double>&)
+            {
+                std::vector<double> out;
+                const auto at = mapping::poseOf(state, spec.mapping.poses);
+                if (!at)
+                {
+                    return out;
+                }
+                const auto way = mapping::wayToFrontier(mapper->grid(), at->translation(),
+                                                        mapping::FrontierParams{});
+                if (!way)
+                {
+                    return out;
+                }
+                // (the map's frame to robot.pose()'s: odometry ⊕ at⁻¹)
+                mrpt::poses::CPose2D atInverse(*at);
+                atInverse.inverse();
+                const mrpt::poses::CPose2D toRobot =
+                    mrpt::poses::CPose2D(state.odometry) + atInverse;
+                for (const auto& p : way->points)
+                {
+                    double x = 0, y = 0;
+                    toRobot.composePoint(p.x, p.y, x, y);
+                    out.push_back(x * 1000);
+                    out.push_back(y * 1000);
+                }
+                return out;
+            });
+    }
     if (!spec.activity.empty())
     {
         loop.activities().load(spec.activity);

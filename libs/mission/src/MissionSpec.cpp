@@ -552,6 +552,7 @@ MissionSpec loadMission(const std::string& path, core::Diagnostics& warnings)
     m.report = in.text(S, "report");
     m.image = in.text(S, "image");
     m.rawlog = in.text(S, "rawlog");
+    m.built_map = in.text(S, "built_map");
 
     // the other sections, with their own field lists and checks
     in.params(m.planner.planner, "planner", warnings);

@@ -283,6 +283,10 @@ TEST(MissionFiles, MappingWithoutWhereToWriteOrLocalisedWithoutTheLocaliserIsRef
     const auto spec = mission::loadMission(
         write("beside.ini", "report = out/r.json\n[mapping]\nenabled = true\n"), warnings);
     EXPECT_EQ(spec.built_map, "out/r.gridmap.gz");
+    // or where [mission] built_map says
+    const auto named = mission::loadMission(
+        write("named.ini", "built_map = maps/b.gridmap.gz\n[mapping]\nenabled = true\n"), warnings);
+    EXPECT_EQ(named.built_map, "maps/b.gridmap.gz");
 }
 
 TEST(MissionFiles, BadGoalsAndUnknownBehavioursAreRefusedWithTheirLine)
@@ -691,4 +695,54 @@ TEST(MissionFiles, ABadNavigatorValueIsRefusedAtItsLine)
         EXPECT_EQ(e.diagnostic().line, 5) << e.what();
         EXPECT_NE(std::string(e.what()).find("max_replans"), std::string::npos) << e.what();
     }
+}
+
+TEST(MissionMapping, AnActivityGetsTheWayToTheFrontierInTheFrameOfItsPose)
+{
+    // mapped on the simulator's true poses, with wheels that read 20 % long: the way comes in
+    // the frame of robot.pose(), 200 mm from the truth after a metre
+    const auto dir = std::filesystem::path(::testing::TempDir()) / "marco_mission_frontier";
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir / "look.lua") << "robot.velocity(300)\n"
+                                       "wait(3.3)\n"
+                                       "robot.velocity(0)\n"
+                                       "wait(1)\n"
+                                       "if not mapping then print('no mapping') return end\n"
+                                       "local xy = {mapping.frontier()}\n"
+                                       "local x, y = robot.pose()\n"
+                                       "print(string.format('frontier %d %.0f %.0f %.0f %.0f', "
+                                       "#xy, x, y, xy[1] or 0, xy[2] or 0))\n";
+    const auto mission = [&](const std::string& name, const std::string& mapping)
+    {
+        std::ofstream(dir / name)
+            << "[mission]\nmap = " << MARCO_MAPS_DIR
+            << "/blank/blank.map\nrobot = sim:" << MARCO_MAPS_DIR
+            << "/office/office.map\nstart = 1000 1000 45\nactivity = look.lua\n"
+               "time_limit_s = 6\nbuilt_map = built.gridmap.gz\n[sim]\n"
+               "odometry_distance_bias_percent = 20\n"
+            << mapping;
+        core::Diagnostics warnings;
+        const mission::MissionReport r =
+            mission::runMission(mission::loadMission((dir / name).string(), warnings));
+        for (const auto& line : r.log)
+        {
+            if (line.find("look: ") == 0)
+            {
+                return std::pair{line.substr(6), r.final_pose};
+            }
+        }
+        return std::pair{std::string("(nothing printed)"), r.final_pose};
+    };
+    const auto [line, truth] =
+        mission("mapped.ini", "[mapping]\nenabled = true\nposes = ground_truth\n");
+    int n = 0;
+    double x = 0, y = 0, fx = 0, fy = 0;
+    ASSERT_EQ(std::sscanf(line.c_str(), "frontier %d %lf %lf %lf %lf", &n, &x, &y, &fx, &fy), 5)
+        << line;
+    EXPECT_GE(n, 2);
+    EXPECT_EQ(n % 2, 0) << "x, y of each point";
+    EXPECT_GT(std::hypot(x - truth.x * 1000, y - truth.y * 1000), 150)
+        << "the odometry is off the truth: " << line;
+    EXPECT_LT(std::hypot(fx - x, fy - y), 100) << "the way starts where robot.pose() is: " << line;
+    EXPECT_EQ(mission("unmapped.ini", "").first, "no mapping") << "without [mapping] there is none";
 }

@@ -18,6 +18,7 @@
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -29,9 +30,10 @@ namespace
 {
 
 /** The built map in grey (black obstacle, white free), the truth's walls over it green where
- *  found and red where missed, and the floor it wrongly made an obstacle orange; north up,
- *  4 pixels a cell. */
-void writeScoreImage(const std::string& path, const mapping::ScoreCells& c)
+ *  found and red where missed, the floor it wrongly made an obstacle orange, and the path
+ *  whose poses placed the echoes blue; north up, 4 pixels a cell. */
+void writeScoreImage(const std::string& path, const mapping::ScoreCells& c,
+                     const std::vector<mrpt::math::TPose2D>& robotPath)
 {
     constexpr int kScale = 4;
     cv::Mat image(c.ny * kScale, c.nx * kScale, CV_8UC3);
@@ -60,6 +62,14 @@ void writeScoreImage(const std::string& path, const mapping::ScoreCells& c)
             image(cv::Rect(i * kScale, row, kScale, kScale)).setTo(cv::Scalar(colour));
         }
     }
+    std::vector<cv::Point> line;
+    for (const auto& p : robotPath)
+    {
+        line.emplace_back(
+            static_cast<int>(std::lround((p.x - c.x0) / c.resolution * kScale)),
+            static_cast<int>(std::lround(c.ny * kScale - (p.y - c.y0) / c.resolution * kScale)));
+    }
+    cv::polylines(image, line, false, cv::Scalar(230, 90, 0), 1, cv::LINE_AA);
     if (!cv::imwrite(path, image))
     {
         throw core::InputError(path, 0, "--score-image: cannot write the image");
@@ -118,7 +128,8 @@ int mapBuild(const Invocation& inv)
             TCLAP::ValueArg<std::string> scoreImage(
                 "", "score-image",
                 "With --truth: draw the score (the truth's walls green where found, red where "
-                "missed; floor marked occupied orange) over the built map",
+                "missed; floor marked occupied orange) and the robot's path (blue) over the built "
+                "map",
                 false, "", "IMG.png", cmd);
             TCLAP::SwitchArg quiet("q", "quiet", "No progress bar", cmd);
             MapOptions options(cmd, /*with_resolution=*/false,
@@ -282,7 +293,7 @@ int mapBuild(const Invocation& inv)
                 printMapScore(o, score, sp);
                 if (score.cells)
                 {
-                    writeScoreImage(scoreImage.getValue(), *score.cells);
+                    writeScoreImage(scoreImage.getValue(), *score.cells, r.path);
                     o << "score image: " << scoreImage.getValue() << "\n";
                 }
             }

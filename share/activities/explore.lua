@@ -151,7 +151,7 @@ end
 -- floor not seen yet, with room for the robot; the explorer drives it, replanned every
 -- TRIP_REPLAN_S, and then crosses on into the unseen. Without it, it crosses by its own grid.
 local TRIP_REPLAN_S = 2
-local TRIP_MAX_S = 60
+local TRIP_MAX_S = 300
 local LOOKAHEAD = 500  -- mm along the way
 
 local function frontierWay()
@@ -209,9 +209,12 @@ while true do
   local nearest = math.min(range(1), range(2), range(3), range(4), range(5), range(6))
 
   local squeezed = math.min(left, range(15)) < 380 and math.min(side, rear) < 380
-  if nearest < 330 or robot.bumped() or squeezed then
+  -- (a trip's way keeps its distance: nearer things are let come closer on one)
+  if nearest < (mode == "goto" and 250 or 330) or robot.bumped() or squeezed then
+    local onTrip = mode == "goto"
     escape()
     mode = "cross"
+    if onTrip then startTrip(robot.time()) end  -- on with it from where it backed out to
   elseif mode == "cross" then
     if ahead < CORNER or diagRight < 0.8 * CORNER or diagLeft < 0.8 * CORNER then
       startFollow(now, h)

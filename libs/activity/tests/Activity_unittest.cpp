@@ -144,6 +144,31 @@ TEST(Activities, PauseResumeRemoveAndAddedFunctions)
         << r.activities.list().back().error;
 }
 
+TEST(Activities, AnAddedFunctionMayReturnMoreValuesThanLuasStackStartsWith)
+{
+    Rig r;
+    r.activities.addFunction("probe", "many",
+                             [](const std::vector<double>& a)
+                             {
+                                 std::vector<double> out(static_cast<std::size_t>(a.at(0)));
+                                 for (std::size_t k = 0; k < out.size(); ++k)
+                                 {
+                                     out[k] = static_cast<double>(k);
+                                 }
+                                 return out;
+                             });
+    const std::string script = ::testing::TempDir() + "/many.lua";
+    {
+        std::FILE* f = std::fopen(script.c_str(), "w");
+        std::fputs("local t = {probe.many(5000)}\nprint(#t, t[1], t[5000])\n", f);
+        std::fclose(f);
+    }
+    r.activities.load(script);
+    r.activities.step(0);
+    EXPECT_NE(std::find(r.log.begin(), r.log.end(), "many: 5000\t0.0\t4999.0"), r.log.end())
+        << (r.log.empty() ? std::string("(nothing)") : r.log.back());
+}
+
 TEST(Activities, TheShippedExamplesLoadAndRun)
 {
     for (const char* name : {"square.lua", "wander.lua"})

@@ -54,6 +54,7 @@ BuildResult buildFromRecording(robot::Robot& replay, double duration_s, SonarMap
         {
             mapper.addState(s, *pose);
             ++r.states;
+            r.path.push_back(*pose);
         }
         else
         {

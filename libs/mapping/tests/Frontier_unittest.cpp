@@ -103,6 +103,7 @@ TEST(Frontier, ARobotTooNearAWallStartsFromTheNearestCellWithRoom)
     fill(g, 0.9, 1, 1, 5, 0.1f);
     const auto way = mapping::wayToFrontier(g, TPoint2D(1.15, 3.0));  // 0.15 m from the wall
     ASSERT_TRUE(way);
-    EXPECT_NEAR(way->points.front().x, 1.0 + 0.35, 0.06) << "the clearance from the wall";
+    EXPECT_NEAR(way->points.front().x, 1.0 + mapping::FrontierParams{}.clearance, 0.06)
+        << "the clearance from the wall";
     EXPECT_FALSE(mapping::wayToFrontier(g, TPoint2D(7, 3))) << "in the unseen: nowhere to start";
 }

@@ -16,9 +16,11 @@ namespace marco::mapping
 {
 struct FrontierParams
 {
-    /** m (Default=350 mm) the way keeps the robot's centre this far from every obstacle cell
-     *  (the Pioneer 2-DX's half diagonal, 290 mm, and a margin). */
-    double clearance{0.35};
+    /** m (Default=300 mm) the way keeps the robot's centre this far from every obstacle cell:
+     *  the Pioneer 2-DX's half diagonal (290 mm). More shuts the passages a map built from
+     *  sonars narrows with its stray arcs (on the office's exploration 350 mm left the way
+     *  into its far corner shut on most seeds). */
+    double clearance{0.3};
     /** m (Default=700 mm) nearer obstacles than this make a cell dearer to cross, the more so
      *  the nearer: the way keeps to the middle of a passage when it can. */
     double preferred_clearance{0.7};

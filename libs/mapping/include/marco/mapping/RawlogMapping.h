@@ -10,6 +10,7 @@
 
 #include <functional>
 #include <optional>
+#include <vector>
 
 namespace marco::mapping
 {
@@ -22,10 +23,11 @@ std::optional<mrpt::math::TPose2D> poseOf(const robot::RobotState& state, PoseSo
 /** What building from a recording did. */
 struct BuildResult
 {
-    double duration{0};      //!< s of the recording played
-    std::size_t states{0};   //!< states fed to the mapper
-    std::size_t echoes{0};   //!< echoes inserted
-    std::size_t no_pose{0};  //!< states left out for want of the pose asked for
+    double duration{0};                     //!< s of the recording played
+    std::size_t states{0};                  //!< states fed to the mapper
+    std::size_t echoes{0};                  //!< echoes inserted
+    std::size_t no_pose{0};                 //!< states left out for want of the pose asked for
+    std::vector<mrpt::math::TPose2D> path;  //!< the pose of each state fed, in order
 };
 
 /** Steps replay (a robot that ends) to its end in steps of step_s and feeds mapper. For

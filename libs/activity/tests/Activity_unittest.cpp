@@ -36,6 +36,16 @@ struct Rig
         return ActivityState::Failed;
     }
 };
+
+/** A script written into the tests' scratch folder; its path. */
+std::string writeScript(const std::string& name, const char* text)
+{
+    const std::string path = ::testing::TempDir() + "/" + name;
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    std::fputs(text, f);
+    std::fclose(f);
+    return path;
+}
 }  // namespace
 
 TEST(Activities, StepsACoroutineOncePerCycleInSimulatedTime)
@@ -128,13 +138,8 @@ TEST(Activities, PauseResumeRemoveAndAddedFunctions)
     EXPECT_TRUE(r.activities.remove(b));
     EXPECT_FALSE(r.activities.remove(b));
     EXPECT_EQ(r.activities.list().size(), 1u);
-    const std::string script = ::testing::TempDir() + "/gain.lua";
-    {
-        std::FILE* f = std::fopen(script.c_str(), "w");
-        std::fputs("print(behaviour.set_gain(4))\nbehaviour.set_gain(1, 2)\n", f);
-        std::fclose(f);
-    }
-    r.activities.load(script);
+    r.activities.load(
+        writeScript("gain.lua", "print(behaviour.set_gain(4))\nbehaviour.set_gain(1, 2)\n"));
     r.activities.step(4);
     EXPECT_DOUBLE_EQ(gain, 4.0);
     EXPECT_NE(std::find(r.log.begin(), r.log.end(), "gain: 8.0"), r.log.end());
@@ -157,13 +162,8 @@ TEST(Activities, AnAddedFunctionMayReturnMoreValuesThanLuasStackStartsWith)
                                  }
                                  return out;
                              });
-    const std::string script = ::testing::TempDir() + "/many.lua";
-    {
-        std::FILE* f = std::fopen(script.c_str(), "w");
-        std::fputs("local t = {probe.many(5000)}\nprint(#t, t[1], t[5000])\n", f);
-        std::fclose(f);
-    }
-    r.activities.load(script);
+    r.activities.load(
+        writeScript("many.lua", "local t = {probe.many(5000)}\nprint(#t, t[1], t[5000])\n"));
     r.activities.step(0);
     EXPECT_NE(std::find(r.log.begin(), r.log.end(), "many: 5000\t0.0\t4999.0"), r.log.end())
         << (r.log.empty() ? std::string("(nothing)") : r.log.back());

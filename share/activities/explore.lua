@@ -154,9 +154,15 @@ local TRIP_REPLAN_S = 2
 local TRIP_MAX_S = 300
 local LOOKAHEAD = 500  -- mm along the way
 
-local function frontierWay()
+-- (heading_for: the end of the way it is on, kept to while that frontier lasts)
+local function frontierWay(heading_for)
   if not (mapping and mapping.frontier) then return nil end
-  local xy = {mapping.frontier()}
+  local xy
+  if heading_for then
+    xy = {mapping.frontier(heading_for[1], heading_for[2])}
+  else
+    xy = {mapping.frontier()}
+  end
   if #xy < 4 then return nil end
   local way = {}
   for k = 1, #xy - 1, 2 do way[#way + 1] = {xy[k], xy[k + 1]} end
@@ -276,7 +282,7 @@ while true do
 
   if mode == "goto" then
     if now - trip.planned > TRIP_REPLAN_S then
-      trip.way = frontierWay()
+      trip.way = frontierWay(trip.way and trip.way[#trip.way])
       trip.planned = now
     end
     local way = trip.way
@@ -291,8 +297,6 @@ while true do
       end
       turnTo(heading)
       mode = "cross"
-    elseif ahead < 450 then
-      startFollow(now, h)  -- something the map did not have: round it as round a wall
     else
       local p = steerPoint(way, x, y)
       local err = wrap(math.deg(math.atan(p[2] - y, p[1] - x)) - h)
@@ -300,7 +304,10 @@ while true do
         robot.velocity(0)
         robot.turn(err > 0 and 45 or -45)
       else
-        robot.velocity(SPEED * (1 - math.abs(err) / 60))
+        -- slower the nearer something is ahead: the way keeps its room on the map, and the
+        -- behaviours see to what the map does not have
+        local near = clamp((ahead - 300) / 600, 0.3, 1)
+        robot.velocity(SPEED * near * (1 - math.abs(err) / 60))
         robot.turn(clamp(1.5 * err, -45, 45))
       end
     end

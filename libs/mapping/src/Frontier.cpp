@@ -140,16 +140,12 @@ std::int32_t startCell(const Cells& c, int i, int j, int radius)
     }
     return best;
 }
-}  // namespace
 
-std::optional<FrontierWay> wayToFrontier(const mrpt::maps::COccupancyGridMap2D& grid,
-                                         const mrpt::math::TPoint2D& from,
-                                         const FrontierParams& params)
+/** The way with params.clearance of room. */
+std::optional<FrontierWay> searchWay(const mrpt::maps::COccupancyGridMap2D& grid,
+                                     const mrpt::math::TPoint2D& from, const FrontierParams& params,
+                                     const std::optional<mrpt::math::TPoint2D>& heading_for)
 {
-    if (grid.getSizeX() == 0 || grid.getSizeY() == 0)
-    {
-        return std::nullopt;
-    }
     const Cells c = classify(grid, params);
     const std::vector<std::uint32_t> sizes = frontierSizes(c);
     const double res = grid.getResolution();
@@ -206,7 +202,21 @@ std::optional<FrontierWay> wayToFrontier(const mrpt::maps::COccupancyGridMap2D& 
     cost[static_cast<std::size_t>(start)] = 0;
     open.emplace(0.0, start);
     const double span = std::max(1e-9, params.preferred_clearance - params.clearance);
+    // a goal near the frontier it is heading for costs `stick` of its way's cost
+    const double cheapest = heading_for ? params.stick : 1.0;
+    const double near2 = (params.reach + params.way_step) * (params.reach + params.way_step);
+    const auto factor = [&](std::int32_t k)
+    {
+        if (!heading_for)
+        {
+            return 1.0;
+        }
+        const double dx = grid.idx2x(k % c.nx) - heading_for->x,
+                     dy = grid.idx2y(k / c.nx) - heading_for->y;
+        return dx * dx + dy * dy <= near2 ? params.stick : 1.0;
+    };
     std::int32_t goal = kNone;
+    double goalCost = std::numeric_limits<double>::infinity();
     while (!open.empty())
     {
         const auto [g, k] = open.top();
@@ -216,10 +226,14 @@ std::optional<FrontierWay> wayToFrontier(const mrpt::maps::COccupancyGridMap2D& 
         {
             continue;
         }
-        if (steps[ku] >= 0)
+        if (g * cheapest >= goalCost)
+        {
+            break;  // (no goal after this one can cost less)
+        }
+        if (steps[ku] >= 0 && g * factor(k) < goalCost)
         {
             goal = k;
-            break;
+            goalCost = g * factor(k);
         }
         const int i = k % c.nx, j = k / c.nx;
         for (int dj = -1; dj <= 1; ++dj)
@@ -303,6 +317,29 @@ std::optional<FrontierWay> wayToFrontier(const mrpt::maps::COccupancyGridMap2D& 
         }
     }
     return way;
+}
+}  // namespace
+
+std::optional<FrontierWay> wayToFrontier(const mrpt::maps::COccupancyGridMap2D& grid,
+                                         const mrpt::math::TPoint2D& from,
+                                         const FrontierParams& params,
+                                         const std::optional<mrpt::math::TPoint2D>& heading_for)
+{
+    if (grid.getSizeX() == 0 || grid.getSizeY() == 0)
+    {
+        return std::nullopt;
+    }
+    if (auto way = searchWay(grid, from, params, heading_for))
+    {
+        return way;
+    }
+    if (params.min_clearance >= params.clearance)
+    {
+        return std::nullopt;
+    }
+    FrontierParams tight = params;
+    tight.clearance = params.min_clearance;
+    return searchWay(grid, from, tight, heading_for);
 }
 
 }  // namespace marco::mapping

@@ -48,7 +48,7 @@ TEST(Frontier, LeadsToTheNearestEdgeOfTheSeenFloor)
     }
 }
 
-TEST(Frontier, GoesRoundAnObstacleAndNeverThroughAGapNarrowerThanTheRobot)
+TEST(Frontier, GoesRoundAnObstacleThroughAGapWithRoomForTheRobot)
 {
     // a seen room 1..5 x 1..5 m walled all round but for an opening on the right, unseen
     // beyond; a wall across the middle with a gap, and the robot below it
@@ -64,8 +64,13 @@ TEST(Frontier, GoesRoundAnObstacleAndNeverThroughAGapNarrowerThanTheRobot)
         fill(g, 1, 2.9, gapFrom, 3.1, 0.1f);
         fill(g, gapTo, 2.9, 5, 3.1, 0.1f);
     };
-    wallAcross(2.0, 2.5);  // 0.5 m: narrower than twice the clearance
-    EXPECT_FALSE(mapping::wayToFrontier(g, TPoint2D(3, 2))) << "no way through 0.5 m";
+    wallAcross(2.0, 2.4);  // 0.4 m: narrower than the robot
+    EXPECT_FALSE(mapping::wayToFrontier(g, TPoint2D(3, 2))) << "no way through 0.4 m";
+    wallAcross(2.0, 2.5);  // 0.5 m: room for it only at the least clearance
+    mapping::FrontierParams roomy;
+    roomy.min_clearance = roomy.clearance;
+    EXPECT_FALSE(mapping::wayToFrontier(g, TPoint2D(3, 2), roomy)) << "0.5 m, 300 mm of room";
+    EXPECT_TRUE(mapping::wayToFrontier(g, TPoint2D(3, 2))) << "0.5 m, 220 mm of room";
     wallAcross(2.0, 3.0);  // 1 m
     const auto way = mapping::wayToFrontier(g, TPoint2D(3, 2));
     ASSERT_TRUE(way);
@@ -106,4 +111,23 @@ TEST(Frontier, ARobotTooNearAWallStartsFromTheNearestCellWithRoom)
     EXPECT_NEAR(way->points.front().x, 1.0 + mapping::FrontierParams{}.clearance, 0.06)
         << "the clearance from the wall";
     EXPECT_FALSE(mapping::wayToFrontier(g, TPoint2D(7, 3))) << "in the unseen: nowhere to start";
+}
+
+TEST(Frontier, KeepsToTheFrontierItIsHeadingForWhileItLasts)
+{
+    // seen floor 2..8 x 2..4 m, unseen beyond both ends: the left end a little nearer
+    COccupancyGridMap2D g = unseenGrid();
+    fill(g, 2, 2, 8, 4, 0.9f);
+    fill(g, 2, 1.9, 8, 2, 0.1f);
+    fill(g, 2, 4, 8, 4.1, 0.1f);
+    const TPoint2D from(4.9, 3.0);
+    const auto nearest = mapping::wayToFrontier(g, from);
+    ASSERT_TRUE(nearest);
+    EXPECT_LT(nearest->points.back().x, 2.1) << "the nearer end";
+    const auto kept = mapping::wayToFrontier(g, from, {}, TPoint2D(7.975, 3.0));
+    ASSERT_TRUE(kept);
+    EXPECT_GT(kept->points.back().x, 7.9) << "the end it was heading for, a little farther";
+    const auto gone = mapping::wayToFrontier(g, TPoint2D(7.0, 3.0), {}, TPoint2D(9.5, 3.0));
+    ASSERT_TRUE(gone);
+    EXPECT_GT(gone->points.back().x, 7.9) << "a point that is no frontier changes nothing";
 }

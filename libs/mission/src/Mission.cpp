@@ -335,29 +335,43 @@ MissionReport runMission(const MissionSpec& spec,
     loop.exposeBehavioursToActivities();
     if (mapper)
     {
-        // mapping.frontier(): the way to the nearest unseen floor on the map being built, as
-        // x1, y1, x2, y2... (mm) in the frame of robot.pose(); nothing when there is none
+        // mapping.frontier([x, y]): the way to the nearest unseen floor on the map being built,
+        // as x1, y1, x2, y2... (mm) in the frame of robot.pose(); nothing when there is none.
+        // x, y: the end of the way it is on, kept to while that frontier lasts.
         loop.activities().addFunction(
             "mapping", "frontier",
-            [&](const std::vector<double>&)
+            [&](const std::vector<double>& args)
             {
+                if (args.size() != 0 && args.size() != 2)
+                {
+                    throw std::invalid_argument(
+                        "mapping.frontier takes no argument, or the x, y (mm) it is heading for");
+                }
                 std::vector<double> out;
                 const auto at = mapping::poseOf(state, spec.mapping.poses);
                 if (!at)
                 {
                     return out;
                 }
+                // (robot.pose()'s frame to the map's: at ⊕ odometry⁻¹, and back)
+                mrpt::poses::CPose2D odometryInverse(state.odometry);
+                odometryInverse.inverse();
+                const mrpt::poses::CPose2D toMap = mrpt::poses::CPose2D(*at) + odometryInverse;
+                mrpt::poses::CPose2D toRobot = toMap;
+                toRobot.inverse();
+                std::optional<mrpt::math::TPoint2D> headingFor;
+                if (args.size() == 2)
+                {
+                    double x = 0, y = 0;
+                    toMap.composePoint(args[0] / 1000, args[1] / 1000, x, y);
+                    headingFor = mrpt::math::TPoint2D(x, y);
+                }
                 const auto way = mapping::wayToFrontier(mapper->grid(), at->translation(),
-                                                        mapping::FrontierParams{});
+                                                        mapping::FrontierParams{}, headingFor);
                 if (!way)
                 {
                     return out;
                 }
-                // (the map's frame to robot.pose()'s: odometry ⊕ at⁻¹)
-                mrpt::poses::CPose2D atInverse(*at);
-                atInverse.inverse();
-                const mrpt::poses::CPose2D toRobot =
-                    mrpt::poses::CPose2D(state.odometry) + atInverse;
                 for (const auto& p : way->points)
                 {
                     double x = 0, y = 0;

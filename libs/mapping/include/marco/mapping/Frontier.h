@@ -21,6 +21,10 @@ struct FrontierParams
      *  sonars narrows with its stray arcs (on the office's exploration 350 mm left the way
      *  into its far corner shut on most seeds). */
     double clearance{0.3};
+    /** m (Default=220 mm: the 2-DX's half width, 190 mm, and a margin) when no way keeps the
+     *  clearance, one that keeps this: a map built from sonars narrows a passage with stray
+     *  arcs, which the beams wear away as the robot comes near. */
+    double min_clearance{0.22};
     /** m (Default=700 mm) nearer obstacles than this make a cell dearer to cross, the more so
      *  the nearer: the way keeps to the middle of a passage when it can. */
     double preferred_clearance{0.7};
@@ -33,6 +37,9 @@ struct FrontierParams
     double reach{0.6};
     /** (Default=8) a frontier of fewer connected cells is a speck, not somewhere to go. */
     std::size_t min_frontier_cells{8};
+    /** (Default=0.6) the way to the frontier the robot is heading for counts as this share of
+     *  its cost against the others, so that it does not swap between two about as near. */
+    double stick{0.6};
     /** m (Default=200 mm) between two points of the way returned. */
     double way_step{0.2};
 };
@@ -46,12 +53,15 @@ struct FrontierWay
     std::size_t frontier_cells{0};  //!< of the frontier it ends on
 };
 
-/** The way to the nearest frontier (by the way's cost) from `from`, in the grid's frame;
- *  nullopt when no frontier can be reached with the clearance asked (all seen, or the robot
- *  boxed in). A robot standing nearer an obstacle than the clearance starts from the nearest
- *  cell with room within one clearance of it. */
-std::optional<FrontierWay> wayToFrontier(const mrpt::maps::COccupancyGridMap2D& grid,
-                                         const mrpt::math::TPoint2D& from,
-                                         const FrontierParams& params = {});
+/** The way to the nearest frontier (by the way's cost) from `from`, in the grid's frame, with
+ *  the clearance asked, else with the least; nullopt when no frontier can be reached with
+ *  either (all seen, or the robot boxed in). heading_for: the end of the way it is on (the
+ *  frontier it was given), whose way is preferred while that frontier lasts. A robot standing
+ * nearer an obstacle than the clearance starts from the nearest cell with room within one clearance
+ * of it. */
+std::optional<FrontierWay> wayToFrontier(
+    const mrpt::maps::COccupancyGridMap2D& grid, const mrpt::math::TPoint2D& from,
+    const FrontierParams& params = {},
+    const std::optional<mrpt::math::TPoint2D>& heading_for = std::nullopt);
 
 }  // namespace marco::mapping

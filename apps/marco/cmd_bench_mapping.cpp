@@ -54,6 +54,15 @@ void benchMappingTable(std::ostream& o, int seeds)
       << std::setw(11) << "travelled" << std::setw(9) << "echoes" << std::setw(9) << "walls"
       << std::setw(9) << "false" << std::setw(10) << "explored"
       << "   targets\n";
+    constexpr mapping::PoseSource kSources[] = {mapping::PoseSource::Odometry,
+                                                mapping::PoseSource::GroundTruth,
+                                                mapping::PoseSource::Localized};
+    struct Summary
+    {
+        int met{0};
+        double walls{0}, falses{0};
+    };
+    Summary summary[std::size(kSources)];
     for (int seed = 1; seed <= seeds; ++seed)
     {
         mission::MissionSpec spec = base;
@@ -66,9 +75,9 @@ void benchMappingTable(std::ostream& o, int seeds)
         spec.built_map = (scratch / ("explore_" + std::to_string(seed) + ".gridmap.gz")).string();
         spec.rawlog = (scratch / ("explore_" + std::to_string(seed) + ".rawlog")).string();
         const mission::MissionReport report = mission::runMission(spec);
-        for (const auto source : {mapping::PoseSource::Odometry, mapping::PoseSource::GroundTruth,
-                                  mapping::PoseSource::Localized})
+        for (std::size_t k = 0; k < std::size(kSources); ++k)
         {
+            const mapping::PoseSource source = kSources[k];
             rawlog::ReplayRobot replay(rawlog::readRawlog(spec.rawlog));
             const mrpt::math::TPose2D start = replay.state().odometry;
             mapping::MappingParams mp = spec.mapping;
@@ -85,12 +94,22 @@ void benchMappingTable(std::ostream& o, int seeds)
             const mapping::MapScore s =
                 mapping::scoreMap(mapper.grid(), office, start.translation());
             const bool met = s.wallShare() >= 0.85 && s.falseShare() <= 0.05;
+            summary[k].met += met ? 1 : 0;
+            summary[k].walls += s.wallShare() / seeds;
+            summary[k].falses += s.falseShare() / seeds;
             o << std::left << std::setw(6) << seed << std::setw(14)
               << mapping::poseSourceName(source) << std::right << std::setw(9)
               << core::formatNumber(report.path_length_mm / 1000, 1) << " m" << std::setw(9)
               << built.echoes << pct(s.wallShare()) << pct(s.falseShare())
               << pct(s.exploredShare(), 10) << "   " << (met ? "met" : "NOT met") << "\n";
         }
+    }
+    for (std::size_t k = 0; k < std::size(kSources); ++k)
+    {
+        o << (k == 0 ? "summary: " : "         ") << std::left << std::setw(13)
+          << mapping::poseSourceName(kSources[k]) << std::right << "met on " << summary[k].met
+          << " of " << seeds << " seeds; on average walls " << pct(summary[k].walls, 0)
+          << ", false " << pct(summary[k].falses, 0) << "\n";
     }
     std::filesystem::remove_all(scratch);
 }
@@ -106,7 +125,8 @@ int benchMapping(const Invocation& inv)
                 "seed, mapped from its rawlog with the odometry, the ground truth and the sonar "
                 "localiser's poses, each map scored against the office.",
                 ' ', MARCO_VERSION);
-            TCLAP::ValueArg<int> seeds("", "seeds", "Seeds 1 to N (default 3)", false, 3, "N", cmd);
+            TCLAP::ValueArg<int> seeds("", "seeds", "Seeds 1 to N (default 10)", false, 10, "N",
+                                       cmd);
             int code = kOk;
             if (!parse(cmd, inv, code))
             {

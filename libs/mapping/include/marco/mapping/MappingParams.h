@@ -27,12 +27,13 @@ struct MappingParams
     PoseSource poses{PoseSource::Odometry};
     /** m (Default=50 mm) the built grid's cell. */
     double resolution{0.05};
-    /** m (Default=2.5 m) echoes farther than this are left out: a far echo is more often a
-     *  reflection than the nearest wall, its arc is wide and its noise large, and the cone it
-     *  clears runs through walls better seen from near (on the office's exploration 2 m found
-     *  a few more walls for the same free floor marked occupied, but left more floor unseen,
-     *  and 3 m found fewer). */
-    double max_range{2.5};
+    /** m (Default=3 m) echoes farther than this are left out: a far echo is more often a
+     *  reflection than the nearest wall, its arc is wide and its noise large. On the office's
+     *  exploration (marco bench mapping, ground truth) 3 m found 84.9 % of the walls on
+     *  average over seeds 1-32 and 2.5 m 83.2 %; over seeds 1-16, 2 m 85.2 %, 2.5 m 85.4 %,
+     *  3 m 86.6 %, 3.5 m 81.1 %, 4 m 84.8 %: a farther reach sees more of the floor, but lays
+     *  more stray arcs. */
+    double max_range{3.0};
     /** rad (Default=15 deg) the cone's full width as inserted: narrower than the transducer's
      *  25 deg, since an echo comes from the nearest surface in the cone and the arc across the
      *  whole of it falls mostly on free floor. */

@@ -33,8 +33,9 @@ int run(const Invocation& inv)
                                                        "MISSION.ini", cmd);
             TCLAP::ValueArg<std::string> report(
                 "", "report",
-                "Write the report here instead (default: the mission's report =, or none)", false,
-                "", "F.json", cmd);
+                "Write the report here instead (default: the mission's report =, or none); a "
+                "map built by [mapping] with no built_map = goes beside it",
+                false, "", "F.json", cmd);
             TCLAP::ValueArg<std::string> image(
                 "", "image",
                 "Write the image here instead (default: the mission's image =, or none)", false, "",
@@ -66,6 +67,11 @@ int run(const Invocation& inv)
             }
             if (report.isSet())
             {
+                if (!spec.built_map.empty() &&
+                    spec.built_map == mission::builtMapBeside(spec.report))
+                {
+                    spec.built_map = mission::builtMapBeside(report.getValue());  // (beside it)
+                }
                 spec.report = report.getValue();
             }
             if (image.isSet())

@@ -144,6 +144,20 @@ TEST_F(SonarCli, AnExplorationIsMappedScoredLoadedBackAndPlannedOn)
     EXPECT_NE(r.out.find("smoothed"), std::string::npos) << r.out;
 }
 
+TEST_F(SonarCli, TheBuiltMapFollowsTheReportWhereverRunWritesIt)
+{
+    std::ofstream(tmp("m.ini")) << "[mission]\nmap = " << kOffice
+                                << "\nrobot = sim\nstart = 1000 1000 0\n"
+                                   "behaviours = constant_velocity\ntime_limit_s = 2\nreport = "
+                                << tmp("r.json") << "\n[mapping]\nenabled = true\n";
+    fs::remove(tmp("r.gridmap.gz"));
+    const CliRun r = marco("run -q " + tmp("m.ini") + " --report " + tmp("elsewhere.json"));
+    ASSERT_EQ(r.code, 0) << r.out << r.err;
+    EXPECT_TRUE(fs::exists(tmp("elsewhere.gridmap.gz")));
+    EXPECT_TRUE(fs::exists(tmp("elsewhere.gridmap.png")));
+    EXPECT_FALSE(fs::exists(tmp("r.gridmap.gz"))) << "not beside the report it did not write";
+}
+
 TEST_F(SonarCli, MapBuildRefusesWhatItCannotDoByName)
 {
     recordMission("",

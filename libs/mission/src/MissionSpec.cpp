@@ -581,7 +581,7 @@ MissionSpec loadMission(const std::string& path, core::Diagnostics& warnings)
                                    "[mapping] enabled: give [mission] built_map (or a report, "
                                    "to write the built map beside it)");
         }
-        m.built_map = (fs::path(m.report).replace_extension("").string()) + ".gridmap.gz";
+        m.built_map = builtMapBeside(m.report);
     }
     m.speed_mmps =
         in.number(S, "speed_mmps", m2mm(m.follow.speed), 1, 1200);  // follow_path's range

@@ -244,6 +244,11 @@ void writeMissionImage(const MissionSpec& spec, const MissionReport& r, const st
     canvas.save(other.string());
 }
 
+std::string builtMapBeside(const std::string& report)
+{
+    return std::filesystem::path(report).replace_extension("").string() + ".gridmap.gz";
+}
+
 std::string builtMapPicture(const std::string& built_map)
 {
     std::filesystem::path p(built_map);

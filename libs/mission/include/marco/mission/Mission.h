@@ -125,6 +125,10 @@ nlohmann::json reportJson(const MissionReport& report);
 void writeMissionImage(const MissionSpec& spec, const MissionReport& report,
                        const std::string& path);
 
+/** Where a built map goes when the mission names no built_map: beside its report,
+ *  "out/r.json" -> "out/r.gridmap.gz". */
+std::string builtMapBeside(const std::string& report);
+
 /** The picture written beside a built map: "out/x.gridmap.gz" -> "out/x.gridmap.png". */
 std::string builtMapPicture(const std::string& built_map);
 

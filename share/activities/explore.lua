@@ -150,9 +150,9 @@ end
 -- In a mission that builds a map ([mapping]), mapping.frontier() gives the way to the nearest
 -- floor not seen yet, with room for the robot; the explorer drives it, replanned every
 -- TRIP_REPLAN_S, and then crosses on into the unseen. Without it, it crosses by its own grid.
-local TRIP_REPLAN_S = 2
-local TRIP_MAX_S = 300
-local LOOKAHEAD = 500  -- mm along the way
+local TRIP_REPLAN_S = 2   -- s between two plans of the way
+local TRIP_MAX_S = 300    -- s on one trip at most (its frontier moves on as the map grows)
+local LOOKAHEAD = 500     -- mm along the way
 
 -- (heading_for: the end of the way it is on, kept to while that frontier lasts)
 local function frontierWay(heading_for)
@@ -182,7 +182,6 @@ local mode = "follow"
 local trip = {}  -- way, since, planned
 local function startTrip(now)
   local way = frontierWay()
-
   if not way then return false end
   mode = "goto"
   trip = {way = way, since = now, planned = now}

@@ -1,14 +1,17 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // marco bench mapping: the shipped exploration (share/missions/office_explore.ini: a blank map,
 // the office simulated, explore.lua with keep_off and avoid_collision, five minutes) for each
-// seed, recorded, and mapped from its rawlog with the echoes placed by the odometry, the
-// ground truth and the sonar localiser on the office; each map scored against the office.
+// seed, recorded (its explorer driving to the frontier of the map it builds live), and mapped
+// from its rawlog with the echoes placed by the odometry, the ground truth and the sonar
+// localiser on the office; each map scored against the office; the time of a frontier search.
 // Also run by `marco bench localize` (the targets are there).
 #include "Cli.h"
 
 #include <marco/core/Paths.h>
+#include <marco/core/Statistics.h>
 #include <marco/core/TextParse.h>
 #include <marco/map/MapLoader.h>
+#include <marco/mapping/Frontier.h>
 #include <marco/mapping/MapScore.h>
 #include <marco/mapping/RawlogMapping.h>
 #include <marco/mission/Mission.h>
@@ -16,6 +19,7 @@
 #include <tclap/CmdLine.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -63,6 +67,7 @@ void benchMappingTable(std::ostream& o, int seeds)
         double walls{0}, falses{0};
     };
     Summary summary[std::size(kSources)];
+    std::vector<double> frontierMs;  // the explorer's frontier search on each live map at the end
     for (int seed = 1; seed <= seeds; ++seed)
     {
         mission::MissionSpec spec = base;
@@ -70,11 +75,21 @@ void benchMappingTable(std::ostream& o, int seeds)
         spec.sim.seed = spec.seed;
         spec.report.clear();
         spec.image.clear();
-        // (the mission's live map, by odometry, is the one its explorer plans its trips on; the
-        // maps scored are built offline below, once per pose source)
-        spec.built_map = (scratch / ("explore_" + std::to_string(seed) + ".gridmap.gz")).string();
+        // (the mission's live map, by odometry, is the one its explorer plans its trips on; it
+        // is not written: the maps scored are built offline below, once per pose source)
         spec.rawlog = (scratch / ("explore_" + std::to_string(seed) + ".rawlog")).string();
         const mission::MissionReport report = mission::runMission(spec);
+        if (report.built_map && report.built_map->grid && spec.start)
+        {
+            for (int call = 0; call < 5; ++call)
+            {
+                const auto t = std::chrono::steady_clock::now();
+                (void)mapping::wayToFrontier(*report.built_map->grid, spec.start->translation());
+                frontierMs.push_back(
+                    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t)
+                        .count());
+            }
+        }
         for (std::size_t k = 0; k < std::size(kSources); ++k)
         {
             const mapping::PoseSource source = kSources[k];
@@ -110,6 +125,14 @@ void benchMappingTable(std::ostream& o, int seeds)
           << mapping::poseSourceName(kSources[k]) << std::right << "met on " << summary[k].met
           << " of " << seeds << " seeds; on average walls " << pct(summary[k].walls, 0)
           << ", false " << pct(summary[k].falses, 0) << "\n";
+    }
+    if (!frontierMs.empty())
+    {
+        o << "frontier search (mapping.frontier(), asked every 2 s on the loop's thread) on each "
+             "live map at the end, from the start: median "
+          << core::formatNumber(core::nearestRank(frontierMs, 0.5), 1) << " ms, at most "
+          << core::formatNumber(core::nearestRank(frontierMs, 1.0), 1) << " ms ("
+          << frontierMs.size() << " searches)\n";
     }
     std::filesystem::remove_all(scratch);
 }

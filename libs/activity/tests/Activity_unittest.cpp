@@ -40,7 +40,7 @@ struct Rig
 /** A script written into the tests' scratch folder; its path. */
 std::string writeScript(const std::string& name, const char* text)
 {
-    const std::string path = ::testing::TempDir() + "/" + name;
+    std::string path = ::testing::TempDir() + "/" + name;
     std::FILE* f = std::fopen(path.c_str(), "w");
     std::fputs(text, f);
     std::fclose(f);
@@ -167,6 +167,14 @@ TEST(Activities, AnAddedFunctionMayReturnMoreValuesThanLuasStackStartsWith)
     r.activities.step(0);
     EXPECT_NE(std::find(r.log.begin(), r.log.end(), "many: 5000\t0.0\t4999.0"), r.log.end())
         << (r.log.empty() ? std::string("(nothing)") : r.log.back());
+    // more than a script could want is a script error, not a stack overflow
+    r.activities.load(writeScript("toomany.lua", "local t = {probe.many(200000)}\n"));
+    r.activities.step(1);
+    EXPECT_EQ(r.state("toomany"), ActivityState::Failed);
+    EXPECT_NE(r.activities.list().back().error.find("toomany.lua:1: probe.many: too many results "
+                                                    "(200000)"),
+              std::string::npos)
+        << r.activities.list().back().error;
 }
 
 TEST(Activities, TheShippedExamplesLoadAndRun)

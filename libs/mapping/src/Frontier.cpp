@@ -24,10 +24,21 @@ struct Cells
         return static_cast<std::size_t>(j) * static_cast<std::size_t>(nx) +
                static_cast<std::size_t>(i);
     }
-    std::vector<std::uint8_t> obstacle, unseen, passable, frontier;
-    std::vector<float> clearance;  // m
+    std::vector<std::uint8_t> obstacle, unseen, frontier;
+    std::vector<float> clearance;      // m to the nearest obstacle cell
+    std::vector<std::uint32_t> sizes;  // of the frontier a frontier cell belongs to
+    std::vector<std::int32_t> steps;   // cells over the seen floor to a big enough frontier, or -1
+
+    /** Seen floor with `room` (m) to the nearest obstacle. */
+    bool passable(std::size_t k, double room) const
+    {
+        return !obstacle[k] && !unseen[k] && clearance[k] >= room;
+    }
 };
 
+std::vector<std::uint32_t> frontierSizes(const Cells& c);
+
+/** Every cell of the grid as the search needs it. */
 Cells classify(const mrpt::maps::COccupancyGridMap2D& grid, const FrontierParams& params)
 {
     Cells c;
@@ -48,11 +59,9 @@ Cells classify(const mrpt::maps::COccupancyGridMap2D& grid, const FrontierParams
     }
     map::euclideanDistances(c.obstacle.data(), c.nx, c.ny, c.clearance, map::Beyond::Free);
     const auto res = static_cast<float>(grid.getResolution());
-    c.passable.assign(n, 0);
-    for (std::size_t k = 0; k < n; ++k)
+    for (float& d : c.clearance)
     {
-        c.clearance[k] *= res;
-        c.passable[k] = !c.obstacle[k] && !c.unseen[k] && c.clearance[k] >= params.clearance;
+        d *= res;
     }
     c.frontier.assign(n, 0);
     for (int j = 0; j < c.ny; ++j)
@@ -70,6 +79,44 @@ Cells classify(const mrpt::maps::COccupancyGridMap2D& grid, const FrontierParams
                 unseenAt(i - 1, j) || unseenAt(i + 1, j) || unseenAt(i, j - 1) || unseenAt(i, j + 1)
                     ? 1
                     : 0;
+        }
+    }
+    c.sizes = frontierSizes(c);
+    // the cells within reach of a frontier big enough to go to, over the seen floor (not
+    // through a wall: a frontier beyond one is not what a robot before it sees on to)
+    c.steps.assign(c.frontier.size(), -1);
+    std::vector<std::int32_t> wave;
+    for (std::size_t k = 0; k < c.steps.size(); ++k)
+    {
+        if (c.frontier[k] && c.sizes[k] >= params.min_frontier_cells)
+        {
+            c.steps[k] = 0;
+            wave.push_back(static_cast<std::int32_t>(k));
+        }
+    }
+    const int reachSteps = static_cast<int>(std::floor(params.reach / grid.getResolution() + 1e-9));
+    for (std::size_t w = 0; w < wave.size(); ++w)
+    {
+        const std::int32_t k = wave[w];
+        const int d = c.steps[static_cast<std::size_t>(k)];
+        if (d >= reachSteps)
+        {
+            continue;
+        }
+        const int i = k % c.nx, j = k / c.nx;
+        for (const auto& [di, dj] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}})
+        {
+            const int a = i + di, b = j + dj;
+            if (a < 0 || b < 0 || a >= c.nx || b >= c.ny)
+            {
+                continue;
+            }
+            const auto m = c.at(a, b);
+            if (c.steps[m] < 0 && !c.obstacle[m] && !c.unseen[m])
+            {
+                c.steps[m] = d + 1;
+                wave.push_back(static_cast<std::int32_t>(m));
+            }
         }
     }
     return c;
@@ -117,8 +164,8 @@ std::vector<std::uint32_t> frontierSizes(const Cells& c)
     return size;
 }
 
-/** The passable cell nearest to (i, j) within `radius` cells, or kNone. */
-std::int32_t startCell(const Cells& c, int i, int j, int radius)
+/** The cell with `room` nearest to (i, j) within `radius` cells, or kNone. */
+std::int32_t startCell(const Cells& c, int i, int j, int radius, double room)
 {
     std::int32_t best = kNone;
     int bestD2 = std::numeric_limits<int>::max();
@@ -131,7 +178,7 @@ std::int32_t startCell(const Cells& c, int i, int j, int radius)
             {
                 continue;
             }
-            if (c.passable[c.at(a, b)])
+            if (c.passable(c.at(a, b), room))
             {
                 best = b * c.nx + a;
                 bestD2 = d2;
@@ -141,67 +188,30 @@ std::int32_t startCell(const Cells& c, int i, int j, int radius)
     return best;
 }
 
-/** The way with params.clearance of room. */
-std::optional<FrontierWay> searchWay(const mrpt::maps::COccupancyGridMap2D& grid,
+/** The way with `room` (m) of clearance. */
+std::optional<FrontierWay> searchWay(const mrpt::maps::COccupancyGridMap2D& grid, const Cells& c,
                                      const mrpt::math::TPoint2D& from, const FrontierParams& params,
+                                     double room,
                                      const std::optional<mrpt::math::TPoint2D>& heading_for)
 {
-    const Cells c = classify(grid, params);
-    const std::vector<std::uint32_t> sizes = frontierSizes(c);
     const double res = grid.getResolution();
-    // the cells within reach of a frontier big enough to go to, over the seen floor (not
-    // through a wall: a frontier beyond one is not what a robot before it sees on to)
-    std::vector<std::int32_t> steps(c.frontier.size(), -1), wave;
-    for (std::size_t k = 0; k < steps.size(); ++k)
-    {
-        if (c.frontier[k] && sizes[k] >= params.min_frontier_cells)
-        {
-            steps[k] = 0;
-            wave.push_back(static_cast<std::int32_t>(k));
-        }
-    }
-    const int reachSteps = static_cast<int>(std::floor(params.reach / res + 1e-9));
-    for (std::size_t w = 0; w < wave.size(); ++w)
-    {
-        const std::int32_t k = wave[w];
-        const int d = steps[static_cast<std::size_t>(k)];
-        if (d >= reachSteps)
-        {
-            continue;
-        }
-        const int i = k % c.nx, j = k / c.nx;
-        for (const auto& [di, dj] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}})
-        {
-            const int a = i + di, b = j + dj;
-            if (a < 0 || b < 0 || a >= c.nx || b >= c.ny)
-            {
-                continue;
-            }
-            const auto m = c.at(a, b);
-            if (steps[m] < 0 && !c.obstacle[m] && !c.unseen[m])
-            {
-                steps[m] = d + 1;
-                wave.push_back(static_cast<std::int32_t>(m));
-            }
-        }
-    }
-    const int radius = static_cast<int>(std::ceil(params.clearance / res));
+    const int radius = static_cast<int>(std::ceil(room / res));
     const std::int32_t start =
-        startCell(c, grid.x2idx(from.x), grid.y2idx(from.y), std::max(radius, 1));
+        startCell(c, grid.x2idx(from.x), grid.y2idx(from.y), std::max(radius, 1), room);
     if (start == kNone)
     {
         return std::nullopt;
     }
 
     // Dijkstra over the passable cells, 8 neighbours (no corner cut), dearer near obstacles
-    const auto n = c.passable.size();
+    const auto n = c.obstacle.size();
     std::vector<double> cost(n, std::numeric_limits<double>::infinity());
     std::vector<std::int32_t> from_cell(n, kNone);
     using Entry = std::pair<double, std::int32_t>;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
     cost[static_cast<std::size_t>(start)] = 0;
     open.emplace(0.0, start);
-    const double span = std::max(1e-9, params.preferred_clearance - params.clearance);
+    const double span = std::max(1e-9, params.preferred_clearance - room);
     // a goal near the frontier it is heading for costs `stick` of its way's cost
     const double cheapest = heading_for ? params.stick : 1.0;
     const double near2 = (params.reach + params.way_step) * (params.reach + params.way_step);
@@ -230,7 +240,7 @@ std::optional<FrontierWay> searchWay(const mrpt::maps::COccupancyGridMap2D& grid
         {
             break;  // (no goal after this one can cost less)
         }
-        if (steps[ku] >= 0 && g * factor(k) < goalCost)
+        if (c.steps[ku] >= 0 && g * factor(k) < goalCost)
         {
             goal = k;
             goalCost = g * factor(k);
@@ -246,8 +256,9 @@ std::optional<FrontierWay> searchWay(const mrpt::maps::COccupancyGridMap2D& grid
                     continue;
                 }
                 const auto m = c.at(a, b);
-                if (!c.passable[m] ||
-                    (di != 0 && dj != 0 && (!c.passable[c.at(a, j)] || !c.passable[c.at(i, b)])))
+                if (!c.passable(m, room) ||
+                    (di != 0 && dj != 0 &&
+                     (!c.passable(c.at(a, j), room) || !c.passable(c.at(i, b), room))))
                 {
                     continue;
                 }
@@ -271,14 +282,14 @@ std::optional<FrontierWay> searchWay(const mrpt::maps::COccupancyGridMap2D& grid
 
     // and on to the frontier, down the steps that reached the goal from it
     std::int32_t target = goal;
-    while (steps[static_cast<std::size_t>(target)] > 0)
+    while (c.steps[static_cast<std::size_t>(target)] > 0)
     {
         const int i = target % c.nx, j = target / c.nx;
-        const int d = steps[static_cast<std::size_t>(target)];
+        const int d = c.steps[static_cast<std::size_t>(target)];
         for (const auto& [di, dj] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}})
         {
             const int a = i + di, b = j + dj;
-            if (a >= 0 && b >= 0 && a < c.nx && b < c.ny && steps[c.at(a, b)] == d - 1)
+            if (a >= 0 && b >= 0 && a < c.nx && b < c.ny && c.steps[c.at(a, b)] == d - 1)
             {
                 target = b * c.nx + a;
                 break;
@@ -297,7 +308,7 @@ std::optional<FrontierWay> searchWay(const mrpt::maps::COccupancyGridMap2D& grid
         cells.push_back(target);
     }
     FrontierWay way;
-    way.frontier_cells = sizes[static_cast<std::size_t>(target)];
+    way.frontier_cells = c.sizes[static_cast<std::size_t>(target)];
     const auto centre = [&](std::int32_t k)
     { return mrpt::math::TPoint2D(grid.idx2x(k % c.nx), grid.idx2y(k / c.nx)); };
     double sinceLast = 0;
@@ -329,7 +340,8 @@ std::optional<FrontierWay> wayToFrontier(const mrpt::maps::COccupancyGridMap2D& 
     {
         return std::nullopt;
     }
-    if (auto way = searchWay(grid, from, params, heading_for))
+    const Cells c = classify(grid, params);
+    if (auto way = searchWay(grid, c, from, params, params.clearance, heading_for))
     {
         return way;
     }
@@ -337,9 +349,7 @@ std::optional<FrontierWay> wayToFrontier(const mrpt::maps::COccupancyGridMap2D& 
     {
         return std::nullopt;
     }
-    FrontierParams tight = params;
-    tight.clearance = params.min_clearance;
-    return searchWay(grid, from, tight, heading_for);
+    return searchWay(grid, c, from, params, params.min_clearance, heading_for);
 }
 
 }  // namespace marco::mapping

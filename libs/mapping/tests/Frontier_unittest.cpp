@@ -41,6 +41,8 @@ TEST(Frontier, LeadsToTheNearestEdgeOfTheSeenFloor)
     EXPECT_NEAR(way->points.front().x, 3.0, 0.05);
     EXPECT_NEAR(way->points.back().x, 3.975, 0.03) << "the last seen cell before x = 4";
     EXPECT_NEAR(way->points.back().y, 3.0, 0.3);
+    EXPECT_GE(way->frontier_cells, 75u) << "the edge along x = 4, 1 to 5 m: 80 cells";
+    EXPECT_LE(way->frontier_cells, 82u);
     EXPECT_NEAR(way->length, 0.45, 0.06) << "from its cell to the first cell within reach of it";
     for (std::size_t k = 1; k < way->points.size(); ++k)
     {

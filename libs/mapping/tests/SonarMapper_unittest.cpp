@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <marco/map/World.h>
 #include <marco/mapping/MapScore.h>
+#include <marco/mapping/RawlogMapping.h>
 #include <marco/mapping/SonarMapper.h>
 #include <marco/sim/Simulator.h>
 
@@ -98,6 +99,26 @@ TEST(SonarMapper, AWallDrivenAlongIsMarkedWhereItIsWithFreeFloorBeforeIt)
     }
     EXPECT_GE(wall, 28) << "of 31 points along the wall";
     EXPECT_GE(floor, 28) << "of 31 points on the floor before it";
+}
+
+TEST(RawlogMapping, ABuildGivesThePathOfThePosesThatPlacedTheEchoes)
+{
+    map::World w;
+    w.outline = map::rectangleObject("room", map::ObjectCode::Outline, 0, 0, 8, 6);
+    sim::Simulator sim(w, {}, TPose2D(1.5, 1.0, 0));
+    sim.setVelocity(0.3);
+    mapping::MappingParams params;
+    params.poses = mapping::PoseSource::GroundTruth;
+    mapping::SonarMapper mapper(params);
+    const mapping::BuildResult r = mapping::buildFromRecording(sim, 5.0, mapper);
+    ASSERT_GT(r.states, 40u);
+    ASSERT_EQ(r.path.size(), r.states) << "a pose for each state fed";
+    EXPECT_NEAR(r.path.front().x, 1.5, 0.05);
+    EXPECT_NEAR(r.path.back().x, 1.5 + 0.3 * r.duration, 0.2) << "where the robot drove to";
+    for (std::size_t k = 1; k < r.path.size(); ++k)
+    {
+        EXPECT_GE(r.path[k].x, r.path[k - 1].x - 1e-9) << "in order";
+    }
 }
 
 TEST(SonarMapper, TheTrueMapScoresPerfectAndAnEmptyOneNothing)

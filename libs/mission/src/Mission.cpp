@@ -137,6 +137,56 @@ bool near(const TPose2D& a, const TPose2D& b)
     return std::hypot(a.x - b.x, a.y - b.y) < 0.002 &&
            std::abs(mrpt::math::wrapToPi(a.phi - b.phi)) < mrpt::DEG2RAD(1.0);
 }
+/** mapping.frontier([x, y]): the way to the nearest unseen floor on the map being built, as
+ *  x1, y1, x2, y2... (mm) in the frame of robot.pose() (the state's odometry); nothing when
+ *  there is none. x, y: the end of the way it is on, kept to while that frontier lasts. The
+ *  state and the mapper are the mission's, read at each call. */
+activity::ScriptFunction frontierFunction(const robot::RobotState& state,
+                                          const mapping::SonarMapper& mapper,
+                                          mapping::PoseSource poses)
+{
+    return [&state, &mapper, poses](const std::vector<double>& args)
+    {
+        if (args.size() != 0 && args.size() != 2)
+        {
+            throw std::invalid_argument(
+                "mapping.frontier takes no argument, or the x, y (mm) it is heading for");
+        }
+        std::vector<double> out;
+        const auto at = mapping::poseOf(state, poses);
+        if (!at)
+        {
+            return out;
+        }
+        // (robot.pose()'s frame to the map's: at ⊕ odometry⁻¹, and back)
+        mrpt::poses::CPose2D odometryInverse(state.odometry);
+        odometryInverse.inverse();
+        const mrpt::poses::CPose2D toMap = mrpt::poses::CPose2D(*at) + odometryInverse;
+        mrpt::poses::CPose2D toRobot = toMap;
+        toRobot.inverse();
+        std::optional<mrpt::math::TPoint2D> headingFor;
+        if (args.size() == 2)
+        {
+            double x = 0, y = 0;
+            toMap.composePoint(args[0] / 1000, args[1] / 1000, x, y);
+            headingFor = mrpt::math::TPoint2D(x, y);
+        }
+        const auto way = mapping::wayToFrontier(mapper.grid(), at->translation(),
+                                                mapping::FrontierParams{}, headingFor);
+        if (!way)
+        {
+            return out;
+        }
+        for (const auto& p : way->points)
+        {
+            double x = 0, y = 0;
+            toRobot.composePoint(p.x, p.y, x, y);
+            out.push_back(x * 1000);
+            out.push_back(y * 1000);
+        }
+        return out;
+    };
+}
 }  // namespace
 
 MissionReport runMission(const MissionSpec& spec,
@@ -335,52 +385,8 @@ MissionReport runMission(const MissionSpec& spec,
     loop.exposeBehavioursToActivities();
     if (mapper)
     {
-        // mapping.frontier([x, y]): the way to the nearest unseen floor on the map being built,
-        // as x1, y1, x2, y2... (mm) in the frame of robot.pose(); nothing when there is none.
-        // x, y: the end of the way it is on, kept to while that frontier lasts.
-        loop.activities().addFunction(
-            "mapping", "frontier",
-            [&](const std::vector<double>& args)
-            {
-                if (args.size() != 0 && args.size() != 2)
-                {
-                    throw std::invalid_argument(
-                        "mapping.frontier takes no argument, or the x, y (mm) it is heading for");
-                }
-                std::vector<double> out;
-                const auto at = mapping::poseOf(state, spec.mapping.poses);
-                if (!at)
-                {
-                    return out;
-                }
-                // (robot.pose()'s frame to the map's: at ⊕ odometry⁻¹, and back)
-                mrpt::poses::CPose2D odometryInverse(state.odometry);
-                odometryInverse.inverse();
-                const mrpt::poses::CPose2D toMap = mrpt::poses::CPose2D(*at) + odometryInverse;
-                mrpt::poses::CPose2D toRobot = toMap;
-                toRobot.inverse();
-                std::optional<mrpt::math::TPoint2D> headingFor;
-                if (args.size() == 2)
-                {
-                    double x = 0, y = 0;
-                    toMap.composePoint(args[0] / 1000, args[1] / 1000, x, y);
-                    headingFor = mrpt::math::TPoint2D(x, y);
-                }
-                const auto way = mapping::wayToFrontier(mapper->grid(), at->translation(),
-                                                        mapping::FrontierParams{}, headingFor);
-                if (!way)
-                {
-                    return out;
-                }
-                for (const auto& p : way->points)
-                {
-                    double x = 0, y = 0;
-                    toRobot.composePoint(p.x, p.y, x, y);
-                    out.push_back(x * 1000);
-                    out.push_back(y * 1000);
-                }
-                return out;
-            });
+        loop.activities().addFunction("mapping", "frontier",
+                                      frontierFunction(state, *mapper, spec.mapping.poses));
     }
     if (!spec.activity.empty())
     {

@@ -703,15 +703,18 @@ TEST(MissionMapping, AnActivityGetsTheWayToTheFrontierInTheFrameOfItsPose)
     // the frame of robot.pose(), 200 mm from the truth after a metre
     const auto dir = std::filesystem::path(::testing::TempDir()) / "marco_mission_frontier";
     std::filesystem::create_directories(dir);
-    std::ofstream(dir / "look.lua") << "robot.velocity(300)\n"
-                                       "wait(3.3)\n"
-                                       "robot.velocity(0)\n"
-                                       "wait(1)\n"
-                                       "if not mapping then print('no mapping') return end\n"
-                                       "local xy = {mapping.frontier()}\n"
-                                       "local x, y = robot.pose()\n"
-                                       "print(string.format('frontier %d %.0f %.0f %.0f %.0f', "
-                                       "#xy, x, y, xy[1] or 0, xy[2] or 0))\n";
+    std::ofstream(dir / "look.lua")
+        << "robot.velocity(300)\n"
+           "wait(3.3)\n"
+           "robot.velocity(0)\n"
+           "wait(1)\n"
+           "if not mapping then print('no mapping') return end\n"
+           "local xy = {mapping.frontier()}\n"
+           "local x, y = robot.pose()\n"
+           "print(string.format('frontier %d %.0f %.0f %.0f %.0f', "
+           "#xy, x, y, xy[1] or 0, xy[2] or 0))\n"
+           "local ok, err = pcall(function() return mapping.frontier(1) end)\n"
+           "print('refused: ' .. tostring(err))\n";
     const auto mission = [&](const std::string& name, const std::string& mapping)
     {
         std::ofstream(dir / name)
@@ -724,14 +727,16 @@ TEST(MissionMapping, AnActivityGetsTheWayToTheFrontierInTheFrameOfItsPose)
         core::Diagnostics warnings;
         const mission::MissionReport r =
             mission::runMission(mission::loadMission((dir / name).string(), warnings));
+        std::string printed;  // (what look.lua printed, a line each)
         for (const auto& line : r.log)
         {
             if (line.find("look: ") == 0)
             {
-                return std::pair{line.substr(6), r.final_pose};
+                printed += line.substr(6) + "\n";
             }
         }
-        return std::pair{std::string("(nothing printed)"), r.final_pose};
+        return std::pair{printed.empty() ? std::string("(nothing printed)\n") : printed,
+                         r.final_pose};
     };
     const auto [line, truth] =
         mission("mapped.ini", "[mapping]\nenabled = true\nposes = ground_truth\n");
@@ -744,5 +749,9 @@ TEST(MissionMapping, AnActivityGetsTheWayToTheFrontierInTheFrameOfItsPose)
     EXPECT_GT(std::hypot(x - truth.x * 1000, y - truth.y * 1000), 150)
         << "the odometry is off the truth: " << line;
     EXPECT_LT(std::hypot(fx - x, fy - y), 100) << "the way starts where robot.pose() is: " << line;
-    EXPECT_EQ(mission("unmapped.ini", "").first, "no mapping") << "without [mapping] there is none";
+    EXPECT_NE(line.find("look.lua:9: mapping.frontier takes no argument, or the x, y"),
+              std::string::npos)
+        << "one number is a script error naming the line: " << line;
+    EXPECT_EQ(mission("unmapped.ini", "").first.rfind("no mapping\n", 0), 0u)
+        << "without [mapping] there is none";
 }

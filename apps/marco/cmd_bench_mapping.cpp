@@ -2,8 +2,9 @@
 // marco bench mapping: the shipped exploration (share/missions/office_explore.ini: a blank map,
 // the office simulated, explore.lua with keep_off and avoid_collision, five minutes) for each
 // seed, recorded (its explorer driving to the frontier of the map it builds live), and mapped
-// from its rawlog with the echoes placed by the odometry, the ground truth and the sonar
-// localiser on the office; each map scored against the office; the time of a frontier search.
+// from its rawlog with the echoes placed by the odometry, the odometry calibrated on the run's
+// own echoes, the ground truth and the sonar localiser on the office; each map scored against
+// the office; the time of a frontier search.
 // Also run by `marco bench localize` (the targets are there).
 #include "Cli.h"
 
@@ -58,9 +59,9 @@ void benchMappingTable(std::ostream& o, int seeds)
       << std::setw(11) << "travelled" << std::setw(9) << "echoes" << std::setw(9) << "walls"
       << std::setw(9) << "false" << std::setw(10) << "explored"
       << "   targets\n";
-    constexpr mapping::PoseSource kSources[] = {mapping::PoseSource::Odometry,
-                                                mapping::PoseSource::GroundTruth,
-                                                mapping::PoseSource::Localized};
+    constexpr mapping::PoseSource kSources[] = {
+        mapping::PoseSource::Odometry, mapping::PoseSource::Calibrated,
+        mapping::PoseSource::GroundTruth, mapping::PoseSource::Localized};
     struct Summary
     {
         int met{0};
@@ -78,6 +79,7 @@ void benchMappingTable(std::ostream& o, int seeds)
         // (the mission's live map, by odometry, is the one its explorer plans its trips on; it
         // is not written: the maps scored are built offline below, once per pose source)
         spec.rawlog = (scratch / ("explore_" + std::to_string(seed) + ".rawlog")).string();
+        spec.mapping.poses = mapping::PoseSource::Odometry;  // (the same live map, no rebuild)
         const mission::MissionReport report = mission::runMission(spec);
         if (report.built_map && report.built_map->grid && spec.start)
         {
@@ -116,7 +118,14 @@ void benchMappingTable(std::ostream& o, int seeds)
               << mapping::poseSourceName(source) << std::right << std::setw(9)
               << core::formatNumber(report.path_length_mm / 1000, 1) << " m" << std::setw(9)
               << built.echoes << pct(s.wallShare()) << pct(s.falseShare())
-              << pct(s.exploredShare(), 10) << "   " << (met ? "met" : "NOT met") << "\n";
+              << pct(s.exploredShare(), 10) << "   " << (met ? "met" : "NOT met");
+            if (built.calibration)
+            {
+                o << " (the odometry's turns found "
+                  << core::formatNumber((built.calibration->turn_scale - 1) * 100, 2)
+                  << " % too large)";
+            }
+            o << "\n";
         }
     }
     for (std::size_t k = 0; k < std::size(kSources); ++k)
@@ -145,10 +154,12 @@ int benchMapping(const Invocation& inv)
         {
             TCLAP::CmdLine cmd(
                 "Sonar mapping: the shipped exploration of the office on a blank map, for each "
-                "seed, mapped from its rawlog with the odometry, the ground truth and the sonar "
-                "localiser's poses, each map scored against the office.",
+                "seed, mapped from its rawlog with the odometry, the odometry calibrated on the "
+                "run's "
+                "echoes, the ground truth and the sonar localiser's poses, each map scored "
+                "against the office.",
                 ' ', MARCO_VERSION);
-            TCLAP::ValueArg<int> seeds("", "seeds", "Seeds 1 to N (default 10)", false, 10, "N",
+            TCLAP::ValueArg<int> seeds("", "seeds", "Seeds 1 to N (default 20)", false, 20, "N",
                                        cmd);
             int code = kOk;
             if (!parse(cmd, inv, code))

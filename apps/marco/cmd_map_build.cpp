@@ -116,8 +116,9 @@ int mapBuild(const Invocation& inv)
             TCLAP::ValueArg<std::string> poses(
                 "", "poses",
                 "The poses that place the echoes: odometry (default), ground_truth (a "
-                "simulator's) or localized (the sonar localiser's on --map)",
-                false, "", "odometry|ground_truth|localized", cmd);
+                "simulator's), localized (the sonar localiser's on --map) or slam (the odometry "
+                "corrected by matching the echoes to the map as it is built)",
+                false, "", "odometry|ground_truth|localized|slam", cmd);
             TCLAP::ValueArg<std::string> knownArg(
                 "", "map", "For --poses localized: the map to localise on", false, "", "MAP", cmd);
             TCLAP::ValueArg<std::string> truthArg(
@@ -274,6 +275,14 @@ int mapBuild(const Invocation& inv)
             auto& o = inv.out;
             o << file.getValue() << ": " << core::formatNumber(r.duration, 1) << " s, " << r.echoes
               << " echoes inserted, placed by " << mapping::poseSourceName(params.poses) << "\n";
+            if (r.calibration)
+            {
+                const auto& c = *r.calibration;
+                o << "odometry calibrated on " << c.echoes << " echoes: it measures turns "
+                  << core::formatNumber((c.turn_scale - 1) * 100, 2)
+                  << " % too large; the echoes' entropy " << core::formatNumber(c.entropy_before, 3)
+                  << " -> " << core::formatNumber(c.entropy, 3) << " nats\n";
+            }
             o << out << ": " << grid.getSizeX() << " x " << grid.getSizeY() << " cells of "
               << core::formatNumber(grid.getResolution() * 1000, 0) << " mm, x "
               << core::formatNumber(grid.getXMin() * 1000, 0) << " to "

@@ -136,6 +136,15 @@ TEST_F(SonarCli, AnExplorationIsMappedScoredLoadedBackAndPlannedOn)
     EXPECT_NEAR(offline, report["built_map"]["walls_found_pct"].get<double>(), 3)
         << "live and offline, the same echoes at the same poses";
 
+    // by the odometry calibrated on the run's own echoes (the simulator's turns 0.5 % large)
+    r = marco("map build -q " + tmp("r.rawlog") + " --out " + tmp("c.gridmap.gz") +
+              " --poses calibrated --truth " + kOffice);
+    ASSERT_EQ(r.code, 0) << r.out << r.err;
+    const auto found = r.out.find("odometry calibrated on ");
+    ASSERT_NE(found, std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("% too large", found), std::string::npos) << r.out;
+    EXPECT_TRUE(fs::exists(tmp("c.gridmap.gz")));
+
     r = marco("map info " + tmp("b.gridmap.gz"));
     EXPECT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.out.find("MRPT gridmap"), std::string::npos) << r.out;
@@ -173,6 +182,12 @@ TEST_F(SonarCli, MapBuildRefusesWhatItCannotDoByName)
     r = marco("map build -q " + tmp("r.rawlog") + " --out " + tmp("b.gridmap") + " --poses guess");
     EXPECT_EQ(r.code, 2) << r.err;
     EXPECT_NE(r.err.find("--poses"), std::string::npos) << r.err;
+    std::ofstream(tmp("cal.ini")) << "[mapping]\ncalibration_piece_max_deg = 100\n";
+    r = marco("map build -q " + tmp("r.rawlog") + " --out " + tmp("b.gridmap") +
+              " --poses calibrated --config " + tmp("cal.ini"));
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find("calibration_piece_max_deg"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("cal.ini"), std::string::npos) << r.err;
     r = marco("map build -q " + tmp("r.rawlog") + " --out " + tmp("r.rawlog"));
     EXPECT_NE(r.code, 0);
     std::ofstream(tmp("bad.rawlog")) << "garbage";
@@ -188,6 +203,10 @@ TEST_F(SonarCli, MapBuildRefusesWhatItCannotDoByName)
     EXPECT_EQ(r.code, 2) << r.err;
     EXPECT_NE(r.err.find("no ground truth"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("one_loop_only.rawlog"), std::string::npos) << "the file named: " << r.err;
+    r = marco("map build -q " + mrpt + " --out " + tmp("b.gridmap") + " --poses calibrated");
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find("no sonar echo"), std::string::npos)
+        << "nothing to calibrate on: " << r.err;
     r = marco("localize -q " + mrpt + " --map " + kOffice);
     EXPECT_EQ(r.code, 2) << r.err;
     EXPECT_NE(r.err.find("no sonar echo"), std::string::npos) << r.err;

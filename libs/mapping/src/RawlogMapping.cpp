@@ -14,13 +14,42 @@ std::optional<mrpt::math::TPose2D> poseOf(const robot::RobotState& state, PoseSo
     switch (source)
     {
         case PoseSource::Odometry:
-            return state.wheel_odometry.value_or(state.odometry);
+        case PoseSource::Calibrated:  // (as measured: calibrated once the whole run is known)
+            return wheelOdometry(state);
         case PoseSource::GroundTruth:
             return state.ground_truth;
         case PoseSource::Localized:
             return state.wheel_odometry ? std::optional(state.odometry) : std::nullopt;
     }
     return std::nullopt;
+}
+
+BuildResult mapCalibrated(const std::vector<robot::RobotState>& run, SonarMapper& mapper)
+{
+    BuildResult r;
+    CalibrationParams params = mapper.params().calibration;
+    params.max_range = mapper.params().max_range;
+    r.calibration = calibrateOdometry(run, params);
+    std::vector<mrpt::math::TPose2D> odometry;
+    odometry.reserve(run.size());
+    for (const auto& s : run)
+    {
+        odometry.push_back(wheelOdometry(s));
+    }
+    const std::size_t before = mapper.echoesInserted();
+    r.path = recalibrated(odometry, *r.calibration);
+    for (std::size_t k = 0; k < run.size(); ++k)
+    {
+        mapper.addState(run[k], r.path[k]);
+    }
+    mapper.flush();
+    r.states = run.size();
+    r.echoes = mapper.echoesInserted() - before;
+    if (!run.empty())
+    {
+        r.duration = run.back().time - run.front().time;
+    }
+    return r;
 }
 
 BuildResult buildFromRecording(robot::Robot& replay, double duration_s, SonarMapper& mapper,
@@ -41,6 +70,7 @@ BuildResult buildFromRecording(robot::Robot& replay, double duration_s, SonarMap
     const std::size_t before = mapper.echoesInserted();
     const auto maxSteps = static_cast<std::size_t>(std::max(0.0, duration_s) / step_s) + 10;
     localize::PlayProgress played(progress, t0, duration_s);
+    std::vector<robot::RobotState> run;  // PoseSource::Calibrated: mapped once calibrated
     for (std::size_t k = 0; k < maxSteps; ++k)
     {
         robot::RobotState s = replay.update(step_s);
@@ -50,7 +80,11 @@ BuildResult buildFromRecording(robot::Robot& replay, double duration_s, SonarMap
             s.wheel_odometry = s.odometry;
             s.odometry = localizer->estimate();
         }
-        if (const auto pose = poseOf(s, source))
+        if (source == PoseSource::Calibrated)
+        {
+            run.push_back(s);
+        }
+        else if (const auto pose = poseOf(s, source))
         {
             mapper.addState(s, *pose);
             ++r.states;
@@ -72,6 +106,13 @@ BuildResult buildFromRecording(robot::Robot& replay, double duration_s, SonarMap
         throw core::InputError("", 0,
                                "the recording has no ground truth (a simulator's GROUND_TRUTH "
                                "records) to place the echoes by: choose --poses odometry");
+    }
+    if (source == PoseSource::Calibrated)
+    {
+        const BuildResult mapped = mapCalibrated(run, mapper);
+        r.states = mapped.states;
+        r.path = mapped.path;
+        r.calibration = mapped.calibration;
     }
     mapper.flush();
     played.done();

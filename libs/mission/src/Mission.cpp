@@ -351,11 +351,16 @@ MissionReport runMission(const MissionSpec& spec,
     }
     robot::Robot& robot = localized ? static_cast<robot::Robot&>(*localized) : wheels;
     std::optional<mapping::SonarMapper> mapper;
+    // poses = calibrated: the map the run is explored on is placed by the odometry as it is,
+    // and the map written is built at the end, from every state, by the odometry calibrated
+    const bool calibrated = spec.mapping.poses == mapping::PoseSource::Calibrated;
+    std::vector<robot::RobotState> run;
     if (spec.mapping.enabled)
     {
         mapper.emplace(spec.mapping);
         say("mapping on: a map is built from the sonars, placed by " +
-            mapping::poseSourceName(spec.mapping.poses));
+            mapping::poseSourceName(spec.mapping.poses) +
+            (calibrated ? " (the odometry while the mission runs, calibrated at its end)" : ""));
     }
     double poseErrorMax = 0, poseErrorSum = 0, poseErrorSq = 0;
     std::size_t poseErrors = 0;
@@ -549,6 +554,10 @@ MissionReport runMission(const MissionSpec& spec,
             {
                 mapper->addState(state, *pose);
             }
+            if (calibrated)
+            {
+                run.push_back(state);
+            }
         }
         headCamera.step(dt, state.time - t0, state.time, truth(state), recorder.get());
         for (const auto& e : robot.takeEvents())
@@ -598,6 +607,14 @@ MissionReport runMission(const MissionSpec& spec,
     {
         mapper->flush();
         BuiltMapReport built;
+        if (calibrated)
+        {
+            mapper.emplace(spec.mapping);
+            built.calibration = mapping::mapCalibrated(run, *mapper).calibration;
+            say("mapping: the odometry measured its turns " +
+                core::formatNumber((built.calibration->turn_scale - 1) * 100, 2) +
+                " % too large, by its " + std::to_string(built.calibration->echoes) + " echoes");
+        }
         built.grid = std::make_shared<const mrpt::maps::COccupancyGridMap2D>(mapper->grid());
         built.echoes = mapper->echoesInserted();
         if (built.echoes == 0)

@@ -122,6 +122,10 @@ nlohmann::json reportJson(const MissionReport& r)
             {"echoes", r.built_map->echoes},
             {"cells", {r.built_map->grid->getSizeX(), r.built_map->grid->getSizeY()}},
             {"resolution_mm", round1(r.built_map->grid->getResolution() * 1000)}};
+        if (const auto& c = r.built_map->calibration)
+        {
+            b["odometry_turn_error_pct"] = std::round((c->turn_scale - 1) * 1e4) / 100;
+        }
         if (const auto& s = r.built_map->score)
         {
             b["walls_found_pct"] = round1(s->wallShare() * 100);

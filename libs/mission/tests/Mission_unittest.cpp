@@ -755,3 +755,41 @@ TEST(MissionMapping, AnActivityGetsTheWayToTheFrontierInTheFrameOfItsPose)
     EXPECT_EQ(mission("unmapped.ini", "").first.rfind("no mapping\n", 0), 0u)
         << "without [mapping] there is none";
 }
+
+TEST(MissionMapping, WithCalibratedPosesTheMapIsBuiltAtTheEndByTheOdometryCalibrated)
+{
+    // two minutes of the shipped exploration by odometry that measures its turns 3 % too large
+    const auto dir = std::filesystem::path(::testing::TempDir()) / "marco_mission_calibrated";
+    std::filesystem::create_directories(dir);
+    core::Diagnostics warnings;
+    const mission::MissionSpec shipped = mission::loadMission(
+        std::string(MARCO_MAPS_DIR) + "/../share/missions/office_explore.ini", warnings);
+    const auto explore = [&](mapping::PoseSource poses)
+    {
+        mission::MissionSpec spec = shipped;
+        spec.time_limit_s = 120;
+        spec.report.clear();
+        spec.image.clear();
+        spec.rawlog.clear();
+        spec.built_map = (dir / "built.gridmap.gz").string();
+        spec.sim.odometry_turn_bias = 0.03;
+        spec.mapping.poses = poses;
+        return mission::runMission(spec);
+    };
+    const mission::MissionReport r = explore(mapping::PoseSource::Calibrated);
+    ASSERT_TRUE(r.built_map);
+    ASSERT_TRUE(r.built_map->calibration) << "calibrated at the end";
+    EXPECT_NEAR(r.built_map->calibration->turn_scale, 1.03, 0.01);
+    EXPECT_GT(r.built_map->echoes, 1000u);
+    bool said = false;
+    for (const auto& line : r.log)
+    {
+        said = said || line.find("mapping: the odometry measured its turns") == 0;
+    }
+    EXPECT_TRUE(said) << "the log says what was found";
+    const mission::MissionReport odometry = explore(mapping::PoseSource::Odometry);
+    ASSERT_TRUE(r.built_map->score && odometry.built_map && odometry.built_map->score);
+    EXPECT_FALSE(odometry.built_map->calibration);
+    EXPECT_GT(r.built_map->score->wallShare(), odometry.built_map->score->wallShare() + 0.1)
+        << "the walls the odometry turned away are found";
+}

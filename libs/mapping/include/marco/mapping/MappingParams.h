@@ -7,6 +7,7 @@
 
 #include <marco/core/Params.h>
 #include <marco/core/Units.h>
+#include <marco/mapping/OdometryCalibration.h>
 #include <mrpt/typemeta/TEnumType.h>
 
 namespace marco::mapping
@@ -16,7 +17,11 @@ enum class PoseSource
 {
     Odometry,     //!< the wheels' dead reckoning (what a real robot has)
     GroundTruth,  //!< a simulator's true pose (the best a map can be)
-    Localized     //!< the sonar localiser's estimate on a known map
+    Localized,    //!< the sonar localiser's estimate on a known map
+    /** the odometry with its turns' scale and its heading's drift found from the run's own
+     *  echoes (mapping::calibrateOdometry): neither a map nor a reference needed, but the
+     *  whole run, so the map is built at its end */
+    Calibrated
 };
 
 struct MappingParams
@@ -52,6 +57,9 @@ struct MappingParams
      *  maxFreenessUpdateCertainty, 0.5 to 1): more than towards occupied, so that the arcs
      *  an oblique echo lays on free floor are worn away by the beams that cross it. */
     double free_certainty{0.7};
+    /** With poses = calibrated: the search for the odometry's turn scale (its max_range is
+     *  this section's). */
+    CalibrationParams calibration;
 
     template <class Self, class V>
     static void forEachField(Self& s, V& v)
@@ -60,8 +68,10 @@ struct MappingParams
         using core::Range;
         v("enabled", s.enabled, "Missions build a map from their sonars (true/false)");
         v("poses", s.poses,
-          "The poses that place the echoes: odometry, ground_truth (a simulator's) or localized "
-          "(the sonar localiser's, on the mission's map)");
+          "The poses that place the echoes: odometry, ground_truth (a simulator's), localized "
+          "(the sonar localiser's, on the mission's map) or calibrated (the odometry with its "
+          "turns' scale and heading drift found from the run's echoes; the map is built at the "
+          "run's end)");
         v("resolution_mm", s.resolution, "Cell of the built grid, mm", mm, Range{10, 1000});
         v("max_range_mm", s.max_range, "Echoes farther than this are left out, mm", mm,
           Range::aboveTo(0, 100000));
@@ -73,6 +83,27 @@ struct MappingParams
           "How far one echo moves a cell on its arc towards occupied", Range::aboveTo(0.5, 1));
         v("free_certainty", s.free_certainty,
           "How far one echo moves a cell inside its cone towards free", Range::aboveTo(0.5, 1));
+        auto& c = s.calibration;
+        v("calibration_max_turn_error_percent", c.max_turn_error,
+          "poses = calibrated: the odometry's turn scale is searched within this of 1, %", percent,
+          Range{0, 50});
+        v("calibration_turn_step_percent", c.turn_step,
+          "poses = calibrated: the finest step of that search, %", percent, Range::aboveTo(0, 10));
+        v("calibration_cell_mm", c.cell,
+          "poses = calibrated: the cells the echoes' spread is measured on, mm", mm,
+          Range{1, 10000});
+        v("calibration_arc_width_deg", c.arc_width,
+          "poses = calibrated: an echo counts as its arc across this much of the cone, deg", deg,
+          Range{0, 180});
+        v("calibration_arc_points", c.arc_points,
+          "poses = calibrated: points sampled along the arc", Range{1, 1000});
+        v("calibration_piece_mm", c.piece,
+          "poses = calibrated: the heading's drift is corrected over pieces of this much travel "
+          "(0: not), mm",
+          mm, Range{0, 1000000});
+        v("calibration_piece_max_deg", c.max_piece_turn,
+          "poses = calibrated: a piece's correction is searched within this, each way, deg", deg,
+          Range{0, 90});
     }
     /** Throws core::ParamError for a value out of its range. */
     void validate() const;
@@ -87,4 +118,5 @@ MRPT_ENUM_TYPE_BEGIN(marco::mapping::PoseSource)
 MRPT_FILL_ENUM_CUSTOM_NAME(marco::mapping::PoseSource::Odometry, "odometry");
 MRPT_FILL_ENUM_CUSTOM_NAME(marco::mapping::PoseSource::GroundTruth, "ground_truth");
 MRPT_FILL_ENUM_CUSTOM_NAME(marco::mapping::PoseSource::Localized, "localized");
+MRPT_FILL_ENUM_CUSTOM_NAME(marco::mapping::PoseSource::Calibrated, "calibrated");
 MRPT_ENUM_TYPE_END()

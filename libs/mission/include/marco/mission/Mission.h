@@ -10,6 +10,7 @@
 #include <marco/evaluation/Measures.h>
 #include <marco/follow/Failure.h>
 #include <marco/mapping/MapScore.h>
+#include <marco/mapping/OdometryCalibration.h>
 #include <marco/mission/MissionSpec.h>
 #include <nlohmann/json_fwd.hpp>
 
@@ -71,6 +72,8 @@ struct BuiltMapReport
     std::shared_ptr<const mrpt::maps::COccupancyGridMap2D> grid;
     std::size_t echoes{0};  //!< inserted
     std::optional<mapping::MapScore> score;
+    /** With poses = calibrated: the odometry's calibration the map was built by. */
+    std::optional<mapping::OdometryCalibration> calibration;
 };
 
 struct MissionReport

@@ -240,17 +240,19 @@ int mapBuild(const Invocation& inv)
             }
             mapping::SonarMapper mapper(params);
             auto progress = TerminalProgress::forStderr(quiet.getValue());
-            mapping::BuildResult r;
-            try
+            const mapping::BuildResult r = [&]
             {
-                r = mapping::buildFromRecording(
-                    replay, replay.duration(), mapper, localizer ? &*localizer : nullptr, 0.1,
-                    [&](double share) { progress.report("map build", share); });
-            }
-            catch (const core::InputError& e)  // (what the recording lacks: named by its file)
-            {
-                throw core::InputError(file.getValue(), 0, e.diagnostic().message);
-            }
+                try
+                {
+                    return mapping::buildFromRecording(
+                        replay, replay.duration(), mapper, localizer ? &*localizer : nullptr, 0.1,
+                        [&](double share) { progress.report("map build", share); });
+                }
+                catch (const core::InputError& e)  // (what the recording lacks: by its file)
+                {
+                    throw core::InputError(file.getValue(), 0, e.diagnostic().message);
+                }
+            }();
             progress.finish();
             if (r.echoes == 0)
             {

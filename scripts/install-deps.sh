@@ -20,6 +20,12 @@ packages=(
   libegl1 libgl1-mesa-dri
   # GUI tests in a real X server
   xvfb xauth xdotool x11-utils imagemagick
+  # ROS 1 for marco-ros-bridge (optional at build time: without these it is not built) and its
+  # tests: roscpp, tf2 and the common messages, the master, rostopic, rosbag and roslaunch
+  libroscpp-dev libtf2-ros-dev libtf2-msgs-dev libnav-msgs-dev libsensor-msgs-dev
+  libgeometry-msgs-dev libdiagnostic-msgs-dev libstd-msgs-dev ros-core
+  python3-nav-msgs python3-sensor-msgs python3-geometry-msgs python3-std-msgs
+  python3-diagnostic-msgs python3-tf2-msgs
 )
 
 missing=()

@@ -62,3 +62,20 @@ if(TARGET marco-navigator)
   gtest_discover_tests(marco_gui_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui TIMEOUT 300
                        RUN_SERIAL TRUE)
 endif()
+
+# marco-ros-bridge on a real ROS graph: a rosmaster per test (ctest runs each in a process of its
+# own) on a free loopback port, roscpp clients, marco-sim, rosbag.
+if(TARGET marco-ros-bridge)
+  add_executable(marco_ros_tests ros/RosBridge_test.cpp)
+  target_link_libraries(marco_ros_tests PRIVATE GTest::gtest PkgConfig::MARCO_ROS marco::map
+                        marco_cli_common marco_warnings)
+  target_compile_definitions(marco_ros_tests PRIVATE
+    MARCO_ROS_BRIDGE_BIN="$<TARGET_FILE:marco-ros-bridge>"
+    MARCO_BIN="$<TARGET_FILE:marco>"
+    MARCO_SIM_BIN="$<TARGET_FILE:marco-sim>"
+    MARCO_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps"
+    MARCO_SHARE_DIR="${PROJECT_SOURCE_DIR}/share"
+    MARCO_BUILD_DIR="${CMAKE_BINARY_DIR}")
+  add_dependencies(marco_ros_tests marco-ros-bridge marco-sim marco)
+  gtest_discover_tests(marco_ros_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ros TIMEOUT 120)
+endif()

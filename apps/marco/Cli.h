@@ -31,6 +31,7 @@ int mapConvert(const Invocation& inv);
 int mapBuild(const Invocation& inv);
 int configWrite(const Invocation& inv);
 int benchMap(const Invocation& inv);
+int benchRos(const Invocation& inv);
 int plan(const Invocation& inv);
 int benchPlan(const Invocation& inv);
 int benchSim(const Invocation& inv);

@@ -58,6 +58,8 @@ constexpr Command kCommands[] = {
      "sonar maps of the office from the shipped exploration, scored against the truth"},
     {"bench", "localize", marco::cli::benchLocalize,
      "sonar localisation on the office against the simulator's ground truth"},
+    {"bench", "ros", marco::cli::benchRos,
+     "a fleet on ROS 1: odom and sonar messages a second and their latency, 1 to 16 robots"},
 };
 
 void usage(std::ostream& o, const char* group = nullptr)

@@ -255,9 +255,10 @@ TEST_F(Navigator, ALostConnectionStopsTheRobotSaysSoAndOffersToReconnect)
     ASSERT_NE(p["status"][0].get<std::string>().find("(connected)"), std::string::npos)
         << p.dump(1);
     p = waitFor([](const Json& j)
-                { return said(j, "odometry set to the map's start pose") && poseX(j) > 0.5; },
+                { return said(j, "odometry set to the simulator's true pose") && poseX(j) > 0.5; },
                 20);
-    EXPECT_NEAR(poseX(p), 1.0, 0.05) << "the robot on the link is where the map starts";
+    EXPECT_NEAR(poseX(p), 1.0, 0.05) << "the robot on the link is where marco-sim has it: the "
+                                        "map's start";
     EXPECT_NEAR(poseY(p), 1.0, 0.05);
     ::kill(sim, SIGKILL);
     ::waitpid(sim, nullptr, 0);

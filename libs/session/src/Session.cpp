@@ -229,8 +229,9 @@ struct Session::Impl
         robot->enableMotors(true);
         robot->enableSonars(true);
         // a robot on a link starts counting its odometry where it was switched on: it stands
-        // at the map's start pose, as the thesis placed it (a simulator here starts there)
-        alignOdometry = !robot->capabilities().clock_stepped && mapWorld && mapWorld->start;
+        // where a simulator says it truly is (marco-sim's SIMSTAT: robot k of a fleet stands
+        // beside the start), else at the map's start pose, as the thesis placed it
+        alignOdometry = !robot->capabilities().clock_stepped && mapWorld;
         trail = std::make_shared<std::vector<TPose2D>>();
         message("connected to " + name);
         if (params.localization.enabled && mapRaster && localize::hasLandmarks(*mapRaster))
@@ -1026,6 +1027,9 @@ struct Session::Impl
         snap->map = mapPath;
         snap->recording = recorder ? recorder->path() : "";
         snap->work_s = lastWork;
+        snap->wall_time =
+            std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
+                .count();
         std::atomic_store(&published, std::shared_ptr<const Snapshot>(std::move(snap)));
         cycles.store(cycleCount);
         lastWork =
@@ -1069,15 +1073,16 @@ struct Session::Impl
             message("the robot's connection is " + robot::connectionStateName(s.connection));
             lastConnection = s.connection;
             if (s.connection == robot::ConnectionState::Connected && alignOdometry && mapWorld &&
-                mapWorld->start)
+                (s.ground_truth || mapWorld->start))
             {
                 alignOdometry = false;
-                localized->resetOdometry(*mapWorld->start);  // (and tracking starts there)
-                const TPose2D& p = *mapWorld->start;
-                message("odometry set to the map's start pose (" +
-                        core::formatNumber(p.x * 1000, 0) + ", " +
-                        core::formatNumber(p.y * 1000, 0) + ") mm, " +
-                        core::formatNumber(mrpt::RAD2DEG(p.phi), 1) + " deg");
+                const TPose2D p = s.ground_truth ? *s.ground_truth : *mapWorld->start;
+                localized->resetOdometry(p);  // (and tracking starts there)
+                message(
+                    std::string("odometry set to ") +
+                    (s.ground_truth ? "the simulator's true pose (" : "the map's start pose (") +
+                    core::formatNumber(p.x * 1000, 0) + ", " + core::formatNumber(p.y * 1000, 0) +
+                    ") mm, " + core::formatNumber(mrpt::RAD2DEG(p.phi), 1) + " deg");
             }
         }
         if (recorder)
@@ -1185,7 +1190,7 @@ struct Session::Impl
     std::shared_ptr<const camera::Capture> lastRecordedFrame;
     std::shared_ptr<const map::World> mapWorld;
     std::shared_ptr<const map::Raster> mapRaster;
-    bool alignOdometry{false};  //!< a robot on a link: its odometry to the map's start, once up
+    bool alignOdometry{false};  //!< a robot on a link: its odometry to where it is, once up
     std::shared_ptr<const planner::PlanResult> lastPlan;
     std::array<std::optional<double>, 2> headKeySince;  //!< per axis: when its key was pressed
     std::optional<Pending> pending;  //!< a robot being opened, a map being loaded

@@ -107,6 +107,9 @@ struct Snapshot
     std::shared_ptr<const map::Raster> raster;  //!< the map's cells as planned on, or null
     std::string recording;                      //!< the rawlog being written ("" when not)
     double work_s{0};                           //!< what the last cycle took, s of wall time
+    /** s since the UNIX epoch (the system clock) when this snapshot was made, just after the
+     *  robot's update: what a ROS message of it is stamped with. */
+    double wall_time{0};
 };
 
 }  // namespace marco::session

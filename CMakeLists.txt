@@ -95,8 +95,45 @@ if(MARCO_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
+# ---- installing: the tools in bin, the libraries with their CMake package, the shared data ----
+# (core::dataPath finds <prefix>/share/marco/<folder> beside a tool in <prefix>/bin)
 install(DIRECTORY maps/ DESTINATION share/marco/maps)
 install(DIRECTORY config/ DESTINATION share/marco/config)
 install(DIRECTORY share/activities/ DESTINATION share/marco/activities)
 install(DIRECTORY share/icons/ DESTINATION share/icons/hicolor/scalable/apps)
+install(DIRECTORY share/ros/ DESTINATION share/marco/ros USE_SOURCE_PERMISSIONS)
+# The missions name the maps as the source tree holds them (../../maps/...); installed, the maps
+# are beside the missions' folder (../maps/...): written so at configure time.
+file(GLOB _missions ${PROJECT_SOURCE_DIR}/share/missions/*.ini)
+foreach(_m ${_missions})
+  file(READ ${_m} _text)
+  string(REPLACE "../../maps/" "../maps/" _text "${_text}")
+  get_filename_component(_name ${_m} NAME)
+  file(WRITE ${PROJECT_BINARY_DIR}/installed-missions/${_name} "${_text}")
+endforeach()
+install(DIRECTORY ${PROJECT_BINARY_DIR}/installed-missions/ DESTINATION share/marco/missions)
 install(EXPORT marcoTargets NAMESPACE marco:: DESTINATION lib/cmake/marco)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/marcoConfig.cmake.in ${PROJECT_BINARY_DIR}/marcoConfig.cmake
+                              INSTALL_DESTINATION lib/cmake/marco)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/marcoConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/marcoConfig.cmake ${PROJECT_BINARY_DIR}/marcoConfigVersion.cmake
+        DESTINATION lib/cmake/marco)
+
+# ---- make package: a .deb (CPack), its dependencies found by dpkg-shlibdeps from the binaries ----
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME marco-navigator)
+set(CPACK_PACKAGE_VENDOR "MARCO Navigator")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Indoor mobile robot navigator on MRPT: planner, simulator, Pioneer protocol, behaviours, ROS 1 bridge")
+set(CPACK_PACKAGE_CONTACT "MARCO Navigator <marco@localhost>")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# (what the tools run but do not link: the simulated camera's software OpenGL, ROS's master and rosbag)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libgl1-mesa-dri, libegl1")
+if(MARCO_ROS_FOUND)
+  set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "ros-core")
+endif()
+include(CPack)

@@ -38,7 +38,7 @@ CMAKE_FLAGS ?=
 MARCO := $(BUILD_DIR)/apps/marco/marco
 NAVIGATOR := $(BUILD_DIR)/apps/navigator/marco-navigator
 
-.PHONY: all deps configure build build-asan build-gcc build-tsan format format-check tidy run run-headless screenshots test clean
+.PHONY: all deps configure build build-asan build-gcc build-tsan format format-check tidy run run-headless screenshots test clean package
 
 all: build
 
@@ -53,6 +53,11 @@ configure: deps
 
 build: configure
 	@cmake --build $(BUILD_DIR) -j $(JOBS)
+
+# a .deb of the tools, the libraries and the shared data (CPack; dpkg-shlibdeps finds its
+# dependencies on Debian's packages): $(BUILD_DIR)/marco-navigator_VERSION_amd64.deb
+package: build
+	@cd $(BUILD_DIR) && cpack -G DEB
 
 # $(call sanitized,DIR,FLAGS): configures DIR with clang and the sanitizer FLAGS, at -O1, with
 # line tables only for debug information (the reports' stack traces keep file:line).

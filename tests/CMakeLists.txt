@@ -79,3 +79,14 @@ if(TARGET marco-ros-bridge)
   add_dependencies(marco_ros_tests marco-ros-bridge marco-sim marco)
   gtest_discover_tests(marco_ros_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ros TIMEOUT 120)
 endif()
+
+# Installing and packaging: cmake --install into a scratch prefix with a consumer project built
+# on it (find_package(marco)), and make package's .deb looked into and run from a scratch root.
+add_test(NAME Package.InstallsAndAProjectOfSomeoneElsesBuildsOnIt
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/install_test.sh ${CMAKE_BINARY_DIR}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/package/consumer)
+add_test(NAME Package.TheDebHoldsTheToolsAndTheDataAndRunsUnpacked
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/deb_test.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(Package.InstallsAndAProjectOfSomeoneElsesBuildsOnIt
+                     Package.TheDebHoldsTheToolsAndTheDataAndRunsUnpacked
+                     PROPERTIES LABELS package TIMEOUT 600)

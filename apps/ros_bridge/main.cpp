@@ -12,13 +12,55 @@
 #include <atomic>
 #include <chrono>
 #include <cstdlib>
+#include <iomanip>
 #include <iostream>
+#include <sstream>
 #include <thread>
 
 using namespace marco;
 
 namespace
 {
+/** The bridge's own parameters given on the ROS parameter server as private ones (~rate_hz,
+ *  ~cmd_vel_timeout_s, ...: a launch file's <param>), over the INI's. Throws core::InputError
+ *  naming the parameter for a bad value. */
+void paramsFromServer(rosbridge::BridgeParams& params)
+{
+    for (const auto& key : core::paramKeys<rosbridge::BridgeParams>())
+    {
+        XmlRpc::XmlRpcValue value;
+        if (!ros::param::get("~" + key, value))
+        {
+            continue;
+        }
+        std::ostringstream text;
+        text << std::setprecision(17);
+        switch (value.getType())
+        {
+            case XmlRpc::XmlRpcValue::TypeBoolean:
+                text << (static_cast<bool>(value) ? "true" : "false");
+                break;
+            case XmlRpc::XmlRpcValue::TypeInt:
+                text << static_cast<int>(value);
+                break;
+            case XmlRpc::XmlRpcValue::TypeDouble:
+                text << static_cast<double>(value);
+                break;
+            case XmlRpc::XmlRpcValue::TypeString:
+                text << static_cast<std::string>(value);
+                break;
+            default:
+                text << "(not a number, a boolean or a text)";
+        }
+        const std::string name = ros::this_node::getName() + "/" + key;
+        if (const std::string why = core::setParamFromText(params, key, text.str()); !why.empty())
+        {
+            throw core::InputError("", 0, "ROS parameter " + name + ": " + why);
+        }
+    }
+    params.validate();
+}
+
 int bridgeMain(const cli::Invocation& inv, const ros::M_string& remappings)
 {
     TCLAP::CmdLine cmd(
@@ -54,7 +96,8 @@ int bridgeMain(const cli::Invocation& inv, const ros::M_string& remappings)
         "", "config",
         "INI file: [mission] robot, ptu, camera, map and behaviours, [behaviour.NAME], the "
         "planner's sections, [localization], and the bridge's [ros] (rate_hz, "
-        "cmd_vel_timeout_s, status_hz, publish_map_to_odom)",
+        "cmd_vel_timeout_s, status_hz, publish_map_to_odom; also read as the node's private "
+        "ROS parameters, ~rate_hz, ..., which win)",
         false, "", "FILE.ini", cmd);
     int code = cli::kOk;
     if (!cli::parse(cmd, inv, code))
@@ -107,6 +150,7 @@ int bridgeMain(const cli::Invocation& inv, const ros::M_string& remappings)
         init["__ns"] = "/" + setup.ns;
     }
     ros::init(init, "marco_bridge", ros::init_options::NoSigintHandler);
+    paramsFromServer(setup.params);
     const std::atomic<bool>& stop = cli::stopOnSignals();
     {
         rosbridge::BridgeNode node(std::move(setup));

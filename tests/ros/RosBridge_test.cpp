@@ -9,10 +9,13 @@
 #include <marco/map/Rasterizer.h>
 
 #include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Odometry.h>
 #include <nav_msgs/Path.h>
+#include <sensor_msgs/Image.h>
+#include <sensor_msgs/JointState.h>
 #include <sensor_msgs/Range.h>
 #include <tf2_msgs/TFMessage.h>
 
@@ -21,6 +24,7 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -346,6 +350,92 @@ TEST_F(RosBridge, TheFleetLaunchFileBringsUpMarcoSimAndABridgePerRobotOnTheMap)
     {
         EXPECT_TRUE(edges.count("map>robot" + std::to_string(k) + "/odom")) << k;
     }
+}
+
+TEST_F(RosBridge, TheHeadsJointsAndTheCameraArePublishedAndPtuCmdPointsTheHead)
+{
+    bridge("robot0", {"--camera", "sim"});  // (the simulated robot brings its head)
+    ros::NodeHandle nh;
+    Latest<sensor_msgs::JointState> joints(nh, "/robot0/ptu/joint_states");
+    Latest<sensor_msgs::Image> image(nh, "/robot0/camera/image_raw");
+    ros::Publisher cmd = nh.advertise<sensor_msgs::JointState>("/robot0/ptu/cmd", 1);
+    ASSERT_TRUE(spinUntil(
+        [&] { return joints.count >= 3 && image.count >= 1 && cmd.getNumSubscribers() > 0; }, 30))
+        << joints.count << " joint states, " << image.count << " images\n"
+        << log("robot0");
+    ASSERT_EQ(joints.last.name.size(), 2u);
+    EXPECT_EQ(joints.last.name[0], "robot0/ptu_pan");
+    EXPECT_EQ(joints.last.name[1], "robot0/ptu_tilt");
+    EXPECT_EQ(image.last.encoding, "bgr8");
+    EXPECT_GT(image.last.width, 0u);
+    EXPECT_EQ(image.last.step, image.last.width * 3);
+    EXPECT_EQ(image.last.data.size(), image.last.step * image.last.height);
+    sensor_msgs::JointState point;
+    point.name = {"pan", "tilt"};
+    point.position = {0.5, -0.2};
+    cmd.publish(point);
+    EXPECT_TRUE(spinUntil(
+        [&]
+        {
+            return joints.last.position.size() == 2 &&
+                   std::abs(joints.last.position[0] - 0.5) < 0.01 &&
+                   std::abs(joints.last.position[1] + 0.2) < 0.01;
+        },
+        20))
+        << "pan " << joints.last.position[0] << ", tilt " << joints.last.position[1];
+}
+
+TEST_F(RosBridge, AnInitialPoseStartsTheLocaliserThereAndMapToOdomSaysSo)
+{
+    bridge("robot0");
+    ros::NodeHandle nh;
+    Latest<tf2_msgs::TFMessage> tf(nh, "/tf");
+    ros::Publisher pose =
+        nh.advertise<geometry_msgs::PoseWithCovarianceStamped>("/robot0/initialpose", 1, true);
+    const auto mapToOdom = [&]() -> std::optional<geometry_msgs::Transform>
+    {
+        for (auto it = tf.all.rbegin(); it != tf.all.rend(); ++it)
+        {
+            for (const auto& t : it->transforms)
+            {
+                if (t.header.frame_id == "map" && t.child_frame_id == "robot0/odom")
+                {
+                    return t.transform;
+                }
+            }
+        }
+        return std::nullopt;
+    };
+    ASSERT_TRUE(spinUntil([&] { return mapToOdom() && pose.getNumSubscribers() > 0; }, 30))
+        << log("robot0");
+    EXPECT_NEAR(mapToOdom()->translation.x, 0.0, 1e-6) << "the identity before";
+    // the robot stands at the office's start (1, 1) heading 0: told it is 0.3 m further on
+    geometry_msgs::PoseWithCovarianceStamped p;
+    p.header.frame_id = "map";
+    p.pose.pose.position.x = 1.3;
+    p.pose.pose.position.y = 1.0;
+    p.pose.pose.orientation.w = 1;
+    pose.publish(p);
+    EXPECT_TRUE(spinUntil([&] { return std::abs(mapToOdom()->translation.x - 0.3) < 0.05; }, 20))
+        << "map -> odom x " << mapToOdom()->translation.x << "\n"
+        << log("robot0");
+}
+
+TEST_F(RosBridge, ItsOwnParametersComeFromTheParameterServerToo)
+{
+    ros::param::set("/robot0/marco_bridge/rate_hz", 5);
+    bridge("robot0");
+    ros::NodeHandle nh;
+    Latest<nav_msgs::Odometry> odom(nh, "/robot0/odom");
+    ASSERT_TRUE(spinUntil([&] { return odom.count >= 15; }, 30)) << log("robot0");
+    EXPECT_NEAR(rateByStamps(odom.all), 5.0, 1.0) << "~rate_hz = 5";
+    ros::param::set("/robot1/marco_bridge/cmd_vel_timeout_s", -1.0);
+    Child& bad = bridge("robot1");
+    ASSERT_TRUE(spinUntil([&] { return !bad.running(); }, 30));
+    EXPECT_EQ(bad.stop(), 2);
+    EXPECT_NE(log("robot1").find("ROS parameter /robot1/marco_bridge/cmd_vel_timeout_s"),
+              std::string::npos)
+        << log("robot1");
 }
 
 TEST_F(RosBridge, ABadValueInItsConfigIsRefusedNamingTheFileLineAndKey)

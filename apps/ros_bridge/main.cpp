@@ -150,8 +150,23 @@ int bridgeMain(const cli::Invocation& inv, const ros::M_string& remappings)
         init["__ns"] = "/" + setup.ns;
     }
     ros::init(init, "marco_bridge", ros::init_options::NoSigintHandler);
-    paramsFromServer(setup.params);
     const std::atomic<bool>& stop = cli::stopOnSignals();
+    // (roscpp waits for the master inside its calls, deaf to signals: waited for here instead)
+    for (bool said = false; !stop && !ros::master::check();)
+    {
+        if (!said)
+        {
+            inv.err << inv.name << ": waiting for the ROS master at " << ros::master::getURI()
+                    << "\n";
+            said = true;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    }
+    if (stop)
+    {
+        return cli::kOk;
+    }
+    paramsFromServer(setup.params);
     {
         rosbridge::BridgeNode node(std::move(setup));
         while (!stop && ros::ok())

@@ -438,6 +438,25 @@ TEST_F(RosBridge, ItsOwnParametersComeFromTheParameterServerToo)
         << log("robot1");
 }
 
+TEST_F(RosBridge, WithoutAMasterItWaitsSaysSoAndStopsOnSigterm)
+{
+    const std::string ours = std::getenv("ROS_MASTER_URI");
+    const std::string nobody =
+        "http://127.0.0.1:" + std::to_string(rostest::freeLoopbackPort());  // (none there)
+    ::setenv("ROS_MASTER_URI", nobody.c_str(), 1);
+    Child& waiting = bridge("robot0");
+    ::setenv("ROS_MASTER_URI", ours.c_str(), 1);
+    ASSERT_TRUE(spinUntil(
+        [&] {
+            return log("robot0").find("waiting for the ROS master at " + nobody) !=
+                   std::string::npos;
+        },
+        30))
+        << log("robot0");
+    EXPECT_TRUE(waiting.running());
+    EXPECT_EQ(waiting.stop(2.0), 0) << "SIGTERM ends the wait at once";
+}
+
 TEST_F(RosBridge, ABadValueInItsConfigIsRefusedNamingTheFileLineAndKey)
 {
     const std::string ini = out("bad.ini");

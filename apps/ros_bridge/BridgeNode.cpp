@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "BridgeNode.h"
 
+#include <marco/core/TextParse.h>
 #include <marco/robot/Pioneer2DX.h>
 #include <marco/rosbridge/Messages.h>
 
@@ -116,7 +117,7 @@ void BridgeNode::onTimer()
     if (m_watchdog.expired(ros::WallTime::now().toSec()))
     {
         drive(0, 0);
-        say("cmd_vel silent for " + std::to_string(m_setup.params.cmd_vel_timeout) +
+        say("cmd_vel silent for " + core::formatNumber(m_setup.params.cmd_vel_timeout, 2) +
             " s: the robot is stopped");
     }
     const auto snapshot = m_session.snapshot();
@@ -129,6 +130,11 @@ void BridgeNode::onTimer()
     // stamped when the session made it, just after the robot's update (wall clock, as ROS
     // stamps are unless a simulated /clock is used)
     const ros::Time now = s.wall_time > 0 ? ros::Time(s.wall_time) : ros::Time::now();
+    if (s.raster && s.raster != m_mapSent)  // (with a robot or without)
+    {
+        m_map.publish(toOccupancyGrid(s.raster->grid, m_frames, now));
+        m_mapSent = s.raster;
+    }
     if (s.robot_name.empty())
     {
         return;  // (no robot yet: nothing of it to say)
@@ -153,30 +159,25 @@ void BridgeNode::onTimer()
     }
     m_tf.sendTransform(transforms);
     publishSonars(s, now);
-    if (s.raster && s.raster.get() != m_mapSent)
-    {
-        m_map.publish(toOccupancyGrid(s.raster->grid, m_frames, now));
-        m_mapSent = s.raster.get();
-    }
-    if (s.path.get() != m_planSent)
+    if (s.path != m_planSent)
     {
         m_plan.publish(s.path ? toPath(*s.path, m_frames, now)
                               : toPath(std::vector<mrpt::math::TPoint2D>{}, m_frames, now));
-        m_planSent = s.path.get();
+        m_planSent = s.path;
     }
-    if (s.trail && s.trail.get() != m_trailSent)
+    if (s.trail && s.trail != m_trailSent)
     {
         m_trail.publish(toPath(*s.trail, m_frames, now));
-        m_trailSent = s.trail.get();
+        m_trailSent = s.trail;
     }
     if (s.head)
     {
         m_joints.publish(headJoints(s.head->state, m_frames, now));
     }
-    if (s.camera && s.camera->latest && s.camera->latest.get() != m_frameSent)
+    if (s.camera && s.camera->latest && s.camera->latest != m_frameSent)
     {
         m_image.publish(toImage(s.camera->latest->frame.image, m_frames.prefix + "camera", now));
-        m_frameSent = s.camera->latest.get();
+        m_frameSent = s.camera->latest;
     }
     if ((ros::WallTime::now() - m_statusSent).toSec() >= 1.0 / m_setup.params.status_hz)
     {

@@ -79,13 +79,14 @@ private:
     tf2_ros::StaticTransformBroadcaster m_tfStatic;
     ros::WallTimer m_timer;
 
-    // what was published last, so that each thing goes out once
+    // what was published last, so that each thing goes out once (held: a new one is never
+    // taken for it at the same address)
     std::vector<double> m_sonarTimes;  //!< per sonar, the firing time published
     bool m_sonarFramesSent{false};
-    const void* m_mapSent{nullptr};
-    const void* m_planSent{nullptr};
-    const void* m_trailSent{nullptr};
-    const void* m_frameSent{nullptr};
+    std::shared_ptr<const map::Raster> m_mapSent;
+    std::shared_ptr<const std::vector<mrpt::math::TPoint2D>> m_planSent;
+    std::shared_ptr<const std::vector<mrpt::math::TPose2D>> m_trailSent;
+    std::shared_ptr<const camera::Capture> m_frameSent;
     ros::WallTime m_statusSent;
     std::uint64_t m_cycleSent{0};  //!< the session's cycle last published
 };

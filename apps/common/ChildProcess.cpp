@@ -12,6 +12,8 @@
 
 #include <csignal>
 #include <filesystem>
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 extern char** environ;
@@ -99,7 +101,10 @@ int ChildProcess::stop(double wait_s)
     return m_exit;
 }
 
-unsigned short freeLoopbackPort()
+namespace
+{
+/** Binds a loopback socket to port (0: any free one); the port bound, or 0. */
+unsigned short bindLoopback(unsigned short port)
 {
     const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
     if (fd < 0)
@@ -108,13 +113,37 @@ unsigned short freeLoopbackPort()
     }
     sockaddr_in a{};
     a.sin_family = AF_INET;
-    a.sin_port = 0;
+    a.sin_port = htons(port);
     ::inet_pton(AF_INET, "127.0.0.1", &a.sin_addr);
     socklen_t n = sizeof a;
     const bool bound = ::bind(fd, reinterpret_cast<const sockaddr*>(&a), sizeof a) == 0 &&
                        ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &n) == 0;
     ::close(fd);
     return bound ? ntohs(a.sin_port) : 0;
+}
+}  // namespace
+
+unsigned short freeLoopbackPort()
+{
+    return bindLoopback(0);
+}
+
+unsigned short freeLoopbackPorts(int n)
+{
+    for (int attempt = 0; attempt < 50; ++attempt)
+    {
+        const unsigned short first = bindLoopback(0);
+        bool all = first != 0 && first + n <= 65535;
+        for (int k = 1; all && k < n; ++k)
+        {
+            all = bindLoopback(static_cast<unsigned short>(first + k)) != 0;
+        }
+        if (all)
+        {
+            return first;
+        }
+    }
+    throw std::runtime_error("no " + std::to_string(n) + " consecutive free ports on 127.0.0.1");
 }
 
 std::string siblingTool(const std::string& name, const std::string& build_subdir)

@@ -38,6 +38,9 @@ private:
 
 /** A TCP port on 127.0.0.1 nobody listens on now (0 when none could be had). */
 unsigned short freeLoopbackPort();
+/** The first of n consecutive TCP ports on 127.0.0.1 nobody listens on now (marco-sim's robots
+ *  take one each from the first); throws std::runtime_error when none are found. */
+unsigned short freeLoopbackPorts(int n);
 
 /** Another of the project's tools, beside the running one: in the same folder (installed), or
  *  in the build tree's apps/BUILD_SUBDIR; "" when neither holds it. */

@@ -61,25 +61,6 @@ bool spinUntil(Fn&& done, double timeout_s)
     return done();
 }
 
-/** N consecutive free loopback ports from a free one. */
-unsigned short freePorts(int n)
-{
-    for (int attempt = 0; attempt < 50; ++attempt)
-    {
-        const unsigned short first = freeLoopbackPort();
-        bool all = first != 0 && first + n < 65000;
-        for (int k = 1; all && k < n; ++k)
-        {
-            all = freeLoopbackPort() != 0;  // (a port is only checked to be bindable by then)
-        }
-        if (all)
-        {
-            return first;
-        }
-    }
-    throw std::runtime_error("no free loopback ports for the robots");
-}
-
 struct FleetResult
 {
     int robots{0};
@@ -92,7 +73,7 @@ FleetResult measureFleet(int robots, double seconds, const std::filesystem::path
                          const std::string& sim, const std::string& bridge, const std::string& map,
                          std::ostream& err)
 {
-    const unsigned short port = freePorts(robots);
+    const unsigned short port = freeLoopbackPorts(robots);
     std::vector<ChildProcess> children;
     children.emplace_back(
         std::vector<std::string>{sim, "--map", map, "--robots", std::to_string(robots), "--port",

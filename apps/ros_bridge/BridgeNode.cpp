@@ -154,11 +154,14 @@ void BridgeNode::onTimer()
     std::vector<geometry_msgs::TransformStamped> transforms{odomToBase(s.robot, m_frames, now)};
     if (m_setup.params.publish_map_to_odom)
     {
-        const mrpt::math::TPose2D wheels = s.robot.wheel_odometry.value_or(s.robot.odometry);
-        transforms.push_back(mapToOdom(s.robot.odometry, wheels, m_frames, now));
+        transforms.push_back(mapToOdom(s.robot.odometry, s.robot.wheels(), m_frames, now));
     }
     m_tf.sendTransform(transforms);
     publishSonars(s, now);
+    if (s.robot.bumpers.front != m_bumpersSent.front || s.robot.bumpers.rear != m_bumpersSent.rear)
+    {
+        publishBumpers(s);  // (a contact at once, not at the next status)
+    }
     if (s.path != m_planSent)
     {
         m_plan.publish(s.path ? toPath(*s.path, m_frames, now)
@@ -217,8 +220,14 @@ void BridgeNode::publishSonars(const session::Snapshot& s, const ros::Time& now)
 void BridgeNode::publishStatus(const session::Snapshot& s, const ros::Time& now)
 {
     m_battery.publish(toBattery(s.robot, now));
-    m_bumper.publish(toBumpers(s.robot));
+    publishBumpers(s);
     publishDiagnostics(s, now);
+}
+
+void BridgeNode::publishBumpers(const session::Snapshot& s)
+{
+    m_bumper.publish(toBumpers(s.robot));
+    m_bumpersSent = s.robot.bumpers;
 }
 
 void BridgeNode::publishDiagnostics(const session::Snapshot& s, const ros::Time& now)

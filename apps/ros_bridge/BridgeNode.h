@@ -6,7 +6,8 @@
 //   publishes  odom (nav_msgs/Odometry), tf odom -> base_link and map -> odom, tf_static
 //              base_link -> sonar_N, sonar (sensor_msgs/Range, each reading as it fires, in its
 //              sonar's frame), sonar_cloud (sensor_msgs/PointCloud2, the ring's echoes),
-//              bumper (std_msgs/UInt8MultiArray {front, rear}), battery (BatteryState), map
+//              bumper (std_msgs/UInt8MultiArray {front, rear}: when it changes, and with the
+//              status), battery (BatteryState), map
 //              (nav_msgs/OccupancyGrid, latched), plan and trail (nav_msgs/Path),
 //              ptu/joint_states, camera/image_raw, diagnostics
 //   subscribes cmd_vel (geometry_msgs/Twist; silence stops the robot), move_base_simple/goal
@@ -58,6 +59,7 @@ private:
     void publishSonars(const session::Snapshot& s, const ros::Time& now);
     void publishStatus(const session::Snapshot& s, const ros::Time& now);
     void publishDiagnostics(const session::Snapshot& s, const ros::Time& now);
+    void publishBumpers(const session::Snapshot& s);
     void onCmdVel(const geometry_msgs::Twist& twist);
     void onGoal(const geometry_msgs::PoseStamped& goal);
     void onInitialPose(const geometry_msgs::PoseWithCovarianceStamped& pose);
@@ -83,6 +85,7 @@ private:
     // taken for it at the same address)
     std::vector<double> m_sonarTimes;  //!< per sonar, the firing time published
     bool m_sonarFramesSent{false};
+    robot::Bumpers m_bumpersSent;
     std::shared_ptr<const map::Raster> m_mapSent;
     std::shared_ptr<const std::vector<mrpt::math::TPoint2D>> m_planSent;
     std::shared_ptr<const std::vector<mrpt::math::TPose2D>> m_trailSent;

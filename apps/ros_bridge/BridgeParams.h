@@ -15,7 +15,8 @@ struct BridgeParams
     double rate_hz{10};
     /** s (Default=0.5 s) the robot is stopped when cmd_vel falls silent this long. */
     double cmd_vel_timeout{0.5};
-    /** Hz (Default=1 Hz) battery, bumper-free state and diagnostics. */
+    /** Hz (Default=1 Hz) battery, bumper and diagnostics (the bumper also at once when it
+     *  changes). */
     double status_hz{1};
     /** (Default=true) publish map -> odom (the identity while the robot is not localised), so
      *  that a map-fixed view shows the robot at once. */
@@ -29,7 +30,8 @@ struct BridgeParams
         v("rate_hz", s.rate_hz, "odom, tf and the sonar cloud a second, Hz", hertz, Range{1, 50});
         v("cmd_vel_timeout_s", s.cmd_vel_timeout,
           "The robot stops when cmd_vel is silent this long, s", Range::aboveTo(0, 60));
-        v("status_hz", s.status_hz, "battery, bumper and diagnostics a second, Hz", hertz,
+        v("status_hz", s.status_hz,
+          "battery, bumper and diagnostics a second (the bumper also when it changes), Hz", hertz,
           Range{0.1, 50});
         v("publish_map_to_odom", s.publish_map_to_odom,
           "Publish map -> odom, the identity while not localised (true/false)");

@@ -17,6 +17,7 @@
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/JointState.h>
 #include <sensor_msgs/Range.h>
+#include <std_msgs/UInt8MultiArray.h>
 #include <tf2_msgs/TFMessage.h>
 
 #include <algorithm>
@@ -307,7 +308,7 @@ TEST_F(RosBridge, TheMasterGoingAwayAndComingBackIsSurvived)
 TEST_F(RosBridge, TheFleetLaunchFileBringsUpMarcoSimAndABridgePerRobotOnTheMap)
 {
     // (roslaunch on the test's master, marco-sim on free ports)
-    const unsigned short port = rostest::freeLoopbackPort();
+    const unsigned short port = rostest::freeLoopbackPorts(3);
     ::setenv("ROS_PACKAGE_PATH", MARCO_SHARE_DIR, 1);
     ::setenv("MARCO_BUILD_DIR", MARCO_BUILD_DIR, 1);
     ::unsetenv("MARCO_BIN_DIR");
@@ -455,6 +456,38 @@ TEST_F(RosBridge, WithoutAMasterItWaitsSaysSoAndStopsOnSigterm)
         << log("robot0");
     EXPECT_TRUE(waiting.running());
     EXPECT_EQ(waiting.stop(2.0), 0) << "SIGTERM ends the wait at once";
+}
+
+TEST_F(RosBridge, AContactIsPublishedWhenItHappensNotAtTheNextStatus)
+{
+    ros::param::set("/robot0/marco_bridge/status_hz", 0.1);  // (a status every 10 s)
+    bridge("robot0");
+    ros::NodeHandle nh;
+    std::vector<std::pair<ros::WallTime, std_msgs::UInt8MultiArray>> bumper;
+    ros::Subscriber sub =
+        nh.subscribe<std_msgs::UInt8MultiArray>("/robot0/bumper", 10,
+                                                [&](const std_msgs::UInt8MultiArray::ConstPtr& m)
+                                                { bumper.emplace_back(ros::WallTime::now(), *m); });
+    ros::Publisher cmd = nh.advertise<geometry_msgs::Twist>("/robot0/cmd_vel", 10);
+    ASSERT_TRUE(spinUntil([&] { return !bumper.empty() && cmd.getNumSubscribers() > 0; }, 30))
+        << log("robot0");
+    ASSERT_EQ(bumper.front().second.data, (std::vector<std::uint8_t>{0, 0})) << "no contact yet";
+    geometry_msgs::Twist ahead;  // (from the office's start, into the wall ahead of it)
+    ahead.linear.x = 0.5;
+    const auto contact = [&]
+    {
+        return std::find_if(bumper.begin(), bumper.end(),
+                            [](const auto& b) { return b.second.data.at(0) != 0; });
+    };
+    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(8.0);
+    while (ros::WallTime::now() < end && contact() == bumper.end())
+    {
+        cmd.publish(ahead);
+        spinUntil([] { return false; }, 0.1);
+    }
+    ASSERT_NE(contact(), bumper.end()) << "the front bumper pressed within 8 s";
+    EXPECT_LT((contact()->first - bumper.front().first).toSec(), 9.0)
+        << "before the next status, 10 s after the first";
 }
 
 TEST_F(RosBridge, ABadValueInItsConfigIsRefusedNamingTheFileLineAndKey)

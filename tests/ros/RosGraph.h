@@ -31,6 +31,7 @@ namespace marco::rostest
 namespace fs = std::filesystem;
 
 using cli::freeLoopbackPort;
+using cli::freeLoopbackPorts;
 using Child = cli::ChildProcess;
 
 /** The test process's ROS graph: its master and its own node. */

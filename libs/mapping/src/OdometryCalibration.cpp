@@ -160,7 +160,7 @@ OdometryCalibration calibrateOdometry(const std::vector<robot::RobotState>& stat
     robot::FreshSonars fresh;
     for (std::size_t k = 0; k < states.size(); ++k)
     {
-        odometry.push_back(wheelOdometry(states[k]));
+        odometry.push_back(states[k].wheels());
         const auto fired = fresh.take(states[k]);
         if (k == 0)
         {

@@ -15,7 +15,7 @@ std::optional<mrpt::math::TPose2D> poseOf(const robot::RobotState& state, PoseSo
     {
         case PoseSource::Odometry:
         case PoseSource::Calibrated:  // (as measured: calibrated once the whole run is known)
-            return wheelOdometry(state);
+            return state.wheels();
         case PoseSource::GroundTruth:
             return state.ground_truth;
         case PoseSource::Localized:
@@ -34,7 +34,7 @@ BuildResult mapCalibrated(const std::vector<robot::RobotState>& run, SonarMapper
     odometry.reserve(run.size());
     for (const auto& s : run)
     {
-        odometry.push_back(wheelOdometry(s));
+        odometry.push_back(s.wheels());
     }
     const std::size_t before = mapper.echoesInserted();
     r.path = recalibrated(odometry, *r.calibration);

@@ -52,7 +52,7 @@ std::vector<TPose2D> wheels(const std::vector<robot::RobotState>& states)
     std::vector<TPose2D> odometry;
     for (const auto& s : states)
     {
-        odometry.push_back(mapping::wheelOdometry(s));
+        odometry.push_back(s.wheels());
     }
     return odometry;
 }

@@ -74,7 +74,7 @@ void Recorder::record(const robot::RobotState& s)
         mrpt::obs::CObservationOdometry odo;
         odo.sensorLabel = "ODOMETRY";
         odo.timestamp = t;
-        odo.odometry = mrpt::poses::CPose2D(s.wheel_odometry.value_or(s.odometry));
+        odo.odometry = mrpt::poses::CPose2D(s.wheels());
         odo.hasVelocities = true;
         odo.velocityLocal = mrpt::math::TTwist2D(s.velocity, 0, s.rotational_velocity);
         write(odo);

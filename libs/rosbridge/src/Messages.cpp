@@ -30,11 +30,6 @@ geometry_msgs::Transform toTransform(const mrpt::math::TPose2D& p)
     t.rotation = yaw(p.phi);
     return t;
 }
-
-mrpt::math::TPose2D wheelsOf(const robot::RobotState& state)
-{
-    return state.wheel_odometry.value_or(state.odometry);
-}
 }  // namespace
 
 geometry_msgs::Pose toPose(const mrpt::math::TPose2D& p)
@@ -61,7 +56,7 @@ nav_msgs::Odometry toOdometry(const robot::RobotState& state, const Frames& fram
     o.header.stamp = stamp;
     o.header.frame_id = frames.odom;
     o.child_frame_id = frames.base;
-    o.pose.pose = toPose(wheelsOf(state));
+    o.pose.pose = toPose(state.wheels());
     o.twist.twist.linear.x = state.velocity;
     o.twist.twist.angular.z = state.rotational_velocity;
     return o;
@@ -74,7 +69,7 @@ geometry_msgs::TransformStamped odomToBase(const robot::RobotState& state, const
     t.header.stamp = stamp;
     t.header.frame_id = frames.odom;
     t.child_frame_id = frames.base;
-    t.transform = toTransform(wheelsOf(state));
+    t.transform = toTransform(state.wheels());
     return t;
 }
 

@@ -901,7 +901,7 @@ struct Session::Impl
         }
         LocalizationView v;
         v.estimate = s.odometry;
-        v.wheels = s.wheel_odometry.value_or(s.odometry);
+        v.wheels = s.wheels();
         v.converged = loc->converged();
         v.particles = particlesView;
         v.particle_count = particleCount;

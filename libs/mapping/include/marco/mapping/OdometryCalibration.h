@@ -86,11 +86,4 @@ OdometryCalibration calibrateOdometry(const std::vector<robot::RobotState>& stat
 std::vector<mrpt::math::TPose2D> recalibrated(const std::vector<mrpt::math::TPose2D>& odometry,
                                               const OdometryCalibration& calibration);
 
-/** The wheels' odometry of a state: wheel_odometry when its odometry is a localiser's
- *  estimate, else its odometry. */
-inline mrpt::math::TPose2D wheelOdometry(const robot::RobotState& state)
-{
-    return state.wheel_odometry.value_or(state.odometry);
-}
-
 }  // namespace marco::mapping

@@ -57,6 +57,8 @@ struct RobotState
     /** When `odometry` is a localiser's estimate (localize::LocalizedRobot): the wheels' own
      *  dead reckoning, which rawlogs record. */
     std::optional<mrpt::math::TPose2D> wheel_odometry;
+    /** The wheels' own dead reckoning: wheel_odometry when there is one, else odometry. */
+    mrpt::math::TPose2D wheels() const { return wheel_odometry.value_or(odometry); }
     /** With wheel_odometry: the localiser's particles have converged (it is localised) rather
      *  than spread (it is lost). */
     std::optional<bool> estimate_converged;

@@ -115,10 +115,10 @@ int mapBuild(const Invocation& inv)
                 "", "resolution", "Cell of the built grid, mm (default 50)", false, 0.0, "MM", cmd);
             TCLAP::ValueArg<std::string> poses(
                 "", "poses",
-                "The poses that place the echoes: odometry (default), ground_truth (a "
-                "simulator's), localized (the sonar localiser's on --map) or slam (the odometry "
-                "corrected by matching the echoes to the map as it is built)",
-                false, "", "odometry|ground_truth|localized|slam", cmd);
+                "The poses that place the echoes: odometry (default), calibrated (the odometry "
+                "with its turns' scale and its heading's drift found from the run's own echoes), "
+                "ground_truth (a simulator's) or localized (the sonar localiser's on --map)",
+                false, "", "odometry|calibrated|ground_truth|localized", cmd);
             TCLAP::ValueArg<std::string> knownArg(
                 "", "map", "For --poses localized: the map to localise on", false, "", "MAP", cmd);
             TCLAP::ValueArg<std::string> truthArg(

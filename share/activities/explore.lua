@@ -2,32 +2,41 @@
 -- a map built from them ([mapping] in a mission). It uses the sonars, the odometry and, when
 -- the mission builds a map, the way to that map's frontier (mapping.frontier()).
 --
--- The robot follows what is on its right at about FOLLOW_AT from its centre, where the side
--- sonars read it square at half a metre, and goes round the corners of walls and furniture
--- alike; a gap it would have to squeeze through counts as a corner. It keeps a coarse grid in
--- the odometry's frame of where it has been (each cell it passes, and those beside it) and of
--- where the sonars heard obstacles. It leaves what it follows when it has gone right round it
--- (an island, or a bay of the room), when it has been following for a while over ground it
--- had been over before, or when it has lost the wall and only circles; it then drives the way
--- to the nearest floor the map has not seen (a frontier), and crosses on from there into the
--- unseen to follow whatever it meets next. Without a map, or with no frontier left, it turns
--- instead towards the heading with the most unvisited floor before the next obstacle its grid
--- knows, and crosses there. Too near something, or making no headway,
--- it backs out the way it came and turns to the freer side. The choices are made by a fixed
--- rule (ties by a seeded generator): the same readings, the same run.
+-- The robot follows what it meets at about FOLLOW_AT from its centre, where the side sonars
+-- read it square at half a metre, on its right one time and on its left the next (one hand
+-- only leads round every corner the same way, past the same openings). It goes round the
+-- corners of walls and furniture alike, keeps to the middle of a passage narrower than twice
+-- FOLLOW_AT, and takes a gap it would have to squeeze through for a corner. It keeps a coarse
+-- grid in the odometry's frame of where it has been (each cell it passes, and those beside
+-- it) and of where the sonars heard obstacles. It leaves what it follows when it has gone
+-- right round it (an island, or a bay of the room), when it has been following for a while
+-- over ground it had been over before, or when it has lost the wall and only circles; it then
+-- drives the way to the nearest floor the map has not seen (a frontier), and crosses on from
+-- there into the unseen to follow whatever it meets next. A frontier it went for twice and
+-- still found there (a passage the map leaves open that the robot cannot pass, a nook too
+-- narrow to see into), or could not reach in a minute, it gives up on (mapping.give_up).
+-- Without a map, or with no frontier left, it turns instead towards the heading with the most
+-- unvisited floor before the next obstacle its grid knows, and crosses there. Too near
+-- something, or making no headway, it backs out the way it came (or goes forward, its back
+-- against something) and turns to the freer side; wedged where it last escaped, it moves
+-- longer and turns the other way. The choices are made by a fixed rule (ties by a seeded
+-- generator): the same readings, the same run.
 -- Run it with keep_off and avoid_collision, tuned to step in only when something is nearer
 -- than the explorer lets it come; it switches both off only while it backs out, since they
 -- look ahead and would hold it against what it is backing away from.
 
 local SPEED = 320        -- mm/s, cruising
-local FOLLOW_AT = 650    -- mm from the robot's centre to the wall on its right
-local LOST = 1300        -- mm: the right side sonar hears nothing nearer: the wall ended
+local FOLLOW_AT = 650    -- mm from the robot's centre to the wall it follows
+local LOST = 1300        -- mm: the side sonar hears nothing nearer: the wall ended
 local CORNER = 900       -- mm: something this near ahead: turn left (an inside corner)
 local CELL = 400         -- mm, the grid's cell
 local STALE_S = 10       -- s of following over old ground before it crosses elsewhere
 local FOLLOW_MAX_S = 120 -- s of following at most before it crosses elsewhere
 local SIDE_Y = 136       -- mm, the side sonars' offset from the centre line
-local SIDE_DX = 226      -- mm between the front (7) and the rear (8) right side sonars
+local SIDE_DX = 226      -- mm between the front (7, 0) and the rear (8, 15) side sonars
+local LEFT_NEAR = 300    -- mm: the left side sonar reads this near: turn away (the body's edge
+                         -- is then 250 mm from it)
+local SQUEEZE = 260      -- mm: both sides this near: too narrow a way to go on in
 
 -- a seeded generator (Lua's math.random is not seeded the same from run to run)
 local state = 12345
@@ -121,20 +130,46 @@ end
 -- too near something: stop and back out, the way it came, until there is room on both
 -- sides and ahead (the behaviours, which only look ahead and would hold it there, are
 -- switched off while it reverses slowly, watching the sonars behind); then turn on the spot
--- to the freer side
+-- to the freer side. With its back against something (the rear bumper), or when backing out
+-- from here did not get it out the last time and there is more room ahead, it goes forward
+-- instead. Escaping again where it last escaped (wedged in, or turning back into the same
+-- corner), it moves longer and turns the other way from the last time.
+local lastEscape = {again = 0}
 local function escape()
+  local ex, ey = robot.pose()
+  local now = robot.time()
+  if lastEscape.t and now - lastEscape.t < 20
+    and math.sqrt((ex - lastEscape.x) ^ 2 + (ey - lastEscape.y) ^ 2) < 250 then
+    lastEscape.again = lastEscape.again + 1
+  else
+    lastEscape.again = 0
+  end
+  lastEscape.x, lastEscape.y, lastEscape.t = ex, ey, now
+  local _, frontHit, rearHit = robot.bumped()
   robot.velocity(0)
   robot.turn(0)
   wait(0.3)
   keep_off.off()
   avoid_collision.off()
+  -- straight ahead or behind (within 30 degrees of it), and the corners (at 50 and 130
+  -- degrees), which in a narrow way read its sides
+  local function before() return math.min(range(2), range(3), range(4), range(5)) end
+  local function behind() return math.min(range(10), range(11), range(12), range(13)) end
+  local forward = not frontHit
+    and (rearHit or (lastEscape.again % 2 == 1 and before() > behind()))
   local t = robot.time()
-  while robot.time() - t < 4 do
-    local behind = math.min(range(9), range(10), range(11), range(12), range(13), range(14))
+  local longest = math.min(4 + 2 * lastEscape.again, 10)
+  while robot.time() - t < longest do
     local roomy = math.min(range(0), range(15)) > 450 and math.min(range(7), range(8)) > 450
       and math.min(range(1), range(2), range(3), range(4), range(5), range(6)) > 450
-    if behind < 350 or (roomy and robot.time() - t > 1) then break end
-    robot.velocity(-150)
+    local blocked
+    if forward then
+      blocked = before() < 350 or math.min(range(1), range(6)) < 200
+    else
+      blocked = behind() < 300 or math.min(range(9), range(14)) < 180
+    end
+    if blocked or (roomy and robot.time() - t > 1 + lastEscape.again) then break end
+    robot.velocity(forward and 150 or -150)
     wait(0.1)
   end
   robot.velocity(0)
@@ -142,7 +177,12 @@ local function escape()
   avoid_collision.on()
   local leftRoom = math.min(range(0), range(1), range(2))
   local rightRoom = math.min(range(5), range(6), range(7))
-  robot.delta_heading(leftRoom > rightRoom and 70 + random(40) or -(70 + random(40)))
+  local toLeft = leftRoom > rightRoom
+  if lastEscape.again > 0 then
+    toLeft = not lastEscape.toLeft
+  end
+  lastEscape.toLeft = toLeft
+  robot.delta_heading(toLeft and 70 + random(40) or -(70 + random(40)))
   wait(2.5)
 end
 
@@ -151,7 +191,9 @@ end
 -- floor not seen yet, with room for the robot; the explorer drives it, replanned every
 -- TRIP_REPLAN_S, and then crosses on into the unseen. Without it, it crosses by its own grid.
 local TRIP_REPLAN_S = 2   -- s between two plans of the way
-local TRIP_MAX_S = 300    -- s on one trip at most (its frontier moves on as the map grows)
+local TRIP_MAX_S = 60     -- s on the way to one frontier at most before it gives up on it
+local TRIP_TRIES = 2      -- times it goes for one frontier (and backs out, or gets there and
+                          -- it is still there) before it gives up on it
 local LOOKAHEAD = 500     -- mm along the way
 
 -- (heading_for: the end of the way it is on, kept to while that frontier lasts)
@@ -180,6 +222,25 @@ end
 -- ---- the main loop ----
 local mode = "follow"
 local trip = {}  -- way, since, planned
+-- the frontiers it went for and did not see past: {x, y, times}, counted each time it backs
+-- out on the way to one and each time it gets there. One it has gone for TRIP_TRIES times
+-- (the frontier still there), or not reached in TRIP_MAX_S, it gives up on (mapping.give_up:
+-- a passage the map leaves open that the robot cannot pass, a nook too narrow to see into)
+local tried = {}
+local function giveUp(goal)
+  if mapping and mapping.give_up then mapping.give_up(goal[1], goal[2]) end
+end
+local function triedFor(goal)
+  for _, b in ipairs(tried) do
+    if math.sqrt((b[1] - goal[1]) ^ 2 + (b[2] - goal[2]) ^ 2) < 800 then
+      b[3] = b[3] + 1
+      if b[3] >= TRIP_TRIES then giveUp(goal) end
+      return
+    end
+  end
+  tried[#tried + 1] = {goal[1], goal[2], 1}
+  if TRIP_TRIES <= 1 then giveUp(goal) end
+end
 local function startTrip(now)
   local way = frontierWay()
   if not way then return false end
@@ -187,10 +248,19 @@ local function startTrip(now)
   trip = {way = way, since = now, planned = now}
   return true
 end
-local follow = {}  -- since, turned (deg, anticlockwise), lastHeading, staleSince
+-- what it follows is on its right one time and on its left the next: a wall followed on
+-- one hand only leads round the same way at every corner, and past the same openings
+local follow = {hand = 1}   -- hand (1: right, -1: left), since, turned (deg, anticlockwise),
+                            -- last (heading), stale (since when on old ground)
 local function startFollow(now, h)
   mode = "follow"
-  follow = {since = now, turned = 0, last = h, stale = nil}
+  follow = {hand = -follow.hand, since = now, turned = 0, last = h, stale = nil}
+end
+-- sonar i as seen following on the right: on the left, its mirror image across the robot's
+-- axis (0..7 the front ring from the left, 8..15 the rear from the right)
+local function heard(i)
+  if follow.hand > 0 then return range(i) end
+  return range(i < 8 and 7 - i or 23 - i)
 end
 local stuck = {t = robot.time()}
 stuck.x, stuck.y, stuck.h = robot.pose()
@@ -213,13 +283,16 @@ while true do
   local diagRight2 = range(6)
   local nearest = math.min(range(1), range(2), range(3), range(4), range(5), range(6))
 
-  local squeezed = math.min(left, range(15)) < 380 and math.min(side, rear) < 380
+  local squeezed = math.min(left, range(15)) < SQUEEZE and math.min(side, rear) < SQUEEZE
   -- (a trip's way keeps its distance: nearer things are let come closer on one)
   if nearest < (mode == "goto" and 250 or 330) or robot.bumped() or squeezed then
     local onTrip = mode == "goto"
     escape()
     mode = "cross"
-    if onTrip then startTrip(robot.time()) end  -- on with it from where it backed out to
+    if onTrip then
+      if trip.way then triedFor(trip.way[#trip.way]) end
+      startTrip(robot.time())  -- on with it from where it backed out to, or to another
+    end
   elseif mode == "cross" then
     if ahead < CORNER or diagRight < 0.8 * CORNER or diagLeft < 0.8 * CORNER then
       startFollow(now, h)
@@ -234,8 +307,13 @@ while true do
   end
 
   if mode == "follow" then
+    -- (written for the right hand: on the left, the sonars mirrored and the turns reversed)
+    local diagRight, diagLeft = heard(5), heard(2)
+    local side, rear = heard(7), heard(8)
+    local left, diagLeft2 = heard(0), heard(1)
+    local diagRight2 = heard(6)
     local v, w  -- mm/s, deg/s (anticlockwise)
-    local leftNear = left < 420 or diagLeft2 < 480 or diagLeft < 540
+    local leftNear = left < LEFT_NEAR or diagLeft2 < 480 or diagLeft < 540
     if ahead < CORNER or diagRight < 0.7 * CORNER or diagRight2 < 480 or leftNear then
       -- something ahead (or near on the front left, where a face parallel to the way it goes
       -- gives the front sonars no echo: too narrow a way): turn left, slowing the nearer it
@@ -252,13 +330,18 @@ while true do
       local psi = 0  -- deg, pointing away from the wall
       if rear < LOST then psi = math.deg(math.atan(side - rear, SIDE_DX)) end
       local dist = math.min(side, rear < LOST and rear or side) + SIDE_Y
-      local want = clamp((FOLLOW_AT - dist) * 0.08, -25, 25)
+      -- between two things less than twice FOLLOW_AT apart (a passage): keep to its middle
+      local target = FOLLOW_AT
+      if left < 2 * FOLLOW_AT then
+        target = math.min(FOLLOW_AT, (side + left) / 2 + SIDE_Y)
+      end
+      local want = clamp((target - dist) * 0.08, -25, 25)
       v = dist < FOLLOW_AT - 200 and SPEED * 0.6 or SPEED
       follow.lostSince = nil
       w = clamp(1.5 * (want - psi), -35, 35)
     end
     robot.velocity(v)
-    robot.turn(w)
+    robot.turn(follow.hand * w)
 
     -- how far round it has gone, and whether this is new ground
     follow.turned = follow.turned + wrap(h - follow.last)
@@ -286,8 +369,11 @@ while true do
     end
     local way = trip.way
     local last = way and way[#way]
-    if not way or now - trip.since > TRIP_MAX_S
-      or math.sqrt((last[1] - x) ^ 2 + (last[2] - y) ^ 2) < 300 then
+    local late = way and now - trip.since > TRIP_MAX_S
+    if late then giveUp(last) end
+    local there = way and math.sqrt((last[1] - x) ^ 2 + (last[2] - y) ^ 2) < 300
+    if there then triedFor(last) end
+    if not way or late or there then
       -- there, or nowhere left to go: cross on, into the unseen beyond the frontier
       local heading = chooseHeading(x, y, h)
       if way and #way >= 2 then

@@ -465,10 +465,14 @@ int luaSonar(lua_State* L)
     echo ? lua_pushnumber(L, range * 1000) : lua_pushnil(L);
     return 1;
 }
+/** robot.bumped() -> any, front, rear: whether a bumper is pressed, and which. */
 int luaBumped(lua_State* L)
 {
-    lua_pushboolean(L, robotOf(L).state().bumpers.any() ? 1 : 0);
-    return 1;
+    const robot::Bumpers b = robotOf(L).state().bumpers;
+    lua_pushboolean(L, b.any() ? 1 : 0);
+    lua_pushboolean(L, b.front != 0 ? 1 : 0);
+    lua_pushboolean(L, b.rear != 0 ? 1 : 0);
+    return 3;
 }
 
 /** A function added with addFunction: upvalue 1 is its index. */

@@ -224,3 +224,23 @@ TEST(Activities, TheEstimateIsTheLocalisersOrNilWithoutOne)
     EXPECT_EQ(r.log[1], "estimate: 1500 2250 90 true");
     EXPECT_EQ(r.log[2], "estimate: 1500 2250 90 false") << "lost";
 }
+
+TEST(Activities, BumpedSaysWhetherAndWhichBumperIsPressed)
+{
+    Rig r;
+    r.activities.load(writeScript("bumped.lua",
+                                  "while true do\n"
+                                  "  local any, front, rear = robot.bumped()\n"
+                                  "  print(any, front, rear)\n"
+                                  "  wait(1)\n"
+                                  "end\n"));
+    r.activities.step(0.0);
+    r.robot.s.bumpers.front = 0x04;
+    r.activities.step(1.0);
+    r.robot.s.bumpers = {0, 0x01};
+    r.activities.step(2.0);
+    ASSERT_EQ(r.log.size(), 3u);
+    EXPECT_EQ(r.log[0], "bumped: false\tfalse\tfalse");
+    EXPECT_EQ(r.log[1], "bumped: true\ttrue\tfalse") << "a front segment";
+    EXPECT_EQ(r.log[2], "bumped: true\tfalse\ttrue") << "a rear one";
+}

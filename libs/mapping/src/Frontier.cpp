@@ -39,7 +39,8 @@ struct Cells
 std::vector<std::uint32_t> frontierSizes(const Cells& c);
 
 /** Every cell of the grid as the search needs it. */
-Cells classify(const mrpt::maps::COccupancyGridMap2D& grid, const FrontierParams& params)
+Cells classify(const mrpt::maps::COccupancyGridMap2D& grid, const FrontierParams& params,
+               const std::vector<mrpt::math::TPoint2D>& given_up)
 {
     Cells c;
     c.nx = static_cast<int>(grid.getSizeX());
@@ -85,10 +86,19 @@ Cells classify(const mrpt::maps::COccupancyGridMap2D& grid, const FrontierParams
     // the cells within reach of a frontier big enough to go to, over the seen floor (not
     // through a wall: a frontier beyond one is not what a robot before it sees on to)
     c.steps.assign(c.frontier.size(), -1);
+    const double givenUp2 = params.given_up_radius * params.given_up_radius;
+    const auto givenUpOn = [&](std::size_t k)
+    {
+        const double x = grid.idx2x(static_cast<int>(k % static_cast<std::size_t>(c.nx))),
+                     y = grid.idx2y(static_cast<int>(k / static_cast<std::size_t>(c.nx)));
+        return std::any_of(given_up.begin(), given_up.end(),
+                           [&](const mrpt::math::TPoint2D& p)
+                           { return (p.x - x) * (p.x - x) + (p.y - y) * (p.y - y) <= givenUp2; });
+    };
     std::vector<std::int32_t> wave;
     for (std::size_t k = 0; k < c.steps.size(); ++k)
     {
-        if (c.frontier[k] && c.sizes[k] >= params.min_frontier_cells)
+        if (c.frontier[k] && c.sizes[k] >= params.min_frontier_cells && !givenUpOn(k))
         {
             c.steps[k] = 0;
             wave.push_back(static_cast<std::int32_t>(k));
@@ -334,13 +344,14 @@ std::optional<FrontierWay> searchWay(const mrpt::maps::COccupancyGridMap2D& grid
 std::optional<FrontierWay> wayToFrontier(const mrpt::maps::COccupancyGridMap2D& grid,
                                          const mrpt::math::TPoint2D& from,
                                          const FrontierParams& params,
-                                         const std::optional<mrpt::math::TPoint2D>& heading_for)
+                                         const std::optional<mrpt::math::TPoint2D>& heading_for,
+                                         const std::vector<mrpt::math::TPoint2D>& given_up)
 {
     if (grid.getSizeX() == 0 || grid.getSizeY() == 0)
     {
         return std::nullopt;
     }
-    const Cells c = classify(grid, params);
+    const Cells c = classify(grid, params, given_up);
     if (auto way = searchWay(grid, c, from, params, params.clearance, heading_for))
     {
         return way;

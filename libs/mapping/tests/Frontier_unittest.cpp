@@ -26,6 +26,15 @@ void fill(COccupancyGridMap2D& g, double x0, double y0, double x1, double y1, fl
         }
     }
 }
+/** A seen corridor 2..8 x 2..4 m, walled along, unseen beyond both ends. */
+COccupancyGridMap2D corridorGrid()
+{
+    COccupancyGridMap2D g = unseenGrid();
+    fill(g, 2, 2, 8, 4, 0.9f);
+    fill(g, 2, 1.9, 8, 2, 0.1f);
+    fill(g, 2, 4, 8, 4.1, 0.1f);
+    return g;
+}
 }  // namespace
 
 TEST(Frontier, LeadsToTheNearestEdgeOfTheSeenFloor)
@@ -117,12 +126,8 @@ TEST(Frontier, ARobotTooNearAWallStartsFromTheNearestCellWithRoom)
 
 TEST(Frontier, KeepsToTheFrontierItIsHeadingForWhileItLasts)
 {
-    // seen floor 2..8 x 2..4 m, unseen beyond both ends: the left end a little nearer
-    COccupancyGridMap2D g = unseenGrid();
-    fill(g, 2, 2, 8, 4, 0.9f);
-    fill(g, 2, 1.9, 8, 2, 0.1f);
-    fill(g, 2, 4, 8, 4.1, 0.1f);
-    const TPoint2D from(4.9, 3.0);
+    const COccupancyGridMap2D g = corridorGrid();
+    const TPoint2D from(4.9, 3.0);  // the left end a little nearer
     const auto nearest = mapping::wayToFrontier(g, from);
     ASSERT_TRUE(nearest);
     EXPECT_LT(nearest->points.back().x, 2.1) << "the nearer end";
@@ -132,4 +137,20 @@ TEST(Frontier, KeepsToTheFrontierItIsHeadingForWhileItLasts)
     const auto gone = mapping::wayToFrontier(g, TPoint2D(7.0, 3.0), {}, TPoint2D(9.5, 3.0));
     ASSERT_TRUE(gone);
     EXPECT_GT(gone->points.back().x, 7.9) << "a point that is no frontier changes nothing";
+}
+
+TEST(Frontier, GoesNoMoreToAFrontierGivenUpOn)
+{
+    const COccupancyGridMap2D g = corridorGrid();
+    const TPoint2D from(4.9, 3.0);  // the left end nearer, the right end farther
+    const auto other = mapping::wayToFrontier(g, from, {}, std::nullopt, {TPoint2D(2.0, 3.0)});
+    ASSERT_TRUE(other);
+    EXPECT_GT(other->points.back().x, 7.9) << "the left end given up on: the right one";
+    const auto far = mapping::wayToFrontier(g, from, {}, std::nullopt, {TPoint2D(1.0, 3.0)});
+    ASSERT_TRUE(far);
+    EXPECT_LT(far->points.back().x, 2.1) << "1 m beyond the left end: it is not given up";
+    EXPECT_FALSE(mapping::wayToFrontier(
+        g, from, {}, std::nullopt,
+        {TPoint2D(2.0, 2.5), TPoint2D(2.0, 3.5), TPoint2D(8.0, 2.5), TPoint2D(8.0, 3.5)}))
+        << "both ends (2 m across) given up on: nowhere left";
 }

@@ -137,15 +137,31 @@ bool near(const TPose2D& a, const TPose2D& b)
     return std::hypot(a.x - b.x, a.y - b.y) < 0.002 &&
            std::abs(mrpt::math::wrapToPi(a.phi - b.phi)) < mrpt::DEG2RAD(1.0);
 }
-/** mapping.frontier([x, y]): the way to the nearest unseen floor on the map being built, as
- *  x1, y1, x2, y2... (mm) in the frame of robot.pose() (the state's odometry); nothing when
- *  there is none. x, y: the end of the way it is on, kept to while that frontier lasts. The
- *  state and the mapper are the mission's, read at each call. */
-activity::ScriptFunction frontierFunction(const robot::RobotState& state,
-                                          const mapping::SonarMapper& mapper,
-                                          mapping::PoseSource poses)
+/** robot.pose()'s frame (the state's odometry) to the map's, as the mapper places the robot
+ *  now: at ⊕ odometry⁻¹. */
+mrpt::poses::CPose2D robotToMap(const robot::RobotState& state, const TPose2D& at)
 {
-    return [&state, &mapper, poses](const std::vector<double>& args)
+    mrpt::poses::CPose2D odometryInverse(state.odometry);
+    odometryInverse.inverse();
+    return mrpt::poses::CPose2D(at) + odometryInverse;
+}
+
+/** The activity's mapping.frontier and mapping.give_up: the way to the map's frontier, and the
+ *  frontiers it no longer offers. The state and the mapper are the mission's, read at each
+ *  call. */
+class FrontierFunctions
+{
+public:
+    FrontierFunctions(const robot::RobotState& state, const mapping::SonarMapper& mapper,
+                      mapping::PoseSource poses)
+        : m_state(state), m_mapper(mapper), m_poses(poses)
+    {
+    }
+
+    /** mapping.frontier([x, y]): the way to the nearest unseen floor on the map being built,
+     *  as x1, y1, x2, y2... (mm) in robot.pose()'s frame; nothing when there is none. x, y:
+     *  the end of the way it is on, kept to while that frontier lasts. */
+    std::vector<double> frontier(const std::vector<double>& args) const
     {
         if (args.size() != 0 && args.size() != 2)
         {
@@ -153,15 +169,12 @@ activity::ScriptFunction frontierFunction(const robot::RobotState& state,
                 "mapping.frontier takes no argument, or the x, y (mm) it is heading for");
         }
         std::vector<double> out;
-        const auto at = mapping::poseOf(state, poses);
+        const auto at = mapping::poseOf(m_state, m_poses);
         if (!at)
         {
             return out;
         }
-        // (robot.pose()'s frame to the map's: at ⊕ odometry⁻¹, and back)
-        mrpt::poses::CPose2D odometryInverse(state.odometry);
-        odometryInverse.inverse();
-        const mrpt::poses::CPose2D toMap = mrpt::poses::CPose2D(*at) + odometryInverse;
+        const mrpt::poses::CPose2D toMap = robotToMap(m_state, *at);
         mrpt::poses::CPose2D toRobot = toMap;
         toRobot.inverse();
         std::optional<mrpt::math::TPoint2D> headingFor;
@@ -171,8 +184,8 @@ activity::ScriptFunction frontierFunction(const robot::RobotState& state,
             toMap.composePoint(args[0] / 1000, args[1] / 1000, x, y);
             headingFor = mrpt::math::TPoint2D(x, y);
         }
-        const auto way = mapping::wayToFrontier(mapper.grid(), at->translation(),
-                                                mapping::FrontierParams{}, headingFor);
+        const auto way = mapping::wayToFrontier(m_mapper.grid(), at->translation(),
+                                                mapping::FrontierParams{}, headingFor, m_givenUp);
         if (!way)
         {
             return out;
@@ -185,8 +198,33 @@ activity::ScriptFunction frontierFunction(const robot::RobotState& state,
             out.push_back(y * 1000);
         }
         return out;
-    };
-}
+    }
+
+    /** mapping.give_up(x, y): the frontier at x, y (mm, robot.pose()'s frame) could not be
+     *  reached; mapping.frontier offers none within FrontierParams::given_up_radius of it
+     *  for the rest of the mission. */
+    std::vector<double> giveUp(const std::vector<double>& args)
+    {
+        if (args.size() != 2)
+        {
+            throw std::invalid_argument(
+                "mapping.give_up takes the x, y (mm) of the frontier it could not reach");
+        }
+        if (const auto at = mapping::poseOf(m_state, m_poses))
+        {
+            double x = 0, y = 0;
+            robotToMap(m_state, *at).composePoint(args[0] / 1000, args[1] / 1000, x, y);
+            m_givenUp.emplace_back(x, y);
+        }
+        return {};
+    }
+
+private:
+    const robot::RobotState& m_state;
+    const mapping::SonarMapper& m_mapper;
+    mapping::PoseSource m_poses;
+    std::vector<mrpt::math::TPoint2D> m_givenUp;  //!< m, the map's frame
+};
 }  // namespace
 
 MissionReport runMission(const MissionSpec& spec,
@@ -390,8 +428,13 @@ MissionReport runMission(const MissionSpec& spec,
     loop.exposeBehavioursToActivities();
     if (mapper)
     {
+        auto frontiers = std::make_shared<FrontierFunctions>(state, *mapper, spec.mapping.poses);
         loop.activities().addFunction("mapping", "frontier",
-                                      frontierFunction(state, *mapper, spec.mapping.poses));
+                                      [frontiers](const std::vector<double>& args)
+                                      { return frontiers->frontier(args); });
+        loop.activities().addFunction("mapping", "give_up",
+                                      [frontiers](const std::vector<double>& args)
+                                      { return frontiers->giveUp(args); });
     }
     if (!spec.activity.empty())
     {

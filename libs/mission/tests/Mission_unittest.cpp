@@ -714,6 +714,12 @@ TEST(MissionMapping, AnActivityGetsTheWayToTheFrontierInTheFrameOfItsPose)
            "print(string.format('frontier %d %.0f %.0f %.0f %.0f', "
            "#xy, x, y, xy[1] or 0, xy[2] or 0))\n"
            "local ok, err = pcall(function() return mapping.frontier(1) end)\n"
+           "print('refused: ' .. tostring(err))\n"
+           "mapping.give_up(xy[#xy - 1], xy[#xy])\n"
+           "local other = {mapping.frontier()}\n"
+           "print(string.format('given up %.0f %.0f, then %d %.0f %.0f', xy[#xy - 1], xy[#xy], "
+           "#other, other[#other - 1] or 0, other[#other] or 0))\n"
+           "ok, err = pcall(function() return mapping.give_up(1) end)\n"
            "print('refused: ' .. tostring(err))\n";
     const auto mission = [&](const std::string& name, const std::string& mapping)
     {
@@ -752,6 +758,18 @@ TEST(MissionMapping, AnActivityGetsTheWayToTheFrontierInTheFrameOfItsPose)
     EXPECT_NE(line.find("look.lua:9: mapping.frontier takes no argument, or the x, y"),
               std::string::npos)
         << "one number is a script error naming the line: " << line;
+    const auto givenUp = line.find("given up ");
+    ASSERT_NE(givenUp, std::string::npos) << line;
+    double gx = 0, gy = 0, ox = 0, oy = 0;
+    ASSERT_EQ(std::sscanf(line.c_str() + givenUp, "given up %lf %lf, then %d %lf %lf", &gx, &gy, &n,
+                          &ox, &oy),
+              5)
+        << line;
+    EXPECT_GE(n, 2) << "a blank office seen from its corner has other frontiers: " << line;
+    EXPECT_GT(std::hypot(ox - gx, oy - gy), 800) << "the one given up is not offered: " << line;
+    EXPECT_NE(line.find("look.lua:14: mapping.give_up takes the x, y (mm) of the frontier"),
+              std::string::npos)
+        << line;
     EXPECT_EQ(mission("unmapped.ini", "").first.rfind("no mapping\n", 0), 0u)
         << "without [mapping] there is none";
 }

@@ -13,7 +13,8 @@
 //   robot.pose() -> x mm, y mm, heading deg     robot.time() -> s
 //   robot.estimate() -> x mm, y mm, heading deg, localised (bool): the sonar localiser's
 //                       estimate (which robot.pose() then is too), or nil without one
-//   robot.sonar(i) -> range mm, or nil when sonar i hears nothing     robot.bumped() -> bool
+//   robot.sonar(i) -> range mm, or nil when sonar i hears nothing
+//   robot.bumped() -> any, front, rear (bools): a bumper pressed, the front one, the rear one
 // and whatever the program adds with Activities::addFunction (behaviours, parameters, and the
 // control loop's ptu.* for the camera head).
 // Every number a script passes must be finite (NaN and infinities are script errors naming

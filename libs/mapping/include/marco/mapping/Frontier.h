@@ -42,6 +42,9 @@ struct FrontierParams
     double stick{0.6};
     /** m (Default=200 mm) between two points of the way returned. */
     double way_step{0.2};
+    /** m (Default=800 mm) a frontier within this of a point given up on (wayToFrontier's
+     *  `given_up`: one the robot could not reach) is not gone to. */
+    double given_up_radius{0.8};
 };
 
 struct FrontierWay
@@ -56,12 +59,15 @@ struct FrontierWay
 /** The way to the nearest frontier (by the way's cost) from `from`, in the grid's frame, with
  *  the clearance asked, else with the least; nullopt when no frontier can be reached with
  *  either (all seen, or the robot boxed in). heading_for: the end of the way it is on (the
- *  frontier it was given), whose way is preferred while that frontier lasts. A robot standing
- * nearer an obstacle than the clearance starts from the nearest cell with room within one clearance
- * of it. */
+ *  frontier it was given), whose way is preferred while that frontier lasts. given_up: points
+ *  (the grid's frame) the robot failed to reach, whose frontier within given_up_radius is not
+ *  gone to again (a passage the map leaves open that the robot cannot pass). A robot standing
+ *  nearer an obstacle than the clearance starts from the nearest cell with room within one
+ *  clearance of it. */
 std::optional<FrontierWay> wayToFrontier(
     const mrpt::maps::COccupancyGridMap2D& grid, const mrpt::math::TPoint2D& from,
     const FrontierParams& params = {},
-    const std::optional<mrpt::math::TPoint2D>& heading_for = std::nullopt);
+    const std::optional<mrpt::math::TPoint2D>& heading_for = std::nullopt,
+    const std::vector<mrpt::math::TPoint2D>& given_up = {});
 
 }  // namespace marco::mapping

@@ -166,7 +166,7 @@ local function escape()
     if forward then
       blocked = before() < 350 or math.min(range(1), range(6)) < 200
     else
-      blocked = behind() < 300 or math.min(range(9), range(14)) < 180
+      blocked = behind() < 350 or math.min(range(9), range(14)) < 250
     end
     if blocked or (roomy and robot.time() - t > 1 + lastEscape.again) then break end
     robot.velocity(forward and 150 or -150)

@@ -202,7 +202,8 @@ public:
 
     /** mapping.give_up(x, y): the frontier at x, y (mm, robot.pose()'s frame) could not be
      *  reached; mapping.frontier offers none within FrontierParams::given_up_radius of it
-     *  for the rest of the mission. */
+     *  for the rest of the mission. A point given up already adds nothing; more than
+     *  kMaxGivenUp points is a script error (each frontier search looks at them all). */
     std::vector<double> giveUp(const std::vector<double>& args)
     {
         if (args.size() != 2)
@@ -210,14 +211,29 @@ public:
             throw std::invalid_argument(
                 "mapping.give_up takes the x, y (mm) of the frontier it could not reach");
         }
-        if (const auto at = mapping::poseOf(m_state, m_poses))
+        const auto at = mapping::poseOf(m_state, m_poses);
+        if (!at)
         {
-            double x = 0, y = 0;
-            robotToMap(m_state, *at).composePoint(args[0] / 1000, args[1] / 1000, x, y);
-            m_givenUp.emplace_back(x, y);
+            return {};
+        }
+        double x = 0, y = 0;
+        robotToMap(m_state, *at).composePoint(args[0] / 1000, args[1] / 1000, x, y);
+        const mrpt::math::TPoint2D p(x, y);
+        if (std::none_of(m_givenUp.begin(), m_givenUp.end(),
+                         [&](const mrpt::math::TPoint2D& q) { return (q - p).norm() < 1e-6; }))
+        {
+            if (m_givenUp.size() >= kMaxGivenUp)
+            {
+                throw std::invalid_argument("mapping.give_up: at most " +
+                                            std::to_string(kMaxGivenUp) +
+                                            " frontiers can be given up on in a mission");
+            }
+            m_givenUp.push_back(p);
         }
         return {};
     }
+
+    static constexpr std::size_t kMaxGivenUp = 1000;
 
 private:
     const robot::RobotState& m_state;

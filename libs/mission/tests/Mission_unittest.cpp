@@ -720,7 +720,12 @@ TEST(MissionMapping, AnActivityGetsTheWayToTheFrontierInTheFrameOfItsPose)
            "print(string.format('given up %.0f %.0f, then %d %.0f %.0f', xy[#xy - 1], xy[#xy], "
            "#other, other[#other - 1] or 0, other[#other] or 0))\n"
            "ok, err = pcall(function() return mapping.give_up(1) end)\n"
-           "print('refused: ' .. tostring(err))\n";
+           "print('refused: ' .. tostring(err))\n"
+           "for i = 1, 500 do mapping.give_up(-1000, -1000) end\n"
+           "local n = 0\n"
+           "ok, err = pcall(function()\n"
+           "  for i = 1, 2000 do mapping.give_up(-1000 - 10000 * i, 0); n = i end end)\n"
+           "print('more: ' .. n .. ', then ' .. tostring(err))\n";
     const auto mission = [&](const std::string& name, const std::string& mapping)
     {
         std::ofstream(dir / name)
@@ -769,6 +774,10 @@ TEST(MissionMapping, AnActivityGetsTheWayToTheFrontierInTheFrameOfItsPose)
     EXPECT_GT(std::hypot(ox - gx, oy - gy), 800) << "the one given up is not offered: " << line;
     EXPECT_NE(line.find("look.lua:14: mapping.give_up takes the x, y (mm) of the frontier"),
               std::string::npos)
+        << line;
+    EXPECT_NE(line.find("more: 998, then /"), std::string::npos)
+        << "the way's end and one point 500 times (counted once), then 998 more: " << line;
+    EXPECT_NE(line.find("look.lua:19: mapping.give_up: at most 1000 frontiers"), std::string::npos)
         << line;
     EXPECT_EQ(mission("unmapped.ini", "").first.rfind("no mapping\n", 0), 0u)
         << "without [mapping] there is none";

@@ -231,15 +231,19 @@ local function giveUp(goal)
   if mapping and mapping.give_up then mapping.give_up(goal[1], goal[2]) end
 end
 local function triedFor(goal)
+  local entry
   for _, b in ipairs(tried) do
     if math.sqrt((b[1] - goal[1]) ^ 2 + (b[2] - goal[2]) ^ 2) < 800 then
-      b[3] = b[3] + 1
-      if b[3] >= TRIP_TRIES then giveUp(goal) end
-      return
+      entry = b
+      break
     end
   end
-  tried[#tried + 1] = {goal[1], goal[2], 1}
-  if TRIP_TRIES <= 1 then giveUp(goal) end
+  if not entry then
+    entry = {goal[1], goal[2], 0}
+    tried[#tried + 1] = entry
+  end
+  entry[3] = entry[3] + 1
+  if entry[3] >= TRIP_TRIES then giveUp(goal) end
 end
 local function startTrip(now)
   local way = frontierWay()

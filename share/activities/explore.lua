@@ -18,9 +18,13 @@
 -- Without a map, or with no frontier left, it turns instead towards the heading with the most
 -- unvisited floor before the next obstacle its grid knows, and crosses there. Too near
 -- something, or making no headway, it backs out the way it came (or goes forward, its back
--- against something) and turns to the freer side; wedged where it last escaped, it moves
--- longer and turns the other way. The choices are made by a fixed rule (ties by a seeded
--- generator): the same readings, the same run.
+-- against something) and turns to the side with room for its front and back to swing;
+-- wedged where it last escaped, it moves longer and turns the other way. With room round it
+-- to turn on the spot (nothing nearer its centre than SPIN_ROOM), it turns there instead of
+-- backing out while it follows or crosses. Where it had to back out TRAP_ESCAPES times
+-- within TRAP_RADIUS in TRAP_WINDOW_S (a bay, a slot or a gap it cannot turn in), it gives up
+-- the frontier there, stops following on near it and goes elsewhere. The choices are made by
+-- a fixed rule (ties by a seeded generator): the same readings, the same run.
 -- Run it with keep_off and avoid_collision, tuned to step in only when something is nearer
 -- than the explorer lets it come; it switches both off only while it backs out, since they
 -- look ahead and would hold it against what it is backing away from.
@@ -37,6 +41,8 @@ local SIDE_DX = 226      -- mm between the front (7, 0) and the rear (8, 15) sid
 local LEFT_NEAR = 300    -- mm: the left side sonar reads this near: turn away (the body's edge
                          -- is then 250 mm from it)
 local SQUEEZE = 260      -- mm: both sides this near: too narrow a way to go on in
+local SPIN_ROOM = 380    -- mm: nothing nearer its centre than this: room to turn on the spot
+                         -- (the body's rear corners are 326 mm from it)
 
 -- a seeded generator (Lua's math.random is not seeded the same from run to run)
 local state = 12345
@@ -53,6 +59,20 @@ local function range(i) return robot.sonar(i) or 5000 end
 local BEARING = {90, 50, 30, 10, -10, -30, -50, -90, -90, -130, -150, -170, 170, 150, 130, 90}
 local SX = {69, 114, 148, 166, 166, 148, 114, 69, -157, -203, -237, -255, -255, -237, -203, -157}
 local SY = {136, 119, 78, 27, -27, -78, -119, -136, -136, -119, -78, -27, 27, 78, 119, 136}
+
+-- mm from the robot's centre to the nearest echo any sonar hears
+local function spinRoom()
+  local room = 5000
+  for i = 0, 15 do
+    local r = robot.sonar(i)
+    if r then
+      local b = math.rad(BEARING[i + 1])
+      local ex, ey = SX[i + 1] + r * math.cos(b), SY[i + 1] + r * math.sin(b)
+      room = math.min(room, math.sqrt(ex * ex + ey * ey))
+    end
+  end
+  return room
+end
 
 -- the grid: visited[key] = time first passed near; hits[key] = echoes heard there
 local visited, hits = {}, {}
@@ -134,10 +154,35 @@ end
 -- from here did not get it out the last time and there is more room ahead, it goes forward
 -- instead. Escaping again where it last escaped (wedged in, or turning back into the same
 -- corner), it moves longer and turns the other way from the last time.
+-- where it keeps having to back out: TRAP_ESCAPES times within TRAP_RADIUS in TRAP_WINDOW_S
+local TRAP_ESCAPES, TRAP_RADIUS, TRAP_WINDOW_S = 3, 1200, 60
+local escapes, traps = {}, {}  -- {x, y, time} of each escape; {x, y} of each trap
+local function nearTrap(x, y)
+  for _, t in ipairs(traps) do
+    if math.sqrt((t[1] - x) ^ 2 + (t[2] - y) ^ 2) < TRAP_RADIUS then return true end
+  end
+  return false
+end
+local function noteEscape(x, y, now)
+  escapes[#escapes + 1] = {x, y, now}
+  local n, sx, sy = 0, 0, 0
+  for _, e in ipairs(escapes) do
+    if now - e[3] < TRAP_WINDOW_S and math.sqrt((e[1] - x) ^ 2 + (e[2] - y) ^ 2) < TRAP_RADIUS then
+      n, sx, sy = n + 1, sx + e[1], sy + e[2]
+    end
+  end
+  if n >= TRAP_ESCAPES and not nearTrap(x, y) then
+    traps[#traps + 1] = {sx / n, sy / n}
+    -- (the frontier there is not offered again)
+    if mapping and mapping.give_up then mapping.give_up(sx / n, sy / n) end
+  end
+end
+
 local lastEscape = {again = 0}
 local function escape()
   local ex, ey = robot.pose()
   local now = robot.time()
+  noteEscape(ex, ey, now)
   if lastEscape.t and now - lastEscape.t < 20
     and math.sqrt((ex - lastEscape.x) ^ 2 + (ey - lastEscape.y) ^ 2) < 250 then
     lastEscape.again = lastEscape.again + 1
@@ -175,8 +220,9 @@ local function escape()
   robot.velocity(0)
   keep_off.on()
   avoid_collision.on()
-  local leftRoom = math.min(range(0), range(1), range(2))
-  local rightRoom = math.min(range(5), range(6), range(7))
+  -- turning left on the spot swings its front to the left and its back to the right
+  local leftRoom = math.min(range(0), range(1), range(2), range(8), range(9))
+  local rightRoom = math.min(range(5), range(6), range(7), range(14), range(15))
   local toLeft = leftRoom > rightRoom
   if lastEscape.again > 0 then
     toLeft = not lastEscape.toLeft
@@ -289,7 +335,14 @@ while true do
 
   local squeezed = math.min(left, range(15)) < SQUEEZE and math.min(side, rear) < SQUEEZE
   -- (a trip's way keeps its distance: nearer things are let come closer on one)
-  if nearest < (mode == "goto" and 250 or 330) or robot.bumped() or squeezed then
+  local tooNear = nearest < (mode == "goto" and 250 or 330)
+  -- following or crossing, with room round it, it turns on the spot rather than back out
+  -- (on a trip the way leads on into what is near: it backs out)
+  local spinOnly = tooNear and mode ~= "goto" and not robot.bumped() and not squeezed
+    and spinRoom() > SPIN_ROOM
+  if spinOnly then
+    if mode == "cross" then startFollow(now, h) end
+  elseif tooNear or robot.bumped() or squeezed then
     local onTrip = mode == "goto"
     escape()
     mode = "cross"
@@ -344,6 +397,10 @@ while true do
       follow.lostSince = nil
       w = clamp(1.5 * (want - psi), -35, 35)
     end
+    if spinOnly then  -- too near to go on: turn away on the spot
+      v = 0
+      w = math.max(w, 45)
+    end
     robot.velocity(v)
     robot.turn(follow.hand * w)
 
@@ -357,6 +414,7 @@ while true do
       follow.stale = nil
     end
     local leave = math.abs(follow.turned) > 340                 -- right round (an island, a bay)
+      or (nearTrap(x, y) and now - follow.since > 3)            -- where it keeps backing out
       or (follow.stale and now - follow.stale > STALE_S)        -- old ground
       or now - follow.since > FOLLOW_MAX_S
       or (follow.lostSince and now - follow.lostSince > 8)    -- circling in the open
@@ -389,14 +447,16 @@ while true do
     else
       local p = steerPoint(way, x, y)
       local err = wrap(math.deg(math.atan(p[2] - y, p[1] - x)) - h)
-      if math.abs(err) > 40 then
+      -- (on the spot only for a sharp bend: the way bends round what it passes, and turning
+      -- on the spot for bends over 40 degrees took a fifth of its trips)
+      if math.abs(err) > 70 then
         robot.velocity(0)
         robot.turn(err > 0 and 45 or -45)
       else
         -- slower the nearer something is ahead: the way keeps its room on the map, and the
         -- behaviours see to what the map does not have
-        local near = clamp((ahead - 300) / 600, 0.3, 1)
-        robot.velocity(SPEED * near * (1 - math.abs(err) / 60))
+        local near = clamp((ahead - 300) / 400, 0.35, 1)
+        robot.velocity(SPEED * near * (1 - math.abs(err) / 100))
         robot.turn(clamp(1.5 * err, -45, 45))
       end
     end

@@ -785,7 +785,9 @@ TEST(MissionMapping, AnActivityGetsTheWayToTheFrontierInTheFrameOfItsPose)
 
 TEST(MissionMapping, WithCalibratedPosesTheMapIsBuiltAtTheEndByTheOdometryCalibrated)
 {
-    // two minutes of the shipped exploration by odometry that measures its turns 3 % too large
+    // the shipped exploration (five minutes) by odometry that measures its turns 3 % too large
+    // (in two, the explorer following on either hand turns about as much each way, and the
+    // plain odometry's map is still about as good)
     const auto dir = std::filesystem::path(::testing::TempDir()) / "marco_mission_calibrated";
     std::filesystem::create_directories(dir);
     core::Diagnostics warnings;
@@ -794,7 +796,6 @@ TEST(MissionMapping, WithCalibratedPosesTheMapIsBuiltAtTheEndByTheOdometryCalibr
     const auto explore = [&](mapping::PoseSource poses)
     {
         mission::MissionSpec spec = shipped;
-        spec.time_limit_s = 120;
         spec.report.clear();
         spec.image.clear();
         spec.rawlog.clear();

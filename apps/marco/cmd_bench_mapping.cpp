@@ -69,6 +69,8 @@ void benchMappingTable(std::ostream& o, int seeds)
     };
     Summary summary[std::size(kSources)];
     std::vector<double> frontierMs;  // the explorer's frontier search on each live map at the end
+    int runsTouching = 0;            // runs in which the robot bumped into something
+    std::uint64_t contacts = 0;
     for (int seed = 1; seed <= seeds; ++seed)
     {
         mission::MissionSpec spec = base;
@@ -81,6 +83,8 @@ void benchMappingTable(std::ostream& o, int seeds)
         spec.rawlog = (scratch / ("explore_" + std::to_string(seed) + ".rawlog")).string();
         spec.mapping.poses = mapping::PoseSource::Odometry;  // (the same live map, no rebuild)
         const mission::MissionReport report = mission::runMission(spec);
+        runsTouching += report.collisions > 0 ? 1 : 0;
+        contacts += report.collisions;
         if (report.built_map && report.built_map->grid && spec.start)
         {
             for (int call = 0; call < 5; ++call)
@@ -135,6 +139,8 @@ void benchMappingTable(std::ostream& o, int seeds)
           << " of " << seeds << " seeds; on average walls " << pct(summary[k].walls, 0)
           << ", false " << pct(summary[k].falses, 0) << "\n";
     }
+    o << "contacts: the robot bumped into something on " << runsTouching << " of " << seeds
+      << " runs (" << contacts << " contacts in all)\n";
     if (!frontierMs.empty())
     {
         o << "frontier search (mapping.frontier(), asked every 2 s on the loop's thread) on each "

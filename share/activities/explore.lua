@@ -147,13 +147,6 @@ local function turnTo(heading)
 end
 
 
--- too near something: stop and back out, the way it came, until there is room on both
--- sides and ahead (the behaviours, which only look ahead and would hold it there, are
--- switched off while it reverses slowly, watching the sonars behind); then turn on the spot
--- to the freer side. With its back against something (the rear bumper), or when backing out
--- from here did not get it out the last time and there is more room ahead, it goes forward
--- instead. Escaping again where it last escaped (wedged in, or turning back into the same
--- corner), it moves longer and turns the other way from the last time.
 -- where it keeps having to back out: TRAP_ESCAPES times within TRAP_RADIUS in TRAP_WINDOW_S
 local TRAP_ESCAPES, TRAP_RADIUS, TRAP_WINDOW_S = 3, 1200, 60
 local escapes, traps = {}, {}  -- {x, y, time} of each escape; {x, y} of each trap
@@ -178,6 +171,13 @@ local function noteEscape(x, y, now)
   end
 end
 
+-- too near something: stop and back out, the way it came, until there is room on both
+-- sides and ahead (the behaviours, which only look ahead and would hold it there, are
+-- switched off while it reverses slowly, watching the sonars behind); then turn on the spot
+-- to the freer side. With its back against something (the rear bumper), or when backing out
+-- from here did not get it out the last time and there is more room ahead, it goes forward
+-- instead. Escaping again where it last escaped (wedged in, or turning back into the same
+-- corner), it moves longer and turns the other way from the last time.
 local lastEscape = {again = 0}
 local function escape()
   local ex, ey = robot.pose()
@@ -220,7 +220,9 @@ local function escape()
   robot.velocity(0)
   keep_off.on()
   avoid_collision.on()
-  -- turning left on the spot swings its front to the left and its back to the right
+  -- turning left on the spot swings its front to the left and its back to the right (with
+  -- something near, avoid_collision, back on, has its say in the turn too: turning with it
+  -- off for the turn got round less of the office)
   local leftRoom = math.min(range(0), range(1), range(2), range(8), range(9))
   local rightRoom = math.min(range(5), range(6), range(7), range(14), range(15))
   local toLeft = leftRoom > rightRoom

@@ -56,13 +56,16 @@ protected:
         children.emplace_back(argv, out("bridge_" + ns + ".txt"));
         return children.back();
     }
-    std::string log(const std::string& ns) const
+    /** What a child wrote to out(name). */
+    std::string text(const std::string& name) const
     {
-        std::ifstream f(out("bridge_" + ns + ".txt"));
+        std::ifstream f(out(name));
         std::stringstream s;
         s << f.rdbuf();
         return s.str();
     }
+    /** What the bridge under ns wrote. */
+    std::string log(const std::string& ns) const { return text("bridge_" + ns + ".txt"); }
 };
 
 /** The latest message on a topic, and how many came. */
@@ -329,7 +332,7 @@ TEST_F(RosBridge, TheFleetLaunchFileBringsUpMarcoSimAndABridgePerRobotOnTheMap)
                                [](const auto& o) { return o->count >= 5; });
         },
         60))
-        << log("launch");
+        << text("launch.txt");
     std::set<std::pair<long, long>> places;  // (cm)
     for (int k = 0; k < 3; ++k)
     {

@@ -157,10 +157,14 @@ local function nearTrap(x, y)
   return false
 end
 local function noteEscape(x, y, now)
-  escapes[#escapes + 1] = {x, y, now}
+  local recent = {{x, y, now}}  -- (older ones are dropped: the list stays short however long
+  for _, e in ipairs(escapes) do  -- the mission)
+    if now - e[3] < TRAP_WINDOW_S then recent[#recent + 1] = e end
+  end
+  escapes = recent
   local n, sx, sy = 0, 0, 0
   for _, e in ipairs(escapes) do
-    if now - e[3] < TRAP_WINDOW_S and math.sqrt((e[1] - x) ^ 2 + (e[2] - y) ^ 2) < TRAP_RADIUS then
+    if math.sqrt((e[1] - x) ^ 2 + (e[2] - y) ^ 2) < TRAP_RADIUS then
       n, sx, sy = n + 1, sx + e[1], sy + e[2]
     end
   end

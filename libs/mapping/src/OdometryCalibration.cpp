@@ -5,9 +5,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <unordered_map>
+#include <vector>
 
 namespace marco::mapping
 {
@@ -23,21 +25,53 @@ struct Echo
     double range{0};
 };
 
+/** Cells a side of the dense grid echoEntropy counts on, at most (2000: 100 m at 50 mm). */
+constexpr double kMaxGridSide = 2000;
+
+/** The entropy of `points` (in cells), each of weight `share` shared bilinearly between the
+ *  four cells nearest it, over `n`: counted in a hash map, for runs too wide for a dense grid. */
+double sparseEntropy(const std::vector<mrpt::math::TPoint2D>& points, double share, double n)
+{
+    std::unordered_map<std::uint64_t, double> counts;
+    counts.reserve(points.size() * 2);
+    const auto key = [](double i, double j)
+    {
+        return (static_cast<std::uint64_t>(static_cast<std::int64_t>(i) + (1 << 30)) << 32) |
+               static_cast<std::uint64_t>(static_cast<std::int64_t>(j) + (1 << 30));
+    };
+    for (const auto& point : points)
+    {
+        const double fu = std::floor(point.x), fv = std::floor(point.y);
+        const double su = point.x - fu, sv = point.y - fv;
+        counts[key(fu, fv)] += share * (1 - su) * (1 - sv);
+        counts[key(fu + 1, fv)] += share * su * (1 - sv);
+        counts[key(fu, fv + 1)] += share * (1 - su) * sv;
+        counts[key(fu + 1, fv + 1)] += share * su * sv;
+    }
+    double h = 0;
+    for (const auto& [cell, c] : counts)
+    {
+        if (c > 0)
+        {
+            h -= c / n * std::log(c / n);
+        }
+    }
+    return h;
+}
+
 /** Entropy of where the echoes fall, placed by `poses`: each echo is its arc across the cone
  *  (it came off the nearest surface somewhere in it), sampled at `arc.size()` bearings off the
  *  sonar's axis, each point shared between the four cells of `cell` m nearest it (bilinearly),
- *  so that the measure moves smoothly with the poses. */
+ *  so that the measure moves smoothly with the poses. `points` and `counts` are buffers kept
+ *  between calls (the points in cells, then a dense grid over their bounds, or sparseEntropy when
+ *  they spread wider than kMaxGridSide cells). */
 double echoEntropy(const std::vector<mrpt::math::TPose2D>& poses, const std::vector<Echo>& echoes,
                    const std::vector<double>& arc, double cell,
-                   std::unordered_map<std::uint64_t, double>& counts)
+                   std::vector<mrpt::math::TPoint2D>& points, std::vector<double>& counts)
 {
-    counts.clear();
-    const auto key = [](std::int64_t i, std::int64_t j)
-    {
-        return (static_cast<std::uint64_t>(i + (1 << 20)) << 32) |
-               static_cast<std::uint64_t>(j + (1 << 20));
-    };
-    const double share = 1.0 / static_cast<double>(arc.size());
+    points.clear();
+    double minU = std::numeric_limits<double>::infinity(), minV = minU;
+    double maxU = -minU, maxV = -minU;
     for (const Echo& e : echoes)
     {
         const auto& a = poses[e.after - 1];
@@ -49,18 +83,40 @@ double echoEntropy(const std::vector<mrpt::math::TPose2D>& poses, const std::vec
         {
             const double u = (sonar.x + e.range * std::cos(sonar.phi + bearing)) / cell - 0.5;
             const double v = (sonar.y + e.range * std::sin(sonar.phi + bearing)) / cell - 0.5;
-            const double fu = std::floor(u), fv = std::floor(v);
-            const double su = u - fu, sv = v - fv;
-            const auto i = static_cast<std::int64_t>(fu), j = static_cast<std::int64_t>(fv);
-            counts[key(i, j)] += share * (1 - su) * (1 - sv);
-            counts[key(i + 1, j)] += share * su * (1 - sv);
-            counts[key(i, j + 1)] += share * (1 - su) * sv;
-            counts[key(i + 1, j + 1)] += share * su * sv;
+            if (!(std::isfinite(u) && std::isfinite(v)))
+            {
+                continue;  // (lands nowhere)
+            }
+            points.emplace_back(u, v);
+            minU = std::min(minU, u);
+            maxU = std::max(maxU, u);
+            minV = std::min(minV, v);
+            maxV = std::max(maxV, v);
         }
     }
     const double n = static_cast<double>(echoes.size());
+    const double share = 1.0 / static_cast<double>(arc.size());
+    const double u0 = std::floor(minU), v0 = std::floor(minV);
+    if (!(maxU - u0 < kMaxGridSide && maxV - v0 < kMaxGridSide))  // (none, or a run too wide)
+    {
+        return sparseEntropy(points, share, n);
+    }
+    const auto width = static_cast<std::size_t>(maxU - u0) + 2;
+    const auto height = static_cast<std::size_t>(maxV - v0) + 2;
+    counts.assign(width * height, 0.0);
+    for (const auto& point : points)
+    {
+        const double u = point.x - u0, v = point.y - v0;
+        const double fu = std::floor(u), fv = std::floor(v);
+        const double su = u - fu, sv = v - fv;
+        const std::size_t c = static_cast<std::size_t>(fv) * width + static_cast<std::size_t>(fu);
+        counts[c] += share * (1 - su) * (1 - sv);
+        counts[c + 1] += share * su * (1 - sv);
+        counts[c + width] += share * (1 - su) * sv;
+        counts[c + width + 1] += share * su * sv;
+    }
     double h = 0;
-    for (const auto& [k, c] : counts)
+    for (const double c : counts)
     {
         if (c > 0)
         {
@@ -185,8 +241,8 @@ OdometryCalibration calibrateOdometry(const std::vector<robot::RobotState>& stat
     {
         return best;
     }
-    std::unordered_map<std::uint64_t, double> counts;
-    counts.reserve(echoes.size() * 2);
+    std::vector<mrpt::math::TPoint2D> points;
+    std::vector<double> counts;
     std::vector<double> arc;
     for (std::size_t k = 0; k < params.arc_points; ++k)
     {
@@ -197,7 +253,7 @@ OdometryCalibration calibrateOdometry(const std::vector<robot::RobotState>& stat
                       (static_cast<double>(k) / static_cast<double>(params.arc_points - 1) - 0.5));
     }
     const auto entropyOf = [&](const OdometryCalibration& c)
-    { return echoEntropy(recalibrated(odometry, c), echoes, arc, params.cell, counts); };
+    { return echoEntropy(recalibrated(odometry, c), echoes, arc, params.cell, points, counts); };
     best.entropy = best.entropy_before = entropyOf(best);
     searchLeast(best.turn_scale, best.entropy, 1 - params.max_turn_error, 1 + params.max_turn_error,
                 params.max_turn_error, params.turn_step,

@@ -2,8 +2,9 @@
 // The odometry corrected by a run's own echoes: a robot circling in a room with odometry that
 // over-measures its turns by 2 % is found to, within a tenth of that, and its calibrated path
 // stays near the truth where the odometry's wanders; a heading that jumped once is put right
-// piece by piece; the path recomputed turns each step by the scale and by its piece's share; no
-// echo leaves the odometry as it is; bad params are refused.
+// piece by piece; a run spread wider than the entropy's dense grid is measured too; the path
+// recomputed turns each step by the scale and by its piece's share; no echo leaves the odometry as
+// it is; bad params are refused.
 #include <gtest/gtest.h>
 #include <marco/map/World.h>
 #include <marco/mapping/OdometryCalibration.h>
@@ -88,6 +89,30 @@ TEST(OdometryCalibration, TurnsMeasuredTooLargeAreFoundFromTheEchoes)
     EXPECT_LT(headingError(calibrated.back(), truth), mrpt::DEG2RAD(7.0));
     EXPECT_LT(std::hypot(calibrated.back().x - truth.x, calibrated.back().y - truth.y),
               std::hypot(odometry.back().x - truth.x, odometry.back().y - truth.y) / 3);
+}
+
+TEST(OdometryCalibration, ARunSpreadWiderThanTheDenseGridIsMeasuredAlike)
+{
+    // the circling twice over, the second time 150 m east: the echoes spread over 3000 cells of
+    // 50 mm, wider than the entropy's dense grid, and are counted cell by cell instead
+    auto states = circling(0.02);
+    const std::size_t once = states.size();
+    const double later = states.back().time - states.front().time + 0.1;
+    for (std::size_t k = 0; k < once; ++k)
+    {
+        robot::RobotState s = states[k];
+        s.time += later;
+        s.odometry.x += 150;
+        s.ground_truth->x += 150;
+        for (auto& r : s.sonars)
+        {
+            r.time += later;
+        }
+        states.push_back(s);
+    }
+    const mapping::OdometryCalibration c = mapping::calibrateOdometry(states);
+    EXPECT_NEAR(c.turn_scale, 1.02, 0.002);
+    EXPECT_LT(c.entropy, c.entropy_before);
 }
 
 TEST(OdometryCalibration, AHeadingGoneWrongOnceIsTakenOutPieceByPiece)

@@ -34,10 +34,15 @@ double sparseEntropy(const std::vector<mrpt::math::TPoint2D>& points, double sha
 {
     std::unordered_map<std::uint64_t, double> counts;
     counts.reserve(points.size() * 2);
-    const auto key = [](double i, double j)
+    const auto key = [](double i, double j)  // (beyond 2^30 cells, 50,000 km, cells merge)
     {
-        return (static_cast<std::uint64_t>(static_cast<std::int64_t>(i) + (1 << 30)) << 32) |
-               static_cast<std::uint64_t>(static_cast<std::int64_t>(j) + (1 << 30));
+        constexpr double kSide = 1 << 30;
+        const auto at = [&](double x)
+        {
+            return static_cast<std::uint64_t>(
+                static_cast<std::int64_t>(std::clamp(x, -kSide, kSide)) + (1 << 30));
+        };
+        return (at(i) << 32) | at(j);
     };
     for (const auto& point : points)
     {
@@ -96,8 +101,12 @@ double echoEntropy(const std::vector<mrpt::math::TPose2D>& poses, const std::vec
     }
     const double n = static_cast<double>(echoes.size());
     const double share = 1.0 / static_cast<double>(arc.size());
+    if (points.empty())
+    {
+        return 0;
+    }
     const double u0 = std::floor(minU), v0 = std::floor(minV);
-    if (!(maxU - u0 < kMaxGridSide && maxV - v0 < kMaxGridSide))  // (none, or a run too wide)
+    if (!(maxU - u0 < kMaxGridSide && maxV - v0 < kMaxGridSide))  // (a run too wide)
     {
         return sparseEntropy(points, share, n);
     }

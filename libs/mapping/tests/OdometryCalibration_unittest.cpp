@@ -3,8 +3,8 @@
 // over-measures its turns by 2 % is found to, within a tenth of that, and its calibrated path
 // stays near the truth where the odometry's wanders; a heading that jumped once is put right
 // piece by piece; a run spread wider than the entropy's dense grid is measured too; the path
-// recomputed turns each step by the scale and by its piece's share; no echo leaves the odometry as
-// it is; bad params are refused.
+// recomputed turns each step by the scale and by its piece's share; no echo, or odometry that is
+// not a number, leaves the odometry as it is; bad params are refused.
 #include <gtest/gtest.h>
 #include <marco/map/World.h>
 #include <marco/mapping/OdometryCalibration.h>
@@ -13,6 +13,7 @@
 #include <mrpt/math/wrap2pi.h>
 
 #include <cmath>
+#include <limits>
 
 using namespace marco;
 using mrpt::math::TPose2D;
@@ -184,12 +185,22 @@ TEST(OdometryCalibration, TheRecalibratedPathTurnsEachStepByTheScale)
         << "a scale of 1 is the odometry";
 }
 
-TEST(OdometryCalibration, NoEchoLeavesTheOdometryAndBadParamsAreRefused)
+TEST(OdometryCalibration, NoEchoOrOdometryNotANumberLeavesItAsItIsAndBadParamsAreRefused)
 {
     const mapping::OdometryCalibration c = mapping::calibrateOdometry(circling(0.02, false));
     EXPECT_EQ(c.echoes, 0u);
     EXPECT_EQ(c.turn_scale, 1.0);
     EXPECT_EQ(mapping::calibrateOdometry({}).echoes, 0u);
+    // odometry gone bad (not a number): its echoes land nowhere, and nothing is corrected
+    auto states = circling(0.02);
+    for (auto& s : states)
+    {
+        s.odometry.x = std::numeric_limits<double>::quiet_NaN();
+    }
+    const mapping::OdometryCalibration bad = mapping::calibrateOdometry(states);
+    EXPECT_GT(bad.echoes, 0u);
+    EXPECT_EQ(bad.turn_scale, 1.0);
+    EXPECT_EQ(bad.entropy, 0.0);
     mapping::CalibrationParams p;
     p.cell = 0;
     EXPECT_THROW(mapping::calibrateOdometry({}, p), std::invalid_argument);

@@ -28,6 +28,25 @@ struct Echo
 /** Cells a side of the dense grid echoEntropy counts on, at most (2000: 100 m at 50 mm). */
 constexpr double kMaxGridSide = 2000;
 
+/** A point (in cells) of weight `share` shared between the four cells nearest it,
+ *  bilinearly: add(i, j, weight) for each, i and j the cell's corner. */
+template <class Add>
+void shareBilinearly(const mrpt::math::TPoint2D& point, double share, Add&& add)
+{
+    const double fu = std::floor(point.x), fv = std::floor(point.y);
+    const double su = point.x - fu, sv = point.y - fv;
+    add(fu, fv, share * (1 - su) * (1 - sv));
+    add(fu + 1, fv, share * su * (1 - sv));
+    add(fu, fv + 1, share * (1 - su) * sv);
+    add(fu + 1, fv + 1, share * su * sv);
+}
+
+/** A cell's term of the entropy: its count c of the n echoes. */
+double entropyTerm(double c, double n)
+{
+    return c > 0 ? -c / n * std::log(c / n) : 0.0;
+}
+
 /** The entropy of `points` (in cells), each of weight `share` shared bilinearly between the
  *  four cells nearest it, over `n`: counted in a hash map, for runs too wide for a dense grid. */
 double sparseEntropy(const std::vector<mrpt::math::TPoint2D>& points, double share, double n)
@@ -46,20 +65,13 @@ double sparseEntropy(const std::vector<mrpt::math::TPoint2D>& points, double sha
     };
     for (const auto& point : points)
     {
-        const double fu = std::floor(point.x), fv = std::floor(point.y);
-        const double su = point.x - fu, sv = point.y - fv;
-        counts[key(fu, fv)] += share * (1 - su) * (1 - sv);
-        counts[key(fu + 1, fv)] += share * su * (1 - sv);
-        counts[key(fu, fv + 1)] += share * (1 - su) * sv;
-        counts[key(fu + 1, fv + 1)] += share * su * sv;
+        shareBilinearly(point, share,
+                        [&](double i, double j, double w) { counts[key(i, j)] += w; });
     }
     double h = 0;
     for (const auto& [cell, c] : counts)
     {
-        if (c > 0)
-        {
-            h -= c / n * std::log(c / n);
-        }
+        h += entropyTerm(c, n);
     }
     return h;
 }
@@ -115,23 +127,15 @@ double echoEntropy(const std::vector<mrpt::math::TPose2D>& poses, const std::vec
     counts.assign(width * height, 0.0);
     for (const auto& point : points)
     {
-        const double u = point.x - u0, v = point.y - v0;
-        const double fu = std::floor(u), fv = std::floor(v);
-        const double su = u - fu, sv = v - fv;
-        const std::size_t c = static_cast<std::size_t>(fv) * width + static_cast<std::size_t>(fu);
-        counts[c] += share * (1 - su) * (1 - sv);
-        counts[c + 1] += share * su * (1 - sv);
-        counts[c + width] += share * (1 - su) * sv;
-        counts[c + width + 1] += share * su * sv;
+        shareBilinearly(
+            {point.x - u0, point.y - v0}, share,
+            [&](double i, double j, double w)
+            { counts[static_cast<std::size_t>(j) * width + static_cast<std::size_t>(i)] += w; });
     }
     double h = 0;
     for (const double c : counts)
     {
-        if (c > 0)
-        {
-            const double p = c / n;
-            h -= p * std::log(p);
-        }
+        h += entropyTerm(c, n);
     }
     return h;
 }

@@ -113,7 +113,7 @@ void benchMappingTable(std::ostream& o, int seeds)
             const auto built = mapping::buildFromRecording(replay, replay.duration(), mapper,
                                                            localizer ? &*localizer : nullptr);
             const mapping::MapScore s =
-                mapping::scoreMap(mapper.grid(), office, start.translation());
+                mapping::scoreMap(mapper.finalMap(), office, start.translation());
             const bool met = s.wallShare() >= 0.85 && s.falseShare() <= 0.05;
             summary[k].met += met ? 1 : 0;
             summary[k].walls += s.wallShare() / seeds;

@@ -261,7 +261,7 @@ int mapBuild(const Invocation& inv)
                                            core::formatNumber(params.max_range * 1000, 0) +
                                            " mm in the recording: nothing to build a map from");
             }
-            const auto& grid = mapper.grid();
+            const mrpt::maps::COccupancyGridMap2D grid = mapper.finalMap();
             if (endsWithNoCase(out, ".yaml"))
             {
                 map::saveRosMap(grid, out);

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <marco/mapping/SonarMapper.h>
+#include <mrpt/maps/logoddscell_traits.h>
 #include <mrpt/math/wrap2pi.h>
+#include <mrpt/poses/CPose2D.h>
 #include <mrpt/poses/CPose3D.h>
 
 #include <algorithm>
@@ -22,6 +24,52 @@ namespace
 {
 /** m beyond the farthest echo the grid is grown by, so that it does not grow at every step. */
 constexpr double kGrowthMargin = 2.0;
+
+using Cell = mrpt::maps::COccupancyGridMap2D::cellType;
+using CellLimits = mrpt::maps::detail::logoddscell_traits<Cell>;
+
+/** The cells a sector can touch: the box round its apex, its arc's ends, and the points of its
+ *  circle that lie between them at the compass points. */
+struct CellBox
+{
+    int x0{0}, x1{-1}, y0{0}, y1{-1};
+};
+
+CellBox sectorBox(const mrpt::maps::COccupancyGridMap2D& grid, const mrpt::math::TPose2D& apex,
+                  double radius, double half_width)
+{
+    double xmin = apex.x, xmax = apex.x, ymin = apex.y, ymax = apex.y;
+    const auto take = [&](double a)
+    {
+        const double x = apex.x + radius * std::cos(a), y = apex.y + radius * std::sin(a);
+        xmin = std::min(xmin, x);
+        xmax = std::max(xmax, x);
+        ymin = std::min(ymin, y);
+        ymax = std::max(ymax, y);
+    };
+    take(apex.phi - half_width);
+    take(apex.phi + half_width);
+    for (int k = -4; k <= 4; ++k)  // the compass points within the sector
+    {
+        const double a = k * M_PI / 2;
+        if (std::abs(mrpt::math::wrapToPi(a - apex.phi)) <= half_width)
+        {
+            take(a);
+        }
+    }
+    CellBox b;
+    b.x0 = std::max(0, grid.x2idx(xmin));
+    b.x1 = std::min(static_cast<int>(grid.getSizeX()) - 1, grid.x2idx(xmax));
+    b.y0 = std::max(0, grid.y2idx(ymin));
+    b.y1 = std::min(static_cast<int>(grid.getSizeY()) - 1, grid.y2idx(ymax));
+    return b;
+}
+
+/** A log-odds step as an int cell holds it, kept within its range. */
+Cell logOddsStep(double steps)
+{
+    return static_cast<Cell>(std::clamp(std::lround(steps), 1L, long{CellLimits::CELLTYPE_MAX}));
+}
 
 mrpt::math::TPose2D interpolate(const mrpt::math::TPose2D& a, const mrpt::math::TPose2D& b,
                                 double s)
@@ -168,8 +216,100 @@ void SonarMapper::insert(const Pending& p, const mrpt::math::TPose2D& robot_pose
         m.sensorPose = mrpt::math::TPose3D(sensor.x, sensor.y, 0, sensor.phi, 0, 0);
         m.sensedDistance = static_cast<float>(range + m_params.echo_offset);
         m_grid.insertObservation(obs, robot);
+        if (m_params.refine_arcs)
+        {
+            const mrpt::poses::CPose2D placed =
+                mrpt::poses::CPose2D(robot_pose) + mrpt::poses::CPose2D(sensor);
+            m_placed.push_back({placed.asTPose(), range + m_params.echo_offset});
+        }
     }
     m_inserted += p.echoes.size();
+}
+
+}  // namespace marco::mapping
+
+namespace marco::mapping
+{
+mrpt::maps::COccupancyGridMap2D SonarMapper::finalMap() const
+{
+    if (!m_params.refine_arcs || m_placed.empty())
+    {
+        return m_grid;
+    }
+    mrpt::maps::COccupancyGridMap2D out = m_grid;  // (the same cells)
+    out.fill(0.5f);
+    for (const PlacedEcho& e : m_placed)
+    {
+        relay(e, out);
+    }
+    return out;
+}
+
+void SonarMapper::relay(const PlacedEcho& echo, mrpt::maps::COccupancyGridMap2D& out) const
+{
+    // Laid as MRPT's sonar insertion lays it (COccupancyGridMap2D::insertObservation of a
+    // CObservationRange): the cone freed up to a cell short of the range, the arc at the range
+    // made occupied by three times the log-odds of occupied_certainty, the cells saturating as
+    // there. Only the arc's cells are chosen.
+    const double res = out.getResolution();
+    const double coneHalf = m_params.cone_width / 2;
+    const double arcHalf = std::max(coneHalf, m_params.refined_arc_width / 2);
+    const double r = echo.range;
+    const Cell freeStep = logOddsStep(
+        mrpt::maps::COccupancyGridMap2D::p2l(static_cast<float>(m_params.free_certainty)));
+    const Cell occupiedStep =
+        logOddsStep(3.0 * mrpt::maps::COccupancyGridMap2D::p2l(
+                              static_cast<float>(m_params.occupied_certainty)));
+    const Cell freeLimit = static_cast<Cell>(CellLimits::CELLTYPE_MAX - freeStep);
+    const Cell occupiedLimit = static_cast<Cell>(CellLimits::CELLTYPE_MIN + occupiedStep);
+    Cell* cells = out.getRow(0);
+    const auto sizeX = static_cast<unsigned>(out.getSizeX());
+
+    struct ArcCell
+    {
+        unsigned x, y;
+        bool inCone, explains;
+    };
+    std::vector<ArcCell> arc;
+    bool explained = false;
+    const CellBox box = sectorBox(out, echo.sensor, r + res, arcHalf);
+    for (int cy = box.y0; cy <= box.y1; ++cy)
+    {
+        const double dy = out.idx2y(cy) - echo.sensor.y;
+        for (int cx = box.x0; cx <= box.x1; ++cx)
+        {
+            const double dx = out.idx2x(cx) - echo.sensor.x;
+            const double d = std::hypot(dx, dy);
+            if (d > r + res / 2)
+            {
+                continue;
+            }
+            const double off = std::abs(mrpt::math::wrapToPi(std::atan2(dy, dx) - echo.sensor.phi));
+            const auto x = static_cast<unsigned>(cx), y = static_cast<unsigned>(cy);
+            if (d < r - res / 2)
+            {
+                if (off <= coneHalf)
+                {
+                    mrpt::maps::COccupancyGridMap2D::updateCell_fast_free(x, y, freeStep, freeLimit,
+                                                                          cells, sizeX);
+                }
+            }
+            else if (off <= arcHalf)
+            {
+                const bool explains = 1.0 - m_grid.getCell(cx, cy) > m_params.explaining_occupancy;
+                explained = explained || explains;
+                arc.push_back({x, y, off <= coneHalf, explains});
+            }
+        }
+    }
+    for (const ArcCell& c : arc)
+    {
+        if (explained ? c.explains : c.inCone)
+        {
+            mrpt::maps::COccupancyGridMap2D::updateCell_fast_occupied(c.x, c.y, occupiedStep,
+                                                                      occupiedLimit, cells, sizeX);
+        }
+    }
 }
 
 }  // namespace marco::mapping

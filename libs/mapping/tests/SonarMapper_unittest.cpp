@@ -159,3 +159,113 @@ TEST(SonarMapper, BadParametersAreRefusedByName)
     p.occupied_certainty = 0.4;
     EXPECT_THROW(mapping::SonarMapper{p}, core::ParamError);
 }
+
+namespace
+{
+/** A drive round a 6 m x 4 m room with a box in it, along its walls and across, mapped by the
+ *  true poses: the walls are met head on and obliquely. */
+mapping::SonarMapper roomDriven(const mapping::MappingParams& params, map::Raster* truth)
+{
+    map::World w;
+    w.outline = map::rectangleObject("room", map::ObjectCode::Outline, 0, 0, 6, 4);
+    w.objects.push_back(map::rectangleObject("box", map::ObjectCode::Fixed, 3.5, 1.5, 4, 2.5));
+    sim::Simulator sim(w, {}, TPose2D(1.0, 1.0, 0));
+    mapping::SonarMapper mapper(params);
+    const auto drive = [&](double speed, double turn, double seconds)
+    {
+        sim.setVelocity(speed);
+        sim.setRotationalVelocity(turn);
+        for (double t = 0; t < seconds; t += 0.1)
+        {
+            const robot::RobotState s = sim.update(0.1);
+            mapper.addState(s, sim.groundTruth());
+        }
+    };
+    drive(0.3, 0.0, 6.0);    // along the south wall, towards the box
+    drive(0.0, 0.5, M_PI);   // half a turn on the spot
+    drive(0.3, 0.1, 8.0);    // back, curving north
+    drive(0.0, -0.5, M_PI);  // and round again
+    drive(0.3, -0.05, 8.0);
+    mapper.flush();
+    if (truth != nullptr)
+    {
+        map::RasterParams rp;
+        rp.resolution = 0.05;
+        *truth = map::rasterize(w, rp);
+    }
+    return mapper;
+}
+}  // namespace
+
+TEST(SonarMapper, TheMapKeptMarksEachArcOnlyWhereTheGrowingMapExplainsIt)
+{
+    map::Raster truth;
+    const mapping::SonarMapper mapper = roomDriven({}, &truth);
+    ASSERT_GT(mapper.echoesInserted(), 500u);
+    mapping::MappingParams whole;  // nothing explains an echo: every arc marked across its cone
+    whole.explaining_occupancy = 1.0;
+    const mapping::SonarMapper unrefined = roomDriven(whole, nullptr);
+    ASSERT_EQ(unrefined.echoesInserted(), mapper.echoesInserted());
+    const auto kept = mapping::scoreMap(mapper.finalMap(), truth, {1, 1});
+    const auto plain = mapping::scoreMap(unrefined.finalMap(), truth, {1, 1});
+    // (on this drive: 73 % of the walls and 3.1 % of the floor marked by whole arcs; 79 % and
+    // 2.2 % by the arcs explained)
+    EXPECT_LT(kept.falseShare(), 0.8 * plain.falseShare())
+        << "arcs laid on floor the growing map holds free: " << kept.falseShare() << " against "
+        << plain.falseShare();
+    EXPECT_GE(kept.wallShare(), plain.wallShare())
+        << "the walls are where the arcs are explained: " << kept.wallShare() << " against "
+        << plain.wallShare();
+    EXPECT_GT(kept.wallShare(), 0.7);
+}
+
+TEST(SonarMapper, AnEchoNothingExplainsIsMarkedWholeAndUnrefinedTheMapKeptIsTheGrowingOne)
+{
+    // echoes 2 m away, fanned out across 40 deg, free the floor 1 m ahead (two or three
+    // cones over each cell); one echo at 1 m is
+    // then explained by no cell of its arc, and is marked across its cone as it was at first
+    const auto build = [](const mapping::MappingParams& params, bool shortEcho)
+    {
+        mapping::SonarMapper mapper(params);
+        mapper.addPose(0.0, TPose2D(0, 0, 0));
+        for (double deg = -20; deg <= 20; deg += 5)
+        {
+            robot::SonarReading far = ahead(2.0, 0.1);
+            far.sensor_pose.phi = DEG2RAD(deg);
+            mapper.addReadings(0.1, std::vector{far});
+        }
+        if (shortEcho)
+        {
+            mapper.addReadings(0.2, std::vector{ahead(1.0, 0.2)});
+        }
+        mapper.addPose(1.0, TPose2D(0, 0, 0));
+        return mapper;
+    };
+    const auto leastFree = [](const mrpt::maps::COccupancyGridMap2D& g)
+    {
+        float least = 1;  // along the axis, about where the echo at 1 m lays its arc
+        for (double x = 0.9; x <= 1.2; x += 0.01)
+        {
+            least = std::min(least, g.getPos(static_cast<float>(x), 0.0f));
+        }
+        return least;
+    };
+    const mapping::MappingParams defaults;
+    const auto with = build(defaults, true).finalMap(), without = build(defaults, false).finalMap();
+    EXPECT_GT(leastFree(with), 0.5f) << "still free, by the others";
+    EXPECT_LT(leastFree(with), leastFree(without) - 0.02f) << "but marked by the echo at 1 m";
+
+    mapping::MappingParams unrefined;
+    unrefined.refine_arcs = false;
+    const auto mapper = build(unrefined, true);
+    const auto kept = mapper.finalMap();
+    ASSERT_EQ(kept.getSizeX(), mapper.grid().getSizeX());
+    ASSERT_EQ(kept.getSizeY(), mapper.grid().getSizeY());
+    EXPECT_EQ(kept.getRawMap(), mapper.grid().getRawMap());
+    mapping::MappingParams bad;
+    bad.explaining_occupancy = 1.5;
+    EXPECT_THROW(mapping::SonarMapper{bad}, core::ParamError);
+    bad = {};
+    bad.refined_arc_width = 0;
+    EXPECT_THROW(mapping::SonarMapper{bad}, core::ParamError);
+}

@@ -674,7 +674,7 @@ MissionReport runMission(const MissionSpec& spec,
                 core::formatNumber((built.calibration->turn_scale - 1) * 100, 2) +
                 " % too large, by its " + std::to_string(built.calibration->echoes) + " echoes");
         }
-        built.grid = std::make_shared<const mrpt::maps::COccupancyGridMap2D>(mapper->grid());
+        built.grid = std::make_shared<const mrpt::maps::COccupancyGridMap2D>(mapper->finalMap());
         built.echoes = mapper->echoesInserted();
         if (built.echoes == 0)
         {

@@ -57,6 +57,22 @@ struct MappingParams
      *  maxFreenessUpdateCertainty, 0.5 to 1): more than towards occupied, so that the arcs
      *  an oblique echo lays on free floor are worn away by the beams that cross it. */
     double free_certainty{0.7};
+    /** (Default=true) the map kept at the end (SonarMapper::finalMap) is laid again from the
+     *  same echoes, each echo's arc marked only on the cells the first map holds occupied or
+     *  unknown: an echo comes back from what is there, and the first map knows where that is
+     *  better than one cone does. Where the first map explains no cell of the arc, the arc is
+     *  marked whole, as at first. On the office's exploration (marco bench mapping's 100
+     *  recorded runs and 100 more, seeds 101-200) it took the runs meeting both targets from
+     *  92 to 94 and 91 to 94 with true poses, and from 85 to 89 and 82 to 87 calibrated. */
+    bool refine_arcs{true};
+    /** rad (Default=30 deg) the arc, across the sonar's axis, searched for the cells that
+     *  explain an echo: the transducer's 25 deg cone and a little for the poses' error. In
+     *  the trials 25 deg met the targets on 87 calibrated runs of the 100 and 35 deg on 86
+     *  (30 deg: 89); 35 deg found more walls, but marked more floor. */
+    double refined_arc_width{DEG2RAD(30.0)};
+    /** (Default=0.4) a cell of the first map explains an echo when it is more likely occupied
+     *  than this: unknown cells (0.5) do, free floor does not. */
+    double explaining_occupancy{0.4};
     /** With poses = calibrated: the search for the odometry's turn scale (its max_range is
      *  this section's). */
     CalibrationParams calibration;
@@ -83,6 +99,15 @@ struct MappingParams
           "How far one echo moves a cell on its arc towards occupied", Range::aboveTo(0.5, 1));
         v("free_certainty", s.free_certainty,
           "How far one echo moves a cell inside its cone towards free", Range::aboveTo(0.5, 1));
+        v("refine_arcs", s.refine_arcs,
+          "The map kept at the end is laid again, each echo's arc marked only where the first "
+          "map holds it occupied or unknown (true/false)");
+        v("refined_arc_width_deg", s.refined_arc_width,
+          "refine_arcs: the arc searched for the cells that explain an echo, deg", deg,
+          Range::aboveTo(0, 180));
+        v("explaining_occupancy", s.explaining_occupancy,
+          "refine_arcs: a first map's cell more likely occupied than this explains an echo",
+          Range{0, 1});
         auto& c = s.calibration;
         v("calibration_max_turn_error_percent", c.max_turn_error,
           "poses = calibrated: the odometry's turn scale is searched within this of 1, %", percent,

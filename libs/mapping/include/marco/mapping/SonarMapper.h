@@ -9,7 +9,12 @@
 //   every cycle:  mapper.addState(robot.state(), pose);    // or, from a recording:
 //                 mapper.addReadings(time, readings);      // as they fired, and
 //                 mapper.addPose(time, pose);              // in time order
-//   at the end:   mapper.flush();   save(mapper.grid())
+//   at the end:   mapper.flush();   save(mapper.finalMap())
+//
+// grid() is the map as it grows (what an explorer plans on); finalMap() lays the same echoes
+// again once the run is over, each arc marked only where grid() explains it
+// (MappingParams::refine_arcs), so it keeps every echo placed (32 bytes each, about 6 MB an
+// hour with both rings firing).
 #pragma once
 
 #include <marco/mapping/MappingParams.h>
@@ -46,7 +51,14 @@ public:
     /** Inserts the readings still waiting, at the last pose. */
     void flush();
 
+    /** The map as it grows: each echo inserted by MRPT's sonar cone model. */
     const mrpt::maps::COccupancyGridMap2D& grid() const { return m_grid; }
+    /** The map to keep once the run is over. With params().refine_arcs, the echoes placed so
+     *  far are laid again on a blank grid of grid()'s size: each frees its cone as before, but
+     *  marks only the cells of its arc (refined_arc_width across, at its range) that grid()
+     *  holds more likely occupied than explaining_occupancy, or its whole cone-wide arc when
+     *  none is. Without, grid(). */
+    mrpt::maps::COccupancyGridMap2D finalMap() const;
     std::size_t echoesInserted() const { return m_inserted; }
     const MappingParams& params() const { return m_params; }
 
@@ -56,7 +68,15 @@ private:
         double time{0};
         std::vector<std::pair<mrpt::math::TPose2D, double>> echoes;  //!< sensor on robot, range
     };
+    /** An echo as placed: its sonar's pose on the map, and the range its arc was laid at. */
+    struct PlacedEcho
+    {
+        mrpt::math::TPose2D sensor;
+        double range{0};
+    };
     void insert(const Pending& p, const mrpt::math::TPose2D& robot_pose);
+    /** One placed echo laid on `out`, its arc marked where `first` explains it. */
+    void relay(const PlacedEcho& echo, mrpt::maps::COccupancyGridMap2D& out) const;
     /** The grid grown, when needed, to hold everything a sonar at pose can reach. */
     void cover(const mrpt::math::TPose2D& pose);
 
@@ -67,6 +87,7 @@ private:
     std::deque<Pending> m_pending;
     robot::FreshSonars m_fresh;
     std::size_t m_inserted{0};
+    std::vector<PlacedEcho> m_placed;
 };
 
 }  // namespace marco::mapping

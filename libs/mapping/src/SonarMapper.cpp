@@ -226,10 +226,6 @@ void SonarMapper::insert(const Pending& p, const mrpt::math::TPose2D& robot_pose
     m_inserted += p.echoes.size();
 }
 
-}  // namespace marco::mapping
-
-namespace marco::mapping
-{
 mrpt::maps::COccupancyGridMap2D SonarMapper::finalMap() const
 {
     if (!m_params.refine_arcs || m_placed.empty())
@@ -247,10 +243,10 @@ mrpt::maps::COccupancyGridMap2D SonarMapper::finalMap() const
 
 void SonarMapper::relay(const PlacedEcho& echo, mrpt::maps::COccupancyGridMap2D& out) const
 {
-    // Laid as MRPT's sonar insertion lays it (COccupancyGridMap2D::insertObservation of a
-    // CObservationRange): the cone freed up to a cell short of the range, the arc at the range
-    // made occupied by three times the log-odds of occupied_certainty, the cells saturating as
-    // there. Only the arc's cells are chosen.
+    // Stepped as MRPT's sonar insertion steps (COccupancyGridMap2D::insertObservation of a
+    // CObservationRange): the cone freed by the log-odds of free_certainty up to the arc, the
+    // arc's cells made occupied by three times the log-odds of occupied_certainty, the cells
+    // saturating as there. Which of the arc's cells is what is chosen here.
     const double res = out.getResolution();
     const double coneHalf = m_params.cone_width / 2;
     const double arcHalf = std::max(coneHalf, m_params.refined_arc_width / 2);

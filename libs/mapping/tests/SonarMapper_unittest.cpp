@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The sonar map: echoes placed where the robot was when they fired, a wall seen from a drive
 // along it marked where it is with free floor before it, the truth scored against itself as
-// perfect, and bad parameters refused by name.
+// perfect, bad parameters refused by name, and the map kept at the end marking each arc where
+// the growing map explains it (or whole, where nothing does).
 #include <gtest/gtest.h>
 #include <marco/map/World.h>
 #include <marco/mapping/MapScore.h>

@@ -75,7 +75,8 @@ private:
         double range{0};
     };
     void insert(const Pending& p, const mrpt::math::TPose2D& robot_pose);
-    /** One placed echo laid on `out`, its arc marked where `first` explains it. */
+    /** One placed echo laid on `out` (of grid()'s cells), its arc marked where grid()
+     *  explains it. */
     void relay(const PlacedEcho& echo, mrpt::maps::COccupancyGridMap2D& out) const;
     /** The grid grown, when needed, to hold everything a sonar at pose can reach. */
     void cover(const mrpt::math::TPose2D& pose);

@@ -60,10 +60,11 @@ struct MappingParams
     /** (Default=true) the map kept at the end (SonarMapper::finalMap) is laid again from the
      *  same echoes, each echo's arc marked only on the cells the first map holds occupied or
      *  unknown: an echo comes back from what is there, and the first map knows where that is
-     *  better than one cone does. Where the first map explains no cell of the arc, the arc is
-     *  marked whole, as at first. On the office's exploration (marco bench mapping's 100
-     *  recorded runs and 100 more, seeds 101-200) it took the runs meeting both targets from
-     *  92 to 94 and 91 to 94 with true poses, and from 85 to 89 and 82 to 87 calibrated. */
+     *  better than one cone does. Where the first map explains no cell of the arc, it is
+     *  marked across the cone (cone_width), as at first. On the office's exploration (marco
+     *  bench mapping's 100 recorded runs and 100 more, seeds 101-200) it took the runs
+     *  meeting both targets from 92 to 94 and 91 to 94 with true poses, and from 85 to 89 and
+     *  82 to 87 calibrated. */
     bool refine_arcs{true};
     /** rad (Default=30 deg) the arc, across the sonar's axis, searched for the cells that
      *  explain an echo: the transducer's 25 deg cone and a little for the poses' error. In
